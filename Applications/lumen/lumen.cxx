@@ -1,0 +1,97 @@
+// lumen: the command-line front end of Lumen. Every subcommand calls the same library functions
+// the viewer does. Exit codes: 0 success, 2 usage error, 1 processing error; an error is one
+// "lumen: error: ..." line on stderr naming the file or parameter.
+#include "lumenCli.h"
+#include "lumenError.h"
+#include "lumenLog.h"
+
+#include <iostream>
+#include <vector>
+
+namespace
+{
+int Fail(int code, const std::string& message)
+{
+  std::string line = message;
+  for (char& c : line)
+  {
+    if (c == '\n' || c == '\r')
+    {
+      c = ' ';
+    }
+  }
+  std::cerr << "lumen: error: " << line << std::endl;
+  return code;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  CLI::App app{ "Lumen: from a CT or colour cryosection volume to a flight inside the organ." };
+  app.name("lumen");
+  app.require_subcommand(1, 1);
+  app.set_version_flag("--version", std::string("lumen ") + LUMEN_VERSION);
+  bool quiet = false;
+  bool verbose = false;
+  app.add_flag("-q,--quiet", quiet, "Print only errors (no progress, no warnings)");
+  app.add_flag("-v,--verbose", verbose, "Print debugging messages");
+  app.footer("Run 'lumen <command> --help' for a command's options and an example.");
+
+  std::vector<lumen::cli::Command> commands;
+  commands.push_back(lumen::cli::AddRunCommand(app));
+  commands.push_back(lumen::cli::AddPhantomCommand(app));
+  commands.push_back(lumen::cli::AddInfoCommand(app));
+  commands.push_back(lumen::cli::AddConvertCommand(app));
+
+  if (argc > 1 && argv[1][0] != '-' && !app.get_subcommand_no_throw(argv[1]))
+  {
+    std::string known;
+    for (const lumen::cli::Command& command : commands)
+    {
+      known += (known.empty() ? "" : ", ") + command.App->get_name();
+    }
+    return Fail(2, std::string("unknown command '") + argv[1] + "' (commands: " + known + ")");
+  }
+
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError& e)
+  {
+    if (e.get_exit_code() == 0)
+    {
+      return app.exit(e); // --help, --version
+    }
+    return Fail(2, std::string(e.what()) + " (see 'lumen --help')");
+  }
+
+  lumen::log::SetLevel(
+    quiet ? lumen::log::Level::Quiet : (verbose ? lumen::log::Level::Debug : lumen::log::Level::Info));
+
+  for (const lumen::cli::Command& command : commands)
+  {
+    if (!command.App->parsed())
+    {
+      continue;
+    }
+    try
+    {
+      command.Run();
+      return 0;
+    }
+    catch (const lumen::ParameterError& e)
+    {
+      return Fail(2, e.what());
+    }
+    catch (const std::bad_alloc&)
+    {
+      return Fail(1, "out of memory");
+    }
+    catch (const std::exception& e)
+    {
+      return Fail(1, e.what());
+    }
+  }
+  return Fail(2, "no command given (see 'lumen --help')");
+}

@@ -1,0 +1,43 @@
+# Helpers that give every stage library the same shape: target lumen<Stage>, alias Lumen::<Stage>,
+# headers beside the sources, the same warnings.
+
+function(lumen_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+endfunction()
+
+# lumen_add_module(<Stage> SOURCES ... [PUBLIC_DEPENDS ...] [PRIVATE_DEPENDS ...])
+function(lumen_add_module stage)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  set(target lumen${stage})
+  add_library(${target} STATIC ${ARG_SOURCES})
+  add_library(Lumen::${stage} ALIAS ${target})
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  lumen_set_warnings(${target})
+endfunction()
+
+# lumen_add_gtest(<name> SOURCES ... LIBRARIES ... [LABELS ...] [TIMEOUT s])
+# One executable per module's tests; each TEST() becomes one ctest case.
+function(lumen_add_gtest name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    LUMEN_SHARED_DATA_DIR="${LUMEN_SHARED_DATA_DIR}"
+    LUMEN_DATA_DIR="${LUMEN_DATA_DIR}"
+    LUMEN_TEST_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline"
+    LUMEN_EXECUTABLE="$<TARGET_FILE:lumen>")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
+  lumen_set_warnings(${name})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+endfunction()

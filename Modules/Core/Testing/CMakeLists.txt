@@ -1,0 +1,7 @@
+lumen_add_gtest(lumenCoreTests
+  SOURCES
+    TestOutput.cxx
+    TestParse.cxx
+    TestProgress.cxx
+    TestGeometry.cxx
+  LIBRARIES Lumen::Core)
