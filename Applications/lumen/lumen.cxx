@@ -43,14 +43,19 @@ int main(int argc, char** argv)
   commands.push_back(lumen::cli::AddInfoCommand(app));
   commands.push_back(lumen::cli::AddConvertCommand(app));
 
-  if (argc > 1 && argv[1][0] != '-' && !app.get_subcommand_no_throw(argv[1]))
+  if (argc > 1 && argv[1][0] != '-')
   {
     std::string known;
+    bool found = false;
     for (const lumen::cli::Command& command : commands)
     {
       known += (known.empty() ? "" : ", ") + command.App->get_name();
+      found = found || command.App->get_name() == argv[1];
     }
-    return Fail(2, std::string("unknown command '") + argv[1] + "' (commands: " + known + ")");
+    if (!found)
+    {
+      return Fail(2, std::string("unknown command '") + argv[1] + "' (commands: " + known + ")");
+    }
   }
 
   try
