@@ -1,0 +1,32 @@
+// Reading and writing triangle meshes: VTP, legacy VTK, STL, OBJ, PLY (read and write), 3DS
+// (import through vtk3DSImporter, read only), and the 2013 report's ObjBIN binary dump (read and
+// write, byte-exact; see lumenObjBin.h). Meshes are in the physical (LPS, mm) frame of the volume
+// they came from. Texture coordinates travel as the point data's TCoords.
+#ifndef lumenMeshIO_h
+#define lumenMeshIO_h
+
+#include <vtkSmartPointer.h>
+
+#include <filesystem>
+
+class vtkPolyData;
+
+namespace lumen
+{
+namespace io
+{
+
+/// Reads a mesh by extension (.vtp, .vtk, .stl, .obj, .ply, .3ds, .objbin/.bin). Throws
+/// lumen::Error naming the file for a missing, truncated, garbage or unknown-extension file.
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::filesystem::path& path);
+
+/// Writes a mesh by extension (.vtp, .vtk, .stl, .obj, .ply, .objbin/.bin), atomically.
+void WriteMesh(vtkPolyData* mesh, const std::filesystem::path& path);
+
+/// True when the path's extension is one ReadMesh understands.
+bool IsMeshPath(const std::filesystem::path& path);
+
+} // namespace io
+} // namespace lumen
+
+#endif
