@@ -3,5 +3,6 @@
 lumen_add_gtest(lumenCliTests
   SOURCES
     TestCliGeneral.cxx
+    TestCliRun.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)
