@@ -1,0 +1,9 @@
+lumen_add_gtest(lumenTextureTests
+  SOURCES
+    TestDualGraph.cxx
+    TestLappedTexture.cxx
+    TestMucosaTexture.cxx
+  LIBRARIES
+    Lumen::Texture
+    VTK::FiltersSources
+    VTK::FiltersCore)

@@ -1,0 +1,407 @@
+// Flattening (the report's §4.2) and the lapped texture mapping (§4.3): exact unfolding of
+// developable strips, growth stopped by overlap, stretch and patch size, full coverage with no
+// flipped triangles, and the filter's output and error policy.
+#include "lumenDualGraph.h"
+#include "lumenLappedTexture.h"
+#include "lumenTextureTestMeshes.h"
+#include "vtkLumenLappedTexture.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+using namespace lumen::texture;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace
+{
+
+struct Mapped
+{
+  vtkSmartPointer<vtkPolyData> Mesh;
+  std::vector<vtkIdType> Storage;
+  TriangleMesh View;
+  LappedTextureResult Result;
+};
+
+Mapped Map(vtkPolyData* mesh, const LappedTextureParameters& parameters)
+{
+  Mapped m;
+  m.Mesh = mesh;
+  m.View = ViewTriangles(mesh, m.Storage);
+  std::vector<double> xyz(3 * mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    mesh->GetPoint(i, &xyz[3 * i]);
+  }
+  m.Result = ComputeLappedTexture(xyz.data(), m.View, BuildDualGraph(m.View), parameters);
+  return m;
+}
+
+Vector3d Point(const Mapped& m, vtkIdType v)
+{
+  double p[3];
+  m.Mesh->GetPoint(v, p);
+  return Vector3d(p[0], p[1], p[2]);
+}
+
+Vector2d Plane(const Mapped& m, vtkIdType t, int k)
+{
+  const auto& q = m.Result.PointPlane[m.Result.CornerPoint[3 * t + k]];
+  return Vector2d(q[0], q[1]);
+}
+
+// Largest difference between a triangle's edge lengths on the surface and in its patch plane.
+double MaxEdgeLengthError(const Mapped& m)
+{
+  double worst = 0.0;
+  for (vtkIdType t = 0; t < m.View.NumberOfTriangles; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = m.View.Connectivity[3 * t + k];
+      const vtkIdType b = m.View.Connectivity[3 * t + (k + 1) % 3];
+      const double surface = (Point(m, a) - Point(m, b)).norm();
+      const double plane = (Plane(m, t, k) - Plane(m, t, (k + 1) % 3)).norm();
+      worst = std::max(worst, std::abs(surface - plane));
+    }
+  }
+  return worst;
+}
+
+bool Overlap2d(const Vector2d* p, const Vector2d* q)
+{
+  for (const Vector2d* t : { p, q })
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vector2d e = t[(k + 1) % 3] - t[k];
+      const Vector2d n(-e.y(), e.x());
+      double a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
+      for (int i = 0; i < 3; ++i)
+      {
+        a0 = std::min(a0, n.dot(p[i]));
+        a1 = std::max(a1, n.dot(p[i]));
+        b0 = std::min(b0, n.dot(q[i]));
+        b1 = std::max(b1, n.dot(q[i]));
+      }
+      const double eps = 1e-9 * e.squaredNorm();
+      if (a1 <= b0 + eps || b1 <= a0 + eps)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Number of pairs of triangles of one patch whose planar images overlap (brute force).
+int OverlappingPairs(const Mapped& m)
+{
+  int pairs = 0;
+  const vtkIdType nt = m.View.NumberOfTriangles;
+  for (vtkIdType s = 0; s < nt; ++s)
+  {
+    for (vtkIdType t = s + 1; t < nt; ++t)
+    {
+      if (m.Result.PatchOfTriangle[s] != m.Result.PatchOfTriangle[t])
+      {
+        continue;
+      }
+      const Vector2d p[3] = { Plane(m, s, 0), Plane(m, s, 1), Plane(m, s, 2) };
+      const Vector2d q[3] = { Plane(m, t, 0), Plane(m, t, 1), Plane(m, t, 2) };
+      pairs += Overlap2d(p, q);
+    }
+  }
+  return pairs;
+}
+
+void ExpectFullCoverage(const Mapped& m, const char* what)
+{
+  const vtkIdType nt = m.View.NumberOfTriangles;
+  EXPECT_EQ(m.Result.CoveredTriangles, nt) << what;
+  EXPECT_DOUBLE_EQ(m.Result.Coverage(), 1.0) << what;
+  EXPECT_EQ(m.Result.FlippedTriangles, 0) << what;
+  // Check it independently of the result's own counters.
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    ASSERT_GE(m.Result.PatchOfTriangle[t], 0) << what << " triangle " << t;
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType p = m.Result.CornerPoint[3 * t + k];
+      ASSERT_GE(p, 0);
+      ASSERT_EQ(m.Result.PointSource[p], m.View.Connectivity[3 * t + k]) << what;
+      ASSERT_TRUE(
+        std::isfinite(m.Result.PointTCoords[p][0]) && std::isfinite(m.Result.PointTCoords[p][1]));
+    }
+  }
+}
+
+} // namespace
+
+TEST(Flattening, RotationMatrixIsAProperRotation)
+{
+  const Vector3d axis = Vector3d(1.0, -2.0, 0.5).normalized();
+  const Eigen::Matrix3d r = RotationAboutAxis(axis, 0.7);
+  EXPECT_LT((r * r.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-14);
+  EXPECT_NEAR(r.determinant(), 1.0, 1e-14);
+  EXPECT_LT((r * axis - axis).norm(), 1e-14);
+  EXPECT_LT((r - Eigen::AngleAxisd(0.7, axis).toRotationMatrix()).norm(), 1e-14);
+  EXPECT_LT(
+    (RotationAboutAxis(Vector3d::UnitZ(), M_PI / 2) * Vector3d::UnitX() - Vector3d::UnitY()).norm(),
+    1e-15);
+}
+
+TEST(Flattening, UnfoldAcrossEdgeKeepsDistancesAndLandsOppositeInThePlane)
+{
+  const Vector3d a(0, 0, 0), b(2, 0, 0), c(0.5, 1.5, 0);
+  for (const Vector3d& f : { Vector3d(1, 0.3, 1.2), Vector3d(1.5, 1, -2), Vector3d(0.2, -0.4, 0.1),
+         Vector3d(3, 0.2, 0.001) })
+  {
+    const Vector3d g = UnfoldAcrossEdge(a, b, c, f);
+    EXPECT_NEAR(g.z(), 0.0, 1e-14);
+    EXPECT_LT(g.y(), 0.0);
+    EXPECT_NEAR((g - a).norm(), (f - a).norm(), 1e-14);
+    EXPECT_NEAR((g - b).norm(), (f - b).norm(), 1e-14);
+  }
+}
+
+TEST(Flattening, CylinderPatchUnfoldsExactly)
+{
+  auto patch = lumen::test::MakeCylinderPatch(20, 10, 5.0, 2.5, 8.0);
+  LappedTextureParameters p;
+  p.PatchSize = 1000.0;
+  p.MaxStretch = 1.0 + 1e-9;
+  const Mapped m = Map(patch, p);
+  ExpectFullCoverage(m, "cylinder patch");
+  EXPECT_EQ(m.Result.Patches.size(), 1u);
+  EXPECT_LT(MaxEdgeLengthError(m), 1e-9);
+  EXPECT_LT(m.Result.Distortion.AngleP95, 1e-9);
+  EXPECT_LT(m.Result.Distortion.AreaP95, 1e-9);
+  EXPECT_EQ(OverlappingPairs(m), 0);
+}
+
+TEST(Flattening, FoldedStripUnfoldsExactlyIntoAStraightStrip)
+{
+  auto strip = lumen::test::MakeFoldedStrip(30, 3.0, 2.0);
+  LappedTextureParameters p;
+  p.PatchSize = 1000.0;
+  p.MaxStretch = 1.0 + 1e-9;
+  const Mapped m = Map(strip, p);
+  ExpectFullCoverage(m, "folded strip");
+  ASSERT_EQ(m.Result.Patches.size(), 1u);
+  EXPECT_LT(MaxEdgeLengthError(m), 1e-9);
+  // Unfolded, the strip's long side is straight: 31 collinear vertices 2 mm apart.
+  const auto& q0 = m.Result.PointPlane[m.Result.CornerPoint[0]];
+  double longest = 0.0;
+  for (const auto& q : m.Result.PointPlane)
+  {
+    longest = std::max(longest, std::hypot(q[0] - q0[0], q[1] - q0[1]));
+  }
+  EXPECT_NEAR(longest, std::hypot(60.0, 3.0), 1e-9);
+}
+
+TEST(Flattening, OverlapStopsGrowth)
+{
+  // An open fan zig-zagging up and down once round the apex: its corner angles add up to more
+  // than 3 pi, so flattened whole it would overlap itself.
+  std::vector<double> xyz{ 0, 0, 0 };
+  std::vector<vtkIdType> tri;
+  const int n = 12;
+  for (int i = 0; i <= n; ++i)
+  {
+    const double a = 2.0 * M_PI * i / n;
+    xyz.insert(xyz.end(), { 5 * std::cos(a), 5 * std::sin(a), (i % 2) * 4.0 });
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    tri.insert(tri.end(), { 0, i + 1, i + 2 });
+  }
+  auto fan = lumen::test::MakePolyData(xyz, tri);
+  double total = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    const Vector3d u(xyz[3 * (i + 1)], xyz[3 * (i + 1) + 1], xyz[3 * (i + 1) + 2]);
+    const Vector3d v(xyz[3 * (i + 2)], xyz[3 * (i + 2) + 1], xyz[3 * (i + 2) + 2]);
+    total += std::acos(u.normalized().dot(v.normalized()));
+  }
+  ASSERT_GT(total, 2.0 * M_PI + 0.5);
+  LappedTextureParameters p;
+  p.PatchSize = 1000.0;
+  p.MaxStretch = 100.0;
+  p.CheckOverlap = false;
+  const Mapped unchecked = Map(fan, p);
+  EXPECT_EQ(unchecked.Result.Patches.size(), 1u);
+  EXPECT_GT(OverlappingPairs(unchecked), 0);
+  p.CheckOverlap = true;
+  const Mapped checked = Map(fan, p);
+  ExpectFullCoverage(checked, "fan");
+  EXPECT_GE(checked.Result.Patches.size(), 2u);
+  EXPECT_EQ(OverlappingPairs(checked), 0);
+}
+
+TEST(Flattening, StretchAndPatchSizeStopGrowth)
+{
+  auto sphere = lumen::test::MakeSphere(40, 10.0);
+  LappedTextureParameters p;
+  p.PatchSize = 12.0;
+  p.MaxStretch = 1.2;
+  const Mapped m = Map(sphere, p);
+  ExpectFullCoverage(m, "sphere");
+  EXPECT_GT(m.Result.Patches.size(), 4u);
+  EXPECT_EQ(OverlappingPairs(m), 0);
+  for (vtkIdType t = 0; t < m.View.NumberOfTriangles; ++t)
+  {
+    double s1, s2, det;
+    const vtkIdType* c = m.View.Connectivity + 3 * t;
+    ASSERT_TRUE(TriangleStretch(Point(m, c[0]), Point(m, c[1]), Point(m, c[2]), Plane(m, t, 0),
+      Plane(m, t, 1), Plane(m, t, 2), s1, s2, det));
+    EXPECT_LE(s1, 1.2 + 1e-9);
+    EXPECT_GE(s2, 1.0 / 1.2 - 1e-9);
+    EXPECT_GT(det, 0.0);
+  }
+  for (const auto& q : m.Result.PointPlane)
+  {
+    EXPECT_LE(std::hypot(q[0], q[1]), 6.0 + 1e-9);
+  }
+  // Smaller patches, more of them.
+  p.PatchSize = 6.0;
+  EXPECT_GT(Map(sphere, p).Result.Patches.size(), m.Result.Patches.size());
+}
+
+TEST(LappedTexture, CoversMarchingCubesShuffledAndBrokenMeshes)
+{
+  LappedTextureParameters p;
+  p.PatchSize = 8.0;
+  auto mc = lumen::test::MakeMarchingCubes(48);
+  ExpectFullCoverage(Map(mc, p), "marching cubes");
+  ExpectFullCoverage(Map(lumen::test::Shuffle(mc, 11), p), "shuffled marching cubes");
+  ExpectFullCoverage(Map(lumen::test::MakeTube(64, 40), p), "tube");
+  // Non-manifold edges, boundary edges, repeated vertices and zero-area triangles.
+  const Mapped soup = Map(lumen::test::MakeRandomSoup(40, 300, 5), p);
+  ExpectFullCoverage(soup, "random soup");
+  EXPECT_GT(soup.Result.DegenerateTriangles, 0);
+  auto flat = lumen::test::MakePolyData(
+    { 0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0 }, { 0, 1, 3, 0, 1, 2, 1, 2, 3 });
+  const Mapped sliver = Map(flat, p);
+  ExpectFullCoverage(sliver, "zero-area triangle");
+  EXPECT_EQ(sliver.Result.DegenerateTriangles, 1);
+}
+
+TEST(LappedTexture, PatchesGetTheTextureScaleAndTheSameSeedGivesTheSameResult)
+{
+  auto tube = lumen::test::MakeTube(60, 40);
+  LappedTextureParameters p;
+  p.TexelsPerMm = 10.0;
+  p.TextureWidth = 256;
+  p.TextureHeight = 256;
+  const Mapped a = Map(tube, p);
+  const Mapped b = Map(tube, p);
+  EXPECT_EQ(a.Result.PointTCoords, b.Result.PointTCoords);
+  p.Seed = 2;
+  const Mapped c = Map(tube, p);
+  EXPECT_NE(a.Result.PointTCoords, c.Result.PointTCoords);
+  // Texture distance = surface distance * texels per mm / texture size.
+  const vtkIdType* t0 = a.View.Connectivity;
+  const auto& u = a.Result.PointTCoords[a.Result.CornerPoint[0]];
+  const auto& v = a.Result.PointTCoords[a.Result.CornerPoint[1]];
+  EXPECT_NEAR(std::hypot(u[0] - v[0], u[1] - v[1]),
+    (Point(a, t0[0]) - Point(a, t0[1])).norm() * 10.0 / 256.0, 1e-5);
+}
+
+namespace
+{
+struct EventCounter
+{
+  int Errors = 0;
+  int Warnings = 0;
+  vtkNew<vtkCallbackCommand> Callback;
+  explicit EventCounter(vtkObject* object)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long event, void* data, void*)
+      {
+        auto* self = static_cast<EventCounter*>(data);
+        (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)++;
+      });
+    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  }
+};
+} // namespace
+
+TEST(LappedTextureFilter, OutputRendersWithAPlainTexture)
+{
+  auto sphere = lumen::test::MakeSphere(30, 10.0);
+  vtkNew<vtkLumenLappedTexture> filter;
+  EventCounter events(filter);
+  filter->SetInputData(sphere);
+  filter->SetPatchSize(10.0);
+  filter->Update();
+  EXPECT_EQ(events.Errors, 0);
+  EXPECT_EQ(events.Warnings, 0);
+  vtkPolyData* out = filter->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPolys(), sphere->GetNumberOfPolys());
+  EXPECT_GT(out->GetNumberOfPoints(), sphere->GetNumberOfPoints()); // duplicated at borders
+  ASSERT_NE(out->GetPointData()->GetTCoords(), nullptr);
+  EXPECT_EQ(out->GetPointData()->GetTCoords()->GetNumberOfComponents(), 2);
+  ASSERT_NE(out->GetPointData()->GetNormals(), nullptr);
+  auto* patchId = out->GetCellData()->GetArray("PatchId");
+  ASSERT_NE(patchId, nullptr);
+  EXPECT_EQ(patchId->GetRange()[1] + 1, static_cast<double>(filter->GetResult().Patches.size()));
+  EXPECT_NE(out->GetCellData()->GetArray("AngleDistortion"), nullptr);
+  // Every output triangle sits where the input one is.
+  vtkIdType n;
+  const vtkIdType* ids;
+  const vtkIdType* inIds;
+  for (vtkIdType c = 0; c < out->GetNumberOfPolys(); ++c)
+  {
+    out->GetPolys()->GetCellAtId(c, n, ids);
+    vtkIdType m;
+    sphere->GetPolys()->GetCellAtId(c, m, inIds);
+    ASSERT_EQ(n, 3);
+    for (int k = 0; k < 3; ++k)
+    {
+      double p[3], q[3];
+      out->GetPoint(ids[k], p);
+      sphere->GetPoint(inIds[k], q);
+      ASSERT_EQ(p[0], q[0]);
+      ASSERT_EQ(p[2], q[2]);
+    }
+  }
+  EXPECT_EQ(filter->GetResult().FlippedTriangles, 0);
+  EXPECT_EQ(filter->GetResult().CoveredTriangles, sphere->GetNumberOfPolys());
+}
+
+TEST(LappedTextureFilter, ErrorPolicy)
+{
+  vtkNew<vtkLumenLappedTexture> filter;
+  EventCounter events(filter);
+  vtkNew<vtkPolyData> empty;
+  filter->SetInputData(empty);
+  filter->Update();
+  EXPECT_EQ(events.Errors, 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+
+  auto pointsOnly = lumen::test::MakePolyData({ 0, 0, 0, 1, 0, 0 }, {});
+  filter->SetInputData(pointsOnly);
+  filter->Update();
+  EXPECT_EQ(events.Errors, 1);
+
+  auto broken = lumen::test::MakePolyData(
+    { 0, 0, 0, 1, 0, 0, 0, 1, 0, 2, 2, 0, 0, 0, 1 }, { 0, 1, 2, 0, 0, 3, 0, 1, 3, 0, 1, 4 });
+  filter->SetInputData(broken);
+  filter->Update();
+  EXPECT_EQ(events.Errors, 1);
+  EXPECT_EQ(events.Warnings, 2); // non-manifold edge (0, 1), degenerate triangle 1
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPolys(), 4);
+  EXPECT_EQ(filter->GetResult().CoveredTriangles, 4);
+}

@@ -1,0 +1,102 @@
+// The numerical core of the lapped texture mapping (Praun, Finkelstein and Hoppe, "Lapped
+// Textures", SIGGRAPH 2000; the 2013 report's §4.2 flattening and §4.3 Algorithm 2): patches are
+// grown breadth-first over the dual graph from breadth-first seeds until every triangle is
+// covered, each patch unfolded into the plane of its seed triangle and placed in the texture
+// square at a scale in texels per mm with a random rotation. vtkLumenLappedTexture wraps it.
+#ifndef lumenLappedTexture_h
+#define lumenLappedTexture_h
+
+#include "lumenDualGraph.h"
+#include "lumenProgress.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace lumen
+{
+namespace texture
+{
+
+/// The rotation by `angle` (radians, right-handed) about the unit vector `axis`: the report's
+/// §4.2 matrix (Rodrigues' formula; the report prints some signs of the sin terms wrongly, this
+/// is the proper rotation, det = +1).
+Eigen::Matrix3d RotationAboutAxis(const Eigen::Vector3d& axis, double angle);
+
+/// The report's Figure 4.2: triangle (a, b, f) shares edge a-b with the already flattened
+/// triangle (a, b, c). Rotates the free vertex f about the shared edge by the angle between the
+/// two triangles' normals, into the plane of (a, b, c) on the far side of the edge. A rotation
+/// about the edge keeps |f - a| and |f - b|, so a developable strip unfolds exactly.
+Eigen::Vector3d UnfoldAcrossEdge(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+  const Eigen::Vector3d& c, const Eigen::Vector3d& f);
+
+struct LappedTextureParameters
+{
+  double PatchSize = 16.0;    // mm, diameter of a patch on the surface, > 0
+  double TexelsPerMm = 24.0;  // texture resolution on the surface, > 0
+  int TextureWidth = 512;     // texels, >= 1
+  int TextureHeight = 512;    // texels, >= 1
+  double MaxStretch = 1.5;    // singular values of the 3D->plane map stay in [1/s, s], s >= 1
+  bool CheckOverlap = true;   // stop growth where the unfolded patch would overlap itself
+  bool RandomRotation = true; // rotate each patch by a random angle in the texture
+  std::uint32_t Seed = 1;     // random rotations (same seed, same result)
+};
+
+/// Distortion summary over a set of triangles: area distortion |s1 s2 - 1| and angle distortion
+/// s1 / s2 - 1, where s1 >= s2 are the singular values of the triangle's map from the surface
+/// (mm) to the patch plane (mm). Both are 0 for an isometry.
+struct DistortionStats
+{
+  double AreaMean = 0.0;
+  double AreaP95 = 0.0;
+  double AngleMean = 0.0;
+  double AngleP95 = 0.0;
+};
+
+struct PatchInfo
+{
+  vtkIdType Seed = -1;
+  vtkIdType NumberOfTriangles = 0;
+  double Area = 0.0; // mm^2 on the surface
+  DistortionStats Distortion;
+};
+
+struct LappedTextureResult
+{
+  std::vector<vtkIdType> PatchOfTriangle;         // per triangle, -1 when not covered
+  std::vector<vtkIdType> CornerPoint;             // 3 per triangle: its output point
+  std::vector<vtkIdType> PointSource;             // per output point: the input vertex it copies
+  std::vector<std::array<float, 2>> PointTCoords; // per output point
+  std::vector<std::array<double, 2>> PointPlane;  // per output point: mm in its patch's plane
+  std::vector<float> AreaDistortion;              // per triangle (NaN for a degenerate one)
+  std::vector<float> AngleDistortion;             // per triangle (NaN for a degenerate one)
+  std::vector<PatchInfo> Patches;
+
+  // Metrics, measured on the result (not assumed).
+  vtkIdType CoveredTriangles = 0;    // with a patch and three finite texture coordinates
+  vtkIdType FlippedTriangles = 0;    // texture mirrored against the patch's orientation
+  vtkIdType DegenerateTriangles = 0; // zero area or a repeated vertex: a patch of their own
+  DistortionStats Distortion;        // over all non-degenerate triangles
+  double Coverage() const;           // CoveredTriangles / triangles, 1 for an empty mesh
+};
+
+/// Maps the mesh (points: 3 doubles per vertex) with lapped patches. Triangles across boundary
+/// and non-manifold edges are not grown into; they are reached by later seeds. Reports progress
+/// through `progress` (and throws lumen::CancelledError when cancelled). Throws
+/// lumen::ParameterError for parameters out of range.
+LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMesh& mesh,
+  const DualGraph& graph, const LappedTextureParameters& parameters,
+  const Progress& progress = Progress());
+
+/// The singular values (s1 >= s2) and determinant sign of the map taking the 3D triangle (p0,
+/// p1, p2) to the 2D triangle (u0, u1, u2). Returns false for a degenerate 3D triangle.
+bool TriangleStretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+  const Eigen::Vector3d& p2, const Eigen::Vector2d& u0, const Eigen::Vector2d& u1,
+  const Eigen::Vector2d& u2, double& s1, double& s2, double& det);
+
+} // namespace texture
+} // namespace lumen
+
+#endif

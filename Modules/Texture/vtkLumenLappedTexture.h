@@ -1,0 +1,106 @@
+// vtkLumenLappedTexture: texture coordinates for an arbitrary triangle mesh from lapped patches
+// (Praun, Finkelstein and Hoppe, "Lapped Textures", SIGGRAPH 2000), as the 2013 report's §4.3
+// Algorithm 2 does it: the dual graph (Algorithm 1), patches grown breadth-first from
+// breadth-first seeds, each flattened by rotating triangles about their shared edges (§4.2)
+// until it would overlap itself, stretch past MaxStretch or pass PatchSize, then placed in the
+// texture square at TexelsPerMm with a random rotation.
+//
+// The output renders with a plain vtkTexture (repeat on): vertices are duplicated where patches
+// meet, point data "TCoords" (the active texture coordinates) and point normals (computed when
+// the input has none) are set, and the cell data gains "PatchId", "AreaDistortion" and
+// "AngleDistortion". Input point and cell data are passed on. Polygons are triangulated first;
+// lines and vertices are dropped.
+//
+// Error policy: empty input gives empty output; a mesh without polygons is an error; degenerate
+// triangles and non-manifold edges are warnings (the triangles still get coordinates, each
+// degenerate one in a patch of its own).
+#ifndef vtkLumenLappedTexture_h
+#define vtkLumenLappedTexture_h
+
+#include "lumenLappedTexture.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class vtkLumenLappedTexture : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkLumenLappedTexture* New();
+  vtkTypeMacro(vtkLumenLappedTexture, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Diameter of a patch on the surface, in mm. Default 16, range [1e-6, 1e6].
+  vtkSetClampMacro(PatchSize, double, 1e-6, 1e6);
+  vtkGetMacro(PatchSize, double);
+  ///@}
+
+  ///@{
+  /// Texture resolution on the surface, in texels per mm. Default 24, range [1e-6, 1e6].
+  vtkSetClampMacro(TexelsPerMm, double, 1e-6, 1e6);
+  vtkGetMacro(TexelsPerMm, double);
+  ///@}
+
+  ///@{
+  /// Size of the texture image in texels (for the scale). Default 512 x 512, range [1, 65536].
+  vtkSetClampMacro(TextureWidth, int, 1, 65536);
+  vtkGetMacro(TextureWidth, int);
+  vtkSetClampMacro(TextureHeight, int, 1, 65536);
+  vtkGetMacro(TextureHeight, int);
+  ///@}
+
+  ///@{
+  /// Largest stretch (singular value of the surface-to-plane map, or its inverse) a patch may
+  /// reach before it stops growing. Default 1.5, range [1, 100].
+  vtkSetClampMacro(MaxStretch, double, 1.0, 100.0);
+  vtkGetMacro(MaxStretch, double);
+  ///@}
+
+  ///@{
+  /// Stop a patch where its flattening would overlap itself. Default on.
+  vtkSetMacro(CheckOverlap, bool);
+  vtkGetMacro(CheckOverlap, bool);
+  vtkBooleanMacro(CheckOverlap, bool);
+  ///@}
+
+  ///@{
+  /// Rotate each patch by a random angle in the texture. Default on.
+  vtkSetMacro(RandomRotation, bool);
+  vtkGetMacro(RandomRotation, bool);
+  vtkBooleanMacro(RandomRotation, bool);
+  ///@}
+
+  ///@{
+  /// Seed of the random rotations (the same seed gives the same output). Default 1.
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+  /// Patches, coverage, flipped triangles and distortion of the last run.
+  const lumen::texture::LappedTextureResult& GetResult() const { return this->Result; }
+
+  /// The parameters as the free function takes them.
+  lumen::texture::LappedTextureParameters GetParameters() const;
+
+protected:
+  vtkLumenLappedTexture();
+  ~vtkLumenLappedTexture() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double PatchSize = 16.0;
+  double TexelsPerMm = 24.0;
+  int TextureWidth = 512;
+  int TextureHeight = 512;
+  double MaxStretch = 1.5;
+  bool CheckOverlap = true;
+  bool RandomRotation = true;
+  unsigned int Seed = 1;
+
+  lumen::texture::LappedTextureResult Result;
+
+private:
+  vtkLumenLappedTexture(const vtkLumenLappedTexture&) = delete;
+  void operator=(const vtkLumenLappedTexture&) = delete;
+};
+
+#endif
