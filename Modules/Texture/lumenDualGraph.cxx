@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <string>
+#include <type_traits>
 
 namespace lumen
 {
@@ -37,86 +38,150 @@ void CheckIds(const TriangleMesh& mesh)
   }
 }
 
+template <class Index>
+std::vector<Index>& Pick(std::vector<std::uint32_t>& a, std::vector<std::uint64_t>& b)
+{
+  if constexpr (std::is_same<Index, std::uint32_t>::value)
+  {
+    return a;
+  }
+  else
+  {
+    return b;
+  }
+}
+
 } // namespace
 
 DualGraph BuildDualGraph(const TriangleMesh& mesh)
 {
+  DualGraphBuilder builder;
+  builder.Build(mesh);
+  return builder.TakeGraph();
+}
+
+const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
+{
   CheckIds(mesh);
+  // 32-bit buckets when the ids fit: half the memory traffic.
+  if (3 * mesh.NumberOfTriangles < (vtkIdType(1) << 31) &&
+    mesh.NumberOfPoints < (vtkIdType(1) << 31))
+  {
+    this->BuildWith<std::uint32_t>(mesh);
+  }
+  else
+  {
+    this->BuildWith<std::uint64_t>(mesh);
+  }
+  return this->Graph;
+}
+
+template <class Index>
+void DualGraphBuilder::BuildWith(const TriangleMesh& mesh)
+{
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType np = mesh.NumberOfPoints;
   const vtkIdType* conn = mesh.Connectivity;
-  DualGraph graph;
-  graph.EdgeNeighbor.assign(3 * nt, BoundaryEdge);
+  DualGraph& graph = this->Graph;
+  // Every half-edge of a non-degenerate triangle is written once below; no fill needed.
+  graph.EdgeNeighbor.resize(3 * nt);
+  graph.BoundaryEdges.clear();
+  graph.NonManifoldEdges.clear();
+  graph.NonManifoldTriangles.clear();
+  graph.DegenerateTriangles.clear();
+  std::vector<Index>& start = Pick<Index>(this->Start32, this->Start64);
+  std::vector<Index>& bucket = Pick<Index>(this->Bucket32, this->Bucket64);
 
-  // Counting sort of the half-edges by their smaller vertex: count, prefix sum, scatter.
-  std::vector<vtkIdType> start(np + 1, 0);
+  // Counting sort of the half-edges (3 t + k) by their smaller vertex: count, prefix sum,
+  // scatter. The larger vertex is looked up again from the connectivity when needed.
+  start.assign(np + 1, 0);
   for (vtkIdType t = 0; t < nt; ++t)
   {
     const vtkIdType* c = conn + 3 * t;
     if (IsDegenerate(c))
     {
       graph.DegenerateTriangles.push_back(t);
+      graph.EdgeNeighbor[3 * t] = graph.EdgeNeighbor[3 * t + 1] = graph.EdgeNeighbor[3 * t + 2] =
+        BoundaryEdge;
       continue;
     }
-    ++start[std::min(c[0], c[1]) + 1];
-    ++start[std::min(c[1], c[2]) + 1];
-    ++start[std::min(c[2], c[0]) + 1];
+    ++start[(c[0] < c[1] ? c[0] : c[1]) + 1];
+    ++start[(c[1] < c[2] ? c[1] : c[2]) + 1];
+    ++start[(c[2] < c[0] ? c[2] : c[0]) + 1];
   }
   for (vtkIdType v = 0; v < np; ++v)
   {
     start[v + 1] += start[v];
   }
-  const vtkIdType nh = start[np];
-  // Each bucket entry: the larger vertex and the half-edge (3 t + k).
-  std::vector<std::array<vtkIdType, 2>> bucket(nh);
+  bucket.resize(start[np]);
+  for (vtkIdType t = 0; t < nt; ++t)
   {
-    std::vector<vtkIdType> fill(start.begin(), start.end() - 1);
-    for (vtkIdType t = 0; t < nt; ++t)
+    const vtkIdType* c = conn + 3 * t;
+    if (IsDegenerate(c))
     {
-      const vtkIdType* c = conn + 3 * t;
-      if (IsDegenerate(c))
-      {
-        continue;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        const vtkIdType a = c[k];
-        const vtkIdType b = c[k == 2 ? 0 : k + 1];
-        const vtkIdType lo = a < b ? a : b;
-        bucket[fill[lo]++] = { a < b ? b : a, 3 * t + k };
-      }
+      continue;
     }
+    // start[lo] is advanced while filling, then restored below by the shift.
+    ++start[c[0] < c[1] ? c[0] : c[1]];
+    bucket[start[c[0] < c[1] ? c[0] : c[1]] - 1] = static_cast<Index>(3 * t);
+    ++start[c[1] < c[2] ? c[1] : c[2]];
+    bucket[start[c[1] < c[2] ? c[1] : c[2]] - 1] = static_cast<Index>(3 * t + 1);
+    ++start[c[2] < c[0] ? c[2] : c[0]];
+    bucket[start[c[2] < c[0] ? c[2] : c[0]] - 1] = static_cast<Index>(3 * t + 2);
   }
+  // start[v] now holds the end of bucket v, that is the start of bucket v + 1.
+  for (vtkIdType v = np; v > 0; --v)
+  {
+    start[v] = start[v - 1];
+  }
+  start[0] = 0;
 
   // One pass over each bucket (a vertex's edges to larger vertices, a handful): sort by the
   // larger vertex, then runs of equal keys are the triangles on one edge.
+  std::vector<std::array<vtkIdType, 2>> large;
+  std::array<vtkIdType, 2> local[16];
   for (vtkIdType v = 0; v < np; ++v)
   {
-    auto* first = bucket.data() + start[v];
-    auto* last = bucket.data() + start[v + 1];
-    const vtkIdType size = last - first;
+    const vtkIdType size = static_cast<vtkIdType>(start[v + 1] - start[v]);
     if (size == 0)
     {
       continue;
     }
-    if (size <= 16)
+    std::array<vtkIdType, 2>* first = local;
+    if (size > 16)
+    {
+      large.resize(size);
+      first = large.data();
+    }
+    std::array<vtkIdType, 2>* last = first + size;
+    for (vtkIdType i = 0; i < size; ++i)
+    {
+      const vtkIdType he = static_cast<vtkIdType>(bucket[start[v] + i]);
+      const vtkIdType* c = conn + 3 * (he / 3);
+      const int k = static_cast<int>(he % 3);
+      const vtkIdType a = c[k], b = c[k == 2 ? 0 : k + 1];
+      first[i] = { a < b ? b : a, he };
+    }
+    if (size == 2)
+    {
+      if (first[0] > first[1])
+      {
+        std::swap(first[0], first[1]);
+      }
+    }
+    else if (size > 2)
     {
       for (auto* i = first + 1; i < last; ++i)
       {
         const auto key = *i;
         auto* j = i;
-        while (j > first &&
-          ((j - 1)[0][0] > key[0] || ((j - 1)[0][0] == key[0] && (j - 1)[0][1] > key[1])))
+        while (j > first && *(j - 1) > key)
         {
           *j = *(j - 1);
           --j;
         }
         *j = key;
       }
-    }
-    else
-    {
-      std::sort(first, last);
     }
     for (auto* run = first; run < last;)
     {
@@ -126,14 +191,15 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
         ++end;
       }
       const vtkIdType count = end - run;
-      if (count == 1)
-      {
-        graph.BoundaryEdges.push_back({ v, (*run)[0], 1 });
-      }
-      else if (count == 2)
+      if (count == 2)
       {
         graph.EdgeNeighbor[run[0][1]] = run[1][1] / 3;
         graph.EdgeNeighbor[run[1][1]] = run[0][1] / 3;
+      }
+      else if (count == 1)
+      {
+        graph.EdgeNeighbor[run[0][1]] = BoundaryEdge;
+        graph.BoundaryEdges.push_back({ v, (*run)[0], 1 });
       }
       else
       {
@@ -150,7 +216,6 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
       run = end;
     }
   }
-  return graph;
 }
 
 DualGraphEdgeList BuildDualGraphFaithful(const TriangleMesh& mesh)

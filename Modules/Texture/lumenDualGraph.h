@@ -17,6 +17,8 @@
 #include <vtkType.h>
 
 #include <array>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 class vtkPolyData;
@@ -75,6 +77,24 @@ struct DualGraphEdgeList
 /// Fast dual graph (counting sort by the smaller vertex id). Throws lumen::Error when a vertex id
 /// is outside [0, NumberOfPoints).
 DualGraph BuildDualGraph(const TriangleMesh& mesh);
+
+/// The fast dual graph with buffers kept between calls (no allocation when the next mesh is no
+/// larger): for rebuilding the graph of a mesh being edited.
+class DualGraphBuilder
+{
+public:
+  const DualGraph& Build(const TriangleMesh& mesh);
+  const DualGraph& GetGraph() const { return this->Graph; }
+  DualGraph&& TakeGraph() { return std::move(this->Graph); }
+
+private:
+  template <class Index>
+  void BuildWith(const TriangleMesh& mesh);
+
+  DualGraph Graph;
+  std::vector<std::uint32_t> Start32, Bucket32;
+  std::vector<std::uint64_t> Start64, Bucket64;
+};
 
 /// The report's Algorithm 1, faithfully (sorted triplets). Same error policy.
 DualGraphEdgeList BuildDualGraphFaithful(const TriangleMesh& mesh);
