@@ -1,0 +1,23 @@
+# Lumen::Path — the automated walk-through: slice centroids of the lumen surface, a
+# least-squares B-spline through them that never leaves the lumen, and its evaluation.
+lumen_add_module(Path
+  SOURCES
+    lumenBSpline.cxx
+    lumenCentroids.cxx
+    lumenClearance.cxx
+    lumenPath.cxx
+    lumenPathMesh.cxx
+    lumenSlicing.cxx
+    vtkLumenBSplinePath.cxx
+    vtkLumenSliceCentroids.cxx
+  PUBLIC_DEPENDS
+    Lumen::Core
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+  PRIVATE_DEPENDS
+    VTK::FiltersCore)
+
+if(LUMEN_BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

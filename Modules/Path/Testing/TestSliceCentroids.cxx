@@ -1,0 +1,292 @@
+// vtkLumenSliceCentroids and the plane-cutting core on tubes whose centreline is known.
+#include "lumenCentroids.h"
+#include "lumenPathMesh.h"
+#include "lumenSlicing.h"
+#include "lumenTubeMesh.h"
+#include "vtkLumenSliceCentroids.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <string>
+
+using lumen::test::MakeTube;
+
+namespace
+{
+/// Counts VTK errors and warnings of one object (and keeps them off the console).
+struct Messages
+{
+  explicit Messages(vtkObject* object)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long event, void* client, void* data)
+      {
+        auto* self = static_cast<Messages*>(client);
+        (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings) +=
+          std::string(static_cast<const char*>(data)) + "\n";
+      });
+    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    object->AddObserver(vtkCommand::WarningEvent, this->Command);
+  }
+  std::string Errors;
+  std::string Warnings;
+  vtkNew<vtkCallbackCommand> Command;
+};
+
+double DistanceToHelixAxis(const Eigen::Vector3d& p, double a, double b)
+{
+  // Distance from p to the helix (a cos t, a sin t, b t) by a fine search around p's angle.
+  double best = 1e9;
+  const double t0 = std::atan2(p.y(), p.x());
+  for (int turn = -3; turn <= 3; ++turn)
+  {
+    for (double dt = -0.5; dt <= 0.5; dt += 0.0005)
+    {
+      const double t = t0 + 2 * M_PI * turn + dt;
+      best = std::min(best, (p - Eigen::Vector3d(a * std::cos(t), a * std::sin(t), b * t)).norm());
+    }
+  }
+  return best;
+}
+} // namespace
+
+TEST(Slicing, LoopPropertiesOfASquare)
+{
+  std::vector<Eigen::Vector3d> square = { { 0, 0, 5 }, { 2, 0, 5 }, { 2, 2, 5 }, { 0, 2, 5 } };
+  Eigen::Vector3d c;
+  double area = 0;
+  double perimeter = 0;
+  lumen::path::LoopProperties(square, Eigen::Vector3d::UnitZ(), c, area, perimeter);
+  EXPECT_NEAR(area, 4.0, 1e-12);
+  EXPECT_NEAR(perimeter, 8.0, 1e-12);
+  EXPECT_LT((c - Eigen::Vector3d(1, 1, 5)).norm(), 1e-12);
+  EXPECT_TRUE(lumen::path::LoopContains(square, Eigen::Vector3d::UnitZ(), { 1.9, 0.1, 5 }));
+  EXPECT_FALSE(lumen::path::LoopContains(square, Eigen::Vector3d::UnitZ(), { 2.1, 1, 5 }));
+}
+
+TEST(Slicing, CutOfACylinderIsOneClosedCircle)
+{
+  auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 0, 0, 100 }), 0, 1, 101, 64, 10);
+  std::vector<double> points;
+  std::vector<std::array<int, 3>> triangles;
+  size_t degenerate = 0;
+  size_t other = 0;
+  lumen::path::ExtractTriangles(tube, points, triangles, degenerate, other);
+  const lumen::path::MeshSliceIndex index(points, triangles);
+  for (double z : { 0.5, 33.3, 50.0, 99.5 }) // 50.0 passes exactly through a ring of vertices
+  {
+    const auto cut = index.Cut({ 0, 0, z }, Eigen::Vector3d::UnitZ());
+    ASSERT_EQ(cut.Loops.size(), 1u) << z;
+    EXPECT_TRUE(cut.Loops[0].Closed) << z;
+    const double polygonArea = 0.5 * 64 * 100 * std::sin(2 * M_PI / 64);
+    EXPECT_NEAR(cut.Loops[0].Area, polygonArea, 1e-6) << z;
+    EXPECT_LT((cut.Loops[0].Centroid - Eigen::Vector3d(0, 0, z)).norm(), 1e-9) << z;
+  }
+  // A small ball around the axis cuts only part of the circle: the loop comes back open.
+  const auto partial = index.Cut({ 0, 0, 40 }, Eigen::Vector3d::UnitZ(), { 10, 0, 40 }, 3.0);
+  ASSERT_FALSE(partial.Loops.empty());
+  EXPECT_FALSE(partial.Loops[0].Closed);
+  // A plane beyond the mesh misses it.
+  EXPECT_TRUE(index.Cut({ 0, 0, 150 }, Eigen::Vector3d::UnitZ()).Loops.empty());
+  EXPECT_TRUE(lumen::path::IsInsideMesh(index, { 1, 2, 30 }));
+  EXPECT_FALSE(lumen::path::IsInsideMesh(index, { 11, 0, 30 }));
+}
+
+TEST(SliceCentroids, AdaptiveCentroidsOfAHelixTubeLieOnTheHelix)
+{
+  const double a = 30.0;
+  const double b = 8.0;
+  auto tube = MakeTube(lumen::test::Helix(a, b), 0.0, 3 * M_PI, 600, 48, 6.0);
+  vtkNew<vtkLumenSliceCentroids> filter;
+  Messages messages(filter);
+  filter->SetInputData(tube);
+  // Seeds one and a half radii inside the ends: closer, the smallest cross-section through the
+  // seed is one that the end cap cuts short.
+  const Eigen::Vector3d start = lumen::test::Helix(a, b)(0.3);
+  filter->SetStartPoint(start.data());
+  filter->UseStartPointOn();
+  const Eigen::Vector3d end = lumen::test::Helix(a, b)(3 * M_PI - 0.3);
+  filter->SetEndPoint(end.data());
+  filter->UseEndPointOn();
+  filter->SetPlaneSpacing(1.5);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  vtkPolyData* out = filter->GetOutput();
+  const double length = 3 * M_PI * std::sqrt(a * a + b * b);
+  EXPECT_GT(out->GetNumberOfPoints(), static_cast<vtkIdType>(0.9 * length / 1.5));
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    out->GetPoint(i, x);
+    worst = std::max(worst, DistanceToHelixAxis(Eigen::Vector3d(x), a, b));
+  }
+  // Polygon centroids of planes perpendicular to a curved tube: within a few % of the radius.
+  EXPECT_LT(worst, 0.6);
+  vtkDataArray* radius = out->GetPointData()->GetArray("EquivalentRadius");
+  ASSERT_NE(radius, nullptr);
+  EXPECT_NEAR(radius->GetTuple1(out->GetNumberOfPoints() / 2), 6.0, 0.3);
+  double last[3];
+  out->GetPoint(out->GetNumberOfPoints() - 1, last);
+  EXPECT_LT((Eigen::Vector3d(last) - end).norm(), 1e-12);
+}
+
+TEST(SliceCentroids, AutomaticEndsFindBothEndsOfATube)
+{
+  auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 120, 0, 0 }), 0, 1, 121, 32, 8);
+  vtkNew<vtkLumenSliceCentroids> filter;
+  Messages messages(filter);
+  filter->SetInputData(tube);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  vtkPolyData* out = filter->GetOutput();
+  ASSERT_GT(out->GetNumberOfPoints(), 40);
+  double first[3];
+  double last[3];
+  out->GetPoint(0, first);
+  out->GetPoint(out->GetNumberOfPoints() - 1, last);
+  EXPECT_LT(std::min(first[0], last[0]), 4.0);
+  EXPECT_GT(std::max(first[0], last[0]), 116.0);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    out->GetPoint(i, x);
+    EXPECT_LT(std::hypot(x[1], x[2]), 1e-6) << i;
+  }
+}
+
+TEST(SliceCentroids, AxisModeAveragesBothLimbsOfAUTube)
+{
+  // A U-shaped tube: planes along its principal axis cut both limbs, and the report's average
+  // of all cut points falls between them, outside the lumen - what the adaptive mode fixes.
+  const auto u = [](double t)
+  {
+    if (t < 1.0)
+    {
+      return Eigen::Vector3d(-20, 0, 100 * (1 - t));
+    }
+    if (t < 2.0)
+    {
+      const double a = M_PI * (t - 1.0);
+      return Eigen::Vector3d(-20 * std::cos(a), 0, -20 * std::sin(a));
+    }
+    return Eigen::Vector3d(20, 0, 100 * (t - 2.0));
+  };
+  auto tube = MakeTube(u, 0.0, 3.0, 900, 40, 6.0);
+  vtkNew<vtkLumenSliceCentroids> axis;
+  axis->SetInputData(tube);
+  axis->SetModeToAxis();
+  axis->SetPlaneSpacing(5.0);
+  axis->Update();
+  vtkPolyData* out = axis->GetOutput();
+  ASSERT_GT(out->GetNumberOfPoints(), 10);
+  double mid[3];
+  out->GetPoint(out->GetNumberOfPoints() / 2, mid);
+  EXPECT_LT(std::abs(mid[0]), 1.0); // between the limbs at x = -20 and x = +20
+
+  vtkNew<vtkLumenSliceCentroids> adaptive;
+  Messages messages(adaptive);
+  adaptive->SetInputData(tube);
+  adaptive->SetStartPoint(-20, 0, 95);
+  adaptive->UseStartPointOn();
+  adaptive->SetEndPoint(20, 0, 95);
+  adaptive->UseEndPointOn();
+  adaptive->Update();
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  out = adaptive->GetOutput();
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    out->GetPoint(i, x);
+    // On the centreline: |x| = 20 on the limbs, radius 20 around the bend's centre below z=0.
+    const double d =
+      x[2] > 0 ? std::abs(std::abs(x[0]) - 20) : std::abs(std::hypot(x[0], x[2]) - 20);
+    EXPECT_LT(d, 0.5) << i << ": " << x[0] << " " << x[2];
+  }
+}
+
+TEST(SliceCentroids, StartOutsideTheLumenIsAnError)
+{
+  auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 0, 0, 50 }), 0, 1, 51, 32, 5);
+  vtkNew<vtkLumenSliceCentroids> filter;
+  Messages messages(filter);
+  filter->SetInputData(tube);
+  filter->SetStartPoint(20, 0, 25);
+  filter->UseStartPointOn();
+  filter->Update();
+  EXPECT_NE(messages.Errors.find("start point"), std::string::npos) << messages.Errors;
+  EXPECT_NE(messages.Errors.find("outside"), std::string::npos) << messages.Errors;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(SliceCentroids, EmptyInputGivesEmptyOutputAndNoTrianglesIsAnError)
+{
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkLumenSliceCentroids> filter;
+  Messages messages(filter);
+  filter->SetInputData(empty);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty());
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  filter->SetInputData(cloud);
+  filter->Update();
+  EXPECT_NE(messages.Errors.find("no triangles"), std::string::npos) << messages.Errors;
+}
+
+TEST(SliceCentroids, DegenerateTrianglesAndSeveralComponentsAreWarnings)
+{
+  auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 60, 0, 0 }), 0, 1, 61, 24, 5);
+  auto other = MakeTube(lumen::test::StraightLine({ 0, 40, 0 }, { 20, 40, 0 }), 0, 1, 21, 24, 3);
+  // Append the second tube and a degenerate triangle by hand.
+  const vtkIdType offset = tube->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < other->GetNumberOfPoints(); ++i)
+  {
+    tube->GetPoints()->InsertNextPoint(other->GetPoint(i));
+  }
+  for (vtkIdType c = 0; c < other->GetNumberOfCells(); ++c)
+  {
+    vtkIdType ids[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      ids[k] = other->GetCell(c)->GetPointId(k) + offset;
+    }
+    tube->GetPolys()->InsertNextCell(3, ids);
+  }
+  const vtkIdType bad[3] = { 0, 0, 1 };
+  tube->GetPolys()->InsertNextCell(3, bad);
+  tube->Modified();
+  vtkNew<vtkLumenSliceCentroids> filter;
+  Messages messages(filter);
+  filter->SetInputData(tube);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  EXPECT_NE(messages.Warnings.find("degenerate"), std::string::npos) << messages.Warnings;
+  EXPECT_NE(messages.Warnings.find("components"), std::string::npos) << messages.Warnings;
+}
+
+TEST(SliceCentroids, PrintSelfNamesEveryParameter)
+{
+  vtkNew<vtkLumenSliceCentroids> filter;
+  std::ostringstream s;
+  filter->Print(s);
+  for (const char* name : { "Mode", "PlaneSpacing", "NumberOfPlanes", "MaximumNumberOfPlanes",
+         "StartPoint", "UseStartPoint", "EndPoint", "UseEndPoint" })
+  {
+    EXPECT_NE(s.str().find(name), std::string::npos) << name;
+  }
+  filter->SetPlaneSpacing(-1.0);
+  EXPECT_EQ(filter->GetPlaneSpacing(), 0.01); // clamped
+}

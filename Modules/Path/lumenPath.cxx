@@ -1,0 +1,411 @@
+#include "lumenPath.h"
+
+#include "lumenClearance.h"
+#include "lumenError.h"
+#include "lumenLog.h"
+#include "vtkLumenBSplinePath.h"
+#include "vtkLumenSliceCentroids.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkPolyData.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lumen
+{
+namespace path
+{
+
+namespace
+{
+/// Collects a filter's errors and warnings instead of VTK's output window.
+class MessageCatcher
+{
+public:
+  explicit MessageCatcher(vtkObject* object)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback(&MessageCatcher::Callback);
+    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    object->AddObserver(vtkCommand::WarningEvent, this->Command);
+  }
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+
+private:
+  static void Callback(vtkObject*, unsigned long event, void* client, void* data)
+  {
+    auto* self = static_cast<MessageCatcher*>(client);
+    std::string message = data ? static_cast<const char*>(data) : "";
+    // VTK prefixes "ERROR: In <file>, line <n>\n<class> (<address>): "; keep the text.
+    const size_t colon = message.find("): ");
+    if (colon != std::string::npos)
+    {
+      message = message.substr(colon + 3);
+    }
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+    {
+      message.pop_back();
+    }
+    (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings).push_back(message);
+  }
+  vtkNew<vtkCallbackCommand> Command;
+};
+
+std::vector<std::vector<Eigen::Vector3d>> Polylines(vtkPolyData* data)
+{
+  std::vector<std::vector<Eigen::Vector3d>> lines;
+  if (!data || !data->GetLines())
+  {
+    return lines;
+  }
+  auto it = vtk::TakeSmartPointer(data->GetLines()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    std::vector<Eigen::Vector3d> line;
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      double x[3];
+      data->GetPoint(ids[k], x);
+      line.emplace_back(x[0], x[1], x[2]);
+    }
+    if (line.size() >= 2)
+    {
+      lines.push_back(std::move(line));
+    }
+  }
+  return lines;
+}
+
+/// Distance from p to a polyline, and whether the nearest point is one of its two ends.
+double DistanceToPolyline(
+  const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p, bool& atEnd)
+{
+  double best = std::numeric_limits<double>::max();
+  atEnd = false;
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+  {
+    const Eigen::Vector3d ab = line[i + 1] - line[i];
+    const double l2 = ab.squaredNorm();
+    double t = l2 > 0.0 ? (p - line[i]).dot(ab) / l2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    const double d = (line[i] + t * ab - p).norm();
+    if (d < best)
+    {
+      best = d;
+      atEnd = (i == 0 && t == 0.0) || (i + 2 == line.size() && t == 1.0);
+    }
+  }
+  return best;
+}
+
+double Length(const std::vector<Eigen::Vector3d>& line)
+{
+  double length = 0.0;
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+  {
+    length += (line[i + 1] - line[i]).norm();
+  }
+  return length;
+}
+} // namespace
+
+void PathParameters::Validate() const
+{
+  if (this->Planes != "adaptive" && this->Planes != "axis")
+  {
+    throw lumen::ParameterError(
+      "--planes: must be 'adaptive' or 'axis', got '" + this->Planes + "'");
+  }
+  if (!(this->PlaneSpacing > 0.0 && this->PlaneSpacing <= 1000.0))
+  {
+    throw lumen::ParameterError("--spacing: must be in (0, 1000] mm");
+  }
+  if (this->Degree < 1 || this->Degree > 7)
+  {
+    throw lumen::ParameterError("--degree: must be 1..7, got " + std::to_string(this->Degree));
+  }
+  if (this->Controls != 0 && this->Controls < this->Degree + 1)
+  {
+    throw lumen::ParameterError("--controls: must be 0 (automatic) or at least degree + 1 (" +
+      std::to_string(this->Degree + 1) + "), got " + std::to_string(this->Controls));
+  }
+  if (!(this->Step > 0.0 && this->Step <= 1000.0))
+  {
+    throw lumen::ParameterError("--step: must be in (0, 1000] mm");
+  }
+  if (!(this->MinimumClearanceRatio >= 0.0 && this->MinimumClearanceRatio <= 1.0))
+  {
+    throw lumen::ParameterError("--clearance: must be in [0, 1]");
+  }
+  if (this->MaximumRefinements < 0 || this->MaximumRefinements > 1000)
+  {
+    throw lumen::ParameterError("--refinements: must be 0..1000");
+  }
+}
+
+Json PathParameters::ToJson() const
+{
+  Json j{ { "planes", this->Planes }, { "spacing", this->PlaneSpacing }, { "degree", this->Degree },
+    { "controls", this->Controls }, { "step", this->Step },
+    { "clearance", this->MinimumClearanceRatio }, { "refinements", this->MaximumRefinements },
+    { "allowOutside", this->AllowOutside } };
+  if (this->Start)
+  {
+    j["start"] = *this->Start;
+  }
+  if (this->End)
+  {
+    j["end"] = *this->End;
+  }
+  return j;
+}
+
+PathParameters PathParameters::FromJson(const Json& json, const std::string& context)
+{
+  CheckKnownKeys(json,
+    { "planes", "spacing", "degree", "controls", "step", "clearance", "refinements", "allowOutside",
+      "start", "end" },
+    context);
+  PathParameters p;
+  ReadIfPresent(json, "planes", p.Planes, context);
+  ReadIfPresent(json, "spacing", p.PlaneSpacing, context);
+  ReadIfPresent(json, "degree", p.Degree, context);
+  ReadIfPresent(json, "controls", p.Controls, context);
+  ReadIfPresent(json, "step", p.Step, context);
+  ReadIfPresent(json, "clearance", p.MinimumClearanceRatio, context);
+  ReadIfPresent(json, "refinements", p.MaximumRefinements, context);
+  ReadIfPresent(json, "allowOutside", p.AllowOutside, context);
+  std::array<double, 3> point{};
+  if (json.contains("start"))
+  {
+    ReadIfPresent(json, "start", point, context);
+    p.Start = point;
+  }
+  if (json.contains("end"))
+  {
+    ReadIfPresent(json, "end", point, context);
+    p.End = point;
+  }
+  p.Validate();
+  return p;
+}
+
+PathResult ComputePath(
+  vtkPolyData* surface, const PathParameters& parameters, const Progress& progress)
+{
+  parameters.Validate();
+  if (!surface || surface->GetNumberOfPolys() == 0)
+  {
+    throw lumen::Error("path: the lumen surface has no triangles");
+  }
+  PathResult result;
+  vtkNew<vtkLumenSliceCentroids> centroids;
+  MessageCatcher centroidMessages(centroids);
+  // The executive repeats a failure as its own error; the filter's message says more.
+  MessageCatcher centroidExecutive(centroids->GetExecutive());
+  centroids->SetInputData(surface);
+  centroids->SetMode(
+    parameters.Planes == "axis" ? vtkLumenSliceCentroids::AXIS : vtkLumenSliceCentroids::ADAPTIVE);
+  centroids->SetPlaneSpacing(parameters.PlaneSpacing);
+  if (parameters.Start)
+  {
+    centroids->SetStartPoint(parameters.Start->data());
+    centroids->UseStartPointOn();
+  }
+  if (parameters.End)
+  {
+    centroids->SetEndPoint(parameters.End->data());
+    centroids->UseEndPointOn();
+  }
+  const Progress centroidProgress = progress.Sub(0.0, 0.7, "slice centroids");
+  vtkNew<vtkCallbackCommand> progressCommand;
+  struct ProgressClient
+  {
+    const Progress* Target;
+    bool Cancelled = false;
+  };
+  ProgressClient client{ &centroidProgress };
+  progressCommand->SetClientData(&client);
+  progressCommand->SetCallback(
+    [](vtkObject* caller, unsigned long, void* clientData, void*)
+    {
+      auto* c = static_cast<ProgressClient*>(clientData);
+      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+      if (c->Target->IsCancelled())
+      {
+        c->Cancelled = true;
+        algorithm->SetAbortExecute(1);
+        return;
+      }
+      c->Target->Report(algorithm->GetProgress());
+    });
+  centroids->AddObserver(vtkCommand::ProgressEvent, progressCommand);
+  centroids->Update();
+  if (client.Cancelled)
+  {
+    throw lumen::CancelledError();
+  }
+  if (!centroidMessages.Errors.empty())
+  {
+    throw lumen::Error("path: " + centroidMessages.Errors.front());
+  }
+  result.PlanesCut = centroids->GetNumberOfPlanesCut();
+  result.Warnings = centroidMessages.Warnings;
+  result.Centroids = vtkSmartPointer<vtkPolyData>::New();
+  result.Centroids->DeepCopy(centroids->GetOutput());
+  progress.Sub(0.0, 0.7).Report(1.0);
+  if (result.Centroids->GetNumberOfPoints() < parameters.Degree + 1)
+  {
+    throw lumen::Error("path: only " + std::to_string(result.Centroids->GetNumberOfPoints()) +
+      " slice centroids were found, a degree " + std::to_string(parameters.Degree) +
+      " B-spline needs " + std::to_string(parameters.Degree + 1) +
+      (centroidMessages.Warnings.empty() ? std::string()
+                                         : " (" + centroidMessages.Warnings.front() + ")"));
+  }
+
+  vtkNew<vtkLumenBSplinePath> spline;
+  MessageCatcher splineMessages(spline);
+  MessageCatcher splineExecutive(spline->GetExecutive());
+  spline->SetInputData(result.Centroids);
+  spline->SetSurfaceData(surface);
+  spline->SetDegree(parameters.Degree);
+  spline->SetNumberOfControlPoints(parameters.Controls);
+  spline->SetStep(parameters.Step);
+  spline->SetMinimumClearanceRatio(parameters.MinimumClearanceRatio);
+  spline->SetMaximumNumberOfRefinements(parameters.MaximumRefinements);
+  spline->SetAllowOutside(parameters.AllowOutside);
+  spline->Update();
+  if (!splineMessages.Errors.empty())
+  {
+    throw lumen::Error("path: " + splineMessages.Errors.front());
+  }
+  result.Warnings.insert(
+    result.Warnings.end(), splineMessages.Warnings.begin(), splineMessages.Warnings.end());
+  result.Report = spline->GetRefinementReport();
+  result.Path = vtkSmartPointer<vtkPolyData>::New();
+  result.Path->DeepCopy(spline->GetOutput());
+  for (const std::string& w : result.Warnings)
+  {
+    lumen::log::Warning("path: " + w);
+  }
+  progress.Report(1.0);
+  return result;
+}
+
+Json PathEvaluation::ToJson() const
+{
+  Json j{ { "meanDistance", this->MeanDistance }, { "p95Distance", this->P95Distance },
+    { "maxDistance", this->MaxDistance }, { "coverage", this->Coverage },
+    { "coverageTolerance", this->Tolerance }, { "referenceLine", this->ReferenceLine },
+    { "samples", this->Samples }, { "samplesInCommonSpan", this->SamplesInCommonSpan },
+    { "pathLength", this->PathLength }, { "referenceLength", this->ReferenceLength } };
+  if (this->HasMesh)
+  {
+    j["insideFraction"] = this->InsideFraction;
+    j["minimumClearance"] = this->MinimumClearance;
+  }
+  return j;
+}
+
+PathEvaluation EvaluatePath(
+  vtkPolyData* path, vtkPolyData* reference, vtkPolyData* mesh, double tolerance)
+{
+  const auto pathLines = Polylines(path);
+  const auto referenceLines = Polylines(reference);
+  if (pathLines.empty())
+  {
+    throw lumen::Error("evaluate: the path has no polyline");
+  }
+  if (referenceLines.empty())
+  {
+    throw lumen::Error("evaluate: the reference centreline has no polyline");
+  }
+  const std::vector<Eigen::Vector3d>& samples = pathLines.front();
+  PathEvaluation e;
+  e.Tolerance = tolerance;
+  e.Samples = static_cast<int>(samples.size());
+  e.PathLength = Length(samples);
+  // The branch that matches: the smallest mean distance.
+  double bestMean = std::numeric_limits<double>::max();
+  for (size_t r = 0; r < referenceLines.size(); ++r)
+  {
+    double sum = 0.0;
+    for (const auto& p : samples)
+    {
+      bool atEnd = false;
+      sum += DistanceToPolyline(referenceLines[r], p, atEnd);
+    }
+    if (sum / samples.size() < bestMean)
+    {
+      bestMean = sum / samples.size();
+      e.ReferenceLine = static_cast<int>(r);
+    }
+  }
+  const auto& line = referenceLines[static_cast<size_t>(e.ReferenceLine)];
+  e.ReferenceLength = Length(line);
+  std::vector<double> distances;
+  for (const auto& p : samples)
+  {
+    bool atEnd = false;
+    const double d = DistanceToPolyline(line, p, atEnd);
+    if (!atEnd)
+    {
+      distances.push_back(d);
+    }
+  }
+  e.SamplesInCommonSpan = static_cast<int>(distances.size());
+  if (!distances.empty())
+  {
+    double sum = 0.0;
+    for (double d : distances)
+    {
+      sum += d;
+    }
+    e.MeanDistance = sum / distances.size();
+    std::sort(distances.begin(), distances.end());
+    e.MaxDistance = distances.back();
+    e.P95Distance = distances[std::min(
+      distances.size() - 1, static_cast<size_t>(std::ceil(0.95 * distances.size())) - 1)];
+  }
+  // Coverage: reference segments whose midpoint lies within the tolerance of the path.
+  double covered = 0.0;
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+  {
+    bool atEnd = false;
+    if (DistanceToPolyline(samples, 0.5 * (line[i] + line[i + 1]), atEnd) <= tolerance)
+    {
+      covered += (line[i + 1] - line[i]).norm();
+    }
+  }
+  e.Coverage = e.ReferenceLength > 0.0 ? covered / e.ReferenceLength : 0.0;
+  if (mesh)
+  {
+    LumenClearance clearance(mesh);
+    e.HasMesh = true;
+    int inside = 0;
+    e.MinimumClearance = std::numeric_limits<double>::max();
+    for (const auto& p : samples)
+    {
+      const double c = -clearance.SignedDistance(p);
+      inside += c > 0.0;
+      e.MinimumClearance = std::min(e.MinimumClearance, c);
+    }
+    e.InsideFraction = static_cast<double>(inside) / samples.size();
+  }
+  return e;
+}
+
+} // namespace path
+} // namespace lumen

@@ -1,0 +1,84 @@
+// The path stage as one call, shared by `lumen path`, `lumen run` and the viewer: slice
+// centroids (vtkLumenSliceCentroids) -> B-spline path with the clearance check
+// (vtkLumenBSplinePath), and the comparison of a path with a reference centreline.
+#ifndef lumenPath_h
+#define lumenPath_h
+
+#include "lumenJson.h"
+#include "lumenProgress.h"
+
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace lumen
+{
+namespace path
+{
+
+/// Everything a user sets for the path; read from and written to JSON.
+struct PathParameters
+{
+  std::string Planes = "adaptive";    ///< adaptive or axis
+  double PlaneSpacing = 2.0;          ///< mm between planes, (0, 1000]
+  int Degree = 3;                     ///< B-spline degree, 1..7
+  int Controls = 0;                   ///< control points (0: one per three centroids)
+  double Step = 1.0;                  ///< output arc-length step, mm, (0, 1000]
+  double MinimumClearanceRatio = 0.3; ///< clearance / local radius every sample needs, [0, 1]
+  int MaximumRefinements = 20;        ///< refinement rounds, 0..1000
+  bool AllowOutside = false;          ///< write a path that leaves the lumen (with a warning)
+  std::optional<std::array<double, 3>> Start; ///< mm; default: found automatically
+  std::optional<std::array<double, 3>> End;   ///< mm; default: where the lumen ends
+
+  /// Throws lumen::ParameterError naming the parameter.
+  void Validate() const;
+  Json ToJson() const;
+  static PathParameters FromJson(const Json& json, const std::string& context);
+};
+
+struct PathResult
+{
+  vtkSmartPointer<vtkPolyData> Centroids;
+  vtkSmartPointer<vtkPolyData> Path;
+  std::string Report;                ///< what the spline filter did (refinements, clearance)
+  std::vector<std::string> Warnings; ///< also sent to lumen::log::Warning
+  int PlanesCut = 0;
+};
+
+/// Centroids and path on a lumen surface (mm). Throws lumen::Error with the filters' message
+/// when a step fails (a start outside the lumen, too few centroids, a path that leaves it).
+PathResult ComputePath(
+  vtkPolyData* surface, const PathParameters& parameters, const Progress& progress = {});
+
+struct PathEvaluation
+{
+  double MeanDistance = 0.0; ///< path samples to the reference, over the common span (mm)
+  double P95Distance = 0.0;
+  double MaxDistance = 0.0;
+  double Coverage = 0.0; ///< fraction of the reference's length within Tolerance of the path
+  double Tolerance = 0.0;
+  int ReferenceLine = 0; ///< the reference polyline compared (the nearest branch)
+  int Samples = 0;
+  int SamplesInCommonSpan = 0;
+  double PathLength = 0.0;
+  double ReferenceLength = 0.0;
+  bool HasMesh = false;
+  double InsideFraction = 0.0;   ///< with a mesh: samples inside the lumen
+  double MinimumClearance = 0.0; ///< with a mesh: smallest distance to the wall (mm, < 0 outside)
+  Json ToJson() const;
+};
+
+/// Compares a path with a reference centreline (one or more polylines; the nearest is used).
+/// Throws lumen::Error for an empty path or reference.
+PathEvaluation EvaluatePath(
+  vtkPolyData* path, vtkPolyData* reference, vtkPolyData* mesh = nullptr, double tolerance = 4.0);
+
+} // namespace path
+} // namespace lumen
+
+#endif

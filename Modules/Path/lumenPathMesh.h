@@ -1,0 +1,25 @@
+// Hands a vtkPolyData's triangles to the plain-array maths of the Path module.
+#ifndef lumenPathMesh_h
+#define lumenPathMesh_h
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+class vtkPolyData;
+
+namespace lumen
+{
+namespace path
+{
+
+/// Copies the mesh's points (xyz triples) and its polygons as triangles (polygons with more
+/// than three vertices are split as fans). Triangles that repeat a vertex are dropped and
+/// counted in `degenerate`; `nonTriangles` counts polygons that were not triangles.
+void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
+  std::vector<std::array<int, 3>>& triangles, size_t& degenerate, size_t& nonTriangles);
+
+} // namespace path
+} // namespace lumen
+
+#endif

@@ -1,0 +1,438 @@
+#include "lumenSlicing.h"
+
+#include "lumenError.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace lumen
+{
+namespace path
+{
+
+namespace
+{
+std::uint64_t SpreadBits(std::uint64_t x)
+{
+  // 21 bits -> every third bit of 63.
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+std::uint64_t EdgeKey(int a, int b)
+{
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+  return lo << 32 | hi;
+}
+
+void PlaneBasis(const Eigen::Vector3d& normal, Eigen::Vector3d& u, Eigen::Vector3d& v)
+{
+  Eigen::Index axis = 0;
+  normal.cwiseAbs().minCoeff(&axis);
+  u = Eigen::Vector3d::Unit(axis).cross(normal).normalized();
+  v = normal.cross(u);
+}
+} // namespace
+
+void LoopProperties(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& normal,
+  Eigen::Vector3d& centroid, double& area, double& perimeter)
+{
+  const size_t n = points.size();
+  centroid.setZero();
+  area = 0.0;
+  perimeter = 0.0;
+  if (n == 0)
+  {
+    return;
+  }
+  const Eigen::Vector3d& p0 = points[0];
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d& a = points[i];
+    const Eigen::Vector3d& b = points[(i + 1) % n];
+    perimeter += (b - a).norm();
+    mean += a;
+    // Fan triangle (p0, a, b): signed area along the normal.
+    const double triangleArea = 0.5 * (a - p0).cross(b - p0).dot(normal);
+    area += triangleArea;
+    weighted += triangleArea * (p0 + a + b) / 3.0;
+  }
+  mean /= static_cast<double>(n);
+  if (std::abs(area) > 1e-12 * std::max(1.0, perimeter * perimeter))
+  {
+    centroid = weighted / area;
+  }
+  else
+  {
+    centroid = mean;
+  }
+  area = std::abs(area);
+}
+
+bool LoopContains(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& normal,
+  const Eigen::Vector3d& point)
+{
+  Eigen::Vector3d u;
+  Eigen::Vector3d v;
+  PlaneBasis(normal, u, v);
+  const double px = point.dot(u);
+  const double py = point.dot(v);
+  bool inside = false;
+  const size_t n = points.size();
+  for (size_t i = 0, j = n - 1; i < n; j = i++)
+  {
+    const double xi = points[i].dot(u);
+    const double yi = points[i].dot(v);
+    const double xj = points[j].dot(u);
+    const double yj = points[j].dot(v);
+    if ((yi > py) != (yj > py) && px < (xj - xi) * (py - yi) / (yj - yi) + xi)
+    {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+void PrincipalAxis(
+  const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& mean, Eigen::Vector3d& axis)
+{
+  mean.setZero();
+  axis = Eigen::Vector3d::UnitZ();
+  if (points.empty())
+  {
+    return;
+  }
+  for (const auto& p : points)
+  {
+    mean += p;
+  }
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const auto& p : points)
+  {
+    const Eigen::Vector3d d = p - mean;
+    covariance += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  axis = solver.eigenvectors().col(2).normalized();
+}
+
+MeshSliceIndex::MeshSliceIndex(
+  std::vector<double> points, std::vector<std::array<int, 3>> triangles)
+  : Points(std::move(points))
+{
+  const size_t count = triangles.size();
+  if (count == 0)
+  {
+    return;
+  }
+  const auto vertex = [this](int id)
+  {
+    return Eigen::Vector3d(this->Points[3 * static_cast<size_t>(id)],
+      this->Points[3 * static_cast<size_t>(id) + 1], this->Points[3 * static_cast<size_t>(id) + 2]);
+  };
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  Eigen::Vector3d high = -low;
+  for (size_t i = 0; i + 2 < this->Points.size(); i += 3)
+  {
+    const Eigen::Vector3d p(this->Points[i], this->Points[i + 1], this->Points[i + 2]);
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  this->Diagonal = (high - low).norm();
+  const Eigen::Vector3d extent = (high - low).cwiseMax(1e-12);
+
+  // Sort the triangles along a Morton curve of their centroids.
+  std::vector<std::pair<std::uint64_t, int>> keys(count);
+  for (size_t t = 0; t < count; ++t)
+  {
+    const auto& tri = triangles[t];
+    const Eigen::Vector3d c = (vertex(tri[0]) + vertex(tri[1]) + vertex(tri[2])) / 3.0;
+    const Eigen::Vector3d q = ((c - low).cwiseQuotient(extent) * 2097151.0).cwiseMax(0.0);
+    keys[t] = { SpreadBits(static_cast<std::uint64_t>(q.x())) |
+        SpreadBits(static_cast<std::uint64_t>(q.y())) << 1 |
+        SpreadBits(static_cast<std::uint64_t>(q.z())) << 2,
+      static_cast<int>(t) };
+  }
+  std::sort(keys.begin(), keys.end());
+  this->Triangles.resize(count);
+  for (size_t t = 0; t < count; ++t)
+  {
+    this->Triangles[t] = triangles[static_cast<size_t>(keys[t].second)];
+  }
+
+  // Leaves of LeafSize consecutive triangles, then pairs of nodes up to one root. Boxes are
+  // padded so float rounding never shrinks them.
+  const float pad = static_cast<float>(1e-6 * this->Diagonal + 1e-9);
+  const size_t leaves = (count + LeafSize - 1) / LeafSize;
+  this->LevelOffsets.push_back(0);
+  this->Nodes.resize(leaves);
+  for (size_t leaf = 0; leaf < leaves; ++leaf)
+  {
+    Box box{ { std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+               std::numeric_limits<float>::max() },
+      { -std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
+        -std::numeric_limits<float>::max() } };
+    const size_t end = std::min(count, (leaf + 1) * LeafSize);
+    for (size_t t = leaf * LeafSize; t < end; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* p = &this->Points[3 * static_cast<size_t>(this->Triangles[t][k])];
+        for (int a = 0; a < 3; ++a)
+        {
+          box.Min[a] = std::min(box.Min[a], static_cast<float>(p[a]) - pad);
+          box.Max[a] = std::max(box.Max[a], static_cast<float>(p[a]) + pad);
+        }
+      }
+    }
+    this->Nodes[leaf] = box;
+  }
+  size_t levelSize = leaves;
+  while (levelSize > 1)
+  {
+    const size_t begin = this->LevelOffsets.back();
+    const size_t parents = (levelSize + 1) / 2;
+    this->LevelOffsets.push_back(this->Nodes.size());
+    for (size_t i = 0; i < parents; ++i)
+    {
+      Box box = this->Nodes[begin + 2 * i];
+      if (2 * i + 1 < levelSize)
+      {
+        const Box& other = this->Nodes[begin + 2 * i + 1];
+        for (int a = 0; a < 3; ++a)
+        {
+          box.Min[a] = std::min(box.Min[a], other.Min[a]);
+          box.Max[a] = std::max(box.Max[a], other.Max[a]);
+        }
+      }
+      this->Nodes.push_back(box);
+    }
+    levelSize = parents;
+  }
+}
+
+void MeshSliceIndex::CutTriangle(int triangle, const Eigen::Vector3d& origin,
+  const Eigen::Vector3d& normal, std::vector<Segment>& segments) const
+{
+  const auto& tri = this->Triangles[static_cast<size_t>(triangle)];
+  Eigen::Vector3d p[3];
+  double s[3];
+  int above = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* x = &this->Points[3 * static_cast<size_t>(tri[k])];
+    p[k] = Eigen::Vector3d(x[0], x[1], x[2]);
+    s[k] = normal.dot(p[k] - origin);
+    above += s[k] >= 0.0;
+  }
+  if (above == 0 || above == 3)
+  {
+    return;
+  }
+  Segment segment;
+  int found = 0;
+  for (int k = 0; k < 3 && found < 2; ++k)
+  {
+    const int a = k;
+    const int b = (k + 1) % 3;
+    if ((s[a] >= 0.0) != (s[b] >= 0.0))
+    {
+      // Interpolate from the lower vertex id so both triangles of an edge get the same point.
+      const bool ordered = tri[a] < tri[b];
+      const int lo = ordered ? a : b;
+      const int hi = ordered ? b : a;
+      const double t = s[lo] / (s[lo] - s[hi]);
+      segment.Edge[found] = EdgeKey(tri[a], tri[b]);
+      segment.Point[found] = p[lo] + t * (p[hi] - p[lo]);
+      ++found;
+    }
+  }
+  segments.push_back(segment);
+}
+
+PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,
+  const Eigen::Vector3d& ballCenter, double ballRadius) const
+{
+  PlaneCut result;
+  if (this->Triangles.empty())
+  {
+    return result;
+  }
+  std::vector<Segment> segments;
+  const double radius2 = ballRadius * ballRadius;
+  const bool useBall = ballRadius > 0.0;
+  const int top = static_cast<int>(this->LevelOffsets.size()) - 1;
+  std::vector<std::pair<int, size_t>> stack;
+  stack.reserve(256);
+  stack.emplace_back(top, 0);
+  while (!stack.empty())
+  {
+    const auto [level, index] = stack.back();
+    stack.pop_back();
+    const Box& box = this->Nodes[this->LevelOffsets[static_cast<size_t>(level)] + index];
+    double centre = 0.0;
+    double reach = 0.0;
+    double distance2 = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double c = 0.5 * (static_cast<double>(box.Min[a]) + box.Max[a]);
+      const double e = 0.5 * (static_cast<double>(box.Max[a]) - box.Min[a]);
+      centre += normal[a] * (c - origin[a]);
+      reach += std::abs(normal[a]) * e;
+      const double outside = std::max(0.0, std::abs(ballCenter[a] - c) - e);
+      distance2 += outside * outside;
+    }
+    if (std::abs(centre) > reach || (useBall && distance2 > radius2))
+    {
+      continue;
+    }
+    if (level == 0)
+    {
+      const size_t end = std::min(this->Triangles.size(), (index + 1) * LeafSize);
+      for (size_t t = index * LeafSize; t < end; ++t)
+      {
+        this->CutTriangle(static_cast<int>(t), origin, normal, segments);
+      }
+      continue;
+    }
+    const size_t childLevelSize = this->LevelOffsets[static_cast<size_t>(level)] -
+      this->LevelOffsets[static_cast<size_t>(level - 1)];
+    for (size_t child = 2 * index; child < std::min(2 * index + 2, childLevelSize); ++child)
+    {
+      stack.emplace_back(level - 1, child);
+    }
+  }
+  result.Triangles = static_cast<int>(segments.size());
+  if (segments.empty())
+  {
+    return result;
+  }
+
+  // Chain segments through the edges they share: each edge key appears once per segment end.
+  std::vector<std::pair<std::uint64_t, int>> ends;
+  ends.reserve(2 * segments.size());
+  for (size_t i = 0; i < segments.size(); ++i)
+  {
+    ends.emplace_back(segments[i].Edge[0], static_cast<int>(2 * i));
+    ends.emplace_back(segments[i].Edge[1], static_cast<int>(2 * i + 1));
+  }
+  std::sort(ends.begin(), ends.end());
+  std::vector<int> link(ends.size(), -1);
+  for (size_t i = 0; i < ends.size();)
+  {
+    size_t j = i + 1;
+    while (j < ends.size() && ends[j].first == ends[i].first)
+    {
+      ++j;
+    }
+    if (j - i == 2)
+    {
+      link[static_cast<size_t>(ends[i].second)] = ends[i + 1].second;
+      link[static_cast<size_t>(ends[i + 1].second)] = ends[i].second;
+    }
+    else if (j - i > 2)
+    {
+      ++result.NonManifoldEdges;
+    }
+    i = j;
+  }
+  std::vector<char> visited(segments.size(), 0);
+  for (size_t s = 0; s < segments.size(); ++s)
+  {
+    if (visited[s])
+    {
+      continue;
+    }
+    visited[s] = 1;
+    ContourLoop loop;
+    loop.Points.push_back(segments[s].Point[0]);
+    loop.Points.push_back(segments[s].Point[1]);
+    // Forward from end 1.
+    int current = static_cast<int>(2 * s + 1);
+    bool closed = false;
+    while (true)
+    {
+      const int next = link[static_cast<size_t>(current)];
+      if (next < 0)
+      {
+        break;
+      }
+      const size_t segment = static_cast<size_t>(next / 2);
+      if (segment == s)
+      {
+        closed = true;
+        break;
+      }
+      if (visited[segment])
+      {
+        break;
+      }
+      visited[segment] = 1;
+      const int other = next % 2 == 0 ? 1 : 0;
+      loop.Points.push_back(segments[segment].Point[other]);
+      current = static_cast<int>(2 * segment) + other;
+    }
+    if (closed)
+    {
+      loop.Points.pop_back(); // the last point repeats the first
+    }
+    else
+    {
+      // Backward from end 0 to collect the rest of the open chain.
+      std::vector<Eigen::Vector3d> before;
+      current = static_cast<int>(2 * s);
+      while (true)
+      {
+        const int next = link[static_cast<size_t>(current)];
+        if (next < 0)
+        {
+          break;
+        }
+        const size_t segment = static_cast<size_t>(next / 2);
+        if (visited[segment])
+        {
+          break;
+        }
+        visited[segment] = 1;
+        const int other = next % 2 == 0 ? 1 : 0;
+        before.push_back(segments[segment].Point[other]);
+        current = static_cast<int>(2 * segment) + other;
+      }
+      loop.Points.insert(loop.Points.begin(), before.rbegin(), before.rend());
+    }
+    loop.Closed = closed && loop.Points.size() >= 3;
+    if (loop.Closed)
+    {
+      LoopProperties(loop.Points, normal, loop.Centroid, loop.Area, loop.Perimeter);
+    }
+    else
+    {
+      for (size_t i = 0; i + 1 < loop.Points.size(); ++i)
+      {
+        loop.Perimeter += (loop.Points[i + 1] - loop.Points[i]).norm();
+        loop.Centroid += loop.Points[i];
+      }
+      loop.Centroid =
+        (loop.Centroid + loop.Points.back()) / static_cast<double>(loop.Points.size());
+    }
+    result.Loops.push_back(std::move(loop));
+  }
+  return result;
+}
+
+} // namespace path
+} // namespace lumen

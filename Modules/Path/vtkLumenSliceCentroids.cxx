@@ -1,0 +1,196 @@
+#include "vtkLumenSliceCentroids.h"
+
+#include "lumenCentroids.h"
+#include "lumenError.h"
+#include "lumenPathMesh.h"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkLumenSliceCentroids);
+
+vtkLumenSliceCentroids::vtkLumenSliceCentroids() = default;
+
+void vtkLumenSliceCentroids::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mode: " << (this->Mode == ADAPTIVE ? "Adaptive" : "Axis") << "\n";
+  os << indent << "PlaneSpacing: " << this->PlaneSpacing << "\n";
+  os << indent << "NumberOfPlanes: " << this->NumberOfPlanes << "\n";
+  os << indent << "MaximumNumberOfPlanes: " << this->MaximumNumberOfPlanes << "\n";
+  os << indent << "StartPoint: (" << this->StartPoint[0] << ", " << this->StartPoint[1] << ", "
+     << this->StartPoint[2] << ")\n";
+  os << indent << "UseStartPoint: " << this->UseStartPoint << "\n";
+  os << indent << "EndPoint: (" << this->EndPoint[0] << ", " << this->EndPoint[1] << ", "
+     << this->EndPoint[2] << ")\n";
+  os << indent << "UseEndPoint: " << this->UseEndPoint << "\n";
+  os << indent << "PlanesCut: " << this->PlanesCut << "\n";
+  os << indent << "Warnings: " << this->Warnings.size() << "\n";
+}
+
+int vtkLumenSliceCentroids::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->PlanesCut = 0;
+  this->Warnings.clear();
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
+  std::vector<double> points;
+  std::vector<std::array<int, 3>> triangles;
+  size_t degenerate = 0;
+  size_t nonTriangles = 0;
+  lumen::path::ExtractTriangles(input, points, triangles, degenerate, nonTriangles);
+  if (triangles.empty())
+  {
+    vtkErrorMacro("the mesh has no triangles (" << input->GetNumberOfCells() << " cells)");
+    return 0;
+  }
+  const auto warn = [this](const std::string& message)
+  {
+    this->Warnings.push_back(message);
+    vtkWarningMacro(<< message);
+  };
+  if (degenerate > 0)
+  {
+    warn("skipped " + std::to_string(degenerate) + " degenerate triangles (a repeated vertex)");
+  }
+
+  try
+  {
+    lumen::path::CentroidOptions options;
+    options.Spacing = this->PlaneSpacing;
+    options.NumberOfPlanes = this->NumberOfPlanes;
+    options.MaximumNumberOfPlanes = this->MaximumNumberOfPlanes;
+    if (this->UseStartPoint)
+    {
+      options.Start = Eigen::Vector3d(this->StartPoint);
+    }
+    if (this->UseEndPoint)
+    {
+      options.End = Eigen::Vector3d(this->EndPoint);
+    }
+    const lumen::path::MeshSliceIndex index(points, triangles);
+    this->UpdateProgress(0.05);
+    for (const auto& [given, name] :
+      { std::make_pair(options.Start, "start"), std::make_pair(options.End, "end") })
+    {
+      if (given && !lumen::path::IsInsideMesh(index, *given))
+      {
+        vtkErrorMacro(<< "the " << name << " point (" << given->x() << ", " << given->y() << ", "
+                      << given->z() << ") is outside the lumen surface");
+        return 0;
+      }
+    }
+    lumen::path::CentroidReport report;
+    const auto progress = [this](double f) { this->UpdateProgress(0.1 + 0.9 * f); };
+    std::vector<lumen::path::SliceCentroid> centroids;
+    if (this->Mode == AXIS)
+    {
+      centroids = lumen::path::AxisCentroids(index, options, report, progress);
+    }
+    else
+    {
+      Eigen::Vector3d start;
+      Eigen::Vector3d direction;
+      bool startIsCentroid = true;
+      if (options.Start)
+      {
+        start = *options.Start;
+        if (!lumen::path::InitialDirection(index, start, options.End, direction))
+        {
+          vtkErrorMacro(<< "no cross-section of the lumen surrounds the start point (" << start.x()
+                        << ", " << start.y() << ", " << start.z() << ")");
+          return 0;
+        }
+      }
+      else
+      {
+        double length = 0.0;
+        size_t unreached = 0;
+        const auto [a, b] =
+          lumen::path::FarthestVerticesAlongSurface(points, triangles, length, unreached);
+        if (unreached > 0)
+        {
+          warn("the mesh has several components: " + std::to_string(unreached) +
+            " vertices are not connected to the path's component");
+        }
+        start = Eigen::Vector3d(&points[3 * static_cast<size_t>(a)]);
+        // From a surface end, the way in is towards the nearby part of the surface.
+        const double radius = std::max(0.05 * length, 4.0 * this->PlaneSpacing);
+        std::vector<Eigen::Vector3d> near;
+        for (size_t i = 0; i + 2 < points.size(); i += 3)
+        {
+          const Eigen::Vector3d p(points[i], points[i + 1], points[i + 2]);
+          if ((p - start).norm() <= radius)
+          {
+            near.push_back(p);
+          }
+        }
+        Eigen::Vector3d mean;
+        Eigen::Vector3d axis;
+        lumen::path::PrincipalAxis(near, mean, axis);
+        direction =
+          (mean - start).norm() > 0.0 ? Eigen::Vector3d((mean - start).normalized()) : axis;
+        startIsCentroid = false;
+      }
+      centroids = lumen::path::AdaptiveCentroids(
+        index, start, direction, startIsCentroid, options, report, progress);
+    }
+    this->PlanesCut = report.Planes;
+    for (const std::string& w : report.Warnings)
+    {
+      warn(w);
+    }
+
+    vtkNew<vtkPoints> outPoints;
+    outPoints->SetDataTypeToDouble();
+    vtkNew<vtkDoubleArray> normals;
+    normals->SetName("Normal");
+    normals->SetNumberOfComponents(3);
+    vtkNew<vtkDoubleArray> areas;
+    areas->SetName("Area");
+    vtkNew<vtkDoubleArray> perimeters;
+    perimeters->SetName("Perimeter");
+    vtkNew<vtkDoubleArray> radii;
+    radii->SetName("EquivalentRadius");
+    vtkNew<vtkCellArray> lines;
+    lines->InsertNextCell(static_cast<vtkIdType>(centroids.size()));
+    for (const auto& c : centroids)
+    {
+      const vtkIdType id = outPoints->InsertNextPoint(c.Point.data());
+      normals->InsertNextTuple(c.Normal.data());
+      areas->InsertNextValue(c.Area);
+      perimeters->InsertNextValue(c.Perimeter);
+      radii->InsertNextValue(c.EquivalentRadius);
+      lines->InsertCellPoint(id);
+    }
+    output->SetPoints(outPoints);
+    if (!centroids.empty())
+    {
+      output->SetLines(lines);
+    }
+    output->GetPointData()->AddArray(normals);
+    output->GetPointData()->AddArray(areas);
+    output->GetPointData()->AddArray(perimeters);
+    output->GetPointData()->AddArray(radii);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
