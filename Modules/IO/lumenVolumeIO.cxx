@@ -1,1 +1,867 @@
-// (being written)
+// Volume reading and writing through ITK. Single files (NRRD, MetaImage, NIfTI, 2D images) go
+// through their itk::ImageIOBase directly, straight into the vtkImageData buffer, so every pixel
+// type the file holds is kept without one template instantiation per type. A DICOM series goes
+// through itk::ImageSeriesReader (it orders slices by position and derives the slice spacing),
+// then through the ITK->VTK hand-over of lumenITKVTKBridge.h.
+#include "lumenVolumeIO.h"
+
+#include "lumenError.h"
+#include "lumenITKVTKBridge.h"
+#include "lumenLog.h"
+#include "lumenOutput.h"
+
+#include <itkBMPImageIO.h>
+#include <itkGDCMImageIO.h>
+#include <itkGDCMSeriesFileNames.h>
+#include <itkImageSeriesReader.h>
+#include <itkJPEGImageIO.h>
+#include <itkMetaImageIO.h>
+#include <itkNiftiImageIO.h>
+#include <itkNrrdImageIO.h>
+#include <itkPNGImageIO.h>
+#include <itkTIFFImageIO.h>
+
+#include <gdcmTrace.h>
+#include <nifti1_io.h>
+
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkPointData.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace lumen
+{
+namespace io
+{
+namespace
+{
+
+std::string Quoted(const fs::path& path)
+{
+  return "'" + path.string() + "'";
+}
+
+/// Lower-case extension, with ".nii.gz" kept whole.
+std::string Extension(const fs::path& path)
+{
+  std::string name = path.filename().string();
+  std::transform(name.begin(), name.end(), name.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (name.size() > 7 && name.compare(name.size() - 7, 7, ".nii.gz") == 0)
+  {
+    return ".nii.gz";
+  }
+  const size_t dot = name.rfind('.');
+  return dot == std::string::npos ? std::string() : name.substr(dot);
+}
+
+bool IsSliceExtension(const std::string& ext)
+{
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" ||
+    ext == ".tiff";
+}
+
+bool IsVolumeFileExtension(const std::string& ext)
+{
+  return ext == ".nrrd" || ext == ".nhdr" || ext == ".mha" || ext == ".mhd" || ext == ".nii" ||
+    ext == ".nii.gz";
+}
+
+/// The ImageIO for a file extension (no factory: the set of formats is explicit).
+itk::ImageIOBase::Pointer CreateImageIO(const std::string& ext)
+{
+  if (ext == ".nrrd" || ext == ".nhdr")
+  {
+    return itk::NrrdImageIO::New().GetPointer();
+  }
+  if (ext == ".mha" || ext == ".mhd")
+  {
+    return itk::MetaImageIO::New().GetPointer();
+  }
+  if (ext == ".nii" || ext == ".nii.gz")
+  {
+    return itk::NiftiImageIO::New().GetPointer();
+  }
+  if (ext == ".png")
+  {
+    return itk::PNGImageIO::New().GetPointer();
+  }
+  if (ext == ".jpg" || ext == ".jpeg")
+  {
+    return itk::JPEGImageIO::New().GetPointer();
+  }
+  if (ext == ".bmp")
+  {
+    return itk::BMPImageIO::New().GetPointer();
+  }
+  if (ext == ".tif" || ext == ".tiff")
+  {
+    return itk::TIFFImageIO::New().GetPointer();
+  }
+  return nullptr;
+}
+
+/// Keeps ITK's warnings (printed straight to stderr by its output window) off the console while
+/// a file is read; failures are exceptions, turned into one lumen::Error.
+class QuietITK
+{
+public:
+  QuietITK()
+    : Previous(itk::Object::GetGlobalWarningDisplay())
+  {
+    itk::Object::GlobalWarningDisplayOff();
+    // GDCM prints its own warnings ("Unknown/Unhandle MediaStorage") straight to stderr.
+    gdcm::Trace::WarningOff();
+    gdcm::Trace::DebugOff();
+    gdcm::Trace::ErrorOff();
+  }
+  ~QuietITK() { itk::Object::SetGlobalWarningDisplay(this->Previous); }
+  QuietITK(const QuietITK&) = delete;
+  QuietITK& operator=(const QuietITK&) = delete;
+
+private:
+  bool Previous;
+};
+
+int ToVTKType(itk::IOComponentEnum type)
+{
+  switch (type)
+  {
+    case itk::IOComponentEnum::UCHAR:
+      return VTK_UNSIGNED_CHAR;
+    case itk::IOComponentEnum::CHAR:
+      return VTK_SIGNED_CHAR;
+    case itk::IOComponentEnum::USHORT:
+      return VTK_UNSIGNED_SHORT;
+    case itk::IOComponentEnum::SHORT:
+      return VTK_SHORT;
+    case itk::IOComponentEnum::UINT:
+      return VTK_UNSIGNED_INT;
+    case itk::IOComponentEnum::INT:
+      return VTK_INT;
+    case itk::IOComponentEnum::ULONG:
+      return VTK_UNSIGNED_LONG;
+    case itk::IOComponentEnum::LONG:
+      return VTK_LONG;
+    case itk::IOComponentEnum::ULONGLONG:
+      return VTK_UNSIGNED_LONG_LONG;
+    case itk::IOComponentEnum::LONGLONG:
+      return VTK_LONG_LONG;
+    case itk::IOComponentEnum::FLOAT:
+      return VTK_FLOAT;
+    case itk::IOComponentEnum::DOUBLE:
+      return VTK_DOUBLE;
+    default:
+      return -1;
+  }
+}
+
+itk::IOComponentEnum ToITKType(int vtkType)
+{
+  switch (vtkType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      return itk::IOComponentEnum::UCHAR;
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+      return itk::IOComponentEnum::CHAR;
+    case VTK_UNSIGNED_SHORT:
+      return itk::IOComponentEnum::USHORT;
+    case VTK_SHORT:
+      return itk::IOComponentEnum::SHORT;
+    case VTK_UNSIGNED_INT:
+      return itk::IOComponentEnum::UINT;
+    case VTK_INT:
+      return itk::IOComponentEnum::INT;
+    case VTK_UNSIGNED_LONG:
+      return itk::IOComponentEnum::ULONG;
+    case VTK_LONG:
+      return itk::IOComponentEnum::LONG;
+    case VTK_UNSIGNED_LONG_LONG:
+      return itk::IOComponentEnum::ULONGLONG;
+    case VTK_LONG_LONG:
+    case VTK_ID_TYPE:
+      return itk::IOComponentEnum::LONGLONG;
+    case VTK_FLOAT:
+      return itk::IOComponentEnum::FLOAT;
+    case VTK_DOUBLE:
+      return itk::IOComponentEnum::DOUBLE;
+    default:
+      return itk::IOComponentEnum::UNKNOWNCOMPONENTTYPE;
+  }
+}
+
+/// Allocates the scalars of `image` with malloc, so an absurd size from a damaged header fails
+/// cleanly (no VTK error text, no exception from deep inside VTK); names `path` when it fails.
+void* AllocateVoxels(vtkImageData* image, int vtkType, int components, const fs::path& path)
+{
+  const vtkIdType values = image->GetNumberOfPoints() * components;
+  const double bytes = static_cast<double>(values) * vtkDataArray::GetDataTypeSize(vtkType);
+  void* pointer = bytes < 9.0e18 ? std::malloc(static_cast<size_t>(bytes)) : nullptr;
+  if (!pointer)
+  {
+    std::ostringstream s;
+    s << "cannot read " << Quoted(path) << ": not enough memory for " << bytes / 1e9
+      << " GB of voxels (is the header's size right?)";
+    throw Error(s.str());
+  }
+  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkType));
+  array->SetNumberOfComponents(components);
+  array->SetVoidArray(pointer, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  array->SetName("ImageScalars");
+  image->GetPointData()->SetScalars(array);
+  return pointer;
+}
+
+/// ITK's NIfTI reader accepts a file whose voxel data is cut short. The header gives where the
+/// data starts; a .nii must be long enough, and a .nii.gz's gzip trailer (the uncompressed
+/// length, modulo 2^32) must match.
+void CheckNiftiLength(const fs::path& path, const std::string& ext, std::uint64_t dataBytes)
+{
+  nifti_set_debug_level(0);
+  nifti_image* header = nifti_image_read(path.string().c_str(), 0);
+  if (!header)
+  {
+    throw Error("cannot read " + Quoted(path) + ": not a readable NIfTI file");
+  }
+  const std::uint64_t offset =
+    header->iname_offset > 0 ? static_cast<std::uint64_t>(header->iname_offset) : 352u;
+  nifti_image_free(header);
+  const std::uint64_t expected = offset + dataBytes;
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(path, ec);
+  if (ext == ".nii")
+  {
+    if (size < expected)
+    {
+      throw Error("cannot read " + Quoted(path) + ": truncated NIfTI file (" +
+        std::to_string(expected) + " bytes expected, it has " + std::to_string(size) + ")");
+    }
+    return;
+  }
+  std::ifstream stream(path, std::ios::binary);
+  unsigned char trailer[4] = {};
+  stream.seekg(-4, std::ios::end);
+  if (size < 18 || !stream.read(reinterpret_cast<char*>(trailer), 4))
+  {
+    throw Error("cannot read " + Quoted(path) + ": truncated NIfTI file");
+  }
+  const std::uint32_t isize = static_cast<std::uint32_t>(trailer[0]) |
+    (static_cast<std::uint32_t>(trailer[1]) << 8) | (static_cast<std::uint32_t>(trailer[2]) << 16) |
+    (static_cast<std::uint32_t>(trailer[3]) << 24);
+  // A little padding after the voxels is allowed; a cut-off stream ends in random bytes.
+  if (static_cast<std::uint32_t>(isize - static_cast<std::uint32_t>(expected)) > (1u << 20))
+  {
+    throw Error("cannot read " + Quoted(path) +
+      ": truncated or damaged NIfTI file (its gzip "
+      "stream does not hold the " +
+      std::to_string(expected) + " bytes the header describes)");
+  }
+}
+
+/// MetaImage reports data it could not read on std::cerr and carries on; this keeps that text
+/// off the console and lets the caller ask whether it happened.
+class CerrCapture
+{
+public:
+  CerrCapture()
+    : Previous(std::cerr.rdbuf(this->Text.rdbuf()))
+  {
+  }
+  ~CerrCapture() { std::cerr.rdbuf(this->Previous); }
+  CerrCapture(const CerrCapture&) = delete;
+  CerrCapture& operator=(const CerrCapture&) = delete;
+  std::string Get() const { return this->Text.str(); }
+
+private:
+  std::ostringstream Text;
+  std::streambuf* Previous;
+};
+
+/// Reads one image file (2D or 3D) through its ImageIO into a vtkImageData.
+vtkSmartPointer<vtkImageData> ReadImageFile(const fs::path& path, const std::string& ext)
+{
+  itk::ImageIOBase::Pointer io = CreateImageIO(ext);
+  const std::string name = path.string();
+  QuietITK quiet;
+  CerrCapture cerr;
+  try
+  {
+    if (!io->CanReadFile(name.c_str()))
+    {
+      throw Error("cannot read " + Quoted(path) + ": not a readable " + io->GetNameOfClass() +
+        " file (damaged, truncated or another format)");
+    }
+    io->SetFileName(name);
+    io->ReadImageInformation();
+    const unsigned int dimensions = io->GetNumberOfDimensions();
+    for (unsigned int i = 3; i < dimensions; ++i)
+    {
+      if (io->GetDimensions(i) > 1)
+      {
+        throw Error("cannot read " + Quoted(path) + ": it has " + std::to_string(dimensions) +
+          " dimensions; Lumen reads 2D and 3D images");
+      }
+    }
+    const int vtkType = ToVTKType(io->GetComponentType());
+    if (vtkType < 0)
+    {
+      throw Error("cannot read " + Quoted(path) + ": unsupported pixel component type " +
+        itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()));
+    }
+    const int components = static_cast<int>(io->GetNumberOfComponents());
+    int size[3] = { 1, 1, 1 };
+    double spacing[3] = { 1, 1, 1 };
+    double origin[3] = { 0, 0, 0 };
+    double direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+    const unsigned int used = std::min(dimensions, 3u);
+    for (unsigned int i = 0; i < used; ++i)
+    {
+      size[i] = static_cast<int>(io->GetDimensions(i));
+      spacing[i] = io->GetSpacing(i);
+      origin[i] = io->GetOrigin(i);
+      const std::vector<double> axis = io->GetDirection(i);
+      for (unsigned int r = 0; r < used && r < axis.size(); ++r)
+      {
+        direction[3 * r + i] = axis[r];
+      }
+    }
+    if (size[0] < 1 || size[1] < 1 || size[2] < 1)
+    {
+      throw Error("cannot read " + Quoted(path) + ": the header gives an empty image");
+    }
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->SetDimensions(size);
+    image->SetSpacing(spacing);
+    image->SetOrigin(origin);
+    image->SetDirectionMatrix(direction);
+    void* buffer = AllocateVoxels(image, vtkType, components, path);
+
+    itk::ImageIORegion region(dimensions);
+    for (unsigned int i = 0; i < dimensions; ++i)
+    {
+      region.SetIndex(i, 0);
+      region.SetSize(i, io->GetDimensions(i));
+    }
+    io->SetIORegion(region);
+    if (ext == ".nii" || ext == ".nii.gz")
+    {
+      CheckNiftiLength(path, ext, static_cast<std::uint64_t>(io->GetImageSizeInBytes()));
+    }
+    io->Read(buffer);
+    if (cerr.Get().find("not read completely") != std::string::npos)
+    {
+      throw Error("cannot read " + Quoted(path) +
+        ": truncated MetaImage file (its voxel data is "
+        "shorter than the header says)");
+    }
+    return image;
+  }
+  catch (const itk::ExceptionObject& e)
+  {
+    throw Error("cannot read " + Quoted(path) + ": " + e.GetDescription());
+  }
+}
+
+/// File names compared with digit runs as numbers: slice2 < slice10.
+bool NaturalLess(const std::string& a, const std::string& b)
+{
+  size_t i = 0;
+  size_t j = 0;
+  while (i < a.size() && j < b.size())
+  {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) &&
+      std::isdigit(static_cast<unsigned char>(b[j])))
+    {
+      size_t ie = i;
+      size_t je = j;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie])))
+      {
+        ++ie;
+      }
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je])))
+      {
+        ++je;
+      }
+      std::string da = a.substr(i, ie - i);
+      std::string db = b.substr(j, je - j);
+      da.erase(0, std::min(da.find_first_not_of('0'), da.size()));
+      db.erase(0, std::min(db.find_first_not_of('0'), db.size()));
+      if (da.size() != db.size())
+      {
+        return da.size() < db.size();
+      }
+      if (da != db)
+      {
+        return da < db;
+      }
+      i = ie;
+      j = je;
+      continue;
+    }
+    if (a[i] != b[j])
+    {
+      return a[i] < b[j];
+    }
+    ++i;
+    ++j;
+  }
+  return a.size() - i < b.size() - j;
+}
+
+struct SliceInfo
+{
+  int Width = 0;
+  int Height = 0;
+  itk::IOComponentEnum Component = itk::IOComponentEnum::UNKNOWNCOMPONENTTYPE;
+  int Components = 0;
+
+  std::string Describe() const
+  {
+    return std::to_string(this->Width) + "x" + std::to_string(this->Height) + ", " +
+      std::to_string(this->Components) + " x " +
+      itk::ImageIOBase::GetComponentTypeAsString(this->Component);
+  }
+  bool operator!=(const SliceInfo& o) const
+  {
+    return this->Width != o.Width || this->Height != o.Height || this->Component != o.Component ||
+      this->Components != o.Components;
+  }
+};
+
+/// A folder of 2D slices (natural order of names) -> one volume. Grey (1 component) or colour
+/// (3); an alpha channel (2 or 4 components) is dropped.
+vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::path> files,
+  const VolumeReadOptions& options, const Progress& progress)
+{
+  if (!options.StackSpacing)
+  {
+    throw ParameterError("--spacing: " + Quoted(folder) +
+      " is a stack of 2D images, which has no spacing of its own; give it as --spacing sx,sy,sz "
+      "(mm)");
+  }
+  const std::array<double, 3> spacing = *options.StackSpacing;
+  for (double s : spacing)
+  {
+    if (!(s > 0.0))
+    {
+      throw ParameterError("--spacing: every spacing must be positive");
+    }
+  }
+  std::sort(files.begin(), files.end(),
+    [](const fs::path& a, const fs::path& b)
+    { return NaturalLess(a.filename().string(), b.filename().string()); });
+
+  QuietITK quiet;
+  SliceInfo first;
+  vtkSmartPointer<vtkImageData> image;
+  char* target = nullptr;
+  int outComponents = 0;
+  size_t componentSize = 0;
+  std::vector<char> scratch;
+  const int slices = static_cast<int>(files.size());
+  for (int k = 0; k < slices; ++k)
+  {
+    progress.Report(static_cast<double>(k) / slices);
+    const fs::path& file = files[static_cast<size_t>(k)];
+    itk::ImageIOBase::Pointer io = CreateImageIO(Extension(file));
+    SliceInfo info;
+    try
+    {
+      const std::string name = file.string();
+      if (!io->CanReadFile(name.c_str()))
+      {
+        throw Error("cannot read slice " + Quoted(file) +
+          ": not a readable image (damaged, truncated or another format)");
+      }
+      io->SetFileName(name);
+      io->ReadImageInformation();
+      if (io->GetNumberOfDimensions() > 2 &&
+        (io->GetNumberOfDimensions() > 3 || io->GetDimensions(2) > 1))
+      {
+        throw Error("slice " + Quoted(file) + " is not a 2D image");
+      }
+      info.Width = static_cast<int>(io->GetDimensions(0));
+      info.Height = io->GetNumberOfDimensions() > 1 ? static_cast<int>(io->GetDimensions(1)) : 1;
+      info.Component = io->GetComponentType();
+      info.Components = static_cast<int>(io->GetNumberOfComponents());
+      if (k == 0)
+      {
+        first = info;
+        const int vtkType = ToVTKType(info.Component);
+        if (vtkType < 0 || info.Components < 1 || info.Components > 4)
+        {
+          throw Error("slice " + Quoted(file) + " has an unsupported pixel type (" +
+            info.Describe() + "); slices must be grey or RGB");
+        }
+        outComponents = info.Components >= 3 ? 3 : 1;
+        componentSize = static_cast<size_t>(vtkDataArray::GetDataTypeSize(vtkType));
+        image = vtkSmartPointer<vtkImageData>::New();
+        image->SetDimensions(info.Width, info.Height, slices);
+        image->SetSpacing(spacing.data());
+        image->SetOrigin(options.StackOrigin.data());
+        target = static_cast<char*>(AllocateVoxels(image, vtkType, outComponents, folder));
+      }
+      else if (info != first)
+      {
+        throw Error("slice " + Quoted(file) + " is " + info.Describe() + " but the first slice " +
+          Quoted(files.front().filename()) + " is " + first.Describe() +
+          "; every slice of a stack must have the same size and type");
+      }
+      itk::ImageIORegion region(io->GetNumberOfDimensions());
+      for (unsigned int i = 0; i < io->GetNumberOfDimensions(); ++i)
+      {
+        region.SetIndex(i, 0);
+        region.SetSize(i, io->GetDimensions(i));
+      }
+      io->SetIORegion(region);
+      const size_t pixels = static_cast<size_t>(info.Width) * static_cast<size_t>(info.Height);
+      char* slice = target + static_cast<size_t>(k) * pixels * outComponents * componentSize;
+      if (info.Components == outComponents)
+      {
+        io->Read(slice);
+      }
+      else
+      {
+        const size_t inPixel = componentSize * static_cast<size_t>(info.Components);
+        const size_t outPixel = componentSize * static_cast<size_t>(outComponents);
+        scratch.resize(pixels * inPixel);
+        io->Read(scratch.data());
+        for (size_t p = 0; p < pixels; ++p)
+        {
+          std::memcpy(slice + p * outPixel, scratch.data() + p * inPixel, outPixel);
+        }
+      }
+    }
+    catch (const itk::ExceptionObject& e)
+    {
+      throw Error("cannot read slice " + Quoted(file) + ": " + e.GetDescription());
+    }
+  }
+  if (first.Components == 2 || first.Components == 4)
+  {
+    log::Info("stack " + Quoted(folder) + ": the slices' alpha channel was dropped");
+  }
+  progress.Report(1.0);
+  return image;
+}
+
+template <class TPixel>
+vtkSmartPointer<vtkImageData> ReadSeries(
+  itk::GDCMImageIO* dicomIO, const std::vector<std::string>& files, const Progress& progress)
+{
+  using ReaderType = itk::ImageSeriesReader<itk::Image<TPixel, 3>>;
+  auto reader = ReaderType::New();
+  reader->SetImageIO(dicomIO);
+  reader->SetFileNames(files);
+  bool cancelled = false;
+  reader->AddObserver(itk::ProgressEvent(),
+    [&](const itk::EventObject&)
+    {
+      if (progress.IsCancelled())
+      {
+        cancelled = true;
+        reader->AbortGenerateDataOn();
+        return;
+      }
+      progress.Report(reader->GetProgress());
+    });
+  try
+  {
+    reader->Update();
+  }
+  catch (const itk::ProcessAborted&)
+  {
+    throw CancelledError();
+  }
+  if (cancelled)
+  {
+    throw CancelledError();
+  }
+  return ITKToVTK<TPixel>(reader->GetOutput());
+}
+
+vtkSmartPointer<vtkImageData> ReadDicomFolder(
+  const fs::path& folder, const VolumeReadOptions& options, const Progress& progress)
+{
+  QuietITK quiet;
+  try
+  {
+    auto names = itk::GDCMSeriesFileNames::New();
+    // Series are told apart by SeriesInstanceUID alone, so the UID a user passes to --series
+    // is the one in the file (series details would append other tags to it).
+    names->SetUseSeriesDetails(false);
+    names->SetDirectory(folder.string());
+    const std::vector<std::string> uids = names->GetSeriesUIDs();
+    if (uids.empty())
+    {
+      throw Error("no DICOM series and no 2D slice images (PNG, JPEG, BMP, TIFF) in folder " +
+        Quoted(folder));
+    }
+    std::string uid = options.SeriesUid;
+    if (uid.empty())
+    {
+      if (uids.size() > 1)
+      {
+        std::string list;
+        for (const std::string& u : uids)
+        {
+          list += (list.empty() ? "" : ", ") + u;
+        }
+        throw Error("folder " + Quoted(folder) + " holds " + std::to_string(uids.size()) +
+          " DICOM series (" + list + "); choose one with --series UID");
+      }
+      uid = uids.front();
+    }
+    else if (std::find(uids.begin(), uids.end(), uid) == uids.end())
+    {
+      std::string list;
+      for (const std::string& u : uids)
+      {
+        list += (list.empty() ? "" : ", ") + u;
+      }
+      throw Error("--series: folder " + Quoted(folder) + " has no DICOM series '" + uid +
+        "' (it has: " + list + ")");
+    }
+    const std::vector<std::string> files = names->GetFileNames(uid);
+    if (files.empty())
+    {
+      throw Error("DICOM series '" + uid + "' in " + Quoted(folder) + " has no readable slices");
+    }
+
+    // The first slice's header tells the pixel type once rescale slope/intercept are applied.
+    auto dicomIO = itk::GDCMImageIO::New();
+    dicomIO->SetFileName(files.front());
+    dicomIO->ReadImageInformation();
+    if (dicomIO->GetNumberOfComponents() == 3)
+    {
+      return ReadSeries<itk::RGBPixel<unsigned char>>(dicomIO, files, progress);
+    }
+    if (dicomIO->GetNumberOfComponents() != 1)
+    {
+      throw Error("DICOM series in " + Quoted(folder) + " has " +
+        std::to_string(dicomIO->GetNumberOfComponents()) +
+        " components per pixel; Lumen reads grey and RGB");
+    }
+    switch (dicomIO->GetComponentType())
+    {
+      case itk::IOComponentEnum::FLOAT:
+      case itk::IOComponentEnum::DOUBLE:
+        return ReadSeries<float>(dicomIO, files, progress);
+      case itk::IOComponentEnum::UCHAR:
+      case itk::IOComponentEnum::CHAR:
+      case itk::IOComponentEnum::SHORT:
+        // Signed, so CT comes out in HU (air near -1000).
+        return ReadSeries<short>(dicomIO, files, progress);
+      default:
+        return ReadSeries<int>(dicomIO, files, progress);
+    }
+  }
+  catch (const itk::ExceptionObject& e)
+  {
+    throw Error("cannot read the DICOM series in " + Quoted(folder) + ": " + e.GetDescription());
+  }
+}
+
+vtkSmartPointer<vtkImageData> ReadFolder(
+  const fs::path& folder, const VolumeReadOptions& options, const Progress& progress)
+{
+  std::vector<fs::path> slices;
+  bool anyFile = false;
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
+  {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name[0] == '.' || !entry.is_regular_file(ec))
+    {
+      continue;
+    }
+    anyFile = true;
+    if (IsSliceExtension(Extension(entry.path())))
+    {
+      slices.push_back(entry.path());
+    }
+  }
+  if (ec)
+  {
+    throw Error("cannot list folder " + Quoted(folder) + ": " + ec.message());
+  }
+  if (!anyFile)
+  {
+    throw Error("folder " + Quoted(folder) +
+      " is empty (expected a DICOM series or a stack of 2D slice images)");
+  }
+  if (!slices.empty())
+  {
+    return ReadStack(folder, slices, options, progress);
+  }
+  return ReadDicomFolder(folder, options, progress);
+}
+
+} // namespace
+
+vtkSmartPointer<vtkImageData> ReadVolume(
+  const fs::path& path, const VolumeReadOptions& options, const Progress& progress)
+{
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+  {
+    throw Error("cannot read " + Quoted(path) + ": no such file or folder");
+  }
+  vtkSmartPointer<vtkImageData> image;
+  if (fs::is_directory(path, ec))
+  {
+    image = ReadFolder(path, options, progress);
+  }
+  else
+  {
+    const std::string ext = Extension(path);
+    if (!IsVolumeFileExtension(ext) && !IsSliceExtension(ext))
+    {
+      throw Error("cannot read " + Quoted(path) + ": unknown volume extension '" + ext +
+        "' (volumes: a DICOM or slice folder, .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz, .png, "
+        ".jpg, .bmp, .tif)");
+    }
+    progress.Report(0.0);
+    image = ReadImageFile(path, ext);
+  }
+  progress.Report(1.0);
+  return image;
+}
+
+void WriteVolume(vtkImageData* image, const fs::path& path)
+{
+  const std::string ext = Extension(path);
+  if (!IsVolumeFileExtension(ext))
+  {
+    throw Error("cannot write " + Quoted(path) + ": unknown volume extension '" + ext +
+      "' (write .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz)");
+  }
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || image->GetNumberOfPoints() < 1)
+  {
+    throw Error("cannot write " + Quoted(path) + ": the volume has no voxel values");
+  }
+  const itk::IOComponentEnum component = ToITKType(scalars->GetDataType());
+  if (component == itk::IOComponentEnum::UNKNOWNCOMPONENTTYPE)
+  {
+    throw Error("cannot write " + Quoted(path) + ": unsupported voxel type " +
+      scalars->GetDataTypeAsString());
+  }
+  const ImageGeometry geometry = GetGeometry(image);
+  const int components = scalars->GetNumberOfComponents();
+
+  OutputTransaction output(path.parent_path());
+  const fs::path staged = output.Stage(path.filename().string());
+  itk::ImageIOBase::Pointer io = CreateImageIO(ext);
+  QuietITK quiet;
+  try
+  {
+    io->SetNumberOfDimensions(3);
+    itk::ImageIORegion region(3);
+    for (unsigned int i = 0; i < 3; ++i)
+    {
+      io->SetDimensions(i, static_cast<itk::SizeValueType>(geometry.Size[i]));
+      io->SetSpacing(i, geometry.Spacing[i]);
+      io->SetOrigin(i, geometry.Origin[i]);
+      std::vector<double> axis(3);
+      for (unsigned int r = 0; r < 3; ++r)
+      {
+        axis[r] = geometry.Direction[3 * r + i];
+      }
+      io->SetDirection(i, axis);
+      region.SetIndex(i, 0);
+      region.SetSize(i, static_cast<itk::SizeValueType>(geometry.Size[i]));
+    }
+    io->SetComponentType(component);
+    io->SetNumberOfComponents(static_cast<unsigned int>(components));
+    if (components == 1)
+    {
+      io->SetPixelType(itk::IOPixelEnum::SCALAR);
+    }
+    else if (components == 3 && component == itk::IOComponentEnum::UCHAR)
+    {
+      io->SetPixelType(itk::IOPixelEnum::RGB);
+    }
+    else if (components == 4 && component == itk::IOComponentEnum::UCHAR)
+    {
+      io->SetPixelType(itk::IOPixelEnum::RGBA);
+    }
+    else
+    {
+      io->SetPixelType(itk::IOPixelEnum::VECTOR);
+    }
+    io->SetIORegion(region);
+    io->SetUseCompression(ext == ".nii.gz");
+    io->SetFileName(staged.string());
+    io->Write(scalars->GetVoidPointer(0));
+  }
+  catch (const itk::ExceptionObject& e)
+  {
+    throw Error("cannot write " + Quoted(path) + ": " + e.GetDescription());
+  }
+  output.Commit();
+}
+
+bool IsVolumePath(const fs::path& path)
+{
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+  {
+    return true;
+  }
+  const std::string ext = Extension(path);
+  return IsVolumeFileExtension(ext) || IsSliceExtension(ext);
+}
+
+ImageGeometry GetGeometry(vtkImageData* image)
+{
+  ImageGeometry geometry;
+  int extent[6];
+  image->GetExtent(extent);
+  double first[3];
+  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], first);
+  const double* spacing = image->GetSpacing();
+  const double* direction = image->GetDirectionMatrix()->GetData();
+  for (int i = 0; i < 3; ++i)
+  {
+    geometry.Size[i] = std::max(0, extent[2 * i + 1] - extent[2 * i] + 1);
+    geometry.Spacing[i] = spacing[i];
+    geometry.Origin[i] = first[i];
+  }
+  std::copy_n(direction, 9, geometry.Direction.begin());
+  return geometry;
+}
+
+void SetGeometry(vtkImageData* image, const ImageGeometry& geometry)
+{
+  int dimensions[3];
+  image->GetDimensions(dimensions);
+  if (dimensions[0] != geometry.Size[0] || dimensions[1] != geometry.Size[1] ||
+    dimensions[2] != geometry.Size[2])
+  {
+    throw Error("SetGeometry: the image is " + std::to_string(dimensions[0]) + "x" +
+      std::to_string(dimensions[1]) + "x" + std::to_string(dimensions[2]) +
+      " but the geometry is " + std::to_string(geometry.Size[0]) + "x" +
+      std::to_string(geometry.Size[1]) + "x" + std::to_string(geometry.Size[2]));
+  }
+  int extent[6];
+  image->GetExtent(extent);
+  image->SetExtent(0, extent[1] - extent[0], 0, extent[3] - extent[2], 0, extent[5] - extent[4]);
+  image->SetSpacing(geometry.Spacing.data());
+  image->SetOrigin(geometry.Origin.data());
+  image->SetDirectionMatrix(geometry.Direction.data());
+}
+
+} // namespace io
+} // namespace lumen

@@ -1,0 +1,15 @@
+# Lumen::IO tests: ObjBIN, mesh formats, textures, volumes and the ITK->VTK hand-over.
+lumen_add_gtest(lumenIOTests
+  SOURCES
+    TestObjBin.cxx
+    TestMeshIO.cxx
+    TestTextureIO.cxx
+    TestVolumeIO.cxx
+  LIBRARIES
+    Lumen::IO
+    VTK::FiltersSources
+    VTK::FiltersTexture
+    VTK::FiltersGeneral
+    VTK::IOImage
+    ITKIOImageBase
+    ITKIOGDCM)

@@ -1,0 +1,289 @@
+// Mesh formats: write + read round trips, 3DS import from a file built chunk by chunk, and one
+// clear lumen::Error (no VTK text on stderr) for garbage, truncated and unknown files.
+#include "lumenError.h"
+#include "lumenMeshIO.h"
+#include "lumenTestSupport.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSphereSource.h>
+#include <vtkTextureMapToSphere.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+
+#include <cstring>
+#include <fstream>
+
+using lumen::test::ScratchFolder;
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> TestSphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(12);
+  sphere->SetPhiResolution(9);
+  sphere->SetRadius(12.5);
+  sphere->SetCenter(-30.0, 14.0, 102.5);
+  vtkNew<vtkTextureMapToSphere> map;
+  map->SetInputConnection(sphere->GetOutputPort());
+  map->PreventSeamOff();
+  map->Update();
+  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(map->GetOutput());
+  return mesh;
+}
+
+/// Largest distance from a point of `b` to the nearest point of `a` (small meshes only).
+double HausdorffOneSided(vtkPolyData* a, vtkPolyData* b)
+{
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < b->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    b->GetPoint(i, p);
+    double best = 1e300;
+    for (vtkIdType j = 0; j < a->GetNumberOfPoints(); ++j)
+    {
+      double q[3];
+      a->GetPoint(j, q);
+      const double d = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+        (p[2] - q[2]) * (p[2] - q[2]);
+      best = std::min(best, d);
+    }
+    worst = std::max(worst, std::sqrt(best));
+  }
+  return worst;
+}
+
+void WriteBytes(const std::filesystem::path& path, const std::string& bytes)
+{
+  std::ofstream stream(path, std::ios::binary);
+  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+class MeshRoundTrip : public ::testing::TestWithParam<const char*>
+{
+};
+} // namespace
+
+TEST_P(MeshRoundTrip, KeepsPointsTrianglesAndCoordinates)
+{
+  ScratchFolder scratch;
+  auto mesh = TestSphere();
+  const auto path = scratch / (std::string("sphere") + GetParam());
+  lumen::io::WriteMesh(mesh, path);
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_EQ(lumen::test::CountFiles(scratch.path()), 1u) << "staging left behind";
+  auto back = lumen::io::ReadMesh(path);
+  EXPECT_EQ(back->GetNumberOfPolys(), mesh->GetNumberOfPolys());
+  EXPECT_EQ(back->GetPolys()->IsHomogeneous(), 3);
+  const std::string ext = GetParam();
+  if (ext != ".stl" && ext != ".obj")
+  {
+    // STL stores no shared points and OBJ may split them by texture coordinate.
+    EXPECT_EQ(back->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  }
+  EXPECT_LT(HausdorffOneSided(mesh, back), 1e-4);
+  EXPECT_LT(HausdorffOneSided(back, mesh), 1e-4);
+  if (ext == ".vtp" || ext == ".vtk" || ext == ".obj" || ext == ".ply" || ext == ".objbin")
+  {
+    EXPECT_NE(back->GetPointData()->GetTCoords(), nullptr) << "texture coordinates lost";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, MeshRoundTrip,
+  ::testing::Values(".vtp", ".vtk", ".stl", ".obj", ".ply", ".objbin"),
+  [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param + 1); });
+
+class MeshDamaged : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(MeshDamaged, GarbageAndTruncatedFilesGiveOneClearError)
+{
+  ScratchFolder scratch;
+  const std::string ext = GetParam();
+  std::string garbage = "This is not a mesh at all, just some text.\n";
+  for (int i = 0; i < 64; ++i)
+  {
+    garbage += static_cast<char>((i * 37 + 11) & 0xff);
+  }
+  WriteBytes(scratch / ("garbage" + ext), garbage);
+
+  auto mesh = TestSphere();
+  const auto good = scratch / ("good" + ext);
+  lumen::io::WriteMesh(mesh, good);
+  const std::string bytes = lumen::test::ReadFileText(good);
+  WriteBytes(scratch / ("truncated" + ext), bytes.substr(0, bytes.size() / 3));
+  WriteBytes(scratch / ("empty" + ext), "");
+
+  for (const char* name : { "garbage", "truncated", "empty" })
+  {
+    const auto path = scratch / (name + ext);
+    ::testing::internal::CaptureStderr();
+    try
+    {
+      auto result = lumen::io::ReadMesh(path);
+      ADD_FAILURE() << path << " was read: " << result->GetNumberOfPoints() << " points";
+    }
+    catch (const lumen::Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(path.filename().string()), std::string::npos)
+        << e.what();
+    }
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(err, "") << "VTK text leaked for " << path;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, MeshDamaged,
+  ::testing::Values(".vtp", ".vtk", ".stl", ".ply", ".objbin"),
+  [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param + 1); });
+
+TEST(MeshIO, GarbageObjIsRefused)
+{
+  // A truncated OBJ is just a shorter OBJ (the format has no length), so only garbage and an
+  // empty file are checked here.
+  ScratchFolder scratch;
+  WriteBytes(scratch / "garbage.obj", "hello world\nthis is no mesh\n\x01\x02\x03");
+  WriteBytes(scratch / "empty.obj", "");
+  for (const char* name : { "garbage.obj", "empty.obj" })
+  {
+    ::testing::internal::CaptureStderr();
+    EXPECT_THROW(lumen::io::ReadMesh(scratch / name), lumen::Error) << name;
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  }
+}
+
+TEST(MeshIO, MissingFileAndUnknownExtension)
+{
+  ScratchFolder scratch;
+  try
+  {
+    lumen::io::ReadMesh(scratch / "nothing.vtp");
+    ADD_FAILURE();
+  }
+  catch (const lumen::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
+  }
+  WriteBytes(scratch / "mesh.xyz", "1 2 3\n");
+  EXPECT_THROW(lumen::io::ReadMesh(scratch / "mesh.xyz"), lumen::Error);
+  EXPECT_THROW(lumen::io::WriteMesh(TestSphere(), scratch / "out.xyz"), lumen::Error);
+  EXPECT_THROW(lumen::io::WriteMesh(TestSphere(), scratch / "out.3ds"), lumen::Error);
+  EXPECT_EQ(lumen::test::CountFiles(scratch.path()), 1u);
+  EXPECT_TRUE(lumen::io::IsMeshPath("a/b.STL"));
+  EXPECT_FALSE(lumen::io::IsMeshPath("a/b.nrrd"));
+}
+
+namespace
+{
+struct Chunk
+{
+  std::uint16_t Id;
+  std::string Body;
+};
+
+void PutU16(std::string& out, std::uint16_t v)
+{
+  out.push_back(static_cast<char>(v & 0xff));
+  out.push_back(static_cast<char>(v >> 8));
+}
+
+void PutU32(std::string& out, std::uint32_t v)
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+  }
+}
+
+void PutF32(std::string& out, float f)
+{
+  std::uint32_t v;
+  std::memcpy(&v, &f, 4);
+  PutU32(out, v);
+}
+
+/// A 3DS chunk: id, length (header included), body.
+std::string MakeChunk(std::uint16_t id, const std::string& body)
+{
+  std::string out;
+  PutU16(out, id);
+  PutU32(out, static_cast<std::uint32_t>(body.size() + 6));
+  return out + body;
+}
+
+/// A 3DS file with one object: a unit square (2 triangles) shifted to x = 5 and a triangle.
+std::string Make3DS()
+{
+  auto object = [](const std::string& name, const std::vector<std::array<float, 3>>& points,
+                  const std::vector<std::array<std::uint16_t, 3>>& faces)
+  {
+    std::string vertices;
+    PutU16(vertices, static_cast<std::uint16_t>(points.size()));
+    for (const auto& p : points)
+    {
+      for (float c : p)
+      {
+        PutF32(vertices, c);
+      }
+    }
+    std::string faceList;
+    PutU16(faceList, static_cast<std::uint16_t>(faces.size()));
+    for (const auto& f : faces)
+    {
+      for (std::uint16_t c : f)
+      {
+        PutU16(faceList, c);
+      }
+      PutU16(faceList, 7); // edge flags
+    }
+    const std::string mesh = MakeChunk(0x4110, vertices) + MakeChunk(0x4120, faceList);
+    return MakeChunk(0x4000, name + std::string(1, '\0') + MakeChunk(0x4100, mesh));
+  };
+  std::string version;
+  PutU32(version, 3);
+  const std::string editor = MakeChunk(0x3D3D,
+    object("square", { { 5, 0, 0 }, { 6, 0, 0 }, { 6, 1, 0 }, { 5, 1, 0 } },
+      { { 0, 1, 2 }, { 0, 2, 3 } }) +
+      object("tri", { { 0, 0, 2 }, { 1, 0, 2 }, { 0, 1, 2 } }, { { 0, 1, 2 } }));
+  return MakeChunk(0x4D4D, MakeChunk(0x0002, version) + editor);
+}
+} // namespace
+
+TEST(MeshIO, Imports3DS)
+{
+  ScratchFolder scratch;
+  WriteBytes(scratch / "scene.3ds", Make3DS());
+  ::testing::internal::CaptureStderr();
+  auto mesh = lumen::io::ReadMesh(scratch / "scene.3ds");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(mesh->GetNumberOfPolys(), 3);
+  EXPECT_EQ(mesh->GetNumberOfPoints(), 7);
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  EXPECT_NEAR(bounds[0], 0.0, 1e-6);
+  EXPECT_NEAR(bounds[1], 6.0, 1e-6);
+  EXPECT_NEAR(bounds[3], 1.0, 1e-6);
+  EXPECT_NEAR(bounds[4], 0.0, 1e-6);
+  EXPECT_NEAR(bounds[5], 2.0, 1e-6);
+}
+
+TEST(MeshIO, Garbage3DSIsRefused)
+{
+  ScratchFolder scratch;
+  WriteBytes(scratch / "garbage.3ds", "not a 3ds file, just text that goes on and on\n");
+  const std::string good = Make3DS();
+  WriteBytes(scratch / "truncated.3ds", good.substr(0, good.size() / 2));
+  for (const char* name : { "garbage.3ds", "truncated.3ds" })
+  {
+    ::testing::internal::CaptureStderr();
+    EXPECT_THROW(lumen::io::ReadMesh(scratch / name), lumen::Error) << name;
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << name;
+  }
+}
