@@ -1,0 +1,14 @@
+# Lumen::Rendering — what the renderer draws beyond plain VTK: the solid procedural mucosa
+# texture in the fragment shader (no texture coordinates needed). No Qt here.
+lumen_add_module(Rendering
+  SOURCES
+    lumenMucosaShader.cxx
+  PUBLIC_DEPENDS
+    Lumen::Core
+    VTK::RenderingCore
+  PRIVATE_DEPENDS
+    VTK::RenderingOpenGL2)
+
+if(LUMEN_BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

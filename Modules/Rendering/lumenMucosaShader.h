@@ -1,0 +1,31 @@
+// A solid procedural mucosa texture computed in the renderer's fragment shader (vtkShaderProperty
+// replacements on VTK's OpenGL2 poly data mapper): the colour is a function of the model-space
+// position, so it needs no texture coordinates, no preprocessing and has no seams. It is the
+// parameterisation-free alternative to the lapped texture (vtkLumenLappedTexture).
+#ifndef lumenMucosaShader_h
+#define lumenMucosaShader_h
+
+class vtkActor;
+
+namespace lumen
+{
+namespace rendering
+{
+
+struct MucosaShaderParameters
+{
+  double FeatureSize = 2.0;    // mm, size of the mottling; vessels are about 4x larger, > 0
+  double VesselStrength = 0.8; // how dark the vessels are, [0, 1]
+};
+
+/// Installs the shader replacements on the actor (its own shader property; nothing else of
+/// the actor changes). Throws lumen::ParameterError for parameters out of range.
+void ApplyMucosaShader(vtkActor* actor, const MucosaShaderParameters& parameters = {});
+
+/// Removes them again (the actor renders as before).
+void RemoveMucosaShader(vtkActor* actor);
+
+} // namespace rendering
+} // namespace lumen
+
+#endif
