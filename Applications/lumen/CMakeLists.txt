@@ -4,7 +4,13 @@ add_executable(lumen
   lumenCommandConvert.cxx
   lumenCommandInfo.cxx
   lumenCommandPhantom.cxx
-  lumenCommandRun.cxx)
+  lumenCommandTexture.cxx
+  lumenCommandRun.cxx
+  lumenCommandSurface.cxx
+  lumenCommandPath.cxx
+  lumenCommandEvaluate.cxx)
 target_link_libraries(lumen PRIVATE Lumen::Core Lumen::IO Lumen::Phantom CLI11::CLI11)
+target_link_libraries(lumen PRIVATE Lumen::Texture VTK::IOImage)
+target_link_libraries(lumen PRIVATE Lumen::Surface Lumen::Path)
 target_compile_definitions(lumen PRIVATE LUMEN_VERSION="${PROJECT_VERSION}")
 lumen_set_warnings(lumen)

@@ -27,6 +27,10 @@ Command AddPhantomCommand(CLI::App& parent);
 Command AddInfoCommand(CLI::App& parent);
 Command AddConvertCommand(CLI::App& parent);
 Command AddRunCommand(CLI::App& parent);
+Command AddTextureCommand(CLI::App& parent);
+Command AddSurfaceCommand(CLI::App& parent);
+Command AddPathCommand(CLI::App& parent);
+Command AddEvaluateCommand(CLI::App& parent);
 
 /// Draws progress for a long step: a bar redrawn in place on a terminal, plain
 /// "lumen: <label>: 40%" lines every 10 % otherwise (logs, CI). Silent with --quiet.

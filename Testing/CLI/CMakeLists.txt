@@ -3,6 +3,8 @@
 lumen_add_gtest(lumenCliTests
   SOURCES
     TestCliGeneral.cxx
+    TestCliIO.cxx
+    TestCliTexture.cxx
     TestCliRun.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)

@@ -1,0 +1,314 @@
+// lumen texture MESH --out textured.vtp: lapped texture coordinates for a mesh (the 2013 report's
+// §4.3, Praun et al.'s lapped textures), printed with their metrics (coverage, flipped triangles,
+// area and angle distortion). lumen texture --generate --out mucosa.png: the stochastic, tileable
+// mucosa texture the mapping uses when no --texture is given.
+#include "lumenCli.h"
+#include "lumenError.h"
+#include "lumenLog.h"
+#include "lumenMeshIO.h"
+#include "lumenMucosaTexture.h"
+#include "lumenOutput.h"
+#include "lumenTextureIO.h"
+#include "vtkLumenLappedTexture.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+namespace
+{
+
+struct TextureOptions
+{
+  std::string Input;
+  std::string Output;
+  std::string Texture;
+  std::string Alpha;
+  double TexelsPerMm = 24.0;
+  double PatchSize = 16.0;
+  double MaxStretch = 1.5;
+  unsigned int Seed = 1;
+  bool Generate = false;
+  int Size = 512;
+};
+
+std::string Lower(const std::filesystem::path& path)
+{
+  std::string s = path.extension().string();
+  std::transform(s.begin(), s.end(), s.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string Fixed(double v, int digits)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
+  return buffer;
+}
+
+void WritePng(vtkImageData* image, const std::filesystem::path& path)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.string().c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path))
+  {
+    throw lumen::Error("cannot write '" + path.string() + "'");
+  }
+}
+
+void RunGenerate(const TextureOptions& options)
+{
+  const std::filesystem::path output = options.Output;
+  if (!options.Input.empty())
+  {
+    throw lumen::ParameterError(
+      "--generate makes a texture image and takes no MESH (got '" + options.Input + "')");
+  }
+  if (!options.Texture.empty() || !options.Alpha.empty())
+  {
+    throw lumen::ParameterError("--texture and --alpha apply to mapping a mesh, not to --generate");
+  }
+  if (Lower(output) != ".png")
+  {
+    throw lumen::ParameterError(
+      "--out '" + output.string() + "': --generate writes a PNG image (.png)");
+  }
+  lumen::texture::MucosaTextureParameters parameters;
+  parameters.Size = options.Size;
+  parameters.Seed = options.Seed;
+  if (options.Size < 16 || options.Size > 8192)
+  {
+    throw lumen::ParameterError(
+      "--size " + std::to_string(options.Size) + " is outside [16, 8192] texels");
+  }
+  auto image = lumen::texture::GenerateMucosaTexture(parameters);
+  lumen::OutputTransaction transaction(output.has_parent_path() ? output.parent_path() : ".");
+  WritePng(image, transaction.Stage(output.filename().string()));
+  transaction.Commit();
+  lumen::log::Info("wrote " + output.string() + " (" + std::to_string(options.Size) + " x " +
+    std::to_string(options.Size) + " mucosa texture, seed " + std::to_string(options.Seed) + ")");
+}
+
+void RunTexture(const TextureOptions& options)
+{
+  if (options.Generate)
+  {
+    RunGenerate(options);
+    return;
+  }
+  if (options.Input.empty())
+  {
+    throw lumen::ParameterError("MESH is required (or --generate to make a texture image)");
+  }
+  const std::filesystem::path input = options.Input;
+  const std::filesystem::path output = options.Output;
+  std::vector<std::filesystem::path> inputs{ input };
+  if (!options.Texture.empty())
+  {
+    inputs.push_back(options.Texture);
+  }
+  if (!options.Alpha.empty())
+  {
+    if (options.Texture.empty())
+    {
+      throw lumen::ParameterError("--alpha '" + options.Alpha +
+        "' needs --texture (the image it "
+        "is the alpha channel of)");
+    }
+    inputs.push_back(options.Alpha);
+  }
+  lumen::CheckOutputNotInput(output, inputs, "--out");
+  if (!lumen::io::IsMeshPath(output) || Lower(output) == ".3ds")
+  {
+    throw lumen::ParameterError("--out '" + output.string() +
+      "': unknown mesh extension (write .vtp, which keeps the texture coordinates and PatchId)");
+  }
+  if (Lower(output) != ".vtp" && Lower(output) != ".vtk")
+  {
+    lumen::log::Warning("'" + output.string() +
+      "' keeps the texture coordinates but not the PatchId and distortion arrays; use .vtp");
+  }
+  if (!std::filesystem::exists(input))
+  {
+    throw lumen::Error("cannot read '" + input.string() + "': no such file");
+  }
+  // The texture (read before the slow part, so a bad one fails fast).
+  vtkSmartPointer<vtkImageData> texture;
+  if (!options.Texture.empty())
+  {
+    texture = options.Alpha.empty() ? lumen::io::ReadTexture(options.Texture)
+                                    : lumen::io::ReadTexture(options.Texture, options.Alpha);
+  }
+  else
+  {
+    lumen::texture::MucosaTextureParameters parameters;
+    texture = lumen::texture::GenerateMucosaTexture(parameters);
+  }
+  int dims[3];
+  texture->GetDimensions(dims);
+
+  auto mesh = lumen::io::ReadMesh(input);
+  if (mesh->GetNumberOfPolys() == 0)
+  {
+    throw lumen::Error("'" + input.string() + "' has no triangles to texture");
+  }
+
+  vtkNew<vtkLumenLappedTexture> filter;
+  filter->SetInputData(mesh);
+  filter->SetTexelsPerMm(options.TexelsPerMm);
+  filter->SetPatchSize(options.PatchSize);
+  filter->SetMaxStretch(options.MaxStretch);
+  filter->SetSeed(options.Seed);
+  filter->SetTextureWidth(dims[0]);
+  filter->SetTextureHeight(dims[1]);
+  if (options.PatchSize * options.TexelsPerMm > std::min(dims[0], dims[1]))
+  {
+    lumen::log::Warning("a patch (" + Fixed(options.PatchSize, 1) + " mm at " +
+      Fixed(options.TexelsPerMm, 1) + " texels/mm) is larger than the " + std::to_string(dims[0]) +
+      " x " + std::to_string(dims[1]) + " texture: it repeats the texture inside the patch");
+  }
+
+  // The filter reports through VTK events: errors become one exception, warnings are passed on.
+  struct Messages
+  {
+    std::string Error;
+    lumen::Progress Progress;
+  };
+  lumen::cli::ProgressPrinter printer("texturing " + input.filename().string());
+  auto messages = std::make_shared<Messages>();
+  messages->Progress = printer.GetProgress();
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetClientData(messages.get());
+  callback->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void* data)
+    {
+      auto* m = static_cast<Messages*>(client);
+      if (event == vtkCommand::ProgressEvent)
+      {
+        m->Progress.Report(*static_cast<double*>(data));
+        return;
+      }
+      std::string text = data ? static_cast<const char*>(data) : "";
+      // VTK's messages start with the class and object; keep what follows the last ": ".
+      const size_t colon = text.find("): ");
+      text = colon == std::string::npos ? text : text.substr(colon + 3);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      if (event == vtkCommand::ErrorEvent)
+      {
+        m->Error = m->Error.empty() ? text : m->Error;
+      }
+      else
+      {
+        lumen::log::Warning(text);
+      }
+    });
+  filter->AddObserver(vtkCommand::ErrorEvent, callback);
+  filter->AddObserver(vtkCommand::WarningEvent, callback);
+  filter->AddObserver(vtkCommand::ProgressEvent, callback);
+  filter->Update();
+  printer.Finish();
+  if (!messages->Error.empty())
+  {
+    throw lumen::Error("cannot texture '" + input.string() + "': " + messages->Error);
+  }
+  const lumen::texture::LappedTextureResult& r = filter->GetResult();
+  const vtkIdType triangles = filter->GetOutput()->GetNumberOfPolys();
+  if (r.CoveredTriangles != triangles || triangles == 0)
+  {
+    throw lumen::Error("cannot texture '" + input.string() + "': " +
+      std::to_string(triangles - r.CoveredTriangles) + " triangles have no texture coordinates");
+  }
+
+  lumen::OutputTransaction transaction(
+    output.has_parent_path() ? output.parent_path() : ".", inputs);
+  lumen::io::WriteMesh(filter->GetOutput(), transaction.Stage(output.filename().string()));
+  std::string textureNote;
+  if (options.Texture.empty())
+  {
+    // The default texture goes beside the mesh, so a viewer has the image to show.
+    const std::string name = output.stem().string() + "-texture.png";
+    WritePng(texture, transaction.Stage(name));
+    textureNote = ", texture " + transaction.Destination(name).string();
+  }
+  transaction.Commit();
+
+  double worstP95 = 0.0;
+  for (const auto& patch : r.Patches)
+  {
+    worstP95 = std::max(worstP95, patch.Distortion.AngleP95);
+  }
+  std::ostringstream s;
+  s << "wrote " << output.string() << textureNote << "\n"
+    << "  triangles: " << triangles << " in " << r.Patches.size() << " patches ("
+    << filter->GetOutput()->GetNumberOfPoints() << " points with duplicates at patch borders)\n"
+    << "  coverage: " << Fixed(100.0 * r.Coverage(), 2) << " % of triangles with valid texture "
+    << "coordinates; flipped: " << r.FlippedTriangles << "; degenerate: " << r.DegenerateTriangles
+    << "\n"
+    << "  area distortion |s1 s2 - 1|: mean " << Fixed(r.Distortion.AreaMean, 4) << ", 95th % "
+    << Fixed(r.Distortion.AreaP95, 4) << "\n"
+    << "  angle distortion s1/s2 - 1: mean " << Fixed(r.Distortion.AngleMean, 4) << ", 95th % "
+    << Fixed(r.Distortion.AngleP95, 4) << " (worst patch's 95th %: " << Fixed(worstP95, 4) << ")";
+  lumen::log::Info(s.str());
+}
+
+} // namespace
+
+lumen::cli::Command lumen::cli::AddTextureCommand(CLI::App& parent)
+{
+  auto options = std::make_shared<TextureOptions>();
+  Command command;
+  CLI::App* app = parent.add_subcommand("texture",
+    "Map a stochastic texture onto a mesh with lapped patches (texture coordinates, PatchId and "
+    "distortion arrays in the output), or --generate the tileable mucosa texture");
+  app->add_option(
+    "MESH", options->Input, "Input mesh (.vtp, .vtk, .stl, .obj, .ply, .3ds, .objbin)");
+  app
+    ->add_option("--out", options->Output,
+      "Output mesh (.vtp keeps everything), or the PNG image with --generate")
+    ->required();
+  app->add_option("--texture", options->Texture,
+    "Texture image (.png, .jpg, .bmp); default: the generated mucosa texture, written beside "
+    "--out");
+  app->add_option("--alpha", options->Alpha,
+    "Greyscale image (.bmp as in the report) of the texture's size: its alpha channel");
+  app
+    ->add_option(
+      "--texels-per-mm", options->TexelsPerMm, "Texture resolution on the surface (texels per mm)")
+    ->check(CLI::Range(1e-3, 1e4))
+    ->capture_default_str();
+  app->add_option("--patch-size", options->PatchSize, "Diameter of a patch on the surface (mm)")
+    ->check(CLI::Range(1e-3, 1e5))
+    ->capture_default_str();
+  app
+    ->add_option("--max-stretch", options->MaxStretch,
+      "Largest stretch a patch may reach before it stops growing (>= 1)")
+    ->check(CLI::Range(1.0, 100.0))
+    ->capture_default_str();
+  app->add_option("--seed", options->Seed, "Seed of the random patch rotations (and of --generate)")
+    ->capture_default_str();
+  app->add_flag("--generate", options->Generate,
+    "Write the stochastic, tileable mucosa texture to --out (PNG) instead of mapping a mesh");
+  app->add_option("--size", options->Size, "Width and height of the --generate texture (texels)")
+    ->capture_default_str();
+  SetExample(app,
+    "lumen texture colon.vtp --out colon-textured.vtp --patch-size 16 --texels-per-mm 24\n"
+    "  lumen texture --generate --out mucosa.png --size 512 --seed 7");
+  command.App = app;
+  command.Run = [options] { RunTexture(*options); };
+  return command;
+}
