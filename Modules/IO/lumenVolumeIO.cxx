@@ -51,6 +51,21 @@ std::string Quoted(const fs::path& path)
   return "'" + path.string() + "'";
 }
 
+/// An ITK exception's description without its "ITK ERROR: Class(0x...): " prefix.
+std::string Reason(const itk::ExceptionObject& e)
+{
+  std::string text = e.GetDescription();
+  if (text.rfind("ITK ERROR: ", 0) == 0)
+  {
+    const size_t end = text.find("): ");
+    if (end != std::string::npos)
+    {
+      text = text.substr(end + 3);
+    }
+  }
+  return text;
+}
+
 /// Lower-case extension, with ".nii.gz" kept whole.
 std::string Extension(const fs::path& path)
 {
@@ -109,6 +124,35 @@ itk::ImageIOBase::Pointer CreateImageIO(const std::string& ext)
     return itk::TIFFImageIO::New().GetPointer();
   }
   return nullptr;
+}
+
+const char* FormatName(const std::string& ext)
+{
+  if (ext == ".nrrd" || ext == ".nhdr")
+  {
+    return "NRRD";
+  }
+  if (ext == ".mha" || ext == ".mhd")
+  {
+    return "MetaImage";
+  }
+  if (ext == ".nii" || ext == ".nii.gz")
+  {
+    return "NIfTI";
+  }
+  if (ext == ".png")
+  {
+    return "PNG";
+  }
+  if (ext == ".jpg" || ext == ".jpeg")
+  {
+    return "JPEG";
+  }
+  if (ext == ".bmp")
+  {
+    return "BMP";
+  }
+  return "TIFF";
 }
 
 /// Keeps ITK's warnings (printed straight to stderr by its output window) off the console while
@@ -299,7 +343,7 @@ vtkSmartPointer<vtkImageData> ReadImageFile(const fs::path& path, const std::str
   {
     if (!io->CanReadFile(name.c_str()))
     {
-      throw Error("cannot read " + Quoted(path) + ": not a readable " + io->GetNameOfClass() +
+      throw Error("cannot read " + Quoted(path) + ": not a readable " + FormatName(ext) +
         " file (damaged, truncated or another format)");
     }
     io->SetFileName(name);
@@ -369,7 +413,7 @@ vtkSmartPointer<vtkImageData> ReadImageFile(const fs::path& path, const std::str
   }
   catch (const itk::ExceptionObject& e)
   {
-    throw Error("cannot read " + Quoted(path) + ": " + e.GetDescription());
+    throw Error("cannot read " + Quoted(path) + ": " + Reason(e));
   }
 }
 
@@ -545,7 +589,7 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
     }
     catch (const itk::ExceptionObject& e)
     {
-      throw Error("cannot read slice " + Quoted(file) + ": " + e.GetDescription());
+      throw Error("cannot read slice " + Quoted(file) + ": " + Reason(e));
     }
   }
   if (first.Components == 2 || first.Components == 4)
@@ -669,7 +713,7 @@ vtkSmartPointer<vtkImageData> ReadDicomFolder(
   }
   catch (const itk::ExceptionObject& e)
   {
-    throw Error("cannot read the DICOM series in " + Quoted(folder) + ": " + e.GetDescription());
+    throw Error("cannot read the DICOM series in " + Quoted(folder) + ": " + Reason(e));
   }
 }
 
@@ -732,7 +776,6 @@ vtkSmartPointer<vtkImageData> ReadVolume(
         "' (volumes: a DICOM or slice folder, .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz, .png, "
         ".jpg, .bmp, .tif)");
     }
-    progress.Report(0.0);
     image = ReadImageFile(path, ext);
   }
   progress.Report(1.0);
@@ -808,7 +851,7 @@ void WriteVolume(vtkImageData* image, const fs::path& path)
   }
   catch (const itk::ExceptionObject& e)
   {
-    throw Error("cannot write " + Quoted(path) + ": " + e.GetDescription());
+    throw Error("cannot write " + Quoted(path) + ": " + Reason(e));
   }
   output.Commit();
 }
