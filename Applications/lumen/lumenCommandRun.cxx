@@ -11,6 +11,7 @@
 #include "lumenVolumeIO.h"
 
 #include <vtkImageData.h>
+#include <vtkPolyData.h>
 
 #include <iostream>
 #include <memory>
