@@ -2,6 +2,14 @@
 lumen_add_module(Phantom
   SOURCES
     lumenPhantom.cxx
+    lumenPhantomAnatomy.cxx
   PUBLIC_DEPENDS
     Lumen::Core
-    Lumen::IO)
+    Lumen::IO
+  PRIVATE_DEPENDS
+    VTK::CommonCore
+    VTK::CommonDataModel)
+
+if(LUMEN_BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,5 @@
+lumen_add_gtest(lumenPhantomTests
+  SOURCES
+    TestPhantomAnatomy.cxx
+    TestPhantom.cxx
+  LIBRARIES Lumen::Phantom VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOXML)
