@@ -15,6 +15,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -30,6 +31,8 @@ struct InfoOptions
   bool Json = false;
   std::string Spacing;
   std::string Series;
+  std::vector<std::string> Points;
+  bool Index = false;
 };
 
 struct ValueStats
@@ -93,6 +96,47 @@ lumen::Json ArrayList(vtkFieldData* data)
     vtkAbstractArray* array = data->GetAbstractArray(i);
     list.push_back({ { "name", array->GetName() ? array->GetName() : "" },
       { "components", array->GetNumberOfComponents() }, { "type", array->GetDataTypeAsString() } });
+  }
+  return list;
+}
+
+/// The voxel nearest each point the user gave: both coordinates and the value there.
+lumen::Json PointsInfo(vtkImageData* image, const InfoOptions& options)
+{
+  const lumen::ImageGeometry g = lumen::io::GetGeometry(image);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  lumen::Json list = lumen::Json::array();
+  for (const std::string& text : options.Points)
+  {
+    const Eigen::Vector3d p =
+      g.UserPointToPhysical(lumen::ParseTriple(text, "--point"), options.Index);
+    const Eigen::Vector3d index = g.PhysicalToIndex(p);
+    lumen::Json entry;
+    entry["mm"] = { p.x(), p.y(), p.z() };
+    entry["index"] = { index.x(), index.y(), index.z() };
+    if (!g.ContainsIndex(index) || !scalars)
+    {
+      entry["value"] = nullptr;
+      entry["inside"] = false;
+    }
+    else
+    {
+      int ijk[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        ijk[i] = std::clamp(static_cast<int>(std::lround(index[i])), 0, g.Size[i] - 1);
+      }
+      const vtkIdType id = image->ComputePointId(ijk);
+      lumen::Json value = lumen::Json::array();
+      for (int c = 0; c < scalars->GetNumberOfComponents(); ++c)
+      {
+        value.push_back(scalars->GetComponent(id, c));
+      }
+      entry["voxel"] = ijk;
+      entry["value"] = value.size() == 1 ? value[0] : value;
+      entry["inside"] = true;
+    }
+    list.push_back(entry);
   }
   return list;
 }
@@ -232,6 +276,17 @@ void PrintText(const lumen::Json& info)
     line("extent",
       "x " + Number(lo[0]) + " .. " + Number(hi[0]) + ", y " + Number(lo[1]) + " .. " +
         Number(hi[1]) + ", z " + Number(lo[2]) + " .. " + Number(hi[2]) + " mm (voxel centres)");
+    if (info.contains("points"))
+    {
+      for (const auto& point : info["points"])
+      {
+        const auto mm = point["mm"].get<std::array<double, 3>>();
+        const auto index = point["index"].get<std::array<double, 3>>();
+        line("point",
+          Triple(mm) + " mm = index " + Triple(index) + ": " +
+            (point["inside"].get<bool>() ? "value " + point["value"].dump() : "outside the image"));
+      }
+    }
     return;
   }
   line("points", std::to_string(info["points"].get<long long>()));
@@ -262,7 +317,13 @@ void RunInfo(const InfoOptions& options)
 {
   const std::filesystem::path input = options.Input;
   lumen::Json info;
-  if (lumen::io::IsMeshPath(input))
+  const bool mesh = lumen::io::IsMeshPath(input);
+  if (mesh && !options.Points.empty())
+  {
+    throw lumen::ParameterError(
+      "--point: '" + input.string() + "' is a mesh; --point needs a volume");
+  }
+  if (mesh)
   {
     info = MeshInfo(lumen::io::ReadMesh(input));
   }
@@ -289,7 +350,12 @@ void RunInfo(const InfoOptions& options)
     auto volume = lumen::io::ReadVolume(input, read, printer.GetProgress());
     printer.Finish();
     info = VolumeInfo(volume);
+    if (!options.Points.empty())
+    {
+      info["points"] = PointsInfo(volume, options);
+    }
   }
+
   info["file"] = input.string();
   if (options.Json)
   {
@@ -320,7 +386,10 @@ lumen::cli::Command lumen::cli::AddInfoCommand(CLI::App& parent)
     "Spacing sx,sy,sz (mm) of a folder of 2D slices (required for one)");
   app->add_option("--series", options->Series,
     "SeriesInstanceUID to read from a DICOM folder with several series");
-  SetExample(app, "lumen info lumen-out/volume.nrrd --json");
+  app->add_option("--point", options->Points,
+    "Print the voxel value at x,y,z (mm; voxel index with --index); repeatable");
+  app->add_flag("--index", options->Index, "--point values are voxel indices, not mm");
+  SetExample(app, "lumen info lumen-out/volume.nrrd --point 120,64,100 --index");
   command.App = app;
   command.Run = [options] { RunInfo(*options); };
   return command;

@@ -49,6 +49,13 @@ bool ImageGeometry::ContainsPhysical(const Eigen::Vector3d& point) const
   return this->ContainsIndex(this->PhysicalToIndex(point));
 }
 
+Eigen::Vector3d ImageGeometry::UserPointToPhysical(
+  const std::array<double, 3>& value, bool isIndex) const
+{
+  const Eigen::Vector3d v(value[0], value[1], value[2]);
+  return isIndex ? this->IndexToPhysical(v) : v;
+}
+
 long long ImageGeometry::NumberOfVoxels() const
 {
   return static_cast<long long>(this->Size[0]) * this->Size[1] * this->Size[2];

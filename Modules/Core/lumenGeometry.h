@@ -27,6 +27,9 @@ struct ImageGeometry
   /// True when the continuous index lies within the voxel centres' box (half a voxel of margin).
   bool ContainsIndex(const Eigen::Vector3d& index) const;
   bool ContainsPhysical(const Eigen::Vector3d& point) const;
+  /// A point the user typed: physical (mm) as it is, or a voxel index when `isIndex` (the
+  /// `--index` flag of the CLI), converted to mm.
+  Eigen::Vector3d UserPointToPhysical(const std::array<double, 3>& value, bool isIndex) const;
   long long NumberOfVoxels() const;
 };
 

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <limits>
 
+#include <nlohmann/json.hpp>
+
 using lumen::test::CountFiles;
 using lumen::test::RunLumen;
 using lumen::test::ScratchFolder;
@@ -92,6 +94,30 @@ TEST(CliIO, InfoDescribesAVolume)
   EXPECT_NE(r.Out.find("5, -7, 12.5 mm"), std::string::npos) << r.Out;
   EXPECT_NE(r.Out.find("short"), std::string::npos) << r.Out;
   EXPECT_NE(r.Out.find("-1000 .. -770"), std::string::npos) << r.Out;
+}
+
+TEST(CliIO, InfoPointInMillimetresOrVoxelIndex)
+{
+  ScratchFolder scratch;
+  WriteBytes(scratch / "small.nrrd", SmallNrrd());
+  // Voxel (2, 1, 1) has value -1000 + 10 * (2 + 4 * 1 + 12 * 1) = -820, at mm (6, -6.25, 14.5).
+  const auto byIndex = RunLumen(
+    { "info", (scratch / "small.nrrd").string(), "--point", "2,1,1", "--index", "--json" });
+  ASSERT_EQ(byIndex.ExitCode, 0) << byIndex.Err;
+  const auto a = nlohmann::json::parse(byIndex.Out)["points"][0];
+  EXPECT_EQ(a["value"].get<double>(), -820.0);
+  EXPECT_DOUBLE_EQ(a["mm"][0].get<double>(), 6.0);
+  EXPECT_DOUBLE_EQ(a["mm"][1].get<double>(), -6.25);
+  EXPECT_DOUBLE_EQ(a["mm"][2].get<double>(), 14.5);
+  const auto byMm =
+    RunLumen({ "info", (scratch / "small.nrrd").string(), "--point", "6,-6.25,14.5" });
+  ASSERT_EQ(byMm.ExitCode, 0) << byMm.Err;
+  EXPECT_NE(byMm.Out.find("index 2, 1, 1: value -820"), std::string::npos) << byMm.Out;
+  const auto outside =
+    RunLumen({ "info", (scratch / "small.nrrd").string(), "--point", "100,0,0" });
+  EXPECT_NE(outside.Out.find("outside the image"), std::string::npos) << outside.Out;
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "info", (scratch / "small.nrrd").string(), "--point", "1,2" }), 2, "--point");
 }
 
 TEST(CliIO, InfoJsonForAVolumeAndAMesh)

@@ -22,4 +22,6 @@ TEST(Geometry, IndexAndPhysicalRoundTripWithObliqueDirection)
   EXPECT_TRUE(g.ContainsIndex(Eigen::Vector3d(-0.5, 0, 29.5)));
   EXPECT_FALSE(g.ContainsIndex(Eigen::Vector3d(0, 20.0, 0)));
   EXPECT_EQ(g.NumberOfVoxels(), 6000);
+  EXPECT_TRUE(g.UserPointToPhysical({ 3.0, 4.5, 10.0 }, true).isApprox(p, 1e-12));
+  EXPECT_TRUE(g.UserPointToPhysical({ 1.0, 2.0, 3.0 }, false).isApprox(Eigen::Vector3d(1, 2, 3)));
 }
