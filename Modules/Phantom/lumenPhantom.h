@@ -9,15 +9,14 @@
 #include "lumenJson.h"
 #include "lumenProgress.h"
 
+#include <vtkImageData.h> // complete types: a Phantom is copied and moved by value
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
 #include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
-
-class vtkImageData;
-class vtkPolyData;
 
 namespace lumen
 {

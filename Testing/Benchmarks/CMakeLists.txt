@@ -7,3 +7,8 @@ add_executable(BenchmarkTexture BenchmarkTexture.cxx)
 target_link_libraries(BenchmarkTexture PRIVATE Lumen::Texture benchmark::benchmark)
 lumen_set_warnings(BenchmarkTexture)
 add_dependencies(benchmarks BenchmarkTexture)
+
+add_executable(BenchmarkPhantom BenchmarkPhantom.cxx)
+target_link_libraries(BenchmarkPhantom PRIVATE Lumen::Phantom benchmark::benchmark)
+lumen_set_warnings(BenchmarkPhantom)
+add_dependencies(benchmarks BenchmarkPhantom)
