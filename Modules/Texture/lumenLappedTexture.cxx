@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 
 namespace lumen
 {
@@ -76,8 +76,8 @@ bool TriangleStretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   const double a = c1.x(), b = c2.x(), c = c1.y(), d = c2.y();
   det = a * d - b * c;
   // Singular values of a 2 x 2 matrix without the cancellation of the eigenvalue formula.
-  const double q = std::hypot(a + d, c - b);
-  const double r = std::hypot(a - d, c + b);
+  const double q = std::sqrt((a + d) * (a + d) + (c - b) * (c - b));
+  const double r = std::sqrt((a - d) * (a - d) + (c + b) * (c + b));
   s1 = 0.5 * (q + r);
   s2 = 0.5 * std::abs(q - r);
   return true;
@@ -100,32 +100,60 @@ double Cross2(const Vec2& a, const Vec2& b)
   return a.x() * b.y() - a.y() * b.x();
 }
 
-// Whether two triangles' interiors overlap (separating axis test, touching allowed).
-bool TrianglesOverlap(const Vec2* p, const Vec2* q, double tolerance)
+// A triangle in the patch plane with what the overlap test needs: corners, unit edge normals
+// (zero-length edges marked) and bounding box.
+struct PlaneTriangle
 {
-  for (int pass = 0; pass < 2; ++pass)
+  Vec2 P[3];
+  Vec2 N[3];
+  bool Valid[3];
+  double Lo[2], Hi[2];
+
+  explicit PlaneTriangle(const Vec2* t)
   {
-    const Vec2* t = pass == 0 ? p : q;
     for (int k = 0; k < 3; ++k)
     {
-      const Vec2 e = t[(k + 1) % 3] - t[k];
+      this->P[k] = t[k];
+      const Vec2 e = t[k == 2 ? 0 : k + 1] - t[k];
       const double length = e.norm();
-      if (length == 0.0)
+      this->Valid[k] = length > 0.0;
+      this->N[k] = this->Valid[k] ? Vec2(-e.y() / length, e.x() / length) : Vec2::Zero();
+    }
+    for (int d = 0; d < 2; ++d)
+    {
+      this->Lo[d] = std::min({ t[0][d], t[1][d], t[2][d] });
+      this->Hi[d] = std::max({ t[0][d], t[1][d], t[2][d] });
+    }
+  }
+};
+
+// Whether two triangles' interiors overlap (separating axis test over the six edge normals,
+// touching within `tolerance` allowed). The bounding boxes are tried first: an axis-aligned
+// separation implies one along an edge normal (the least penetration of two convex polygons is
+// along one of their edge normals), so the answer is the same, only cheaper.
+bool TrianglesOverlap(const PlaneTriangle& p, const PlaneTriangle& q, double tolerance)
+{
+  for (int d = 0; d < 2; ++d)
+  {
+    if (p.Hi[d] <= q.Lo[d] + tolerance || q.Hi[d] <= p.Lo[d] + tolerance)
+    {
+      return false;
+    }
+  }
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    const PlaneTriangle& t = pass == 0 ? p : q;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!t.Valid[k])
       {
         continue;
       }
-      const Vec2 normal(-e.y() / length, e.x() / length);
-      double minP = std::numeric_limits<double>::max(), maxP = -minP;
-      double minQ = minP, maxQ = -minP;
-      for (int i = 0; i < 3; ++i)
-      {
-        const double a = normal.dot(p[i]);
-        const double b = normal.dot(q[i]);
-        minP = std::min(minP, a);
-        maxP = std::max(maxP, a);
-        minQ = std::min(minQ, b);
-        maxQ = std::max(maxQ, b);
-      }
+      const Vec2& n = t.N[k];
+      const double a0 = n.dot(p.P[0]), a1 = n.dot(p.P[1]), a2 = n.dot(p.P[2]);
+      const double b0 = n.dot(q.P[0]), b1 = n.dot(q.P[1]), b2 = n.dot(q.P[2]);
+      const double minP = std::min({ a0, a1, a2 }), maxP = std::max({ a0, a1, a2 });
+      const double minQ = std::min({ b0, b1, b2 }), maxQ = std::max({ b0, b1, b2 });
       if (maxP <= minQ + tolerance || maxQ <= minP + tolerance)
       {
         return false;
@@ -136,7 +164,8 @@ bool TrianglesOverlap(const Vec2* p, const Vec2* q, double tolerance)
 }
 
 // A uniform grid over the patch's square [-R, R]^2 (around its centre) of the patch's
-// triangles, for the overlap test. Cleared cell by cell between patches.
+// triangles, for the overlap test: per cell a linked list of entries, each triangle tested once
+// per query (stamped). Reset touches only the cells used by the last patch.
 class PatchGrid
 {
 public:
@@ -144,29 +173,39 @@ public:
   {
     for (int c : this->Touched)
     {
-      this->Cells[c].clear();
+      this->Head[c] = -1;
     }
     this->Touched.clear();
     this->Triangles.clear();
-    this->Size = std::max(1, std::min(128, static_cast<int>(std::ceil(2.0 * radius / cell))));
+    this->Stamp.clear();
+    this->Entry.clear();
+    this->Next.clear();
+    this->Size = std::max(1, std::min(256, static_cast<int>(std::ceil(2.0 * radius / cell))));
     this->Origin = centre - Vec2(radius, radius);
     this->InvCell = this->Size / (2.0 * radius);
-    if (this->Cells.size() < static_cast<size_t>(this->Size * this->Size))
+    if (this->Head.size() < static_cast<size_t>(this->Size * this->Size))
     {
-      this->Cells.resize(this->Size * this->Size);
+      this->Head.resize(this->Size * this->Size, -1);
     }
   }
-  bool Overlaps(const Vec2* t, double tolerance) const
+  bool Overlaps(const PlaneTriangle& t, double tolerance)
   {
+    ++this->Query;
     int lo[2], hi[2];
     this->Range(t, lo, hi);
     for (int y = lo[1]; y <= hi[1]; ++y)
     {
       for (int x = lo[0]; x <= hi[0]; ++x)
       {
-        for (int i : this->Cells[y * this->Size + x])
+        for (int e = this->Head[y * this->Size + x]; e >= 0; e = this->Next[e])
         {
-          if (TrianglesOverlap(t, this->Triangles[i].data(), tolerance))
+          const int i = this->Entry[e];
+          if (this->Stamp[i] == this->Query)
+          {
+            continue;
+          }
+          this->Stamp[i] = this->Query;
+          if (TrianglesOverlap(t, this->Triangles[i], tolerance))
           {
             return true;
           }
@@ -175,70 +214,95 @@ public:
     }
     return false;
   }
-  void Add(const Vec2* t)
+  void Add(const PlaneTriangle& t)
   {
     const int index = static_cast<int>(this->Triangles.size());
-    this->Triangles.push_back({ t[0], t[1], t[2] });
+    this->Triangles.push_back(t);
+    this->Stamp.push_back(0);
     int lo[2], hi[2];
     this->Range(t, lo, hi);
     for (int y = lo[1]; y <= hi[1]; ++y)
     {
       for (int x = lo[0]; x <= hi[0]; ++x)
       {
-        auto& cell = this->Cells[y * this->Size + x];
-        if (cell.empty())
+        const int cell = y * this->Size + x;
+        if (this->Head[cell] < 0)
         {
-          this->Touched.push_back(y * this->Size + x);
+          this->Touched.push_back(cell);
         }
-        cell.push_back(index);
+        this->Next.push_back(this->Head[cell]);
+        this->Head[cell] = static_cast<int>(this->Entry.size());
+        this->Entry.push_back(index);
       }
     }
   }
 
 private:
-  void Range(const Vec2* t, int* lo, int* hi) const
+  void Range(const PlaneTriangle& t, int* lo, int* hi) const
   {
     for (int d = 0; d < 2; ++d)
     {
-      const double a = std::min({ t[0][d], t[1][d], t[2][d] });
-      const double b = std::max({ t[0][d], t[1][d], t[2][d] });
-      lo[d] = std::clamp(
-        static_cast<int>(std::floor((a - this->Origin[d]) * this->InvCell)), 0, this->Size - 1);
-      hi[d] = std::clamp(
-        static_cast<int>(std::floor((b - this->Origin[d]) * this->InvCell)), 0, this->Size - 1);
+      lo[d] = std::clamp(static_cast<int>(std::floor((t.Lo[d] - this->Origin[d]) * this->InvCell)),
+        0, this->Size - 1);
+      hi[d] = std::clamp(static_cast<int>(std::floor((t.Hi[d] - this->Origin[d]) * this->InvCell)),
+        0, this->Size - 1);
     }
   }
 
-  std::vector<std::vector<int>> Cells;
+  std::vector<int> Head;
   std::vector<int> Touched;
-  std::vector<std::array<Vec2, 3>> Triangles;
+  std::vector<PlaneTriangle> Triangles;
+  std::vector<std::uint64_t> Stamp;
+  std::vector<int> Entry;
+  std::vector<int> Next;
+  std::uint64_t Query = 0;
   int Size = 1;
   Vec2 Origin = Vec2::Zero();
   double InvCell = 1.0;
 };
 
-DistortionStats Summarise(std::vector<double>& area, std::vector<double>& angle)
+// Mean and 95th percentile of v (reordered).
+void MeanP95(std::vector<float>& v, double& mean, double& p95)
+{
+  double sum = 0.0;
+  for (float x : v)
+  {
+    sum += x;
+  }
+  mean = sum / static_cast<double>(v.size());
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::ceil(0.95 * v.size())) - 1);
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  p95 = v[k];
+}
+
+DistortionStats Summarise(std::vector<float>& area, std::vector<float>& angle)
 {
   DistortionStats s;
   if (area.empty())
   {
     return s;
   }
-  auto meanP95 = [](std::vector<double>& v, double& mean, double& p95)
-  {
-    double sum = 0.0;
-    for (double x : v)
-    {
-      sum += x;
-    }
-    mean = sum / static_cast<double>(v.size());
-    const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::ceil(0.95 * v.size())) - 1);
-    std::nth_element(v.begin(), v.begin() + k, v.end());
-    p95 = v[k];
-  };
-  meanP95(area, s.AreaMean, s.AreaP95);
-  meanP95(angle, s.AngleMean, s.AngleP95);
+  MeanP95(area, s.AreaMean, s.AreaP95);
+  MeanP95(angle, s.AngleMean, s.AngleP95);
   return s;
+}
+
+// Runs body(begin, end, half) over [0, n) in two fixed halves, the second on another thread
+// when the machine has more than one core. The split does not depend on the machine, so
+// neither does the result. body must not throw.
+template <class Body>
+void TwoHalves(vtkIdType n, Body&& body)
+{
+  const vtkIdType middle = n / 2;
+  if (n < 8192 || std::thread::hardware_concurrency() < 2)
+  {
+    body(vtkIdType(0), middle, 0);
+    body(middle, n, 1);
+    return;
+  }
+  std::thread other([&body, middle, n] { body(middle, n, 1); });
+  body(vtkIdType(0), middle, 0);
+  other.join();
 }
 
 void CheckParameters(const LappedTextureParameters& p)
@@ -263,7 +327,32 @@ void CheckParameters(const LappedTextureParameters& p)
 
 } // namespace
 
-LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMesh& mesh,
+struct LappedTextureMapper::Workspace
+{
+  std::vector<vtkIdType> PlacedIn;    // per vertex: the patch it was last placed in
+  std::vector<vtkIdType> PlacedPoint; // per vertex: its output point in that patch
+  std::vector<Vec2> PlacedUV;         // per vertex: its place in that patch's plane
+  std::vector<signed char> Orientation;
+  std::vector<signed char> Degenerate;
+  std::vector<signed char> Covered;
+  std::vector<vtkIdType> Order;      // triangles patch by patch, in the order they were accepted
+  std::vector<vtkIdType> PatchStart; // per patch: its first entry in Order
+  std::vector<vtkIdType> Seeds;      // breadth-first seeds: triangles a patch stopped at
+  std::vector<std::array<vtkIdType, 2>> Front; // (triangle, parent half-edge 3 parent + k)
+  std::vector<vtkIdType> PatchPoints;
+  std::vector<float> AllArea, AllAngle;
+  std::vector<float> PatchArea[2], PatchAngle[2];
+  PatchGrid Grid;
+};
+
+LappedTextureMapper::LappedTextureMapper()
+  : Work(new Workspace)
+{
+}
+
+LappedTextureMapper::~LappedTextureMapper() = default;
+
+const LappedTextureResult& LappedTextureMapper::Map(const double* points, const TriangleMesh& mesh,
   const DualGraph& graph, const LappedTextureParameters& parameters, const Progress& progress)
 {
   CheckParameters(parameters);
@@ -274,14 +363,24 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
   {
     throw lumen::Error("lapped texture: the dual graph does not belong to this mesh");
   }
-  LappedTextureResult result;
+  Workspace& w = *this->Work;
+  LappedTextureResult& result = this->Result;
+  // Buffers are reused from the last call: no allocation when this mesh is no larger.
   result.PatchOfTriangle.assign(nt, -1);
   result.CornerPoint.assign(3 * nt, -1);
-  result.AreaDistortion.assign(nt, std::numeric_limits<float>::quiet_NaN());
-  result.AngleDistortion.assign(nt, std::numeric_limits<float>::quiet_NaN());
+  result.AreaDistortion.resize(nt);
+  result.AngleDistortion.resize(nt);
+  result.PointSource.clear();
+  result.PointTCoords.clear();
+  result.PointPlane.clear();
+  result.Patches.clear();
   result.PointSource.reserve(np + np / 4);
   result.PointTCoords.reserve(np + np / 4);
   result.PointPlane.reserve(np + np / 4);
+  result.CoveredTriangles = 0;
+  result.FlippedTriangles = 0;
+  result.DegenerateTriangles = 0;
+  result.Distortion = DistortionStats();
   if (nt == 0)
   {
     return result;
@@ -289,33 +388,48 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
   auto P = [points](vtkIdType v)
   { return Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]); };
 
-  // Per vertex: the patch it was last placed in, its output point and its place in the plane.
-  std::vector<vtkIdType> placedIn(np, -1);
-  std::vector<vtkIdType> placedPoint(np, -1);
-  std::vector<Vec2> placedUV(np);
-  std::vector<signed char> orientation(nt, 0);
-  std::vector<signed char> degenerate(nt, 0);
+  w.PlacedIn.assign(np, -1);
+  w.PlacedPoint.resize(np);
+  w.PlacedUV.resize(np);
+  w.Orientation.resize(nt);
+  w.Degenerate.resize(nt);
+  w.Covered.resize(nt);
+  w.Order.clear();
+  w.Order.reserve(nt);
+  w.PatchStart.clear();
+  w.Seeds.clear();
+  w.Seeds.reserve(nt / 4);
+  w.Front.clear();
+  w.AllArea.reserve(nt);
+  w.AllAngle.reserve(nt);
 
-  double edgeSum = 0.0;
-  vtkIdType edgeCount = 0;
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    const vtkIdType* c = conn + 3 * t;
-    const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
-    const double longest =
-      std::max({ (p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm() });
-    const double twiceArea = (p1 - p0).cross(p2 - p0).norm();
-    degenerate[t] =
-      (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(twiceArea > 1e-12 * longest));
-    if (t % 16 == 0)
+  // Degenerate triangles, and the mean edge length from every 16th triangle's longest edge.
+  double edgeSum[2] = { 0.0, 0.0 };
+  vtkIdType edgeCount[2] = { 0, 0 };
+  TwoHalves(nt,
+    [&](vtkIdType begin, vtkIdType end, int half)
     {
-      edgeSum += std::sqrt(longest);
-      ++edgeCount;
-    }
-  }
-  const double meanEdge = edgeSum / std::max<vtkIdType>(1, edgeCount);
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const vtkIdType* c = conn + 3 * t;
+        const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
+        const double longest =
+          std::max({ (p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm() });
+        const double twiceArea = (p1 - p0).cross(p2 - p0).norm();
+        w.Degenerate[t] =
+          (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(twiceArea > 1e-12 * longest));
+        if (t % 16 == 0)
+        {
+          edgeSum[half] += std::sqrt(longest);
+          ++edgeCount[half];
+        }
+      }
+    });
+  const double meanEdge =
+    (edgeSum[0] + edgeSum[1]) / std::max<vtkIdType>(1, edgeCount[0] + edgeCount[1]);
   const double radius = 0.5 * parameters.PatchSize;
-  const double cellSize = std::max(2.0 * meanEdge, 2.0 * radius / 128.0);
+  // Cells about a triangle wide: a query meets a few cells of a few triangles each.
+  const double cellSize = std::max(1.5 * meanEdge, 2.0 * radius / 256.0);
   const double tolerance = 1e-9 * std::max(radius, meanEdge);
   const double maxStretch = parameters.MaxStretch;
   const double texScaleU = parameters.TexelsPerMm / parameters.TextureWidth;
@@ -323,40 +437,38 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
 
   std::mt19937 random(parameters.Seed);
   std::uniform_real_distribution<double> angleDistribution(0.0, 2.0 * M_PI);
-  PatchGrid grid;
-  std::deque<vtkIdType> seeds;                // breadth-first seeds: triangles a patch stopped at
-  std::deque<std::array<vtkIdType, 2>> front; // (triangle, parent half-edge 3 parent + k)
-  std::vector<vtkIdType> patchTriangles;
-  std::vector<vtkIdType> patchPoints;
+  PatchGrid& grid = w.Grid;
+  size_t seedHead = 0;
   vtkIdType nextUnvisited = 0;
   vtkIdType done = 0;
   vtkIdType reported = 0;
+  const std::vector<signed char>& degenerate = w.Degenerate;
 
   auto place = [&](vtkIdType v, vtkIdType patch, const Vec2& uv)
   {
-    placedIn[v] = patch;
-    placedUV[v] = uv;
-    placedPoint[v] = static_cast<vtkIdType>(result.PointSource.size());
+    w.PlacedIn[v] = patch;
+    w.PlacedUV[v] = uv;
+    w.PlacedPoint[v] = static_cast<vtkIdType>(result.PointSource.size());
     result.PointSource.push_back(v);
     result.PointTCoords.push_back({ 0.0f, 0.0f });
     result.PointPlane.push_back({ uv.x(), uv.y() });
-    patchPoints.push_back(placedPoint[v]);
+    w.PatchPoints.push_back(w.PlacedPoint[v]);
   };
   auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient)
   {
     result.PatchOfTriangle[t] = patch;
-    orientation[t] = orient;
+    w.Orientation[t] = orient;
     const vtkIdType* c = conn + 3 * t;
     for (int k = 0; k < 3; ++k)
     {
-      result.CornerPoint[3 * t + k] = placedPoint[c[k]];
+      result.CornerPoint[3 * t + k] = w.PlacedPoint[c[k]];
       const vtkIdType n = graph.EdgeNeighbor[3 * t + k];
       if (n >= 0 && result.PatchOfTriangle[n] < 0 && !degenerate[n])
       {
-        front.push_back({ n, 3 * t + k });
+        w.Front.push_back({ n, 3 * t + k });
       }
     }
-    patchTriangles.push_back(t);
+    w.Order.push_back(t);
     ++done;
   };
 
@@ -365,10 +477,9 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
     // The next seed: the first still uncovered triangle a previous patch stopped at (so
     // neighbouring patches line up), or the next uncovered triangle (another component).
     vtkIdType seed = -1;
-    while (!seeds.empty() && seed < 0)
+    while (seedHead < w.Seeds.size() && seed < 0)
     {
-      const vtkIdType s = seeds.front();
-      seeds.pop_front();
+      const vtkIdType s = w.Seeds[seedHead++];
       if (result.PatchOfTriangle[s] < 0 && !degenerate[s])
       {
         seed = s;
@@ -387,8 +498,10 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
       break;
     }
     const vtkIdType patch = static_cast<vtkIdType>(result.Patches.size());
-    patchTriangles.clear();
-    patchPoints.clear();
+    w.PatchStart.push_back(static_cast<vtkIdType>(w.Order.size()));
+    w.PatchPoints.clear();
+    w.Front.clear();
+    size_t frontHead = 0;
 
     // The seed triangle in its own plane: a at the origin, b on the x axis, c above it.
     const vtkIdType* sc = conn + 3 * seed;
@@ -402,15 +515,14 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
       place(sc[1], patch, ub - centre);
       place(sc[2], patch, uc - centre);
       grid.Reset(Vec2::Zero(), radius, cellSize);
-      const Vec2 tri[3] = { placedUV[sc[0]], placedUV[sc[1]], placedUV[sc[2]] };
-      grid.Add(tri);
+      const Vec2 tri[3] = { w.PlacedUV[sc[0]], w.PlacedUV[sc[1]], w.PlacedUV[sc[2]] };
+      grid.Add(PlaneTriangle(tri));
       accept(seed, patch, 1);
     }
 
-    while (!front.empty())
+    while (frontHead < w.Front.size())
     {
-      const auto [t, parentEdge] = front.front();
-      front.pop_front();
+      const auto [t, parentEdge] = w.Front[frontHead++];
       if (result.PatchOfTriangle[t] >= 0)
       {
         continue;
@@ -430,64 +542,71 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
       // is when its corners go f, b, a.
       const bool sameWinding = tc[(freeCorner + 1) % 3] == vb;
       const signed char orient =
-        static_cast<signed char>(sameWinding ? orientation[parent] : -orientation[parent]);
+        static_cast<signed char>(sameWinding ? w.Orientation[parent] : -w.Orientation[parent]);
+      const Vec2& ua = w.PlacedUV[va];
+      const Vec2& ub = w.PlacedUV[vb];
+      const Vec2& uc = w.PlacedUV[vc];
 
       Vec2 uf;
-      const bool isNew = placedIn[vf] != patch;
+      const bool isNew = w.PlacedIn[vf] != patch;
       if (isNew)
       {
-        // Rotate the free vertex into the parent's plane (§4.2), then carry it into the patch
-        // plane with the parent's own map (barycentric extension).
-        const Vec3 a = P(va), b = P(vb), c = P(vc);
-        const Vec3 f = UnfoldAcrossEdge(a, b, c, P(vf));
-        const Vec3 e1 = (b - a).normalized();
-        const Vec3 e2 = (b - a).cross(c - a).normalized().cross(e1);
-        const double length = (b - a).norm();
-        const double xc = (c - a).dot(e1), yc = (c - a).dot(e2);
-        const double xf = (f - a).dot(e1), yf = (f - a).dot(e2);
+        // The free vertex rotated about the shared edge into the parent's plane, opposite c
+        // (UnfoldAcrossEdge, §4.2): a rotation about the edge keeps the coordinate along the
+        // edge and the distance from it, so in the edge's frame (x along a -> b, y towards c)
+        // f lands at (xf, -|f - a|_perp). Then carried into the patch plane with the parent's
+        // own map (barycentric extension).
+        const Vec3 a = P(va);
+        const Vec3 ab = P(vb) - a, ac = P(vc) - a, af = P(vf) - a;
+        const double length = ab.norm();
+        const Vec3 u = ab / length;
+        const double xc = ac.dot(u), xf = af.dot(u);
+        const double yc = std::sqrt(std::max(0.0, ac.squaredNorm() - xc * xc));
+        const double yf = -std::sqrt(std::max(0.0, af.squaredNorm() - xf * xf));
         const double beta = yf / yc;
         const double alpha = (xf - beta * xc) / length;
-        const Vec2& ua = placedUV[va];
-        uf = ua + alpha * (placedUV[vb] - ua) + beta * (placedUV[vc] - ua);
+        uf = ua + alpha * (ub - ua) + beta * (uc - ua);
         if (uf.squaredNorm() > radius * radius)
         {
-          seeds.push_back(t);
+          w.Seeds.push_back(t);
           continue; // the patch size
         }
       }
       else
       {
-        uf = placedUV[vf];
+        uf = w.PlacedUV[vf];
       }
       // Fold: the free vertex must land across the shared edge from the parent's third vertex.
-      const Vec2& ua = placedUV[va];
-      const Vec2& ub = placedUV[vb];
-      const double sideC = Cross2(ub - ua, placedUV[vc] - ua);
+      const double sideC = Cross2(ub - ua, uc - ua);
       const double sideF = Cross2(ub - ua, uf - ua);
       bool ok = sideC * sideF < 0.0;
-      if (ok)
+      Vec2 corner[3];
+      for (int i = 0; i < 3; ++i)
       {
-        Vec2 corner[3];
-        for (int i = 0; i < 3; ++i)
-        {
-          corner[i] = tc[i] == vf ? uf : placedUV[tc[i]];
-        }
+        corner[i] = tc[i] == vf ? uf : w.PlacedUV[tc[i]];
+      }
+      if (ok && !isNew)
+      {
+        // Closing onto an already placed vertex: the map can stretch or flip. (A newly placed
+        // vertex extends the parent's map by a rotation, so the child has the parent's stretch
+        // and, across the edge, its orientation.)
         double s1, s2, det;
         TriangleStretch(P(tc[0]), P(tc[1]), P(tc[2]), corner[0], corner[1], corner[2], s1, s2, det);
         ok = det * orient > 0.0 && s1 <= maxStretch && s2 * maxStretch >= 1.0;
-        if (ok && parameters.CheckOverlap)
-        {
-          ok = !grid.Overlaps(corner, tolerance);
-        }
+      }
+      if (ok)
+      {
+        const PlaneTriangle candidate(corner);
+        ok = !parameters.CheckOverlap || !grid.Overlaps(candidate, tolerance);
         if (ok)
         {
-          grid.Add(corner);
+          grid.Add(candidate);
         }
       }
       if (!ok)
       {
-        seeds.push_back(t);
-        continue; // overlap or stretch
+        w.Seeds.push_back(t);
+        continue; // overlap, stretch or fold
       }
       if (isNew)
       {
@@ -499,7 +618,7 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
     // Into the texture square: centred, at texels per mm, randomly rotated.
     const double angle = parameters.RandomRotation ? angleDistribution(random) : 0.0;
     const double ca = std::cos(angle), sa = std::sin(angle);
-    for (vtkIdType point : patchPoints)
+    for (vtkIdType point : w.PatchPoints)
     {
       const Vec2 uv(result.PointPlane[point][0], result.PointPlane[point][1]);
       result.PointTCoords[point] = { static_cast<float>(
@@ -508,7 +627,7 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
     }
     PatchInfo info;
     info.Seed = seed;
-    info.NumberOfTriangles = static_cast<vtkIdType>(patchTriangles.size());
+    info.NumberOfTriangles = static_cast<vtkIdType>(w.Order.size()) - w.PatchStart.back();
     result.Patches.push_back(info);
     if (done - reported > nt / 100)
     {
@@ -539,94 +658,148 @@ LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMes
     {
       direction.normalize();
     }
-    patchPoints.clear();
+    w.PatchPoints.clear();
     const Vec3 origin = P(c[0]);
     for (int k = 0; k < 3; ++k)
     {
-      if (placedIn[c[k]] != patch)
+      if (w.PlacedIn[c[k]] != patch)
       {
         place(c[k], patch, Vec2(direction.dot(P(c[k]) - origin), 0.0));
       }
-      result.CornerPoint[3 * t + k] = placedPoint[c[k]];
+      result.CornerPoint[3 * t + k] = w.PlacedPoint[c[k]];
     }
-    for (vtkIdType point : patchPoints)
+    for (vtkIdType point : w.PatchPoints)
     {
       result.PointTCoords[point] = {
         static_cast<float>(0.5 + texScaleU * result.PointPlane[point][0]), 0.5f
       };
     }
     result.PatchOfTriangle[t] = patch;
+    w.PatchStart.push_back(static_cast<vtkIdType>(w.Order.size()));
+    w.Order.push_back(t);
     PatchInfo info;
     info.Seed = t;
     info.NumberOfTriangles = 1;
     result.Patches.push_back(info);
     ++result.DegenerateTriangles;
   }
+  w.PatchStart.push_back(static_cast<vtkIdType>(w.Order.size()));
 
-  // Metrics, measured on the output coordinates (in mm of the patch plane).
-  std::vector<std::vector<vtkIdType>> trianglesOfPatch(result.Patches.size());
+  // Metrics, measured on the output coordinates (in mm of the patch plane), two halves at once.
+  vtkIdType covered[2] = { 0, 0 }, flipped[2] = { 0, 0 };
+  TwoHalves(nt,
+    [&](vtkIdType begin, vtkIdType end, int half)
+    {
+      const float nan = std::numeric_limits<float>::quiet_NaN();
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        result.AreaDistortion[t] = result.AngleDistortion[t] = nan;
+        w.Covered[t] = 0;
+        if (result.PatchOfTriangle[t] < 0)
+        {
+          continue;
+        }
+        bool finite = true;
+        Vec2 uv[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType point = result.CornerPoint[3 * t + k];
+          finite = finite && point >= 0 && std::isfinite(result.PointTCoords[point][0]) &&
+            std::isfinite(result.PointTCoords[point][1]);
+          if (point >= 0)
+          {
+            uv[k] = Vec2(result.PointPlane[point][0], result.PointPlane[point][1]);
+          }
+        }
+        if (!finite)
+        {
+          continue;
+        }
+        w.Covered[t] = 1;
+        ++covered[half];
+        if (degenerate[t])
+        {
+          continue;
+        }
+        const vtkIdType* c = conn + 3 * t;
+        double s1, s2, det;
+        TriangleStretch(P(c[0]), P(c[1]), P(c[2]), uv[0], uv[1], uv[2], s1, s2, det);
+        flipped[half] += det * w.Orientation[t] <= 0.0 ? 1 : 0;
+        result.AreaDistortion[t] = static_cast<float>(std::abs(s1 * s2 - 1.0));
+        result.AngleDistortion[t] = static_cast<float>(s2 > 0.0 ? s1 / s2 - 1.0 : HUGE_VAL);
+      }
+    });
+  result.CoveredTriangles = covered[0] + covered[1];
+  result.FlippedTriangles = flipped[0] + flipped[1];
+
+  // Per patch: surface area and distortion over its covered triangles; overall: over all
+  // covered non-degenerate triangles.
+  const vtkIdType patches = static_cast<vtkIdType>(result.Patches.size());
+  TwoHalves(patches,
+    [&](vtkIdType begin, vtkIdType end, int half)
+    {
+      std::vector<float>& area = w.PatchArea[half];
+      std::vector<float>& angle = w.PatchAngle[half];
+      for (vtkIdType patch = begin; patch < end; ++patch)
+      {
+        area.clear();
+        angle.clear();
+        double surface = 0.0;
+        for (vtkIdType i = w.PatchStart[patch]; i < w.PatchStart[patch + 1]; ++i)
+        {
+          const vtkIdType t = w.Order[i];
+          if (!w.Covered[t])
+          {
+            continue;
+          }
+          const vtkIdType* c = conn + 3 * t;
+          surface += 0.5 * (P(c[1]) - P(c[0])).cross(P(c[2]) - P(c[0])).norm();
+          if (!degenerate[t])
+          {
+            area.push_back(result.AreaDistortion[t]);
+            angle.push_back(result.AngleDistortion[t]);
+          }
+        }
+        result.Patches[patch].Area = surface;
+        result.Patches[patch].Distortion = Summarise(area, angle);
+      }
+    });
+  w.AllArea.clear();
+  w.AllAngle.clear();
   for (vtkIdType t = 0; t < nt; ++t)
   {
-    const vtkIdType patch = result.PatchOfTriangle[t];
-    if (patch < 0)
+    if (w.Covered[t] && !degenerate[t])
     {
-      continue;
+      w.AllArea.push_back(result.AreaDistortion[t]);
+      w.AllAngle.push_back(result.AngleDistortion[t]);
     }
-    bool finite = true;
-    Vec2 uv[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType point = result.CornerPoint[3 * t + k];
-      finite = finite && point >= 0 && std::isfinite(result.PointTCoords[point][0]) &&
-        std::isfinite(result.PointTCoords[point][1]);
-      if (point >= 0)
-      {
-        uv[k] = Vec2(result.PointPlane[point][0], result.PointPlane[point][1]);
-      }
-    }
-    if (!finite)
-    {
-      continue;
-    }
-    ++result.CoveredTriangles;
-    trianglesOfPatch[patch].push_back(t);
-    if (degenerate[t])
-    {
-      continue;
-    }
-    const vtkIdType* c = conn + 3 * t;
-    double s1, s2, det;
-    TriangleStretch(P(c[0]), P(c[1]), P(c[2]), uv[0], uv[1], uv[2], s1, s2, det);
-    result.FlippedTriangles += det * orientation[t] <= 0.0 ? 1 : 0;
-    result.AreaDistortion[t] = static_cast<float>(std::abs(s1 * s2 - 1.0));
-    result.AngleDistortion[t] = static_cast<float>(s2 > 0.0 ? s1 / s2 - 1.0 : HUGE_VAL);
   }
-  std::vector<double> area, angle, allArea, allAngle;
-  allArea.reserve(nt);
-  allAngle.reserve(nt);
-  for (size_t patch = 0; patch < result.Patches.size(); ++patch)
+  if (!w.AllArea.empty())
   {
-    area.clear();
-    angle.clear();
-    double surface = 0.0;
-    for (vtkIdType t : trianglesOfPatch[patch])
-    {
-      const vtkIdType* c = conn + 3 * t;
-      surface += 0.5 * (P(c[1]) - P(c[0])).cross(P(c[2]) - P(c[0])).norm();
-      if (!degenerate[t])
+    DistortionStats& s = result.Distortion;
+    TwoHalves(static_cast<vtkIdType>(nt),
+      [&](vtkIdType, vtkIdType, int half)
       {
-        area.push_back(result.AreaDistortion[t]);
-        angle.push_back(result.AngleDistortion[t]);
-      }
-    }
-    allArea.insert(allArea.end(), area.begin(), area.end());
-    allAngle.insert(allAngle.end(), angle.begin(), angle.end());
-    result.Patches[patch].Area = surface;
-    result.Patches[patch].Distortion = Summarise(area, angle);
+        if (half == 0)
+        {
+          MeanP95(w.AllArea, s.AreaMean, s.AreaP95);
+        }
+        else
+        {
+          MeanP95(w.AllAngle, s.AngleMean, s.AngleP95);
+        }
+      });
   }
-  result.Distortion = Summarise(allArea, allAngle);
   progress.Report(1.0);
   return result;
+}
+
+LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMesh& mesh,
+  const DualGraph& graph, const LappedTextureParameters& parameters, const Progress& progress)
+{
+  LappedTextureMapper mapper;
+  mapper.Map(points, mesh, graph, parameters, progress);
+  return mapper.TakeResult();
 }
 
 } // namespace texture

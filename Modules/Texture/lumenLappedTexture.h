@@ -13,6 +13,8 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 namespace lumen
@@ -89,6 +91,28 @@ struct LappedTextureResult
 LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMesh& mesh,
   const DualGraph& graph, const LappedTextureParameters& parameters,
   const Progress& progress = Progress());
+
+/// ComputeLappedTexture with its buffers (result and working memory) kept between calls: no
+/// allocation when the next mesh is no larger. Same results as the free function.
+class LappedTextureMapper
+{
+public:
+  LappedTextureMapper();
+  ~LappedTextureMapper();
+  LappedTextureMapper(const LappedTextureMapper&) = delete;
+  LappedTextureMapper& operator=(const LappedTextureMapper&) = delete;
+
+  const LappedTextureResult& Map(const double* points, const TriangleMesh& mesh,
+    const DualGraph& graph, const LappedTextureParameters& parameters,
+    const Progress& progress = Progress());
+  const LappedTextureResult& GetResult() const { return this->Result; }
+  LappedTextureResult&& TakeResult() { return std::move(this->Result); }
+
+private:
+  struct Workspace;
+  std::unique_ptr<Workspace> Work;
+  LappedTextureResult Result;
+};
 
 /// The singular values (s1 >= s2) and determinant sign of the map taking the 3D triangle (p0,
 /// p1, p2) to the 2D triangle (u0, u1, u2). Returns false for a degenerate 3D triangle.

@@ -114,6 +114,7 @@ void BM_DualGraphFastReused(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
   lumen::texture::DualGraphBuilder builder;
+  builder.Build(tube.View); // first touch of the buffers outside the timing
   for (auto _ : state)
   {
     const auto& graph = builder.Build(tube.View);
@@ -144,22 +145,40 @@ void BM_DualGraphVtkEdgeNeighbors(benchmark::State& state)
   SetCounters(state, tube);
 }
 
+// Warm: the mapper keeps its result and working buffers between iterations; the dual graph is
+// built once (it has its own benchmark above).
 void BM_LappedTexture(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
-  lumen::texture::LappedTextureParameters parameters;
-  lumen::texture::LappedTextureResult result;
+  const lumen::texture::LappedTextureParameters parameters;
+  const auto graph = lumen::texture::BuildDualGraph(tube.View);
+  lumen::texture::LappedTextureMapper mapper;
+  mapper.Map(tube.Points, tube.View, graph, parameters);
   for (auto _ : state)
   {
-    const auto graph = lumen::texture::BuildDualGraph(tube.View);
-    result = lumen::texture::ComputeLappedTexture(tube.Points, tube.View, graph, parameters);
+    const auto& result = mapper.Map(tube.Points, tube.View, graph, parameters);
     benchmark::DoNotOptimize(result.PointTCoords.data());
   }
+  const auto& result = mapper.GetResult();
   SetCounters(state, tube);
   state.counters["coverage"] = result.Coverage();
   state.counters["flipped"] = static_cast<double>(result.FlippedTriangles);
   state.counters["patches"] = static_cast<double>(result.Patches.size());
   state.counters["angle_p95"] = result.Distortion.AngleP95;
+}
+
+// Cold: a fresh result every time, as a one-off `lumen texture` run pays it.
+void BM_LappedTextureCold(benchmark::State& state)
+{
+  const Tube& tube = GetTube(state.range(0));
+  const lumen::texture::LappedTextureParameters parameters;
+  const auto graph = lumen::texture::BuildDualGraph(tube.View);
+  for (auto _ : state)
+  {
+    auto result = lumen::texture::ComputeLappedTexture(tube.Points, tube.View, graph, parameters);
+    benchmark::DoNotOptimize(result.PointTCoords.data());
+  }
+  SetCounters(state, tube);
 }
 
 } // namespace
@@ -189,6 +208,13 @@ BENCHMARK(BM_DualGraphVtkEdgeNeighbors)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 BENCHMARK(BM_LappedTexture)
+  ->Arg(2560)
+  ->Arg(667900)
+  ->Arg(4007400)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+BENCHMARK(BM_LappedTextureCold)
   ->Arg(2560)
   ->Arg(667900)
   ->Arg(4007400)
