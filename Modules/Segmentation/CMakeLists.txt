@@ -1,0 +1,24 @@
+# Lumen::Segmentation — speed images, level-set evolution in a growing box, mask comparison.
+# ITK is used by two sources only (lumenSpeedImage.cxx, lumenLevelSetEvolution.cxx); the public
+# header has no ITK in it.
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKLevelSets ITKImageGradient ITKSmoothing
+  ITKImageFeature ITKVTK)
+lumen_add_module(Segmentation
+  SOURCES
+    lumenLevelSetEvolution.cxx
+    lumenMaskComparison.cxx
+    lumenSegmentation.cxx
+    lumenSegmentationParameters.cxx
+    lumenSpeedImage.cxx
+  PUBLIC_DEPENDS
+    Lumen::Core
+    Lumen::IO
+    VTK::CommonCore
+    VTK::CommonDataModel
+  PRIVATE_DEPENDS
+    ${ITK_LIBRARIES})
+target_include_directories(lumenSegmentation PRIVATE ${ITK_INCLUDE_DIRS})
+
+if(LUMEN_BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

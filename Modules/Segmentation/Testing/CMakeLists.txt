@@ -1,0 +1,15 @@
+# Lumen::Segmentation tests: parameters, mask metrics, the phantom targets; real CT ones are heavy.
+lumen_add_gtest(lumenSegmentationTests
+  SOURCES
+    TestSegmentation.cxx
+  LIBRARIES
+    Lumen::Segmentation
+    Lumen::Phantom)
+lumen_add_gtest(lumenSegmentationHeavyTests
+  SOURCES
+    TestSegmentationPhantom.cxx
+  LIBRARIES
+    Lumen::Segmentation
+    Lumen::Phantom
+  LABELS heavy
+  TIMEOUT 900)

@@ -1,0 +1,261 @@
+// Segmentation on the synthetic phantom (exact truth), the parameter struct and the mask metrics.
+#include "lumenError.h"
+#include "lumenLog.h"
+#include "lumenSegmentation.h"
+#include "lumenVolumeIO.h"
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <vtkNew.h>
+
+using namespace lumen;
+using namespace lumen::segmentation;
+
+namespace
+{
+vtkSmartPointer<vtkImageData> Ball(const std::array<int, 3>& size, const Eigen::Vector3d& centre,
+  double radius, const std::array<double, 3>& spacing = { 1.0, 1.0, 1.0 })
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size[0], size[1], size[2]);
+  image->SetSpacing(spacing[0], spacing[1], spacing[2]);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* v = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int k = 0; k < size[2]; ++k)
+    for (int j = 0; j < size[1]; ++j)
+      for (int i = 0; i < size[0]; ++i)
+      {
+        const Eigen::Vector3d x(i * spacing[0], j * spacing[1], k * spacing[2]);
+        *v++ = (x - centre).norm() <= radius ? 1 : 0;
+      }
+  return image;
+}
+} // namespace
+
+TEST(SegmentationParameters, JsonRoundTripAndStrictKeys)
+{
+  SegmentationParameters p;
+  p.ApplyPreset("itksnap-edge");
+  p.Iterations = 123;
+  p.Roi = std::array<int, 6>{ 1, 2, 3, 4, 5, 6 };
+  p.Seeds = { Seed{ { 1.0, 2.0, 3.0 }, 4.0 } };
+  const SegmentationParameters q = SegmentationParameters::FromJson(p.ToJson(), "test");
+  EXPECT_EQ(q.ToJson(), p.ToJson());
+  EXPECT_DOUBLE_EQ(q.Advection, 2.0);
+  Json bad = p.ToJson();
+  bad["propagaton"] = 1.0;
+  try
+  {
+    SegmentationParameters::FromJson(bad, "params.json");
+    FAIL() << "an unknown key was accepted";
+  }
+  catch (const ParameterError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("propagaton"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(p.ApplyPreset("snake"), ParameterError);
+  p.Iterations = 0;
+  EXPECT_THROW(p.Validate(), ParameterError);
+}
+
+TEST(SegmentationParameters, PresetsAreTheReportsAndItkSnaps)
+{
+  SegmentationParameters p;
+  p.ApplyPreset("report");
+  EXPECT_DOUBLE_EQ(p.Propagation, 1.0);
+  EXPECT_DOUBLE_EQ(p.Curvature, 0.2);
+  EXPECT_DOUBLE_EQ(p.Advection, 5.0);
+  p.ApplyPreset("itksnap-region");
+  EXPECT_DOUBLE_EQ(p.Advection, 0.0);
+  const Json file = { { "preset", "itksnap-edge" }, { "curvature", 0.5 } };
+  const SegmentationParameters q = SegmentationParameters::FromJson(file, "f");
+  EXPECT_DOUBLE_EQ(q.Advection, 2.0);
+  EXPECT_DOUBLE_EQ(q.Curvature, 0.5);
+}
+
+TEST(CompareMasks, ShiftedBallsHaveTheExpectedOverlapAndDistances)
+{
+  const auto a = Ball({ 40, 40, 40 }, { 20, 20, 20 }, 10.0);
+  const auto b = Ball({ 40, 40, 40 }, { 22, 20, 20 }, 10.0);
+  const MaskComparison same = CompareMasks(a, a);
+  EXPECT_DOUBLE_EQ(same.Dice, 1.0);
+  EXPECT_DOUBLE_EQ(same.Hausdorff95Mm, 0.0);
+  const MaskComparison c = CompareMasks(a, b);
+  // Two unit-radius-10 balls 2 apart: overlap lens volume / ball volume ~ 0.85.
+  EXPECT_NEAR(c.Dice, 0.85, 0.02);
+  EXPECT_NEAR(c.Jaccard, c.Dice / (2.0 - c.Dice), 1e-12);
+  EXPECT_GT(c.MeanSurfaceDistanceMm, 0.5);
+  EXPECT_LE(c.Hausdorff95Mm, 2.0 + 1e-9);
+  EXPECT_GE(c.Hausdorff95Mm, 1.0);
+  const auto other = Ball({ 40, 40, 30 }, { 20, 20, 15 }, 10.0);
+  EXPECT_THROW(CompareMasks(a, other), Error);
+}
+
+namespace
+{
+/// A CT-like test volume: air (-1000 HU) ball of radius 10 mm in soft tissue (+40 HU), with
+/// mild deterministic noise, 1 mm voxels, non-identity origin.
+vtkSmartPointer<vtkImageData> AirBall(int n = 40)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetOrigin(-5.0, 7.0, 3.0);
+  image->AllocateScalars(VTK_SHORT, 1);
+  auto* v = static_cast<short*>(image->GetScalarPointer());
+  const Eigen::Vector3d c(n / 2.0, n / 2.0, n / 2.0);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double noise = 15.0 * std::sin(12.9898 * i + 78.233 * j + 37.719 * k);
+        *v++ =
+          static_cast<short>(((Eigen::Vector3d(i, j, k) - c).norm() <= 10.0 ? -1000 : 40) + noise);
+      }
+  return image;
+}
+
+Seed BallCentre()
+{
+  return Seed{ { -5.0 + 20.0, 7.0 + 20.0, 3.0 + 20.0 }, 3.0 };
+}
+
+template <class F>
+std::string ErrorOf(F&& f)
+{
+  try
+  {
+    f();
+  }
+  catch (const std::exception& e)
+  {
+    return e.what();
+  }
+  return "(no error)";
+}
+} // namespace
+
+TEST(Segmentation, AirBallIsFoundByEdgeAndThresholdSpeed)
+{
+  const auto volume = AirBall();
+  const auto truth = Ball({ 40, 40, 40 }, { 20, 20, 20 }, 10.0);
+  for (const char* mode : { "edge", "threshold", "cluster" })
+  {
+    SegmentationParameters p;
+    p.Mode = mode;
+    if (p.Mode != "edge")
+    {
+      p.ApplyPreset("itksnap-region");
+    }
+    p.Seeds = { BallCentre() };
+    p.RoiMargin = 3.0; // the box (seed radius + margin) is smaller than the ball: it must grow
+    const SegmentationResult r = Segment(volume, p);
+    truth->SetOrigin(volume->GetOrigin());
+    const MaskComparison c = CompareMasks(r.Mask, truth);
+    EXPECT_GE(c.Dice, 0.93) << mode;
+    EXPECT_GE(r.Statistics.RoiGrowths, 1) << mode;
+    EXPECT_FALSE(r.Statistics.TouchesVolumeBorder) << mode;
+    EXPECT_EQ(io::GetGeometry(r.LevelSet).Origin, io::GetGeometry(volume).Origin);
+  }
+}
+
+TEST(Segmentation, BadInputsAreClearErrors)
+{
+  const auto volume = AirBall();
+  SegmentationParameters p;
+  p.Seeds = { BallCentre() };
+  p.Seeds[0].Point[0] += 100.0;
+  EXPECT_NE(ErrorOf([&] { Segment(volume, p); }).find("seed 1"), std::string::npos);
+  EXPECT_THROW(Segment(volume, p), ParameterError);
+
+  p.Seeds = { Seed{ { -5.0 + 30.0, 27.0, 23.0 }, 1.0 } }; // in the tissue, where the edge is
+  p.Seeds[0].Point[0] = -5.0 + 30.0;                      // 10 mm from the centre: the wall
+  EXPECT_NE(ErrorOf([&] { Segment(volume, p); }).find("speed"), std::string::npos);
+
+  p.Seeds = { BallCentre() };
+  p.Iterations = 0;
+  EXPECT_NE(ErrorOf([&] { Segment(volume, p); }).find("iterations"), std::string::npos);
+  p.Iterations = 800;
+
+  p.Propagation = -5.0; // the front collapses
+  p.Curvature = 5.0;
+  EXPECT_NE(ErrorOf([&] { Segment(volume, p); }).find("empty"), std::string::npos);
+  p = SegmentationParameters();
+  p.Seeds = { BallCentre() };
+
+  vtkNew<vtkImageData> rgb;
+  rgb->SetDimensions(40, 40, 40);
+  rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  rgb->SetOrigin(volume->GetOrigin());
+  EXPECT_NE(ErrorOf([&] { Segment(rgb, p); }).find("cluster"), std::string::npos);
+
+  vtkNew<vtkImageData> nan;
+  nan->SetDimensions(40, 40, 40);
+  nan->AllocateScalars(VTK_FLOAT, 1);
+  nan->SetOrigin(volume->GetOrigin());
+  nan->GetPointData()->GetScalars()->FillComponent(0, 1.0);
+  nan->GetPointData()->GetScalars()->SetComponent(5, 0, std::nan(""));
+  EXPECT_NE(ErrorOf([&] { Segment(nan, p); }).find("NaN"), std::string::npos);
+
+  EXPECT_NE(
+    ErrorOf([&] { p.ApplyPreset("fast"); }).find("unknown preset 'fast'"), std::string::npos);
+}
+
+TEST(Segmentation, FrontReachingTheVolumeBorderWarnsWithWhere)
+{
+  // An air cylinder along k through the whole volume: the result touches both k faces.
+  auto volume = AirBall();
+  auto* v = static_cast<short*>(volume->GetScalarPointer());
+  for (int k = 0; k < 40; ++k)
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 40; ++i)
+      {
+        if (std::hypot(i - 20.0, j - 20.0) <= 6.0)
+        {
+          v[i + 40 * (j + 40 * k)] = -1000;
+        }
+      }
+  std::vector<std::string> warnings;
+  log::SetSink(
+    [&](log::Level level, const std::string& message)
+    {
+      if (level == log::Level::Warning)
+      {
+        warnings.push_back(message);
+      }
+    });
+  SegmentationParameters p;
+  p.Seeds = { BallCentre() };
+  const SegmentationResult r = Segment(volume, p);
+  log::SetSink({});
+  EXPECT_TRUE(r.Statistics.TouchesVolumeBorder);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("k-min"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("k-max"), std::string::npos) << warnings[0];
+}
+
+TEST(Segmentation, CancellationStopsTheRun)
+{
+  const auto volume = AirBall();
+  SegmentationParameters p;
+  p.Seeds = { BallCentre() };
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  int reports = 0;
+  Progress progress(
+    [&](double, const std::string&)
+    {
+      if (++reports == 3)
+      {
+        *cancel = true;
+      }
+    },
+    cancel);
+  EXPECT_THROW(Segment(volume, p, progress), CancelledError);
+}

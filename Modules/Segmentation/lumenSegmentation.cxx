@@ -1,0 +1,409 @@
+// Segment(): checks the input, picks the working box around the seeds, computes the speed image
+// and evolves the front there, grows the box when the front reaches one of its sides, and pastes
+// the result back into the full grid. Working in the box is what keeps a 512 x 512 x 400 CT from
+// paying whole-volume preprocessing and level-set setup for a small organ.
+#include "lumenError.h"
+#include "lumenLog.h"
+#include "lumenSegmentationInternal.h"
+#include "lumenVolumeIO.h"
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+namespace lumen
+{
+namespace segmentation
+{
+
+namespace
+{
+using Box = std::array<int, 6>; // i0, j0, k0, i1, j1, k1 inclusive
+
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+std::string PointText(const std::array<double, 3>& p)
+{
+  std::ostringstream s;
+  s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ") mm";
+  return s.str();
+}
+
+/// Copies the voxels of `box` into a new image with the same spacing and direction whose origin
+/// is the box's first voxel.
+vtkSmartPointer<vtkImageData> Crop(vtkImageData* volume, const ImageGeometry& g, const Box& box)
+{
+  ImageGeometry cropped = g;
+  for (int a = 0; a < 3; ++a)
+  {
+    cropped.Size[a] = box[a + 3] - box[a] + 1;
+  }
+  const Eigen::Vector3d first = g.IndexToPhysical(Eigen::Vector3d(box[0], box[1], box[2]));
+  cropped.Origin = { first[0], first[1], first[2] };
+  vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->SetDimensions(cropped.Size[0], cropped.Size[1], cropped.Size[2]);
+  out->AllocateScalars(scalars->GetDataType(), scalars->GetNumberOfComponents());
+  io::SetGeometry(out, cropped);
+  const size_t voxelBytes =
+    static_cast<size_t>(scalars->GetDataTypeSize()) * scalars->GetNumberOfComponents();
+  const auto* in = static_cast<const unsigned char*>(scalars->GetVoidPointer(0));
+  auto* target = static_cast<unsigned char*>(out->GetScalarPointer());
+  const size_t row = voxelBytes * cropped.Size[0];
+  for (int k = box[2]; k <= box[5]; ++k)
+  {
+    for (int j = box[1]; j <= box[4]; ++j)
+    {
+      const size_t source = static_cast<size_t>(box[0]) +
+        static_cast<size_t>(g.Size[0]) *
+          (static_cast<size_t>(j) + static_cast<size_t>(g.Size[1]) * k);
+      std::memcpy(target, in + source * voxelBytes, row);
+      target += row;
+    }
+  }
+  return out;
+}
+
+void CheckFinite(vtkDataArray* scalars)
+{
+  long long bad = 0;
+  switch (scalars->GetDataType())
+  {
+    case VTK_FLOAT:
+    case VTK_DOUBLE:
+    {
+      const vtkIdType n = scalars->GetNumberOfValues();
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        bad += std::isfinite(scalars->GetVariantValue(i).ToDouble()) ? 0 : 1;
+      }
+      break;
+    }
+    default:
+      return;
+  }
+  if (bad > 0)
+  {
+    throw Error("segmentation: the volume has " + std::to_string(bad) +
+      " NaN/infinite voxels, so its speed image is undefined (replace them first, e.g. with "
+      "'lumen convert')");
+  }
+}
+
+Box SeedBox(const ImageGeometry& g, const std::vector<Seed>& seeds, double margin)
+{
+  Box box{ g.Size[0], g.Size[1], g.Size[2], -1, -1, -1 };
+  for (const Seed& seed : seeds)
+  {
+    const double reach = seed.Radius + margin;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const Eigen::Vector3d p(seed.Point[0] + ((corner & 1) ? reach : -reach),
+        seed.Point[1] + ((corner & 2) ? reach : -reach),
+        seed.Point[2] + ((corner & 4) ? reach : -reach));
+      const Eigen::Vector3d index = g.PhysicalToIndex(p);
+      for (int a = 0; a < 3; ++a)
+      {
+        box[a] = std::min(box[a], static_cast<int>(std::floor(index[a])));
+        box[a + 3] = std::max(box[a + 3], static_cast<int>(std::ceil(index[a])));
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    box[a] = std::clamp(box[a], 0, g.Size[a] - 1);
+    box[a + 3] = std::clamp(box[a + 3], 0, g.Size[a] - 1);
+  }
+  return box;
+}
+
+const char* FaceName(int face)
+{
+  static const char* names[6] = { "i-min", "j-min", "k-min", "i-max", "j-max", "k-max" };
+  return names[face];
+}
+
+/// The sparse-field level set keeps its layers off the image's edge (zero-flux boundary), so a
+/// front that reached a side stops this many voxels short of it.
+constexpr int Band = 3;
+
+/// Number of inside voxels (phi <= 0) within Band voxels of each face of a level-set image.
+std::array<long long, 6> FaceCounts(const float* phi, const std::array<int, 3>& size)
+{
+  std::array<long long, 6> counts{};
+  for (int k = 0; k < size[2]; ++k)
+  {
+    for (int j = 0; j < size[1]; ++j)
+    {
+      for (int i = 0; i < size[0]; ++i)
+      {
+        if (phi[i + static_cast<size_t>(size[0]) * (j + static_cast<size_t>(size[1]) * k)] > 0.0f)
+        {
+          continue;
+        }
+        const int index[3] = { i, j, k };
+        for (int a = 0; a < 3; ++a)
+        {
+          counts[a] += index[a] < Band ? 1 : 0;
+          counts[a + 3] += index[a] >= size[a] - Band ? 1 : 0;
+        }
+      }
+    }
+  }
+  return counts;
+}
+
+/// Mean speed over the voxels of a bubble (its centre voxel when the bubble holds none).
+double BubbleSpeed(vtkImageData* speed, const Seed& seed)
+{
+  const ImageGeometry g = io::GetGeometry(speed);
+  const Eigen::Vector3d centre(seed.Point[0], seed.Point[1], seed.Point[2]);
+  const Eigen::Vector3d c = g.PhysicalToIndex(centre);
+  const float* values = static_cast<const float*>(speed->GetScalarPointer());
+  double sum = 0.0;
+  long long n = 0;
+  int reach[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    reach[a] = 1 + static_cast<int>(seed.Radius / g.Spacing[a]);
+  }
+  for (int dk = -reach[2]; dk <= reach[2]; ++dk)
+    for (int dj = -reach[1]; dj <= reach[1]; ++dj)
+      for (int di = -reach[0]; di <= reach[0]; ++di)
+      {
+        const Eigen::Vector3d index(
+          std::round(c[0]) + di, std::round(c[1]) + dj, std::round(c[2]) + dk);
+        const bool centreVoxel = di == 0 && dj == 0 && dk == 0;
+        if (!g.ContainsIndex(index) ||
+          (!centreVoxel && (g.IndexToPhysical(index) - centre).norm() > seed.Radius))
+        {
+          continue;
+        }
+        sum += values[static_cast<size_t>(index[0]) +
+          g.Size[0] * (static_cast<size_t>(index[1]) + g.Size[1] * static_cast<size_t>(index[2]))];
+        ++n;
+      }
+  return n > 0 ? sum / n : 0.0;
+}
+} // namespace
+
+vtkSmartPointer<vtkImageData> ComputeSpeedImage(vtkImageData* volume,
+  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options)
+{
+  vtkDataArray* scalars = volume ? volume->GetPointData()->GetScalars() : nullptr;
+  if (!scalars)
+  {
+    throw Error("segmentation: the volume has no voxel values");
+  }
+  CheckFinite(scalars);
+  double range[2];
+  scalars->GetRange(range, 0);
+  return detail::ComputeSpeed(volume, volume, parameters, range[1] - range[0], progress, options);
+}
+
+SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& parameters,
+  const Progress& progress, const RunOptions& options)
+{
+  const auto start = std::chrono::steady_clock::now();
+  parameters.Validate();
+  vtkDataArray* scalars = volume ? volume->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || scalars->GetNumberOfTuples() == 0)
+  {
+    throw Error("segmentation: the volume has no voxel values");
+  }
+  if (parameters.Mode != "cluster" && scalars->GetNumberOfComponents() != 1)
+  {
+    throw ParameterError("--mode " + parameters.Mode +
+      " needs a scalar (grey) volume, this one has " +
+      std::to_string(scalars->GetNumberOfComponents()) +
+      " components per voxel (use --mode cluster for colour)");
+  }
+  CheckFinite(scalars);
+  const ImageGeometry g = io::GetGeometry(volume);
+  for (size_t i = 0; i < parameters.Seeds.size(); ++i)
+  {
+    const Seed& seed = parameters.Seeds[i];
+    const Eigen::Vector3d index =
+      g.PhysicalToIndex(Eigen::Vector3d(seed.Point[0], seed.Point[1], seed.Point[2]));
+    if (!g.ContainsIndex(index))
+    {
+      std::ostringstream s;
+      s << "seed " << i + 1 << " at " << PointText(seed.Point) << " is outside the volume (voxel "
+        << index[0] << ", " << index[1] << ", " << index[2] << "; size " << g.Size[0] << " x "
+        << g.Size[1] << " x " << g.Size[2] << ")";
+      throw ParameterError(s.str());
+    }
+  }
+  double range[2];
+  scalars->GetRange(range, 0);
+
+  Box box;
+  if (parameters.Roi)
+  {
+    box = *parameters.Roi;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (box[a] < 0 || box[a + 3] >= g.Size[a])
+      {
+        throw ParameterError("--roi: the box exceeds the volume (size " +
+          std::to_string(g.Size[0]) + " x " + std::to_string(g.Size[1]) + " x " +
+          std::to_string(g.Size[2]) + ")");
+      }
+    }
+  }
+  else
+  {
+    box = SeedBox(g, parameters.Seeds, parameters.RoiMargin);
+  }
+
+  SegmentationResult result;
+  SegmentationStatistics& stats = result.Statistics;
+  detail::EvolutionOutput evolution;
+  const int maxGrowths = 8;
+  for (int attempt = 0;; ++attempt)
+  {
+    const double begin = attempt == 0 ? 0.0 : 0.5;
+    const Progress step = progress.Sub(begin, std::min(0.95, begin + (attempt == 0 ? 0.5 : 0.1)));
+    vtkSmartPointer<vtkImageData> region = Crop(volume, g, box);
+    auto t0 = std::chrono::steady_clock::now();
+    vtkSmartPointer<vtkImageData> speed = detail::ComputeSpeed(
+      region, volume, parameters, range[1] - range[0], step.Sub(0.0, 0.2, "speed image"), options);
+    stats.SecondsSpeed += Seconds(t0);
+    if (attempt == 0)
+    {
+      const double minimum = parameters.Mode == "edge" ? 0.1 : 0.0;
+      for (size_t i = 0; i < parameters.Seeds.size(); ++i)
+      {
+        const double v = BubbleSpeed(speed, parameters.Seeds[i]);
+        if (v <= minimum)
+        {
+          std::ostringstream s;
+          s << "seed " << i + 1 << " at " << PointText(parameters.Seeds[i].Point)
+            << " lies where the speed is " << v << " (at most " << minimum
+            << "): it is in the wall, on an edge or outside the chosen intensity class; move it "
+               "into the lumen";
+          throw Error(s.str());
+        }
+      }
+    }
+    t0 = std::chrono::steady_clock::now();
+    evolution =
+      detail::Evolve(speed, parameters, step.Sub(0.2, 1.0, "level-set evolution"), options);
+    stats.SecondsEvolution += Seconds(t0);
+    const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
+    const auto counts =
+      FaceCounts(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), size);
+    Box grown = box;
+    bool grow = false;
+    for (int face = 0; face < 6; ++face)
+    {
+      const int a = face % 3;
+      const bool atBorder = face < 3 ? box[a] == 0 : box[a + 3] == g.Size[a] - 1;
+      if (counts[face] == 0 || atBorder)
+      {
+        continue;
+      }
+      const int step =
+        std::max(static_cast<int>(std::ceil(parameters.RoiMargin / g.Spacing[a])), size[a] / 2);
+      if (face < 3)
+      {
+        grown[a] = std::max(0, box[a] - step);
+      }
+      else
+      {
+        grown[a + 3] = std::min(g.Size[a] - 1, box[a + 3] + step);
+      }
+      grow = true;
+    }
+    if (!grow || !parameters.RoiGrow || attempt >= maxGrowths)
+    {
+      break;
+    }
+    log::Debug("segmentation: the front reached the working box's side; growing it");
+    box = grown;
+    ++stats.RoiGrowths;
+  }
+
+  // Paste the box's level set into the full grid.
+  const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
+  const float* phi = static_cast<const float*>(evolution.LevelSet->GetScalarPointer());
+  float outside = 1.0f;
+  for (size_t i = 0, n = static_cast<size_t>(size[0]) * size[1] * size[2]; i < n; ++i)
+  {
+    outside = std::max(outside, phi[i]);
+  }
+  result.Mask = vtkSmartPointer<vtkImageData>::New();
+  result.Mask->SetDimensions(g.Size[0], g.Size[1], g.Size[2]);
+  result.Mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  io::SetGeometry(result.Mask, g);
+  result.LevelSet = vtkSmartPointer<vtkImageData>::New();
+  result.LevelSet->SetDimensions(g.Size[0], g.Size[1], g.Size[2]);
+  result.LevelSet->AllocateScalars(VTK_FLOAT, 1);
+  io::SetGeometry(result.LevelSet, g);
+  auto* mask = static_cast<unsigned char*>(result.Mask->GetScalarPointer());
+  auto* ls = static_cast<float*>(result.LevelSet->GetScalarPointer());
+  std::fill_n(mask, g.NumberOfVoxels(), static_cast<unsigned char>(0));
+  std::fill_n(ls, g.NumberOfVoxels(), outside);
+  long long inside = 0;
+  for (int k = 0; k < size[2]; ++k)
+  {
+    for (int j = 0; j < size[1]; ++j)
+    {
+      for (int i = 0; i < size[0]; ++i)
+      {
+        const float v =
+          phi[i + static_cast<size_t>(size[0]) * (j + static_cast<size_t>(size[1]) * k)];
+        const size_t target = static_cast<size_t>(i + box[0]) +
+          static_cast<size_t>(g.Size[0]) *
+            (static_cast<size_t>(j + box[1]) + static_cast<size_t>(g.Size[1]) * (k + box[2]));
+        ls[target] = v;
+        mask[target] = v <= 0.0f ? 1 : 0;
+        inside += v <= 0.0f ? 1 : 0;
+      }
+    }
+  }
+  stats.Voxels = inside;
+  stats.VolumeMl = inside * g.Spacing[0] * g.Spacing[1] * g.Spacing[2] / 1000.0;
+  stats.Iterations = evolution.Iterations;
+  stats.RmsChange = evolution.RmsChange;
+  stats.Converged = evolution.Iterations < parameters.Iterations;
+  stats.Roi = box;
+  if (inside == 0)
+  {
+    throw Error("segmentation: the result is empty (the front collapsed after " +
+      std::to_string(evolution.Iterations) +
+      " iterations); raise the propagation, lower the curvature or check the seeds");
+  }
+  // Inside voxels on the volume's own faces: the front may have leaked out of the organ.
+  const auto counts = FaceCounts(ls, g.Size);
+  std::string faces;
+  for (int face = 0; face < 6; ++face)
+  {
+    if (counts[face] > 0)
+    {
+      faces += std::string(faces.empty() ? "" : ", ") + FaceName(face) + " face (" +
+        std::to_string(counts[face]) + " voxels)";
+    }
+  }
+  if (!faces.empty())
+  {
+    stats.TouchesVolumeBorder = true;
+    log::Warning("segmentation reaches the volume's border at the " + faces +
+      ": it may have leaked out of the organ");
+  }
+  stats.SecondsTotal = Seconds(start);
+  progress.Report(1.0);
+  return result;
+}
+
+} // namespace segmentation
+} // namespace lumen

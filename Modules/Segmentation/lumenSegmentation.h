@@ -1,0 +1,165 @@
+// Segmentation: from seeds inside an organ to a binary mask of its lumen, with ITK level-set active
+// contours as ITK-SNAP offers them (report section 3: balloon 1.0, curvature 0.20, advection 5.0).
+// The volume is first turned into a speed image (edge, threshold or cluster), bubbles around the
+// seeds give the initial level set, and the front evolves (geodesic active contour for edge speed,
+// region competition for threshold/cluster speed) inside a box around the seeds that grows when
+// the front reaches its side. Everything the user sets is one SegmentationParameters struct that
+// the CLI, `lumen run`, `lumen sweep` and the viewer share and save beside their results.
+#ifndef lumenSegmentation_h
+#define lumenSegmentation_h
+
+#include "lumenJson.h"
+#include "lumenProgress.h"
+
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+class vtkImageData;
+
+namespace lumen
+{
+namespace segmentation
+{
+
+/// One bubble of the initial level set: a centre (LPS, mm) and a radius (mm, > 0).
+struct Seed
+{
+  std::array<double, 3> Point{ 0.0, 0.0, 0.0 };
+  double Radius = 3.0;
+};
+
+struct SegmentationParameters
+{
+  /// Speed image: "edge" (geodesic active contour), "threshold" or "cluster" (region competition).
+  std::string Mode = "edge";
+  ///@{
+  /// Weights of the level-set terms; defaults are the report's preset (1.0, 0.20, 5.0).
+  /// Propagation (balloon) in [-100, 100], curvature in [0, 100], advection in [0, 100]
+  /// (advection is used by "edge" mode only).
+  double Propagation = 1.0;
+  double Curvature = 0.2;
+  double Advection = 5.0;
+  ///@}
+  /// Iteration limit, >= 1.
+  int Iterations = 800;
+  /// Stop when the RMS change of the level set per iteration falls below this (>= 0; 0: never).
+  double RmsThreshold = 0.002;
+  /// Also stop when the inside volume changed by less than this fraction over the last 20
+  /// iterations (in [0, 1]; 0: never). The RMS change alone rarely falls on noisy data, where
+  /// the balloon keeps the front jittering at the wall.
+  double VolumeTolerance = 0.002;
+  ///@{
+  /// Edge speed g = 1 / (1 + (|grad I_sigma| / kappa)^nu), kappa = EdgeContrast x the volume's
+  /// intensity range. Sigma in mm (0.1 .. 20), contrast in (0, 1], exponent in [1, 10]. These are
+  /// ITK-SNAP's defaults.
+  double EdgeSigma = 1.0;
+  double EdgeContrast = 0.04;
+  double EdgeExponent = 3.0;
+  ///@}
+  ///@{
+  /// Threshold speed in [-1, 1]: positive between Lower and Upper, with a tanh ramp of width
+  /// ThresholdSmoothness (intensity units, > 0) at each bound. Defaults: gas in CT (HU).
+  double ThresholdLower = -1200.0;
+  double ThresholdUpper = -400.0;
+  double ThresholdSmoothness = 50.0;
+  ///@}
+  ///@{
+  /// Cluster speed 2p - 1, p the posterior of the chosen class of a Gaussian mixture fitted by
+  /// k-means to ClusterSamples voxels of the region (ClusterCount in [2, 10]); Cluster is the
+  /// class index (sorted by mean intensity), or -1 for the class of the voxels at the seeds.
+  int ClusterCount = 3;
+  int Cluster = -1;
+  int ClusterSamples = 20000;
+  ///@}
+  /// Gaussian pre-smoothing (mm) of the volume for threshold and cluster speed (0: none).
+  double RegionSigma = 0.0;
+  /// Margin (mm) of the working box around the seeds' bubbles, > 0.
+  double RoiMargin = 30.0;
+  /// Explicit working box, voxel indices i0,j0,k0,i1,j1,k1 (inclusive); grows like the automatic
+  /// one unless RoiGrow is false.
+  std::optional<std::array<int, 6>> Roi;
+  /// Grow the box when the front reaches one of its sides (not the volume's border).
+  bool RoiGrow = true;
+  std::vector<Seed> Seeds;
+
+  /// Throws lumen::ParameterError naming the parameter (JSON key).
+  void Validate() const;
+  /// Sets the three weights from a preset: "report", "itksnap-edge" or "itksnap-region".
+  /// Throws lumen::ParameterError naming `name` and the presets for an unknown one.
+  void ApplyPreset(const std::string& preset, const std::string& name = "preset");
+  static std::vector<std::string> PresetNames();
+  Json ToJson() const;
+  /// Strict: an unknown key or a wrong type is a ParameterError naming `context` and the key.
+  static SegmentationParameters FromJson(const Json& json, const std::string& context);
+  /// Reads the "seeds" list of a phantom's seeds.json (each with "point" and "radius").
+  static std::vector<Seed> SeedsFromJson(const Json& seedsJson, const std::string& context);
+};
+
+struct SegmentationStatistics
+{
+  long long Voxels = 0;
+  double VolumeMl = 0.0;
+  int Iterations = 0; ///< of the last (final-box) evolution
+  double RmsChange = 0.0;
+  bool Converged = false;   ///< stopped by the RMS threshold, not the iteration limit
+  std::array<int, 6> Roi{}; ///< final working box (voxel indices, inclusive)
+  int RoiGrowths = 0;
+  bool TouchesVolumeBorder = false;
+  double SecondsSpeed = 0.0;
+  double SecondsEvolution = 0.0;
+  double SecondsTotal = 0.0;
+  Json ToJson() const;
+};
+
+struct SegmentationResult
+{
+  vtkSmartPointer<vtkImageData> Mask;     ///< unsigned char 0/1, the input's grid and frame
+  vtkSmartPointer<vtkImageData> LevelSet; ///< float, negative inside, the input's grid and frame
+  SegmentationStatistics Statistics;
+};
+
+/// Options of a run that do not change its result.
+struct RunOptions
+{
+  /// Threads for the ITK filters inside (0: ITK's default). `lumen sweep` uses 1 per job.
+  int Threads = 0;
+};
+
+/// Segments `volume` (scalar, or RGB/vector for cluster mode). Throws lumen::ParameterError for
+/// bad parameters (a seed outside the volume, edge mode on a colour volume), lumen::Error for
+/// data it cannot segment (NaN voxels, a seed where the speed is ~0, an empty result) and
+/// lumen::CancelledError when cancelled. Warns (lumen::log) when the front reaches the volume's
+/// border. Progress covers the whole run.
+SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& parameters,
+  const Progress& progress = {}, const RunOptions& options = {});
+
+/// The speed image of `volume` over its whole grid (float, same frame). Used by Segment on its
+/// working box and by the benchmark's whole-volume peer.
+vtkSmartPointer<vtkImageData> ComputeSpeedImage(vtkImageData* volume,
+  const SegmentationParameters& parameters, const Progress& progress = {},
+  const RunOptions& options = {});
+
+/// Agreement of two masks on the same grid (non-zero = inside).
+struct MaskComparison
+{
+  double Dice = 0.0;
+  double Jaccard = 0.0;
+  double VolumeMl = 0.0;
+  double TruthVolumeMl = 0.0;
+  double VolumeDifferencePercent = 0.0; ///< 100 (V - Vtruth) / Vtruth
+  double MeanSurfaceDistanceMm = 0.0;   ///< symmetric mean over both boundaries
+  double Hausdorff95Mm = 0.0;           ///< 95th percentile of the symmetric boundary distances
+  Json ToJson() const;
+};
+
+/// Throws lumen::Error when the grids differ (size, spacing, origin) or a mask is not scalar.
+MaskComparison CompareMasks(vtkImageData* mask, vtkImageData* truth);
+
+} // namespace segmentation
+} // namespace lumen
+
+#endif

@@ -1,0 +1,260 @@
+// SegmentationParameters: validation, presets and the strict JSON form saved beside every mask.
+#include "lumenError.h"
+#include "lumenSegmentation.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace lumen
+{
+namespace segmentation
+{
+
+namespace
+{
+void CheckRange(double value, double lo, double hi, const char* name)
+{
+  if (!std::isfinite(value) || value < lo || value > hi)
+  {
+    std::ostringstream s;
+    s << "segmentation parameter '" << name << "' = " << value << " is out of range [" << lo << ", "
+      << hi << "]";
+    throw ParameterError(s.str());
+  }
+}
+} // namespace
+
+std::vector<std::string> SegmentationParameters::PresetNames()
+{
+  return { "report", "itksnap-edge", "itksnap-region" };
+}
+
+void SegmentationParameters::ApplyPreset(const std::string& preset, const std::string& name)
+{
+  if (preset == "report")
+  {
+    this->Propagation = 1.0;
+    this->Curvature = 0.2;
+    this->Advection = 5.0;
+  }
+  else if (preset == "itksnap-edge")
+  {
+    this->Propagation = 1.0;
+    this->Curvature = 0.2;
+    this->Advection = 2.0;
+  }
+  else if (preset == "itksnap-region")
+  {
+    this->Propagation = 1.0;
+    this->Curvature = 0.2;
+    this->Advection = 0.0;
+  }
+  else
+  {
+    throw ParameterError(
+      name + ": unknown preset '" + preset + "' (presets: report, itksnap-edge, itksnap-region)");
+  }
+}
+
+void SegmentationParameters::Validate() const
+{
+  if (this->Mode != "edge" && this->Mode != "threshold" && this->Mode != "cluster")
+  {
+    throw ParameterError("segmentation parameter 'mode': unknown mode '" + this->Mode +
+      "' (modes: edge, threshold, cluster)");
+  }
+  CheckRange(this->Propagation, -100.0, 100.0, "propagation");
+  CheckRange(this->Curvature, 0.0, 100.0, "curvature");
+  CheckRange(this->Advection, 0.0, 100.0, "advection");
+  if (this->Iterations < 1 || this->Iterations > 100000)
+  {
+    throw ParameterError("segmentation parameter 'iterations' = " +
+      std::to_string(this->Iterations) + " must be in [1, 100000]");
+  }
+  CheckRange(this->RmsThreshold, 0.0, 1.0, "rms_threshold");
+  CheckRange(this->VolumeTolerance, 0.0, 1.0, "volume_tolerance");
+  CheckRange(this->EdgeSigma, 0.1, 20.0, "edge_sigma");
+  CheckRange(this->EdgeContrast, 1e-6, 1.0, "edge_contrast");
+  CheckRange(this->EdgeExponent, 1.0, 10.0, "edge_exponent");
+  CheckRange(this->ThresholdLower, -1e9, 1e9, "threshold_lower");
+  CheckRange(this->ThresholdUpper, -1e9, 1e9, "threshold_upper");
+  if (this->ThresholdUpper <= this->ThresholdLower)
+  {
+    throw ParameterError("segmentation parameters 'threshold_lower' and 'threshold_upper': the "
+                         "lower bound must be below the upper one");
+  }
+  CheckRange(this->ThresholdSmoothness, 1e-6, 1e9, "threshold_smoothness");
+  if (this->ClusterCount < 2 || this->ClusterCount > 10)
+  {
+    throw ParameterError("segmentation parameter 'cluster_count' = " +
+      std::to_string(this->ClusterCount) + " must be in [2, 10]");
+  }
+  if (this->Cluster < -1 || this->Cluster >= this->ClusterCount)
+  {
+    throw ParameterError("segmentation parameter 'cluster' = " + std::to_string(this->Cluster) +
+      " must be -1 (the seeds' class) or in [0, cluster_count - 1]");
+  }
+  if (this->ClusterSamples < 100 || this->ClusterSamples > 10000000)
+  {
+    throw ParameterError("segmentation parameter 'cluster_samples' = " +
+      std::to_string(this->ClusterSamples) + " must be in [100, 10000000]");
+  }
+  CheckRange(this->RegionSigma, 0.0, 20.0, "region_sigma");
+  CheckRange(this->RoiMargin, 1e-3, 1e4, "roi_margin");
+  if (this->Roi)
+  {
+    const auto& r = *this->Roi;
+    if (r[0] > r[3] || r[1] > r[4] || r[2] > r[5])
+    {
+      throw ParameterError(
+        "segmentation parameter 'roi': each lower index must not exceed the upper one");
+    }
+  }
+  if (this->Seeds.empty())
+  {
+    throw ParameterError("segmentation parameter 'seeds': at least one seed is needed");
+  }
+  for (size_t i = 0; i < this->Seeds.size(); ++i)
+  {
+    const Seed& seed = this->Seeds[i];
+    for (double v : seed.Point)
+    {
+      if (!std::isfinite(v))
+      {
+        throw ParameterError("seed " + std::to_string(i + 1) + ": the point is not finite");
+      }
+    }
+    if (!std::isfinite(seed.Radius) || seed.Radius <= 0.0 || seed.Radius > 1000.0)
+    {
+      throw ParameterError(
+        "seed " + std::to_string(i + 1) + ": the radius must be in (0, 1000] mm");
+    }
+  }
+}
+
+Json SegmentationParameters::ToJson() const
+{
+  Json seeds = Json::array();
+  for (const Seed& seed : this->Seeds)
+  {
+    seeds.push_back({ { "point", seed.Point }, { "radius", seed.Radius } });
+  }
+  Json json = { { "mode", this->Mode }, { "propagation", this->Propagation },
+    { "curvature", this->Curvature }, { "advection", this->Advection },
+    { "iterations", this->Iterations }, { "rms_threshold", this->RmsThreshold },
+    { "volume_tolerance", this->VolumeTolerance }, { "edge_sigma", this->EdgeSigma },
+    { "edge_contrast", this->EdgeContrast }, { "edge_exponent", this->EdgeExponent },
+    { "threshold_lower", this->ThresholdLower }, { "threshold_upper", this->ThresholdUpper },
+    { "threshold_smoothness", this->ThresholdSmoothness }, { "cluster_count", this->ClusterCount },
+    { "cluster", this->Cluster }, { "cluster_samples", this->ClusterSamples },
+    { "region_sigma", this->RegionSigma }, { "roi_margin", this->RoiMargin },
+    { "roi_grow", this->RoiGrow }, { "seeds", seeds } };
+  json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
+  return json;
+}
+
+SegmentationParameters SegmentationParameters::FromJson(
+  const Json& json, const std::string& context)
+{
+  CheckKnownKeys(json,
+    { "preset", "mode", "propagation", "curvature", "advection", "iterations", "rms_threshold",
+      "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent", "threshold_lower",
+      "threshold_upper", "threshold_smoothness", "cluster_count", "cluster", "cluster_samples",
+      "region_sigma", "roi_margin", "roi", "roi_grow", "seeds" },
+    context);
+  SegmentationParameters p;
+  // A preset first, so explicit weights in the same file override it.
+  if (json.contains("preset"))
+  {
+    std::string preset;
+    ReadIfPresent(json, "preset", preset, context);
+    p.ApplyPreset(preset, context + ": key 'preset'");
+  }
+  ReadIfPresent(json, "mode", p.Mode, context);
+  ReadIfPresent(json, "propagation", p.Propagation, context);
+  ReadIfPresent(json, "curvature", p.Curvature, context);
+  ReadIfPresent(json, "advection", p.Advection, context);
+  ReadIfPresent(json, "iterations", p.Iterations, context);
+  ReadIfPresent(json, "rms_threshold", p.RmsThreshold, context);
+  ReadIfPresent(json, "volume_tolerance", p.VolumeTolerance, context);
+  ReadIfPresent(json, "edge_sigma", p.EdgeSigma, context);
+  ReadIfPresent(json, "edge_contrast", p.EdgeContrast, context);
+  ReadIfPresent(json, "edge_exponent", p.EdgeExponent, context);
+  ReadIfPresent(json, "threshold_lower", p.ThresholdLower, context);
+  ReadIfPresent(json, "threshold_upper", p.ThresholdUpper, context);
+  ReadIfPresent(json, "threshold_smoothness", p.ThresholdSmoothness, context);
+  ReadIfPresent(json, "cluster_count", p.ClusterCount, context);
+  ReadIfPresent(json, "cluster", p.Cluster, context);
+  ReadIfPresent(json, "cluster_samples", p.ClusterSamples, context);
+  ReadIfPresent(json, "region_sigma", p.RegionSigma, context);
+  ReadIfPresent(json, "roi_margin", p.RoiMargin, context);
+  ReadIfPresent(json, "roi_grow", p.RoiGrow, context);
+  if (json.contains("roi") && !json["roi"].is_null())
+  {
+    std::array<int, 6> roi{};
+    ReadIfPresent(json, "roi", roi, context);
+    p.Roi = roi;
+  }
+  if (json.contains("seeds"))
+  {
+    const Json& seeds = json["seeds"];
+    if (!seeds.is_array())
+    {
+      ThrowKeyError(context, "seeds", "must be a list of {\"point\": [x, y, z], \"radius\": r}");
+    }
+    for (size_t i = 0; i < seeds.size(); ++i)
+    {
+      const std::string where = context + ": seeds[" + std::to_string(i) + "]";
+      CheckKnownKeys(seeds[i], { "point", "radius", "name", "index", "arc_length" }, where);
+      Seed seed;
+      if (!seeds[i].contains("point"))
+      {
+        ThrowKeyError(where, "point", "is missing");
+      }
+      ReadIfPresent(seeds[i], "point", seed.Point, where);
+      ReadIfPresent(seeds[i], "radius", seed.Radius, where);
+      p.Seeds.push_back(seed);
+    }
+  }
+  return p;
+}
+
+std::vector<Seed> SegmentationParameters::SeedsFromJson(
+  const Json& seedsJson, const std::string& context)
+{
+  if (!seedsJson.is_object() || !seedsJson.contains("seeds") || !seedsJson["seeds"].is_array())
+  {
+    throw ParameterError(context + ": expected an object with a \"seeds\" list");
+  }
+  std::vector<Seed> seeds;
+  for (size_t i = 0; i < seedsJson["seeds"].size(); ++i)
+  {
+    const Json& entry = seedsJson["seeds"][i];
+    const std::string where = context + ": seeds[" + std::to_string(i) + "]";
+    if (!entry.is_object() || !entry.contains("point"))
+    {
+      throw ParameterError(where + ": key 'point' is missing");
+    }
+    Seed seed;
+    ReadIfPresent(entry, "point", seed.Point, where);
+    ReadIfPresent(entry, "radius", seed.Radius, where);
+    seeds.push_back(seed);
+  }
+  if (seeds.empty())
+  {
+    throw ParameterError(context + ": the \"seeds\" list is empty");
+  }
+  return seeds;
+}
+
+Json SegmentationStatistics::ToJson() const
+{
+  return { { "voxels", this->Voxels }, { "volume_ml", this->VolumeMl },
+    { "iterations", this->Iterations }, { "rms_change", this->RmsChange },
+    { "converged", this->Converged }, { "roi", this->Roi }, { "roi_growths", this->RoiGrowths },
+    { "touches_volume_border", this->TouchesVolumeBorder }, { "seconds_speed", this->SecondsSpeed },
+    { "seconds_evolution", this->SecondsEvolution }, { "seconds_total", this->SecondsTotal } };
+}
+
+} // namespace segmentation
+} // namespace lumen

@@ -1,0 +1,389 @@
+// The three speed images of ITK-SNAP's preprocessing: edge (g = 1 / (1 + (|grad I| / kappa)^nu)
+// on the Gaussian-smoothed gradient magnitude), threshold (a smooth band in [-1, 1]) and cluster
+// (2p - 1 for the posterior p of one class of a Gaussian mixture initialised by k-means). The
+// k-means is a few lines over at most ClusterSamples samples of 1 or 3 components, which is
+// simpler and far quicker to build than ITK's statistics framework for this size.
+#include "lumenError.h"
+#include "lumenGeometry.h"
+#include "lumenITKProgress.h"
+#include "lumenITKVTKBridge.h"
+#include "lumenSegmentationInternal.h"
+#include "lumenVolumeIO.h"
+
+#include <itkGradientMagnitudeRecursiveGaussianImageFilter.h>
+#include <itkSmoothingRecursiveGaussianImageFilter.h>
+
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace lumen
+{
+namespace segmentation
+{
+
+namespace
+{
+using FloatImage = itk::Image<float, 3>;
+
+/// One component of a VTK volume as an ITK float image with the same frame.
+FloatImage::Pointer ComponentToITK(vtkImageData* input, int component)
+{
+  vtkDataArray* scalars = input->GetPointData()->GetScalars();
+  auto image = FloatImage::New();
+  io::detail::CopyFrameToITK(input, image.GetPointer());
+  image->Allocate();
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  const int nc = scalars->GetNumberOfComponents();
+  float* out = image->GetBufferPointer();
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro({
+      const auto* in = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        out[i] = static_cast<float>(in[i * nc + component]);
+      }
+    });
+    default:
+      throw Error(
+        "segmentation: unsupported voxel type " + std::string(scalars->GetDataTypeAsString()));
+  }
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> ToVTK(const FloatImage* image)
+{
+  return io::ITKToVTK<float>(image);
+}
+
+vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const SegmentationParameters& p,
+  double intensityRange, const Progress& progress, const RunOptions& options)
+{
+  auto input = ComponentToITK(region, 0);
+  using Gradient = itk::GradientMagnitudeRecursiveGaussianImageFilter<FloatImage, FloatImage>;
+  auto gradient = Gradient::New();
+  gradient->SetInput(input);
+  gradient->SetSigma(p.EdgeSigma);
+  detail::RunITKFilter(gradient.GetPointer(), progress, options, "edge speed (gradient magnitude)");
+  FloatImage::Pointer g = gradient->GetOutput();
+  const double kappa = std::max(p.EdgeContrast * intensityRange, 1e-12);
+  float* values = g->GetBufferPointer();
+  const size_t n = g->GetBufferedRegion().GetNumberOfPixels();
+  for (size_t i = 0; i < n; ++i)
+  {
+    values[i] = static_cast<float>(1.0 / (1.0 + std::pow(values[i] / kappa, p.EdgeExponent)));
+  }
+  return ToVTK(g);
+}
+
+FloatImage::Pointer Smoothed(vtkImageData* region, int component, double sigma,
+  const Progress& progress, const RunOptions& options)
+{
+  auto input = ComponentToITK(region, component);
+  if (sigma <= 0.0)
+  {
+    return input;
+  }
+  using Smoothing = itk::SmoothingRecursiveGaussianImageFilter<FloatImage, FloatImage>;
+  auto smoothing = Smoothing::New();
+  smoothing->SetInput(input);
+  smoothing->SetSigma(sigma);
+  detail::RunITKFilter(smoothing.GetPointer(), progress, options, "smoothing");
+  FloatImage::Pointer out = smoothing->GetOutput();
+  return out;
+}
+
+vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const SegmentationParameters& p,
+  const Progress& progress, const RunOptions& options)
+{
+  FloatImage::Pointer image = Smoothed(region, 0, p.RegionSigma, progress, options);
+  float* values = image->GetBufferPointer();
+  const size_t n = image->GetBufferedRegion().GetNumberOfPixels();
+  const double w = p.ThresholdSmoothness;
+  for (size_t i = 0; i < n; ++i)
+  {
+    const double x = values[i];
+    values[i] = static_cast<float>(
+      std::min(std::tanh((x - p.ThresholdLower) / w), std::tanh((p.ThresholdUpper - x) / w)));
+  }
+  return ToVTK(image);
+}
+
+struct Mixture
+{
+  int K = 0;
+  int D = 0;
+  std::vector<double> Mean;     // K x D
+  std::vector<double> Variance; // K x D
+  std::vector<double> Weight;   // K
+
+  /// Posterior of every class for sample x (D values) into `post` (K values).
+  void Posterior(const float* x, size_t stride, double* post) const
+  {
+    double best = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k < this->K; ++k)
+    {
+      double l = std::log(this->Weight[k]);
+      for (int d = 0; d < this->D; ++d)
+      {
+        const double v = this->Variance[k * this->D + d];
+        const double diff = x[d * stride] - this->Mean[k * this->D + d];
+        l -= 0.5 * (diff * diff / v + std::log(v));
+      }
+      post[k] = l;
+      best = std::max(best, l);
+    }
+    double sum = 0.0;
+    for (int k = 0; k < this->K; ++k)
+    {
+      post[k] = std::exp(post[k] - best);
+      sum += post[k];
+    }
+    for (int k = 0; k < this->K; ++k)
+    {
+      post[k] /= sum;
+    }
+  }
+};
+
+vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* sampleSource,
+  const SegmentationParameters& p, const Progress& progress, const RunOptions& options)
+{
+  const int D = region->GetPointData()->GetScalars()->GetNumberOfComponents();
+  const int K = p.ClusterCount;
+  std::vector<FloatImage::Pointer> channels;
+  for (int d = 0; d < D; ++d)
+  {
+    channels.push_back(
+      Smoothed(region, d, p.RegionSigma, progress.Sub(0.3 * d / D, 0.3 * (d + 1) / D), options));
+  }
+  const size_t n = channels[0]->GetBufferedRegion().GetNumberOfPixels();
+  // Planar copy: value of voxel i, component d at data[d * n + i].
+  std::vector<float> data(n * D);
+  for (int d = 0; d < D; ++d)
+  {
+    std::copy_n(channels[d]->GetBufferPointer(), n, data.begin() + d * n);
+  }
+  channels.clear();
+
+  // The mixture is fitted to samples of the whole volume, so the classes do not depend on the
+  // working box (a box inside the organ would otherwise split the organ itself into classes).
+  vtkDataArray* source = sampleSource->GetPointData()->GetScalars();
+  const size_t sourceCount = static_cast<size_t>(source->GetNumberOfTuples());
+  std::mt19937 random(12345);
+  std::uniform_int_distribution<size_t> pick(0, sourceCount - 1);
+  const size_t m = std::min<size_t>(sourceCount, static_cast<size_t>(p.ClusterSamples));
+  std::vector<double> samples(m * D);
+  for (size_t s = 0; s < m; ++s)
+  {
+    const size_t i = (m == sourceCount) ? s : pick(random);
+    for (int d = 0; d < D; ++d)
+    {
+      samples[s * D + d] = source->GetComponent(static_cast<vtkIdType>(i), d);
+    }
+  }
+  // k-means, initialised at quantiles of the summed intensity (deterministic).
+  std::vector<size_t> order(m);
+  std::vector<double> total(m, 0.0);
+  for (size_t s = 0; s < m; ++s)
+  {
+    order[s] = s;
+    for (int d = 0; d < D; ++d)
+    {
+      total[s] += samples[s * D + d];
+    }
+  }
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return total[a] < total[b]; });
+  Mixture mixture;
+  mixture.K = K;
+  mixture.D = D;
+  mixture.Mean.assign(K * D, 0.0);
+  mixture.Variance.assign(K * D, 0.0);
+  mixture.Weight.assign(K, 1.0 / K);
+  for (int k = 0; k < K; ++k)
+  {
+    const size_t s = order[std::min(m - 1, static_cast<size_t>((k + 0.5) * m / K))];
+    for (int d = 0; d < D; ++d)
+    {
+      mixture.Mean[k * D + d] = samples[s * D + d];
+    }
+  }
+  std::vector<int> label(m, 0);
+  for (int iteration = 0; iteration < 50; ++iteration)
+  {
+    bool changed = false;
+    for (size_t s = 0; s < m; ++s)
+    {
+      int best = 0;
+      double bestDistance = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < K; ++k)
+      {
+        double distance = 0.0;
+        for (int d = 0; d < D; ++d)
+        {
+          const double diff = samples[s * D + d] - mixture.Mean[k * D + d];
+          distance += diff * diff;
+        }
+        if (distance < bestDistance)
+        {
+          bestDistance = distance;
+          best = k;
+        }
+      }
+      changed = changed || label[s] != best;
+      label[s] = best;
+    }
+    std::vector<double> sum(K * D, 0.0);
+    std::vector<double> count(K, 0.0);
+    for (size_t s = 0; s < m; ++s)
+    {
+      count[label[s]] += 1.0;
+      for (int d = 0; d < D; ++d)
+      {
+        sum[label[s] * D + d] += samples[s * D + d];
+      }
+    }
+    for (int k = 0; k < K; ++k)
+    {
+      if (count[k] > 0.0)
+      {
+        for (int d = 0; d < D; ++d)
+        {
+          mixture.Mean[k * D + d] = sum[k * D + d] / count[k];
+        }
+      }
+    }
+    if (!changed && iteration > 0)
+    {
+      break;
+    }
+  }
+  // Variances and weights of the classes (a floor keeps a near-constant class usable).
+  const double spread = total[order[m - 1]] - total[order[0]];
+  const double floor = std::max(1e-6, std::pow(1e-3 * spread / D, 2.0));
+  std::vector<double> count(K, 0.0);
+  for (size_t s = 0; s < m; ++s)
+  {
+    count[label[s]] += 1.0;
+    for (int d = 0; d < D; ++d)
+    {
+      const double diff = samples[s * D + d] - mixture.Mean[label[s] * D + d];
+      mixture.Variance[label[s] * D + d] += diff * diff;
+    }
+  }
+  for (int k = 0; k < K; ++k)
+  {
+    mixture.Weight[k] = std::max(count[k], 1.0) / static_cast<double>(m);
+    for (int d = 0; d < D; ++d)
+    {
+      mixture.Variance[k * D + d] =
+        std::max(floor, mixture.Variance[k * D + d] / std::max(count[k], 1.0));
+    }
+  }
+  // Classes sorted by mean summed intensity, so "cluster": 0 is the darkest.
+  std::vector<int> rank(K);
+  for (int k = 0; k < K; ++k)
+  {
+    rank[k] = k;
+  }
+  auto meanSum = [&](int k)
+  {
+    double s = 0.0;
+    for (int d = 0; d < D; ++d)
+    {
+      s += mixture.Mean[k * D + d];
+    }
+    return s;
+  };
+  std::sort(rank.begin(), rank.end(), [&](int a, int b) { return meanSum(a) < meanSum(b); });
+
+  int chosen = p.Cluster >= 0 ? rank[p.Cluster] : -1;
+  std::vector<double> post(K);
+  if (chosen < 0)
+  {
+    // The class that the voxels inside the seeds' bubbles belong to most.
+    const ImageGeometry geometry = io::GetGeometry(region);
+    std::vector<double> votes(K, 0.0);
+    std::vector<float> x(D);
+    for (const Seed& seed : p.Seeds)
+    {
+      const Eigen::Vector3d centre(seed.Point[0], seed.Point[1], seed.Point[2]);
+      const Eigen::Vector3d c = geometry.PhysicalToIndex(centre);
+      const int reach = 1 + static_cast<int>(seed.Radius / geometry.Spacing[0]);
+      for (int dk = -reach; dk <= reach; ++dk)
+        for (int dj = -reach; dj <= reach; ++dj)
+          for (int di = -reach; di <= reach; ++di)
+          {
+            const Eigen::Vector3d index(
+              std::round(c[0]) + di, std::round(c[1]) + dj, std::round(c[2]) + dk);
+            if (!geometry.ContainsIndex(index) ||
+              (geometry.IndexToPhysical(index) - centre).norm() > seed.Radius)
+            {
+              continue;
+            }
+            const size_t i = static_cast<size_t>(index[0]) +
+              geometry.Size[0] *
+                (static_cast<size_t>(index[1]) + geometry.Size[1] * static_cast<size_t>(index[2]));
+            mixture.Posterior(&data[i], n, post.data());
+            for (int k = 0; k < K; ++k)
+            {
+              votes[k] += post[k];
+            }
+          }
+    }
+    chosen = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  }
+  progress.Report(0.6);
+  auto speed = vtkSmartPointer<vtkImageData>::New();
+  speed->CopyStructure(region);
+  speed->AllocateScalars(VTK_FLOAT, 1);
+  float* out = static_cast<float*>(speed->GetScalarPointer());
+  for (size_t i = 0; i < n; ++i)
+  {
+    mixture.Posterior(&data[i], n, post.data());
+    out[i] = static_cast<float>(2.0 * post[chosen] - 1.0);
+  }
+  progress.Report(1.0);
+  return speed;
+}
+} // namespace
+
+namespace detail
+{
+vtkSmartPointer<vtkImageData> ComputeSpeed(vtkImageData* region, vtkImageData* sampleSource,
+  const SegmentationParameters& parameters, double intensityRange, const Progress& progress,
+  const RunOptions& options)
+{
+  vtkDataArray* scalars = region ? region->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || scalars->GetNumberOfTuples() == 0)
+  {
+    throw Error("segmentation: the volume has no voxel values");
+  }
+  const int components = scalars->GetNumberOfComponents();
+  if (parameters.Mode != "cluster" && components != 1)
+  {
+    throw ParameterError("--mode " + parameters.Mode +
+      " needs a scalar (grey) volume, this one has " + std::to_string(components) +
+      " components per voxel (use --mode cluster for colour)");
+  }
+  if (parameters.Mode == "edge")
+  {
+    return EdgeSpeed(region, parameters, intensityRange, progress, options);
+  }
+  if (parameters.Mode == "threshold")
+  {
+    return ThresholdSpeed(region, parameters, progress, options);
+  }
+  return ClusterSpeed(region, sampleSource ? sampleSource : region, parameters, progress, options);
+}
+} // namespace detail
+
+} // namespace segmentation
+} // namespace lumen
