@@ -1,11 +1,141 @@
-// (being written)
+// `lumen phantom`: the synthetic upper-GI phantom with its ground truth (mask, centreline, seeds),
+// written all or nothing. Flags override the values of --config (a phantom.json).
 #include "lumenCli.h"
 #include "lumenError.h"
+#include "lumenJson.h"
+#include "lumenOutput.h"
+#include "lumenParse.h"
+#include "lumenPhantom.h"
 
-lumen::cli::Command lumen::cli::AddPhantomCommand(CLI::App& parent)
+#include <vtkImageData.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+namespace fs = std::filesystem;
+
+namespace lumen
 {
+namespace cli
+{
+namespace
+{
+
+struct PhantomOptions
+{
+  std::string Out;
+  std::string Config;
+  std::string Size;
+  std::string Modality;
+  std::string Spacing;
+  std::optional<unsigned int> Seed;
+  std::optional<double> Noise;
+  bool FluidLevel = false;
+};
+
+const char* const OutputNames[] = { "volume.nrrd", "truth-mask.nrrd", "truth-centerline.vtp",
+  "seeds.json", "phantom.json" };
+
+void Run(const PhantomOptions& options)
+{
+  phantom::PhantomParameters parameters;
+  std::vector<fs::path> inputs;
+  if (!options.Config.empty())
+  {
+    parameters = phantom::PhantomParameters::FromJson(ReadJsonFile(options.Config), options.Config);
+    inputs.push_back(options.Config);
+  }
+  if (!options.Size.empty())
+  {
+    phantom::PhantomParameters::CheckSize(options.Size, "--size");
+    parameters.Size = options.Size;
+  }
+  if (!options.Modality.empty())
+  {
+    phantom::PhantomParameters::CheckModality(options.Modality, "--modality");
+    parameters.Modality = options.Modality;
+  }
+  if (options.Seed)
+  {
+    parameters.Seed = *options.Seed;
+  }
+  if (options.Noise)
+  {
+    phantom::PhantomParameters::CheckNoise(*options.Noise, "--noise");
+    parameters.NoiseHU = *options.Noise;
+  }
+  if (!options.Spacing.empty())
+  {
+    const auto spacing = ParseTriple(options.Spacing, "--spacing");
+    phantom::PhantomParameters::CheckSpacing(spacing, "--spacing");
+    parameters.Spacing = spacing;
+  }
+  if (options.FluidLevel)
+  {
+    parameters.FluidLevel = true;
+  }
+  parameters.Validate();
+
+  const fs::path out = options.Out;
+  for (const char* name : OutputNames)
+  {
+    CheckOutputNotInput(out / name, inputs);
+  }
+
+  phantom::Phantom result;
+  {
+    ProgressPrinter printer("phantom");
+    result = phantom::Generate(parameters, printer.GetProgress());
+    printer.Finish();
+  }
+  phantom::WritePhantom(result, out);
+
+  const int* dims = result.Volume->GetDimensions();
+  const double* spacing = result.Volume->GetSpacing();
+  std::cout << "Phantom (" << parameters.Size << ", " << parameters.Modality << ", " << dims[0]
+            << " x " << dims[1] << " x " << dims[2] << " voxels of " << spacing[0] << " x "
+            << spacing[1] << " x " << spacing[2] << " mm, lumen "
+            << static_cast<int>(result.AnalyticLumenVolumeMl + 0.5) << " ml) in " << out.string()
+            << "/" << std::endl;
+  const char* const what[] = { "the volume", "ground-truth lumen mask (1 = lumen)",
+    "ground-truth centreline (mm, Radius and ArcLength)", "suggested seeds and the path's two ends",
+    "the parameters (lumen phantom --config phantom.json)" };
+  for (size_t i = 0; i < std::size(OutputNames); ++i)
+  {
+    const std::string name = OutputNames[i];
+    std::cout << "  " << name << std::string(22 - name.size(), ' ') << what[i] << std::endl;
+  }
+}
+
+} // namespace
+
+Command AddPhantomCommand(CLI::App& parent)
+{
+  auto options = std::make_shared<PhantomOptions>();
   Command command;
-  command.App = parent.add_subcommand("phantom", "(being written)");
-  command.Run = [] { throw lumen::Error("phantom: not built yet"); };
+  CLI::App* app = parent.add_subcommand("phantom",
+    "Generate the synthetic upper-GI phantom (esophagus, stomach, duodenum) with its ground "
+    "truth: volume.nrrd, truth-mask.nrrd, truth-centerline.vtp, seeds.json, phantom.json");
+  app->add_option("-o,--out", options->Out, "Output folder (created if missing)")->required();
+  app->add_option("--size", options->Size,
+    "small (96x96x128), medium (256x256x200) or large (512x512x400); default small");
+  app->add_option("--modality", options->Modality,
+    "ct (int16 HU) or rgb (uint8 colours of a cryosection); default ct");
+  app->add_option("--seed", options->Seed, "Noise seed (the same seed gives the same bytes)");
+  app->add_option(
+    "--noise", options->Noise, "Noise sigma (HU, or grey levels for rgb); default 20");
+  app->add_option("--spacing", options->Spacing,
+    "Voxel spacing sx,sy,sz (mm) over the same field of view; default by size");
+  app->add_flag("--fluid-level", options->FluidLevel,
+    "Gastric fluid (+10 HU) in the dependent (posterior) part of the stomach");
+  app->add_option("--config", options->Config, "phantom.json to start from (flags override it)");
+  SetExample(app, "lumen phantom --out phantom-out --size medium --seed 7 --fluid-level");
+  command.App = app;
+  command.Run = [options] { Run(*options); };
   return command;
 }
+
+} // namespace cli
+} // namespace lumen
