@@ -6,5 +6,6 @@ lumen_add_gtest(lumenCliTests
     TestCliIO.cxx
     TestCliTexture.cxx
     TestCliRun.cxx
+    TestCliPhantom.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)
