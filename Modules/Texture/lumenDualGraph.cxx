@@ -10,7 +10,7 @@
 
 #include <algorithm>
 #include <string>
-#include <type_traits>
+#include <thread>
 
 namespace lumen
 {
@@ -38,17 +38,31 @@ void CheckIds(const TriangleMesh& mesh)
   }
 }
 
-template <class Index>
-std::vector<Index>& Pick(std::vector<std::uint32_t>& a, std::vector<std::uint64_t>& b)
+// A bucket entry: the half-edge's larger vertex and the half-edge (3 t + k), ordered by both.
+inline std::uint64_t MakeEntry(std::uint64_t other, std::uint64_t he, std::uint64_t*)
 {
-  if constexpr (std::is_same<Index, std::uint32_t>::value)
-  {
-    return a;
-  }
-  else
-  {
-    return b;
-  }
+  return (other << 32) | he;
+}
+inline std::array<std::uint64_t, 2> MakeEntry(
+  std::uint64_t other, std::uint64_t he, std::array<std::uint64_t, 2>*)
+{
+  return { other, he };
+}
+inline vtkIdType Other(std::uint64_t e)
+{
+  return static_cast<vtkIdType>(e >> 32);
+}
+inline vtkIdType HalfEdge(std::uint64_t e)
+{
+  return static_cast<vtkIdType>(e & 0xffffffffu);
+}
+inline vtkIdType Other(const std::array<std::uint64_t, 2>& e)
+{
+  return static_cast<vtkIdType>(e[0]);
+}
+inline vtkIdType HalfEdge(const std::array<std::uint64_t, 2>& e)
+{
+  return static_cast<vtkIdType>(e[1]);
 }
 
 } // namespace
@@ -63,21 +77,22 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
 const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
 {
   CheckIds(mesh);
-  // 32-bit buckets when the ids fit: half the memory traffic.
+  // 32-bit ids when they fit: half the memory traffic.
   if (3 * mesh.NumberOfTriangles < (vtkIdType(1) << 31) &&
     mesh.NumberOfPoints < (vtkIdType(1) << 31))
   {
-    this->BuildWith<std::uint32_t>(mesh);
+    this->BuildWith(mesh, this->Start32, this->Bucket32);
   }
   else
   {
-    this->BuildWith<std::uint64_t>(mesh);
+    this->BuildWith(mesh, this->Start64, this->Bucket64);
   }
   return this->Graph;
 }
 
-template <class Index>
-void DualGraphBuilder::BuildWith(const TriangleMesh& mesh)
+template <class Index, class Entry>
+void DualGraphBuilder::BuildWith(
+  const TriangleMesh& mesh, std::vector<Index>& start, std::vector<Entry>& bucket)
 {
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType np = mesh.NumberOfPoints;
@@ -89,11 +104,9 @@ void DualGraphBuilder::BuildWith(const TriangleMesh& mesh)
   graph.NonManifoldEdges.clear();
   graph.NonManifoldTriangles.clear();
   graph.DegenerateTriangles.clear();
-  std::vector<Index>& start = Pick<Index>(this->Start32, this->Start64);
-  std::vector<Index>& bucket = Pick<Index>(this->Bucket32, this->Bucket64);
 
   // Counting sort of the half-edges (3 t + k) by their smaller vertex: count, prefix sum,
-  // scatter. The larger vertex is looked up again from the connectivity when needed.
+  // scatter (with the larger vertex, so the pass below reads the buckets only).
   start.assign(np + 1, 0);
   for (vtkIdType t = 0; t < nt; ++t)
   {
@@ -114,6 +127,7 @@ void DualGraphBuilder::BuildWith(const TriangleMesh& mesh)
     start[v + 1] += start[v];
   }
   bucket.resize(start[np]);
+  Entry* const entries = bucket.data();
   for (vtkIdType t = 0; t < nt; ++t)
   {
     const vtkIdType* c = conn + 3 * t;
@@ -121,13 +135,15 @@ void DualGraphBuilder::BuildWith(const TriangleMesh& mesh)
     {
       continue;
     }
+    const std::uint64_t he = static_cast<std::uint64_t>(3 * t);
     // start[lo] is advanced while filling, then restored below by the shift.
-    ++start[c[0] < c[1] ? c[0] : c[1]];
-    bucket[start[c[0] < c[1] ? c[0] : c[1]] - 1] = static_cast<Index>(3 * t);
-    ++start[c[1] < c[2] ? c[1] : c[2]];
-    bucket[start[c[1] < c[2] ? c[1] : c[2]] - 1] = static_cast<Index>(3 * t + 1);
-    ++start[c[2] < c[0] ? c[2] : c[0]];
-    bucket[start[c[2] < c[0] ? c[2] : c[0]] - 1] = static_cast<Index>(3 * t + 2);
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = c[k], b = c[k == 2 ? 0 : k + 1];
+      const vtkIdType lo = a < b ? a : b, hi = a < b ? b : a;
+      entries[start[lo]++] =
+        MakeEntry(static_cast<std::uint64_t>(hi), he + k, static_cast<Entry*>(nullptr));
+    }
   }
   // start[v] now holds the end of bucket v, that is the start of bucket v + 1.
   for (vtkIdType v = np; v > 0; --v)
@@ -137,83 +153,100 @@ void DualGraphBuilder::BuildWith(const TriangleMesh& mesh)
   start[0] = 0;
 
   // One pass over each bucket (a vertex's edges to larger vertices, a handful): sort by the
-  // larger vertex, then runs of equal keys are the triangles on one edge.
-  std::vector<std::array<vtkIdType, 2>> large;
-  std::array<vtkIdType, 2> local[16];
-  for (vtkIdType v = 0; v < np; ++v)
+  // larger vertex, then runs of equal keys are the triangles on one edge. The vertex range is
+  // split in two halves at a fixed place, the second on another thread when there are two
+  // cores; each half writes its own half-edges and its own reports, joined in vertex order.
+  auto pass = [&, entries](vtkIdType vBegin, vtkIdType vEnd, int half)
   {
-    const vtkIdType size = static_cast<vtkIdType>(start[v + 1] - start[v]);
-    if (size == 0)
+    std::vector<MeshEdge>& boundary = this->Boundary[half];
+    std::vector<MeshEdge>& nonManifold = this->NonManifold[half];
+    std::vector<std::vector<vtkIdType>>& around = this->Around[half];
+    boundary.clear();
+    nonManifold.clear();
+    around.clear();
+    vtkIdType* const neighbor = graph.EdgeNeighbor.data();
+    for (vtkIdType v = vBegin; v < vEnd; ++v)
     {
-      continue;
-    }
-    std::array<vtkIdType, 2>* first = local;
-    if (size > 16)
-    {
-      large.resize(size);
-      first = large.data();
-    }
-    std::array<vtkIdType, 2>* last = first + size;
-    for (vtkIdType i = 0; i < size; ++i)
-    {
-      const vtkIdType he = static_cast<vtkIdType>(bucket[start[v] + i]);
-      const vtkIdType* c = conn + 3 * (he / 3);
-      const int k = static_cast<int>(he % 3);
-      const vtkIdType a = c[k], b = c[k == 2 ? 0 : k + 1];
-      first[i] = { a < b ? b : a, he };
-    }
-    if (size == 2)
-    {
-      if (first[0] > first[1])
+      Entry* const first = entries + start[v];
+      Entry* const last = entries + start[v + 1];
+      if (last - first == 2)
       {
-        std::swap(first[0], first[1]);
-      }
-    }
-    else if (size > 2)
-    {
-      for (auto* i = first + 1; i < last; ++i)
-      {
-        const auto key = *i;
-        auto* j = i;
-        while (j > first && *(j - 1) > key)
+        if (first[1] < first[0])
         {
-          *j = *(j - 1);
-          --j;
+          std::swap(first[0], first[1]);
         }
-        *j = key;
+      }
+      else if (last - first > 2)
+      {
+        for (Entry* i = first + 1; i < last; ++i)
+        {
+          const Entry key = *i;
+          Entry* j = i;
+          while (j > first && key < *(j - 1))
+          {
+            *j = *(j - 1);
+            --j;
+          }
+          *j = key;
+        }
+      }
+      for (Entry* run = first; run < last;)
+      {
+        const vtkIdType other = Other(*run);
+        Entry* end = run + 1;
+        while (end < last && Other(*end) == other)
+        {
+          ++end;
+        }
+        const vtkIdType count = end - run;
+        if (count == 2)
+        {
+          const vtkIdType h0 = HalfEdge(run[0]), h1 = HalfEdge(run[1]);
+          neighbor[h0] = h1 / 3;
+          neighbor[h1] = h0 / 3;
+        }
+        else if (count == 1)
+        {
+          neighbor[HalfEdge(run[0])] = BoundaryEdge;
+          boundary.push_back({ v, other, 1 });
+        }
+        else
+        {
+          nonManifold.push_back({ v, other, count });
+          std::vector<vtkIdType> triangles;
+          triangles.reserve(count);
+          for (Entry* i = run; i < end; ++i)
+          {
+            neighbor[HalfEdge(*i)] = NonManifoldEdge;
+            triangles.push_back(HalfEdge(*i) / 3);
+          }
+          around.push_back(std::move(triangles));
+        }
+        run = end;
       }
     }
-    for (auto* run = first; run < last;)
+  };
+  const vtkIdType middle = np / 2;
+  if (nt < 16384 || std::thread::hardware_concurrency() < 2)
+  {
+    pass(0, middle, 0);
+    pass(middle, np, 1);
+  }
+  else
+  {
+    std::thread other([&pass, middle, np] { pass(middle, np, 1); });
+    pass(0, middle, 0);
+    other.join();
+  }
+  for (int half = 0; half < 2; ++half)
+  {
+    graph.BoundaryEdges.insert(
+      graph.BoundaryEdges.end(), this->Boundary[half].begin(), this->Boundary[half].end());
+    graph.NonManifoldEdges.insert(
+      graph.NonManifoldEdges.end(), this->NonManifold[half].begin(), this->NonManifold[half].end());
+    for (auto& triangles : this->Around[half])
     {
-      auto* end = run + 1;
-      while (end < last && (*end)[0] == (*run)[0])
-      {
-        ++end;
-      }
-      const vtkIdType count = end - run;
-      if (count == 2)
-      {
-        graph.EdgeNeighbor[run[0][1]] = run[1][1] / 3;
-        graph.EdgeNeighbor[run[1][1]] = run[0][1] / 3;
-      }
-      else if (count == 1)
-      {
-        graph.EdgeNeighbor[run[0][1]] = BoundaryEdge;
-        graph.BoundaryEdges.push_back({ v, (*run)[0], 1 });
-      }
-      else
-      {
-        graph.NonManifoldEdges.push_back({ v, (*run)[0], count });
-        std::vector<vtkIdType> around;
-        around.reserve(count);
-        for (auto* i = run; i < end; ++i)
-        {
-          graph.EdgeNeighbor[(*i)[1]] = NonManifoldEdge;
-          around.push_back((*i)[1] / 3);
-        }
-        graph.NonManifoldTriangles.push_back(std::move(around));
-      }
-      run = end;
+      graph.NonManifoldTriangles.push_back(std::move(triangles));
     }
   }
 }

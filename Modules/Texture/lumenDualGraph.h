@@ -88,12 +88,18 @@ public:
   DualGraph&& TakeGraph() { return std::move(this->Graph); }
 
 private:
-  template <class Index>
-  void BuildWith(const TriangleMesh& mesh);
+  template <class Index, class Entry>
+  void BuildWith(const TriangleMesh& mesh, std::vector<Index>& start, std::vector<Entry>& bucket);
 
   DualGraph Graph;
-  std::vector<std::uint32_t> Start32, Bucket32;
-  std::vector<std::uint64_t> Start64, Bucket64;
+  // Bucket entries hold (larger vertex, half-edge): packed in 64 bits when ids fit in 32.
+  std::vector<std::uint32_t> Start32;
+  std::vector<std::uint64_t> Bucket32;
+  std::vector<std::uint64_t> Start64;
+  std::vector<std::array<std::uint64_t, 2>> Bucket64;
+  // Per half of the vertex range (the second built on another thread).
+  std::vector<MeshEdge> Boundary[2], NonManifold[2];
+  std::vector<std::vector<vtkIdType>> Around[2];
 };
 
 /// The report's Algorithm 1, faithfully (sorted triplets). Same error policy.
