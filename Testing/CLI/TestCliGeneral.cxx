@@ -29,7 +29,7 @@ TEST(CliGeneral, UsageErrorsExitTwoWithOneLine)
 {
   EXPECT_LUMEN_ERROR(RunLumen({}), 2, "subcommand");
   EXPECT_LUMEN_ERROR(RunLumen({ "fly-to-the-moon" }), 2, "fly-to-the-moon");
-  EXPECT_LUMEN_ERROR(RunLumen({ "info", "--no-such-flag" }), 2, "--no-such-flag");
+  EXPECT_LUMEN_ERROR(RunLumen({ "info", "volume.nrrd", "--no-such-flag" }), 2, "--no-such-flag");
 }
 
 TEST(CliGeneral, VersionPrintsTheVersion)
