@@ -3,6 +3,7 @@
 lumen_add_gtest(lumenCliTests
   SOURCES
     TestCliGeneral.cxx
+    TestCliPath.cxx
     TestCliIO.cxx
     TestCliTexture.cxx
     TestCliRun.cxx

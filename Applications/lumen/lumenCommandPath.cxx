@@ -1,0 +1,140 @@
+// lumen path: the automated walk-through path on a lumen surface (slice centroids -> B-spline
+// that stays inside), written with its centroids and a JSON report beside it.
+#include "lumenCli.h"
+#include "lumenError.h"
+#include "lumenJson.h"
+#include "lumenLog.h"
+#include "lumenMeshIO.h"
+#include "lumenOutput.h"
+#include "lumenParse.h"
+#include "lumenPath.h"
+
+#include <vtkPolyData.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace
+{
+struct PathOptions
+{
+  std::string Mesh;
+  std::string Out;
+  std::string Start;
+  std::string End;
+  std::string Seeds;
+  lumen::path::PathParameters Parameters;
+};
+
+std::array<double, 3> SeedPoint(const lumen::Json& seeds, const char* key, const std::string& file)
+{
+  if (!seeds.contains(key) || !seeds[key].is_object() || !seeds[key].contains("point"))
+  {
+    throw lumen::ParameterError(file + ": no '" + key + ".point' (expected a phantom seeds.json)");
+  }
+  std::array<double, 3> p{};
+  lumen::ReadIfPresent(seeds[key], "point", p, file + ": " + key);
+  return p;
+}
+} // namespace
+
+lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
+{
+  auto options = std::make_shared<PathOptions>();
+  Command command;
+  CLI::App* app = parent.add_subcommand(
+    "path", "Compute the walk-through path inside a lumen surface (slice centroids + B-spline)");
+  command.App = app;
+  app->add_option("mesh", options->Mesh, "Lumen surface (.vtp, .vtk, .stl, .obj, .ply)")
+    ->required();
+  app
+    ->add_option("--out", options->Out,
+      "Path polyline to write (.vtp); <name>-centroids.vtp and <name>-path.json go beside it")
+    ->required();
+  app->add_option("--planes", options->Parameters.Planes,
+    "Plane family: adaptive (perpendicular to the running path) or axis (the report's parallel "
+    "planes, for comparison)");
+  app->add_option("--spacing", options->Parameters.PlaneSpacing, "Distance between planes (mm)");
+  app->add_option("--degree", options->Parameters.Degree, "B-spline degree (1-7)");
+  app->add_option("--controls", options->Parameters.Controls,
+    "Number of control points (0: one per three centroids)");
+  app->add_option("--step", options->Parameters.Step, "Arc-length step of the output (mm)");
+  app->add_option("--clearance", options->Parameters.MinimumClearanceRatio,
+    "Clearance every sample needs, as a fraction of the local lumen radius");
+  app->add_option("--refinements", options->Parameters.MaximumRefinements,
+    "Refinement rounds before a path that leaves the lumen is an error");
+  app->add_option("--start", options->Start, "First point x,y,z (mm, inside the lumen)");
+  app->add_option("--end", options->End, "Last point x,y,z (mm, inside the lumen)");
+  app->add_option("--seeds", options->Seeds,
+    "seeds.json with 'start' and 'end' points (as `lumen phantom` writes)");
+  app->add_flag("--allow-outside", options->Parameters.AllowOutside,
+    "Write a path even where it leaves the lumen (a warning; for comparing plane families)");
+  SetExample(app, "lumen path surface.vtp --out path.vtp --seeds phantom/seeds.json");
+
+  command.Run = [options]
+  {
+    lumen::path::PathParameters parameters = options->Parameters;
+    if (!options->Seeds.empty())
+    {
+      const lumen::Json seeds = lumen::ReadJsonFile(options->Seeds);
+      parameters.Start = SeedPoint(seeds, "start", options->Seeds);
+      parameters.End = SeedPoint(seeds, "end", options->Seeds);
+    }
+    if (!options->Start.empty())
+    {
+      parameters.Start = lumen::ParsePoint(options->Start, "--start");
+    }
+    if (!options->End.empty())
+    {
+      parameters.End = lumen::ParsePoint(options->End, "--end");
+    }
+    parameters.Validate();
+    const std::filesystem::path out(options->Out);
+    if (out.extension() != ".vtp")
+    {
+      throw lumen::ParameterError("--out: the path is written as .vtp, got '" + options->Out + "'");
+    }
+    const std::filesystem::path mesh(options->Mesh);
+    std::vector<std::filesystem::path> inputs{ mesh };
+    if (!options->Seeds.empty())
+    {
+      inputs.emplace_back(options->Seeds);
+    }
+    const std::string stem = out.stem().string();
+    const std::filesystem::path folder =
+      out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
+    for (const auto& name :
+      { out.filename().string(), stem + "-centroids.vtp", stem + "-path.json" })
+    {
+      lumen::CheckOutputNotInput(folder / name, inputs);
+    }
+    vtkSmartPointer<vtkPolyData> surface = lumen::io::ReadMesh(mesh);
+    ProgressPrinter printer("path");
+    lumen::path::PathResult result;
+    try
+    {
+      result = lumen::path::ComputePath(surface, parameters, printer.GetProgress());
+    }
+    catch (const lumen::ParameterError&)
+    {
+      throw;
+    }
+    catch (const lumen::Error& e)
+    {
+      throw lumen::Error(options->Mesh + ": " + e.what());
+    }
+    printer.Finish();
+    lumen::Json report{ { "mesh", mesh.filename().string() }, { "parameters", parameters.ToJson() },
+      { "centroids", result.Centroids->GetNumberOfPoints() },
+      { "samples", result.Path->GetNumberOfPoints() }, { "planesCut", result.PlanesCut },
+      { "fit", result.Report }, { "warnings", result.Warnings } };
+    lumen::OutputTransaction transaction(folder, inputs);
+    lumen::io::WriteMesh(result.Path, transaction.Stage(out.filename().string()));
+    lumen::io::WriteMesh(result.Centroids, transaction.Stage(stem + "-centroids.vtp"));
+    lumen::WriteJsonFile(transaction.Stage(stem + "-path.json"), report);
+    transaction.Commit();
+    lumen::log::Info("path: " + result.Report);
+  };
+  return command;
+}

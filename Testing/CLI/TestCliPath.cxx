@@ -1,0 +1,122 @@
+// `lumen surface`, `lumen path` and `lumen evaluate` as a user runs them: help with an example,
+// a path through a tube that evaluate measures against the true axis, one-line errors and
+// nothing written on failure.
+#include "lumenJson.h"
+#include "lumenTestSupport.h"
+
+#include <cmath>
+#include <fstream>
+
+using lumen::test::RunLumen;
+using lumen::test::ScratchFolder;
+
+namespace
+{
+/// A closed, capped tube of radius `r` along the x axis from 0 to `length`, as a legacy VTK
+/// ASCII file (written by hand so the test needs no mesh library).
+void WriteTube(const std::filesystem::path& file, double length, double r)
+{
+  const int rings = 81;
+  const int sides = 32;
+  std::ofstream s(file);
+  s << "# vtk DataFile Version 3.0\ntube\nASCII\nDATASET POLYDATA\n";
+  s << "POINTS " << rings * sides + 2 << " double\n";
+  for (int i = 0; i < rings; ++i)
+  {
+    for (int k = 0; k < sides; ++k)
+    {
+      const double a = 2 * M_PI * k / sides;
+      s << length * i / (rings - 1) << " " << r * std::cos(a) << " " << r * std::sin(a) << "\n";
+    }
+  }
+  s << "0 0 0\n" << length << " 0 0\n";
+  const int triangles = 2 * (rings - 1) * sides + 2 * sides;
+  s << "POLYGONS " << triangles << " " << 4 * triangles << "\n";
+  for (int i = 0; i + 1 < rings; ++i)
+  {
+    for (int k = 0; k < sides; ++k)
+    {
+      const int a = i * sides + k;
+      const int b = i * sides + (k + 1) % sides;
+      s << "3 " << a << " " << b + sides << " " << b << "\n";
+      s << "3 " << a << " " << a + sides << " " << b + sides << "\n";
+    }
+  }
+  for (int k = 0; k < sides; ++k)
+  {
+    s << "3 " << rings * sides << " " << k << " " << (k + 1) % sides << "\n";
+    s << "3 " << rings * sides + 1 << " " << (rings - 1) * sides + (k + 1) % sides << " "
+      << (rings - 1) * sides + k << "\n";
+  }
+}
+
+void WriteAxis(const std::filesystem::path& file, double length)
+{
+  std::ofstream s(file);
+  s << "# vtk DataFile Version 3.0\naxis\nASCII\nDATASET POLYDATA\nPOINTS 3 double\n";
+  s << "0 0 0\n" << length / 2 << " 0 0\n" << length << " 0 0\nLINES 1 4\n3 0 1 2\n";
+}
+} // namespace
+
+TEST(CliPath, EveryCommandHasHelpWithAnExample)
+{
+  for (const char* command : { "surface", "path", "evaluate" })
+  {
+    const auto r = RunLumen({ command, "--help" });
+    EXPECT_EQ(r.ExitCode, 0) << command << ": " << r.Err;
+    EXPECT_NE(r.Out.find("Example:"), std::string::npos) << command << ":\n" << r.Out;
+    EXPECT_NE(r.Out.find(std::string("lumen ") + command), std::string::npos) << r.Out;
+  }
+}
+
+TEST(CliPath, PathThroughATubeFollowsItsAxisAndEvaluateSaysSo)
+{
+  ScratchFolder scratch;
+  WriteTube(scratch / "tube.vtk", 100.0, 8.0);
+  WriteAxis(scratch / "axis.vtk", 100.0);
+  const auto r = RunLumen({ "path", (scratch / "tube.vtk").string(), "--out",
+    (scratch / "out" / "path.vtp").string(), "--start", "6,0.5,0", "--end", "94,0,-0.5" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_TRUE(std::filesystem::exists(scratch / "out" / "path.vtp"));
+  EXPECT_TRUE(std::filesystem::exists(scratch / "out" / "path-centroids.vtp"));
+  const auto report = lumen::ReadJsonFile(scratch / "out" / "path-path.json");
+  EXPECT_GT(report["centroids"].get<int>(), 30);
+  EXPECT_EQ(report["parameters"]["planes"], "adaptive");
+
+  const auto e =
+    RunLumen({ "evaluate", "--path", (scratch / "out" / "path.vtp").string(), "--truth-centerline",
+      (scratch / "axis.vtk").string(), "--mesh", (scratch / "tube.vtk").string() });
+  ASSERT_EQ(e.ExitCode, 0) << e.Err;
+  const auto j = lumen::Json::parse(e.Out);
+  EXPECT_LT(j["meanDistance"].get<double>(), 0.2);
+  EXPECT_LT(j["maxDistance"].get<double>(), 0.8);
+  EXPECT_EQ(j["insideFraction"].get<double>(), 1.0);
+  EXPECT_GT(j["minimumClearance"].get<double>(), 0.3 * 8.0);
+  EXPECT_GT(j["coverage"].get<double>(), 0.85);
+}
+
+TEST(CliPath, BadInputIsOneLineAndWritesNothing)
+{
+  ScratchFolder scratch;
+  WriteTube(scratch / "tube.vtk", 60.0, 5.0);
+  const std::string tube = (scratch / "tube.vtk").string();
+  const std::string out = (scratch / "out" / "path.vtp").string();
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "path", (scratch / "missing.vtp").string(), "--out", out }), 1, "missing.vtp");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "path", tube, "--out", out, "--planes", "diagonal" }), 2, "--planes");
+  // --quiet: progress lines would precede the error line.
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "-q", "path", tube, "--out", out, "--start", "0,20,0" }), 1, "start point");
+  EXPECT_LUMEN_ERROR(RunLumen({ "path", tube, "--out", out, "--start", "1,2" }), 2, "--start");
+  EXPECT_LUMEN_ERROR(RunLumen({ "path", tube, "--out", out, "--degree", "9" }), 2, "--degree");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "path", tube, "--out", (scratch / "path.stl").string() }), 2, "--out");
+  EXPECT_EQ(lumen::test::CountFiles(scratch / "out"), 0u);
+  EXPECT_LUMEN_ERROR(RunLumen({ "evaluate", "--path", tube }), 2, "--truth-centerline");
+  EXPECT_LUMEN_ERROR(RunLumen({ "evaluate" }), 2, "--path");
+  EXPECT_LUMEN_ERROR(RunLumen({ "surface", (scratch / "none.nrrd").string(), "--out",
+                       (scratch / "s.vtp").string() }),
+    1, "none.nrrd");
+  EXPECT_EQ(lumen::test::CountFiles(scratch.path()), 1u);
+}
