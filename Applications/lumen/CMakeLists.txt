@@ -4,6 +4,7 @@ add_executable(lumen
   lumenCommandConvert.cxx
   lumenCommandInfo.cxx
   lumenCommandPhantom.cxx
+  lumenCommandSegment.cxx
   lumenCommandTexture.cxx
   lumenCommandRun.cxx
   lumenCommandSurface.cxx
@@ -12,5 +13,6 @@ add_executable(lumen
 target_link_libraries(lumen PRIVATE Lumen::Core Lumen::IO Lumen::Phantom CLI11::CLI11)
 target_link_libraries(lumen PRIVATE Lumen::Texture VTK::IOImage)
 target_link_libraries(lumen PRIVATE Lumen::Surface Lumen::Path)
+target_link_libraries(lumen PRIVATE Lumen::Segmentation)
 target_compile_definitions(lumen PRIVATE LUMEN_VERSION="${PROJECT_VERSION}")
 lumen_set_warnings(lumen)

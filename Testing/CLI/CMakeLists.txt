@@ -7,6 +7,7 @@ lumen_add_gtest(lumenCliTests
     TestCliIO.cxx
     TestCliTexture.cxx
     TestCliRun.cxx
+    TestCliSegment.cxx
     TestCliPhantom.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)

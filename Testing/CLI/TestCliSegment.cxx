@@ -1,0 +1,105 @@
+// `lumen segment`: the mask, its parameters and statistics beside it, reproduction from the
+// saved parameters, and one-line errors that write nothing.
+#include "lumenTestSupport.h"
+
+#include <nlohmann/json.hpp>
+
+using lumen::test::CountFiles;
+using lumen::test::ReadFileText;
+using lumen::test::RunLumen;
+
+namespace
+{
+std::filesystem::path MakePhantom(
+  const lumen::test::ScratchFolder& scratch, const std::string& modality = "ct")
+{
+  const auto folder = scratch / ("phantom-" + modality);
+  const auto r =
+    RunLumen({ "phantom", "--out", folder.string(), "--size", "small", "--modality", modality });
+  EXPECT_EQ(r.ExitCode, 0) << r.Err;
+  return folder;
+}
+/// Runs `lumen -q ...`: progress lines would otherwise precede the one error line.
+lumen::test::RunResult Quiet(std::vector<std::string> arguments)
+{
+  arguments.insert(arguments.begin(), "-q");
+  return RunLumen(arguments);
+}
+} // namespace
+
+TEST(CliSegment, HelpEndsWithAnExample)
+{
+  const auto r = RunLumen({ "segment", "--help" });
+  EXPECT_EQ(r.ExitCode, 0);
+  EXPECT_NE(r.Out.find("Example:"), std::string::npos) << r.Out;
+  EXPECT_NE(r.Out.find("lumen segment "), std::string::npos) << r.Out;
+}
+
+TEST(CliSegment, PhantomMaskParametersAndStatisticsReproducible)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto phantom = MakePhantom(scratch);
+  const auto out = scratch / "out";
+  const auto r = RunLumen({ "segment", (phantom / "volume.nrrd").string(), "--seeds",
+    (phantom / "seeds.json").string(), "--mode", "threshold", "--preset", "itksnap-region", "--out",
+    (out / "mask.nrrd").string(), "--levelset", (out / "ls.nrrd").string() });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  for (const char* name : { "mask.nrrd", "ls.nrrd", "mask.params.json", "mask.stats.json" })
+  {
+    EXPECT_TRUE(std::filesystem::exists(out / name)) << name;
+  }
+  const auto params = nlohmann::json::parse(ReadFileText(out / "mask.params.json"));
+  EXPECT_EQ(params["mode"], "threshold");
+  EXPECT_EQ(params["advection"], 0.0);
+  EXPECT_EQ(params["seeds"].size(), 4u);
+  const auto stats = nlohmann::json::parse(ReadFileText(out / "mask.stats.json"));
+  EXPECT_GT(stats["volume_ml"].get<double>(), 100.0);
+
+  // The saved parameters reproduce the mask exactly; a flag overrides the file.
+  const auto again = RunLumen({ "segment", (phantom / "volume.nrrd").string(), "--config",
+    (out / "mask.params.json").string(), "--out", (scratch / "again" / "mask.nrrd").string() });
+  ASSERT_EQ(again.ExitCode, 0) << again.Err;
+  EXPECT_EQ(ReadFileText(out / "mask.nrrd"), ReadFileText(scratch / "again" / "mask.nrrd"));
+}
+
+TEST(CliSegment, BadInputsAreOneLineAndWriteNothing)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto phantom = MakePhantom(scratch);
+  const std::string volume = (phantom / "volume.nrrd").string();
+  const std::string seeds = (phantom / "seeds.json").string();
+  const auto out = scratch / "out";
+  const std::string mask = (out / "mask.nrrd").string();
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "segment", (scratch / "missing.nrrd").string(), "--seed", "0,0,0", "--out", mask }), 1,
+    "missing.nrrd");
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "segment", volume, "--seeds", seeds, "--preset", "fast", "--out", mask }), 2,
+    "unknown preset 'fast'");
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "segment", volume, "--seeds", seeds, "--iterations", "0", "--out", mask }), 2,
+    "iterations");
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "segment", volume, "--seed", "1000,0,0", "--out", mask }), 2, "seed 1");
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "segment", volume, "--index", "--seed", "500,5,5", "--out", mask }), 2, "outside");
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seed", "1,2", "--out", mask }), 2, "--seed");
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--out", mask }), 2, "--seed");
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seeds", seeds, "--out", volume }), 2, "--out");
+  // Seeds where the speed is negative (the lumen is outside these bounds) cannot grow.
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seeds", seeds, "--mode", "threshold", "--lower",
+                       "500", "--upper", "600", "--out", mask }),
+    1, "speed");
+  const auto config = scratch / "bad.json";
+  {
+    std::ofstream(config) << R"({"propagaton": 1.0})";
+  }
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "segment", volume, "--seeds", seeds, "--config", config.string(), "--out", mask }), 2,
+    "propagaton");
+  const auto rgb = MakePhantom(scratch, "rgb");
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", (rgb / "volume.nrrd").string(), "--seeds",
+                       (rgb / "seeds.json").string(), "--mode", "edge", "--out", mask }),
+    2, "cluster");
+  EXPECT_EQ(CountFiles(out), 0u);
+}
