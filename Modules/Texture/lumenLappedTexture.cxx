@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -275,6 +276,51 @@ void MeanP95(std::vector<float>& v, double& mean, double& p95)
   p95 = v[k];
 }
 
+// A float's bits as an unsigned key in the same order (for non-NaN values).
+std::uint32_t OrderedKey(float f)
+{
+  std::uint32_t u;
+  std::memcpy(&u, &f, sizeof(u));
+  return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+}
+
+// The same for a large v, without reordering it: a histogram of the keys' top 16 bits finds the
+// bucket holding the k-th value, then only that bucket is selected in. Same value as nth_element.
+void MeanP95(std::vector<float>& v, double& mean, double& p95,
+  std::vector<std::uint32_t>& histogram, std::vector<float>& bucket)
+{
+  if (v.size() < 65536)
+  {
+    MeanP95(v, mean, p95);
+    return;
+  }
+  histogram.assign(65536, 0);
+  double sum = 0.0;
+  for (float x : v)
+  {
+    sum += x;
+    ++histogram[OrderedKey(x) >> 16];
+  }
+  mean = sum / static_cast<double>(v.size());
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::ceil(0.95 * v.size())) - 1);
+  size_t below = 0;
+  std::uint32_t b = 0;
+  while (below + histogram[b] <= k)
+  {
+    below += histogram[b++];
+  }
+  bucket.clear();
+  for (float x : v)
+  {
+    if (OrderedKey(x) >> 16 == b)
+    {
+      bucket.push_back(x);
+    }
+  }
+  std::nth_element(bucket.begin(), bucket.begin() + (k - below), bucket.end());
+  p95 = bucket[k - below];
+}
+
 DistortionStats Summarise(std::vector<float>& area, std::vector<float>& angle)
 {
   DistortionStats s;
@@ -342,6 +388,12 @@ struct LappedTextureMapper::Workspace
   std::vector<vtkIdType> PatchPoints;
   std::vector<float> AllArea, AllAngle;
   std::vector<float> PatchArea[2], PatchAngle[2];
+  std::vector<std::uint32_t> Histogram[2];
+  std::vector<float> Bucket[2];
+  double Surface = 0.0;  // of the patch being grown
+  vtkIdType Flipped = 0; // grown triangles mirrored against their patch
+  vtkIdType DegenerateCovered = 0;
+  bool AllFinite = true; // every output point has finite texture coordinates
   PatchGrid Grid;
 };
 
@@ -400,8 +452,13 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   w.Seeds.clear();
   w.Seeds.reserve(nt / 4);
   w.Front.clear();
+  w.AllArea.clear();
+  w.AllAngle.clear();
   w.AllArea.reserve(nt);
   w.AllAngle.reserve(nt);
+  w.Flipped = 0;
+  w.DegenerateCovered = 0;
+  w.AllFinite = true;
 
   // Degenerate triangles, and the mean edge length from every 16th triangle's longest edge.
   double edgeSum[2] = { 0.0, 0.0 };
@@ -454,11 +511,25 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     result.PointPlane.push_back({ uv.x(), uv.y() });
     w.PatchPoints.push_back(w.PlacedPoint[v]);
   };
-  auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient)
+  // Accepting a triangle also measures it (its corners are at hand): distortion, flip, area.
+  auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient, const Vec2* corner)
   {
     result.PatchOfTriangle[t] = patch;
     w.Orientation[t] = orient;
     const vtkIdType* c = conn + 3 * t;
+    const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
+    double s1, s2, det;
+    TriangleStretch(p0, p1, p2, corner[0], corner[1], corner[2], s1, s2, det);
+    w.Flipped += det * orient <= 0.0 ? 1 : 0;
+    const float area = static_cast<float>(std::abs(s1 * s2 - 1.0));
+    const float angle = static_cast<float>(s2 > 0.0 ? s1 / s2 - 1.0 : HUGE_VAL);
+    result.AreaDistortion[t] = area;
+    result.AngleDistortion[t] = angle;
+    w.PatchArea[0].push_back(area);
+    w.PatchAngle[0].push_back(angle);
+    w.AllArea.push_back(area);
+    w.AllAngle.push_back(angle);
+    w.Surface += 0.5 * (p1 - p0).cross(p2 - p0).norm();
     for (int k = 0; k < 3; ++k)
     {
       result.CornerPoint[3 * t + k] = w.PlacedPoint[c[k]];
@@ -501,6 +572,9 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     w.PatchStart.push_back(static_cast<vtkIdType>(w.Order.size()));
     w.PatchPoints.clear();
     w.Front.clear();
+    w.PatchArea[0].clear();
+    w.PatchAngle[0].clear();
+    w.Surface = 0.0;
     size_t frontHead = 0;
 
     // The seed triangle in its own plane: a at the origin, b on the x axis, c above it.
@@ -517,7 +591,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       grid.Reset(Vec2::Zero(), radius, cellSize);
       const Vec2 tri[3] = { w.PlacedUV[sc[0]], w.PlacedUV[sc[1]], w.PlacedUV[sc[2]] };
       grid.Add(PlaneTriangle(tri));
-      accept(seed, patch, 1);
+      accept(seed, patch, 1, tri);
     }
 
     while (frontHead < w.Front.size())
@@ -612,22 +686,27 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       {
         place(vf, patch, uf);
       }
-      accept(t, patch, orient);
+      accept(t, patch, orient, corner);
     }
 
     // Into the texture square: centred, at texels per mm, randomly rotated.
     const double angle = parameters.RandomRotation ? angleDistribution(random) : 0.0;
     const double ca = std::cos(angle), sa = std::sin(angle);
+    bool finite = true;
     for (vtkIdType point : w.PatchPoints)
     {
       const Vec2 uv(result.PointPlane[point][0], result.PointPlane[point][1]);
-      result.PointTCoords[point] = { static_cast<float>(
-                                       0.5 + texScaleU * (ca * uv.x() - sa * uv.y())),
+      auto& tcoords = result.PointTCoords[point];
+      tcoords = { static_cast<float>(0.5 + texScaleU * (ca * uv.x() - sa * uv.y())),
         static_cast<float>(0.5 + texScaleV * (sa * uv.x() + ca * uv.y())) };
+      finite = finite && std::isfinite(tcoords[0]) && std::isfinite(tcoords[1]);
     }
+    w.AllFinite = w.AllFinite && finite;
     PatchInfo info;
     info.Seed = seed;
     info.NumberOfTriangles = static_cast<vtkIdType>(w.Order.size()) - w.PatchStart.back();
+    info.Area = w.Surface;
+    info.Distortion = Summarise(w.PatchArea[0], w.PatchAngle[0]);
     result.Patches.push_back(info);
     if (done - reported > nt / 100)
     {
@@ -677,14 +756,67 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     result.PatchOfTriangle[t] = patch;
     w.PatchStart.push_back(static_cast<vtkIdType>(w.Order.size()));
     w.Order.push_back(t);
+    result.AreaDistortion[t] = result.AngleDistortion[t] = std::numeric_limits<float>::quiet_NaN();
     PatchInfo info;
     info.Seed = t;
     info.NumberOfTriangles = 1;
+    bool finite = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto& tcoords = result.PointTCoords[result.CornerPoint[3 * t + k]];
+      finite = finite && std::isfinite(tcoords[0]) && std::isfinite(tcoords[1]);
+    }
+    if (finite)
+    {
+      ++w.DegenerateCovered;
+      info.Area = 0.5 * (P(c[1]) - P(c[0])).cross(P(c[2]) - P(c[0])).norm();
+    }
     result.Patches.push_back(info);
     ++result.DegenerateTriangles;
   }
   w.PatchStart.push_back(static_cast<vtkIdType>(w.Order.size()));
 
+  if (w.AllFinite)
+  {
+    // Every grown triangle was measured as it was accepted, every patch as it closed.
+    result.CoveredTriangles = static_cast<vtkIdType>(w.AllArea.size()) + w.DegenerateCovered;
+    result.FlippedTriangles = w.Flipped;
+    DistortionStats& s = result.Distortion;
+    if (!w.AllArea.empty())
+    {
+      TwoHalves(nt,
+        [&](vtkIdType, vtkIdType, int half)
+        {
+          if (half == 0)
+          {
+            MeanP95(w.AllArea, s.AreaMean, s.AreaP95, w.Histogram[0], w.Bucket[0]);
+          }
+          else
+          {
+            MeanP95(w.AllAngle, s.AngleMean, s.AngleP95, w.Histogram[1], w.Bucket[1]);
+          }
+        });
+    }
+  }
+  else
+  {
+    this->MeasureAgain(points, mesh);
+  }
+  progress.Report(1.0);
+  return result;
+}
+
+// The slow path, for a result with non-finite texture coordinates (only from non-finite input
+// points): measures every triangle again from the output, leaving the uncovered ones out.
+void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh& mesh)
+{
+  Workspace& w = *this->Work;
+  LappedTextureResult& result = this->Result;
+  const vtkIdType nt = mesh.NumberOfTriangles;
+  const vtkIdType* conn = mesh.Connectivity;
+  const std::vector<signed char>& degenerate = w.Degenerate;
+  auto P = [points](vtkIdType v)
+  { return Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]); };
   // Metrics, measured on the output coordinates (in mm of the patch plane), two halves at once.
   vtkIdType covered[2] = { 0, 0 }, flipped[2] = { 0, 0 };
   TwoHalves(nt,
@@ -790,8 +922,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         }
       });
   }
-  progress.Report(1.0);
-  return result;
 }
 
 LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMesh& mesh,

@@ -109,6 +109,8 @@ public:
   LappedTextureResult&& TakeResult() { return std::move(this->Result); }
 
 private:
+  void MeasureAgain(const double* points, const TriangleMesh& mesh);
+
   struct Workspace;
   std::unique_ptr<Workspace> Work;
   LappedTextureResult Result;

@@ -14,6 +14,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <Eigen/Geometry>
 
 using namespace lumen::texture;
@@ -314,6 +318,68 @@ TEST(LappedTexture, PatchesGetTheTextureScaleAndTheSameSeedGivesTheSameResult)
   const auto& v = a.Result.PointTCoords[a.Result.CornerPoint[1]];
   EXPECT_NEAR(std::hypot(u[0] - v[0], u[1] - v[1]),
     (Point(a, t0[0]) - Point(a, t0[1])).norm() * 10.0 / 256.0, 1e-5);
+}
+
+TEST(LappedTexture, ReusedMapperGivesTheFreshResult)
+{
+  auto sphere = lumen::test::MakeSphere(40, 10.0);
+  auto tube = lumen::test::MakeTube(64, 40);
+  LappedTextureParameters p;
+  p.PatchSize = 8.0;
+  LappedTextureMapper mapper;
+  for (vtkPolyData* mesh : { static_cast<vtkPolyData*>(tube), static_cast<vtkPolyData*>(sphere),
+         static_cast<vtkPolyData*>(tube) })
+  {
+    const Mapped fresh = Map(mesh, p);
+    std::vector<double> xyz(3 * mesh->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      mesh->GetPoint(i, &xyz[3 * i]);
+    }
+    const LappedTextureResult& r =
+      mapper.Map(xyz.data(), fresh.View, BuildDualGraph(fresh.View), p);
+    EXPECT_EQ(r.PointTCoords, fresh.Result.PointTCoords);
+    EXPECT_EQ(r.CornerPoint, fresh.Result.CornerPoint);
+    EXPECT_EQ(r.PatchOfTriangle, fresh.Result.PatchOfTriangle);
+    EXPECT_EQ(r.CoveredTriangles, fresh.Result.CoveredTriangles);
+    EXPECT_EQ(r.Distortion.AngleP95, fresh.Result.Distortion.AngleP95);
+    EXPECT_EQ(r.Patches.size(), fresh.Result.Patches.size());
+  }
+}
+
+TEST(LappedTexture, NonFinitePointsAreNotReportedAsCovered)
+{
+  // A large mesh (the percentiles take the histogram path) with one vertex at NaN: the
+  // triangles around it get no finite coordinates and must not count as covered.
+  auto tube = lumen::test::MakeTube(100, 400);
+  ASSERT_GT(tube->GetNumberOfPolys(), 65536);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  tube->GetPoints()->SetPoint(1234, nan, nan, nan);
+  vtkIdType touching = 0;
+  std::vector<vtkIdType> storage;
+  const TriangleMesh view = ViewTriangles(tube, storage);
+  for (vtkIdType i = 0; i < 3 * view.NumberOfTriangles; ++i)
+  {
+    touching += view.Connectivity[i] == 1234 ? 1 : 0;
+  }
+  ASSERT_GT(touching, 0);
+  LappedTextureParameters p;
+  const Mapped m = Map(tube, p);
+  EXPECT_EQ(m.Result.CoveredTriangles, view.NumberOfTriangles - touching);
+  EXPECT_LT(m.Result.Coverage(), 1.0);
+  EXPECT_EQ(m.Result.FlippedTriangles, 0);
+  EXPECT_TRUE(std::isfinite(m.Result.Distortion.AngleP95));
+  EXPECT_LT(m.Result.Distortion.AngleP95, 1e-6);
+  // The same mesh without the NaN: the percentiles agree with a plain nth_element.
+  const Mapped whole = Map(lumen::test::MakeTube(100, 400), p);
+  std::vector<float> angle;
+  for (float a : whole.Result.AngleDistortion)
+  {
+    angle.push_back(a);
+  }
+  const size_t k = static_cast<size_t>(std::ceil(0.95 * angle.size())) - 1;
+  std::nth_element(angle.begin(), angle.begin() + k, angle.end());
+  EXPECT_EQ(whole.Result.Distortion.AngleP95, angle[k]);
 }
 
 namespace
