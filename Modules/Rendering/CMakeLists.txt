@@ -2,6 +2,7 @@
 # texture in the fragment shader (no texture coordinates needed). No Qt here.
 lumen_add_module(Rendering
   SOURCES
+    lumenLappedTextureActors.cxx
     lumenMucosaShader.cxx
   PUBLIC_DEPENDS
     Lumen::Core

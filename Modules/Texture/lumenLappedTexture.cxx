@@ -706,6 +706,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     info.Seed = seed;
     info.NumberOfTriangles = static_cast<vtkIdType>(w.Order.size()) - w.PatchStart.back();
     info.Area = w.Surface;
+    info.Rotation = angle;
     info.Distortion = Summarise(w.PatchArea[0], w.PatchAngle[0]);
     result.Patches.push_back(info);
     if (done - reported > nt / 100)
@@ -922,6 +923,232 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
         }
       });
   }
+}
+
+SplotchLayers ComputeSplotchLayers(const double* points, const TriangleMesh& mesh,
+  const DualGraph& graph, const LappedTextureResult& base,
+  const LappedTextureParameters& parameters, double outerRadius, const Progress& progress)
+{
+  CheckParameters(parameters);
+  const vtkIdType nt = mesh.NumberOfTriangles;
+  const vtkIdType np = mesh.NumberOfPoints;
+  const vtkIdType* conn = mesh.Connectivity;
+  if (static_cast<vtkIdType>(graph.EdgeNeighbor.size()) != 3 * nt ||
+    static_cast<vtkIdType>(base.PatchOfTriangle.size()) != nt)
+  {
+    throw lumen::Error(
+      "splotch layers: the dual graph or the mapping does not belong to this mesh");
+  }
+  if (!std::isfinite(outerRadius))
+  {
+    throw lumen::ParameterError("splotch radius must be a finite number of mm");
+  }
+  SplotchLayers layers;
+  const double radius = 0.5 * parameters.PatchSize;
+  if (nt == 0 || !(outerRadius > radius))
+  {
+    return layers;
+  }
+  auto P = [points](vtkIdType v)
+  { return Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]); };
+  const vtkIdType nPatches = static_cast<vtkIdType>(base.Patches.size());
+  const vtkIdType basePoints = static_cast<vtkIdType>(base.PointSource.size());
+
+  // The base triangles patch by patch (counting sort), and which are degenerate.
+  std::vector<vtkIdType> start(nPatches + 1, 0), order(nt);
+  std::vector<signed char> degenerate(nt, 0);
+  double edgeSum = 0.0;
+  vtkIdType edgeCount = 0;
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    const vtkIdType patch = base.PatchOfTriangle[t];
+    if (patch < 0 || patch >= nPatches)
+    {
+      throw lumen::Error("splotch layers: triangle " + std::to_string(t) + " has no patch");
+    }
+    ++start[patch + 1];
+    const vtkIdType* c = conn + 3 * t;
+    const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
+    const double longest =
+      std::max({ (p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm() });
+    degenerate[t] = (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] ||
+      !((p1 - p0).cross(p2 - p0).norm() > 1e-12 * longest));
+    if (t % 16 == 0)
+    {
+      edgeSum += std::sqrt(longest);
+      ++edgeCount;
+    }
+  }
+  for (vtkIdType patch = 0; patch < nPatches; ++patch)
+  {
+    start[patch + 1] += start[patch];
+  }
+  {
+    std::vector<vtkIdType> next(start.begin(), start.end() - 1);
+    for (vtkIdType t = 0; t < nt; ++t)
+    {
+      order[next[base.PatchOfTriangle[t]]++] = t;
+    }
+  }
+  const double meanEdge = edgeSum / std::max<vtkIdType>(1, edgeCount);
+  const double cellSize = std::max(1.5 * meanEdge, 2.0 * outerRadius / 256.0);
+  const double tolerance = 1e-9 * std::max(outerRadius, meanEdge);
+  const double texScaleU = parameters.TexelsPerMm / parameters.TextureWidth;
+  const double texScaleV = parameters.TexelsPerMm / parameters.TextureHeight;
+
+  // Per vertex and triangle: the patch that last placed / took it (stamps, never cleared).
+  std::vector<vtkIdType> vertexPatch(np, -1), vertexPoint(np, -1);
+  std::vector<Vec2> vertexUV(np);
+  std::vector<vtkIdType> trianglePatch(nt, -1);
+  std::vector<signed char> orientation(nt, 0);
+  std::vector<std::array<vtkIdType, 2>> front;
+  PatchGrid grid;
+  for (vtkIdType patch = 0; patch < nPatches; ++patch)
+  {
+    const vtkIdType first = start[patch], last = start[patch + 1];
+    if (last - first == 0 || degenerate[order[first]])
+    {
+      continue;
+    }
+    grid.Reset(Vec2::Zero(), outerRadius, cellSize);
+    front.clear();
+    const double angle = base.Patches[patch].Rotation;
+    const double ca = std::cos(angle), sa = std::sin(angle);
+    // The patch's own triangles: their plane coordinates, orientation (a connected patch keeps
+    // one, measured here as the sign of the map) and the grid.
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const vtkIdType t = order[i];
+      const vtkIdType* c = conn + 3 * t;
+      Vec2 corner[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType point = base.CornerPoint[3 * t + k];
+        corner[k] = Vec2(base.PointPlane[point][0], base.PointPlane[point][1]);
+        vertexPatch[c[k]] = patch;
+        vertexPoint[c[k]] = point;
+        vertexUV[c[k]] = corner[k];
+      }
+      double s1, s2, det;
+      TriangleStretch(P(c[0]), P(c[1]), P(c[2]), corner[0], corner[1], corner[2], s1, s2, det);
+      orientation[t] = det > 0.0 ? 1 : -1;
+      trianglePatch[t] = patch;
+      grid.Add(PlaneTriangle(corner));
+    }
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const vtkIdType t = order[i];
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType n = graph.EdgeNeighbor[3 * t + k];
+        if (n >= 0 && trianglePatch[n] != patch && !degenerate[n])
+        {
+          front.push_back({ n, 3 * t + k });
+        }
+      }
+    }
+    // Growth past the patch's own border, as in the mapping, up to the outer radius.
+    for (size_t head = 0; head < front.size(); ++head)
+    {
+      const auto [t, parentEdge] = front[head];
+      if (trianglePatch[t] == patch)
+      {
+        continue;
+      }
+      const vtkIdType parent = parentEdge / 3;
+      const int k = static_cast<int>(parentEdge % 3);
+      const vtkIdType* pc = conn + 3 * parent;
+      const vtkIdType va = pc[k], vb = pc[(k + 1) % 3], vc = pc[(k + 2) % 3];
+      const vtkIdType* tc = conn + 3 * t;
+      int freeCorner = 0;
+      while (tc[freeCorner] == va || tc[freeCorner] == vb)
+      {
+        ++freeCorner;
+      }
+      const vtkIdType vf = tc[freeCorner];
+      const bool sameWinding = tc[(freeCorner + 1) % 3] == vb;
+      const signed char orient =
+        static_cast<signed char>(sameWinding ? orientation[parent] : -orientation[parent]);
+      const Vec2 ua = vertexUV[va], ub = vertexUV[vb], uc = vertexUV[vc];
+      const bool isNew = vertexPatch[vf] != patch;
+      Vec2 uf;
+      if (isNew)
+      {
+        const Vec3 a = P(va);
+        const Vec3 ab = P(vb) - a, ac = P(vc) - a, af = P(vf) - a;
+        const double length = ab.norm();
+        const Vec3 u = ab / length;
+        const double xc = ac.dot(u), xf = af.dot(u);
+        const double yc = std::sqrt(std::max(0.0, ac.squaredNorm() - xc * xc));
+        const double yf = -std::sqrt(std::max(0.0, af.squaredNorm() - xf * xf));
+        const double beta = yf / yc;
+        const double alpha = (xf - beta * xc) / length;
+        uf = ua + alpha * (ub - ua) + beta * (uc - ua);
+        if (uf.squaredNorm() > outerRadius * outerRadius)
+        {
+          continue;
+        }
+      }
+      else
+      {
+        uf = vertexUV[vf];
+      }
+      bool ok = Cross2(ub - ua, uc - ua) * Cross2(ub - ua, uf - ua) < 0.0;
+      Vec2 corner[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        corner[i] = tc[i] == vf ? uf : vertexUV[tc[i]];
+      }
+      if (ok && !isNew)
+      {
+        double s1, s2, det;
+        TriangleStretch(P(tc[0]), P(tc[1]), P(tc[2]), corner[0], corner[1], corner[2], s1, s2, det);
+        ok = det * orient > 0.0 && s1 <= parameters.MaxStretch && s2 * parameters.MaxStretch >= 1.0;
+      }
+      if (ok)
+      {
+        const PlaneTriangle candidate(corner);
+        ok = !parameters.CheckOverlap || !grid.Overlaps(candidate, tolerance);
+        if (ok)
+        {
+          grid.Add(candidate);
+        }
+      }
+      if (!ok)
+      {
+        continue;
+      }
+      if (isNew)
+      {
+        vertexPatch[vf] = patch;
+        vertexUV[vf] = uf;
+        vertexPoint[vf] = basePoints + static_cast<vtkIdType>(layers.PointSource.size());
+        layers.PointSource.push_back(vf);
+        layers.PointTCoords.push_back(
+          { static_cast<float>(0.5 + texScaleU * (ca * uf.x() - sa * uf.y())),
+            static_cast<float>(0.5 + texScaleV * (sa * uf.x() + ca * uf.y())) });
+      }
+      trianglePatch[t] = patch;
+      orientation[t] = orient;
+      layers.Triangle.push_back(t);
+      layers.Patch.push_back(patch);
+      for (int i = 0; i < 3; ++i)
+      {
+        layers.CornerPoint.push_back(vertexPoint[tc[i]]);
+        const vtkIdType n = graph.EdgeNeighbor[3 * t + i];
+        if (n >= 0 && trianglePatch[n] != patch && !degenerate[n])
+        {
+          front.push_back({ n, 3 * t + i });
+        }
+      }
+    }
+    if (patch % 256 == 0)
+    {
+      progress.Report(static_cast<double>(patch) / static_cast<double>(nPatches));
+    }
+  }
+  progress.Report(1.0);
+  return layers;
 }
 
 LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMesh& mesh,

@@ -61,7 +61,8 @@ struct PatchInfo
 {
   vtkIdType Seed = -1;
   vtkIdType NumberOfTriangles = 0;
-  double Area = 0.0; // mm^2 on the surface
+  double Area = 0.0;     // mm^2 on the surface
+  double Rotation = 0.0; // radians: texture = 0.5 + scale * rotate(Rotation) * plane
   DistortionStats Distortion;
 };
 
@@ -115,6 +116,30 @@ private:
   std::unique_ptr<Workspace> Work;
   LappedTextureResult Result;
 };
+
+/// Praun-style overlapping patches ("splotches"): each patch grown on past its own triangles,
+/// over its neighbours' triangles, up to `outerRadius` mm from its centre in its own plane (with
+/// the same fold, stretch and overlap checks), so that drawn with an alpha mask that fades out
+/// towards the texture square's rim it blends over its neighbours and the borders vanish.
+/// Every overlay cell repeats one mesh triangle with the overlaying patch's coordinates.
+struct SplotchLayers
+{
+  std::vector<vtkIdType> Triangle;    // per overlay cell: the mesh triangle it repeats
+  std::vector<vtkIdType> Patch;       // per overlay cell: the patch whose texture it carries
+  std::vector<vtkIdType> CornerPoint; // 3 per overlay cell: a base output point (a vertex of
+                                      // the patch's own triangles) or base points + i for
+                                      // PointSource[i]
+  std::vector<vtkIdType> PointSource; // per new point: the input vertex it copies
+  std::vector<std::array<float, 2>> PointTCoords; // per new point
+};
+
+/// The splotch layers of a lapped mapping `base` (from ComputeLappedTexture with the same mesh,
+/// graph and parameters). outerRadius > PatchSize / 2, else there is nothing to overlap and the
+/// layers are empty. Throws lumen::ParameterError for parameters out of range.
+SplotchLayers ComputeSplotchLayers(const double* points, const TriangleMesh& mesh,
+  const DualGraph& graph, const LappedTextureResult& base,
+  const LappedTextureParameters& parameters, double outerRadius,
+  const Progress& progress = Progress());
 
 /// The singular values (s1 >= s2) and determinant sign of the map taking the 3D triangle (p0,
 /// p1, p2) to the 2D triangle (u0, u1, u2). Returns false for a degenerate 3D triangle.

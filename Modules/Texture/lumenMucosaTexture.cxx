@@ -116,5 +116,40 @@ vtkSmartPointer<vtkImageData> GenerateMucosaTexture(const MucosaTextureParameter
   return image;
 }
 
+vtkSmartPointer<vtkImageData> GenerateSplotchMask(int size, double inner, std::uint32_t seed)
+{
+  if (size < 16 || size > 8192)
+  {
+    throw lumen::ParameterError(
+      "splotch mask size " + std::to_string(size) + " is outside [16, 8192] texels");
+  }
+  if (!(inner > 0.0 && inner < 1.0))
+  {
+    throw lumen::ParameterError("splotch mask inner radius must be in (0, 1)");
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size, size, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* pixels = static_cast<unsigned char*>(image->GetScalarPointer());
+  // The fade runs from `inner` to just inside the circle; the edge wobbles by up to a third of
+  // the fade's width either way, never into the opaque core.
+  const double outer = 0.97;
+  const double wobble = (outer - inner) / 3.0;
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      const double x = (i + 0.5) / size, y = (j + 0.5) / size;
+      const double r = 2.0 * std::hypot(x - 0.5, y - 0.5);
+      const double edge = wobble * (Fbm(x, y, 6, 2, seed + 31u) - 0.5) * 2.0;
+      const double a = inner + wobble, b = outer - wobble;
+      const double t = std::clamp((r + edge - a) / (b - a), 0.0, 1.0);
+      pixels[static_cast<size_t>(j) * size + i] = Byte(1.0 - Smooth(t));
+    }
+  }
+  image->GetPointData()->GetScalars()->SetName("Alpha");
+  return image;
+}
+
 } // namespace texture
 } // namespace lumen

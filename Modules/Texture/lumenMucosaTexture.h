@@ -27,6 +27,12 @@ struct MucosaTextureParameters
 /// parameter out of range.
 vtkSmartPointer<vtkImageData> GenerateMucosaTexture(const MucosaTextureParameters& parameters);
 
+/// A splotch alpha mask for overlapping lapped patches (Praun et al.): one unsigned char
+/// component, Size x Size, opaque (255) inside `inner` (a fraction of the square's inscribed
+/// circle radius, in (0, 1)), fading smoothly to 0 before the circle, along an irregular
+/// (noise-perturbed, seeded) edge. Throws lumen::ParameterError for a parameter out of range.
+vtkSmartPointer<vtkImageData> GenerateSplotchMask(int size, double inner, std::uint32_t seed = 1);
+
 /// Periodic value noise in [0, 1] at (x, y) in [0, 1)^2 with `period` lattice cells per tile.
 double PeriodicNoise(double x, double y, int period, std::uint32_t seed);
 

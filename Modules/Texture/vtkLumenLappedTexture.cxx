@@ -8,6 +8,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
@@ -17,12 +18,47 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkTriangleFilter.h>
+#include <vtkUnsignedCharArray.h>
 
+#include <cmath>
 #include <string>
 
 vtkStandardNewMacro(vtkLumenLappedTexture);
 
 vtkLumenLappedTexture::vtkLumenLappedTexture() = default;
+
+void vtkLumenLappedTexture::SetAlphaMask(vtkImageData* mask)
+{
+  if (this->AlphaMask != mask)
+  {
+    this->AlphaMask = mask;
+    this->Modified();
+  }
+}
+
+namespace
+{
+// The mask's alpha at texture coordinates (u, v), bilinear, repeating like vtkTexture.
+double SampleAlpha(vtkImageData* mask, double u, double v)
+{
+  int dims[3];
+  mask->GetDimensions(dims);
+  const int nc = mask->GetNumberOfScalarComponents();
+  const auto* data = static_cast<const unsigned char*>(mask->GetScalarPointer());
+  auto at = [&](int x, int y)
+  {
+    x = ((x % dims[0]) + dims[0]) % dims[0];
+    y = ((y % dims[1]) + dims[1]) % dims[1];
+    return data[(static_cast<size_t>(y) * dims[0] + x) * nc + nc - 1] / 255.0;
+  };
+  const double x = u * dims[0] - 0.5, y = v * dims[1] - 0.5;
+  const double fx = std::floor(x), fy = std::floor(y);
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  const double ax = x - fx, ay = y - fy;
+  return (1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x0 + 1, y0)) +
+    ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
+}
+} // namespace
 
 lumen::texture::LappedTextureParameters vtkLumenLappedTexture::GetParameters() const
 {
@@ -44,6 +80,7 @@ int vtkLumenLappedTexture::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->Result = lumen::texture::LappedTextureResult();
+  this->NumberOfOverlayCells = 0;
   if (!input || input->GetNumberOfPoints() == 0)
   {
     return 1;
@@ -53,6 +90,27 @@ int vtkLumenLappedTexture::RequestData(
     vtkErrorMacro(
       "input has " << input->GetNumberOfPoints() << " points but no polygons to texture");
     return 0;
+  }
+
+  if (this->AlphaMask)
+  {
+    int dims[3];
+    this->AlphaMask->GetDimensions(dims);
+    if (this->AlphaMask->GetScalarType() != VTK_UNSIGNED_CHAR ||
+      this->AlphaMask->GetNumberOfScalarComponents() < 1 ||
+      this->AlphaMask->GetNumberOfScalarComponents() == 3 || !this->AlphaMask->GetScalarPointer())
+    {
+      vtkErrorMacro("the alpha mask must be an unsigned char image with an alpha (1, 2 or 4 "
+                    "components)");
+      return 0;
+    }
+    if (dims[0] != this->TextureWidth || dims[1] != this->TextureHeight)
+    {
+      vtkErrorMacro("the alpha mask is " << dims[0] << " x " << dims[1]
+                                         << " texels but the texture is " << this->TextureWidth
+                                         << " x " << this->TextureHeight);
+      return 0;
+    }
   }
 
   // Triangles only, with point normals for smooth shading across the duplicated vertices.
@@ -88,6 +146,7 @@ int vtkLumenLappedTexture::RequestData(
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->DeepCopy(mesh->GetPoints()->GetData());
   std::vector<vtkIdType> storage;
+  lumen::texture::SplotchLayers layers;
   try
   {
     const lumen::texture::TriangleMesh triangles = lumen::texture::ViewTriangles(mesh, storage);
@@ -103,6 +162,19 @@ int vtkLumenLappedTexture::RequestData(
       [this](double f, const std::string&) { this->UpdateProgress(0.1 + 0.8 * f); });
     this->Result = lumen::texture::ComputeLappedTexture(
       coordinates->GetPointer(0), triangles, graph, this->GetParameters(), progress);
+    if (this->AlphaMask)
+    {
+      const double outer =
+        0.5 * std::min(this->TextureWidth, this->TextureHeight) / this->TexelsPerMm;
+      if (outer <= 0.5 * this->PatchSize)
+      {
+        vtkWarningMacro("no room for splotches: the texture square covers "
+          << 2.0 * outer << " mm of surface, not more than the patch size " << this->PatchSize
+          << " mm (lower --texels-per-mm or --patch-size)");
+      }
+      layers = lumen::texture::ComputeSplotchLayers(
+        coordinates->GetPointer(0), triangles, graph, this->Result, this->GetParameters(), outer);
+    }
   }
   catch (const lumen::ParameterError& e)
   {
@@ -129,7 +201,10 @@ int vtkLumenLappedTexture::RequestData(
   }
 
   // Points: one per (patch, vertex), copying the input vertex's point data.
-  const vtkIdType nOut = static_cast<vtkIdType>(r.PointSource.size());
+  const vtkIdType nBase = static_cast<vtkIdType>(r.PointSource.size());
+  const vtkIdType nOut = nBase + static_cast<vtkIdType>(layers.PointSource.size());
+  auto source = [&](vtkIdType i)
+  { return i < nBase ? r.PointSource[i] : layers.PointSource[i - nBase]; };
   vtkNew<vtkPoints> points;
   points->SetDataType(mesh->GetPoints()->GetDataType());
   points->SetNumberOfPoints(nOut);
@@ -139,8 +214,8 @@ int vtkLumenLappedTexture::RequestData(
   outPD->CopyAllocate(inPD, nOut);
   for (vtkIdType i = 0; i < nOut; ++i)
   {
-    points->SetPoint(i, mesh->GetPoint(r.PointSource[i]));
-    outPD->CopyData(inPD, r.PointSource[i], i);
+    points->SetPoint(i, mesh->GetPoint(source(i)));
+    outPD->CopyData(inPD, source(i), i);
   }
   vtkNew<vtkFloatArray> tcoords;
   tcoords->SetName("TCoords");
@@ -148,17 +223,32 @@ int vtkLumenLappedTexture::RequestData(
   tcoords->SetNumberOfTuples(nOut);
   for (vtkIdType i = 0; i < nOut; ++i)
   {
-    tcoords->SetTypedTuple(i, r.PointTCoords[i].data());
+    tcoords->SetTypedTuple(
+      i, i < nBase ? r.PointTCoords[i].data() : layers.PointTCoords[i - nBase].data());
   }
   outPD->SetTCoords(tcoords);
+  if (this->AlphaMask)
+  {
+    vtkNew<vtkFloatArray> alpha;
+    alpha->SetName("SplotchAlpha");
+    alpha->SetNumberOfTuples(nOut);
+    for (vtkIdType i = 0; i < nOut; ++i)
+    {
+      const float* uv = tcoords->GetPointer(2 * i);
+      alpha->SetValue(i, static_cast<float>(SampleAlpha(this->AlphaMask, uv[0], uv[1])));
+    }
+    outPD->AddArray(alpha);
+  }
   this->UpdateProgress(0.95);
 
   const vtkIdType nt = mesh->GetNumberOfPolys();
+  const vtkIdType nOverlay = static_cast<vtkIdType>(layers.Triangle.size());
+  const vtkIdType nCells = nt + nOverlay;
   vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfTuples(nt + 1);
+  offsets->SetNumberOfTuples(nCells + 1);
   vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfTuples(3 * nt);
-  for (vtkIdType t = 0; t <= nt; ++t)
+  connectivity->SetNumberOfTuples(3 * nCells);
+  for (vtkIdType t = 0; t <= nCells; ++t)
   {
     offsets->SetValue(t, 3 * t);
   }
@@ -166,31 +256,61 @@ int vtkLumenLappedTexture::RequestData(
   {
     connectivity->SetValue(i, r.CornerPoint[i]);
   }
+  for (vtkIdType i = 0; i < 3 * nOverlay; ++i)
+  {
+    connectivity->SetValue(3 * nt + i, layers.CornerPoint[i]);
+  }
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsets, connectivity);
   output->SetPoints(points);
   output->SetPolys(polys);
 
-  // The mesh's polys are its only cells, so cell ids match triangle ids.
-  output->GetCellData()->PassData(mesh->GetCellData());
+  // The mesh's polys are its only cells, so cell ids match triangle ids; an overlay cell copies
+  // the data of the triangle it repeats.
+  this->NumberOfOverlayCells = nOverlay;
+  vtkCellData* outCD = output->GetCellData();
+  if (nOverlay == 0)
+  {
+    outCD->PassData(mesh->GetCellData());
+  }
+  else
+  {
+    outCD->CopyAllocate(mesh->GetCellData(), nCells);
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      outCD->CopyData(mesh->GetCellData(), c < nt ? c : layers.Triangle[c - nt], c);
+    }
+  }
   vtkNew<vtkIdTypeArray> patchId;
   patchId->SetName("PatchId");
-  patchId->SetNumberOfTuples(nt);
+  patchId->SetNumberOfTuples(nCells);
   vtkNew<vtkFloatArray> area;
   area->SetName("AreaDistortion");
-  area->SetNumberOfTuples(nt);
+  area->SetNumberOfTuples(nCells);
   vtkNew<vtkFloatArray> angle;
   angle->SetName("AngleDistortion");
-  angle->SetNumberOfTuples(nt);
-  for (vtkIdType t = 0; t < nt; ++t)
+  angle->SetNumberOfTuples(nCells);
+  for (vtkIdType c = 0; c < nCells; ++c)
   {
-    patchId->SetValue(t, r.PatchOfTriangle[t]);
-    area->SetValue(t, r.AreaDistortion[t]);
-    angle->SetValue(t, r.AngleDistortion[t]);
+    const vtkIdType t = c < nt ? c : layers.Triangle[c - nt];
+    patchId->SetValue(c, c < nt ? r.PatchOfTriangle[t] : layers.Patch[c - nt]);
+    area->SetValue(c, r.AreaDistortion[t]);
+    angle->SetValue(c, r.AngleDistortion[t]);
   }
-  output->GetCellData()->AddArray(patchId);
-  output->GetCellData()->AddArray(area);
-  output->GetCellData()->AddArray(angle);
+  outCD->AddArray(patchId);
+  outCD->AddArray(area);
+  outCD->AddArray(angle);
+  if (this->AlphaMask)
+  {
+    vtkNew<vtkUnsignedCharArray> layer;
+    layer->SetName("Layer");
+    layer->SetNumberOfTuples(nCells);
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      layer->SetValue(c, c < nt ? 0 : 1);
+    }
+    outCD->AddArray(layer);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -206,6 +326,8 @@ void vtkLumenLappedTexture::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CheckOverlap: " << (this->CheckOverlap ? "On" : "Off") << "\n";
   os << indent << "RandomRotation: " << (this->RandomRotation ? "On" : "Off") << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "AlphaMask: " << (this->AlphaMask ? "set" : "none") << "\n";
+  os << indent << "OverlayCells: " << this->NumberOfOverlayCells << "\n";
   os << indent << "Patches: " << this->Result.Patches.size() << "\n";
   os << indent << "Coverage: " << this->Result.Coverage() << "\n";
   os << indent << "FlippedTriangles: " << this->Result.FlippedTriangles << "\n";

@@ -11,6 +11,17 @@
 // "AngleDistortion". Input point and cell data are passed on. Polygons are triangulated first;
 // lines and vertices are dropped.
 //
+// Splotches (Praun et al.'s overlapping patches, the report's appendBMP alpha): with an AlphaMask
+// set, each patch also grows on over its neighbours' triangles up to the texture square's
+// inscribed circle (0.5 min(TextureWidth, TextureHeight) / TexelsPerMm mm from its centre), and
+// those triangles are output again as overlay cells carrying that patch's coordinates. Cell data
+// "Layer" is 0 for the base cells (every input triangle once, in input order, first) and 1 for the
+// overlays (after them, patch by patch); point data "SplotchAlpha" is the mask at each point's
+// texture coordinates (in [0, 1]). Rendering: the Layer 0 cells opaque with the RGB texture, the
+// Layer 1 cells on top with the RGBA texture (RGB + mask) and blending, so the borders between
+// patches fade (lumen::rendering::AddLappedTextureActors does it). The mask should be opaque
+// over the patch (PatchSize) and fade to 0 towards the square's rim.
+//
 // Error policy: empty input gives empty output; a mesh without polygons is an error; degenerate
 // triangles and non-manifold edges are warnings (the triangles still get coordinates, each
 // degenerate one in a patch of its own).
@@ -20,6 +31,9 @@
 #include "lumenLappedTexture.h"
 
 #include <vtkPolyDataAlgorithm.h>
+#include <vtkSmartPointer.h>
+
+class vtkImageData;
 
 class vtkLumenLappedTexture : public vtkPolyDataAlgorithm
 {
@@ -75,6 +89,17 @@ public:
   vtkGetMacro(Seed, unsigned int);
   ///@}
 
+  ///@{
+  /// The splotch alpha mask: an unsigned char image of TextureWidth x TextureHeight whose last
+  /// component is the alpha (1 component: grey; 2: grey + alpha; 4: RGBA). Default none (no
+  /// overlays).
+  void SetAlphaMask(vtkImageData* mask);
+  vtkImageData* GetAlphaMask() const { return this->AlphaMask; }
+  ///@}
+
+  /// Number of overlay cells (Layer 1) in the last output.
+  vtkIdType GetNumberOfOverlayCells() const { return this->NumberOfOverlayCells; }
+
   /// Patches, coverage, flipped triangles and distortion of the last run.
   const lumen::texture::LappedTextureResult& GetResult() const { return this->Result; }
 
@@ -97,6 +122,8 @@ protected:
   unsigned int Seed = 1;
 
   lumen::texture::LappedTextureResult Result;
+  vtkSmartPointer<vtkImageData> AlphaMask;
+  vtkIdType NumberOfOverlayCells = 0;
 
 private:
   vtkLumenLappedTexture(const vtkLumenLappedTexture&) = delete;

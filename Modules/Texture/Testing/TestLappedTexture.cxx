@@ -3,10 +3,12 @@
 // flipped triangles, and the filter's output and error policy.
 #include "lumenDualGraph.h"
 #include "lumenLappedTexture.h"
+#include "lumenMucosaTexture.h"
 #include "lumenTextureTestMeshes.h"
 #include "vtkLumenLappedTexture.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
@@ -470,4 +472,114 @@ TEST(LappedTextureFilter, ErrorPolicy)
   EXPECT_EQ(events.Warnings, 2); // non-manifold edge (0, 1), degenerate triangle 1
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPolys(), 4);
   EXPECT_EQ(filter->GetResult().CoveredTriangles, 4);
+}
+
+TEST(LappedTextureFilter, SplotchesOverlapNeighboursThroughTheAlphaMask)
+{
+  // A tube of 0.5 mm triangles; 16 mm patches in a 512-texel square at 24 texels/mm (21.3 mm of
+  // surface): the overlays reach 10.67 mm from a patch's centre, the patch itself 8 mm.
+  auto tube = lumen::test::MakeTube(120, 120, 10.0, 60.0);
+  const vtkIdType nt = tube->GetNumberOfPolys();
+  vtkNew<vtkLumenLappedTexture> plain;
+  plain->SetInputData(tube);
+  plain->Update();
+  auto mask = lumen::texture::GenerateSplotchMask(512, 0.75, 3);
+  vtkNew<vtkLumenLappedTexture> filter;
+  EventCounter events(filter);
+  filter->SetInputData(tube);
+  filter->SetAlphaMask(mask);
+  filter->Update();
+  EXPECT_EQ(events.Errors, 0);
+  EXPECT_EQ(events.Warnings, 0);
+  vtkPolyData* out = filter->GetOutput();
+  const vtkIdType overlays = filter->GetNumberOfOverlayCells();
+  EXPECT_GT(overlays, nt / 4);
+  ASSERT_EQ(out->GetNumberOfPolys(), nt + overlays);
+  EXPECT_EQ(filter->GetResult().CoveredTriangles, nt);
+  auto* layer = out->GetCellData()->GetArray("Layer");
+  auto* patchId = out->GetCellData()->GetArray("PatchId");
+  auto* alpha = out->GetPointData()->GetArray("SplotchAlpha");
+  ASSERT_NE(layer, nullptr);
+  ASSERT_NE(alpha, nullptr);
+  auto* tcoords = out->GetPointData()->GetTCoords();
+  // The base: every triangle once, first, exactly as without splotches.
+  vtkDataArray* plainT = plain->GetOutput()->GetPointData()->GetTCoords();
+  for (vtkIdType c = 0; c < nt + overlays; ++c)
+  {
+    ASSERT_EQ(layer->GetComponent(c, 0), c < nt ? 0.0 : 1.0);
+  }
+  for (vtkIdType i = 0; i < plainT->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(tcoords->GetComponent(i, 0), plainT->GetComponent(i, 0));
+    ASSERT_EQ(tcoords->GetComponent(i, 1), plainT->GetComponent(i, 1));
+  }
+  // Overlays: a triangle of the input, of another patch than its base one, inside the square's
+  // inscribed circle, and never twice from the same patch.
+  const auto& result = filter->GetResult();
+  std::vector<std::pair<vtkIdType, vtkIdType>> seen;
+  vtkIdType size;
+  const vtkIdType* ids;
+  const vtkIdType* inIds;
+  for (vtkIdType c = nt; c < nt + overlays; ++c)
+  {
+    out->GetPolys()->GetCellAtId(c, size, ids);
+    ASSERT_EQ(size, 3);
+    // Which input triangle: the one with the same three positions (the tube's are distinct).
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      out->GetPoint(ids[k], p[k]);
+      const double* uv = tcoords->GetTuple2(ids[k]);
+      EXPECT_LE(std::hypot(uv[0] - 0.5, uv[1] - 0.5), 0.5 + 1e-6);
+    }
+    vtkIdType found = -1;
+    for (vtkIdType t = 0; t < nt && found < 0; ++t)
+    {
+      tube->GetPolys()->GetCellAtId(t, size, inIds);
+      bool same = true;
+      for (int k = 0; k < 3 && same; ++k)
+      {
+        double q[3];
+        tube->GetPoint(inIds[k], q);
+        same = q[0] == p[k][0] && q[1] == p[k][1] && q[2] == p[k][2];
+      }
+      found = same ? t : -1;
+    }
+    ASSERT_GE(found, 0) << "overlay cell " << c;
+    const vtkIdType patch = static_cast<vtkIdType>(patchId->GetComponent(c, 0));
+    EXPECT_NE(patch, result.PatchOfTriangle[found]);
+    seen.push_back({ patch, found });
+    if (c > nt + 2000)
+    {
+      break; // the search is quadratic; the first 2000 overlays make the point
+    }
+  }
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(std::adjacent_find(seen.begin(), seen.end()), seen.end());
+  // Alpha: in [0, 1]; opaque over the patches themselves; fading out at the overlays' rim.
+  double lowest = 1.0;
+  for (vtkIdType i = 0; i < alpha->GetNumberOfTuples(); ++i)
+  {
+    const double a = alpha->GetComponent(i, 0);
+    ASSERT_GE(a, 0.0);
+    ASSERT_LE(a, 1.0);
+    if (i < plainT->GetNumberOfTuples())
+    {
+      ASSERT_GE(a, 0.95) << "base point " << i;
+    }
+    lowest = std::min(lowest, a);
+  }
+  EXPECT_LT(lowest, 0.1);
+
+  // A mask of another size than the texture is an error.
+  filter->SetAlphaMask(lumen::texture::GenerateSplotchMask(256, 0.75));
+  EventCounter more(filter);
+  filter->Update();
+  EXPECT_EQ(more.Errors, 1);
+  // No room for overlaps (patch as large as the square): a warning, no overlays.
+  filter->SetAlphaMask(mask);
+  filter->SetPatchSize(30.0);
+  filter->Update();
+  EXPECT_EQ(more.Warnings, 1);
+  EXPECT_EQ(filter->GetNumberOfOverlayCells(), 0);
 }
