@@ -317,6 +317,10 @@ void RunInfo(const InfoOptions& options)
 {
   const std::filesystem::path input = options.Input;
   lumen::Json info;
+  for (const std::string& text : options.Points)
+  {
+    lumen::ParseTriple(text, "--point"); // before reading: a typo must not cost a DICOM load
+  }
   const bool mesh = lumen::io::IsMeshPath(input);
   if (mesh && !options.Points.empty())
   {
