@@ -5,6 +5,7 @@ add_executable(lumen
   lumenCommandInfo.cxx
   lumenCommandPhantom.cxx
   lumenCommandSegment.cxx
+  lumenCommandSweep.cxx
   lumenCommandTexture.cxx
   lumenCommandRun.cxx
   lumenCommandSurface.cxx

@@ -43,6 +43,7 @@ int main(int argc, char** argv)
   commands.push_back(lumen::cli::AddInfoCommand(app));
   commands.push_back(lumen::cli::AddConvertCommand(app));
   commands.push_back(lumen::cli::AddSegmentCommand(app));
+  commands.push_back(lumen::cli::AddSweepCommand(app));
   commands.push_back(lumen::cli::AddTextureCommand(app));
   commands.push_back(lumen::cli::AddSurfaceCommand(app));
   commands.push_back(lumen::cli::AddPathCommand(app));

@@ -28,6 +28,7 @@ Command AddInfoCommand(CLI::App& parent);
 Command AddConvertCommand(CLI::App& parent);
 Command AddRunCommand(CLI::App& parent);
 Command AddSegmentCommand(CLI::App& parent);
+Command AddSweepCommand(CLI::App& parent);
 Command AddTextureCommand(CLI::App& parent);
 Command AddSurfaceCommand(CLI::App& parent);
 Command AddPathCommand(CLI::App& parent);

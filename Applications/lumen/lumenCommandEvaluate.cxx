@@ -6,7 +6,10 @@
 #include "lumenJson.h"
 #include "lumenMeshIO.h"
 #include "lumenPath.h"
+#include "lumenSegmentation.h"
+#include "lumenVolumeIO.h"
 
+#include <vtkImageData.h>
 #include <vtkPolyData.h>
 
 #include <iostream>
@@ -20,7 +23,22 @@ struct EvaluateOptions
   std::string TruthCenterline;
   std::string Mesh;
   double Tolerance = 4.0;
+  std::string Mask;
+  std::string Truth;
 };
+
+lumen::Json EvaluateMaskMode(const EvaluateOptions& options)
+{
+  if (options.Truth.empty())
+  {
+    throw lumen::ParameterError("--mask needs --truth (the reference mask on the same grid)");
+  }
+  auto mask = lumen::io::ReadVolume(options.Mask);
+  auto truth = lumen::io::ReadVolume(options.Truth);
+  lumen::Json j = lumen::segmentation::CompareMasks(mask, truth).ToJson();
+  j["mode"] = "mask";
+  return j;
+}
 
 lumen::Json EvaluatePathMode(const EvaluateOptions& options)
 {
@@ -72,11 +90,19 @@ lumen::cli::Command lumen::cli::AddEvaluateCommand(CLI::App& parent)
     "Lumen surface: adds the fraction of samples inside and the minimum clearance");
   app->add_option("--tolerance", options->Tolerance,
     "A reference point counts as covered within this distance of the path (mm)");
+  app->add_option(
+    "--mask", options->Mask, "Segmentation mask to evaluate (volume, non-zero inside)");
+  app->add_option("--truth", options->Truth, "Reference mask on the same grid");
   SetExample(app,
     "lumen evaluate --path path.vtp --truth-centerline phantom/truth-centerline.vtp --mesh "
     "surface.vtp");
   command.Run = [options]
   {
+    if (!options->Mask.empty())
+    {
+      std::cout << EvaluateMaskMode(*options).dump(2) << std::endl;
+      return;
+    }
     if (options->Path.empty())
     {
       throw lumen::ParameterError("nothing to evaluate: give --path with --truth-centerline");

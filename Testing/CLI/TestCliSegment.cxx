@@ -60,6 +60,53 @@ TEST(CliSegment, PhantomMaskParametersAndStatisticsReproducible)
     (out / "mask.params.json").string(), "--out", (scratch / "again" / "mask.nrrd").string() });
   ASSERT_EQ(again.ExitCode, 0) << again.Err;
   EXPECT_EQ(ReadFileText(out / "mask.nrrd"), ReadFileText(scratch / "again" / "mask.nrrd"));
+
+  // lumen evaluate --mask --truth: the phantom's target.
+  const auto e = RunLumen({ "evaluate", "--mask", (out / "mask.nrrd").string(), "--truth",
+    (phantom / "truth-mask.nrrd").string() });
+  ASSERT_EQ(e.ExitCode, 0) << e.Err;
+  const auto metrics = nlohmann::json::parse(e.Out);
+  EXPECT_GE(metrics["dice"].get<double>(), 0.95);
+  EXPECT_GT(metrics["hausdorff95_mm"].get<double>(), 0.0);
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "-q", "evaluate", "--mask", (out / "mask.nrrd").string() }), 2, "--truth");
+}
+
+TEST(CliSegment, SweepWritesRowsAndResumes)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto phantom = MakePhantom(scratch);
+  const auto config = scratch / "sweep.json";
+  {
+    std::ofstream(config) << nlohmann::json{
+      { "volumes",
+        { { { "name", "small" }, { "volume", "phantom-ct/volume.nrrd" },
+          { "truth", "phantom-ct/truth-mask.nrrd" }, { "seeds", "phantom-ct/seeds.json" } } } },
+      { "base", { { "mode", "threshold" }, { "preset", "itksnap-region" } } },
+      { "grid", { { "curvature", { 0.2, 0.5 } } } }
+    }.dump();
+  }
+  const auto out = scratch / "results";
+  const auto r = RunLumen({ "sweep", "--config", config.string(), "--out", out.string() });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  const auto rows = nlohmann::json::parse(ReadFileText(out / "sweep.json"))["rows"];
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows)
+  {
+    EXPECT_FALSE(row.contains("error")) << row.dump();
+    EXPECT_GE(row["metrics"]["dice"].get<double>(), 0.9) << row.dump();
+  }
+  EXPECT_EQ(lumen::test::CountLines(ReadFileText(out / "sweep.csv")), 3);
+  const auto again = RunLumen({ "sweep", "--config", config.string(), "--out", out.string() });
+  ASSERT_EQ(again.ExitCode, 0) << again.Err;
+  EXPECT_NE(again.Out.find("0 run now"), std::string::npos) << again.Out;
+
+  const auto bad = scratch / "bad.json";
+  {
+    std::ofstream(bad) << R"({"volumes": [], "grdi": {}})";
+  }
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "-q", "sweep", "--config", bad.string(), "--out", out.string() }), 2, "grdi");
 }
 
 TEST(CliSegment, BadInputsAreOneLineAndWriteNothing)
