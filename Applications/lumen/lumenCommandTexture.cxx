@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -38,6 +39,7 @@ struct TextureOptions
   double MaxStretch = 1.5;
   unsigned int Seed = 1;
   bool Generate = false;
+  bool Splotch = false;
   int Size = 512;
 };
 
@@ -93,12 +95,34 @@ void RunGenerate(const TextureOptions& options)
     throw lumen::ParameterError(
       "--size " + std::to_string(options.Size) + " is outside [16, 8192] texels");
   }
-  auto image = lumen::texture::GenerateMucosaTexture(parameters);
+  vtkSmartPointer<vtkImageData> image;
+  std::string what = "mucosa texture";
+  if (options.Splotch)
+  {
+    // Opaque over a patch (its diameter in texels over the square's), fading out beyond it.
+    const double inner = options.PatchSize * options.TexelsPerMm / options.Size;
+    if (inner >= 0.95)
+    {
+      throw lumen::ParameterError("--patch-size " + Fixed(options.PatchSize, 2) + " mm at " +
+        Fixed(options.TexelsPerMm, 2) + " texels/mm is " +
+        Fixed(options.PatchSize * options.TexelsPerMm, 0) + " texels: no room to fade inside a " +
+        "--size " + std::to_string(options.Size) + " splotch mask (make it at least " +
+        std::to_string(
+          static_cast<int>(std::ceil(options.PatchSize * options.TexelsPerMm / 0.75))) +
+        ")");
+    }
+    image = lumen::texture::GenerateSplotchMask(options.Size, inner, options.Seed);
+    what = "splotch alpha mask, opaque to " + Fixed(100.0 * inner, 0) + " % of the circle";
+  }
+  else
+  {
+    image = lumen::texture::GenerateMucosaTexture(parameters);
+  }
   lumen::OutputTransaction transaction(output.has_parent_path() ? output.parent_path() : ".");
   WritePng(image, transaction.Stage(output.filename().string()));
   transaction.Commit();
   lumen::log::Info("wrote " + output.string() + " (" + std::to_string(options.Size) + " x " +
-    std::to_string(options.Size) + " mucosa texture, seed " + std::to_string(options.Seed) + ")");
+    std::to_string(options.Size) + " " + what + ", seed " + std::to_string(options.Seed) + ")");
 }
 
 void RunTexture(const TextureOptions& options)
@@ -173,6 +197,10 @@ void RunTexture(const TextureOptions& options)
   filter->SetSeed(options.Seed);
   filter->SetTextureWidth(dims[0]);
   filter->SetTextureHeight(dims[1]);
+  if (!options.Alpha.empty())
+  {
+    filter->SetAlphaMask(texture); // RGBA: the alpha channel is the splotch mask
+  }
   if (options.PatchSize * options.TexelsPerMm > std::min(dims[0], dims[1]))
   {
     lumen::log::Warning("a patch (" + Fixed(options.PatchSize, 1) + " mm at " +
@@ -227,7 +255,9 @@ void RunTexture(const TextureOptions& options)
     throw lumen::Error("cannot texture '" + input.string() + "': " + messages->Error);
   }
   const lumen::texture::LappedTextureResult& r = filter->GetResult();
-  const vtkIdType triangles = filter->GetOutput()->GetNumberOfPolys();
+  // The base cells: every triangle once (overlay cells repeat some of them).
+  const vtkIdType triangles =
+    filter->GetOutput()->GetNumberOfPolys() - filter->GetNumberOfOverlayCells();
   if (r.CoveredTriangles != triangles || triangles == 0)
   {
     throw lumen::Error("cannot texture '" + input.string() + "': " +
@@ -238,7 +268,14 @@ void RunTexture(const TextureOptions& options)
     output.has_parent_path() ? output.parent_path() : ".", inputs);
   lumen::io::WriteMesh(filter->GetOutput(), transaction.Stage(output.filename().string()));
   std::string textureNote;
-  if (options.Texture.empty())
+  if (!options.Alpha.empty())
+  {
+    // The texture with its alpha, beside the mesh: what the overlay cells are drawn with.
+    const std::string name = output.stem().string() + "-texture.png";
+    WritePng(texture, transaction.Stage(name));
+    textureNote = ", RGBA texture " + transaction.Destination(name).string();
+  }
+  else if (options.Texture.empty())
   {
     // The default texture goes beside the mesh, so a viewer has the image to show.
     const std::string name = output.stem().string() + "-texture.png";
@@ -263,6 +300,11 @@ void RunTexture(const TextureOptions& options)
     << Fixed(r.Distortion.AreaP95, 4) << "\n"
     << "  angle distortion s1/s2 - 1: mean " << Fixed(r.Distortion.AngleMean, 4) << ", 95th % "
     << Fixed(r.Distortion.AngleP95, 4) << " (worst patch's 95th %: " << Fixed(worstP95, 4) << ")";
+  if (!options.Alpha.empty())
+  {
+    s << "\n  splotches: " << filter->GetNumberOfOverlayCells()
+      << " overlay cells (Layer 1) over the base triangles (Layer 0), blended through the alpha";
+  }
   lumen::log::Info(s.str());
 }
 
@@ -285,7 +327,9 @@ lumen::cli::Command lumen::cli::AddTextureCommand(CLI::App& parent)
     "Texture image (.png, .jpg, .bmp); default: the generated mucosa texture, written beside "
     "--out");
   app->add_option("--alpha", options->Alpha,
-    "Greyscale image (.bmp as in the report) of the texture's size: its alpha channel");
+    "Greyscale image (.bmp as in the report) of the texture's size: its alpha channel, the "
+    "splotch mask; patches then overlap their neighbours as overlay cells (Layer 1) blended "
+    "through it");
   app
     ->add_option(
       "--texels-per-mm", options->TexelsPerMm, "Texture resolution on the surface (texels per mm)")
@@ -303,11 +347,16 @@ lumen::cli::Command lumen::cli::AddTextureCommand(CLI::App& parent)
     ->capture_default_str();
   app->add_flag("--generate", options->Generate,
     "Write the stochastic, tileable mucosa texture to --out (PNG) instead of mapping a mesh");
+  app->add_flag("--splotch", options->Splotch,
+    "With --generate: write a grey splotch alpha mask for --alpha instead (opaque over a "
+    "--patch-size patch at --texels-per-mm, fading out towards the square's rim)");
   app->add_option("--size", options->Size, "Width and height of the --generate texture (texels)")
     ->capture_default_str();
   SetExample(app,
     "lumen texture colon.vtp --out colon-textured.vtp --patch-size 16 --texels-per-mm 24\n"
-    "  lumen texture --generate --out mucosa.png --size 512 --seed 7");
+    "  lumen texture --generate --out mucosa.png --size 512 --seed 7\n"
+    "  lumen texture --generate --splotch --out mask.png --size 512\n"
+    "  lumen texture colon.vtp --out colon-splotches.vtp --texture mucosa.png --alpha mask.png");
   command.App = app;
   command.Run = [options] { RunTexture(*options); };
   return command;

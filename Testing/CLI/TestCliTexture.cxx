@@ -131,3 +131,33 @@ TEST(CliTexture, BadInputIsOneLineAndWritesNothing)
     1, "t32.png");
   EXPECT_EQ(CountFiles(scratch / "out"), 0u);
 }
+
+TEST(CliTexture, AlphaMaskMakesBlendedSplotchOverlays)
+{
+  ScratchFolder scratch;
+  WriteTubeObj(scratch / "tube.obj", 96, 60);
+  // A 128-texel texture at 6 texels/mm covers 21.3 mm; 16 mm patches are opaque to 75 %.
+  ASSERT_EQ(
+    RunLumen({ "texture", "--generate", "--out", (scratch / "t.png").string(), "--size", "128" })
+      .ExitCode,
+    0);
+  const auto m = RunLumen({ "texture", "--generate", "--splotch", "--out",
+    (scratch / "mask.png").string(), "--size", "128", "--texels-per-mm", "6" });
+  ASSERT_EQ(m.ExitCode, 0) << m.Err;
+  EXPECT_NE(m.Err.find("splotch alpha mask, opaque to 75 %"), std::string::npos) << m.Err;
+  const auto r = RunLumen({ "texture", (scratch / "tube.obj").string(), "--out",
+    (scratch / "out" / "tube.vtp").string(), "--texture", (scratch / "t.png").string(), "--alpha",
+    (scratch / "mask.png").string(), "--texels-per-mm", "6" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_NE(r.Err.find("coverage: 100.00 %"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("overlay cells (Layer 1)"), std::string::npos) << r.Err;
+  EXPECT_EQ(r.Err.find("splotches: 0 "), std::string::npos) << r.Err;
+  EXPECT_TRUE(std::filesystem::exists(scratch / "out" / "tube-texture.png"));
+  const std::string vtp = ReadFileText(scratch / "out" / "tube.vtp");
+  EXPECT_NE(vtp.find("\"Layer\""), std::string::npos);
+  EXPECT_NE(vtp.find("\"SplotchAlpha\""), std::string::npos);
+  // A patch too large for the mask to fade: a parameter error naming --patch-size.
+  EXPECT_LUMEN_ERROR(RunLumen({ "texture", "--generate", "--splotch", "--out",
+                       (scratch / "big.png").string(), "--size", "128", "--patch-size", "30" }),
+    2, "--patch-size");
+}
