@@ -8,7 +8,20 @@ target_link_libraries(BenchmarkTexture PRIVATE Lumen::Texture benchmark::benchma
 lumen_set_warnings(BenchmarkTexture)
 add_dependencies(benchmarks BenchmarkTexture)
 
+# Frame times of the shader and lapped textures: run under `xvfb-run -a`.
+add_executable(BenchmarkTextureRendering BenchmarkTextureRendering.cxx)
+target_link_libraries(BenchmarkTextureRendering PRIVATE Lumen::Rendering Lumen::Texture VTK::FiltersCore VTK::RenderingOpenGL2 benchmark::benchmark)
+vtk_module_autoinit(TARGETS BenchmarkTextureRendering MODULES VTK::RenderingOpenGL2)
+lumen_set_warnings(BenchmarkTextureRendering)
+add_dependencies(benchmarks BenchmarkTextureRendering)
+
 add_executable(BenchmarkPhantom BenchmarkPhantom.cxx)
 target_link_libraries(BenchmarkPhantom PRIVATE Lumen::Phantom benchmark::benchmark)
 lumen_set_warnings(BenchmarkPhantom)
 add_dependencies(benchmarks BenchmarkPhantom)
+
+add_executable(BenchmarkPath BenchmarkPath.cxx)
+target_link_libraries(BenchmarkPath PRIVATE Lumen::Path VTK::FiltersCore benchmark::benchmark)
+target_include_directories(BenchmarkPath PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
+lumen_set_warnings(BenchmarkPath)
+add_dependencies(benchmarks BenchmarkPath)
