@@ -25,3 +25,11 @@ target_link_libraries(BenchmarkPath PRIVATE Lumen::Path VTK::FiltersCore benchma
 target_include_directories(BenchmarkPath PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
 lumen_set_warnings(BenchmarkPath)
 add_dependencies(benchmarks BenchmarkPath)
+
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKLevelSets ITKImageGradient ITKSmoothing)
+add_executable(BenchmarkSegmentation BenchmarkSegmentation.cxx)
+target_link_libraries(BenchmarkSegmentation PRIVATE Lumen::Segmentation Lumen::Phantom ${ITK_LIBRARIES} benchmark::benchmark)
+target_include_directories(BenchmarkSegmentation PRIVATE ${ITK_INCLUDE_DIRS})
+target_compile_definitions(BenchmarkSegmentation PRIVATE LUMEN_SHARED_DATA_DIR="${LUMEN_SHARED_DATA_DIR}")
+lumen_set_warnings(BenchmarkSegmentation)
+add_dependencies(benchmarks BenchmarkSegmentation)
