@@ -8,6 +8,7 @@ lumen_add_gtest(lumenSegmentationTests
 lumen_add_gtest(lumenSegmentationHeavyTests
   SOURCES
     TestSegmentationPhantom.cxx
+    TestSegmentationRealData.cxx
   LIBRARIES
     Lumen::Segmentation
     Lumen::Phantom
