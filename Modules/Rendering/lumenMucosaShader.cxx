@@ -3,6 +3,8 @@
 #include "lumenError.h"
 
 #include <vtkActor.h>
+#include <vtkOpenGLPolyDataMapper.h>
+#include <vtkOpenGLVertexBufferObject.h>
 #include <vtkShaderProgram.h>
 #include <vtkShaderProperty.h>
 
@@ -16,8 +18,10 @@ namespace rendering
 namespace
 {
 
-// Value noise on a hashed integer lattice (no textures, cheap on software rasterisers), two
-// octaves of mottling plus the ridges of a lower-frequency noise as vessels.
+// Value noise on a hashed integer lattice (no textures, cheap on software rasterisers): one
+// octave of mottling plus the ridges of a lower-frequency noise as vessels (two noise
+// evaluations per fragment; each costs about as much as the rest of VTK's fragment shader on
+// llvmpipe, so octaves are kept to a minimum).
 const char* const FragmentDeclarations = R"(
 in vec3 lumenPositionMC;
 float lumenHash(vec3 p)
@@ -54,8 +58,17 @@ void ApplyMucosaShader(vtkActor* actor, const MucosaShaderParameters& p)
   {
     throw lumen::ParameterError("mucosa shader: vessel strength must be in [0, 1]");
   }
+  // The noise is a function of the model coordinates in mm: VTK's automatic shift and scale of
+  // the vertex buffer (which makes vertexMC a normalised coordinate) must be off.
+  auto* mapper = vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper());
+  if (!mapper)
+  {
+    throw lumen::ParameterError(
+      "mucosa shader: set the actor's (OpenGL poly data) mapper before applying the shader");
+  }
   vtkShaderProperty* shader = actor->GetShaderProperty();
   RemoveMucosaShader(actor);
+  mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
   shader->AddVertexShaderReplacement(
     "//VTK::PositionVC::Dec", true, "//VTK::PositionVC::Dec\nout vec3 lumenPositionMC;\n", false);
   shader->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true,
@@ -70,12 +83,12 @@ void ApplyMucosaShader(vtkActor* actor, const MucosaShaderParameters& p)
     "    vec3 q = lumenPositionMC * " +
       scale +
       ";\n"
-      "    float mottle = 0.65 * lumenNoise(q) + 0.35 * lumenNoise(q * 2.7 + 11.0);\n"
-      "    float ridge = 1.0 - abs(2.0 * lumenNoise(q * 0.25 + 5.0) - 1.0);\n"
-      "    float vessel = smoothstep(0.90, 0.98, ridge) * " +
+      "    float mottle = lumenNoise(q);\n"
+      "    float ridge = 1.0 - abs(2.0 * lumenNoise(q * 0.3 + 5.0) - 1.0);\n"
+      "    float vessel = smoothstep(0.93, 0.99, ridge) * " +
       vessel +
       ";\n"
-      "    vec3 tissue = vec3(0.86, 0.42, 0.40) * (0.80 + 0.35 * (mottle - 0.5));\n"
+      "    vec3 tissue = vec3(0.86, 0.42, 0.40) * (0.80 + 0.32 * (mottle - 0.5));\n"
       "    vec3 colour = mix(tissue, vec3(0.50, 0.08, 0.14), vessel);\n"
       "    diffuseColor = colour * diffuseIntensity;\n"
       "    ambientColor = colour * ambientIntensity;\n"
@@ -88,6 +101,10 @@ void RemoveMucosaShader(vtkActor* actor)
   if (!actor)
   {
     return;
+  }
+  if (auto* mapper = vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper()))
+  {
+    mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::AUTO_SHIFT_SCALE);
   }
   vtkShaderProperty* shader = actor->GetShaderProperty();
   shader->ClearVertexShaderReplacement("//VTK::PositionVC::Dec", true);

@@ -18,11 +18,13 @@ struct MucosaShaderParameters
   double VesselStrength = 0.8; // how dark the vessels are, [0, 1]
 };
 
-/// Installs the shader replacements on the actor (its own shader property; nothing else of
-/// the actor changes). Throws lumen::ParameterError for parameters out of range.
+/// Installs the shader replacements on the actor (its own shader property) and turns off the
+/// vertex buffer's automatic shift and scale on its mapper (the noise needs model coordinates in
+/// mm). The actor's mapper must be set first. Throws lumen::ParameterError for parameters out of
+/// range or an actor without an OpenGL poly data mapper.
 void ApplyMucosaShader(vtkActor* actor, const MucosaShaderParameters& parameters = {});
 
-/// Removes them again (the actor renders as before).
+/// Removes them again (the actor renders as before; the shift and scale back to automatic).
 void RemoveMucosaShader(vtkActor* actor);
 
 } // namespace rendering

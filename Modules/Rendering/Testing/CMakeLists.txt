@@ -2,9 +2,16 @@
 lumen_add_gtest(lumenRenderingTests
   SOURCES
     TestMucosaShader.cxx
+    TestTextureImage.cxx
   LIBRARIES
     Lumen::Rendering
+    Lumen::Texture
+    VTK::IOImage
+    VTK::TestingRendering
     VTK::FiltersSources
     VTK::RenderingOpenGL2
   LABELS rendering)
 vtk_module_autoinit(TARGETS lumenRenderingTests MODULES VTK::RenderingOpenGL2)
+# The regression images live in the source tree (see TestTextureImage.cxx to regenerate them).
+target_compile_definitions(lumenRenderingTests
+  PRIVATE LUMEN_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")

@@ -17,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace
 {
@@ -25,6 +27,7 @@ namespace
 struct Stats
 {
   double Red = 0.0, Green = 0.0, Spread = 0.0;
+  double Detail = 0.0; // mean |red difference| between horizontal neighbours on the surface
   int Covered = 0;
 };
 
@@ -57,6 +60,21 @@ Stats Render(vtkActor* actor)
     sum += p[0];
     sum2 += double(p[0]) * p[0];
   }
+  int pairs = 0;
+  for (int y = 0; y < 160; ++y)
+  {
+    for (int x = 0; x + 1 < 160; ++x)
+    {
+      const unsigned char* p = pixels->GetPointer(4 * (y * 160 + x));
+      const unsigned char* q = p + 4;
+      if (p[0] + p[1] + p[2] > 0 && q[0] + q[1] + q[2] > 0)
+      {
+        s.Detail += std::abs(int(p[0]) - int(q[0]));
+        ++pairs;
+      }
+    }
+  }
+  s.Detail /= std::max(1, pairs);
   if (s.Covered > 0)
   {
     s.Red /= s.Covered;
@@ -99,8 +117,12 @@ TEST(MucosaShader, RendersAReddishTextureAndCanBeRemoved)
   // Plain white sphere: grey. Mucosa: red dominates.
   EXPECT_LT(std::abs(plain.Red - plain.Green), 2.0);
   EXPECT_GT(textured.Red, 1.5 * textured.Green);
+  // A texture, not a flat colour: much more pixel-to-pixel detail than the smooth shading.
+  EXPECT_GT(textured.Detail, 1.5 * plain.Detail) << textured.Detail << " vs " << plain.Detail;
   EXPECT_NEAR(again.Red, plain.Red, 0.5);
   EXPECT_NEAR(again.Green, plain.Green, 0.5);
   EXPECT_THROW(lumen::rendering::ApplyMucosaShader(actor, { 0.0, 0.5 }), lumen::ParameterError);
   EXPECT_THROW(lumen::rendering::ApplyMucosaShader(nullptr), lumen::ParameterError);
+  vtkNew<vtkActor> noMapper;
+  EXPECT_THROW(lumen::rendering::ApplyMucosaShader(noMapper), lumen::ParameterError);
 }
