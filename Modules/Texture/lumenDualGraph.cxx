@@ -90,6 +90,31 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
   return this->Graph;
 }
 
+namespace
+{
+template <class T>
+size_t Bytes(const std::vector<T>& v)
+{
+  return v.capacity() * sizeof(T);
+}
+} // namespace
+
+size_t DualGraphBuilder::GetMemorySize() const
+{
+  size_t n = Bytes(this->Graph.EdgeNeighbor) + Bytes(this->Graph.BoundaryEdges) +
+    Bytes(this->Graph.NonManifoldEdges) + Bytes(this->Graph.DegenerateTriangles) +
+    Bytes(this->Start32) + Bytes(this->Bucket32) + Bytes(this->Start64) + Bytes(this->Bucket64);
+  for (const auto& t : this->Graph.NonManifoldTriangles)
+  {
+    n += Bytes(t);
+  }
+  for (int half = 0; half < 2; ++half)
+  {
+    n += Bytes(this->Boundary[half]) + Bytes(this->NonManifold[half]);
+  }
+  return n;
+}
+
 template <class Index, class Entry>
 void DualGraphBuilder::BuildWith(
   const TriangleMesh& mesh, std::vector<Index>& start, std::vector<Entry>& bucket)

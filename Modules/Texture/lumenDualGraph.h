@@ -17,6 +17,7 @@
 #include <vtkType.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -86,6 +87,8 @@ public:
   const DualGraph& Build(const TriangleMesh& mesh);
   const DualGraph& GetGraph() const { return this->Graph; }
   DualGraph&& TakeGraph() { return std::move(this->Graph); }
+  /// Bytes held: the graph (output) and the working buffers (capacities).
+  std::size_t GetMemorySize() const;
 
 private:
   template <class Index, class Entry>

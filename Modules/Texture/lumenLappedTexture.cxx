@@ -238,6 +238,14 @@ public:
     }
   }
 
+  size_t GetMemorySize() const
+  {
+    return this->Head.capacity() * sizeof(int) + this->Touched.capacity() * sizeof(int) +
+      this->Triangles.capacity() * sizeof(PlaneTriangle) +
+      this->Stamp.capacity() * sizeof(std::uint64_t) + this->Entry.capacity() * sizeof(int) +
+      this->Next.capacity() * sizeof(int);
+  }
+
 private:
   void Range(const PlaneTriangle& t, int* lo, int* hi) const
   {
@@ -403,6 +411,34 @@ LappedTextureMapper::LappedTextureMapper()
 }
 
 LappedTextureMapper::~LappedTextureMapper() = default;
+
+namespace
+{
+template <class T>
+size_t Bytes(const std::vector<T>& v)
+{
+  return v.capacity() * sizeof(T);
+}
+} // namespace
+
+size_t LappedTextureMapper::GetMemorySize() const
+{
+  const LappedTextureResult& r = this->Result;
+  const Workspace& w = *this->Work;
+  size_t n = Bytes(r.PatchOfTriangle) + Bytes(r.CornerPoint) + Bytes(r.PointSource) +
+    Bytes(r.PointTCoords) + Bytes(r.PointPlane) + Bytes(r.AreaDistortion) +
+    Bytes(r.AngleDistortion) + Bytes(r.Patches);
+  n += Bytes(w.PlacedIn) + Bytes(w.PlacedPoint) + Bytes(w.PlacedUV) + Bytes(w.Orientation) +
+    Bytes(w.Degenerate) + Bytes(w.Covered) + Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.Seeds) +
+    Bytes(w.Front) + Bytes(w.PatchPoints) + Bytes(w.AllArea) + Bytes(w.AllAngle) +
+    w.Grid.GetMemorySize();
+  for (int half = 0; half < 2; ++half)
+  {
+    n += Bytes(w.PatchArea[half]) + Bytes(w.PatchAngle[half]) + Bytes(w.Histogram[half]) +
+      Bytes(w.Bucket[half]);
+  }
+  return n;
+}
 
 const LappedTextureResult& LappedTextureMapper::Map(const double* points, const TriangleMesh& mesh,
   const DualGraph& graph, const LappedTextureParameters& parameters, const Progress& progress)

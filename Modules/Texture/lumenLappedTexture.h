@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -108,6 +109,8 @@ public:
     const Progress& progress = Progress());
   const LappedTextureResult& GetResult() const { return this->Result; }
   LappedTextureResult&& TakeResult() { return std::move(this->Result); }
+  /// Bytes held: the result (output) and the working buffers (capacities).
+  std::size_t GetMemorySize() const;
 
 private:
   void MeasureAgain(const double* points, const TriangleMesh& mesh);

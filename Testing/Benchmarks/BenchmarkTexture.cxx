@@ -101,12 +101,6 @@ void BM_DualGraphFast(benchmark::State& state)
     benchmark::DoNotOptimize(graph.EdgeNeighbor.data());
   }
   SetCounters(state, tube);
-  // Peak working memory: the buckets and offsets (the output's neighbour table included).
-  const double n = static_cast<double>(tube.View.NumberOfTriangles);
-  state.counters["extra_memory_ratio"] =
-    (3 * n * 2 * sizeof(vtkIdType) + 3 * n * sizeof(vtkIdType) +
-      2.0 * (tube.View.NumberOfPoints + 1) * sizeof(vtkIdType)) /
-    MeshBytes(tube);
 }
 
 // Warm: the builder keeps its buffers between iterations, as when the graph is rebuilt.
@@ -121,6 +115,9 @@ void BM_DualGraphFastReused(benchmark::State& state)
     benchmark::DoNotOptimize(graph.EdgeNeighbor.data());
   }
   SetCounters(state, tube);
+  // Everything the builder holds (graph and buffers) over the mesh's own memory.
+  state.counters["extra_memory_ratio"] =
+    static_cast<double>(builder.GetMemorySize()) / MeshBytes(tube);
 }
 
 void BM_DualGraphFaithful(benchmark::State& state)
@@ -165,6 +162,9 @@ void BM_LappedTexture(benchmark::State& state)
   state.counters["flipped"] = static_cast<double>(result.FlippedTriangles);
   state.counters["patches"] = static_cast<double>(result.Patches.size());
   state.counters["angle_p95"] = result.Distortion.AngleP95;
+  // Everything the mapper holds (result and buffers) over the mesh's own memory.
+  state.counters["extra_memory_ratio"] =
+    static_cast<double>(mapper.GetMemorySize()) / MeshBytes(tube);
 }
 
 // Cold: a fresh result every time, as a one-off `lumen texture` run pays it.
