@@ -292,25 +292,47 @@ std::uint32_t OrderedKey(float f)
   return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
 }
 
-// The same for a large v, without reordering it: a histogram of the keys' top 16 bits finds the
-// bucket holding the k-th value, then only that bucket is selected in. Same value as nth_element.
-void MeanP95(std::vector<float>& v, double& mean, double& p95,
+// Mean and 95th percentile of the values of v that are not NaN, v left as it is: for a large v
+// a histogram of the keys' top 16 bits finds the bucket holding the k-th value, then only that
+// bucket is selected in. The same value as nth_element.
+void MeanP95OfFinite(const std::vector<float>& v, double& mean, double& p95,
   std::vector<std::uint32_t>& histogram, std::vector<float>& bucket)
 {
-  if (v.size() < 65536)
+  size_t count = 0;
+  for (float x : v)
   {
-    MeanP95(v, mean, p95);
+    count += std::isnan(x) ? 0 : 1;
+  }
+  if (count == 0)
+  {
+    mean = p95 = 0.0;
+    return;
+  }
+  if (count < 65536)
+  {
+    bucket.clear();
+    for (float x : v)
+    {
+      if (!std::isnan(x))
+      {
+        bucket.push_back(x);
+      }
+    }
+    MeanP95(bucket, mean, p95);
     return;
   }
   histogram.assign(65536, 0);
   double sum = 0.0;
   for (float x : v)
   {
-    sum += x;
-    ++histogram[OrderedKey(x) >> 16];
+    if (!std::isnan(x))
+    {
+      sum += x;
+      ++histogram[OrderedKey(x) >> 16];
+    }
   }
-  mean = sum / static_cast<double>(v.size());
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::ceil(0.95 * v.size())) - 1);
+  mean = sum / static_cast<double>(count);
+  const size_t k = std::min(count - 1, static_cast<size_t>(std::ceil(0.95 * count)) - 1);
   size_t below = 0;
   std::uint32_t b = 0;
   while (below + histogram[b] <= k)
@@ -320,7 +342,7 @@ void MeanP95(std::vector<float>& v, double& mean, double& p95,
   bucket.clear();
   for (float x : v)
   {
-    if (OrderedKey(x) >> 16 == b)
+    if (!std::isnan(x) && OrderedKey(x) >> 16 == b)
     {
       bucket.push_back(x);
     }
@@ -401,7 +423,10 @@ struct LappedTextureMapper::Workspace
   double Surface = 0.0;  // of the patch being grown
   vtkIdType Flipped = 0; // grown triangles mirrored against their patch
   vtkIdType DegenerateCovered = 0;
-  bool AllFinite = true; // every output point has finite texture coordinates
+  bool AllFinite = true;
+  vtkIdType PatchCount = 0; // triangles of the patch being grown
+  vtkIdType Grown =
+    0; // triangles of all grown patches // every output point has finite texture coordinates
   PatchGrid Grid;
 };
 
@@ -481,17 +506,11 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   w.PlacedUV.resize(np);
   w.Orientation.resize(nt);
   w.Degenerate.resize(nt);
-  w.Covered.resize(nt);
-  w.Order.clear();
-  w.Order.reserve(nt);
-  w.PatchStart.clear();
+  w.Grown = 0;
+  w.PatchCount = 0;
   w.Seeds.clear();
   w.Seeds.reserve(nt / 4);
   w.Front.clear();
-  w.AllArea.clear();
-  w.AllAngle.clear();
-  w.AllArea.reserve(nt);
-  w.AllAngle.reserve(nt);
   w.Flipped = 0;
   w.DegenerateCovered = 0;
   w.AllFinite = true;
@@ -563,8 +582,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     result.AngleDistortion[t] = angle;
     w.PatchArea[0].push_back(area);
     w.PatchAngle[0].push_back(angle);
-    w.AllArea.push_back(area);
-    w.AllAngle.push_back(angle);
     w.Surface += 0.5 * (p1 - p0).cross(p2 - p0).norm();
     for (int k = 0; k < 3; ++k)
     {
@@ -575,7 +592,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         w.Front.push_back({ n, 3 * t + k });
       }
     }
-    w.Order.push_back(t);
+    ++w.PatchCount;
     ++done;
   };
 
@@ -605,7 +622,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       break;
     }
     const vtkIdType patch = static_cast<vtkIdType>(result.Patches.size());
-    w.PatchStart.push_back(static_cast<vtkIdType>(w.Order.size()));
+    w.PatchCount = 0;
     w.PatchPoints.clear();
     w.Front.clear();
     w.PatchArea[0].clear();
@@ -740,7 +757,8 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     w.AllFinite = w.AllFinite && finite;
     PatchInfo info;
     info.Seed = seed;
-    info.NumberOfTriangles = static_cast<vtkIdType>(w.Order.size()) - w.PatchStart.back();
+    info.NumberOfTriangles = w.PatchCount;
+    w.Grown += w.PatchCount;
     info.Area = w.Surface;
     info.Rotation = angle;
     info.Distortion = Summarise(w.PatchArea[0], w.PatchAngle[0]);
@@ -791,8 +809,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       };
     }
     result.PatchOfTriangle[t] = patch;
-    w.PatchStart.push_back(static_cast<vtkIdType>(w.Order.size()));
-    w.Order.push_back(t);
     result.AreaDistortion[t] = result.AngleDistortion[t] = std::numeric_limits<float>::quiet_NaN();
     PatchInfo info;
     info.Seed = t;
@@ -811,26 +827,27 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     result.Patches.push_back(info);
     ++result.DegenerateTriangles;
   }
-  w.PatchStart.push_back(static_cast<vtkIdType>(w.Order.size()));
 
   if (w.AllFinite)
   {
     // Every grown triangle was measured as it was accepted, every patch as it closed.
-    result.CoveredTriangles = static_cast<vtkIdType>(w.AllArea.size()) + w.DegenerateCovered;
+    result.CoveredTriangles = w.Grown + w.DegenerateCovered;
     result.FlippedTriangles = w.Flipped;
     DistortionStats& s = result.Distortion;
-    if (!w.AllArea.empty())
+    if (w.Grown > 0)
     {
       TwoHalves(nt,
         [&](vtkIdType, vtkIdType, int half)
         {
           if (half == 0)
           {
-            MeanP95(w.AllArea, s.AreaMean, s.AreaP95, w.Histogram[0], w.Bucket[0]);
+            MeanP95OfFinite(
+              result.AreaDistortion, s.AreaMean, s.AreaP95, w.Histogram[0], w.Bucket[0]);
           }
           else
           {
-            MeanP95(w.AllAngle, s.AngleMean, s.AngleP95, w.Histogram[1], w.Bucket[1]);
+            MeanP95OfFinite(
+              result.AngleDistortion, s.AngleMean, s.AngleP95, w.Histogram[1], w.Bucket[1]);
           }
         });
     }
@@ -854,6 +871,32 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
   const std::vector<signed char>& degenerate = w.Degenerate;
   auto P = [points](vtkIdType v)
   { return Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]); };
+  // The triangles patch by patch (counting sort).
+  const vtkIdType nPatches = static_cast<vtkIdType>(result.Patches.size());
+  w.PatchStart.assign(nPatches + 1, 0);
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    if (result.PatchOfTriangle[t] >= 0)
+    {
+      ++w.PatchStart[result.PatchOfTriangle[t] + 1];
+    }
+  }
+  for (vtkIdType patch = 0; patch < nPatches; ++patch)
+  {
+    w.PatchStart[patch + 1] += w.PatchStart[patch];
+  }
+  w.Order.resize(w.PatchStart[nPatches]);
+  {
+    std::vector<vtkIdType> next(w.PatchStart.begin(), w.PatchStart.end() - 1);
+    for (vtkIdType t = 0; t < nt; ++t)
+    {
+      if (result.PatchOfTriangle[t] >= 0)
+      {
+        w.Order[next[result.PatchOfTriangle[t]]++] = t;
+      }
+    }
+  }
+  w.Covered.resize(nt);
   // Metrics, measured on the output coordinates (in mm of the patch plane), two halves at once.
   vtkIdType covered[2] = { 0, 0 }, flipped[2] = { 0, 0 };
   TwoHalves(nt,
