@@ -482,7 +482,8 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
   const double spacing = options.Spacing;
   const double diagonal = index.GetDiagonal();
   Eigen::Vector3d d = direction.normalized();
-  double extent = std::max(NearestVertexDistance(index.GetPoints(), start), spacing);
+  // A first guess for the search ball; ChooseLoop grows it while loops come back open.
+  double extent = 4.0 * spacing;
   double ball = 4.0 * extent;
   ContourLoop loop;
 

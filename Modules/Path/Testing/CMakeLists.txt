@@ -3,4 +3,5 @@ lumen_add_gtest(lumenPathTests
     TestBSpline.cxx
     TestSliceCentroids.cxx
     TestBSplinePath.cxx
-  LIBRARIES Lumen::Path VTK::FiltersCore VTK::FiltersSources)
+    TestPathRealData.cxx
+  LIBRARIES Lumen::Path Lumen::IO VTK::FiltersCore VTK::FiltersSources)
