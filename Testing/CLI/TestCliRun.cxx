@@ -1,4 +1,5 @@
-// `lumen run`: the main job on the phantom and on a user's volume, reproducible from run.json.
+// `lumen run`: the main job on the phantom, every stage's results written and compared with the
+// ground truth, reproducible from run.json; bad inputs refused before any work.
 #include "lumenTestSupport.h"
 
 #include <nlohmann/json.hpp>
@@ -6,67 +7,82 @@
 using lumen::test::ReadFileText;
 using lumen::test::RunLumen;
 
-TEST(CliRun, PhantomWritesEveryResultAndSaysWhere)
+TEST(CliRun, PhantomRunsEveryStageAndReproducesFromRunJson)
 {
   lumen::test::ScratchFolder scratch;
-  const auto out = scratch / "lumen-out";
-  const auto r = RunLumen({ "run", "phantom", "--out", out.string(), "--size", "small" });
+  const auto a = scratch / "lumen-out";
+  const auto r = RunLumen({ "run", "phantom", "--out", a.string(), "--size", "small" });
   ASSERT_EQ(r.ExitCode, 0) << r.Err;
-  for (const char* name :
-    { "volume.nrrd", "truth-mask.nrrd", "truth-centerline.vtp", "seeds.json", "run.json" })
+  for (const char* name : { "volume.nrrd", "truth-mask.nrrd", "truth-centerline.vtp", "seeds.json",
+         "phantom.json", "mask.nrrd", "levelset.nrrd", "surface.vtp", "surface-model.vtp",
+         "centroids.vtp", "path.vtp", "evaluation.json", "run.json" })
   {
-    EXPECT_TRUE(std::filesystem::exists(out / name)) << name;
+    EXPECT_TRUE(std::filesystem::exists(a / name)) << name;
   }
-  EXPECT_NE(r.Out.find(out.string()), std::string::npos) << r.Out;
-  const auto run = nlohmann::json::parse(ReadFileText(out / "run.json"));
+  EXPECT_NE(r.Out.find("Results in " + a.string()), std::string::npos) << r.Out;
+
+  const auto run = nlohmann::json::parse(ReadFileText(a / "run.json"));
   EXPECT_EQ(run["source"], "phantom");
   EXPECT_EQ(run["phantom"]["size"], "small");
-}
+  EXPECT_FALSE(run["segmentation"]["seeds"].empty());
 
-TEST(CliRun, RunJsonReproducesTheRun)
-{
-  lumen::test::ScratchFolder scratch;
-  const auto a = scratch / "a";
-  const auto b = scratch / "b";
-  ASSERT_EQ(RunLumen({ "run", "--out", a.string(), "--size", "small", "--seed", "7" }).ExitCode, 0);
-  const auto r = RunLumen({ "run", "--config", (a / "run.json").string(), "--out", b.string() });
-  ASSERT_EQ(r.ExitCode, 0) << r.Err;
-  EXPECT_EQ(ReadFileText(a / "volume.nrrd"), ReadFileText(b / "volume.nrrd"));
-  EXPECT_EQ(ReadFileText(a / "run.json"), ReadFileText(b / "run.json"));
+  // The run's own comparison with the phantom's exact ground truth.
+  const auto evaluation = nlohmann::json::parse(ReadFileText(a / "evaluation.json"));
+  EXPECT_GE(evaluation["segmentation"]["dice"].get<double>(), 0.95) << evaluation.dump(2);
+  EXPECT_DOUBLE_EQ(evaluation["path"]["insideFraction"].get<double>(), 1.0) << evaluation.dump(2);
+
+  // run.json reproduces the run byte for byte.
+  const auto b = scratch / "again";
+  const auto again =
+    RunLumen({ "run", "--config", (a / "run.json").string(), "--out", b.string() });
+  ASSERT_EQ(again.ExitCode, 0) << again.Err;
+  for (const char* name : { "volume.nrrd", "mask.nrrd", "run.json" })
+  {
+    EXPECT_EQ(ReadFileText(a / name), ReadFileText(b / name)) << name;
+  }
 }
 
 TEST(CliRun, RefusesToOverwriteItsOwnConfig)
 {
   lumen::test::ScratchFolder scratch;
-  const auto a = scratch / "a";
-  ASSERT_EQ(RunLumen({ "run", "--out", a.string(), "--size", "small" }).ExitCode, 0);
-  const std::string before = ReadFileText(a / "run.json");
-  const auto r = RunLumen({ "run", "--config", (a / "run.json").string(), "--out", a.string(),
-    "--seed", "99" });
+  const std::string config = R"({"source": "phantom", "phantom": {"size": "small"}})";
+  {
+    std::ofstream(scratch / "run.json") << config;
+  }
+  const auto r = RunLumen(
+    { "run", "--config", (scratch / "run.json").string(), "--out", scratch.path().string() });
   EXPECT_LUMEN_ERROR(r, 2, "run.json");
-  EXPECT_EQ(ReadFileText(a / "run.json"), before);
+  EXPECT_EQ(ReadFileText(scratch / "run.json"), config);
+  EXPECT_EQ(lumen::test::CountFiles(scratch.path()), 1u);
 }
 
 TEST(CliRun, BadInputsAreOneLineAndWriteNothing)
 {
   lumen::test::ScratchFolder scratch;
   const auto out = scratch / "out";
-  EXPECT_LUMEN_ERROR(RunLumen({ "run", (scratch / "missing.nrrd").string(), "--out", out.string() }),
-    1, "missing.nrrd");
-  EXPECT_LUMEN_ERROR(RunLumen({ "run", "phantom", "--size", "huge", "--out", out.string() }), 2,
-    "size");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "run", (scratch / "missing.nrrd").string(), "--out", out.string() }), 1,
+    "missing.nrrd");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "run", "phantom", "--size", "huge", "--out", out.string() }), 2, "size");
   EXPECT_LUMEN_ERROR(
     RunLumen({ "run", "phantom", "--spacing", "1,2", "--out", out.string() }), 2, "--spacing");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "run", "phantom", "--seed", "1,2", "--out", out.string() }), 2, "--seed");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "run", "phantom", "--preset", "fastest", "--out", out.string() }), 2, "--preset");
   lumen::test::ScratchFolder configs;
   {
     std::ofstream(configs / "bad.json") << R"({"source": "phantom", "colour": "blue"})";
+    std::ofstream(configs / "badstage.json") << R"({"surface": {"smoothing": "lots"}})";
+    std::ofstream(configs / "broken.json") << R"({"source": )";
   }
   EXPECT_LUMEN_ERROR(
     RunLumen({ "run", "--config", (configs / "bad.json").string(), "--out", out.string() }), 2,
     "colour");
-  {
-    std::ofstream(configs / "broken.json") << R"({"source": )";
-  }
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "run", "--config", (configs / "badstage.json").string(), "--out", out.string() }), 2,
+    "surface");
   EXPECT_LUMEN_ERROR(
     RunLumen({ "run", "--config", (configs / "broken.json").string(), "--out", out.string() }), 1,
     "broken.json");
