@@ -9,10 +9,10 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
-#include <vtkImageData.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
+#include <vtkImageData.h>
 #include <vtkPointData.h>
 
 #include <gtest/gtest.h>
