@@ -38,16 +38,17 @@ int main(int argc, char** argv)
   app.footer("Run 'lumen <command> --help' for a command's options and an example.");
 
   std::vector<lumen::cli::Command> commands;
+  // In pipeline order, as `lumen --help` lists them.
   commands.push_back(lumen::cli::AddRunCommand(app));
   commands.push_back(lumen::cli::AddPhantomCommand(app));
   commands.push_back(lumen::cli::AddInfoCommand(app));
   commands.push_back(lumen::cli::AddConvertCommand(app));
   commands.push_back(lumen::cli::AddSegmentCommand(app));
-  commands.push_back(lumen::cli::AddSweepCommand(app));
-  commands.push_back(lumen::cli::AddTextureCommand(app));
   commands.push_back(lumen::cli::AddSurfaceCommand(app));
   commands.push_back(lumen::cli::AddPathCommand(app));
+  commands.push_back(lumen::cli::AddTextureCommand(app));
   commands.push_back(lumen::cli::AddEvaluateCommand(app));
+  commands.push_back(lumen::cli::AddSweepCommand(app));
 
   if (argc > 1 && argv[1][0] != '-')
   {

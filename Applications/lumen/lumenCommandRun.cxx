@@ -396,11 +396,59 @@ void Run(const RunOptions& options)
   }
 
   // Walk-through path: slice centroids -> least-squares B-spline that stays inside.
+  // The march is sensitive to planes much closer than the mesh's own resolution (a staircase
+  // of voxel-sized facets swings the running direction), so the run tries the configured
+  // spacing, then coarser ones, and keeps the first path that passes the clearance check.
   path::PathResult pathResult;
   {
     ProgressPrinter printer("path");
-    pathResult = path::ComputePath(surfaceResult.Mesh, parameters.Path, printer.GetProgress());
+    const double configured = parameters.Path.PlaneSpacing;
+    const double resolution = 2.0 * quality.MeanEdgeLength;
+    std::vector<double> spacings{ configured };
+    for (double factor : { 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0 })
+    {
+      const double candidate = std::max(configured, resolution) * factor;
+      if (candidate > spacings.back() * 1.05)
+      {
+        spacings.push_back(candidate);
+      }
+    }
+    std::string failures;
+    for (size_t attempt = 0; attempt < spacings.size(); ++attempt)
+    {
+      path::PathParameters tried = parameters.Path;
+      tried.PlaneSpacing = spacings[attempt];
+      try
+      {
+        const double begin = static_cast<double>(attempt) / spacings.size();
+        pathResult = path::ComputePath(surfaceResult.Mesh, tried,
+          printer.GetProgress().Sub(begin, begin + 1.0 / spacings.size()));
+        parameters.Path = tried;
+        break;
+      }
+      catch (const CancelledError&)
+      {
+        throw;
+      }
+      catch (const Error& e)
+      {
+        failures +=
+          (failures.empty() ? "" : "; ") + Fixed(tried.PlaneSpacing, 2) + " mm: " + e.what();
+        if (attempt + 1 == spacings.size())
+        {
+          throw Error(
+            "path: no plane spacing gave a path that stays inside the lumen (" + failures + ")");
+        }
+        log::Debug(
+          "path: plane spacing " + Fixed(tried.PlaneSpacing, 2) + " mm failed: " + e.what());
+      }
+    }
     printer.Finish();
+    if (parameters.Path.PlaneSpacing != configured)
+    {
+      log::Info("path: planes every " + Fixed(parameters.Path.PlaneSpacing, 2) + " mm (at " +
+        Fixed(configured, 2) + " mm the path did not stay inside the lumen)");
+    }
   }
   {
     OutputTransaction transaction(out, inputs);

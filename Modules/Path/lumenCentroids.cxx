@@ -459,6 +459,18 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
     }
     extent = std::max(next.Extent, spacing);
     result.push_back(next);
+    // A march that swings back and forth in a wide cavity makes planes without getting anywhere:
+    // stop it (the caller reports where the lumen seemed to end) instead of running to the cap.
+    constexpr size_t stallWindow = 64;
+    if (result.size() > stallWindow &&
+      (result.back().Point - result[result.size() - 1 - stallWindow].Point).norm() <
+        0.25 * stallWindow * spacing)
+    {
+      report.Warnings.push_back("the march stalled at " + FormatPoint(result.back().Point) +
+        " (the last " + std::to_string(stallWindow) + " planes advanced less than a quarter of " +
+        "their spacing each)");
+      break;
+    }
     if (progress)
     {
       if (options.End && distanceToEnd0 > 0.0)
