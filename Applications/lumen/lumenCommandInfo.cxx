@@ -175,7 +175,7 @@ lumen::Json VolumeInfo(vtkImageData* image)
   info["spacing"] = g.Spacing;
   info["origin"] = g.Origin;
   info["direction"] = g.Direction;
-  info["pixelType"] = scalars ? scalars->GetDataTypeAsString() : "none";
+  info["pixel_type"] = scalars ? scalars->GetDataTypeAsString() : "none";
   info["components"] = scalars ? scalars->GetNumberOfComponents() : 0;
   info["voxels"] = g.NumberOfVoxels();
   if (std::isfinite(stats.Min))
@@ -186,10 +186,10 @@ lumen::Json VolumeInfo(vtkImageData* image)
   {
     info["range"] = nullptr;
   }
-  info["nanVoxels"] = stats.NaN;
-  info["infVoxels"] = stats.Inf;
-  info["extentMin"] = lo;
-  info["extentMax"] = hi;
+  info["nan_voxels"] = stats.NaN;
+  info["inf_voxels"] = stats.Inf;
+  info["extent_min"] = lo;
+  info["extent_max"] = hi;
   return info;
 }
 
@@ -212,14 +212,14 @@ lumen::Json MeshInfo(vtkPolyData* mesh)
   info["kind"] = "mesh";
   info["points"] = mesh->GetNumberOfPoints();
   info["cells"] = mesh->GetNumberOfCells();
-  info["cellTypes"] = { { "vertices", mesh->GetNumberOfVerts() },
+  info["cell_types"] = { { "vertices", mesh->GetNumberOfVerts() },
     { "lines", mesh->GetNumberOfLines() }, { "triangles", triangles }, { "quads", quads },
-    { "otherPolygons", otherPolygons }, { "strips", mesh->GetNumberOfStrips() } };
-  info["boundsMin"] = { b[0], b[2], b[4] };
-  info["boundsMax"] = { b[1], b[3], b[5] };
-  info["pointArrays"] = ArrayList(mesh->GetPointData());
-  info["cellArrays"] = ArrayList(mesh->GetCellData());
-  info["textureCoordinates"] = mesh->GetPointData()->GetTCoords() != nullptr;
+    { "other_polygons", otherPolygons }, { "strips", mesh->GetNumberOfStrips() } };
+  info["bounds_min"] = { b[0], b[2], b[4] };
+  info["bounds_max"] = { b[1], b[3], b[5] };
+  info["point_arrays"] = ArrayList(mesh->GetPointData());
+  info["cell_arrays"] = ArrayList(mesh->GetCellData());
+  info["texture_coordinates"] = mesh->GetPointData()->GetTCoords() != nullptr;
   info["normals"] = mesh->GetPointData()->GetNormals() != nullptr;
   return info;
 }
@@ -259,20 +259,20 @@ void PrintText(const lumen::Json& info)
         Triple({ d[6], d[7], d[8] }, " ") + "]");
     const int components = info["components"].get<int>();
     line("pixel type",
-      info["pixelType"].get<std::string>() + ", " + std::to_string(components) +
+      info["pixel_type"].get<std::string>() + ", " + std::to_string(components) +
         (components == 1 ? " component" : " components"));
     line("value range",
       info["range"].is_null()
         ? std::string("none (no finite voxel)")
         : Number(info["range"][0].get<double>()) + " .. " + Number(info["range"][1].get<double>()));
-    if (info["nanVoxels"].get<long long>() > 0 || info["infVoxels"].get<long long>() > 0)
+    if (info["nan_voxels"].get<long long>() > 0 || info["inf_voxels"].get<long long>() > 0)
     {
       line("non-finite",
-        std::to_string(info["nanVoxels"].get<long long>()) + " NaN, " +
-          std::to_string(info["infVoxels"].get<long long>()) + " Inf voxels");
+        std::to_string(info["nan_voxels"].get<long long>()) + " NaN, " +
+          std::to_string(info["inf_voxels"].get<long long>()) + " Inf voxels");
     }
-    const auto lo = info["extentMin"].get<std::array<double, 3>>();
-    const auto hi = info["extentMax"].get<std::array<double, 3>>();
+    const auto lo = info["extent_min"].get<std::array<double, 3>>();
+    const auto hi = info["extent_max"].get<std::array<double, 3>>();
     line("extent",
       "x " + Number(lo[0]) + " .. " + Number(hi[0]) + ", y " + Number(lo[1]) + " .. " +
         Number(hi[1]) + ", z " + Number(lo[2]) + " .. " + Number(hi[2]) + " mm (voxel centres)");
@@ -290,10 +290,10 @@ void PrintText(const lumen::Json& info)
     return;
   }
   line("points", std::to_string(info["points"].get<long long>()));
-  const auto& t = info["cellTypes"];
+  const auto& t = info["cell_types"];
   std::string cells = std::to_string(info["cells"].get<long long>()) + " (";
   bool first = true;
-  for (const char* key : { "triangles", "quads", "otherPolygons", "strips", "lines", "vertices" })
+  for (const char* key : { "triangles", "quads", "other_polygons", "strips", "lines", "vertices" })
   {
     if (t[key].get<long long>() > 0)
     {
@@ -302,14 +302,14 @@ void PrintText(const lumen::Json& info)
     }
   }
   line("cells", cells + ")");
-  const auto lo = info["boundsMin"].get<std::array<double, 3>>();
-  const auto hi = info["boundsMax"].get<std::array<double, 3>>();
+  const auto lo = info["bounds_min"].get<std::array<double, 3>>();
+  const auto hi = info["bounds_max"].get<std::array<double, 3>>();
   line("bounds",
     "x " + Number(lo[0]) + " .. " + Number(hi[0]) + ", y " + Number(lo[1]) + " .. " +
       Number(hi[1]) + ", z " + Number(lo[2]) + " .. " + Number(hi[2]) + " mm");
-  line("point arrays", ArraysText(info["pointArrays"]));
-  line("cell arrays", ArraysText(info["cellArrays"]));
-  line("tcoords", info["textureCoordinates"].get<bool>() ? "yes" : "no");
+  line("point arrays", ArraysText(info["point_arrays"]));
+  line("cell arrays", ArraysText(info["cell_arrays"]));
+  line("tcoords", info["texture_coordinates"].get<bool>() ? "yes" : "no");
   line("normals", info["normals"].get<bool>() ? "yes" : "no");
 }
 

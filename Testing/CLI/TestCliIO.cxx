@@ -127,8 +127,8 @@ TEST(CliIO, InfoJsonForAVolumeAndAMesh)
   auto r = RunLumen({ "info", "--json", (scratch / "small.nrrd").string() });
   ASSERT_EQ(r.ExitCode, 0) << r.Err;
   EXPECT_NE(r.Out.find("\"kind\": \"volume\""), std::string::npos) << r.Out;
-  EXPECT_NE(r.Out.find("\"nanVoxels\": 0"), std::string::npos) << r.Out;
-  EXPECT_NE(r.Out.find("\"pixelType\": \"short\""), std::string::npos) << r.Out;
+  EXPECT_NE(r.Out.find("\"nan_voxels\": 0"), std::string::npos) << r.Out;
+  EXPECT_NE(r.Out.find("\"pixel_type\": \"short\""), std::string::npos) << r.Out;
 
   WriteBytes(scratch / "tetra.objbin", TetraObjBin());
   r = RunLumen({ "info", "--json", (scratch / "tetra.objbin").string() });
@@ -136,7 +136,7 @@ TEST(CliIO, InfoJsonForAVolumeAndAMesh)
   EXPECT_NE(r.Out.find("\"kind\": \"mesh\""), std::string::npos) << r.Out;
   EXPECT_NE(r.Out.find("\"points\": 4"), std::string::npos) << r.Out;
   EXPECT_NE(r.Out.find("\"triangles\": 4"), std::string::npos) << r.Out;
-  EXPECT_NE(r.Out.find("\"textureCoordinates\": true"), std::string::npos) << r.Out;
+  EXPECT_NE(r.Out.find("\"texture_coordinates\": true"), std::string::npos) << r.Out;
 }
 
 TEST(CliIO, InfoCountsNonFiniteVoxels)
