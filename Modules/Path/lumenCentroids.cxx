@@ -405,24 +405,85 @@ std::vector<SliceCentroid> AxisCentroids(const MeshSliceIndex& index,
 
 namespace
 {
+/// Rotates unit `from` towards unit `to` by at most `maxAngle` (radians).
+Eigen::Vector3d TurnTowards(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double maxAngle)
+{
+  const double angle = std::acos(std::clamp(from.dot(to), -1.0, 1.0));
+  if (angle <= maxAngle)
+  {
+    return to;
+  }
+  Eigen::Vector3d axis = from.cross(to);
+  if (axis.norm() < 1e-12)
+  {
+    return from;
+  }
+  return Eigen::AngleAxisd(maxAngle, axis.normalized()) * from;
+}
+
+/// The plane through `origin` within `cone` radians of `normal` whose loop around the origin has
+/// the smallest area: perpendicular to the lumen there. Starts from `loop` (the cut with `normal`)
+/// and refines on shrinking rings of directions.
+Eigen::Vector3d SmallestSection(const MeshSliceIndex& index, const Eigen::Vector3d& origin,
+  const Eigen::Vector3d& normal, double cone, double ball, ContourLoop& loop, int& planes)
+{
+  Eigen::Vector3d best = normal;
+  Eigen::Index axis = 0;
+  for (double angle = 0.5 * cone; angle > 0.02; angle *= 0.5)
+  {
+    best.cwiseAbs().minCoeff(&axis);
+    const Eigen::Vector3d u = Eigen::Vector3d::Unit(axis).cross(best).normalized();
+    const Eigen::Vector3d v = best.cross(u);
+    const Eigen::Vector3d centre = best;
+    for (int k = 0; k < 6; ++k)
+    {
+      const double a = 2.0 * Pi * k / 6;
+      const Eigen::Vector3d n =
+        (centre + std::tan(angle) * (std::cos(a) * u + std::sin(a) * v)).normalized();
+      if (std::acos(std::clamp(n.dot(normal), -1.0, 1.0)) > cone)
+      {
+        continue;
+      }
+      double b = ball;
+      ContourLoop candidate;
+      if (ChooseLoop(index, origin, n, b, 0.0, candidate, planes) && candidate.Area < loop.Area)
+      {
+        loop = std::move(candidate);
+        best = n;
+      }
+    }
+  }
+  return best;
+}
+
 /// Extends `result` (at least one centroid) plane by plane along the running direction `d`
 /// until the lumen ends, the end point is near or MaximumNumberOfPlanes planes were cut.
+/// In a wide, folded cavity (the stomach) the centroids of successive planes wobble, and a
+/// direction taken from them alone swings back and forth. So each step is a fraction of the local
+/// radius (never less than the spacing), each plane is tilted to the smallest cross-section near
+/// the running direction, the direction turns at most as fast as a centreline can bend in a lumen
+/// of that radius, and a centroid never goes back along the running direction.
+/// With `guessed` the start direction is only a guess (the probe from a surface vertex): the
+/// direction then follows the chord without the turn limit.
 void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eigen::Vector3d d,
-  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress)
+  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress,
+  bool guessed = false)
 {
   const double spacing = options.Spacing;
-  const double diagonal = index.GetDiagonal();
   double extent = std::max(result.back().Extent, spacing);
+  double radius = result.back().EquivalentRadius > 0.0 ? result.back().EquivalentRadius : extent;
   const double distanceToEnd0 = options.End ? (*options.End - result.front().Point).norm() : 0.0;
   ContourLoop loop;
   int planes = 0;
+  int stalled = 0;
   while (true)
   {
     const Eigen::Vector3d c = result.back().Point;
+    double step = guessed ? spacing : std::max(spacing, 0.2 * radius);
     if (options.End)
     {
       const Eigen::Vector3d toEnd = *options.End - c;
-      if (toEnd.dot(d) <= spacing && toEnd.norm() <= extent + spacing)
+      if (toEnd.dot(d) <= step && toEnd.norm() <= extent + step)
       {
         report.ReachedEnd = true;
         break;
@@ -434,17 +495,59 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
         " planes (the maximum number of planes) at " + FormatPoint(c));
       break;
     }
-    const Eigen::Vector3d o = c + spacing * d;
-    double ball = 2.0 * extent + 2.0 * spacing;
-    if (!ChooseLoop(index, o, d, ball, extent + spacing, loop, report.Planes))
+    Eigen::Vector3d o = c + step * d;
+    double ball = 2.0 * extent + 2.0 * step;
+    if (!ChooseLoop(index, o, d, ball, extent + step, loop, report.Planes))
     {
       break; // the lumen ends here
     }
+    // Where the lumen narrows (a funnel into the pylorus) the step shrinks with it.
+    const double narrowStep = std::max(spacing, 0.2 * std::sqrt(loop.Area / Pi));
+    if (!guessed && narrowStep < 0.7 * step)
+    {
+      step = narrowStep;
+      o = c + step * d;
+      ball = 2.0 * extent + 2.0 * step;
+      if (!ChooseLoop(index, o, d, ball, extent + step, loop, report.Planes))
+      {
+        break;
+      }
+    }
     ++planes;
-    SliceCentroid next = MakeCentroid(loop, d);
-    // The running direction: the chord to a centroid about half a cross-section back, which
-    // follows bends yet does not swing with every wobble of a wide, irregular cross-section.
-    const double lookBack = 0.5 * extent;
+    Eigen::Vector3d n = d;
+    // The smallest section finds the lumen's direction in a wide cavity, but in a funnel it
+    // tilts towards the narrow side: only where the lumen does not narrow fast.
+    // Nor near a closed end (behind or one cross-section ahead), where a tilted plane clipped
+    // by the end cap is smaller too.
+    const auto openAhead = [&]()
+    {
+      const Eigen::Vector3d ahead = o + extent * d;
+      double aheadBall = ball;
+      ContourLoop aheadLoop;
+      return ChooseLoop(index, ahead, d, aheadBall, 0.0, aheadLoop, report.Planes);
+    };
+    if (!guessed && loop.Area > 0.7 * result.back().Area &&
+      (o - result.front().Point).norm() > 2.0 * extent && LoopContains(loop.Points, d, o) &&
+      openAhead())
+    {
+      n = SmallestSection(index, o, d, 0.35, ball, loop, report.Planes);
+    }
+    SliceCentroid next = MakeCentroid(loop, n);
+    // Never back along the running direction: a centroid behind the plane's origin moves up to
+    // a quarter step ahead of the last one.
+    const double advance = (next.Point - c).dot(d);
+    if (!guessed && advance < 0.25 * step)
+    {
+      next.Point += (0.25 * step - advance) * d;
+      ++stalled;
+    }
+    else
+    {
+      stalled = 0;
+    }
+    // The running direction: the smallest section's normal blended with the chord to a centroid
+    // about one radius back, turned at most step / radius from the last direction.
+    const double lookBack = guessed ? 0.5 * extent : std::max(next.EquivalentRadius, step);
     size_t back = result.size() - 1;
     double travelled = (next.Point - result[back].Point).norm();
     while (back > 0 && travelled < lookBack)
@@ -452,23 +555,24 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
       travelled += (result[back].Point - result[back - 1].Point).norm();
       --back;
     }
+    Eigen::Vector3d target = n.dot(d) >= 0.0 ? n : Eigen::Vector3d(-n);
     const Eigen::Vector3d chord = next.Point - result[back].Point;
-    if (chord.norm() > 1e-9 * diagonal)
+    if (guessed && chord.norm() > 1e-9 * index.GetDiagonal())
     {
-      d = chord.normalized();
+      target = chord.normalized();
     }
+    else if (chord.norm() > 0.5 * step)
+    {
+      target = (target + chord.normalized()).normalized();
+    }
+    radius = std::max(next.EquivalentRadius, spacing);
+    d = guessed ? target : TurnTowards(d, target, std::min(0.5, step / radius));
     extent = std::max(next.Extent, spacing);
     result.push_back(next);
-    // A march that swings back and forth in a wide cavity makes planes without getting anywhere:
-    // stop it (the caller reports where the lumen seemed to end) instead of running to the cap.
-    constexpr size_t stallWindow = 64;
-    if (result.size() > stallWindow &&
-      (result.back().Point - result[result.size() - 1 - stallWindow].Point).norm() <
-        0.25 * stallWindow * spacing)
+    if (stalled >= 64)
     {
       report.Warnings.push_back("the march stalled at " + FormatPoint(result.back().Point) +
-        " (the last " + std::to_string(stallWindow) + " planes advanced less than a quarter of " +
-        "their spacing each)");
+        " (64 planes in a row found no cross-section ahead of the last)");
       break;
     }
     if (progress)
@@ -540,7 +644,7 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
     probe.MaximumNumberOfPlanes = std::max(
       8, static_cast<int>(std::ceil(6.0 * std::max(result.back().Extent, spacing) / spacing)));
     CentroidReport scratch;
-    March(index, result, d, probe, scratch, {});
+    March(index, result, d, probe, scratch, {}, true);
     report.Planes += scratch.Planes;
     if (result.size() >= 3)
     {
@@ -549,7 +653,7 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
       std::vector<SliceCentroid> back{ result.back() };
       probe.MaximumNumberOfPlanes = options.MaximumNumberOfPlanes;
       CentroidReport backReport;
-      March(index, back, -dk, probe, backReport, {});
+      March(index, back, -dk, probe, backReport, {}, true);
       report.Planes += backReport.Planes;
       const Eigen::Vector3d forward = back.size() >= 2
         ? Eigen::Vector3d((back[back.size() - 2].Point - back.back().Point).normalized())

@@ -3,11 +3,13 @@
 // - Axis: the report's method. Parallel planes along the mesh's principal axis; each
 //   centroid is the average of all the plane's cut points, however many times it cuts the
 //   lumen. Kept for comparison: it leaves the lumen where one plane cuts it twice (the stomach).
-// - Adaptive: marching from one end, each plane perpendicular to the running direction (the
-//   chord between the last two centroids), through a point one spacing ahead of the last
-//   centroid. The loop that contains that point (else the nearest) gives the next centroid, its
-//   area-weighted polygon centroid. Planes are cut only near the previous cross-section, so each
-//   costs about the triangles it crosses.
+// - Adaptive: marching from one end through a point one step ahead of the last centroid (the
+//   spacing, or a fifth of the local radius where that is more), each plane tilted within 20
+//   degrees of the running direction to the smallest cross-section there. The loop that contains
+//   that point (else the nearest) gives the next centroid, its area-weighted polygon centroid.
+//   The running direction (damped: it turns at most step / radius per plane) follows the plane
+//   normals and the chord over about one radius of arc; centroids never go back along it. Planes
+//   are cut only near the previous cross-section, so each costs about the triangles it crosses.
 #ifndef lumenCentroids_h
 #define lumenCentroids_h
 
