@@ -430,8 +430,10 @@ void CheckPLY(const fs::path& path)
   }
 }
 
-/// Triangles only (STL, ObjBIN): polygons and strips are split, vertices and lines dropped.
-vtkSmartPointer<vtkPolyData> Triangles(vtkPolyData* mesh, const fs::path& path)
+} // namespace
+
+vtkSmartPointer<vtkPolyData> TrianglesForWriting(
+  vtkPolyData* mesh, const std::string& name, const std::string& format)
 {
   bool onlyTriangles = mesh->GetNumberOfStrips() == 0 && mesh->GetNumberOfVerts() == 0 &&
     mesh->GetNumberOfLines() == 0;
@@ -445,7 +447,7 @@ vtkSmartPointer<vtkPolyData> Triangles(vtkPolyData* mesh, const fs::path& path)
   {
     if (mesh->GetNumberOfVerts() + mesh->GetNumberOfLines() > 0)
     {
-      log::Warning("writing " + Quoted(path) + ": the format holds triangles only; " +
+      log::Warning("writing '" + name + "': " + format + " holds triangles only; " +
         std::to_string(mesh->GetNumberOfVerts() + mesh->GetNumberOfLines()) +
         " vertex and line cells are left out");
     }
@@ -458,14 +460,11 @@ vtkSmartPointer<vtkPolyData> Triangles(vtkPolyData* mesh, const fs::path& path)
   }
   if (result->GetNumberOfPolys() == 0)
   {
-    throw Error("cannot write " + Quoted(path) +
-      ": the mesh has no triangles (the format "
-      "holds triangles only)");
+    throw Error("cannot write '" + name + "': the mesh has no triangles (" + format +
+      " holds triangles only)");
   }
   return result;
 }
-
-} // namespace
 
 bool IsMeshPath(const fs::path& path)
 {
@@ -601,7 +600,7 @@ void WriteMesh(vtkPolyData* mesh, const fs::path& path)
   }
   else if (ext == ".stl")
   {
-    vtkSmartPointer<vtkPolyData> triangles = Triangles(mesh, path);
+    vtkSmartPointer<vtkPolyData> triangles = TrianglesForWriting(mesh, path.string(), "the format");
     vtkNew<vtkSTLWriter> writer;
     capture.Watch(writer);
     writer->SetInputData(triangles);

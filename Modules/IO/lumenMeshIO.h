@@ -8,6 +8,7 @@
 #include <vtkSmartPointer.h>
 
 #include <filesystem>
+#include <string>
 
 class vtkPolyData;
 
@@ -22,6 +23,12 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::filesystem::path& path);
 
 /// Writes a mesh by extension (.vtp, .vtk, .stl, .obj, .ply, .objbin/.bin), atomically.
 void WriteMesh(vtkPolyData* mesh, const std::filesystem::path& path);
+
+/// The mesh as triangles for a triangles-only format (STL, ObjBIN): polygons and strips split,
+/// vertex and line cells dropped with a warning. Throws lumen::Error naming `name` when no
+/// triangle is left. `format` names the format in messages.
+vtkSmartPointer<vtkPolyData> TrianglesForWriting(
+  vtkPolyData* mesh, const std::string& name, const std::string& format);
 
 /// True when the path's extension is one ReadMesh understands.
 bool IsMeshPath(const std::filesystem::path& path);

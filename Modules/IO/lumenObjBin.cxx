@@ -1,5 +1,7 @@
 #include "lumenObjBin.h"
 
+#include "lumenMeshIO.h"
+
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
@@ -160,31 +162,7 @@ std::string SerializeObjBin(const ObjBinData& data)
 
 ObjBinData ObjBinFromPolyData(vtkPolyData* mesh, const std::string& name)
 {
-  vtkSmartPointer<vtkPolyData> triangles = mesh;
-  const bool onlyTriangles = mesh->GetNumberOfStrips() == 0 && mesh->GetNumberOfVerts() == 0 &&
-    mesh->GetNumberOfLines() == 0 &&
-    (mesh->GetPolys()->IsHomogeneous() == 3 || mesh->GetNumberOfPolys() == 0);
-  if (!onlyTriangles)
-  {
-    if (mesh->GetNumberOfVerts() + mesh->GetNumberOfLines() > 0)
-    {
-      log::Warning("writing " + Quoted(name) + ": ObjBIN holds triangles only; " +
-        std::to_string(mesh->GetNumberOfVerts() + mesh->GetNumberOfLines()) +
-        " vertex and line cells are left out");
-    }
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(mesh);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    triangles = triangulate->GetOutput();
-  }
-  if (triangles->GetNumberOfPolys() == 0)
-  {
-    throw Error("cannot write " + Quoted(name) +
-      ": the mesh has no triangles (ObjBIN holds "
-      "triangles only)");
-  }
+  vtkSmartPointer<vtkPolyData> triangles = TrianglesForWriting(mesh, name, "ObjBIN");
   const vtkIdType numVert = triangles->GetNumberOfPoints();
   if (numVert > static_cast<vtkIdType>(0xffffffffu) ||
     triangles->GetNumberOfPolys() > static_cast<vtkIdType>(0xffffffffu))

@@ -11,32 +11,14 @@
 #include <nlohmann/json.hpp>
 
 using lumen::test::CountFiles;
+using lumen::test::PutF32;
+using lumen::test::PutU32;
 using lumen::test::RunLumen;
 using lumen::test::ScratchFolder;
+using lumen::test::WriteBytes;
 
 namespace
 {
-void WriteBytes(const std::filesystem::path& path, const std::string& bytes)
-{
-  std::ofstream stream(path, std::ios::binary);
-  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-void PutU32(std::string& out, std::uint32_t v)
-{
-  for (int i = 0; i < 4; ++i)
-  {
-    out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-  }
-}
-
-void PutF32(std::string& out, float f)
-{
-  std::uint32_t v;
-  std::memcpy(&v, &f, 4);
-  PutU32(out, v);
-}
-
 /// A 4 x 3 x 2 short NRRD, values -1000 + 10 i, oblique-free, origin (5, -7, 12.5).
 std::string SmallNrrd()
 {

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -94,6 +96,29 @@ inline std::string ReadFileText(const std::filesystem::path& path)
   return s.str();
 }
 
+/// Writes bytes exactly as given (binary formats built by hand in a test).
+inline void WriteBytes(const std::filesystem::path& path, const std::string& bytes)
+{
+  std::ofstream stream(path, std::ios::binary);
+  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+/// Appends a little-endian uint32 / float32 (the ObjBIN layout).
+inline void PutU32(std::string& out, std::uint32_t v)
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+  }
+}
+
+inline void PutF32(std::string& out, float f)
+{
+  std::uint32_t v;
+  std::memcpy(&v, &f, 4);
+  PutU32(out, v);
+}
+
 struct RunResult
 {
   int ExitCode = -1;
@@ -117,7 +142,8 @@ inline RunResult RunLumen(const std::vector<std::string>& arguments)
     }
     command += " " + quoted + "'";
   }
-  command += " >'" + (scratch / "out").string() + "' 2>'" + (scratch / "err").string() + "' </dev/null";
+  command +=
+    " >'" + (scratch / "out").string() + "' 2>'" + (scratch / "err").string() + "' </dev/null";
   const int status = std::system(command.c_str());
   RunResult result;
   result.ExitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -148,7 +174,7 @@ inline int CountLines(const std::string& text)
     if (!std::filesystem::exists(::lumen::test::SharedDataDir() / (sub)))                          \
     {                                                                                              \
       GTEST_SKIP() << "real data '" << (sub) << "' not found under "                               \
-                   << ::lumen::test::SharedDataDir() << "; skipping";                             \
+                   << ::lumen::test::SharedDataDir() << "; skipping";                              \
     }                                                                                              \
   } while (0)
 
@@ -161,7 +187,8 @@ inline int CountLines(const std::string& text)
     EXPECT_EQ(r_.ExitCode, (code)) << r_.Err;                                                      \
     EXPECT_EQ(::lumen::test::CountLines(r_.Err), 1) << r_.Err;                                     \
     EXPECT_EQ(r_.Err.rfind("lumen: error: ", 0), 0u) << r_.Err;                                    \
-    EXPECT_NE(r_.Err.find(needle), std::string::npos) << "expected '" << (needle) << "' in: " << r_.Err; \
+    EXPECT_NE(r_.Err.find(needle), std::string::npos)                                              \
+      << "expected '" << (needle) << "' in: " << r_.Err;                                           \
   } while (0)
 
 #endif

@@ -16,32 +16,14 @@
 #include <cstring>
 #include <fstream>
 
+using lumen::test::PutF32;
+using lumen::test::PutU32;
 using lumen::test::ReadFileText;
 using lumen::test::ScratchFolder;
+using lumen::test::WriteBytes;
 
 namespace
 {
-void WriteBytes(const std::filesystem::path& path, const std::string& bytes)
-{
-  std::ofstream stream(path, std::ios::binary);
-  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-void PutU32(std::string& out, std::uint32_t v)
-{
-  for (int i = 0; i < 4; ++i)
-  {
-    out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-  }
-}
-
-void PutF32(std::string& out, float f)
-{
-  std::uint32_t v;
-  std::memcpy(&v, &f, 4);
-  PutU32(out, v);
-}
-
 /// A tetrahedron in ObjBIN bytes, laid out by hand from the report's description.
 std::string TetrahedronBytes()
 {
