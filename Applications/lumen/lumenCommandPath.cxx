@@ -127,7 +127,7 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
     printer.Finish();
     lumen::Json report{ { "mesh", mesh.filename().string() }, { "parameters", parameters.ToJson() },
       { "centroids", result.Centroids->GetNumberOfPoints() },
-      { "samples", result.Path->GetNumberOfPoints() }, { "planesCut", result.PlanesCut },
+      { "samples", result.Path->GetNumberOfPoints() }, { "planes_cut", result.PlanesCut },
       { "fit", result.Report }, { "warnings", result.Warnings } };
     lumen::OutputTransaction transaction(folder, inputs);
     lumen::io::WriteMesh(result.Path, transaction.Stage(out.filename().string()));

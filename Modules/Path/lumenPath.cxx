@@ -160,7 +160,7 @@ Json PathParameters::ToJson() const
   Json j{ { "planes", this->Planes }, { "spacing", this->PlaneSpacing }, { "degree", this->Degree },
     { "controls", this->Controls }, { "step", this->Step },
     { "clearance", this->MinimumClearanceRatio }, { "refinements", this->MaximumRefinements },
-    { "allowOutside", this->AllowOutside } };
+    { "allow_outside", this->AllowOutside } };
   if (this->Start)
   {
     j["start"] = *this->Start;
@@ -175,8 +175,8 @@ Json PathParameters::ToJson() const
 PathParameters PathParameters::FromJson(const Json& json, const std::string& context)
 {
   CheckKnownKeys(json,
-    { "planes", "spacing", "degree", "controls", "step", "clearance", "refinements", "allowOutside",
-      "start", "end" },
+    { "planes", "spacing", "degree", "controls", "step", "clearance", "refinements",
+      "allow_outside", "start", "end" },
     context);
   PathParameters p;
   ReadIfPresent(json, "planes", p.Planes, context);
@@ -186,7 +186,7 @@ PathParameters PathParameters::FromJson(const Json& json, const std::string& con
   ReadIfPresent(json, "step", p.Step, context);
   ReadIfPresent(json, "clearance", p.MinimumClearanceRatio, context);
   ReadIfPresent(json, "refinements", p.MaximumRefinements, context);
-  ReadIfPresent(json, "allowOutside", p.AllowOutside, context);
+  ReadIfPresent(json, "allow_outside", p.AllowOutside, context);
   std::array<double, 3> point{};
   if (json.contains("start"))
   {
@@ -306,15 +306,15 @@ PathResult ComputePath(
 
 Json PathEvaluation::ToJson() const
 {
-  Json j{ { "meanDistance", this->MeanDistance }, { "p95Distance", this->P95Distance },
-    { "maxDistance", this->MaxDistance }, { "coverage", this->Coverage },
-    { "coverageTolerance", this->Tolerance }, { "referenceLine", this->ReferenceLine },
-    { "samples", this->Samples }, { "samplesInCommonSpan", this->SamplesInCommonSpan },
-    { "pathLength", this->PathLength }, { "referenceLength", this->ReferenceLength } };
+  Json j{ { "mean_distance", this->MeanDistance }, { "p95_distance", this->P95Distance },
+    { "max_distance", this->MaxDistance }, { "coverage", this->Coverage },
+    { "coverage_tolerance", this->Tolerance }, { "reference_line", this->ReferenceLine },
+    { "samples", this->Samples }, { "samples_in_common_span", this->SamplesInCommonSpan },
+    { "path_length", this->PathLength }, { "reference_length", this->ReferenceLength } };
   if (this->HasMesh)
   {
-    j["insideFraction"] = this->InsideFraction;
-    j["minimumClearance"] = this->MinimumClearance;
+    j["inside_fraction"] = this->InsideFraction;
+    j["minimum_clearance"] = this->MinimumClearance;
   }
   return j;
 }

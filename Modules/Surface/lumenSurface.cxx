@@ -114,7 +114,7 @@ void SurfaceParameters::Validate() const
 Json SurfaceParameters::ToJson() const
 {
   Json j{ { "input", this->Input }, { "smoothing", this->SmoothingIterations },
-    { "passBand", this->PassBand }, { "modelTriangles", this->DecimatedTriangles } };
+    { "pass_band", this->PassBand }, { "model_triangles", this->DecimatedTriangles } };
   if (this->IsoValue)
   {
     j["iso"] = *this->IsoValue;
@@ -129,12 +129,12 @@ Json SurfaceParameters::ToJson() const
 SurfaceParameters SurfaceParameters::FromJson(const Json& json, const std::string& context)
 {
   CheckKnownKeys(
-    json, { "input", "iso", "smoothing", "passBand", "modelTriangles", "seed" }, context);
+    json, { "input", "iso", "smoothing", "pass_band", "model_triangles", "seed" }, context);
   SurfaceParameters p;
   ReadIfPresent(json, "input", p.Input, context);
   ReadIfPresent(json, "smoothing", p.SmoothingIterations, context);
-  ReadIfPresent(json, "passBand", p.PassBand, context);
-  ReadIfPresent(json, "modelTriangles", p.DecimatedTriangles, context);
+  ReadIfPresent(json, "pass_band", p.PassBand, context);
+  ReadIfPresent(json, "model_triangles", p.DecimatedTriangles, context);
   if (json.contains("iso"))
   {
     double iso = 0.0;
@@ -154,12 +154,12 @@ SurfaceParameters SurfaceParameters::FromJson(const Json& json, const std::strin
 Json SurfaceQuality::ToJson() const
 {
   return Json{ { "points", this->Points }, { "triangles", this->Triangles },
-    { "edges", this->Edges }, { "boundaryEdges", this->BoundaryEdges },
-    { "nonManifoldEdges", this->NonManifoldEdges },
-    { "degenerateTriangles", this->DegenerateTriangles }, { "components", this->Components },
+    { "edges", this->Edges }, { "boundary_edges", this->BoundaryEdges },
+    { "non_manifold_edges", this->NonManifoldEdges },
+    { "degenerate_triangles", this->DegenerateTriangles }, { "components", this->Components },
     { "closed", this->Closed }, { "manifold", this->Manifold },
-    { "eulerCharacteristic", this->EulerCharacteristic }, { "genus", this->Genus },
-    { "edgeLength",
+    { "euler_characteristic", this->EulerCharacteristic }, { "genus", this->Genus },
+    { "edge_length",
       { { "min", this->MinimumEdgeLength }, { "mean", this->MeanEdgeLength },
         { "max", this->MaximumEdgeLength } } },
     { "area", this->SurfaceArea } };

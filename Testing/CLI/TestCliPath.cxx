@@ -88,10 +88,10 @@ TEST(CliPath, PathThroughATubeFollowsItsAxisAndEvaluateSaysSo)
       (scratch / "axis.vtk").string(), "--mesh", (scratch / "tube.vtk").string() });
   ASSERT_EQ(e.ExitCode, 0) << e.Err;
   const auto j = lumen::Json::parse(e.Out);
-  EXPECT_LT(j["meanDistance"].get<double>(), 0.2);
-  EXPECT_LT(j["maxDistance"].get<double>(), 0.8);
-  EXPECT_EQ(j["insideFraction"].get<double>(), 1.0);
-  EXPECT_GT(j["minimumClearance"].get<double>(), 0.3 * 8.0);
+  EXPECT_LT(j["mean_distance"].get<double>(), 0.2);
+  EXPECT_LT(j["max_distance"].get<double>(), 0.8);
+  EXPECT_EQ(j["inside_fraction"].get<double>(), 1.0);
+  EXPECT_GT(j["minimum_clearance"].get<double>(), 0.3 * 8.0);
   EXPECT_GT(j["coverage"].get<double>(), 0.85);
 }
 

@@ -29,7 +29,7 @@ TEST(CliRun, PhantomRunsEveryStageAndReproducesFromRunJson)
   // The run's own comparison with the phantom's exact ground truth.
   const auto evaluation = nlohmann::json::parse(ReadFileText(a / "evaluation.json"));
   EXPECT_GE(evaluation["segmentation"]["dice"].get<double>(), 0.95) << evaluation.dump(2);
-  EXPECT_DOUBLE_EQ(evaluation["path"]["insideFraction"].get<double>(), 1.0) << evaluation.dump(2);
+  EXPECT_DOUBLE_EQ(evaluation["path"]["inside_fraction"].get<double>(), 1.0) << evaluation.dump(2);
 
   // run.json reproduces the run byte for byte.
   const auto b = scratch / "again";

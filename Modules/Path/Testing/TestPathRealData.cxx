@@ -18,7 +18,7 @@ TEST(PathRealData, AortaInletDownOneIliacStaysInsideAndNearVmtk)
   lumen::path::PathParameters parameters; // ends found automatically
   const auto result = lumen::path::ComputePath(surface, parameters);
   const auto e = lumen::path::EvaluatePath(result.Path, reference, surface);
-  RecordProperty("meanDistance", std::to_string(e.MeanDistance));
+  RecordProperty("mean_distance", std::to_string(e.MeanDistance));
   std::cout << "aorta: " << e.ToJson().dump() << std::endl;
   EXPECT_EQ(e.InsideFraction, 1.0);
   EXPECT_GT(e.MinimumClearance, 0.0);
