@@ -1,8 +1,6 @@
 // The path on real data: VMTK's aorta surface against VMTK's own centrelines (skips when the
-// shared data is absent). The target is a mean distance <= 1.0 mm over the common span
-// with every sample inside; this test holds the inside target and a 1.5 mm mean bound, which is
-// what the adaptive centroids reach today (about 1.15 mm: cross-section centroids and VMTK's
-// inscribed-sphere axis part near the iliac bifurcation).
+// shared data is absent). The target: a mean distance <= 1.0 mm over the common span with
+// every sample inside (the adaptive centroids reach about 0.82 mm).
 #include "lumenMeshIO.h"
 #include "lumenPath.h"
 #include "lumenTestSupport.h"
@@ -23,6 +21,6 @@ TEST(PathRealData, AortaInletDownOneIliacStaysInsideAndNearVmtk)
   EXPECT_EQ(e.InsideFraction, 1.0);
   EXPECT_GT(e.MinimumClearance, 0.0);
   EXPECT_GT(e.Coverage, 0.95);
-  EXPECT_LT(e.MeanDistance, 1.5);
+  EXPECT_LE(e.MeanDistance, 1.0);
   EXPECT_LT(e.MaxDistance, 4.0);
 }
