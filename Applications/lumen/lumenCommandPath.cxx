@@ -55,7 +55,8 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
   app->add_option("--planes", options->Parameters.Planes,
     "Plane family: adaptive (perpendicular to the running path) or axis (the report's parallel "
     "planes, for comparison)");
-  app->add_option("--spacing", options->Parameters.PlaneSpacing, "Distance between planes (mm)");
+  app->add_option("--spacing", options->Parameters.PlaneSpacing, "Distance between planes (mm)")
+    ->capture_default_str();
   app->add_option("--degree", options->Parameters.Degree, "B-spline degree (1-7)");
   app->add_option("--controls", options->Parameters.Controls,
     "Number of control points (0: one per three centroids)");

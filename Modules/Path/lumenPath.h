@@ -25,7 +25,8 @@ namespace path
 struct PathParameters
 {
   std::string Planes = "adaptive";    ///< adaptive or axis
-  double PlaneSpacing = 2.0;          ///< mm between planes, (0, 1000]
+  double PlaneSpacing = 5.0;          ///< mm between planes, (0, 1000]; the march is fragile
+                                      ///< at spacings near the mesh's triangle size
   int Degree = 3;                     ///< B-spline degree, 1..7
   int Controls = 0;                   ///< control points (0: one per three centroids)
   double Step = 1.0;                  ///< output arc-length step, mm, (0, 1000]

@@ -74,8 +74,9 @@ TEST(CliPath, PathThroughATubeFollowsItsAxisAndEvaluateSaysSo)
   ScratchFolder scratch;
   WriteTube(scratch / "tube.vtk", 100.0, 8.0);
   WriteAxis(scratch / "axis.vtk", 100.0);
-  const auto r = RunLumen({ "path", (scratch / "tube.vtk").string(), "--out",
-    (scratch / "out" / "path.vtp").string(), "--start", "6,0.5,0", "--end", "94,0,-0.5" });
+  const auto r = RunLumen(
+    { "path", (scratch / "tube.vtk").string(), "--out", (scratch / "out" / "path.vtp").string(),
+      "--start", "6,0.5,0", "--end", "94,0,-0.5", "--spacing", "2" });
   ASSERT_EQ(r.ExitCode, 0) << r.Err;
   EXPECT_TRUE(std::filesystem::exists(scratch / "out" / "path.vtp"));
   EXPECT_TRUE(std::filesystem::exists(scratch / "out" / "path-centroids.vtp"));
