@@ -52,8 +52,6 @@ Case& MediumPhantom()
     m.Volume = ph.Volume;
     m.Truth = ph.Mask;
     m.Parameters.Seeds = SegmentationParameters::SeedsFromJson(ph.Seeds, "seeds");
-    // Lumen's coarse-to-fine pass (the plain peer ignores it and evolves on the full grid).
-    m.Parameters.CoarseSpacing = 3.0;
     return m;
   }();
   return c;
