@@ -158,14 +158,13 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
 
 namespace detail
 {
-EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialImage,
-  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options)
+EvolutionOutput Evolve(vtkImageData* speedImage, const SegmentationParameters& parameters,
+  const Progress& progress, const RunOptions& options)
 {
   try
   {
     FloatImage::Pointer speed = io::VTKToITK<float>(speedImage);
-    FloatImage::Pointer initial =
-      initialImage ? io::VTKToITK<float>(initialImage) : InitialLevelSet(speed, parameters.Seeds);
+    FloatImage::Pointer initial = InitialLevelSet(speed, parameters.Seeds);
     if (parameters.Mode == "edge")
     {
       using GAC = itk::GeodesicActiveContourLevelSetImageFilter<FloatImage, FloatImage, float>;

@@ -84,14 +84,6 @@ struct SegmentationParameters
   std::optional<std::array<int, 6>> Roi;
   /// Grow the box when the front reaches one of its sides (not the volume's border).
   bool RoiGrow = true;
-  /// Coarse-to-fine: when the voxels are finer than this (mm), the front first evolves on the
-  /// volume block-averaged by floor(CoarseSpacing / spacing) per axis, then is refined on the
-  /// full grid in a box around the coarse result. The front moves about a fixed fraction of a
-  /// voxel per iteration, so the coarse pass covers the organ in far fewer, cheaper iterations.
-  /// 0: off (one pass on the full grid; the default); otherwise in [0.5, 20]. The coarse grid
-  /// blurs thin walls: it suits large organs with thick walls (the phantom: 3 mm), not airways
-  /// (on the chest CT it leaks into the lungs at 2 mm).
-  double CoarseSpacing = 0.0;
   std::vector<Seed> Seeds;
 
   /// Throws lumen::ParameterError naming the parameter (JSON key).
@@ -116,8 +108,6 @@ struct SegmentationStatistics
   bool Converged = false;   ///< stopped by the RMS threshold, not the iteration limit
   std::array<int, 6> Roi{}; ///< final working box (voxel indices, inclusive)
   int RoiGrowths = 0;
-  std::array<int, 3> CoarseFactor{ 1, 1, 1 }; ///< block size of the coarse pass (1: none)
-  int CoarseIterations = 0;                   ///< iterations of the coarse pass
   bool TouchesVolumeBorder = false;
   double SecondsSpeed = 0.0;
   double SecondsEvolution = 0.0;

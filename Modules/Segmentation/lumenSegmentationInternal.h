@@ -26,10 +26,9 @@ struct EvolutionOutput
   double RmsChange = 0.0;
 };
 
-/// Evolves the level set on `speed`'s grid from `initial` (float, the same grid; negative
-/// inside), or from the seeds' bubbles when `initial` is null.
-EvolutionOutput Evolve(vtkImageData* speed, vtkImageData* initial,
-  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options);
+/// Evolves the level set from the seeds' bubbles on `speed`'s grid.
+EvolutionOutput Evolve(vtkImageData* speed, const SegmentationParameters& parameters,
+  const Progress& progress, const RunOptions& options);
 
 } // namespace detail
 } // namespace segmentation

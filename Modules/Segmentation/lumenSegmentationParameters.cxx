@@ -101,10 +101,6 @@ void SegmentationParameters::Validate() const
   }
   CheckRange(this->RegionSigma, 0.0, 20.0, "region_sigma");
   CheckRange(this->RoiMargin, 1e-3, 1e4, "roi_margin");
-  if (this->CoarseSpacing != 0.0)
-  {
-    CheckRange(this->CoarseSpacing, 0.5, 20.0, "coarse_spacing");
-  }
   if (this->Roi)
   {
     const auto& r = *this->Roi;
@@ -152,7 +148,7 @@ Json SegmentationParameters::ToJson() const
     { "threshold_smoothness", this->ThresholdSmoothness }, { "cluster_count", this->ClusterCount },
     { "cluster", this->Cluster }, { "cluster_samples", this->ClusterSamples },
     { "region_sigma", this->RegionSigma }, { "roi_margin", this->RoiMargin },
-    { "roi_grow", this->RoiGrow }, { "coarse_spacing", this->CoarseSpacing }, { "seeds", seeds } };
+    { "roi_grow", this->RoiGrow }, { "seeds", seeds } };
   json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
   return json;
 }
@@ -164,7 +160,7 @@ SegmentationParameters SegmentationParameters::FromJson(
     { "preset", "mode", "propagation", "curvature", "advection", "iterations", "rms_threshold",
       "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent", "threshold_lower",
       "threshold_upper", "threshold_smoothness", "cluster_count", "cluster", "cluster_samples",
-      "region_sigma", "roi_margin", "roi", "roi_grow", "coarse_spacing", "seeds" },
+      "region_sigma", "roi_margin", "roi", "roi_grow", "seeds" },
     context);
   SegmentationParameters p;
   // A preset first, so explicit weights in the same file override it.
@@ -193,7 +189,6 @@ SegmentationParameters SegmentationParameters::FromJson(
   ReadIfPresent(json, "region_sigma", p.RegionSigma, context);
   ReadIfPresent(json, "roi_margin", p.RoiMargin, context);
   ReadIfPresent(json, "roi_grow", p.RoiGrow, context);
-  ReadIfPresent(json, "coarse_spacing", p.CoarseSpacing, context);
   if (json.contains("roi") && !json["roi"].is_null())
   {
     std::array<int, 6> roi{};
@@ -257,7 +252,6 @@ Json SegmentationStatistics::ToJson() const
   return { { "voxels", this->Voxels }, { "volume_ml", this->VolumeMl },
     { "iterations", this->Iterations }, { "rms_change", this->RmsChange },
     { "converged", this->Converged }, { "roi", this->Roi }, { "roi_growths", this->RoiGrowths },
-    { "coarse_factor", this->CoarseFactor }, { "coarse_iterations", this->CoarseIterations },
     { "touches_volume_border", this->TouchesVolumeBorder }, { "seconds_speed", this->SecondsSpeed },
     { "seconds_evolution", this->SecondsEvolution }, { "seconds_total", this->SecondsTotal } };
 }

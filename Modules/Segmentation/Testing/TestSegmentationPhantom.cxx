@@ -90,7 +90,6 @@ TEST(Segmentation, MediumPhantomEdgeReportPresetDice)
   pp.Size = "medium";
   const phantom::Phantom ph = phantom::Generate(pp);
   SegmentationParameters p = PhantomParameters(ph);
-  p.CoarseSpacing = 3.0; // coarse pass on 2.7 x 2.7 x 2 mm, refined on 0.9 x 0.9 x 2 mm
   const SegmentationResult r = Segment(ph.Volume, p);
   const MaskComparison c = CompareMasks(r.Mask, ph.Mask);
   std::cout << "medium CT edge/report: " << c.ToJson().dump() << " " << r.Statistics.ToJson().dump()
