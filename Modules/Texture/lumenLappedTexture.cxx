@@ -101,6 +101,26 @@ double Cross2(const Vec2& a, const Vec2& b)
   return a.x() * b.y() - a.y() * b.x();
 }
 
+// The free vertex f of the triangle across edge (a, b) from the placed triangle (a, b, c),
+// rotated about the shared edge into the placed triangle's plane, opposite c (UnfoldAcrossEdge,
+// report section 4.2): a rotation about the edge keeps the coordinate along the edge and the
+// distance from it, so in the edge's frame (x along a -> b, y towards c) f lands at
+// (xf, -|f - a|_perp). Then carried into the patch plane with the placed triangle's own map
+// (barycentric extension of ua, ub, uc).
+Vec2 UnfoldedUV(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& f, const Vec2& ua,
+  const Vec2& ub, const Vec2& uc)
+{
+  const Vec3 ab = b - a, ac = c - a, af = f - a;
+  const double length = ab.norm();
+  const Vec3 u = ab / length;
+  const double xc = ac.dot(u), xf = af.dot(u);
+  const double yc = std::sqrt(std::max(0.0, ac.squaredNorm() - xc * xc));
+  const double yf = -std::sqrt(std::max(0.0, af.squaredNorm() - xf * xf));
+  const double beta = yf / yc;
+  const double alpha = (xf - beta * xc) / length;
+  return ua + alpha * (ub - ua) + beta * (uc - ua);
+}
+
 // A triangle in the patch plane with what the overlap test needs: corners, unit edge normals
 // (zero-length edges marked) and bounding box.
 struct PlaneTriangle
@@ -678,21 +698,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       const bool isNew = w.PlacedIn[vf] != patch;
       if (isNew)
       {
-        // The free vertex rotated about the shared edge into the parent's plane, opposite c
-        // (UnfoldAcrossEdge, §4.2): a rotation about the edge keeps the coordinate along the
-        // edge and the distance from it, so in the edge's frame (x along a -> b, y towards c)
-        // f lands at (xf, -|f - a|_perp). Then carried into the patch plane with the parent's
-        // own map (barycentric extension).
-        const Vec3 a = P(va);
-        const Vec3 ab = P(vb) - a, ac = P(vc) - a, af = P(vf) - a;
-        const double length = ab.norm();
-        const Vec3 u = ab / length;
-        const double xc = ac.dot(u), xf = af.dot(u);
-        const double yc = std::sqrt(std::max(0.0, ac.squaredNorm() - xc * xc));
-        const double yf = -std::sqrt(std::max(0.0, af.squaredNorm() - xf * xf));
-        const double beta = yf / yc;
-        const double alpha = (xf - beta * xc) / length;
-        uf = ua + alpha * (ub - ua) + beta * (uc - ua);
+        uf = UnfoldedUV(P(va), P(vb), P(vc), P(vf), ua, ub, uc);
         if (uf.squaredNorm() > radius * radius)
         {
           w.Seeds.push_back(t);
@@ -1153,16 +1159,7 @@ SplotchLayers ComputeSplotchLayers(const double* points, const TriangleMesh& mes
       Vec2 uf;
       if (isNew)
       {
-        const Vec3 a = P(va);
-        const Vec3 ab = P(vb) - a, ac = P(vc) - a, af = P(vf) - a;
-        const double length = ab.norm();
-        const Vec3 u = ab / length;
-        const double xc = ac.dot(u), xf = af.dot(u);
-        const double yc = std::sqrt(std::max(0.0, ac.squaredNorm() - xc * xc));
-        const double yf = -std::sqrt(std::max(0.0, af.squaredNorm() - xf * xf));
-        const double beta = yf / yc;
-        const double alpha = (xf - beta * xc) / length;
-        uf = ua + alpha * (ub - ua) + beta * (uc - ua);
+        uf = UnfoldedUV(P(va), P(vb), P(vc), P(vf), ua, ub, uc);
         if (uf.squaredNorm() > outerRadius * outerRadius)
         {
           continue;
