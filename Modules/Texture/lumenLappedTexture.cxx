@@ -101,6 +101,33 @@ double Cross2(const Vec2& a, const Vec2& b)
   return a.x() * b.y() - a.y() * b.x();
 }
 
+// One breadth-first step across the parent's edge `parentEdge` (3 * parent + corner) into
+// triangle t: the shared edge (a, b), the parent's third corner c, the child's free corner f,
+// and whether the child's winding agrees with the parent's (it runs the shared edge b -> a,
+// that is its corners go f, b, a).
+struct EdgeStep
+{
+  vtkIdType A, B, C, F;
+  bool SameWinding;
+};
+
+EdgeStep StepAcross(const vtkIdType* conn, vtkIdType t, vtkIdType parentEdge)
+{
+  const vtkIdType parent = parentEdge / 3;
+  const int k = static_cast<int>(parentEdge % 3);
+  const vtkIdType* pc = conn + 3 * parent;
+  EdgeStep step{ pc[k], pc[(k + 1) % 3], pc[(k + 2) % 3], 0, false };
+  const vtkIdType* tc = conn + 3 * t;
+  int freeCorner = 0;
+  while (tc[freeCorner] == step.A || tc[freeCorner] == step.B)
+  {
+    ++freeCorner;
+  }
+  step.F = tc[freeCorner];
+  step.SameWinding = tc[(freeCorner + 1) % 3] == step.B;
+  return step;
+}
+
 // The free vertex f of the triangle across edge (a, b) from the placed triangle (a, b, c),
 // rotated about the shared edge into the placed triangle's plane, opposite c (UnfoldAcrossEdge,
 // report section 4.2): a rotation about the edge keeps the coordinate along the edge and the
@@ -675,19 +702,10 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         continue;
       }
       const vtkIdType parent = parentEdge / 3;
-      const int k = static_cast<int>(parentEdge % 3);
-      const vtkIdType* pc = conn + 3 * parent;
-      const vtkIdType va = pc[k], vb = pc[(k + 1) % 3], vc = pc[(k + 2) % 3];
+      const EdgeStep step = StepAcross(conn, t, parentEdge);
+      const vtkIdType va = step.A, vb = step.B, vc = step.C, vf = step.F;
       const vtkIdType* tc = conn + 3 * t;
-      int freeCorner = 0;
-      while (tc[freeCorner] == va || tc[freeCorner] == vb)
-      {
-        ++freeCorner;
-      }
-      const vtkIdType vf = tc[freeCorner];
-      // The child's winding agrees with the parent's when it runs the shared edge b -> a, that
-      // is when its corners go f, b, a.
-      const bool sameWinding = tc[(freeCorner + 1) % 3] == vb;
+      const bool sameWinding = step.SameWinding;
       const signed char orient =
         static_cast<signed char>(sameWinding ? w.Orientation[parent] : -w.Orientation[parent]);
       const Vec2& ua = w.PlacedUV[va];
@@ -1141,17 +1159,10 @@ SplotchLayers ComputeSplotchLayers(const double* points, const TriangleMesh& mes
         continue;
       }
       const vtkIdType parent = parentEdge / 3;
-      const int k = static_cast<int>(parentEdge % 3);
-      const vtkIdType* pc = conn + 3 * parent;
-      const vtkIdType va = pc[k], vb = pc[(k + 1) % 3], vc = pc[(k + 2) % 3];
+      const EdgeStep step = StepAcross(conn, t, parentEdge);
+      const vtkIdType va = step.A, vb = step.B, vc = step.C, vf = step.F;
       const vtkIdType* tc = conn + 3 * t;
-      int freeCorner = 0;
-      while (tc[freeCorner] == va || tc[freeCorner] == vb)
-      {
-        ++freeCorner;
-      }
-      const vtkIdType vf = tc[freeCorner];
-      const bool sameWinding = tc[(freeCorner + 1) % 3] == vb;
+      const bool sameWinding = step.SameWinding;
       const signed char orient =
         static_cast<signed char>(sameWinding ? orientation[parent] : -orientation[parent]);
       const Vec2 ua = vertexUV[va], ub = vertexUV[vb], uc = vertexUV[vc];
