@@ -38,31 +38,16 @@ void CheckIds(const TriangleMesh& mesh)
   }
 }
 
-// A bucket entry: the half-edge's larger vertex and the half-edge (3 t + k), ordered by both.
-inline std::uint64_t MakeEntry(std::uint64_t other, std::uint64_t he, std::uint64_t*)
+// 32-bit ids (half the memory traffic of 64-bit ones): every half-edge and vertex id must fit.
+void CheckSize(const TriangleMesh& mesh)
 {
-  return (other << 32) | he;
-}
-inline std::array<std::uint64_t, 2> MakeEntry(
-  std::uint64_t other, std::uint64_t he, std::array<std::uint64_t, 2>*)
-{
-  return { other, he };
-}
-inline vtkIdType Other(std::uint64_t e)
-{
-  return static_cast<vtkIdType>(e >> 32);
-}
-inline vtkIdType HalfEdge(std::uint64_t e)
-{
-  return static_cast<vtkIdType>(e & 0xffffffffu);
-}
-inline vtkIdType Other(const std::array<std::uint64_t, 2>& e)
-{
-  return static_cast<vtkIdType>(e[0]);
-}
-inline vtkIdType HalfEdge(const std::array<std::uint64_t, 2>& e)
-{
-  return static_cast<vtkIdType>(e[1]);
+  if (3 * mesh.NumberOfTriangles > MaxDualGraphIndex || mesh.NumberOfPoints > MaxDualGraphIndex)
+  {
+    throw lumen::Error("dual graph: " + std::to_string(mesh.NumberOfTriangles) + " triangles and " +
+      std::to_string(mesh.NumberOfPoints) + " points; at most " +
+      std::to_string(MaxDualGraphIndex / 3) + " triangles and " +
+      std::to_string(MaxDualGraphIndex) + " points are supported");
+  }
 }
 
 } // namespace
@@ -74,197 +59,234 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
   return builder.TakeGraph();
 }
 
-const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
-{
-  CheckIds(mesh);
-  // 32-bit ids when they fit: half the memory traffic.
-  if (3 * mesh.NumberOfTriangles < (vtkIdType(1) << 31) &&
-    mesh.NumberOfPoints < (vtkIdType(1) << 31))
-  {
-    this->BuildWith(mesh, this->Start32, this->Bucket32);
-  }
-  else
-  {
-    this->BuildWith(mesh, this->Start64, this->Bucket64);
-  }
-  return this->Graph;
-}
-
 namespace
 {
+
+// Runs body(begin, end, half) over [0, n) in two fixed halves, the second on another thread
+// when the machine has more than one core. The split does not depend on the machine, so
+// neither does the result.
+template <class Body>
+void TwoHalves(vtkIdType n, vtkIdType minimum, Body&& body)
+{
+  const vtkIdType middle = n / 2;
+  if (n < minimum || std::thread::hardware_concurrency() < 2)
+  {
+    body(vtkIdType(0), middle, 0);
+    body(middle, n, 1);
+    return;
+  }
+  std::thread other([&body, middle, n] { body(middle, n, 1); });
+  body(vtkIdType(0), middle, 0);
+  other.join();
+}
+
 template <class T>
 size_t Bytes(const std::vector<T>& v)
 {
   return v.capacity() * sizeof(T);
 }
+
 } // namespace
 
 size_t DualGraphBuilder::GetMemorySize() const
 {
   size_t n = Bytes(this->Graph.EdgeNeighbor) + Bytes(this->Graph.BoundaryEdges) +
     Bytes(this->Graph.NonManifoldEdges) + Bytes(this->Graph.DegenerateTriangles) +
-    Bytes(this->Start32) + Bytes(this->Bucket32) + Bytes(this->Start64) + Bytes(this->Bucket64);
+    Bytes(this->Next[0]) + Bytes(this->Next[1]) + Bytes(this->Bucket);
   for (const auto& t : this->Graph.NonManifoldTriangles)
   {
     n += Bytes(t);
   }
   for (int half = 0; half < 2; ++half)
   {
-    n += Bytes(this->Boundary[half]) + Bytes(this->NonManifold[half]);
+    n +=
+      Bytes(this->Boundary[half]) + Bytes(this->NonManifold[half]) + Bytes(this->Degenerate[half]);
   }
   return n;
 }
 
-template <class Index, class Entry>
-void DualGraphBuilder::BuildWith(
-  const TriangleMesh& mesh, std::vector<Index>& start, std::vector<Entry>& bucket)
+const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
 {
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType np = mesh.NumberOfPoints;
   const vtkIdType* conn = mesh.Connectivity;
+  if (nt < 0 || np < 0)
+  {
+    throw lumen::Error("dual graph: negative number of triangles or points");
+  }
+  CheckSize(mesh);
   DualGraph& graph = this->Graph;
-  // Every half-edge of a non-degenerate triangle is written once below; no fill needed.
+  // Every half-edge is written once below; no fill needed.
   graph.EdgeNeighbor.resize(3 * nt);
   graph.BoundaryEdges.clear();
   graph.NonManifoldEdges.clear();
   graph.NonManifoldTriangles.clear();
   graph.DegenerateTriangles.clear();
+  std::int32_t* const neighbor = graph.EdgeNeighbor.data();
 
-  // Counting sort of the half-edges (3 t + k) by their smaller vertex: count, prefix sum,
-  // scatter (with the larger vertex, so the pass below reads the buckets only).
-  start.assign(np + 1, 0);
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    const vtkIdType* c = conn + 3 * t;
-    if (IsDegenerate(c))
+  // Counting sort of the half-edges (3 t + k) by their smaller vertex, the triangles in two
+  // halves (one per core): each half counts its own half-edges per vertex, so that bucket v
+  // holds half 0's entries of v, then half 1's. The ids are checked on the way.
+  this->Next[0].assign(np, 0);
+  this->Next[1].assign(np, 0);
+  vtkIdType bad[2] = { -1, -1 };
+  const vtkIdType minimum = 16384;
+  TwoHalves(nt, minimum,
+    [&](vtkIdType begin, vtkIdType end, int half)
     {
-      graph.DegenerateTriangles.push_back(t);
-      graph.EdgeNeighbor[3 * t] = graph.EdgeNeighbor[3 * t + 1] = graph.EdgeNeighbor[3 * t + 2] =
-        BoundaryEdge;
-      continue;
+      std::uint32_t* const count = this->Next[half].data();
+      std::vector<vtkIdType>& degenerate = this->Degenerate[half];
+      degenerate.clear();
+      const auto n = static_cast<std::uint64_t>(np);
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const vtkIdType* c = conn + 3 * t;
+        if (static_cast<std::uint64_t>(c[0]) >= n || static_cast<std::uint64_t>(c[1]) >= n ||
+          static_cast<std::uint64_t>(c[2]) >= n)
+        {
+          bad[half] = t;
+          return;
+        }
+        if (IsDegenerate(c))
+        {
+          degenerate.push_back(t);
+          neighbor[3 * t] = neighbor[3 * t + 1] = neighbor[3 * t + 2] = BoundaryEdge;
+          continue;
+        }
+        ++count[c[0] < c[1] ? c[0] : c[1]];
+        ++count[c[1] < c[2] ? c[1] : c[2]];
+        ++count[c[2] < c[0] ? c[2] : c[0]];
+      }
+    });
+  for (int half = 0; half < 2; ++half)
+  {
+    if (bad[half] >= 0)
+    {
+      const vtkIdType* c = conn + 3 * bad[half];
+      const vtkIdType id = static_cast<std::uint64_t>(c[0]) >= static_cast<std::uint64_t>(np) ? c[0]
+        : static_cast<std::uint64_t>(c[1]) >= static_cast<std::uint64_t>(np)                  ? c[1]
+                                                                             : c[2];
+      throw lumen::Error("dual graph: triangle " + std::to_string(bad[half]) + " uses vertex id " +
+        std::to_string(id) + ", outside [0, " + std::to_string(np) + ")");
     }
-    ++start[(c[0] < c[1] ? c[0] : c[1]) + 1];
-    ++start[(c[1] < c[2] ? c[1] : c[2]) + 1];
-    ++start[(c[2] < c[0] ? c[2] : c[0]) + 1];
   }
+  // Prefix sum: Next[0][v] becomes where half 0 writes v's entries, Next[1][v] where half 1
+  // does. After the scatter Next[1][v] is the end of bucket v (the start of bucket v + 1).
+  std::uint32_t* const next0 = this->Next[0].data();
+  std::uint32_t* const next1 = this->Next[1].data();
+  std::uint32_t running = 0;
   for (vtkIdType v = 0; v < np; ++v)
   {
-    start[v + 1] += start[v];
+    const std::uint32_t c0 = next0[v], c1 = next1[v];
+    next0[v] = running;
+    next1[v] = running + c0;
+    running += c0 + c1;
   }
-  bucket.resize(start[np]);
-  Entry* const entries = bucket.data();
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    const vtkIdType* c = conn + 3 * t;
-    if (IsDegenerate(c))
+  this->Bucket.resize(running);
+  std::uint64_t* const entries = this->Bucket.data();
+  // Each entry keeps the larger vertex with the half-edge, so the pass below reads the buckets
+  // only.
+  TwoHalves(nt, minimum,
+    [&](vtkIdType begin, vtkIdType end, int half)
     {
-      continue;
-    }
-    const std::uint64_t he = static_cast<std::uint64_t>(3 * t);
-    // start[lo] is advanced while filling, then restored below by the shift.
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType a = c[k], b = c[k == 2 ? 0 : k + 1];
-      const vtkIdType lo = a < b ? a : b, hi = a < b ? b : a;
-      entries[start[lo]++] =
-        MakeEntry(static_cast<std::uint64_t>(hi), he + k, static_cast<Entry*>(nullptr));
-    }
-  }
-  // start[v] now holds the end of bucket v, that is the start of bucket v + 1.
-  for (vtkIdType v = np; v > 0; --v)
-  {
-    start[v] = start[v - 1];
-  }
-  start[0] = 0;
+      std::uint32_t* const next = half == 0 ? next0 : next1;
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const vtkIdType* c = conn + 3 * t;
+        if (IsDegenerate(c))
+        {
+          continue;
+        }
+        const auto he = static_cast<std::uint64_t>(3 * t);
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType a = c[k], b = c[k == 2 ? 0 : k + 1];
+          const vtkIdType lo = a < b ? a : b, hi = a < b ? b : a;
+          entries[next[lo]++] = (static_cast<std::uint64_t>(hi) << 32) | (he + k);
+        }
+      }
+    });
 
   // One pass over each bucket (a vertex's edges to larger vertices, a handful): sort by the
   // larger vertex, then runs of equal keys are the triangles on one edge. The vertex range is
-  // split in two halves at a fixed place, the second on another thread when there are two
-  // cores; each half writes its own half-edges and its own reports, joined in vertex order.
-  auto pass = [&, entries](vtkIdType vBegin, vtkIdType vEnd, int half)
-  {
-    std::vector<MeshEdge>& boundary = this->Boundary[half];
-    std::vector<MeshEdge>& nonManifold = this->NonManifold[half];
-    std::vector<std::vector<vtkIdType>>& around = this->Around[half];
-    boundary.clear();
-    nonManifold.clear();
-    around.clear();
-    vtkIdType* const neighbor = graph.EdgeNeighbor.data();
-    for (vtkIdType v = vBegin; v < vEnd; ++v)
+  // split in two halves; each half writes its own half-edges and its own reports, joined in
+  // vertex order.
+  TwoHalves(np, minimum,
+    [&, entries](vtkIdType vBegin, vtkIdType vEnd, int half)
     {
-      Entry* const first = entries + start[v];
-      Entry* const last = entries + start[v + 1];
-      if (last - first == 2)
+      std::vector<MeshEdge>& boundary = this->Boundary[half];
+      std::vector<MeshEdge>& nonManifold = this->NonManifold[half];
+      std::vector<std::vector<vtkIdType>>& around = this->Around[half];
+      boundary.clear();
+      nonManifold.clear();
+      around.clear();
+      for (vtkIdType v = vBegin; v < vEnd; ++v)
       {
-        if (first[1] < first[0])
+        std::uint64_t* const first = entries + (v == 0 ? 0 : next1[v - 1]);
+        std::uint64_t* const last = entries + next1[v];
+        if (last - first == 2)
         {
-          std::swap(first[0], first[1]);
-        }
-      }
-      else if (last - first > 2)
-      {
-        for (Entry* i = first + 1; i < last; ++i)
-        {
-          const Entry key = *i;
-          Entry* j = i;
-          while (j > first && key < *(j - 1))
+          if (first[1] < first[0])
           {
-            *j = *(j - 1);
-            --j;
+            std::swap(first[0], first[1]);
           }
-          *j = key;
         }
-      }
-      for (Entry* run = first; run < last;)
-      {
-        const vtkIdType other = Other(*run);
-        Entry* end = run + 1;
-        while (end < last && Other(*end) == other)
+        else if (last - first > 2)
         {
-          ++end;
-        }
-        const vtkIdType count = end - run;
-        if (count == 2)
-        {
-          const vtkIdType h0 = HalfEdge(run[0]), h1 = HalfEdge(run[1]);
-          neighbor[h0] = h1 / 3;
-          neighbor[h1] = h0 / 3;
-        }
-        else if (count == 1)
-        {
-          neighbor[HalfEdge(run[0])] = BoundaryEdge;
-          boundary.push_back({ v, other, 1 });
-        }
-        else
-        {
-          nonManifold.push_back({ v, other, count });
-          std::vector<vtkIdType> triangles;
-          triangles.reserve(count);
-          for (Entry* i = run; i < end; ++i)
+          for (std::uint64_t* i = first + 1; i < last; ++i)
           {
-            neighbor[HalfEdge(*i)] = NonManifoldEdge;
-            triangles.push_back(HalfEdge(*i) / 3);
+            const std::uint64_t key = *i;
+            std::uint64_t* j = i;
+            while (j > first && key < *(j - 1))
+            {
+              *j = *(j - 1);
+              --j;
+            }
+            *j = key;
           }
-          around.push_back(std::move(triangles));
         }
-        run = end;
+        for (std::uint64_t* run = first; run < last;)
+        {
+          const std::uint64_t other = *run >> 32;
+          std::uint64_t* end = run + 1;
+          while (end < last && (*end >> 32) == other)
+          {
+            ++end;
+          }
+          const vtkIdType count = end - run;
+          const auto h0 = static_cast<std::uint32_t>(run[0]);
+          if (count == 2)
+          {
+            const auto h1 = static_cast<std::uint32_t>(run[1]);
+            neighbor[h0] = static_cast<std::int32_t>(h1 / 3);
+            neighbor[h1] = static_cast<std::int32_t>(h0 / 3);
+          }
+          else if (count == 1)
+          {
+            neighbor[h0] = BoundaryEdge;
+            boundary.push_back({ v, static_cast<vtkIdType>(other), 1 });
+          }
+          else
+          {
+            nonManifold.push_back({ v, static_cast<vtkIdType>(other), count });
+            std::vector<vtkIdType> triangles;
+            triangles.reserve(count);
+            for (std::uint64_t* i = run; i < end; ++i)
+            {
+              const auto h = static_cast<std::uint32_t>(*i);
+              neighbor[h] = NonManifoldEdge;
+              triangles.push_back(h / 3);
+            }
+            around.push_back(std::move(triangles));
+          }
+          run = end;
+        }
       }
-    }
-  };
-  const vtkIdType middle = np / 2;
-  if (nt < 16384 || std::thread::hardware_concurrency() < 2)
-  {
-    pass(0, middle, 0);
-    pass(middle, np, 1);
-  }
-  else
-  {
-    std::thread other([&pass, middle, np] { pass(middle, np, 1); });
-    pass(0, middle, 0);
-    other.join();
-  }
+    });
   for (int half = 0; half < 2; ++half)
   {
+    graph.DegenerateTriangles.insert(graph.DegenerateTriangles.end(),
+      this->Degenerate[half].begin(), this->Degenerate[half].end());
     graph.BoundaryEdges.insert(
       graph.BoundaryEdges.end(), this->Boundary[half].begin(), this->Boundary[half].end());
     graph.NonManifoldEdges.insert(
@@ -274,6 +296,7 @@ void DualGraphBuilder::BuildWith(
       graph.NonManifoldTriangles.push_back(std::move(triangles));
     }
   }
+  return graph;
 }
 
 DualGraphEdgeList BuildDualGraphFaithful(const TriangleMesh& mesh)
@@ -338,6 +361,7 @@ DualGraph BuildDualGraphVtk(vtkPolyData* triangles)
   std::vector<vtkIdType> storage;
   const TriangleMesh mesh = ViewTriangles(triangles, storage);
   CheckIds(mesh);
+  CheckSize(mesh);
   const vtkIdType nt = mesh.NumberOfTriangles;
   DualGraph graph;
   graph.EdgeNeighbor.assign(3 * nt, BoundaryEdge);
@@ -379,7 +403,8 @@ DualGraph BuildDualGraphVtk(vtkPolyData* triangles)
       }
       else if (n == 1)
       {
-        graph.EdgeNeighbor[3 * t + k] = cellToTriangle[neighbors->GetId(0)];
+        graph.EdgeNeighbor[3 * t + k] =
+          static_cast<std::int32_t>(cellToTriangle[neighbors->GetId(0)]);
       }
       else
       {

@@ -40,8 +40,12 @@ struct MeshEdge
 };
 
 /// Marks in DualGraph::EdgeNeighbor for an edge that has no single neighbour.
-constexpr vtkIdType BoundaryEdge = -1;
-constexpr vtkIdType NonManifoldEdge = -2;
+constexpr std::int32_t BoundaryEdge = -1;
+constexpr std::int32_t NonManifoldEdge = -2;
+
+/// The fast dual graph and the lapped texture mapping use 32-bit ids: 3 * triangles and the
+/// number of points must not pass this (a mesh that large would not fit in memory here anyway).
+constexpr vtkIdType MaxDualGraphIndex = 0x7fffffff;
 
 /// Triangles as three vertex ids each (Connectivity has 3 * NumberOfTriangles entries).
 struct TriangleMesh
@@ -52,12 +56,13 @@ struct TriangleMesh
 };
 
 /// The dual graph as edge neighbours: EdgeNeighbor[3 t + k] is the triangle across edge k of
-/// triangle t (edge k joins corners k and (k + 1) % 3), or BoundaryEdge, or NonManifoldEdge. The
+/// triangle t (edge k joins corners k and (k + 1) % 3), or BoundaryEdge, or NonManifoldEdge (as
+/// 32-bit ids: half the memory of 64-bit ones, see MaxDualGraphIndex). The
 /// triangles around each non-manifold edge are in NonManifoldTriangles (all pairs of them are
 /// dual-graph edges, as in Algorithm 1).
 struct DualGraph
 {
-  std::vector<vtkIdType> EdgeNeighbor;
+  std::vector<std::int32_t> EdgeNeighbor;
   std::vector<MeshEdge> BoundaryEdges;                      // sorted by (U, V); Count is 1
   std::vector<MeshEdge> NonManifoldEdges;                   // sorted by (U, V); Count >= 3
   std::vector<std::vector<vtkIdType>> NonManifoldTriangles; // per NonManifoldEdges entry, sorted
@@ -76,7 +81,7 @@ struct DualGraphEdgeList
 };
 
 /// Fast dual graph (counting sort by the smaller vertex id). Throws lumen::Error when a vertex id
-/// is outside [0, NumberOfPoints).
+/// is outside [0, NumberOfPoints) or the mesh is larger than MaxDualGraphIndex allows.
 DualGraph BuildDualGraph(const TriangleMesh& mesh);
 
 /// The fast dual graph with buffers kept between calls (no allocation when the next mesh is no
@@ -91,16 +96,14 @@ public:
   std::size_t GetMemorySize() const;
 
 private:
-  template <class Index, class Entry>
-  void BuildWith(const TriangleMesh& mesh, std::vector<Index>& start, std::vector<Entry>& bucket);
-
   DualGraph Graph;
-  // Bucket entries hold (larger vertex, half-edge): packed in 64 bits when ids fit in 32.
-  std::vector<std::uint32_t> Start32;
-  std::vector<std::uint64_t> Bucket32;
-  std::vector<std::uint64_t> Start64;
-  std::vector<std::array<std::uint64_t, 2>> Bucket64;
-  // Per half of the vertex range (the second built on another thread).
+  // Per half of the triangles (the second counted and scattered on another thread): the counts
+  // per smaller vertex, then where that half writes its next entry of each vertex.
+  std::vector<std::uint32_t> Next[2];
+  // The half-edges bucketed by smaller vertex: (larger vertex << 32) | half-edge.
+  std::vector<std::uint64_t> Bucket;
+  // Per half (of the triangles, then of the vertex range): reports joined in order.
+  std::vector<vtkIdType> Degenerate[2];
   std::vector<MeshEdge> Boundary[2], NonManifold[2];
   std::vector<std::vector<vtkIdType>> Around[2];
 };

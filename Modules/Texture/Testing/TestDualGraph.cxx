@@ -125,3 +125,14 @@ TEST(DualGraph, NonTrianglePolygonIsAnError)
   std::vector<vtkIdType> storage;
   EXPECT_THROW(ViewTriangles(mesh, storage), lumen::Error);
 }
+
+TEST(DualGraph, MeshTooLargeForThirtyTwoBitIdsIsAnError)
+{
+  // Checked before any triangle is read: the connectivity here is far shorter than claimed.
+  const std::vector<vtkIdType> conn{ 0, 1, 2 };
+  const TriangleMesh triangles{ conn.data(), MaxDualGraphIndex / 3 + 1, 3 };
+  EXPECT_THROW(BuildDualGraph(triangles), lumen::Error);
+  const TriangleMesh points{ conn.data(), 1, MaxDualGraphIndex + 1 };
+  EXPECT_THROW(BuildDualGraph(points), lumen::Error);
+  EXPECT_NO_THROW(BuildDualGraph(TriangleMesh{ conn.data(), 1, 3 }));
+}
