@@ -1,5 +1,6 @@
 // `lumen run`: the main job, from a source volume (the built-in phantom or a user's volume)
-// through every stage — segmentation, surface, walk-through path — into one output folder. Each
+// through every stage — segmentation, surface, lapped texture, walk-through path — into one
+// output folder. Each
 // stage's results are written atomically as soon as they exist, so a later failure leaves the
 // earlier results whole. The effective parameters of every stage are saved in run.json, and
 // `lumen run --config DIR/run.json` reproduces the run. On the phantom, the results are also
@@ -15,6 +16,8 @@
 #include "lumenPhantom.h"
 #include "lumenSegmentation.h"
 #include "lumenSurface.h"
+#include "lumenTextureIO.h"
+#include "lumenTextureStage.h"
 #include "lumenVolumeIO.h"
 
 #include <vtkImageData.h>
@@ -23,6 +26,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -44,6 +48,7 @@ struct RunParameters
   segmentation::SegmentationParameters Segmentation; ///< seeds: from the phantom when empty
   surface::SurfaceParameters Surface;
   path::PathParameters Path;
+  TextureStageParameters Texture;
 
   RunParameters() { this->Surface.Input = "levelset"; }
 
@@ -65,6 +70,7 @@ struct RunParameters
     }
     j["segmentation"] = this->Segmentation.ToJson();
     j["surface"] = this->Surface.ToJson();
+    j["texture"] = this->Texture.ToJson();
     j["path"] = this->Path.ToJson();
     return j;
   }
@@ -72,7 +78,8 @@ struct RunParameters
   static RunParameters FromJson(const Json& j, const std::string& context)
   {
     CheckKnownKeys(j,
-      { "source", "phantom", "stack_spacing", "series", "segmentation", "surface", "path" },
+      { "source", "phantom", "stack_spacing", "series", "segmentation", "surface", "texture",
+        "path" },
       context);
     RunParameters p;
     ReadIfPresent(j, "source", p.Source, context);
@@ -95,6 +102,10 @@ struct RunParameters
     if (j.contains("surface"))
     {
       p.Surface = surface::SurfaceParameters::FromJson(j["surface"], context + ": surface");
+    }
+    if (j.contains("texture"))
+    {
+      p.Texture = TextureStageParameters::FromJson(j["texture"], context + ": texture");
     }
     if (j.contains("path"))
     {
@@ -123,6 +134,7 @@ struct RunOptions
   std::string Mode;
   std::string Start;
   std::string End;
+  bool NoTexture = false;
 };
 
 /// The run's outputs, printed at the end as a table of file -> what it is.
@@ -219,11 +231,16 @@ RunParameters EffectiveParameters(const RunOptions& options)
   {
     parameters.Path.End = ParseTriple(options.End, "--end");
   }
+  if (options.NoTexture)
+  {
+    parameters.Texture.Enabled = false;
+  }
   if (parameters.Source == "phantom")
   {
     parameters.Phantom.Validate();
   }
   parameters.Surface.Validate();
+  parameters.Texture.Validate();
   parameters.Path.Validate();
   return parameters;
 }
@@ -271,9 +288,10 @@ void Run(const RunOptions& options)
   {
     inputs.push_back(parameters.Source);
   }
-  for (const char* name : { "volume.nrrd", "truth-mask.nrrd", "truth-centerline.vtp", "seeds.json",
-         "phantom.json", "mask.nrrd", "levelset.nrrd", "surface.vtp", "surface-model.vtp",
-         "centroids.vtp", "path.vtp", "evaluation.json", "run.json" })
+  for (const char* name :
+    { "volume.nrrd", "truth-mask.nrrd", "truth-centerline.vtp", "seeds.json", "phantom.json",
+      "mask.nrrd", "levelset.nrrd", "surface.vtp", "surface-model.vtp", "surface-textured.vtp",
+      "surface-texture.png", "centroids.vtp", "path.vtp", "evaluation.json", "run.json" })
   {
     CheckOutputNotInput(out / name, inputs);
   }
@@ -395,6 +413,30 @@ void Run(const RunOptions& options)
         std::to_string(surfaceResult.Decimated->GetNumberOfPolys()) + " triangles)");
   }
 
+  // Lapped texture over the full surface, with the mucosa texture beside it.
+  std::optional<TextureStageResult> textured;
+  if (parameters.Texture.Enabled)
+  {
+    vtkSmartPointer<vtkImageData> image = DefaultTexture(parameters.Texture);
+    int dims[3];
+    image->GetDimensions(dims);
+    {
+      ProgressPrinter printer("texture");
+      textured = ApplyLappedTexture(surfaceResult.Mesh, dims[0], dims[1], nullptr,
+        parameters.Texture, printer.GetProgress(), "the surface");
+      printer.Finish();
+    }
+    OutputTransaction transaction(out, inputs);
+    io::WriteMesh(textured->Mesh, transaction.Stage("surface-textured.vtp"));
+    io::WriteTexture(image, transaction.Stage("surface-texture.png"));
+    transaction.Commit();
+    summary.Add("surface-textured.vtp",
+      "lapped texture coordinates: " + std::to_string(textured->Patches) + " patches, " +
+        Fixed(100.0 * textured->Coverage, 1) + " % of triangles covered, " +
+        std::to_string(textured->Flipped) + " flipped");
+    summary.Add("surface-texture.png", "the mucosa texture the coordinates map into");
+  }
+
   // Walk-through path: slice centroids -> least-squares B-spline that stays inside.
   // The march is sensitive to planes much closer than the mesh's own resolution (a staircase
   // of voxel-sized facets swings the running direction), so the run tries the configured
@@ -471,6 +513,15 @@ void Run(const RunOptions& options)
     Json evaluation;
     evaluation["segmentation"] = masks.ToJson();
     evaluation["path"] = pathError.ToJson();
+    if (textured)
+    {
+      evaluation["texture"] = { { "triangles", textured->Triangles },
+        { "patches", textured->Patches }, { "coverage", textured->Coverage },
+        { "flipped_triangles", textured->Flipped }, { "area_distortion_mean", textured->AreaMean },
+        { "area_distortion_p95", textured->AreaP95 },
+        { "angle_distortion_mean", textured->AngleMean },
+        { "angle_distortion_p95", textured->AngleP95 } };
+    }
     WriteJsonFile(out / "evaluation.json", evaluation);
     summary.Add("evaluation.json", "comparison with the phantom's ground truth");
     summary.Note("Segmentation vs truth: Dice " + Fixed(masks.Dice, 3) +
@@ -493,7 +544,7 @@ Command AddRunCommand(CLI::App& parent)
   auto options = std::make_shared<RunOptions>();
   Command command;
   CLI::App* app = parent.add_subcommand(
-    "run", "Run the whole pipeline (segment, surface, path) on the phantom or a volume");
+    "run", "Run the whole pipeline (segment, surface, texture, path) on the phantom or a volume");
   app->add_option("source", options->Source,
     "'phantom' (the built-in phantom, the default) or a volume: NRRD, MetaImage, NIfTI, a DICOM "
     "folder or a folder of 2D slices");
@@ -516,6 +567,8 @@ Command AddRunCommand(CLI::App& parent)
   app->add_option(
     "--preset", options->Preset, "Segmentation weights: report, itksnap-edge or itksnap-region");
   app->add_option("--mode", options->Mode, "Segmentation speed: edge, threshold or cluster");
+  app->add_flag("--no-texture", options->NoTexture,
+    "Skip the lapped texture stage (surface-textured.vtp, surface-texture.png)");
   app->add_option("--start", options->Start, "Path start x,y,z (mm, inside the lumen)");
   app->add_option("--end", options->End, "Path end x,y,z (mm, inside the lumen)");
   SetExample(app, "lumen run phantom --out lumen-out --size medium");

@@ -9,13 +9,10 @@
 #include "lumenMucosaTexture.h"
 #include "lumenOutput.h"
 #include "lumenTextureIO.h"
-#include "vtkLumenLappedTexture.h"
+#include "lumenTextureStage.h"
 
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
 
 #include <algorithm>
@@ -56,18 +53,6 @@ std::string Fixed(double v, int digits)
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
   return buffer;
-}
-
-void WritePng(vtkImageData* image, const std::filesystem::path& path)
-{
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(path.string().c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path))
-  {
-    throw lumen::Error("cannot write '" + path.string() + "'");
-  }
 }
 
 void RunGenerate(const TextureOptions& options)
@@ -119,7 +104,7 @@ void RunGenerate(const TextureOptions& options)
     image = lumen::texture::GenerateMucosaTexture(parameters);
   }
   lumen::OutputTransaction transaction(output.has_parent_path() ? output.parent_path() : ".");
-  WritePng(image, transaction.Stage(output.filename().string()));
+  lumen::io::WriteTexture(image, transaction.Stage(output.filename().string()));
   transaction.Commit();
   lumen::log::Info("wrote " + output.string() + " (" + std::to_string(options.Size) + " x " +
     std::to_string(options.Size) + " " + what + ", seed " + std::to_string(options.Seed) + ")");
@@ -177,8 +162,9 @@ void RunTexture(const TextureOptions& options)
   }
   else
   {
-    lumen::texture::MucosaTextureParameters parameters;
-    texture = lumen::texture::GenerateMucosaTexture(parameters);
+    lumen::cli::TextureStageParameters defaults;
+    defaults.Seed = options.Seed;
+    texture = lumen::cli::DefaultTexture(defaults);
   }
   int dims[3];
   texture->GetDimensions(dims);
@@ -189,120 +175,56 @@ void RunTexture(const TextureOptions& options)
     throw lumen::Error("'" + input.string() + "' has no triangles to texture");
   }
 
-  vtkNew<vtkLumenLappedTexture> filter;
-  filter->SetInputData(mesh);
-  filter->SetTexelsPerMm(options.TexelsPerMm);
-  filter->SetPatchSize(options.PatchSize);
-  filter->SetMaxStretch(options.MaxStretch);
-  filter->SetSeed(options.Seed);
-  filter->SetTextureWidth(dims[0]);
-  filter->SetTextureHeight(dims[1]);
-  if (!options.Alpha.empty())
-  {
-    filter->SetAlphaMask(texture); // RGBA: the alpha channel is the splotch mask
-  }
+  lumen::cli::TextureStageParameters parameters;
+  parameters.PatchSize = options.PatchSize;
+  parameters.TexelsPerMm = options.TexelsPerMm;
+  parameters.MaxStretch = options.MaxStretch;
+  parameters.Seed = options.Seed;
   if (options.PatchSize * options.TexelsPerMm > std::min(dims[0], dims[1]))
   {
     lumen::log::Warning("a patch (" + Fixed(options.PatchSize, 1) + " mm at " +
       Fixed(options.TexelsPerMm, 1) + " texels/mm) is larger than the " + std::to_string(dims[0]) +
       " x " + std::to_string(dims[1]) + " texture: it repeats the texture inside the patch");
   }
-
-  // The filter reports through VTK events: errors become one exception, warnings are passed on.
-  struct Messages
-  {
-    std::string Error;
-    lumen::Progress Progress;
-  };
   lumen::cli::ProgressPrinter printer("texturing " + input.filename().string());
-  auto messages = std::make_shared<Messages>();
-  messages->Progress = printer.GetProgress();
-  vtkNew<vtkCallbackCommand> callback;
-  callback->SetClientData(messages.get());
-  callback->SetCallback(
-    [](vtkObject*, unsigned long event, void* client, void* data)
-    {
-      auto* m = static_cast<Messages*>(client);
-      if (event == vtkCommand::ProgressEvent)
-      {
-        m->Progress.Report(*static_cast<double*>(data));
-        return;
-      }
-      std::string text = data ? static_cast<const char*>(data) : "";
-      // VTK's messages start with the class and object; keep what follows the last ": ".
-      const size_t colon = text.find("): ");
-      text = colon == std::string::npos ? text : text.substr(colon + 3);
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      {
-        text.pop_back();
-      }
-      if (event == vtkCommand::ErrorEvent)
-      {
-        m->Error = m->Error.empty() ? text : m->Error;
-      }
-      else
-      {
-        lumen::log::Warning(text);
-      }
-    });
-  filter->AddObserver(vtkCommand::ErrorEvent, callback);
-  filter->AddObserver(vtkCommand::WarningEvent, callback);
-  filter->AddObserver(vtkCommand::ProgressEvent, callback);
-  filter->Update();
+  const lumen::cli::TextureStageResult r = lumen::cli::ApplyLappedTexture(mesh, dims[0], dims[1],
+    options.Alpha.empty() ? nullptr : texture.Get(), parameters, printer.GetProgress(),
+    "'" + input.string() + "'");
   printer.Finish();
-  if (!messages->Error.empty())
-  {
-    throw lumen::Error("cannot texture '" + input.string() + "': " + messages->Error);
-  }
-  const lumen::texture::LappedTextureResult& r = filter->GetResult();
-  // The base cells: every triangle once (overlay cells repeat some of them).
-  const vtkIdType triangles =
-    filter->GetOutput()->GetNumberOfPolys() - filter->GetNumberOfOverlayCells();
-  if (r.CoveredTriangles != triangles || triangles == 0)
-  {
-    throw lumen::Error("cannot texture '" + input.string() + "': " +
-      std::to_string(triangles - r.CoveredTriangles) + " triangles have no texture coordinates");
-  }
 
   lumen::OutputTransaction transaction(
     output.has_parent_path() ? output.parent_path() : ".", inputs);
-  lumen::io::WriteMesh(filter->GetOutput(), transaction.Stage(output.filename().string()));
+  lumen::io::WriteMesh(r.Mesh, transaction.Stage(output.filename().string()));
   std::string textureNote;
   if (!options.Alpha.empty())
   {
     // The texture with its alpha, beside the mesh: what the overlay cells are drawn with.
     const std::string name = output.stem().string() + "-texture.png";
-    WritePng(texture, transaction.Stage(name));
+    lumen::io::WriteTexture(texture, transaction.Stage(name));
     textureNote = ", RGBA texture " + transaction.Destination(name).string();
   }
   else if (options.Texture.empty())
   {
     // The default texture goes beside the mesh, so a viewer has the image to show.
     const std::string name = output.stem().string() + "-texture.png";
-    WritePng(texture, transaction.Stage(name));
+    lumen::io::WriteTexture(texture, transaction.Stage(name));
     textureNote = ", texture " + transaction.Destination(name).string();
   }
   transaction.Commit();
 
-  double worstP95 = 0.0;
-  for (const auto& patch : r.Patches)
-  {
-    worstP95 = std::max(worstP95, patch.Distortion.AngleP95);
-  }
   std::ostringstream s;
   s << "wrote " << output.string() << textureNote << "\n"
-    << "  triangles: " << triangles << " in " << r.Patches.size() << " patches ("
-    << filter->GetOutput()->GetNumberOfPoints() << " points with duplicates at patch borders)\n"
-    << "  coverage: " << Fixed(100.0 * r.Coverage(), 2) << " % of triangles with valid texture "
-    << "coordinates; flipped: " << r.FlippedTriangles << "; degenerate: " << r.DegenerateTriangles
-    << "\n"
-    << "  area distortion |s1 s2 - 1|: mean " << Fixed(r.Distortion.AreaMean, 4) << ", 95th % "
-    << Fixed(r.Distortion.AreaP95, 4) << "\n"
-    << "  angle distortion s1/s2 - 1: mean " << Fixed(r.Distortion.AngleMean, 4) << ", 95th % "
-    << Fixed(r.Distortion.AngleP95, 4) << " (worst patch's 95th %: " << Fixed(worstP95, 4) << ")";
+    << "  triangles: " << r.Triangles << " in " << r.Patches << " patches ("
+    << r.Mesh->GetNumberOfPoints() << " points with duplicates at patch borders)\n"
+    << "  coverage: " << Fixed(100.0 * r.Coverage, 2) << " % of triangles with valid texture "
+    << "coordinates; flipped: " << r.Flipped << "; degenerate: " << r.Degenerate << "\n"
+    << "  area distortion |s1 s2 - 1|: mean " << Fixed(r.AreaMean, 4) << ", 95th % "
+    << Fixed(r.AreaP95, 4) << "\n"
+    << "  angle distortion s1/s2 - 1: mean " << Fixed(r.AngleMean, 4) << ", 95th % "
+    << Fixed(r.AngleP95, 4) << " (worst patch's 95th %: " << Fixed(r.WorstPatchAngleP95, 4) << ")";
   if (!options.Alpha.empty())
   {
-    s << "\n  splotches: " << filter->GetNumberOfOverlayCells()
+    s << "\n  splotches: " << r.OverlayCells
       << " overlay cells (Layer 1) over the base triangles (Layer 0), blended through the alpha";
   }
   lumen::log::Info(s.str());

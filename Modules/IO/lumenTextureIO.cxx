@@ -8,7 +8,9 @@
 #include <vtkImageData.h>
 #include <vtkImageReader2.h>
 #include <vtkJPEGReader.h>
+#include <vtkNew.h>
 #include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 
 #include <algorithm>
@@ -128,6 +130,25 @@ vtkSmartPointer<vtkImageData> Expand(vtkImageData* input, int components)
 }
 
 } // namespace
+
+void WriteTexture(vtkImageData* image, const fs::path& path)
+{
+  if (!image || image->GetScalarType() != VTK_UNSIGNED_CHAR ||
+    image->GetNumberOfScalarComponents() < 1 || image->GetNumberOfScalarComponents() > 4)
+  {
+    throw Error("cannot write '" + path.string() + "': a texture is 8-bit with 1 to 4 components");
+  }
+  detail::VTKErrorCapture errors;
+  vtkNew<vtkPNGWriter> writer;
+  errors.Watch(writer);
+  writer->SetInputData(image);
+  writer->SetFileName(path.string().c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || errors.HasError() || !fs::exists(path))
+  {
+    throw Error("cannot write '" + path.string() + "'");
+  }
+}
 
 bool IsTexturePath(const fs::path& path)
 {

@@ -1,6 +1,7 @@
-// Reading texture images: PNG, JPEG, BMP -> a vtkImageData of unsigned char RGB or RGBA in VTK's
-// image order (row 0 at the bottom, as vtkTexture expects). The 2013 report's `appendBMP` adds an
-// alpha channel taken from a second, greyscale BMP of the same size: ReadTexture(path, alpha).
+// Reading and writing texture images: PNG, JPEG, BMP -> a vtkImageData of unsigned char RGB or RGBA
+// in VTK's image order (row 0 at the bottom, as vtkTexture expects). The 2013 report's `appendBMP`
+// adds an alpha channel taken from a second, greyscale BMP of the same size: ReadTexture(path,
+// alpha).
 #ifndef lumenTextureIO_h
 #define lumenTextureIO_h
 
@@ -25,6 +26,10 @@ vtkSmartPointer<vtkImageData> ReadTexture(const std::filesystem::path& path);
 /// when its size differs or it is not grey (R = G = B for every pixel).
 vtkSmartPointer<vtkImageData> ReadTexture(
   const std::filesystem::path& path, const std::filesystem::path& alphaPath);
+
+/// Writes an unsigned char image (grey, RGB or RGBA) as PNG. Throws lumen::Error naming the file
+/// when it cannot be written or the image is not 8-bit with 1 to 4 components.
+void WriteTexture(vtkImageData* image, const std::filesystem::path& path);
 
 /// True when the extension is one ReadTexture understands (.png, .jpg, .jpeg, .bmp).
 bool IsTexturePath(const std::filesystem::path& path);

@@ -13,9 +13,10 @@ TEST(CliRun, PhantomRunsEveryStageAndReproducesFromRunJson)
   const auto a = scratch / "lumen-out";
   const auto r = RunLumen({ "run", "phantom", "--out", a.string(), "--size", "small" });
   ASSERT_EQ(r.ExitCode, 0) << r.Err;
-  for (const char* name : { "volume.nrrd", "truth-mask.nrrd", "truth-centerline.vtp", "seeds.json",
-         "phantom.json", "mask.nrrd", "levelset.nrrd", "surface.vtp", "surface-model.vtp",
-         "centroids.vtp", "path.vtp", "evaluation.json", "run.json" })
+  for (const char* name :
+    { "volume.nrrd", "truth-mask.nrrd", "truth-centerline.vtp", "seeds.json", "phantom.json",
+      "mask.nrrd", "levelset.nrrd", "surface.vtp", "surface-model.vtp", "surface-textured.vtp",
+      "surface-texture.png", "centroids.vtp", "path.vtp", "evaluation.json", "run.json" })
   {
     EXPECT_TRUE(std::filesystem::exists(a / name)) << name;
   }
@@ -30,16 +31,39 @@ TEST(CliRun, PhantomRunsEveryStageAndReproducesFromRunJson)
   const auto evaluation = nlohmann::json::parse(ReadFileText(a / "evaluation.json"));
   EXPECT_GE(evaluation["segmentation"]["dice"].get<double>(), 0.95) << evaluation.dump(2);
   EXPECT_DOUBLE_EQ(evaluation["path"]["inside_fraction"].get<double>(), 1.0) << evaluation.dump(2);
+  // The lapped texture covers every triangle of the surface, none mirrored.
+  EXPECT_DOUBLE_EQ(evaluation["texture"]["coverage"].get<double>(), 1.0) << evaluation.dump(2);
+  EXPECT_EQ(evaluation["texture"]["flipped_triangles"].get<long long>(), 0) << evaluation.dump(2);
+  EXPECT_GT(evaluation["texture"]["patches"].get<long long>(), 1) << evaluation.dump(2);
+  EXPECT_EQ(run["texture"]["enabled"], true);
+  const std::string textured = ReadFileText(a / "surface-textured.vtp");
+  EXPECT_NE(textured.find("TCoords"), std::string::npos);
+  EXPECT_NE(textured.find("PatchId"), std::string::npos);
 
   // run.json reproduces the run byte for byte.
   const auto b = scratch / "again";
   const auto again =
     RunLumen({ "run", "--config", (a / "run.json").string(), "--out", b.string() });
   ASSERT_EQ(again.ExitCode, 0) << again.Err;
-  for (const char* name : { "volume.nrrd", "mask.nrrd", "run.json" })
+  for (const char* name : { "volume.nrrd", "mask.nrrd", "surface-textured.vtp", "run.json" })
   {
     EXPECT_EQ(ReadFileText(a / name), ReadFileText(b / name)) << name;
   }
+}
+
+TEST(CliRun, NoTextureSkipsTheTextureStage)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto a = scratch / "out";
+  const auto r = RunLumen({ "run", "phantom", "--out", a.string(), "--no-texture" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_TRUE(std::filesystem::exists(a / "path.vtp"));
+  EXPECT_FALSE(std::filesystem::exists(a / "surface-textured.vtp"));
+  EXPECT_FALSE(std::filesystem::exists(a / "surface-texture.png"));
+  const auto run = nlohmann::json::parse(ReadFileText(a / "run.json"));
+  EXPECT_EQ(run["texture"]["enabled"], false);
+  const auto evaluation = nlohmann::json::parse(ReadFileText(a / "evaluation.json"));
+  EXPECT_FALSE(evaluation.contains("texture"));
 }
 
 TEST(CliRun, RefusesToOverwriteItsOwnConfig)
@@ -76,6 +100,8 @@ TEST(CliRun, BadInputsAreOneLineAndWriteNothing)
     std::ofstream(configs / "bad.json") << R"({"source": "phantom", "colour": "blue"})";
     std::ofstream(configs / "badstage.json") << R"({"surface": {"smoothing": "lots"}})";
     std::ofstream(configs / "broken.json") << R"({"source": )";
+    std::ofstream(configs / "badtexture.json") << R"({"texture": {"patch_size": -4}})";
+    std::ofstream(configs / "texturekey.json") << R"({"texture": {"texels": 8}})";
   }
   EXPECT_LUMEN_ERROR(
     RunLumen({ "run", "--config", (configs / "bad.json").string(), "--out", out.string() }), 2,
@@ -86,5 +112,11 @@ TEST(CliRun, BadInputsAreOneLineAndWriteNothing)
   EXPECT_LUMEN_ERROR(
     RunLumen({ "run", "--config", (configs / "broken.json").string(), "--out", out.string() }), 1,
     "broken.json");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "run", "--config", (configs / "badtexture.json").string(), "--out", out.string() }),
+    2, "patch_size");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "run", "--config", (configs / "texturekey.json").string(), "--out", out.string() }),
+    2, "texels");
   EXPECT_FALSE(std::filesystem::exists(out));
 }

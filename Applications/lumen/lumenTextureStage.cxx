@@ -1,0 +1,177 @@
+#include "lumenTextureStage.h"
+
+#include "lumenError.h"
+#include "lumenLog.h"
+#include "lumenMucosaTexture.h"
+#include "vtkLumenLappedTexture.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace lumen
+{
+namespace cli
+{
+
+void TextureStageParameters::Validate() const
+{
+  auto check = [](double value, double low, double high, const char* name)
+  {
+    if (!std::isfinite(value) || value < low || value > high)
+    {
+      throw ParameterError(std::string(name) + " " + std::to_string(value) + " is outside [" +
+        std::to_string(low) + ", " + std::to_string(high) + "]");
+    }
+  };
+  check(this->PatchSize, 1e-3, 1e5, "texture patch_size (mm)");
+  check(this->TexelsPerMm, 1e-3, 1e4, "texture texels_per_mm");
+  check(this->MaxStretch, 1.0, 100.0, "texture max_stretch");
+  if (this->TextureSize < 16 || this->TextureSize > 8192)
+  {
+    throw ParameterError("texture texture_size " + std::to_string(this->TextureSize) +
+      " is outside [16, 8192] texels");
+  }
+}
+
+Json TextureStageParameters::ToJson() const
+{
+  Json j;
+  j["enabled"] = this->Enabled;
+  j["patch_size"] = this->PatchSize;
+  j["texels_per_mm"] = this->TexelsPerMm;
+  j["max_stretch"] = this->MaxStretch;
+  j["seed"] = this->Seed;
+  j["texture_size"] = this->TextureSize;
+  return j;
+}
+
+TextureStageParameters TextureStageParameters::FromJson(const Json& j, const std::string& context)
+{
+  CheckKnownKeys(j,
+    { "enabled", "patch_size", "texels_per_mm", "max_stretch", "seed", "texture_size" }, context);
+  TextureStageParameters p;
+  ReadIfPresent(j, "enabled", p.Enabled, context);
+  ReadIfPresent(j, "patch_size", p.PatchSize, context);
+  ReadIfPresent(j, "texels_per_mm", p.TexelsPerMm, context);
+  ReadIfPresent(j, "max_stretch", p.MaxStretch, context);
+  ReadIfPresent(j, "seed", p.Seed, context);
+  ReadIfPresent(j, "texture_size", p.TextureSize, context);
+  p.Validate();
+  return p;
+}
+
+vtkSmartPointer<vtkImageData> DefaultTexture(const TextureStageParameters& parameters)
+{
+  texture::MucosaTextureParameters mucosa;
+  mucosa.Size = parameters.TextureSize;
+  mucosa.Seed = parameters.Seed;
+  return texture::GenerateMucosaTexture(mucosa);
+}
+
+TextureStageResult ApplyLappedTexture(vtkPolyData* mesh, int width, int height,
+  vtkImageData* alphaMask, const TextureStageParameters& parameters, const Progress& progress,
+  const std::string& what)
+{
+  parameters.Validate();
+  if (!mesh || mesh->GetNumberOfPolys() == 0)
+  {
+    throw Error(what + " has no triangles to texture");
+  }
+  vtkNew<vtkLumenLappedTexture> filter;
+  filter->SetInputData(mesh);
+  filter->SetTexelsPerMm(parameters.TexelsPerMm);
+  filter->SetPatchSize(parameters.PatchSize);
+  filter->SetMaxStretch(parameters.MaxStretch);
+  filter->SetSeed(parameters.Seed);
+  filter->SetTextureWidth(width);
+  filter->SetTextureHeight(height);
+  if (alphaMask)
+  {
+    filter->SetAlphaMask(alphaMask);
+  }
+
+  // The filter reports through VTK events: errors become one exception, warnings are passed on.
+  struct Messages
+  {
+    std::string Error;
+    Progress Report;
+  };
+  auto messages = std::make_shared<Messages>();
+  messages->Report = progress;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetClientData(messages.get());
+  callback->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void* data)
+    {
+      auto* m = static_cast<Messages*>(client);
+      if (event == vtkCommand::ProgressEvent)
+      {
+        m->Report.Report(*static_cast<double*>(data));
+        return;
+      }
+      std::string text = data ? static_cast<const char*>(data) : "";
+      // VTK's messages start with the class and object; keep what follows the last "): ".
+      const size_t colon = text.find("): ");
+      text = colon == std::string::npos ? text : text.substr(colon + 3);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      if (event == vtkCommand::ErrorEvent)
+      {
+        m->Error = m->Error.empty() ? text : m->Error;
+      }
+      else
+      {
+        log::Warning(text);
+      }
+    });
+  filter->AddObserver(vtkCommand::ErrorEvent, callback);
+  filter->AddObserver(vtkCommand::WarningEvent, callback);
+  filter->AddObserver(vtkCommand::ProgressEvent, callback);
+  filter->Update();
+  if (progress.IsCancelled())
+  {
+    throw CancelledError();
+  }
+  if (!messages->Error.empty())
+  {
+    throw Error("cannot texture " + what + ": " + messages->Error);
+  }
+
+  const texture::LappedTextureResult& r = filter->GetResult();
+  TextureStageResult result;
+  result.Mesh = filter->GetOutput();
+  result.OverlayCells = filter->GetNumberOfOverlayCells();
+  // The base cells: every triangle once (overlay cells repeat some of them).
+  result.Triangles = result.Mesh->GetNumberOfPolys() - result.OverlayCells;
+  if (r.CoveredTriangles != result.Triangles || result.Triangles == 0)
+  {
+    throw Error("cannot texture " + what + ": " +
+      std::to_string(result.Triangles - static_cast<long long>(r.CoveredTriangles)) +
+      " triangles have no texture coordinates");
+  }
+  result.Patches = static_cast<long long>(r.Patches.size());
+  result.Flipped = r.FlippedTriangles;
+  result.Degenerate = r.DegenerateTriangles;
+  result.Coverage = r.Coverage();
+  result.AreaMean = r.Distortion.AreaMean;
+  result.AreaP95 = r.Distortion.AreaP95;
+  result.AngleMean = r.Distortion.AngleMean;
+  result.AngleP95 = r.Distortion.AngleP95;
+  for (const auto& patch : r.Patches)
+  {
+    result.WorstPatchAngleP95 = std::max(result.WorstPatchAngleP95, patch.Distortion.AngleP95);
+  }
+  return result;
+}
+
+} // namespace cli
+} // namespace lumen
