@@ -452,17 +452,18 @@ void CheckParameters(const LappedTextureParameters& p)
 
 struct LappedTextureMapper::Workspace
 {
-  std::vector<vtkIdType> PlacedIn;    // per vertex: the patch it was last placed in
-  std::vector<vtkIdType> PlacedPoint; // per vertex: its output point in that patch
-  std::vector<Vec2> PlacedUV;         // per vertex: its place in that patch's plane
+  // Per vertex: the patch it was last placed in and its output point there (whose PointPlane
+  // is its place in that patch's plane). 32-bit, as the dual graph.
+  std::vector<std::int32_t> PlacedIn;
+  std::vector<std::int32_t> PlacedPoint;
   std::vector<signed char> Orientation;
   std::vector<signed char> Degenerate;
   std::vector<signed char> Covered;
   std::vector<vtkIdType> Order;      // triangles patch by patch, in the order they were accepted
   std::vector<vtkIdType> PatchStart; // per patch: its first entry in Order
-  std::vector<vtkIdType> Seeds;      // breadth-first seeds: triangles a patch stopped at
-  std::vector<std::array<vtkIdType, 2>> Front; // (triangle, parent half-edge 3 parent + k)
-  std::vector<vtkIdType> PatchPoints;
+  std::vector<std::int32_t> Seeds;   // breadth-first seeds: triangles a patch stopped at
+  std::vector<std::array<std::int32_t, 2>> Front; // (triangle, parent half-edge 3 parent + k)
+  std::vector<std::int32_t> PatchPoints;
   std::vector<float> AllArea, AllAngle;
   std::vector<float> PatchArea[2], PatchAngle[2];
   std::vector<std::uint32_t> Histogram[2];
@@ -470,10 +471,9 @@ struct LappedTextureMapper::Workspace
   double Surface = 0.0;  // of the patch being grown
   vtkIdType Flipped = 0; // grown triangles mirrored against their patch
   vtkIdType DegenerateCovered = 0;
-  bool AllFinite = true;
+  bool AllFinite = true;    // every output point has finite texture coordinates
   vtkIdType PatchCount = 0; // triangles of the patch being grown
-  vtkIdType Grown =
-    0; // triangles of all grown patches // every output point has finite texture coordinates
+  vtkIdType Grown = 0;      // triangles of all grown patches
   PatchGrid Grid;
 };
 
@@ -500,10 +500,9 @@ size_t LappedTextureMapper::GetMemorySize() const
   size_t n = Bytes(r.PatchOfTriangle) + Bytes(r.CornerPoint) + Bytes(r.PointSource) +
     Bytes(r.PointTCoords) + Bytes(r.PointPlane) + Bytes(r.AreaDistortion) +
     Bytes(r.AngleDistortion) + Bytes(r.Patches);
-  n += Bytes(w.PlacedIn) + Bytes(w.PlacedPoint) + Bytes(w.PlacedUV) + Bytes(w.Orientation) +
-    Bytes(w.Degenerate) + Bytes(w.Covered) + Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.Seeds) +
-    Bytes(w.Front) + Bytes(w.PatchPoints) + Bytes(w.AllArea) + Bytes(w.AllAngle) +
-    w.Grid.GetMemorySize();
+  n += Bytes(w.PlacedIn) + Bytes(w.PlacedPoint) + Bytes(w.Orientation) + Bytes(w.Degenerate) +
+    Bytes(w.Covered) + Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.Seeds) + Bytes(w.Front) +
+    Bytes(w.PatchPoints) + Bytes(w.AllArea) + Bytes(w.AllAngle) + w.Grid.GetMemorySize();
   for (int half = 0; half < 2; ++half)
   {
     n += Bytes(w.PatchArea[half]) + Bytes(w.PatchAngle[half]) + Bytes(w.Histogram[half]) +
@@ -522,6 +521,13 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   if (static_cast<vtkIdType>(graph.EdgeNeighbor.size()) != 3 * nt)
   {
     throw lumen::Error("lapped texture: the dual graph does not belong to this mesh");
+  }
+  // 32-bit ids: every output point belongs to a triangle corner, so 3 * nt bounds them all.
+  if (3 * nt > MaxDualGraphIndex || np > MaxDualGraphIndex)
+  {
+    throw lumen::Error("lapped texture: " + std::to_string(nt) + " triangles and " +
+      std::to_string(np) + " points; at most " + std::to_string(MaxDualGraphIndex / 3) +
+      " triangles and " + std::to_string(MaxDualGraphIndex) + " points are supported");
   }
   Workspace& w = *this->Work;
   LappedTextureResult& result = this->Result;
@@ -550,7 +556,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
 
   w.PlacedIn.assign(np, -1);
   w.PlacedPoint.resize(np);
-  w.PlacedUV.resize(np);
   w.Orientation.resize(nt);
   w.Degenerate.resize(nt);
   w.Grown = 0;
@@ -603,12 +608,16 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   vtkIdType reported = 0;
   const std::vector<signed char>& degenerate = w.Degenerate;
 
+  auto placedUV = [&](vtkIdType v)
+  {
+    const auto& q = result.PointPlane[w.PlacedPoint[v]];
+    return Vec2(q[0], q[1]);
+  };
   auto place = [&](vtkIdType v, vtkIdType patch, const Vec2& uv)
   {
-    w.PlacedIn[v] = patch;
-    w.PlacedUV[v] = uv;
-    w.PlacedPoint[v] = static_cast<vtkIdType>(result.PointSource.size());
-    result.PointSource.push_back(v);
+    w.PlacedIn[v] = static_cast<std::int32_t>(patch);
+    w.PlacedPoint[v] = static_cast<std::int32_t>(result.PointSource.size());
+    result.PointSource.push_back(static_cast<std::int32_t>(v));
     result.PointTCoords.push_back({ 0.0f, 0.0f });
     result.PointPlane.push_back({ uv.x(), uv.y() });
     w.PatchPoints.push_back(w.PlacedPoint[v]);
@@ -616,7 +625,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   // Accepting a triangle also measures it (its corners are at hand): distortion, flip, area.
   auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient, const Vec2* corner)
   {
-    result.PatchOfTriangle[t] = patch;
+    result.PatchOfTriangle[t] = static_cast<std::int32_t>(patch);
     w.Orientation[t] = orient;
     const vtkIdType* c = conn + 3 * t;
     const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
@@ -636,7 +645,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       const vtkIdType n = graph.EdgeNeighbor[3 * t + k];
       if (n >= 0 && result.PatchOfTriangle[n] < 0 && !degenerate[n])
       {
-        w.Front.push_back({ n, 3 * t + k });
+        w.Front.push_back({ static_cast<std::int32_t>(n), static_cast<std::int32_t>(3 * t + k) });
       }
     }
     ++w.PatchCount;
@@ -689,7 +698,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       place(sc[1], patch, ub - centre);
       place(sc[2], patch, uc - centre);
       grid.Reset(Vec2::Zero(), radius, cellSize);
-      const Vec2 tri[3] = { w.PlacedUV[sc[0]], w.PlacedUV[sc[1]], w.PlacedUV[sc[2]] };
+      const Vec2 tri[3] = { placedUV(sc[0]), placedUV(sc[1]), placedUV(sc[2]) };
       grid.Add(PlaneTriangle(tri));
       accept(seed, patch, 1, tri);
     }
@@ -708,9 +717,9 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       const bool sameWinding = step.SameWinding;
       const signed char orient =
         static_cast<signed char>(sameWinding ? w.Orientation[parent] : -w.Orientation[parent]);
-      const Vec2& ua = w.PlacedUV[va];
-      const Vec2& ub = w.PlacedUV[vb];
-      const Vec2& uc = w.PlacedUV[vc];
+      const Vec2 ua = placedUV(va);
+      const Vec2 ub = placedUV(vb);
+      const Vec2 uc = placedUV(vc);
 
       Vec2 uf;
       const bool isNew = w.PlacedIn[vf] != patch;
@@ -725,7 +734,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       }
       else
       {
-        uf = w.PlacedUV[vf];
+        uf = placedUV(vf);
       }
       // Fold: the free vertex must land across the shared edge from the parent's third vertex.
       const double sideC = Cross2(ub - ua, uc - ua);
@@ -734,7 +743,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       Vec2 corner[3];
       for (int i = 0; i < 3; ++i)
       {
-        corner[i] = tc[i] == vf ? uf : w.PlacedUV[tc[i]];
+        corner[i] = tc[i] == vf ? uf : placedUV(tc[i]);
       }
       if (ok && !isNew)
       {
@@ -832,7 +841,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         static_cast<float>(0.5 + texScaleU * result.PointPlane[point][0]), 0.5f
       };
     }
-    result.PatchOfTriangle[t] = patch;
+    result.PatchOfTriangle[t] = static_cast<std::int32_t>(patch);
     result.AreaDistortion[t] = result.AngleDistortion[t] = std::numeric_limits<float>::quiet_NaN();
     PatchInfo info;
     info.Seed = t;

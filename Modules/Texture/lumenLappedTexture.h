@@ -69,9 +69,10 @@ struct PatchInfo
 
 struct LappedTextureResult
 {
-  std::vector<vtkIdType> PatchOfTriangle;         // per triangle, -1 when not covered
-  std::vector<vtkIdType> CornerPoint;             // 3 per triangle: its output point
-  std::vector<vtkIdType> PointSource;             // per output point: the input vertex it copies
+  // Ids are 32-bit, as the dual graph's (MaxDualGraphIndex): half the memory of 64-bit ones.
+  std::vector<std::int32_t> PatchOfTriangle;      // per triangle, -1 when not covered
+  std::vector<std::int32_t> CornerPoint;          // 3 per triangle: its output point
+  std::vector<std::int32_t> PointSource;          // per output point: the input vertex it copies
   std::vector<std::array<float, 2>> PointTCoords; // per output point
   std::vector<std::array<double, 2>> PointPlane;  // per output point: mm in its patch's plane
   std::vector<float> AreaDistortion;              // per triangle (NaN for a degenerate one)

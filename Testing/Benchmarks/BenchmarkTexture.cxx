@@ -92,6 +92,19 @@ double MeshBytes(const Tube& tube)
   return static_cast<double>(tube.Mesh->GetActualMemorySize()) * 1024.0;
 }
 
+// The dual graph's own arrays (not the builder's working buffers).
+double GraphBytes(const lumen::texture::DualGraph& graph)
+{
+  double bytes = static_cast<double>(graph.EdgeNeighbor.capacity() * sizeof(std::int32_t) +
+    (graph.BoundaryEdges.capacity() + graph.NonManifoldEdges.capacity()) *
+      sizeof(lumen::texture::MeshEdge));
+  for (const auto& around : graph.NonManifoldTriangles)
+  {
+    bytes += static_cast<double>(around.capacity() * sizeof(vtkIdType));
+  }
+  return bytes;
+}
+
 void BM_DualGraphFast(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
@@ -162,9 +175,12 @@ void BM_LappedTexture(benchmark::State& state)
   state.counters["flipped"] = static_cast<double>(result.FlippedTriangles);
   state.counters["patches"] = static_cast<double>(result.Patches.size());
   state.counters["angle_p95"] = result.Distortion.AngleP95;
-  // Everything the mapper holds (result and buffers) over the mesh's own memory.
+  // Everything the mapper holds (result and buffers) over the mesh's own memory, and the same
+  // with the dual graph the mapping needs.
   state.counters["extra_memory_ratio"] =
     static_cast<double>(mapper.GetMemorySize()) / MeshBytes(tube);
+  state.counters["extra_memory_ratio_with_graph"] =
+    static_cast<double>(mapper.GetMemorySize() + GraphBytes(graph)) / MeshBytes(tube);
 }
 
 // Cold: a fresh result every time, as a one-off `lumen texture` run pays it.
