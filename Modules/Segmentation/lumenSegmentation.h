@@ -66,6 +66,9 @@ struct SegmentationParameters
   double ThresholdLower = -1200.0;
   double ThresholdUpper = -400.0;
   double ThresholdSmoothness = 50.0;
+  /// More bands [lower, upper] that count as inside (the speed is the best band's), so gas and
+  /// fluid can both be lumen without the fat whose intensity lies between them. Default: none.
+  std::vector<std::array<double, 2>> ThresholdBands;
   ///@}
   ///@{
   /// Cluster speed 2p - 1, p the posterior of the chosen class of a Gaussian mixture fitted by
