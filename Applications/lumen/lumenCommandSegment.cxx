@@ -39,6 +39,9 @@ struct SegmentOptions
   bool NoRoiGrow = false;
   double Lower = 0.0;
   double Upper = 0.0;
+  std::vector<std::string> Bands;
+  double Smoothness = 0.0;
+  double RegionSigma = 0.0;
   int Clusters = 0;
   int Cluster = 0;
   std::string Output;
@@ -119,6 +122,28 @@ void RunSegment(const SegmentOptions& o, CLI::App* app)
   if (app->count("--upper"))
   {
     p.ThresholdUpper = o.Upper;
+  }
+  if (!o.Bands.empty())
+  {
+    p.ThresholdBands.clear();
+    for (const std::string& text : o.Bands)
+    {
+      const std::vector<double> v = lumen::ParseNumberList(text, "--band");
+      if (v.size() != 2 || !(v[0] < v[1]))
+      {
+        throw lumen::ParameterError(
+          "--band '" + text + "': expected lower,upper with the lower below the upper");
+      }
+      p.ThresholdBands.push_back({ v[0], v[1] });
+    }
+  }
+  if (app->count("--smoothness"))
+  {
+    p.ThresholdSmoothness = o.Smoothness;
+  }
+  if (app->count("--region-sigma"))
+  {
+    p.RegionSigma = o.RegionSigma;
   }
   if (app->count("--clusters"))
   {
@@ -259,6 +284,13 @@ lumen::cli::Command lumen::cli::AddSegmentCommand(CLI::App& parent)
   app->add_option("--rms", options->Rms, "RMS-change convergence threshold");
   app->add_option("--lower", options->Lower, "Threshold mode: lower intensity bound");
   app->add_option("--upper", options->Upper, "Threshold mode: upper intensity bound");
+  app->add_option("--band", options->Bands,
+    "Threshold mode: one more band lower,upper that counts as inside (e.g. fluid besides gas); "
+    "repeatable");
+  app->add_option(
+    "--smoothness", options->Smoothness, "Threshold mode: width of the ramp at each bound");
+  app->add_option("--region-sigma", options->RegionSigma,
+    "Threshold/cluster mode: Gaussian pre-smoothing (mm, 0: none)");
   app->add_option("--clusters", options->Clusters, "Cluster mode: number of classes (2..10)");
   app->add_option(
     "--cluster", options->Cluster, "Cluster mode: class index by brightness (-1: the seeds')");

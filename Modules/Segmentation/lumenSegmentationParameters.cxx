@@ -83,6 +83,17 @@ void SegmentationParameters::Validate() const
     throw ParameterError("segmentation parameters 'threshold_lower' and 'threshold_upper': the "
                          "lower bound must be below the upper one");
   }
+  for (size_t i = 0; i < this->ThresholdBands.size(); ++i)
+  {
+    const auto& band = this->ThresholdBands[i];
+    if (!std::isfinite(band[0]) || !std::isfinite(band[1]) || band[1] <= band[0])
+    {
+      std::ostringstream s;
+      s << "segmentation parameter 'threshold_bands'[" << i << "] = [" << band[0] << ", " << band[1]
+        << "]: needs finite bounds, the lower below the upper";
+      throw ParameterError(s.str());
+    }
+  }
   CheckRange(this->ThresholdSmoothness, 1e-6, 1e9, "threshold_smoothness");
   if (this->ClusterCount < 2 || this->ClusterCount > 10)
   {
@@ -145,7 +156,8 @@ Json SegmentationParameters::ToJson() const
     { "volume_tolerance", this->VolumeTolerance }, { "edge_sigma", this->EdgeSigma },
     { "edge_contrast", this->EdgeContrast }, { "edge_exponent", this->EdgeExponent },
     { "threshold_lower", this->ThresholdLower }, { "threshold_upper", this->ThresholdUpper },
-    { "threshold_smoothness", this->ThresholdSmoothness }, { "cluster_count", this->ClusterCount },
+    { "threshold_smoothness", this->ThresholdSmoothness },
+    { "threshold_bands", this->ThresholdBands }, { "cluster_count", this->ClusterCount },
     { "cluster", this->Cluster }, { "cluster_samples", this->ClusterSamples },
     { "region_sigma", this->RegionSigma }, { "roi_margin", this->RoiMargin },
     { "roi_grow", this->RoiGrow }, { "seeds", seeds } };
@@ -159,8 +171,8 @@ SegmentationParameters SegmentationParameters::FromJson(
   CheckKnownKeys(json,
     { "preset", "mode", "propagation", "curvature", "advection", "iterations", "rms_threshold",
       "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent", "threshold_lower",
-      "threshold_upper", "threshold_smoothness", "cluster_count", "cluster", "cluster_samples",
-      "region_sigma", "roi_margin", "roi", "roi_grow", "seeds" },
+      "threshold_upper", "threshold_smoothness", "threshold_bands", "cluster_count", "cluster",
+      "cluster_samples", "region_sigma", "roi_margin", "roi", "roi_grow", "seeds" },
     context);
   SegmentationParameters p;
   // A preset first, so explicit weights in the same file override it.
@@ -183,6 +195,16 @@ SegmentationParameters SegmentationParameters::FromJson(
   ReadIfPresent(json, "threshold_lower", p.ThresholdLower, context);
   ReadIfPresent(json, "threshold_upper", p.ThresholdUpper, context);
   ReadIfPresent(json, "threshold_smoothness", p.ThresholdSmoothness, context);
+  std::vector<std::vector<double>> bands;
+  ReadIfPresent(json, "threshold_bands", bands, context);
+  for (const std::vector<double>& band : bands)
+  {
+    if (band.size() != 2)
+    {
+      ThrowKeyError(context, "threshold_bands", "must be a list of [lower, upper] pairs");
+    }
+    p.ThresholdBands.push_back({ band[0], band[1] });
+  }
   ReadIfPresent(json, "cluster_count", p.ClusterCount, context);
   ReadIfPresent(json, "cluster", p.Cluster, context);
   ReadIfPresent(json, "cluster_samples", p.ClusterSamples, context);

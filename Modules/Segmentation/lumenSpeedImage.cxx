@@ -19,6 +19,7 @@
 #include <vtkPointData.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -107,11 +108,17 @@ vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const Segment
   float* values = image->GetBufferPointer();
   const size_t n = image->GetBufferedRegion().GetNumberOfPixels();
   const double w = p.ThresholdSmoothness;
+  std::vector<std::array<double, 2>> bands{ { p.ThresholdLower, p.ThresholdUpper } };
+  bands.insert(bands.end(), p.ThresholdBands.begin(), p.ThresholdBands.end());
   for (size_t i = 0; i < n; ++i)
   {
     const double x = values[i];
-    values[i] = static_cast<float>(
-      std::min(std::tanh((x - p.ThresholdLower) / w), std::tanh((p.ThresholdUpper - x) / w)));
+    double best = -1.0;
+    for (const auto& band : bands)
+    {
+      best = std::max(best, std::min(std::tanh((x - band[0]) / w), std::tanh((band[1] - x) / w)));
+    }
+    values[i] = static_cast<float>(best);
   }
   return ToVTK(image);
 }

@@ -2,6 +2,7 @@
 lumen_add_gtest(lumenSegmentationTests
   SOURCES
     TestSegmentation.cxx
+    TestSegmentationFluidLevel.cxx
   LIBRARIES
     Lumen::Segmentation
     Lumen::Phantom)

@@ -47,9 +47,12 @@ TEST(SegmentationParameters, JsonRoundTripAndStrictKeys)
   p.Iterations = 123;
   p.Roi = std::array<int, 6>{ 1, 2, 3, 4, 5, 6 };
   p.Seeds = { Seed{ { 1.0, 2.0, 3.0 }, 4.0 } };
+  p.ThresholdBands = { { -15.0, 25.0 } };
   const SegmentationParameters q = SegmentationParameters::FromJson(p.ToJson(), "test");
   EXPECT_EQ(q.ToJson(), p.ToJson());
   EXPECT_DOUBLE_EQ(q.Advection, 2.0);
+  ASSERT_EQ(q.ThresholdBands.size(), 1u);
+  EXPECT_DOUBLE_EQ(q.ThresholdBands[0][1], 25.0);
   Json bad = p.ToJson();
   bad["propagaton"] = 1.0;
   try
@@ -258,4 +261,54 @@ TEST(Segmentation, CancellationStopsTheRun)
     },
     cancel);
   EXPECT_THROW(Segment(volume, p, progress), CancelledError);
+}
+
+TEST(SegmentationParameters, ThresholdBandsAreCheckedByIndex)
+{
+  SegmentationParameters p;
+  p.Seeds = { Seed{ { 1.0, 2.0, 3.0 }, 4.0 } };
+  p.ThresholdBands = { { -15.0, 25.0 }, { 30.0, 30.0 } };
+  try
+  {
+    p.Validate();
+    FAIL() << "an empty band was accepted";
+  }
+  catch (const ParameterError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("threshold_bands'[1]"), std::string::npos) << e.what();
+  }
+  Json bad = SegmentationParameters().ToJson();
+  bad["threshold_bands"] = { { 1.0, 2.0, 3.0 } };
+  EXPECT_THROW(SegmentationParameters::FromJson(bad, "params.json"), ParameterError);
+}
+
+TEST(SpeedImage, ThresholdBandsAreInsideAndTheGapBetweenThemOutside)
+{
+  // Gas, fat, fluid, wall, gas, fluid along x: only gas and fluid are inside.
+  const double hu[] = { -1000.0, -100.0, 10.0, 40.0, -1000.0, 10.0 };
+  auto volume = vtkSmartPointer<vtkImageData>::New();
+  volume->SetDimensions(6, 1, 1);
+  volume->AllocateScalars(VTK_SHORT, 1);
+  auto* v = static_cast<short*>(volume->GetScalarPointer());
+  for (int i = 0; i < 6; ++i)
+  {
+    v[i] = static_cast<short>(hu[i]);
+  }
+  SegmentationParameters p;
+  p.Mode = "threshold";
+  p.ThresholdLower = -1100.0;
+  p.ThresholdUpper = -400.0;
+  p.ThresholdSmoothness = 8.0;
+  p.Seeds = { Seed{ { 0.0, 0.0, 0.0 }, 1.0 } };
+  const auto gasOnly = ComputeSpeedImage(volume, p);
+  p.ThresholdBands = { { -15.0, 25.0 } };
+  const auto both = ComputeSpeedImage(volume, p);
+  const auto* a = static_cast<const float*>(gasOnly->GetScalarPointer());
+  const auto* b = static_cast<const float*>(both->GetScalarPointer());
+  const bool inside[] = { true, false, true, false, true, true };
+  for (int i = 0; i < 6; ++i)
+  {
+    EXPECT_EQ(b[i] > 0.5f, inside[i]) << "voxel " << i << " (" << hu[i] << " HU): " << b[i];
+    EXPECT_EQ(a[i] > 0.5f, hu[i] < -400.0) << "voxel " << i;
+  }
 }

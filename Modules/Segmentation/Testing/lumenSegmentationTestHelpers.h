@@ -1,0 +1,149 @@
+// Helpers of the segmentation tests on real and phantom data: seeds derived reproducibly from a
+// reference mask (its deepest points by a chamfer distance transform), and the airway checks
+// (axial cross-sections below the carina, the lung-parenchyma leak rule).
+#ifndef lumenSegmentationTestHelpers_h
+#define lumenSegmentationTestHelpers_h
+
+#include "lumenGeometry.h"
+#include "lumenSegmentation.h"
+#include "lumenVolumeIO.h"
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace lumen
+{
+namespace test
+{
+
+/// Voxel flags of a scalar image: value > 0.5 (a mask), or a predicate on the value.
+inline std::vector<unsigned char> Flags(
+  vtkImageData* image, const std::function<bool(double)>& inside = [](double v) { return v > 0.5; })
+{
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  std::vector<unsigned char> flags(static_cast<size_t>(scalars->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    flags[static_cast<size_t>(i)] = inside(scalars->GetComponent(i, 0)) ? 1 : 0;
+  }
+  return flags;
+}
+
+/// Distance (mm) of every flagged voxel to the nearest unflagged one (or the grid's outside), by a
+/// two-pass 26-neighbour chamfer transform with the offsets' true lengths (at most ~8 % long).
+inline std::vector<float> ChamferDistance(
+  const std::vector<unsigned char>& flags, const ImageGeometry& g)
+{
+  const int nx = g.Size[0], ny = g.Size[1], nz = g.Size[2];
+  std::vector<float> d(flags.size());
+  for (size_t i = 0; i < flags.size(); ++i)
+  {
+    d[i] = flags[i] ? std::numeric_limits<float>::max() : 0.0f;
+  }
+  auto pass = [&](int sign)
+  {
+    for (int kk = 0; kk < nz; ++kk)
+      for (int jj = 0; jj < ny; ++jj)
+        for (int ii = 0; ii < nx; ++ii)
+        {
+          const int i = sign > 0 ? ii : nx - 1 - ii;
+          const int j = sign > 0 ? jj : ny - 1 - jj;
+          const int k = sign > 0 ? kk : nz - 1 - kk;
+          const size_t at = i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k);
+          if (!flags[at])
+          {
+            continue;
+          }
+          float best = d[at];
+          // The 13 neighbours already visited in this pass's order.
+          for (int dk = -1; dk <= 0; ++dk)
+            for (int dj = -1; dj <= 1; ++dj)
+              for (int di = -1; di <= 1; ++di)
+              {
+                if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0)))
+                {
+                  continue;
+                }
+                const int x = i + sign * di, y = j + sign * dj, z = k + sign * dk;
+                const double step = std::sqrt(std::pow(di * g.Spacing[0], 2) +
+                  std::pow(dj * g.Spacing[1], 2) + std::pow(dk * g.Spacing[2], 2));
+                const bool outsideGrid = x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz;
+                const float there = outsideGrid
+                  ? 0.0f
+                  : d[x + static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z)];
+                best = std::min(best, static_cast<float>(there + step));
+              }
+          d[at] = best;
+        }
+  };
+  pass(1);
+  pass(-1);
+  return d;
+}
+
+/// Up to `count` seeds at the deepest flagged voxels, each at least `separation` mm from the
+/// others, with radius min(maxRadius, half its depth).
+inline std::vector<segmentation::Seed> DeepestSeeds(const std::vector<unsigned char>& flags,
+  const ImageGeometry& g, int count, double separation, double maxRadius)
+{
+  const std::vector<float> d = ChamferDistance(flags, g);
+  std::vector<size_t> order;
+  for (size_t i = 0; i < d.size(); ++i)
+  {
+    if (d[i] > 0.0f)
+    {
+      order.push_back(i);
+    }
+  }
+  std::sort(order.begin(), order.end(),
+    [&](size_t a, size_t b) { return d[a] > d[b] || (d[a] == d[b] && a < b); });
+  std::vector<segmentation::Seed> seeds;
+  for (size_t at : order)
+  {
+    if (static_cast<int>(seeds.size()) >= count)
+    {
+      break;
+    }
+    const Eigen::Vector3d index(static_cast<double>(at % g.Size[0]),
+      static_cast<double>((at / g.Size[0]) % g.Size[1]),
+      static_cast<double>(at / (static_cast<size_t>(g.Size[0]) * g.Size[1])));
+    const Eigen::Vector3d x = g.IndexToPhysical(index);
+    bool farEnough = true;
+    for (const segmentation::Seed& s : seeds)
+    {
+      farEnough =
+        farEnough && (x - Eigen::Vector3d(s.Point[0], s.Point[1], s.Point[2])).norm() >= separation;
+    }
+    if (farEnough)
+    {
+      seeds.push_back({ { x[0], x[1], x[2] }, std::min(maxRadius, 0.5 * d[at]) });
+    }
+  }
+  return seeds;
+}
+
+/// Fraction of the flagged voxels that the mask holds.
+inline double Coverage(vtkImageData* mask, const std::vector<unsigned char>& flags)
+{
+  const std::vector<unsigned char> m = Flags(mask);
+  long long n = 0, in = 0;
+  for (size_t i = 0; i < flags.size(); ++i)
+  {
+    n += flags[i];
+    in += flags[i] && m[i] ? 1 : 0;
+  }
+  return n > 0 ? static_cast<double>(in) / n : 0.0;
+}
+
+} // namespace test
+} // namespace lumen
+
+#endif
