@@ -159,10 +159,37 @@ int vtkLumenBSplinePath::RequestData(
     int knotsInserted = 0;
     int weightsRaised = 0;
     double worstArc = 0.0;
+    // The length of the centroid polyline: a fit several times longer has lost the data (an
+    // ill-conditioned refinement), and its far-off samples make the clearance check slow.
+    double dataLength = 0.0;
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      dataLength += (data.row(i + 1) - data.row(i)).norm();
+    }
+    // The best round so far (fewest samples outside, then the largest clearance ratio): a
+    // refinement that makes the path worse is undone, and a few rounds without progress end it.
+    struct Round
+    {
+      lumen::path::BSplineCurve Curve;
+      std::vector<double> SampleU, ArcLengths, SampleClearance, SampleRadius;
+      int Controls = 0;
+      int Outside = 0;
+      double Ratio = 0.0;
+      double WorstArc = 0.0;
+      int Number = 0;
+    };
+    std::unique_ptr<Round> best;
+    int bestRound = 0;
+    bool diverged = false;
     for (int round = 0;; ++round)
     {
       curve = lumen::path::FitBSpline(data, parameters, p, controls, weights, knots);
       sampleU = lumen::path::ArcLengthSamples(curve, this->Step, arcLengths);
+      if (best && !arcLengths.empty() && arcLengths.back() > 3.0 * dataLength + 10.0 * this->Step)
+      {
+        diverged = true;
+        break;
+      }
       sampleClearance.assign(sampleU.size(), 0.0);
       sampleRadius.assign(sampleU.size(), 0.0);
       if (!radius.empty())
@@ -195,7 +222,14 @@ int vtkLumenBSplinePath::RequestData(
           badSpans.insert(lumen::path::FindKnotSpan(p, knots, controls, sampleU[k]));
         }
       }
-      if (badSpans.empty() || round >= this->MaximumNumberOfRefinements)
+      if (!best || this->SamplesOutside < best->Outside ||
+        (this->SamplesOutside == best->Outside && this->MinimumRatio > best->Ratio))
+      {
+        best = std::make_unique<Round>(Round{ curve, sampleU, arcLengths, sampleClearance,
+          sampleRadius, controls, this->SamplesOutside, this->MinimumRatio, worstArc, round });
+        bestRound = round;
+      }
+      if (badSpans.empty() || round >= this->MaximumNumberOfRefinements || round - bestRound >= 3)
       {
         break;
       }
@@ -238,6 +272,18 @@ int vtkLumenBSplinePath::RequestData(
       std::sort(knots.begin(), knots.end());
       controls += static_cast<int>(newKnots.size());
       knotsInserted += static_cast<int>(newKnots.size());
+    }
+    if (best && best->Number != this->Refinements)
+    {
+      curve = std::move(best->Curve);
+      sampleU = std::move(best->SampleU);
+      arcLengths = std::move(best->ArcLengths);
+      sampleClearance = std::move(best->SampleClearance);
+      sampleRadius = std::move(best->SampleRadius);
+      controls = best->Controls;
+      this->SamplesOutside = best->Outside;
+      this->MinimumRatio = best->Ratio;
+      worstArc = best->WorstArc;
     }
     this->ControlPointsUsed = controls;
 
@@ -321,6 +367,12 @@ int vtkLumenBSplinePath::RequestData(
              << " knots inserted, " << weightsRaised << " centroid weights raised); minimum "
              << "clearance " << this->MinimumRatio << " x local radius at " << worstArc << " mm, "
              << this->SamplesOutside << " samples outside";
+      if (best && best->Number != this->Refinements)
+      {
+        report << "; kept round " << best->Number
+               << (diverged ? " (the next fit ran away from the centroids)"
+                            : " (later rounds did not do better)");
+      }
     }
     this->RefinementReport = report.str();
     if (clearance && this->MinimumRatio < this->MinimumClearanceRatio)

@@ -50,6 +50,91 @@ void WriteTube(const std::filesystem::path& file, double length, double r)
   }
 }
 
+/// The centre line of WriteUTube's tube at arc length `a`: point (x, y, 0), tangent (tx, ty, 0).
+void UTubeCentre(double length, double bend, double a, double& x, double& y, double& tx, double& ty)
+{
+  if (a <= length)
+  {
+    x = a, y = 0.0, tx = 1.0, ty = 0.0;
+  }
+  else if (a <= length + M_PI * bend)
+  {
+    const double phi = (a - length) / bend;
+    x = length + bend * std::sin(phi), y = bend - bend * std::cos(phi);
+    tx = std::cos(phi), ty = std::sin(phi);
+  }
+  else
+  {
+    x = length - (a - length - M_PI * bend), y = 2 * bend, tx = -1.0, ty = 0.0;
+  }
+}
+
+/// WriteUTube's centre line as a polyline of 1 mm steps.
+void WriteUAxis(const std::filesystem::path& file, double length, double bend)
+{
+  const double total = 2 * length + M_PI * bend;
+  const int count = static_cast<int>(std::ceil(total)) + 1;
+  std::ofstream s(file);
+  s << "# vtk DataFile Version 3.0\nU axis\nASCII\nDATASET POLYDATA\nPOINTS " << count
+    << " double\n";
+  for (int i = 0; i < count; ++i)
+  {
+    double x = 0.0, y = 0.0, tx = 0.0, ty = 0.0;
+    UTubeCentre(length, bend, total * i / (count - 1), x, y, tx, ty);
+    s << x << " " << y << " 0\n";
+  }
+  s << "LINES 1 " << count + 1 << "\n" << count;
+  for (int i = 0; i < count; ++i)
+  {
+    s << " " << i;
+  }
+  s << "\n";
+}
+
+/// A closed U-shaped tube of radius `r` in the xy plane: a leg along +x at y = 0 from x = 0 to
+/// `length`, a half circle of radius `bend` and a leg back along -x at y = 2 * bend, capped at
+/// both ends. Every plane across its principal axis (x) cuts both legs.
+void WriteUTube(const std::filesystem::path& file, double length, double bend, double r)
+{
+  const int sides = 24;
+  const double total = 2 * length + M_PI * bend;
+  const int rings = static_cast<int>(std::ceil(total / 1.5)) + 1;
+  std::ofstream s(file);
+  s << "# vtk DataFile Version 3.0\nU tube\nASCII\nDATASET POLYDATA\n";
+  s << "POINTS " << rings * sides + 2 << " double\n";
+  for (int i = 0; i < rings; ++i)
+  {
+    double x = 0.0, y = 0.0, tx = 0.0, ty = 0.0;
+    UTubeCentre(length, bend, total * i / (rings - 1), x, y, tx, ty);
+    for (int k = 0; k < sides; ++k)
+    {
+      // Ring in the plane spanned by z and the in-plane normal (-ty, tx).
+      const double a = 2 * M_PI * k / sides;
+      s << x - r * std::cos(a) * ty << " " << y + r * std::cos(a) * tx << " " << r * std::sin(a)
+        << "\n";
+    }
+  }
+  s << "0 0 0\n0 " << 2 * bend << " 0\n";
+  const int triangles = 2 * (rings - 1) * sides + 2 * sides;
+  s << "POLYGONS " << triangles << " " << 4 * triangles << "\n";
+  for (int i = 0; i + 1 < rings; ++i)
+  {
+    for (int k = 0; k < sides; ++k)
+    {
+      const int a = i * sides + k;
+      const int b = i * sides + (k + 1) % sides;
+      s << "3 " << a << " " << b + sides << " " << b << "\n";
+      s << "3 " << a << " " << a + sides << " " << b + sides << "\n";
+    }
+  }
+  for (int k = 0; k < sides; ++k)
+  {
+    s << "3 " << rings * sides << " " << k << " " << (k + 1) % sides << "\n";
+    s << "3 " << rings * sides + 1 << " " << (rings - 1) * sides + (k + 1) % sides << " "
+      << (rings - 1) * sides + k << "\n";
+  }
+}
+
 void WriteAxis(const std::filesystem::path& file, double length)
 {
   std::ofstream s(file);
@@ -120,4 +205,48 @@ TEST(CliPath, BadInputIsOneLineAndWritesNothing)
                        (scratch / "s.vtp").string() }),
     1, "none.nrrd");
   EXPECT_EQ(lumen::test::CountFiles(scratch.path()), 1u);
+}
+
+TEST(CliPath, AxisPlanesThroughAUTubeLeaveTheLumenAnErrorUnlessAllowed)
+{
+  ScratchFolder scratch;
+  WriteUTube(scratch / "u.vtk", 80.0, 15.0, 5.0);
+  WriteUAxis(scratch / "u-axis.vtk", 80.0, 15.0);
+  const std::string axis = (scratch / "u-axis.vtk").string();
+  const std::string tube = (scratch / "u.vtk").string();
+  const std::string out = (scratch / "out" / "axis.vtp").string();
+  // Each axis plane cuts both legs: the centroid falls between them, outside the lumen.
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "-q", "path", tube, "--out", out, "--planes", "axis", "--spacing", "4" }), 1,
+    "leaves the lumen");
+  EXPECT_EQ(lumen::test::CountFiles(scratch / "out"), 0u);
+
+  const auto r = RunLumen(
+    { "path", tube, "--out", out, "--planes", "axis", "--spacing", "4", "--allow-outside" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_NE(r.Err.find("leaves the lumen"), std::string::npos) << r.Err;
+  const auto report = lumen::ReadJsonFile(scratch / "out" / "axis-path.json");
+  EXPECT_EQ(report["parameters"]["planes"], "axis");
+  EXPECT_GE(report["centroids"].get<int>(), 15);
+  EXPECT_FALSE(report["warnings"].empty());
+  const auto e =
+    RunLumen({ "evaluate", "--path", out, "--truth-centerline", axis, "--mesh", tube });
+  ASSERT_EQ(e.ExitCode, 0) << e.Err;
+  const auto j = lumen::Json::parse(e.Out);
+  EXPECT_GT(j["samples"].get<int>(), 40);
+  EXPECT_LT(j["inside_fraction"].get<double>(), 0.5);
+  EXPECT_LT(j["minimum_clearance"].get<double>(), -3.0);
+
+  // The adaptive planes follow the bend and stay inside.
+  const std::string adaptive = (scratch / "out" / "adaptive.vtp").string();
+  const auto a = RunLumen({ "-q", "path", tube, "--out", adaptive, "--start", "3,0,0", "--end",
+    "40,30,0", "--spacing", "2" });
+  ASSERT_EQ(a.ExitCode, 0) << a.Err;
+  const auto ea =
+    RunLumen({ "evaluate", "--path", adaptive, "--truth-centerline", axis, "--mesh", tube });
+  ASSERT_EQ(ea.ExitCode, 0) << ea.Err;
+  const auto ja = lumen::Json::parse(ea.Out);
+  EXPECT_EQ(ja["inside_fraction"].get<double>(), 1.0);
+  EXPECT_LT(ja["mean_distance"].get<double>(), 1.0);
+  EXPECT_LT(j["coverage"].get<double>(), ja["coverage"].get<double>());
 }

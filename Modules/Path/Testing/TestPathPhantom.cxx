@@ -30,4 +30,10 @@ TEST(PathPhantom, SmallAxisPlanesLeaveTheLumenInTheStomach)
   const auto e = lumen::test::MeasurePhantomPath(Small(), "axis", 5.0, true);
   EXPECT_LT(e.InsideFraction, 0.9);
   EXPECT_GT(e.MeanDistance, 5.0);
+  // The spline through them, refined as far as it helps, is the report's path: written (with
+  // AllowOutside) and outside in the stomach too.
+  const auto path = lumen::test::MeasurePhantomPath(Small(), "axis", 5.0);
+  EXPECT_GT(path.Samples, 400);
+  EXPECT_LT(path.InsideFraction, 0.9);
+  EXPECT_GT(path.MeanDistance, 5.0);
 }
