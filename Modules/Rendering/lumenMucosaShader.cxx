@@ -19,26 +19,30 @@ namespace
 {
 
 // Value noise on a hashed integer lattice (no textures, cheap on software rasterisers): one
-// octave of mottling plus the ridges of a lower-frequency noise as vessels (two noise
-// evaluations per fragment; each costs about as much as the rest of VTK's fragment shader on
-// llvmpipe, so octaves are kept to a minimum).
-const char* const FragmentDeclarations = R"(
-in vec3 lumenPositionMC;
-float lumenHash(vec3 p)
-{
-  p = fract(p * 0.3183099 + 0.1);
-  p *= 17.0;
-  return fract(p.x * p.y * p.z * (p.x + p.y + p.z));
-}
+// octave of mottling plus the ridges of a lower-frequency noise as vessels. The hash of a
+// lattice point p is h(p) = fract(x y z (x + y + z)) with (x, y, z) = 17 fract(0.3183099 p + 0.1)
+// per axis; the eight corners of a cell share their per-axis terms (two values per axis, each
+// computed from its own lattice coordinate so that neighbouring cells agree bit for bit: the
+// hash magnifies any rounding difference) and their partial products, so a noise costs about
+// half of eight separate hashes. (A precomputed noise texture, fetched twice per fragment, was
+// slower still on llvmpipe.)
+const char* const NoiseFunction = R"(
 float lumenNoise(vec3 x)
 {
   vec3 i = floor(x);
-  vec3 f = fract(x);
+  vec3 f = x - i;
   f = f * f * (3.0 - 2.0 * f);
-  return mix(mix(mix(lumenHash(i + vec3(0, 0, 0)), lumenHash(i + vec3(1, 0, 0)), f.x),
-                 mix(lumenHash(i + vec3(0, 1, 0)), lumenHash(i + vec3(1, 1, 0)), f.x), f.y),
-             mix(mix(lumenHash(i + vec3(0, 0, 1)), lumenHash(i + vec3(1, 0, 1)), f.x),
-                 mix(lumenHash(i + vec3(0, 1, 1)), lumenHash(i + vec3(1, 1, 1)), f.x), f.y), f.z);
+  vec3 a = fract(i * 0.3183099 + 0.1);
+  vec3 b = fract((i + 1.0) * 0.3183099 + 0.1);
+  a *= 17.0;
+  b *= 17.0;
+  vec4 xy = vec4(a.x, b.x, a.x, b.x) * vec4(a.y, a.y, b.y, b.y);
+  vec4 sxy = vec4(a.x, b.x, a.x, b.x) + vec4(a.y, a.y, b.y, b.y);
+  vec4 h0 = fract(xy * a.z * (sxy + a.z));
+  vec4 h1 = fract(xy * b.z * (sxy + b.z));
+  vec4 h = mix(h0, h1, f.z);
+  vec2 hy = mix(h.xy, h.zw, f.y);
+  return mix(hy.x, hy.y, f.x);
 }
 )";
 
@@ -69,22 +73,34 @@ void ApplyMucosaShader(vtkActor* actor, const MucosaShaderParameters& p)
   vtkShaderProperty* shader = actor->GetShaderProperty();
   RemoveMucosaShader(actor);
   mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
-  shader->AddVertexShaderReplacement(
-    "//VTK::PositionVC::Dec", true, "//VTK::PositionVC::Dec\nout vec3 lumenPositionMC;\n", false);
-  shader->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true,
-    "//VTK::PositionVC::Impl\n  lumenPositionMC = vertexMC.xyz;\n", false);
-  shader->AddFragmentShaderReplacement("//VTK::PositionVC::Dec", true,
-    std::string("//VTK::PositionVC::Dec\n") + FragmentDeclarations, false);
   const std::string scale = std::to_string(1.0 / p.FeatureSize);
   const std::string vessel = std::to_string(p.VesselStrength);
+  // The vessels' noise (a lower frequency: cells 3.3 feature sizes wide) per vertex,
+  // interpolated, and only the ridge function of it per fragment; the mottling per fragment.
+  // On llvmpipe a fragment noise costs a shader block per small triangle whatever its pixel
+  // count, so half of them per vertex takes half of that cost off the frame.
+  shader->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true,
+    std::string(
+      "//VTK::PositionVC::Dec\nout vec3 lumenPositionMC;\nout float lumenVesselNoise;\n") +
+      NoiseFunction,
+    false);
+  shader->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true,
+    "//VTK::PositionVC::Impl\n"
+    "  lumenPositionMC = vertexMC.xyz;\n"
+    "  lumenVesselNoise = lumenNoise(vertexMC.xyz * " +
+      scale + " * 0.3 + 5.0);\n",
+    false);
+  shader->AddFragmentShaderReplacement("//VTK::PositionVC::Dec", true,
+    std::string("//VTK::PositionVC::Dec\nin vec3 lumenPositionMC;\nin float lumenVesselNoise;\n") +
+      NoiseFunction,
+    false);
   shader->AddFragmentShaderReplacement("//VTK::Color::Impl", true,
     "//VTK::Color::Impl\n"
     "  {\n"
-    "    vec3 q = lumenPositionMC * " +
+    "    float mottle = lumenNoise(lumenPositionMC * " +
       scale +
-      ";\n"
-      "    float mottle = lumenNoise(q);\n"
-      "    float ridge = 1.0 - abs(2.0 * lumenNoise(q * 0.3 + 5.0) - 1.0);\n"
+      ");\n"
+      "    float ridge = 1.0 - abs(2.0 * lumenVesselNoise - 1.0);\n"
       "    float vessel = smoothstep(0.93, 0.99, ridge) * " +
       vessel +
       ";\n"
