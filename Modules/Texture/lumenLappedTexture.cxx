@@ -53,24 +53,27 @@ Eigen::Vector3d UnfoldAcrossEdge(const Eigen::Vector3d& a, const Eigen::Vector3d
   return a + RotationAboutAxis(u, angle) * (f - a);
 }
 
-bool TriangleStretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-  const Eigen::Vector3d& p2, const Eigen::Vector2d& u0, const Eigen::Vector2d& u1,
-  const Eigen::Vector2d& u2, double& s1, double& s2, double& det)
+namespace
+{
+
+// TriangleStretch, also giving twice the 3D triangle's area (the mapping needs both).
+bool Stretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+  const Eigen::Vector2d& u0, const Eigen::Vector2d& u1, const Eigen::Vector2d& u2, double& s1,
+  double& s2, double& det, double& twiceArea)
 {
   const Eigen::Vector3d d1 = p1 - p0;
   const Eigen::Vector3d d2 = p2 - p0;
   const double x1 = d1.norm();
-  const Eigen::Vector3d n = d1.cross(d2);
-  const double twiceArea = n.norm();
+  twiceArea = d1.cross(d2).norm();
   if (x1 == 0.0 || !(twiceArea > 1e-12 * std::max(x1 * x1, d2.squaredNorm())))
   {
     s1 = s2 = det = std::numeric_limits<double>::quiet_NaN();
     return false;
   }
-  const Eigen::Vector3d e1 = d1 / x1;
-  const Eigen::Vector3d e2 = (n / twiceArea).cross(e1);
-  const double x2 = d2.dot(e1);
-  const double y2 = d2.dot(e2);
+  // d2 in the orthonormal frame (e1 along d1, e2 in the plane towards d2): x2 = d2 . e1 and
+  // y2 = |d1 x d2| / |d1|, without building e2.
+  const double x2 = d1.dot(d2) / x1;
+  const double y2 = twiceArea / x1;
   // J = U X^-1 with X = [x1 x2; 0 y2], U = [u1-u0, u2-u0].
   const Eigen::Vector2d c1 = (u1 - u0) / x1;
   const Eigen::Vector2d c2 = ((u2 - u0) - c1 * x2) / y2;
@@ -82,6 +85,16 @@ bool TriangleStretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   s1 = 0.5 * (q + r);
   s2 = 0.5 * std::abs(q - r);
   return true;
+}
+
+} // namespace
+
+bool TriangleStretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+  const Eigen::Vector3d& p2, const Eigen::Vector2d& u0, const Eigen::Vector2d& u1,
+  const Eigen::Vector2d& u2, double& s1, double& s2, double& det)
+{
+  double twiceArea;
+  return Stretch(p0, p1, p2, u0, u1, u2, s1, s2, det, twiceArea);
 }
 
 double LappedTextureResult::Coverage() const
@@ -623,14 +636,18 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     w.PatchPoints.push_back(w.PlacedPoint[v]);
   };
   // Accepting a triangle also measures it (its corners are at hand): distortion, flip, area.
-  auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient, const Vec2* corner)
+  // `measured` says s1, s2, det and twiceArea already hold this triangle's measure (taken by
+  // the closing check on the same corners).
+  auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient, const Vec2* corner,
+                  bool measured, double s1, double s2, double det, double twiceArea)
   {
     result.PatchOfTriangle[t] = static_cast<std::int32_t>(patch);
     w.Orientation[t] = orient;
     const vtkIdType* c = conn + 3 * t;
-    const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
-    double s1, s2, det;
-    TriangleStretch(p0, p1, p2, corner[0], corner[1], corner[2], s1, s2, det);
+    if (!measured)
+    {
+      Stretch(P(c[0]), P(c[1]), P(c[2]), corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
+    }
     w.Flipped += det * orient <= 0.0 ? 1 : 0;
     const float area = static_cast<float>(std::abs(s1 * s2 - 1.0));
     const float angle = static_cast<float>(s2 > 0.0 ? s1 / s2 - 1.0 : HUGE_VAL);
@@ -638,7 +655,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     result.AngleDistortion[t] = angle;
     w.PatchArea[0].push_back(area);
     w.PatchAngle[0].push_back(angle);
-    w.Surface += 0.5 * (p1 - p0).cross(p2 - p0).norm();
+    w.Surface += 0.5 * twiceArea;
     for (int k = 0; k < 3; ++k)
     {
       result.CornerPoint[3 * t + k] = w.PlacedPoint[c[k]];
@@ -700,7 +717,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       grid.Reset(Vec2::Zero(), radius, cellSize);
       const Vec2 tri[3] = { placedUV(sc[0]), placedUV(sc[1]), placedUV(sc[2]) };
       grid.Add(PlaneTriangle(tri));
-      accept(seed, patch, 1, tri);
+      accept(seed, patch, 1, tri, false, 0.0, 0.0, 0.0, 0.0);
     }
 
     while (frontHead < w.Front.size())
@@ -745,13 +762,14 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       {
         corner[i] = tc[i] == vf ? uf : placedUV(tc[i]);
       }
+      double s1 = 0.0, s2 = 0.0, det = 0.0, twiceArea = 0.0;
       if (ok && !isNew)
       {
         // Closing onto an already placed vertex: the map can stretch or flip. (A newly placed
         // vertex extends the parent's map by a rotation, so the child has the parent's stretch
         // and, across the edge, its orientation.)
-        double s1, s2, det;
-        TriangleStretch(P(tc[0]), P(tc[1]), P(tc[2]), corner[0], corner[1], corner[2], s1, s2, det);
+        Stretch(
+          P(tc[0]), P(tc[1]), P(tc[2]), corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
         ok = det * orient > 0.0 && s1 <= maxStretch && s2 * maxStretch >= 1.0;
       }
       if (ok)
@@ -772,7 +790,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       {
         place(vf, patch, uf);
       }
-      accept(t, patch, orient, corner);
+      accept(t, patch, orient, corner, !isNew, s1, s2, det, twiceArea);
     }
 
     // Into the texture square: centred, at texels per mm, randomly rotated.
