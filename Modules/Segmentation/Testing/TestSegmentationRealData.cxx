@@ -1,82 +1,127 @@
-// Segmentation on real CT (skipped when the shared data is absent). Leak rule for the airway:
-// the volume stays within what a trachea and main bronchi hold (10 .. 100 mL), and no mask voxel
-// has a 5 mm neighbourhood that is mostly lung parenchyma (-900 .. -400 HU): airway lumen is
-// surrounded by its own air and its wall, parenchyma only after a leak.
+// Segmentation on real CT (skipped when the shared data is absent).
+//
+// Chest: the airway from one seed in the trachea, threshold speed on air with region competition.
+// Leak rule: no mask voxel has a 5 mm ball that is mostly lung parenchyma (-900 .. -400 HU), as
+// airway lumen is surrounded by its own air and its wall, parenchyma only after a leak; and the
+// volume stays within what a trachea and main bronchi hold. Both main bronchi: below the carina
+// (the first slice under the seed where the mask splits into two large pieces) the axial slices
+// hold one airway section right and one left of the carina.
+//
+// Abdomen: the stomach from seeds at the deepest points of the reference mask (a model's), gas and
+// gastric contents as two threshold bands; Dice against that mask.
 #include "lumenSegmentation.h"
+#include "lumenSegmentationTestHelpers.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeIO.h"
 
-#include <vtkDataArray.h>
 #include <vtkImageData.h>
-#include <vtkPointData.h>
 
 #include <algorithm>
 #include <iostream>
+#include <sstream>
 
 using namespace lumen;
 using namespace lumen::segmentation;
 
-TEST(SegmentationRealData, ChestAirwayFromOneTracheaSeedDoesNotLeakIntoTheLungs)
+namespace
+{
+/// A section of a main bronchus is at least this large (mm^2); smaller pieces are partial volume.
+constexpr double MinimumSection = 15.0;
+} // namespace
+
+TEST(SegmentationRealData, ChestAirwayReachesBothMainBronchiWithoutLeakingIntoTheLungs)
 {
   LUMEN_REQUIRE_SHARED_DATA("chest-ct-dicom");
   auto volume = io::ReadVolume(test::SharedDataDir() / "chest-ct-dicom");
   SegmentationParameters p;
-  p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } }; // trachea, about 7 cm above the carina
+  p.Mode = "threshold";
+  p.ApplyPreset("itksnap-region");
+  p.ThresholdLower = -1100.0;
+  // Lumen is about -1000 .. -940 HU, parenchyma -880 .. -770: the bound's ramp (-950 .. -910)
+  // stays below the parenchyma, and a little curvature and smoothing keep the front out of the
+  // partial volume at the tips of the bronchi (-880 leaks there, -700 into the lungs).
+  p.ThresholdUpper = -930.0;
+  p.ThresholdSmoothness = 20.0;
+  p.Curvature = 0.5;
+  p.RegionSigma = 0.7;
+  p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } }; // trachea, about 4 cm above the carina
   const SegmentationResult r = Segment(volume, p);
   const ImageGeometry g = io::GetGeometry(volume);
   std::cout << "chest airway: " << r.Statistics.ToJson().dump() << std::endl;
-  EXPECT_GE(r.Statistics.VolumeMl, 10.0);
-  EXPECT_LE(r.Statistics.VolumeMl, 100.0);
-  EXPECT_FALSE(r.Statistics.TouchesVolumeBorder);
+  const std::vector<unsigned char> mask = test::Flags(r.Mask);
 
-  vtkDataArray* hu = volume->GetPointData()->GetScalars();
-  const auto* mask = static_cast<const unsigned char*>(r.Mask->GetScalarPointer());
-  int reach[3];
-  for (int a = 0; a < 3; ++a)
+  // Walk down from the seed's slice: the carina is where the airway first splits in two.
+  const int seedSlice = static_cast<int>(std::lround(g.PhysicalToIndex(
+    Eigen::Vector3d(p.Seeds[0].Point[0], p.Seeds[0].Point[1], p.Seeds[0].Point[2]))[2]));
+  int carina = -1;
+  double carinaX = 0.0;
+  int bothSides = 0;
+  int lowest = seedSlice;
+  std::ostringstream profile;
+  for (int k = seedSlice; k >= 0; --k)
   {
-    reach[a] = static_cast<int>(5.0 / g.Spacing[a]);
-  }
-  long long leaking = 0;
-  int kMin = g.Size[2], kMax = -1;
-  for (int k = 0; k < g.Size[2]; ++k)
-    for (int j = 0; j < g.Size[1]; ++j)
-      for (int i = 0; i < g.Size[0]; ++i)
+    std::vector<test::SliceComponent> pieces = test::SliceComponents(mask, g, k);
+    pieces.erase(std::remove_if(pieces.begin(), pieces.end(),
+                   [](const test::SliceComponent& c) { return c.AreaMm2 < MinimumSection; }),
+      pieces.end());
+    if (pieces.empty())
+    {
+      continue;
+    }
+    lowest = k;
+    profile << " z" << g.IndexToPhysical(Eigen::Vector3d(0, 0, k))[2] << ":";
+    for (const auto& piece : pieces)
+    {
+      profile << " " << std::lround(piece.AreaMm2) << "@" << std::lround(piece.Centroid[0]);
+    }
+    if (carina < 0 && pieces.size() >= 2)
+    {
+      carina = k;
+      carinaX = 0.5 * (pieces[0].Centroid[0] + pieces[1].Centroid[0]);
+    }
+    if (carina >= 0)
+    {
+      // LPS: the patient's right is -x, the left +x.
+      bool right = false, left = false;
+      for (const auto& piece : pieces)
       {
-        const size_t index =
-          i + static_cast<size_t>(g.Size[0]) * (j + static_cast<size_t>(g.Size[1]) * k);
-        if (!mask[index])
-        {
-          continue;
-        }
-        kMin = std::min(kMin, k);
-        kMax = std::max(kMax, k);
-        long long n = 0, parenchyma = 0;
-        for (int dk = -reach[2]; dk <= reach[2]; ++dk)
-          for (int dj = -reach[1]; dj <= reach[1]; ++dj)
-            for (int di = -reach[0]; di <= reach[0]; ++di)
-            {
-              const int x = i + di, y = j + dj, z = k + dk;
-              if (x < 0 || y < 0 || z < 0 || x >= g.Size[0] || y >= g.Size[1] || z >= g.Size[2])
-              {
-                continue;
-              }
-              const double dx = di * g.Spacing[0], dy = dj * g.Spacing[1], dz = dk * g.Spacing[2];
-              if (dx * dx + dy * dy + dz * dz > 25.0)
-              {
-                continue;
-              }
-              const double v = hu->GetComponent(
-                x + static_cast<vtkIdType>(g.Size[0]) * (y + static_cast<vtkIdType>(g.Size[1]) * z),
-                0);
-              ++n;
-              parenchyma += (v >= -900.0 && v <= -400.0) ? 1 : 0;
-            }
-        leaking += (2 * parenchyma > n) ? 1 : 0;
+        right = right || piece.Centroid[0] < carinaX - 5.0;
+        left = left || piece.Centroid[0] > carinaX + 5.0;
       }
-  std::cout << "chest airway: extent " << (kMax - kMin + 1) * g.Spacing[2] << " mm, " << leaking
-            << " voxels in parenchyma" << std::endl;
+      bothSides += (right && left) ? 1 : 0;
+    }
+  }
+  std::cout << "chest airway sections (mm^2 @ x mm) below the seed:" << profile.str() << std::endl;
+  std::vector<long long> leakingPerSlice;
+  const long long leaking =
+    test::VoxelsMostlyInRange(volume, mask, g, 5.0, -900.0, -400.0, &leakingPerSlice);
+  for (int k = 0; k < g.Size[2]; ++k)
+  {
+    if (leakingPerSlice[k] > 0)
+    {
+      std::cout << "parenchyma-like voxels at z " << g.IndexToPhysical(Eigen::Vector3d(0, 0, k))[2]
+                << ": " << leakingPerSlice[k] << std::endl;
+    }
+  }
+  const double carinaZ = g.IndexToPhysical(Eigen::Vector3d(0, 0, carina))[2];
+  std::cout << "chest airway: " << r.Statistics.VolumeMl << " mL, carina at z " << carinaZ
+            << " mm, " << bothSides * g.Spacing[2]
+            << " mm of slices with both main bronchi, mask to "
+            << (seedSlice - lowest) * g.Spacing[2] << " mm below the seed, " << leaking
+            << " voxels in parenchyma, " << r.Statistics.SecondsTotal << " s" << std::endl;
+
+  // Measured: 25.3 mL, carina at z -2.5 mm, 26 mm of slices with both main bronchi, none leaking.
+  ASSERT_GE(carina, 0) << "the airway never splits: no main bronchi";
+  EXPECT_GE(bothSides * g.Spacing[2], 16.0) << "both main bronchi below the carina";
   EXPECT_EQ(leaking, 0);
-  // The trachea alone is over 10 cm long; the extent must stay within the chest (< 25 cm).
-  EXPECT_GE((kMax - kMin + 1) * g.Spacing[2], 60.0);
-  EXPECT_LE((kMax - kMin + 1) * g.Spacing[2], 250.0);
+  // Trachea (about 11 cm, 2 cm wide) and main bronchi: a few tens of mL, far below a lung's litres.
+  EXPECT_GE(r.Statistics.VolumeMl, 15.0);
+  EXPECT_LE(r.Statistics.VolumeMl, 120.0);
+  // The trachea runs on into the neck, so the front may reach the volume's top face only.
+  const std::array<int, 6>& box = r.Statistics.Roi;
+  EXPECT_GT(box[0], 0);
+  EXPECT_GT(box[1], 0);
+  EXPECT_GT(box[2], 0);
+  EXPECT_LT(box[3], g.Size[0] - 1);
+  EXPECT_LT(box[4], g.Size[1] - 1);
 }

@@ -143,6 +143,122 @@ inline double Coverage(vtkImageData* mask, const std::vector<unsigned char>& fla
   return n > 0 ? static_cast<double>(in) / n : 0.0;
 }
 
+/// One 8-connected piece of a mask in an axial slice.
+struct SliceComponent
+{
+  double AreaMm2 = 0.0;
+  Eigen::Vector3d Centroid{ 0.0, 0.0, 0.0 }; ///< mm
+};
+
+/// The 8-connected pieces of slice k of a mask (flags on the image's grid), largest first.
+inline std::vector<SliceComponent> SliceComponents(
+  const std::vector<unsigned char>& mask, const ImageGeometry& g, int k)
+{
+  const int nx = g.Size[0], ny = g.Size[1];
+  const size_t offset = static_cast<size_t>(k) * nx * ny;
+  std::vector<int> label(static_cast<size_t>(nx) * ny, -1);
+  std::vector<SliceComponent> pieces;
+  std::vector<int> stack;
+  for (int start = 0; start < nx * ny; ++start)
+  {
+    if (!mask[offset + start] || label[start] >= 0)
+    {
+      continue;
+    }
+    const int id = static_cast<int>(pieces.size());
+    SliceComponent piece;
+    Eigen::Vector3d sum(0.0, 0.0, 0.0);
+    long long n = 0;
+    stack.assign(1, start);
+    label[start] = id;
+    while (!stack.empty())
+    {
+      const int at = stack.back();
+      stack.pop_back();
+      const int i = at % nx, j = at / nx;
+      sum += g.IndexToPhysical(Eigen::Vector3d(i, j, k));
+      ++n;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di)
+        {
+          const int x = i + di, y = j + dj;
+          if (x < 0 || y < 0 || x >= nx || y >= ny)
+          {
+            continue;
+          }
+          const int next = x + nx * y;
+          if (mask[offset + next] && label[next] < 0)
+          {
+            label[next] = id;
+            stack.push_back(next);
+          }
+        }
+    }
+    piece.AreaMm2 = n * g.Spacing[0] * g.Spacing[1];
+    piece.Centroid = sum / static_cast<double>(n);
+    pieces.push_back(piece);
+  }
+  std::sort(pieces.begin(), pieces.end(),
+    [](const SliceComponent& a, const SliceComponent& b) { return a.AreaMm2 > b.AreaMm2; });
+  return pieces;
+}
+
+/// Mask voxels whose ball of `radius` mm is mostly (> half) in [low, high]: the airway test's
+/// lung-parenchyma rule (airway lumen is surrounded by its own air and wall, parenchyma only
+/// after a leak).
+inline long long VoxelsMostlyInRange(vtkImageData* volume, const std::vector<unsigned char>& mask,
+  const ImageGeometry& g, double radius, double low, double high,
+  std::vector<long long>* perSlice = nullptr)
+{
+  if (perSlice)
+  {
+    perSlice->assign(g.Size[2], 0);
+  }
+  vtkDataArray* values = volume->GetPointData()->GetScalars();
+  int reach[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    reach[a] = static_cast<int>(radius / g.Spacing[a]);
+  }
+  long long count = 0;
+  for (int k = 0; k < g.Size[2]; ++k)
+    for (int j = 0; j < g.Size[1]; ++j)
+      for (int i = 0; i < g.Size[0]; ++i)
+      {
+        if (!mask[i + static_cast<size_t>(g.Size[0]) * (j + static_cast<size_t>(g.Size[1]) * k)])
+        {
+          continue;
+        }
+        long long n = 0, in = 0;
+        for (int dk = -reach[2]; dk <= reach[2]; ++dk)
+          for (int dj = -reach[1]; dj <= reach[1]; ++dj)
+            for (int di = -reach[0]; di <= reach[0]; ++di)
+            {
+              const int x = i + di, y = j + dj, z = k + dk;
+              if (x < 0 || y < 0 || z < 0 || x >= g.Size[0] || y >= g.Size[1] || z >= g.Size[2])
+              {
+                continue;
+              }
+              const double dx = di * g.Spacing[0], dy = dj * g.Spacing[1], dz = dk * g.Spacing[2];
+              if (dx * dx + dy * dy + dz * dz > radius * radius)
+              {
+                continue;
+              }
+              const double v = values->GetComponent(
+                x + static_cast<vtkIdType>(g.Size[0]) * (y + static_cast<vtkIdType>(g.Size[1]) * z),
+                0);
+              ++n;
+              in += (v >= low && v <= high) ? 1 : 0;
+            }
+        count += (2 * in > n) ? 1 : 0;
+        if (perSlice && 2 * in > n)
+        {
+          ++(*perSlice)[k];
+        }
+      }
+  return count;
+}
+
 } // namespace test
 } // namespace lumen
 
