@@ -340,6 +340,37 @@ void MeanP95(std::vector<float>& v, double& mean, double& p95)
   }
   mean = sum / static_cast<double>(v.size());
   const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::ceil(0.95 * v.size())) - 1);
+  // The k-th smallest is the smallest of the m = n - k largest: for a patch (m is about 5) a
+  // small sorted array of the largest values so far is cheaper than nth_element.
+  const size_t m = v.size() - k;
+  if (m <= 16)
+  {
+    float top[16]; // ascending
+    size_t count = 0;
+    for (float x : v)
+    {
+      if (count < m)
+      {
+        size_t i = count++;
+        for (; i > 0 && top[i - 1] > x; --i)
+        {
+          top[i] = top[i - 1];
+        }
+        top[i] = x;
+      }
+      else if (x > top[0])
+      {
+        size_t i = 1;
+        for (; i < m && top[i] < x; ++i)
+        {
+          top[i - 1] = top[i];
+        }
+        top[i - 1] = x;
+      }
+    }
+    p95 = top[0];
+    return;
+  }
   std::nth_element(v.begin(), v.begin() + k, v.end());
   p95 = v[k];
 }
