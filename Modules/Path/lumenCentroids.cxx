@@ -2,6 +2,7 @@
 
 #include "lumenError.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -421,50 +422,35 @@ Eigen::Vector3d TurnTowards(const Eigen::Vector3d& from, const Eigen::Vector3d& 
   return Eigen::AngleAxisd(maxAngle, axis.normalized()) * from;
 }
 
-/// The plane through `origin` within `cone` radians of `normal` whose loop around the origin has
-/// the smallest area: perpendicular to the lumen there. Starts from `loop` (the cut with `normal`)
-/// and refines on shrinking rings of directions.
-Eigen::Vector3d SmallestSection(const MeshSliceIndex& index, const Eigen::Vector3d& origin,
-  const Eigen::Vector3d& normal, double cone, double ball, ContourLoop& loop, int& planes)
+/// The direction the wall runs through a loop: the eigenvector of the smallest eigenvalue of its
+/// wall tensor, oriented along `along`. For a tube it is the axis; for a funnel too while its
+/// half-angle is below about 25 degrees. False where it is not clear (a closed end's dome, whose
+/// normals turn along the axis; a loop without wall).
+bool WallAxis(const ContourLoop& loop, const Eigen::Vector3d& along, Eigen::Vector3d& axis)
 {
-  Eigen::Vector3d best = normal;
-  Eigen::Index axis = 0;
-  for (double angle = 0.5 * cone; angle > 0.02; angle *= 0.5)
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(loop.WallTensor);
+  if (solver.info() != Eigen::Success || !(solver.eigenvalues()(1) > 0.0) ||
+    solver.eigenvalues()(0) > 0.5 * solver.eigenvalues()(1))
   {
-    best.cwiseAbs().minCoeff(&axis);
-    const Eigen::Vector3d u = Eigen::Vector3d::Unit(axis).cross(best).normalized();
-    const Eigen::Vector3d v = best.cross(u);
-    const Eigen::Vector3d centre = best;
-    for (int k = 0; k < 6; ++k)
-    {
-      const double a = 2.0 * Pi * k / 6;
-      const Eigen::Vector3d n =
-        (centre + std::tan(angle) * (std::cos(a) * u + std::sin(a) * v)).normalized();
-      if (std::acos(std::clamp(n.dot(normal), -1.0, 1.0)) > cone)
-      {
-        continue;
-      }
-      double b = ball;
-      ContourLoop candidate;
-      if (ChooseLoop(index, origin, n, b, 0.0, candidate, planes) && candidate.Area < loop.Area)
-      {
-        loop = std::move(candidate);
-        best = n;
-      }
-    }
+    return false;
   }
-  return best;
+  axis = solver.eigenvectors().col(0).normalized();
+  if (axis.dot(along) < 0.0)
+  {
+    axis = -axis;
+  }
+  return true;
 }
 
 /// Extends `result` (at least one centroid) plane by plane along the running direction `d`
 /// until the lumen ends, the end point is near or MaximumNumberOfPlanes planes were cut.
 /// In a wide, folded cavity (the stomach) the centroids of successive planes wobble, and a
 /// direction taken from them alone swings back and forth. So each step is a fraction of the local
-/// radius (never less than the spacing), each plane is tilted to the smallest cross-section near
-/// the running direction, the direction turns at most as fast as a centreline can bend in a lumen
-/// of that radius, and a centroid never goes back along the running direction.
-/// With `guessed` the start direction is only a guess (the probe from a surface vertex): the
-/// direction then follows the chord without the turn limit.
+/// radius (never less than the spacing), each plane is re-oriented to the direction the wall runs
+/// through its cut (within 20 degrees of the running direction), the direction turns at most as
+/// fast as a centreline can bend in a lumen of that radius, and a centroid never goes back along
+/// the running direction. With `guessed` the start direction is only a guess (the probe from a
+/// surface vertex): the direction then follows the chord without the turn limit.
 void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eigen::Vector3d d,
   const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress,
   bool guessed = false)
@@ -513,24 +499,55 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
         break;
       }
     }
+    // A loop far smaller than the last (the plane grazing the wall where a funnel bends) is a
+    // jump, not the lumen: back off the step, down to a quarter of the spacing, while it lasts.
+    const double lastArea = result.back().Area;
+    for (double shorter = 0.5 * step;
+         !guessed && lastArea > 0.0 && loop.Area < 0.1 * lastArea && shorter >= 0.25 * spacing;
+         shorter *= 0.5)
+    {
+      ContourLoop retry;
+      double b = 2.0 * extent + 2.0 * shorter;
+      if (!ChooseLoop(index, c + shorter * d, d, b, extent + shorter, retry, report.Planes))
+      {
+        break;
+      }
+      if (retry.Area > loop.Area)
+      {
+        step = shorter;
+        o = c + step * d;
+        ball = b;
+        loop = std::move(retry);
+      }
+    }
     ++planes;
     Eigen::Vector3d n = d;
-    // The smallest section finds the lumen's direction in a wide cavity, but in a funnel it
-    // tilts towards the narrow side: only where the lumen does not narrow fast.
-    // Nor near a closed end (behind or one cross-section ahead), where a tilted plane clipped
-    // by the end cap is smaller too.
-    const auto openAhead = [&]()
+    if (!guessed && (o - result.front().Point).norm() > 2.0 * extent &&
+      LoopContains(loop.Points, d, o))
     {
-      const Eigen::Vector3d ahead = o + extent * d;
-      double aheadBall = ball;
-      ContourLoop aheadLoop;
-      return ChooseLoop(index, ahead, d, aheadBall, 0.0, aheadLoop, report.Planes);
-    };
-    if (!guessed && loop.Area > 0.7 * result.back().Area &&
-      (o - result.front().Point).norm() > 2.0 * extent && LoopContains(loop.Points, d, o) &&
-      openAhead())
-    {
-      n = SmallestSection(index, o, d, 0.35, ball, loop, report.Planes);
+      // Re-orient the plane to the direction the wall runs (perpendicular to the cut triangles'
+      // normals), within 20 degrees of the running direction, and cut again.
+      for (int k = 0; k < 2; ++k)
+      {
+        Eigen::Vector3d w;
+        if (!WallAxis(loop, n, w))
+        {
+          break;
+        }
+        w = TurnTowards(d, w, 0.35);
+        if (w.dot(n) > std::cos(0.01))
+        {
+          break;
+        }
+        double b = ball;
+        ContourLoop candidate;
+        if (!ChooseLoop(index, o, w, b, 0.0, candidate, report.Planes))
+        {
+          break;
+        }
+        n = w;
+        loop = std::move(candidate);
+      }
     }
     SliceCentroid next = MakeCentroid(loop, n);
     // Never back along the running direction: a centroid behind the plane's origin moves up to
@@ -545,7 +562,7 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
     {
       stalled = 0;
     }
-    // The running direction: the smallest section's normal blended with the chord to a centroid
+    // The running direction: the plane's normal blended with the chord to a centroid
     // about one radius back, turned at most step / radius from the last direction.
     const double lookBack = guessed ? 0.5 * extent : std::max(next.EquivalentRadius, step);
     size_t back = result.size() - 1;

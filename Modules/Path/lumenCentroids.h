@@ -4,9 +4,11 @@
 //   centroid is the average of all the plane's cut points, however many times it cuts the
 //   lumen. Kept for comparison: it leaves the lumen where one plane cuts it twice (the stomach).
 // - Adaptive: marching from one end through a point one step ahead of the last centroid (the
-//   spacing, or a fifth of the local radius where that is more), each plane tilted within 20
-//   degrees of the running direction to the smallest cross-section there. The loop that contains
-//   that point (else the nearest) gives the next centroid, its area-weighted polygon centroid.
+//   spacing, or a fifth of the local radius where that is more), each plane re-oriented (within
+//   20 degrees of the running direction) perpendicular to the wall it cuts: the smallest
+//   eigenvector of the cut triangles' normal tensor, a tube's or a funnel's axis. The loop that
+//   contains that point (else the nearest) gives the next centroid, its area-weighted polygon
+//   centroid; a loop far smaller than the last (a plane grazing the wall) makes the step back off.
 //   The running direction (damped: it turns at most step / radius per plane) follows the plane
 //   normals and the chord over about one radius of arc; centroids never go back along it. Planes
 //   are cut only near the previous cross-section, so each costs about the triangles it crosses.

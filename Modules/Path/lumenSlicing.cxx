@@ -17,16 +17,46 @@ namespace path
 
 namespace
 {
-std::uint64_t SpreadBits(std::uint64_t x)
+std::uint32_t SpreadBits(std::uint32_t x)
 {
-  // 21 bits -> every third bit of 63.
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
+  // 10 bits -> every third bit of 30.
+  x &= 0x3ff;
+  x = (x | x << 16) & 0x030000ff;
+  x = (x | x << 8) & 0x0300f00f;
+  x = (x | x << 4) & 0x030c30c3;
+  x = (x | x << 2) & 0x09249249;
   return x;
+}
+
+/// Stable LSD radix sort of (30-bit Morton key << 32 | triangle) values by their key, in three
+/// passes of 10 bits: linear in the number of triangles, where a comparison sort of millions of
+/// triangles dominated the index build.
+void RadixSortByKey(std::vector<std::uint64_t>& values)
+{
+  std::vector<std::uint64_t> scratch(values.size());
+  constexpr int Bits = 10;
+  constexpr size_t Buckets = size_t(1) << Bits;
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    const int shift = 32 + pass * Bits;
+    size_t count[Buckets] = {};
+    for (const std::uint64_t v : values)
+    {
+      ++count[(v >> shift) & (Buckets - 1)];
+    }
+    size_t offset = 0;
+    for (size_t& c : count)
+    {
+      const size_t n = c;
+      c = offset;
+      offset += n;
+    }
+    for (const std::uint64_t v : values)
+    {
+      scratch[count[(v >> shift) & (Buckets - 1)]++] = v;
+    }
+    values.swap(scratch);
+  }
 }
 
 std::uint64_t EdgeKey(int a, int b)
@@ -155,23 +185,24 @@ MeshSliceIndex::MeshSliceIndex(
   this->Diagonal = (high - low).norm();
   const Eigen::Vector3d extent = (high - low).cwiseMax(1e-12);
 
-  // Sort the triangles along a Morton curve of their centroids.
-  std::vector<std::pair<std::uint64_t, int>> keys(count);
+  // Sort the triangles along a Morton curve of their centroids (10 bits per axis, cells of a
+  // thousandth of the mesh's extent).
+  std::vector<std::uint64_t> keys(count);
   for (size_t t = 0; t < count; ++t)
   {
     const auto& tri = triangles[t];
     const Eigen::Vector3d c = (vertex(tri[0]) + vertex(tri[1]) + vertex(tri[2])) / 3.0;
-    const Eigen::Vector3d q = ((c - low).cwiseQuotient(extent) * 2097151.0).cwiseMax(0.0);
-    keys[t] = { SpreadBits(static_cast<std::uint64_t>(q.x())) |
-        SpreadBits(static_cast<std::uint64_t>(q.y())) << 1 |
-        SpreadBits(static_cast<std::uint64_t>(q.z())) << 2,
-      static_cast<int>(t) };
+    const Eigen::Vector3d q = ((c - low).cwiseQuotient(extent) * 1023.0).cwiseMax(0.0);
+    const std::uint64_t morton = SpreadBits(static_cast<std::uint32_t>(q.x())) |
+      static_cast<std::uint64_t>(SpreadBits(static_cast<std::uint32_t>(q.y()))) << 1 |
+      static_cast<std::uint64_t>(SpreadBits(static_cast<std::uint32_t>(q.z()))) << 2;
+    keys[t] = morton << 32 | static_cast<std::uint64_t>(t);
   }
-  std::sort(keys.begin(), keys.end());
+  RadixSortByKey(keys);
   this->Triangles.resize(count);
   for (size_t t = 0; t < count; ++t)
   {
-    this->Triangles[t] = triangles[static_cast<size_t>(keys[t].second)];
+    this->Triangles[t] = triangles[static_cast<size_t>(keys[t] & 0xffffffffULL)];
   }
 
   // Leaves of LeafSize consecutive triangles, then pairs of nodes up to one root. Boxes are
@@ -261,6 +292,9 @@ void MeshSliceIndex::CutTriangle(int triangle, const Eigen::Vector3d& origin,
       ++found;
     }
   }
+  const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
+  const double length = n.norm();
+  segment.Normal = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
   segments.push_back(segment);
 }
 
@@ -359,6 +393,12 @@ PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3
     }
     visited[s] = 1;
     ContourLoop loop;
+    const auto addWall = [&loop, &segments](size_t segment)
+    {
+      const Segment& g = segments[segment];
+      loop.WallTensor += (g.Point[1] - g.Point[0]).norm() * g.Normal * g.Normal.transpose();
+    };
+    addWall(s);
     loop.Points.push_back(segments[s].Point[0]);
     loop.Points.push_back(segments[s].Point[1]);
     // Forward from end 1.
@@ -382,6 +422,7 @@ PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3
         break;
       }
       visited[segment] = 1;
+      addWall(segment);
       const int other = next % 2 == 0 ? 1 : 0;
       loop.Points.push_back(segments[segment].Point[other]);
       current = static_cast<int>(2 * segment) + other;
@@ -408,6 +449,7 @@ PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3
           break;
         }
         visited[segment] = 1;
+        addWall(segment);
         const int other = next % 2 == 0 ? 1 : 0;
         before.push_back(segments[segment].Point[other]);
         current = static_cast<int>(2 * segment) + other;

@@ -28,6 +28,9 @@ struct ContourLoop
   Eigen::Vector3d Centroid = Eigen::Vector3d::Zero();
   double Area = 0.0;
   double Perimeter = 0.0;
+  /// Sum over the loop's segments of length * n n^T, n the unit normal of the triangle cut:
+  /// its smallest eigenvector is the direction the wall runs there (a tube's or a funnel's axis).
+  Eigen::Matrix3d WallTensor = Eigen::Matrix3d::Zero();
 };
 
 /// The result of one cut.
@@ -80,6 +83,7 @@ private:
   {
     std::uint64_t Edge[2];
     Eigen::Vector3d Point[2];
+    Eigen::Vector3d Normal; // of the triangle, unit
   };
 
   void CutTriangle(int triangle, const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,

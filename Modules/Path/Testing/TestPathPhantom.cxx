@@ -17,11 +17,21 @@ const lumen::test::PhantomSurface& Small()
 
 TEST(PathPhantom, SmallAdaptivePathStaysInsideAndFollowsTheTruth)
 {
-  // At 5 mm planes; at the default 2 mm the march still drifts in the funnel into the pylorus.
   const auto e = lumen::test::MeasurePhantomPath(Small(), "adaptive", 5.0);
   EXPECT_EQ(e.InsideFraction, 1.0);
   EXPECT_LT(e.MeanDistance, 1.0);
   EXPECT_LT(e.MaxDistance, 6.0);
+  EXPECT_GT(e.Coverage, 0.95);
+}
+
+TEST(PathPhantom, SmallAdaptivePathAtTwoMillimetrePlanesDoesNotDrift)
+{
+  // Planes near the triangle size: the march once drifted out in the funnel into the pylorus,
+  // where a plane tilted by the lagging direction grazed the wall.
+  const auto e = lumen::test::MeasurePhantomPath(Small(), "adaptive", 2.0);
+  EXPECT_EQ(e.InsideFraction, 1.0);
+  EXPECT_LT(e.MeanDistance, 1.0);
+  EXPECT_LT(e.MaxDistance, 8.0);
   EXPECT_GT(e.Coverage, 0.95);
 }
 
