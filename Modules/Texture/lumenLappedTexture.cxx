@@ -584,9 +584,12 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   result.PointTCoords.clear();
   result.PointPlane.clear();
   result.Patches.clear();
-  result.PointSource.reserve(np + np / 4);
-  result.PointTCoords.reserve(np + np / 4);
-  result.PointPlane.reserve(np + np / 4);
+  // Patch borders duplicate vertices: about 1.3 np output points on tubes with 16 mm patches.
+  // Reserving 1.5 np avoids the doubling a vector does when it outgrows its reserve (which took
+  // the held memory from 1.2 to 1.5 times the mesh's on the 4 M triangle tube).
+  result.PointSource.reserve(np + np / 2);
+  result.PointTCoords.reserve(np + np / 2);
+  result.PointPlane.reserve(np + np / 2);
   result.CoveredTriangles = 0;
   result.FlippedTriangles = 0;
   result.DegenerateTriangles = 0;
