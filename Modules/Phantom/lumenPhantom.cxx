@@ -633,6 +633,44 @@ Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
     seeds["seeds"].push_back(
       PointJson(name, centre + shape.Point(s), shape.InscribedRadius(s), s, grid));
   }
+  if (parameters.FluidLevel)
+  {
+    // A bubble in the gastric fluid: the gas-fluid interface is an edge that stops a front grown
+    // from the gas, so (as an ITK-SNAP user would) the fluid gets its own seed. The point is the
+    // one, on posterior rays from the stomach's centreline, farthest from both the wall and the
+    // fluid's surface.
+    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    double bestClearance = 0.0, bestS = 0.0;
+    for (const LumenSegment& segment : shape.GetSegments())
+    {
+      for (double s = segment.Begin; s < segment.End; s += 2.0)
+      {
+        if (!shape.IsStomach(s))
+        {
+          continue;
+        }
+        const Eigen::Vector3d c = shape.Point(s);
+        for (double t = 0.0; t <= shape.NominalRadius(s); t += 1.0)
+        {
+          const Eigen::Vector3d q = c + Eigen::Vector3d(0.0, t, 0.0);
+          const double clearance =
+            std::min(-shape.Evaluate(q).Distance, q.y() - shape.GetFluidLevelY());
+          if (clearance > bestClearance)
+          {
+            bestClearance = clearance;
+            best = q;
+            bestS = s;
+          }
+        }
+      }
+    }
+    if (bestClearance > 1.0)
+    {
+      // Half the clearance: the bubble stays clear of the wall and of the gas over the noise.
+      seeds["seeds"].push_back(
+        PointJson("gastric fluid", centre + best, 0.5 * bestClearance, bestS, grid));
+    }
+  }
   seeds["segments"] = Json::array();
   for (const LumenSegment& segment : shape.GetSegments())
   {

@@ -437,6 +437,39 @@ TEST(Phantom, FluidLevelFillsTheBackOfTheStomach)
   EXPECT_GT(above, 1000);
 }
 
+TEST(Phantom, FluidLevelAddsASeedInTheFluid)
+{
+  const Phantom& dry = Cached("small", "ct", false, 20.0);
+  const Phantom& wet = Cached("small", "ct", true, 20.0);
+  auto named = [](const Phantom& p) -> const lumen::Json*
+  {
+    for (const auto& seed : p.Seeds["seeds"])
+    {
+      if (seed["name"] == "gastric fluid")
+      {
+        return &seed;
+      }
+    }
+    return nullptr;
+  };
+  EXPECT_EQ(named(dry), nullptr);
+  const lumen::Json* seed = named(wet);
+  ASSERT_NE(seed, nullptr) << wet.Seeds.dump(2);
+  EXPECT_EQ(wet.Seeds["seeds"].size(), dry.Seeds["seeds"].size() + 1);
+  const Anatomy& a = Anatomy::Get();
+  const Eigen::Vector3d point((*seed)["point"][0], (*seed)["point"][1], (*seed)["point"][2]);
+  const double radius = (*seed)["radius"].get<double>();
+  EXPECT_GE(radius, 4.0);
+  // The whole bubble is lumen, in the stomach, below the fluid's surface.
+  const auto at = a.Evaluate(point - Centre());
+  EXPECT_LT(at.Distance, -radius);
+  EXPECT_TRUE(a.IsStomach(at.S));
+  EXPECT_GT((point - Centre()).y() - a.GetFluidLevelY(), radius);
+  const Volume v(wet.Volume);
+  const auto& index = (*seed)["index"];
+  EXPECT_NEAR(HUOf(wet)[v.Index(index[0], index[1], index[2])], 10.0, 80.0);
+}
+
 TEST(Phantom, ColourModalityLooksLikeACryosection)
 {
   const Phantom& p = Cached("small", "rgb");
