@@ -187,7 +187,9 @@ void RunSegment(const SegmentOptions& o, CLI::App* app)
     }
     given.emplace_back(point, radius);
   }
-  if (!given.empty())
+  // --seed replaces the seeds of --config but adds to those of --seeds (e.g. a phantom's seeds
+  // and one more bubble in the gastric fluid).
+  if (!given.empty() && o.SeedsFile.empty())
   {
     p.Seeds.clear();
   }
@@ -269,7 +271,8 @@ lumen::cli::Command lumen::cli::AddSegmentCommand(CLI::App& parent)
     "threshold or cluster speed); writes the mask, its parameters and statistics");
   app->add_option("VOLUME", options->Input, "Input volume or DICOM folder")->required();
   app->add_option("--seed", options->Seeds,
-    "Seed x,y,z[,r]: a bubble centre (mm, LPS) and radius (mm, default 3); repeatable");
+    "Seed x,y,z[,r]: a bubble centre (mm, LPS) and radius (mm, default 3); repeatable; "
+    "adds to --seeds, replaces the seeds of --config");
   app->add_flag("--index", options->Index, "--seed values are voxel indices, not mm");
   app->add_option(
     "--seeds", options->SeedsFile, "A seeds.json (e.g. a phantom's) with a \"seeds\" list");

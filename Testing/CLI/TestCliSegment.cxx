@@ -137,6 +137,11 @@ TEST(CliSegment, BadInputsAreOneLineAndWriteNothing)
   EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seeds", seeds, "--mode", "threshold", "--lower",
                        "500", "--upper", "600", "--out", mask }),
     1, "speed");
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seeds", seeds, "--mode", "threshold", "--band",
+                       "30,10", "--out", mask }),
+    2, "--band '30,10'");
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "segment", volume, "--seeds", seeds, "--band", "30", "--out", mask }), 2, "--band");
   const auto config = scratch / "bad.json";
   {
     std::ofstream(config) << R"({"propagaton": 1.0})";
@@ -149,4 +154,31 @@ TEST(CliSegment, BadInputsAreOneLineAndWriteNothing)
                        (rgb / "seeds.json").string(), "--mode", "edge", "--out", mask }),
     2, "cluster");
   EXPECT_EQ(CountFiles(out), 0u);
+}
+
+TEST(CliSegment, FluidLevelPhantomWithGasAndFluidBandsAndAFluidBubble)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto phantom = scratch / "phantom";
+  ASSERT_EQ(
+    RunLumen({ "phantom", "--out", phantom.string(), "--size", "small", "--fluid-level" }).ExitCode,
+    0);
+  const auto out = scratch / "out";
+  // The phantom's seeds are in the gas; one more bubble goes into the fluid, which lies in the
+  // posterior (+y) stomach under the gas.
+  const auto r = RunLumen({ "segment", (phantom / "volume.nrrd").string(), "--seeds",
+    (phantom / "seeds.json").string(), "--seed", "40,-6.8,-123.4,8", "--mode", "threshold",
+    "--preset", "itksnap-region", "--lower", "-1100", "--upper", "-400", "--band", "-15,25",
+    "--smoothness", "8", "--region-sigma", "1.5", "--out", (out / "mask.nrrd").string() });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  const auto params = nlohmann::json::parse(ReadFileText(out / "mask.params.json"));
+  EXPECT_EQ(params["seeds"].size(), 5u);
+  EXPECT_EQ(params["threshold_bands"], nlohmann::json::parse("[[-15.0, 25.0]]"));
+  EXPECT_EQ(params["threshold_smoothness"], 8.0);
+  EXPECT_EQ(params["region_sigma"], 1.5);
+  const auto e = RunLumen({ "evaluate", "--mask", (out / "mask.nrrd").string(), "--truth",
+    (phantom / "truth-mask.nrrd").string() });
+  ASSERT_EQ(e.ExitCode, 0) << e.Err;
+  const auto metrics = nlohmann::json::parse(e.Out);
+  EXPECT_GE(metrics["dice"].get<double>(), 0.95) << e.Out;
 }
