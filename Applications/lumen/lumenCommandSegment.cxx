@@ -37,6 +37,7 @@ struct SegmentOptions
   double Rms = 0.0;
   std::string Roi;
   bool NoRoiGrow = false;
+  double RoiMargin = 0.0;
   double Lower = 0.0;
   double Upper = 0.0;
   std::vector<std::string> Bands;
@@ -152,6 +153,10 @@ void RunSegment(const SegmentOptions& o, CLI::App* app)
   if (app->count("--cluster"))
   {
     p.Cluster = o.Cluster;
+  }
+  if (app->count("--roi-margin"))
+  {
+    p.RoiMargin = o.RoiMargin;
   }
   if (o.NoRoiGrow)
   {
@@ -298,6 +303,8 @@ lumen::cli::Command lumen::cli::AddSegmentCommand(CLI::App& parent)
   app->add_option(
     "--cluster", options->Cluster, "Cluster mode: class index by brightness (-1: the seeds')");
   app->add_option("--roi", options->Roi, "Working box i0,j0,k0,i1,j1,k1 (voxels, inclusive)");
+  app->add_option("--roi-margin", options->RoiMargin,
+    "Margin (mm) of the automatic working box around the seeds' bubbles (default 30)");
   app->add_flag("--no-roi-grow", options->NoRoiGrow, "Keep the working box fixed");
   app->add_option("--out", options->Output, "Output mask (uint8 volume)")->required();
   app->add_option("--levelset", options->LevelSet, "Also write the level set (float volume)");
