@@ -75,7 +75,9 @@ bool ChooseLoop(const MeshSliceIndex& index, const Eigen::Vector3d& origin,
       chosen = *best;
       return true;
     }
-    if (anyOpen && ball > 0.0 && ball < limit)
+    // Open chains may close beyond the ball; no cut at all may mean the ball is inside the
+    // lumen, short of its wall.
+    if ((anyOpen || cut.Loops.empty()) && ball > 0.0 && ball < limit)
     {
       ball *= 2.0;
       continue;

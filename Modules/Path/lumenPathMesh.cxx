@@ -5,6 +5,9 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+#include <cstddef>
+
 namespace lumen
 {
 namespace path
@@ -53,6 +56,65 @@ void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
         continue;
       }
       triangles.push_back(t);
+    }
+  }
+}
+
+void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vertices,
+  size_t& boundary, size_t& nonManifold)
+{
+  boundary = 0;
+  nonManifold = 0;
+  std::vector<size_t> start(vertices + 2, 0);
+  const auto valid = [vertices](int a, int b)
+  {
+    return a >= 0 && b >= 0 && static_cast<size_t>(a) < vertices &&
+      static_cast<size_t>(b) < vertices;
+  };
+  for (const auto& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k];
+      const int b = t[(k + 1) % 3];
+      if (valid(a, b))
+      {
+        ++start[static_cast<size_t>(std::min(a, b)) + 2];
+      }
+    }
+  }
+  for (size_t v = 2; v < start.size(); ++v)
+  {
+    start[v] += start[v - 1];
+  }
+  std::vector<int> higher(start.back());
+  for (const auto& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k];
+      const int b = t[(k + 1) % 3];
+      if (valid(a, b))
+      {
+        higher[start[static_cast<size_t>(std::min(a, b)) + 1]++] = std::max(a, b);
+      }
+    }
+  }
+  for (size_t v = 0; v < vertices; ++v)
+  {
+    const auto begin = higher.begin() + static_cast<std::ptrdiff_t>(start[v]);
+    const auto end = higher.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
+    std::sort(begin, end);
+    for (auto i = begin; i != end;)
+    {
+      auto j = i;
+      while (j != end && *j == *i)
+      {
+        ++j;
+      }
+      boundary += j - i == 1;
+      nonManifold += j - i > 2;
+      i = j;
     }
   }
 }

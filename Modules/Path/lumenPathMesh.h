@@ -19,6 +19,12 @@ namespace path
 void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
   std::vector<std::array<int, 3>>& triangles, size_t& degenerate, size_t& nonTriangles);
 
+/// Counts the mesh's edges used by one triangle only (`boundary`: the mesh is open there) and by
+/// more than two (`nonManifold`). Linear in the number of triangles (a counting sort of the edges
+/// by their lower vertex id).
+void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vertices,
+  size_t& boundary, size_t& nonManifold);
+
 } // namespace path
 } // namespace lumen
 

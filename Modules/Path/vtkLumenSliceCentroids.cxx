@@ -66,6 +66,20 @@ int vtkLumenSliceCentroids::RequestData(
   {
     warn("skipped " + std::to_string(degenerate) + " degenerate triangles (a repeated vertex)");
   }
+  size_t boundary = 0;
+  size_t nonManifold = 0;
+  lumen::path::CountEdgeUses(triangles, points.size() / 3, boundary, nonManifold);
+  if (boundary > 0)
+  {
+    warn("the mesh is open: " + std::to_string(boundary) +
+      " edges bound a hole; a plane through a hole has no closed cross-section there, and "
+      "inside tests near it are unreliable");
+  }
+  if (nonManifold > 0)
+  {
+    warn("the mesh is not manifold: " + std::to_string(nonManifold) +
+      " edges are shared by more than two triangles; cross-sections through them are skipped");
+  }
 
   try
   {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkPointData.h>
@@ -275,6 +276,100 @@ TEST(SliceCentroids, DegenerateTrianglesAndSeveralComponentsAreWarnings)
   EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
   EXPECT_NE(messages.Warnings.find("degenerate"), std::string::npos) << messages.Warnings;
   EXPECT_NE(messages.Warnings.find("components"), std::string::npos) << messages.Warnings;
+}
+
+TEST(SliceCentroids, OpenAndNonManifoldMeshesAreWarnings)
+{
+  const int sides = 24;
+  auto closed = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 60, 0, 0 }), 0, 1, 61, sides, 5);
+  // The same tube without its end caps (the last 2 * sides triangles).
+  vtkNew<vtkCellArray> walls;
+  for (vtkIdType c = 0; c + 2 * sides < closed->GetNumberOfCells(); ++c)
+  {
+    walls->InsertNextCell(closed->GetCell(c));
+  }
+  vtkNew<vtkPolyData> open;
+  open->SetPoints(closed->GetPoints());
+  open->SetPolys(walls);
+  vtkNew<vtkLumenSliceCentroids> filter;
+  {
+    Messages messages(filter);
+    filter->SetInputData(open);
+    filter->SetStartPoint(10, 0.5, 0);
+    filter->SetEndPoint(50, 0, -0.5);
+    filter->UseStartPointOn();
+    filter->UseEndPointOn();
+    filter->Update();
+    EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+    EXPECT_NE(
+      messages.Warnings.find("open: " + std::to_string(2 * sides) + " edges"), std::string::npos)
+      << messages.Warnings;
+    EXPECT_EQ(messages.Warnings.find("manifold"), std::string::npos) << messages.Warnings;
+    EXPECT_GT(filter->GetOutput()->GetNumberOfPoints(), 10);
+  }
+
+  // A fin: a third triangle on one of the closed tube's edges.
+  const vtkIdType tip = closed->GetPoints()->InsertNextPoint(0.5, 0, 20);
+  const vtkIdType fin[3] = { 0, 1, tip };
+  closed->GetPolys()->InsertNextCell(3, fin);
+  closed->Modified();
+  Messages messages(filter);
+  filter->SetInputData(closed);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  EXPECT_NE(messages.Warnings.find("not manifold: 1 edges"), std::string::npos)
+    << messages.Warnings;
+  // The fin's two free edges.
+  EXPECT_NE(messages.Warnings.find("open: 2 edges"), std::string::npos) << messages.Warnings;
+}
+
+TEST(SliceCentroids, AxisPlanesThatMissTheMeshAreAWarning)
+{
+  // Two tubes end to end along x with a gap: the axis planes in the gap cut nothing.
+  auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 20, 0, 0 }), 0, 1, 21, 24, 5);
+  auto other = MakeTube(lumen::test::StraightLine({ 40, 0, 0 }, { 60, 0, 0 }), 0, 1, 21, 24, 5);
+  const vtkIdType offset = tube->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < other->GetNumberOfPoints(); ++i)
+  {
+    tube->GetPoints()->InsertNextPoint(other->GetPoint(i));
+  }
+  for (vtkIdType c = 0; c < other->GetNumberOfCells(); ++c)
+  {
+    vtkIdType ids[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      ids[k] = other->GetCell(c)->GetPointId(k) + offset;
+    }
+    tube->GetPolys()->InsertNextCell(3, ids);
+  }
+  tube->Modified();
+  vtkNew<vtkLumenSliceCentroids> filter;
+  Messages messages(filter);
+  filter->SetInputData(tube);
+  filter->SetModeToAxis();
+  filter->SetNumberOfPlanes(30);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  // Planes at x = 1, 3, ..., 59: the ten strictly inside the gap (21 ... 39) miss.
+  EXPECT_NE(messages.Warnings.find("10 of 30 axis planes missed the mesh"), std::string::npos)
+    << messages.Warnings;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 20);
+}
+
+TEST(SliceCentroids, EndOutsideTheLumenIsAnError)
+{
+  auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 0, 0, 50 }), 0, 1, 51, 32, 5);
+  vtkNew<vtkLumenSliceCentroids> filter;
+  Messages messages(filter);
+  filter->SetInputData(tube);
+  filter->SetStartPoint(0, 0, 5);
+  filter->SetEndPoint(0, 0, 60);
+  filter->UseStartPointOn();
+  filter->UseEndPointOn();
+  filter->Update();
+  EXPECT_NE(messages.Errors.find("end point"), std::string::npos) << messages.Errors;
+  EXPECT_NE(messages.Errors.find("outside"), std::string::npos) << messages.Errors;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
 }
 
 TEST(SliceCentroids, PrintSelfNamesEveryParameter)
