@@ -1,12 +1,19 @@
 // The level-set evolution: ITK's geodesic active contour for edge speed, and for threshold and
 // cluster speed in [-1, 1] the region-competition form ITK-SNAP uses (propagation by the speed
 // itself, curvature with unit weight rather than the speed, so a negative speed does not
-// roughen the front). The initial level set is the signed distance (mm) to the seeds' bubbles.
+// roughen the front). The initial front is not the seeds' bubbles alone: it is the bubbles plus
+// the voxels connected to them through a clearly positive speed, grown on down the speed to its
+// valley (the wall), so the evolution starts at the wall everywhere and only refines the front
+// (ITK-SNAP users get the same effect by placing bubbles all along an organ). From bubbles alone
+// the front needs thousands of iterations to run along a long tube, because near a wall the
+// advection term keeps the time step small.
 #include "lumenError.h"
 #include "lumenITKProgress.h"
 #include "lumenITKVTKBridge.h"
+#include "lumenLevelSetConvergence.h"
 #include "lumenSegmentationInternal.h"
 
+#include <itkConnectedThresholdImageFilter.h>
 #include <itkGeodesicActiveContourLevelSetImageFilter.h>
 #include <itkImageRegionIteratorWithIndex.h>
 #include <itkSegmentationLevelSetFunction.h>
@@ -74,27 +81,203 @@ private:
   RegionCompetitionFunction::Pointer m_Function;
 };
 
-/// Signed distance (mm) to the union of the bubbles: min over seeds of |x - c| - r.
-FloatImage::Pointer InitialLevelSet(const FloatImage* speed, const std::vector<Seed>& seeds)
+/// The speed above which a voxel is taken into the initial front: well inside the lumen for the
+/// edge speed (g = 0.5 where the gradient equals the contrast) and for the region speeds (a
+/// posterior of 0.75, or a quarter ramp inside a threshold bound).
+constexpr float InitialSpeed = 0.5f;
+
+/// Grows the inside of `phi` (-0.5 inside, +0.5 outside, on `speed`'s grid) from its border down
+/// the speed: a face neighbour joins while its speed is positive and lower than that of the voxel
+/// it is reached from. This stops at the speed's valley, which is the wall for the edge speed
+/// (where the advection term pulls the front) and the class border for a region speed, so the
+/// front starts at the wall rather than where the speed first drops below InitialSpeed.
+void DescendToEdge(const FloatImage* speed, float* phi)
 {
+  const auto size = speed->GetBufferedRegion().GetSize();
+  const long nx = static_cast<long>(size[0]), ny = static_cast<long>(size[1]),
+             nz = static_cast<long>(size[2]);
+  const float* s = speed->GetBufferPointer();
+  const long offsets[6] = { -1, 1, -nx, nx, -nx * ny, nx * ny };
+  auto neighbour = [&](int d, long x, long y, long z)
+  {
+    switch (d)
+    {
+      case 0:
+        return x > 0;
+      case 1:
+        return x + 1 < nx;
+      case 2:
+        return y > 0;
+      case 3:
+        return y + 1 < ny;
+      case 4:
+        return z > 0;
+      default:
+        return z + 1 < nz;
+    }
+  };
+  std::vector<long> queue;
+  for (long z = 0, i = 0; z < nz; ++z)
+  {
+    for (long y = 0; y < ny; ++y)
+    {
+      for (long x = 0; x < nx; ++x, ++i)
+      {
+        if (phi[i] > 0.0f)
+        {
+          continue;
+        }
+        for (int d = 0; d < 6; ++d)
+        {
+          if (neighbour(d, x, y, z) && phi[i + offsets[d]] > 0.0f)
+          {
+            queue.push_back(i);
+            break;
+          }
+        }
+      }
+    }
+  }
+  for (size_t q = 0; q < queue.size(); ++q)
+  {
+    const long i = queue[q];
+    const long x = i % nx, y = (i / nx) % ny, z = i / (nx * ny);
+    for (int d = 0; d < 6; ++d)
+    {
+      if (!neighbour(d, x, y, z))
+      {
+        continue;
+      }
+      const long j = i + offsets[d];
+      if (phi[j] > 0.0f && s[j] > 0.0f && s[j] < s[i])
+      {
+        phi[j] = -0.5f;
+        queue.push_back(j);
+      }
+    }
+  }
+  // The grown region's border voxels are the valley itself: the wall passes through their
+  // centres, so the zero level goes there too.
+  std::vector<long> border;
+  for (const long i : queue)
+  {
+    const long x = i % nx, y = (i / nx) % ny, z = i / (nx * ny);
+    for (int d = 0; d < 6; ++d)
+    {
+      if (neighbour(d, x, y, z) && phi[i + offsets[d]] > 0.0f)
+      {
+        border.push_back(i);
+        break;
+      }
+    }
+  }
+  for (const long i : border)
+  {
+    phi[i] = 0.0f;
+  }
+}
+
+/// The bubbles plus, when `flood`, the voxels connected to a bubble's centre through speed >=
+/// InitialSpeed and the valley beyond them (DescendToEdge), as a level set of -0.5 inside and
+/// +0.5 outside (the sparse field rebuilds its layers from the zero crossing).
+FloatImage::Pointer InitialFront(
+  const FloatImage* speed, const std::vector<Seed>& seeds, bool flood)
+{
+  using Connected = itk::ConnectedThresholdImageFilter<FloatImage, FloatImage>;
+  auto connected = Connected::New();
+  connected->SetInput(speed);
+  connected->SetLower(InitialSpeed);
+  connected->SetUpper(std::numeric_limits<float>::max());
+  connected->SetReplaceValue(1.0f);
+  connected->SetConnectivity(Connected::FaceConnectivity);
+  const auto region = speed->GetBufferedRegion();
+  for (const Seed& seed : seeds)
+  {
+    FloatImage::PointType x;
+    for (int a = 0; a < 3; ++a)
+    {
+      x[a] = seed.Point[a];
+    }
+    FloatImage::IndexType index;
+    if (speed->TransformPhysicalPointToIndex(x, index) && speed->GetPixel(index) >= InitialSpeed)
+    {
+      connected->AddSeed(index);
+    }
+  }
+  FloatImage::Pointer grown;
+  if (flood && !connected->GetSeeds().empty())
+  {
+    connected->Update();
+    grown = connected->GetOutput();
+  }
   auto image = FloatImage::New();
   image->CopyInformation(speed);
-  image->SetRegions(speed->GetBufferedRegion());
+  image->SetRegions(region);
   image->Allocate();
-  itk::ImageRegionIteratorWithIndex<FloatImage> it(image, image->GetBufferedRegion());
-  FloatImage::PointType x;
-  for (; !it.IsAtEnd(); ++it)
+  float* phi = image->GetBufferPointer();
+  const size_t n = region.GetNumberOfPixels();
+  if (grown)
   {
-    image->TransformIndexToPhysicalPoint(it.GetIndex(), x);
-    double best = std::numeric_limits<double>::infinity();
-    for (const Seed& seed : seeds)
+    const float* flood = grown->GetBufferPointer();
+    for (size_t i = 0; i < n; ++i)
     {
+      phi[i] = flood[i] > 0.0f ? -0.5f : 0.5f;
+    }
+  }
+  else
+  {
+    std::fill_n(phi, n, 0.5f);
+  }
+  // The bubbles, each over the voxels of its bounding box only.
+  const auto size = region.GetSize();
+  for (const Seed& seed : seeds)
+  {
+    itk::ContinuousIndex<double, 3> mapped;
+    FloatImage::PointType corner;
+    itk::ImageRegion<3> box = region;
+    bool empty = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      // An axis-aligned cube around the bubble, mapped to index space through the direction.
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int c = 0; c < 8; ++c)
+      {
+        for (int b = 0; b < 3; ++b)
+        {
+          corner[b] = seed.Point[b] + (((c >> b) & 1) ? seed.Radius : -seed.Radius);
+        }
+        speed->TransformPhysicalPointToContinuousIndex(corner, mapped);
+        lo = std::min(lo, mapped[a]);
+        hi = std::max(hi, mapped[a]);
+      }
+      const auto first = std::max<long>(region.GetIndex(a), static_cast<long>(std::floor(lo)));
+      const auto last = std::min<long>(
+        region.GetIndex(a) + static_cast<long>(size[a]) - 1, static_cast<long>(std::ceil(hi)));
+      empty = empty || last < first;
+      box.SetIndex(a, first);
+      box.SetSize(a, empty ? 0 : static_cast<itk::SizeValueType>(last - first + 1));
+    }
+    if (empty)
+    {
+      continue;
+    }
+    itk::ImageRegionIteratorWithIndex<FloatImage> it(image, box);
+    FloatImage::PointType x;
+    for (; !it.IsAtEnd(); ++it)
+    {
+      image->TransformIndexToPhysicalPoint(it.GetIndex(), x);
       const double dx = x[0] - seed.Point[0];
       const double dy = x[1] - seed.Point[1];
       const double dz = x[2] - seed.Point[2];
-      best = std::min(best, std::sqrt(dx * dx + dy * dy + dz * dz) - seed.Radius);
+      if (dx * dx + dy * dy + dz * dz <= seed.Radius * seed.Radius)
+      {
+        it.Set(-0.5f);
+      }
     }
-    it.Set(static_cast<float>(best));
+  }
+  if (flood)
+  {
+    DescendToEdge(speed, phi);
   }
   return image;
 }
@@ -110,44 +293,11 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
   filter->SetNumberOfIterations(static_cast<unsigned int>(p.Iterations));
   filter->SetMaximumRMSError(p.RmsThreshold);
   filter->SetUseImageSpacing(true);
-  // Volume convergence: every 10 iterations count the inside voxels of the evolving level set;
-  // when the count moved by less than VolumeTolerance over 20 iterations, end the run by
-  // lowering the iteration limit to the iterations done.
-  struct Watch
-  {
-    TFilter* Filter;
-    double Tolerance;
-    std::vector<long long> Counts;
-  } watch{ filter, p.VolumeTolerance, {} };
-  auto command = itk::CStyleCommand::New();
-  command->SetClientData(&watch);
-  command->SetCallback(
-    [](itk::Object*, const itk::EventObject&, void* data)
-    {
-      auto* w = static_cast<Watch*>(data);
-      const auto iterations = w->Filter->GetElapsedIterations();
-      if (w->Tolerance <= 0.0 || iterations == 0 || iterations % 10 != 0)
-      {
-        return;
-      }
-      const FloatImage* phi = w->Filter->GetOutput();
-      const float* v = phi->GetBufferPointer();
-      long long inside = 0;
-      for (size_t i = 0, n = phi->GetBufferedRegion().GetNumberOfPixels(); i < n; ++i)
-      {
-        inside += v[i] <= 0.0f ? 1 : 0;
-      }
-      w->Counts.push_back(inside);
-      const size_t c = w->Counts.size();
-      if (c >= 3 &&
-        std::abs(w->Counts[c - 1] - w->Counts[c - 3]) <= w->Tolerance * static_cast<double>(inside))
-      {
-        w->Filter->SetNumberOfIterations(iterations);
-      }
-    });
-  const unsigned long tag = filter->AddObserver(itk::IterationEvent(), command);
+  detail::FrontConvergence<TFilter> convergence(filter, p.VolumeTolerance);
+  // Two layers each side of the zero level are what the curvature term's second derivatives
+  // need; ITK's default (three) costs a third more per iteration for the same front.
+  filter->SetNumberOfLayers(2);
   detail::RunITKFilter(filter, progress, options, "level-set evolution");
-  filter->RemoveObserver(tag);
   detail::EvolutionOutput out;
   out.LevelSet = io::ITKToVTK<float>(filter->GetOutput());
   out.Iterations = static_cast<int>(filter->GetElapsedIterations());
@@ -158,13 +308,32 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
 
 namespace detail
 {
-EvolutionOutput Evolve(vtkImageData* speedImage, const SegmentationParameters& parameters,
-  const Progress& progress, const RunOptions& options)
+vtkSmartPointer<vtkImageData> InitialLevelSet(
+  vtkImageData* speedImage, const SegmentationParameters& parameters)
+{
+  try
+  {
+    // Only an inflating edge front is flooded: a shrinking one (negative balloon) starts from the
+    // bubbles as given, and a region speed's flood crosses thin class borders that its front
+    // does not (in the fluid-level phantom the gas front stops at the gas-fluid interface, the
+    // flood runs on into the fluid), so region modes start from the bubbles too.
+    const bool flood = parameters.Propagation > 0.0 && parameters.Mode == "edge";
+    return io::ITKToVTK<float>(
+      InitialFront(io::VTKToITK<float>(speedImage), parameters.Seeds, flood));
+  }
+  catch (const itk::ExceptionObject& e)
+  {
+    throw Error(std::string("segmentation: initial front failed: ") + e.GetDescription());
+  }
+}
+
+EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialLevelSet,
+  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options)
 {
   try
   {
     FloatImage::Pointer speed = io::VTKToITK<float>(speedImage);
-    FloatImage::Pointer initial = InitialLevelSet(speed, parameters.Seeds);
+    FloatImage::Pointer initial = io::VTKToITK<float>(initialLevelSet);
     if (parameters.Mode == "edge")
     {
       using GAC = itk::GeodesicActiveContourLevelSetImageFilter<FloatImage, FloatImage, float>;

@@ -268,6 +268,36 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   SegmentationResult result;
   SegmentationStatistics& stats = result.Statistics;
   detail::EvolutionOutput evolution;
+  // The box grown on every side where `phi` (on the box) has inside voxels near it, unless that
+  // side is the volume's border; false when no side needs it.
+  auto grow = [&](const float* phi, Box& grown)
+  {
+    const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
+    const auto counts = FaceCounts(phi, size);
+    grown = box;
+    bool any = false;
+    for (int face = 0; face < 6; ++face)
+    {
+      const int a = face % 3;
+      const bool atBorder = face < 3 ? box[a] == 0 : box[a + 3] == g.Size[a] - 1;
+      if (counts[face] == 0 || atBorder)
+      {
+        continue;
+      }
+      const int step =
+        std::max(static_cast<int>(std::ceil(parameters.RoiMargin / g.Spacing[a])), size[a] / 2);
+      if (face < 3)
+      {
+        grown[a] = std::max(0, box[a] - step);
+      }
+      else
+      {
+        grown[a + 3] = std::min(g.Size[a] - 1, box[a + 3] + step);
+      }
+      any = true;
+    }
+    return any && parameters.RoiGrow;
+  };
   const int maxGrowths = 8;
   for (int attempt = 0;; ++attempt)
   {
@@ -296,35 +326,23 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       }
     }
     t0 = std::chrono::steady_clock::now();
-    evolution =
-      detail::Evolve(speed, parameters, step.Sub(0.2, 1.0, "level-set evolution"), options);
+    vtkSmartPointer<vtkImageData> initial = detail::InitialLevelSet(speed, parameters);
     stats.SecondsEvolution += Seconds(t0);
-    const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
-    const auto counts =
-      FaceCounts(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), size);
-    Box grown = box;
-    bool grow = false;
-    for (int face = 0; face < 6; ++face)
+    Box grown;
+    // The initial front already reaches a side: grow before paying for an evolution.
+    if (attempt < maxGrowths && grow(static_cast<const float*>(initial->GetScalarPointer()), grown))
     {
-      const int a = face % 3;
-      const bool atBorder = face < 3 ? box[a] == 0 : box[a + 3] == g.Size[a] - 1;
-      if (counts[face] == 0 || atBorder)
-      {
-        continue;
-      }
-      const int step =
-        std::max(static_cast<int>(std::ceil(parameters.RoiMargin / g.Spacing[a])), size[a] / 2);
-      if (face < 3)
-      {
-        grown[a] = std::max(0, box[a] - step);
-      }
-      else
-      {
-        grown[a + 3] = std::min(g.Size[a] - 1, box[a + 3] + step);
-      }
-      grow = true;
+      log::Debug("segmentation: the initial front reaches the working box's side; growing it");
+      box = grown;
+      ++stats.RoiGrowths;
+      continue;
     }
-    if (!grow || !parameters.RoiGrow || attempt >= maxGrowths)
+    t0 = std::chrono::steady_clock::now();
+    evolution = detail::Evolve(
+      speed, initial, parameters, step.Sub(0.2, 1.0, "level-set evolution"), options);
+    stats.SecondsEvolution += Seconds(t0);
+    if (attempt >= maxGrowths ||
+      !grow(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), grown))
     {
       break;
     }

@@ -1,7 +1,8 @@
 // Segmentation: from seeds inside an organ to a binary mask of its lumen, with ITK level-set active
 // contours as ITK-SNAP offers them (report section 3: balloon 1.0, curvature 0.20, advection 5.0).
-// The volume is first turned into a speed image (edge, threshold or cluster), bubbles around the
-// seeds give the initial level set, and the front evolves (geodesic active contour for edge speed,
+// The volume is first turned into a speed image (edge, threshold or cluster); the bubbles around
+// the seeds, flooded through the lumen's high speed down to the wall, give the initial level set,
+// and the front evolves (geodesic active contour for edge speed,
 // region competition for threshold/cluster speed) inside a box around the seeds that grows when
 // the front reaches its side. Everything the user sets is one SegmentationParameters struct that
 // the CLI, `lumen run`, `lumen sweep` and the viewer share and save beside their results.

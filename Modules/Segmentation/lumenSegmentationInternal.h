@@ -1,5 +1,6 @@
 // Hand-over between the segmentation's translation units (not installed, no ITK): the speed image
-// of a box with a given intensity range, and the level-set evolution on a speed image.
+// of a box with a given intensity range, the initial front and the level-set evolution on a speed
+// image.
 #ifndef lumenSegmentationInternal_h
 #define lumenSegmentationInternal_h
 
@@ -26,9 +27,15 @@ struct EvolutionOutput
   double RmsChange = 0.0;
 };
 
-/// Evolves the level set from the seeds' bubbles on `speed`'s grid.
-EvolutionOutput Evolve(vtkImageData* speed, const SegmentationParameters& parameters,
-  const Progress& progress, const RunOptions& options);
+/// The initial front on `speed`'s grid: the seeds' bubbles plus the voxels connected to their
+/// centres through a clearly positive speed (float, -0.5 inside, +0.5 outside).
+vtkSmartPointer<vtkImageData> InitialLevelSet(
+  vtkImageData* speed, const SegmentationParameters& parameters);
+
+/// Evolves the level set from `initial` (on `speed`'s grid) until the front stops moving
+/// (lumenLevelSetConvergence.h), the RMS change falls below its threshold or the iteration limit.
+EvolutionOutput Evolve(vtkImageData* speed, vtkImageData* initial,
+  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options);
 
 } // namespace detail
 } // namespace segmentation
