@@ -199,10 +199,10 @@ MeshSliceIndex::MeshSliceIndex(
     keys[t] = morton << 32 | static_cast<std::uint64_t>(t);
   }
   RadixSortByKey(keys);
-  this->Triangles.resize(count);
+  this->Triangles.reserve(count);
   for (size_t t = 0; t < count; ++t)
   {
-    this->Triangles[t] = triangles[static_cast<size_t>(keys[t] & 0xffffffffULL)];
+    this->Triangles.push_back(triangles[static_cast<size_t>(keys[t] & 0xffffffffULL)]);
   }
 
   // Leaves of LeafSize consecutive triangles, then pairs of nodes up to one root. Boxes are

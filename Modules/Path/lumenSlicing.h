@@ -70,6 +70,8 @@ public:
 
   size_t GetNumberOfTriangles() const { return this->Triangles.size(); }
   const std::vector<double>& GetPoints() const { return this->Points; }
+  /// The triangles, in the index's (Morton) order.
+  const std::vector<std::array<int, 3>>& GetTriangles() const { return this->Triangles; }
   /// Diagonal of the mesh's bounding box.
   double GetDiagonal() const { return this->Diagonal; }
 

@@ -14,6 +14,7 @@
 #include <vtkPolyData.h>
 
 #include <sstream>
+#include <utility>
 
 vtkStandardNewMacro(vtkLumenSliceCentroids);
 
@@ -95,7 +96,9 @@ int vtkLumenSliceCentroids::RequestData(
     {
       options.End = Eigen::Vector3d(this->EndPoint);
     }
-    const lumen::path::MeshSliceIndex index(points, triangles);
+    // The index keeps the only copy of the mesh (its triangles in its own order).
+    const lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
+    const std::vector<double>& meshPoints = index.GetPoints();
     this->UpdateProgress(0.05);
     for (const auto& [given, name] :
       { std::make_pair(options.Start, "start"), std::make_pair(options.End, "end") })
@@ -133,20 +136,20 @@ int vtkLumenSliceCentroids::RequestData(
       {
         double length = 0.0;
         size_t unreached = 0;
-        const auto [a, b] =
-          lumen::path::FarthestVerticesAlongSurface(points, triangles, length, unreached);
+        const auto [a, b] = lumen::path::FarthestVerticesAlongSurface(
+          meshPoints, index.GetTriangles(), length, unreached);
         if (unreached > 0)
         {
           warn("the mesh has several components: " + std::to_string(unreached) +
             " vertices are not connected to the path's component");
         }
-        start = Eigen::Vector3d(&points[3 * static_cast<size_t>(a)]);
+        start = Eigen::Vector3d(&meshPoints[3 * static_cast<size_t>(a)]);
         // From a surface end, the way in is towards the nearby part of the surface.
         const double radius = std::max(0.05 * length, 4.0 * this->PlaneSpacing);
         std::vector<Eigen::Vector3d> near;
-        for (size_t i = 0; i + 2 < points.size(); i += 3)
+        for (size_t i = 0; i + 2 < meshPoints.size(); i += 3)
         {
-          const Eigen::Vector3d p(points[i], points[i + 1], points[i + 2]);
+          const Eigen::Vector3d p(meshPoints[i], meshPoints[i + 1], meshPoints[i + 2]);
           if ((p - start).norm() <= radius)
           {
             near.push_back(p);

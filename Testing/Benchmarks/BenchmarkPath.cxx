@@ -1,7 +1,13 @@
-// Slice centroids and the spline fit, Lumen beside its VTK peers in one run: 200 adaptive planes
-// with centroids on a 4M-triangle helical tube (the index is built once, as vtkLumenSliceCentroids
-// does per update; its build is measured on its own), against cutting the same 200 planes one by
-// one with vtkCutter and with vtkPlaneCutter; and the least-squares B-spline fit of 500 centroids.
+// Slice centroids and the spline fit, Lumen beside its VTK peers in one run, on a 4M-triangle
+// helical tube:
+// - BM_LumenAdaptive200Planes: 200 adaptive planes with centroids on a built index (the march);
+// - BM_LumenIndexBuild: the index that vtkLumenSliceCentroids builds once per update (the mesh is
+//   moved in, as the filter does; the copy made for each repetition is not timed);
+// - BM_LumenAdaptive200PlanesWithIndex: both, what a user pays per update;
+// - BM_VtkCutter / BM_VtkPlaneCutter: the same planes cut one by one (one filter, its plane
+//   moved). The peers take about half a second per plane on 4M triangles, so they cut 10 of the
+//   200 planes (evenly spread): their time for all 200 is 20 x the time shown.
+// - BM_LumenSplineFit500: the least-squares B-spline fit of 500 centroids.
 #include "lumenBSpline.h"
 #include "lumenCentroids.h"
 #include "lumenPathMesh.h"
@@ -17,6 +23,8 @@
 
 #include <cmath>
 #include <memory>
+#include <type_traits>
+#include <utility>
 
 namespace
 {
@@ -53,7 +61,8 @@ Fixture& GetFixture()
   return f;
 }
 
-std::vector<lumen::path::SliceCentroid> LumenMarch(const Fixture& f)
+std::vector<lumen::path::SliceCentroid> LumenMarch(
+  const lumen::path::MeshSliceIndex& index, const Fixture& f, int* cuts = nullptr)
 {
   lumen::path::CentroidOptions options;
   options.Spacing = f.Spacing;
@@ -61,20 +70,27 @@ std::vector<lumen::path::SliceCentroid> LumenMarch(const Fixture& f)
   lumen::path::CentroidReport report;
   const Eigen::Vector3d start = lumen::test::Helix(HelixA, HelixB)(0.2);
   const Eigen::Vector3d next = lumen::test::Helix(HelixA, HelixB)(0.2001);
-  return lumen::path::AdaptiveCentroids(
-    *f.Index, start, (next - start).normalized(), true, options, report);
+  auto centroids = lumen::path::AdaptiveCentroids(
+    index, start, (next - start).normalized(), true, options, report);
+  if (cuts)
+  {
+    *cuts = report.Planes;
+  }
+  return centroids;
 }
 
 void BM_LumenAdaptive200Planes(benchmark::State& state)
 {
   Fixture& f = GetFixture();
+  int cuts = 0;
   for (auto _ : state)
   {
-    auto centroids = LumenMarch(f);
+    auto centroids = LumenMarch(*f.Index, f, &cuts);
     benchmark::DoNotOptimize(centroids.data());
     f.Centroids = centroids;
   }
   state.counters["centroids"] = static_cast<double>(f.Centroids.size());
+  state.counters["cuts"] = cuts; // planes cut, with the re-oriented ones
   state.counters["triangles"] = static_cast<double>(f.Triangles.size());
 }
 BENCHMARK(BM_LumenAdaptive200Planes)
@@ -87,15 +103,50 @@ void BM_LumenIndexBuild(benchmark::State& state)
   Fixture& f = GetFixture();
   for (auto _ : state)
   {
-    lumen::path::MeshSliceIndex index(f.Points, f.Triangles);
+    state.PauseTiming();
+    std::vector<double> points = f.Points;
+    std::vector<std::array<int, 3>> triangles = f.Triangles;
+    state.ResumeTiming();
+    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
     benchmark::DoNotOptimize(&index);
   }
 }
 BENCHMARK(BM_LumenIndexBuild)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1)
-  ->Repetitions(3)
+  ->Repetitions(5)
   ->ReportAggregatesOnly(true);
+
+void BM_LumenAdaptive200PlanesWithIndex(benchmark::State& state)
+{
+  Fixture& f = GetFixture();
+  size_t count = 0;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    std::vector<double> points = f.Points;
+    std::vector<std::array<int, 3>> triangles = f.Triangles;
+    state.ResumeTiming();
+    const lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
+    auto centroids = LumenMarch(index, f);
+    count = centroids.size();
+    benchmark::DoNotOptimize(centroids.data());
+  }
+  state.counters["centroids"] = static_cast<double>(count);
+}
+BENCHMARK(BM_LumenAdaptive200PlanesWithIndex)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1)
+  ->Repetitions(5)
+  ->ReportAggregatesOnly(true);
+
+constexpr int PeerPlanes = 10;
+
+/// The peer's plane: one of PeerPlanes of Lumen's planes, evenly spread over the march.
+const lumen::path::SliceCentroid& PeerPlane(const Fixture& f, int i)
+{
+  return f.Centroids[static_cast<size_t>(i) * (f.Centroids.size() - 1) / (PeerPlanes - 1)];
+}
 
 template <class Cutter>
 void CutOneByOne(benchmark::State& state)
@@ -103,64 +154,54 @@ void CutOneByOne(benchmark::State& state)
   Fixture& f = GetFixture();
   if (f.Centroids.empty())
   {
-    f.Centroids = LumenMarch(f);
+    f.Centroids = LumenMarch(*f.Index, f);
   }
+  vtkNew<vtkPlane> plane;
+  vtkNew<Cutter> cutter;
+  cutter->SetInputData(f.Mesh);
+  if constexpr (std::is_same_v<Cutter, vtkPlaneCutter>)
+  {
+    cutter->SetPlane(plane);
+  }
+  else
+  {
+    cutter->SetCutFunction(plane);
+  }
+  double points = 0.0;
   for (auto _ : state)
   {
-    double sum = 0.0;
-    for (const auto& c : f.Centroids)
+    points = 0.0;
+    for (int i = 0; i < PeerPlanes; ++i)
     {
-      vtkNew<vtkPlane> plane;
+      const auto& c = PeerPlane(f, i);
       plane->SetOrigin(c.Point.data());
       plane->SetNormal(c.Normal.data());
-      vtkNew<Cutter> cutter;
-      cutter->SetInputData(f.Mesh);
-      cutter->SetCutFunction(plane);
       cutter->Update();
-      // The peer's centroid: the mean of its cut points (it has no loops to choose from).
-      vtkDataSet* out = vtkDataSet::SafeDownCast(cutter->GetOutputDataObject(0));
-      sum += out ? static_cast<double>(out->GetNumberOfPoints()) : 0.0;
+      // The peer's output points (it has no loops to choose from).
+      vtkDataObject* out = cutter->GetOutputDataObject(0);
+      points += out ? static_cast<double>(out->GetNumberOfElements(vtkDataObject::POINT)) : 0.0;
     }
-    benchmark::DoNotOptimize(sum);
+    benchmark::DoNotOptimize(points);
   }
+  state.counters["planes"] = PeerPlanes;
+  state.counters["points"] = points;
 }
 
-void BM_VtkCutter200Planes(benchmark::State& state)
+void BM_VtkCutter10Of200Planes(benchmark::State& state)
 {
   CutOneByOne<vtkCutter>(state);
 }
-BENCHMARK(BM_VtkCutter200Planes)
+BENCHMARK(BM_VtkCutter10Of200Planes)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1)
   ->Repetitions(3)
   ->ReportAggregatesOnly(true);
 
-void BM_VtkPlaneCutter200Planes(benchmark::State& state)
+void BM_VtkPlaneCutter10Of200Planes(benchmark::State& state)
 {
-  Fixture& f = GetFixture();
-  if (f.Centroids.empty())
-  {
-    f.Centroids = LumenMarch(f);
-  }
-  for (auto _ : state)
-  {
-    double sum = 0.0;
-    for (const auto& c : f.Centroids)
-    {
-      vtkNew<vtkPlane> plane;
-      plane->SetOrigin(c.Point.data());
-      plane->SetNormal(c.Normal.data());
-      vtkNew<vtkPlaneCutter> cutter;
-      cutter->SetInputData(f.Mesh);
-      cutter->SetPlane(plane);
-      cutter->Update();
-      vtkDataObject* out = cutter->GetOutputDataObject(0);
-      sum += out ? static_cast<double>(out->GetNumberOfElements(vtkDataObject::POINT)) : 0.0;
-    }
-    benchmark::DoNotOptimize(sum);
-  }
+  CutOneByOne<vtkPlaneCutter>(state);
 }
-BENCHMARK(BM_VtkPlaneCutter200Planes)
+BENCHMARK(BM_VtkPlaneCutter10Of200Planes)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1)
   ->Repetitions(3)
