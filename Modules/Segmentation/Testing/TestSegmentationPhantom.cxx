@@ -1,4 +1,5 @@
-// Segmentation on the synthetic phantom against its exact truth mask (issue targets; heavy).
+// Segmentation on the synthetic phantom against its exact truth mask (issue targets), and the
+// stopping rule on a ball with a long thin tube (heavy).
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenPhantom.h"
@@ -94,5 +95,49 @@ TEST(Segmentation, MediumPhantomEdgeReportPresetDice)
   const MaskComparison c = CompareMasks(r.Mask, ph.Mask);
   std::cout << "medium CT edge/report: " << c.ToJson().dump() << " " << r.Statistics.ToJson().dump()
             << std::endl;
+  // Measured: Dice 0.993 after 30 iterations from the flooded front.
   EXPECT_GE(c.Dice, 0.95);
+  EXPECT_TRUE(r.Statistics.Converged);
+  EXPECT_FALSE(r.Statistics.TouchesVolumeBorder);
+}
+
+// A ball of gas (radius 25 mm) with a tube (radius 2 mm, 100 mm long) out of it, in tissue. From a
+// bubble in the ball, with threshold speed (no flooded start), the tube's front adds about 30
+// voxels per 20 iterations, a quarter of what a rule on the volume alone (0.2 %) lets stop; the
+// rule must let it run to the tube's end.
+TEST(Segmentation, FrontRunningAlongAThinTubeIsNotStopped)
+{
+  const int nx = 64, ny = 64, nz = 170;
+  auto volume = vtkSmartPointer<vtkImageData>::New();
+  volume->SetDimensions(nx, ny, nz);
+  volume->AllocateScalars(VTK_SHORT, 1);
+  auto* v = static_cast<short*>(volume->GetScalarPointer());
+  const double cx = 32.0, cy = 32.0, cz = 35.0;
+  const int tubeEnd = 160;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+      {
+        const double dx = i - cx, dy = j - cy, dz = k - cz;
+        const bool ball = dx * dx + dy * dy + dz * dz <= 25.0 * 25.0;
+        const bool tube = k >= cz && k <= tubeEnd && dx * dx + dy * dy <= 2.0 * 2.0;
+        *v++ = static_cast<short>(ball || tube ? -1000 : 40);
+      }
+  SegmentationParameters p;
+  p.Mode = "threshold";
+  p.ApplyPreset("itksnap-region");
+  p.Iterations = 4000;
+  p.RoiMargin = 200.0; // the whole volume: this is about the stopping rule, not the box
+  p.Seeds = { Seed{ { cx, cy, cz }, 20.0 } };
+  const SegmentationResult r = Segment(volume, p);
+  const auto* mask = static_cast<const unsigned char*>(r.Mask->GetScalarPointer());
+  int reached = 0;
+  for (int k = 0; k < nz; ++k)
+  {
+    reached = mask[32 + nx * (32 + static_cast<size_t>(ny) * k)] ? k : reached;
+  }
+  std::cout << "thin tube: front reached k = " << reached << " of " << tubeEnd << " "
+            << r.Statistics.ToJson().dump() << std::endl;
+  EXPECT_GE(reached, tubeEnd - 2);
+  EXPECT_TRUE(r.Statistics.Converged);
 }
