@@ -164,15 +164,16 @@ TEST(CliSegment, FluidLevelPhantomWithGasAndFluidBandsAndAFluidBubble)
     RunLumen({ "phantom", "--out", phantom.string(), "--size", "small", "--fluid-level" }).ExitCode,
     0);
   const auto out = scratch / "out";
-  // The phantom's seeds are in the gas; one more bubble goes into the fluid, which lies in the
-  // posterior (+y) stomach under the gas.
+  // The phantom's seeds (one of them in the fluid) and, added to them, one more bubble in the
+  // fluid, which lies in the posterior (+y) stomach under the gas.
   const auto r = RunLumen({ "segment", (phantom / "volume.nrrd").string(), "--seeds",
     (phantom / "seeds.json").string(), "--seed", "40,-6.8,-123.4,8", "--mode", "threshold",
     "--preset", "itksnap-region", "--lower", "-1100", "--upper", "-400", "--band", "-15,25",
     "--smoothness", "8", "--region-sigma", "1.5", "--out", (out / "mask.nrrd").string() });
   ASSERT_EQ(r.ExitCode, 0) << r.Err;
   const auto params = nlohmann::json::parse(ReadFileText(out / "mask.params.json"));
-  EXPECT_EQ(params["seeds"].size(), 5u);
+  const auto phantomSeeds = nlohmann::json::parse(ReadFileText(phantom / "seeds.json"));
+  EXPECT_EQ(params["seeds"].size(), phantomSeeds["seeds"].size() + 1);
   EXPECT_EQ(params["threshold_bands"], nlohmann::json::parse("[[-15.0, 25.0]]"));
   EXPECT_EQ(params["threshold_smoothness"], 8.0);
   EXPECT_EQ(params["region_sigma"], 1.5);

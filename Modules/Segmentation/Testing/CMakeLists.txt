@@ -2,12 +2,12 @@
 lumen_add_gtest(lumenSegmentationTests
   SOURCES
     TestSegmentation.cxx
-    TestSegmentationFluidLevel.cxx
   LIBRARIES
     Lumen::Segmentation
     Lumen::Phantom)
 lumen_add_gtest(lumenSegmentationHeavyTests
   SOURCES
+    TestSegmentationFluidLevel.cxx
     TestSegmentationPhantom.cxx
     TestSegmentationRealData.cxx
   LIBRARIES

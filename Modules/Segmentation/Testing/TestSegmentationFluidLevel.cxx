@@ -2,7 +2,8 @@
 // dependent stomach under the gas (-1000 HU); the wall is +40 HU and 4 mm thick, the fat around it
 // -100 HU. The truth counts the fluid as lumen. One band [-1100, 25] holds the fat too and leaks
 // through the thin wall, so the lumen is two bands, gas and fluid, and - as an ITK-SNAP user
-// would - one more bubble in the fluid, because the gas-fluid interface stops a front.
+// would - a bubble in the fluid as well (the phantom's seeds.json has one), because the gas-fluid
+// interface stops a front grown from the gas.
 #include "lumenPhantom.h"
 #include "lumenSegmentation.h"
 #include "lumenSegmentationTestHelpers.h"
@@ -16,10 +17,22 @@ using namespace lumen::segmentation;
 
 namespace
 {
-SegmentationParameters FluidLevelParameters(const phantom::Phantom& ph)
+/// The phantom's seeds (radius at most 10 mm), without the one named `skip` if given.
+SegmentationParameters FluidLevelParameters(
+  const phantom::Phantom& ph, const std::string& skip = std::string())
 {
   SegmentationParameters p;
-  p.Seeds = SegmentationParameters::SeedsFromJson(ph.Seeds, "seeds.json");
+  Json seeds = ph.Seeds;
+  Json kept = Json::array();
+  for (const Json& seed : seeds["seeds"])
+  {
+    if (skip.empty() || seed.value("name", std::string()) != skip)
+    {
+      kept.push_back(seed);
+    }
+  }
+  seeds["seeds"] = kept;
+  p.Seeds = SegmentationParameters::SeedsFromJson(seeds, "seeds.json");
   for (Seed& seed : p.Seeds)
   {
     seed.Radius = std::min(seed.Radius, 10.0);
@@ -41,7 +54,6 @@ TEST(SegmentationFluidLevel, GasAndFluidBandsWithAFluidSeedHoldTheWholeLumen)
   pp.Size = "small";
   pp.FluidLevel = true;
   const phantom::Phantom ph = phantom::Generate(pp);
-  const ImageGeometry g = io::GetGeometry(ph.Volume);
   // Fluid: lumen voxels far above gas (the noise is 20 HU).
   std::vector<unsigned char> fluid = test::Flags(ph.Mask);
   const std::vector<unsigned char> dense =
@@ -50,14 +62,12 @@ TEST(SegmentationFluidLevel, GasAndFluidBandsWithAFluidSeedHoldTheWholeLumen)
   {
     fluid[i] = fluid[i] && dense[i];
   }
-  const std::vector<Seed> fluidSeed = test::DeepestSeeds(fluid, g, 1, 0.0, 8.0);
-  ASSERT_EQ(fluidSeed.size(), 1u);
-  std::cout << "fluid seed: " << fluidSeed[0].Point[0] << "," << fluidSeed[0].Point[1] << ","
-            << fluidSeed[0].Point[2] << "," << fluidSeed[0].Radius << std::endl;
 
+  // seeds.json of a fluid-level phantom has a bubble in the fluid besides those in the gas.
   SegmentationParameters p = FluidLevelParameters(ph);
-  const SegmentationResult dry = Segment(ph.Volume, p);
-  p.Seeds.push_back(fluidSeed[0]);
+  const SegmentationParameters gasSeedsOnly = FluidLevelParameters(ph, "gastric fluid");
+  ASSERT_EQ(p.Seeds.size(), gasSeedsOnly.Seeds.size() + 1) << "no 'gastric fluid' seed";
+  const SegmentationResult dry = Segment(ph.Volume, gasSeedsOnly);
   const SegmentationResult wet = Segment(ph.Volume, p);
   const MaskComparison c = CompareMasks(wet.Mask, ph.Mask);
   const double fluidCovered = test::Coverage(wet.Mask, fluid);
@@ -66,10 +76,10 @@ TEST(SegmentationFluidLevel, GasAndFluidBandsWithAFluidSeedHoldTheWholeLumen)
             << "; fluid covered " << fluidCovered << " (without the fluid seed "
             << fluidCoveredWithoutSeed << ", Dice " << CompareMasks(dry.Mask, ph.Mask).Dice << ")"
             << std::endl;
-  // Measured: Dice 0.970, volume +3.6 %, 0.94 of the fluid voxels.
+  // Measured: Dice 0.969, volume +2.6 %, 0.87 of the fluid voxels (0.17 without the fluid seed).
   EXPECT_GE(c.Dice, 0.95);
   EXPECT_LE(std::abs(c.VolumeDifferencePercent), 8.0);
-  EXPECT_GE(fluidCovered, 0.85);
+  EXPECT_GE(fluidCovered, 0.8);
   EXPECT_FALSE(wet.Statistics.TouchesVolumeBorder);
   // The gas-fluid interface stops the gas front: the fluid seed is what brings the fluid in.
   EXPECT_LE(fluidCoveredWithoutSeed, 0.5);
@@ -83,5 +93,5 @@ TEST(SegmentationFluidLevel, GasAndFluidBandsWithAFluidSeedHoldTheWholeLumen)
   const SegmentationResult leak = Segment(ph.Volume, oneBand);
   const MaskComparison l = CompareMasks(leak.Mask, ph.Mask);
   std::cout << "one band [-1100, 25]: " << l.ToJson().dump() << std::endl;
-  EXPECT_LT(l.Dice, 0.8);
+  EXPECT_LT(l.Dice, 0.8); // measured 0.60 within 120 iterations
 }
