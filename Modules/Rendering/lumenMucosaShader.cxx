@@ -75,36 +75,32 @@ void ApplyMucosaShader(vtkActor* actor, const MucosaShaderParameters& p)
   mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
   const std::string scale = std::to_string(1.0 / p.FeatureSize);
   const std::string vessel = std::to_string(p.VesselStrength);
-  // The vessels' noise (a lower frequency: cells 3.3 feature sizes wide) per vertex,
-  // interpolated, and only the ridge function of it per fragment; the mottling per fragment.
+  // Both noises per vertex, interpolated, and only the colour functions of them per fragment.
   // On llvmpipe a fragment noise costs a shader block per small triangle whatever its pixel
-  // count, so half of them per vertex takes half of that cost off the frame.
+  // count, which on a mesh of many small triangles costs more than evaluating it per vertex.
+  // The noise is then linear across a triangle: a mesh whose triangles are much larger than the
+  // feature size shows it smoothed.
   shader->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true,
-    std::string(
-      "//VTK::PositionVC::Dec\nout vec3 lumenPositionMC;\nout float lumenVesselNoise;\n") +
-      NoiseFunction,
-    false);
+    std::string("//VTK::PositionVC::Dec\nout vec2 lumenNoiseVC;\n") + NoiseFunction, false);
   shader->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true,
     "//VTK::PositionVC::Impl\n"
-    "  lumenPositionMC = vertexMC.xyz;\n"
-    "  lumenVesselNoise = lumenNoise(vertexMC.xyz * " +
-      scale + " * 0.3 + 5.0);\n",
+    "  {\n"
+    "    vec3 q = vertexMC.xyz * " +
+      scale +
+      ";\n"
+      "    lumenNoiseVC = vec2(lumenNoise(q), lumenNoise(q * 0.3 + 5.0));\n"
+      "  }\n",
     false);
-  shader->AddFragmentShaderReplacement("//VTK::PositionVC::Dec", true,
-    std::string("//VTK::PositionVC::Dec\nin vec3 lumenPositionMC;\nin float lumenVesselNoise;\n") +
-      NoiseFunction,
-    false);
+  shader->AddFragmentShaderReplacement(
+    "//VTK::PositionVC::Dec", true, "//VTK::PositionVC::Dec\nin vec2 lumenNoiseVC;\n", false);
   shader->AddFragmentShaderReplacement("//VTK::Color::Impl", true,
     "//VTK::Color::Impl\n"
     "  {\n"
-    "    float mottle = lumenNoise(lumenPositionMC * " +
-      scale +
-      ");\n"
-      "    float ridge = 1.0 - abs(2.0 * lumenVesselNoise - 1.0);\n"
-      "    float vessel = smoothstep(0.93, 0.99, ridge) * " +
+    "    float ridge = 1.0 - abs(2.0 * lumenNoiseVC.y - 1.0);\n"
+    "    float vessel = smoothstep(0.93, 0.99, ridge) * " +
       vessel +
       ";\n"
-      "    vec3 tissue = vec3(0.86, 0.42, 0.40) * (0.80 + 0.32 * (mottle - 0.5));\n"
+      "    vec3 tissue = vec3(0.86, 0.42, 0.40) * (0.80 + 0.32 * (lumenNoiseVC.x - 0.5));\n"
       "    vec3 colour = mix(tissue, vec3(0.50, 0.08, 0.14), vessel);\n"
       "    diffuseColor = colour * diffuseIntensity;\n"
       "    ambientColor = colour * ambientIntensity;\n"

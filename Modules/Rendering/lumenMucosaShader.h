@@ -1,7 +1,10 @@
-// A solid procedural mucosa texture computed in the renderer's fragment shader (vtkShaderProperty
+// A solid procedural mucosa texture computed in the renderer's shaders (vtkShaderProperty
 // replacements on VTK's OpenGL2 poly data mapper): the colour is a function of the model-space
 // position, so it needs no texture coordinates, no preprocessing and has no seams. It is the
-// parameterisation-free alternative to the lapped texture (vtkLumenLappedTexture).
+// parameterisation-free alternative to the lapped texture (vtkLumenLappedTexture). The noise is
+// evaluated per vertex and interpolated (the colour from it per fragment), which is cheapest on
+// llvmpipe; on a mesh whose triangles are much larger than the feature size the mottling is
+// smoothed across each triangle.
 #ifndef lumenMucosaShader_h
 #define lumenMucosaShader_h
 
