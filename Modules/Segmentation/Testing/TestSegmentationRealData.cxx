@@ -44,6 +44,7 @@ TEST(SegmentationRealData, ChestAirwayReachesBothMainBronchiWithoutLeakingIntoTh
   p.ThresholdSmoothness = 20.0;
   p.Curvature = 0.5;
   p.RegionSigma = 0.7;
+  p.Iterations = 2000; // converges after about 900 (24.8 mL, as at 800)
   p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } }; // trachea, about 4 cm above the carina
   const SegmentationResult r = Segment(volume, p);
   const ImageGeometry g = io::GetGeometry(volume);
@@ -110,7 +111,8 @@ TEST(SegmentationRealData, ChestAirwayReachesBothMainBronchiWithoutLeakingIntoTh
             << (seedSlice - lowest) * g.Spacing[2] << " mm below the seed, " << leaking
             << " voxels in parenchyma, " << r.Statistics.SecondsTotal << " s" << std::endl;
 
-  // Measured: 25.3 mL, carina at z -2.5 mm, 26 mm of slices with both main bronchi, none leaking.
+  // Measured: 24.8 mL, carina at z -2.5 mm, 26 mm of slices with both main bronchi, none leaking.
+  EXPECT_TRUE(r.Statistics.Converged) << "the front still moves: it may leak with more iterations";
   ASSERT_GE(carina, 0) << "the airway never splits: no main bronchi";
   EXPECT_GE(bothSides * g.Spacing[2], 16.0) << "both main bronchi below the carina";
   EXPECT_EQ(leaking, 0);
