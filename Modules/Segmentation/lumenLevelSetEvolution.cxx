@@ -309,7 +309,7 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
 namespace detail
 {
 vtkSmartPointer<vtkImageData> InitialLevelSet(
-  vtkImageData* speedImage, const SegmentationParameters& parameters)
+  vtkImageData* speedImage, const SegmentationParameters& parameters, bool flood)
 {
   try
   {
@@ -317,7 +317,7 @@ vtkSmartPointer<vtkImageData> InitialLevelSet(
     // bubbles as given, and a region speed's flood crosses thin class borders that its front
     // does not (in the fluid-level phantom the gas front stops at the gas-fluid interface, the
     // flood runs on into the fluid), so region modes start from the bubbles too.
-    const bool flood = parameters.Propagation > 0.0 && parameters.Mode == "edge";
+    flood = flood && parameters.Propagation > 0.0 && parameters.Mode == "edge";
     return io::ITKToVTK<float>(
       InitialFront(io::VTKToITK<float>(speedImage), parameters.Seeds, flood));
   }

@@ -269,8 +269,9 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   SegmentationStatistics& stats = result.Statistics;
   detail::EvolutionOutput evolution;
   // The box grown on every side where `phi` (on the box) has inside voxels near it, unless that
-  // side is the volume's border; false when no side needs it.
-  auto grow = [&](const float* phi, Box& grown)
+  // side is the volume's border (to that border when `toBorder`); false when no side needs it.
+  // `leaked` tells whether `phi` has inside voxels near a side that is the volume's border.
+  auto grow = [&](const float* phi, Box& grown, bool toBorder, bool* leaked = nullptr)
   {
     const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
     const auto counts = FaceCounts(phi, size);
@@ -280,12 +281,17 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
     {
       const int a = face % 3;
       const bool atBorder = face < 3 ? box[a] == 0 : box[a + 3] == g.Size[a] - 1;
+      if (leaked && atBorder && counts[face] > 0)
+      {
+        *leaked = true;
+      }
       if (counts[face] == 0 || atBorder)
       {
         continue;
       }
-      const int step =
-        std::max(static_cast<int>(std::ceil(parameters.RoiMargin / g.Spacing[a])), size[a] / 2);
+      const int step = toBorder
+        ? g.Size[a]
+        : std::max(static_cast<int>(std::ceil(parameters.RoiMargin / g.Spacing[a])), size[a] / 2);
       if (face < 3)
       {
         grown[a] = std::max(0, box[a] - step);
@@ -299,6 +305,8 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
     return any && parameters.RoiGrow;
   };
   const int maxGrowths = 8;
+  const Box seedBox = box;
+  bool flood = true;
   for (int attempt = 0;; ++attempt)
   {
     const double begin = attempt == 0 ? 0.0 : 0.5;
@@ -326,11 +334,27 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       }
     }
     t0 = std::chrono::steady_clock::now();
-    vtkSmartPointer<vtkImageData> initial = detail::InitialLevelSet(speed, parameters);
+    vtkSmartPointer<vtkImageData> initial = detail::InitialLevelSet(speed, parameters, flood);
     stats.SecondsEvolution += Seconds(t0);
     Box grown;
-    // The initial front already reaches a side: grow before paying for an evolution.
-    if (attempt < maxGrowths && grow(static_cast<const float*>(initial->GetScalarPointer()), grown))
+    bool leaked = false;
+    // The flooded front reaches a side: grow the box to the volume's border there before paying
+    // for an evolution. A flood that reaches the volume's border has leaked out of the organ
+    // through a weak wall (from the trachea into the lungs, say), where the front itself would
+    // need many iterations to follow: start again from the bubbles in the seeds' box, and let
+    // the evolution decide.
+    const bool growFlood =
+      flood && grow(static_cast<const float*>(initial->GetScalarPointer()), grown, true, &leaked);
+    if (leaked)
+    {
+      log::Info("segmentation: the flooded initial front reaches the volume's border; starting "
+                "from the seeds' bubbles instead");
+      flood = false;
+      box = seedBox;
+      stats.RoiGrowths = 0;
+      continue;
+    }
+    if (growFlood && stats.RoiGrowths < maxGrowths)
     {
       log::Debug("segmentation: the initial front reaches the working box's side; growing it");
       box = grown;
@@ -341,8 +365,8 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
     evolution = detail::Evolve(
       speed, initial, parameters, step.Sub(0.2, 1.0, "level-set evolution"), options);
     stats.SecondsEvolution += Seconds(t0);
-    if (attempt >= maxGrowths ||
-      !grow(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), grown))
+    if (stats.RoiGrowths >= maxGrowths ||
+      !grow(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), grown, false))
     {
       break;
     }

@@ -27,10 +27,11 @@ struct EvolutionOutput
   double RmsChange = 0.0;
 };
 
-/// The initial front on `speed`'s grid: the seeds' bubbles plus the voxels connected to their
-/// centres through a clearly positive speed (float, -0.5 inside, +0.5 outside).
+/// The initial front on `speed`'s grid (float, -0.5 inside, +0.5 outside): the seeds' bubbles,
+/// plus, when `flood` and the edge front inflates, the voxels connected to their centres through
+/// a clearly positive speed and the speed's valley beyond them.
 vtkSmartPointer<vtkImageData> InitialLevelSet(
-  vtkImageData* speed, const SegmentationParameters& parameters);
+  vtkImageData* speed, const SegmentationParameters& parameters, bool flood);
 
 /// Evolves the level set from `initial` (on `speed`'s grid) until the front stops moving
 /// (lumenLevelSetConvergence.h), the RMS change falls below its threshold or the iteration limit.
