@@ -6,11 +6,11 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkTypeInt64Array.h>
 
 #include <algorithm>
 #include <string>
-#include <thread>
 
 namespace lumen
 {
@@ -62,22 +62,39 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
 namespace
 {
 
-// Runs body(begin, end, half) over [0, n) in two fixed halves, the second on another thread
-// when the machine has more than one core. The split does not depend on the machine, so
-// neither does the result.
+// Runs body(begin, end, half) over [0, n) in two fixed halves, as two tasks of VTK's SMP pool
+// (TBB here): an idle worker takes one, and when none is free (a loaded machine) the calling
+// thread runs both instead of waiting for a thread to be scheduled. The split does not depend
+// on the machine, so neither does the result. body must not throw.
 template <class Body>
 void TwoHalves(vtkIdType n, vtkIdType minimum, Body&& body)
 {
   const vtkIdType middle = n / 2;
-  if (n < minimum || std::thread::hardware_concurrency() < 2)
+  auto half = [&](vtkIdType h)
   {
-    body(vtkIdType(0), middle, 0);
-    body(middle, n, 1);
+    if (h == 0)
+    {
+      body(vtkIdType(0), middle, 0);
+    }
+    else
+    {
+      body(middle, n, 1);
+    }
+  };
+  if (n < minimum)
+  {
+    half(0);
+    half(1);
     return;
   }
-  std::thread other([&body, middle, n] { body(middle, n, 1); });
-  body(vtkIdType(0), middle, 0);
-  other.join();
+  vtkSMPTools::For(0, 2, 1,
+    [&half](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType h = begin; h < end; ++h)
+      {
+        half(h);
+      }
+    });
 }
 
 template <class T>
