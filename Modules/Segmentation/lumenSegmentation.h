@@ -70,6 +70,11 @@ struct SegmentationParameters
   /// More bands [lower, upper] that count as inside (the speed is the best band's), so gas and
   /// fluid can both be lumen without the fat whose intensity lies between them. Default: none.
   std::vector<std::array<double, 2>> ThresholdBands;
+  /// Partial-volume interface between two bands (mm, 0 .. 50; 0: off): along an axis, a run of
+  /// voxels in the intensity gap between two bands that is at most this long and has the lower
+  /// band on one side and the upper band on the other (a gas-fluid level) counts as inside.
+  /// Default 5 mm.
+  double ThresholdInterfaceWidth = 5.0;
   ///@}
   ///@{
   /// Cluster speed 2p - 1, p the posterior of the chosen class of a Gaussian mixture fitted by
