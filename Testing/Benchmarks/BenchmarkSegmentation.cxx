@@ -1,9 +1,13 @@
 // Segmentation against its peer in the same run: Lumen's Segment() (speed image and evolution in
-// a growing box around the seeds) vs plain itk::GeodesicActiveContourLevelSetImageFilter on the
-// whole volume, with the same speed function, seeds (bubbles) and parameters, on the medium
-// phantom and on the chest CT (one seed in the trachea). Counters: Dice of each result against
-// the other (and against the phantom's truth), inside voxels.
+// a growing box around the seeds, from a front flooded through the lumen to the wall) vs plain
+// itk::GeodesicActiveContourLevelSetImageFilter on the whole volume from the seeds' bubbles, with
+// the same speed function, seeds, weights, iteration limit and stopping rule (the front has
+// stopped moving, lumenLevelSetConvergence.h), on the medium phantom and on the chest CT (one
+// seed in the trachea). The limit is high enough for the plain filter to get there. Counters:
+// Dice of each result against the other (and against the phantom's truth), iterations.
+// The plain runs take minutes, so they are repeated once.
 #include "lumenITKVTKBridge.h"
+#include "lumenLevelSetConvergence.h"
 #include "lumenPhantom.h"
 #include "lumenSegmentation.h"
 #include "lumenVolumeIO.h"
@@ -33,7 +37,14 @@ struct Case
   SegmentationParameters Parameters;
   vtkSmartPointer<vtkImageData> LumenMask;
   vtkSmartPointer<vtkImageData> PlainMask;
+  int LumenIterations = 0;
+  int PlainIterations = 0;
 };
+
+/// Enough for the plain filter's front to run from the bubbles along the phantom's whole tract
+/// (about 2,100 iterations). The chest CT keeps the default limit (800): both fronts creep on
+/// into ever smaller bronchi, and the airway test holds that limit.
+constexpr int IterationLimit = 6000;
 
 std::filesystem::path SharedData()
 {
@@ -52,6 +63,7 @@ Case& MediumPhantom()
     m.Volume = ph.Volume;
     m.Truth = ph.Mask;
     m.Parameters.Seeds = SegmentationParameters::SeedsFromJson(ph.Seeds, "seeds");
+    m.Parameters.Iterations = IterationLimit;
     return m;
   }();
   return c;
@@ -75,8 +87,10 @@ Case* ChestCT()
   return c.get();
 }
 
-/// The peer: the same speed function over the whole volume, the same bubbles, one GAC run.
-vtkSmartPointer<vtkImageData> PlainGAC(vtkImageData* volume, const SegmentationParameters& p)
+/// The peer: the same speed function over the whole volume, the same bubbles, one GAC run with
+/// the same number of sparse-field layers and stopping rule as Lumen's.
+vtkSmartPointer<vtkImageData> PlainGAC(
+  vtkImageData* volume, const SegmentationParameters& p, int& iterations)
 {
   auto speedVTK = ComputeSpeedImage(volume, p);
   FloatImage::Pointer speed = lumen::io::VTKToITK<float>(speedVTK);
@@ -108,7 +122,13 @@ vtkSmartPointer<vtkImageData> PlainGAC(vtkImageData* volume, const SegmentationP
   gac->SetAdvectionScaling(p.Advection);
   gac->SetNumberOfIterations(static_cast<unsigned int>(p.Iterations));
   gac->SetMaximumRMSError(p.RmsThreshold);
-  gac->Update();
+  gac->SetNumberOfLayers(2);
+  gac->SetUseImageSpacing(true);
+  {
+    lumen::segmentation::detail::FrontConvergence<GAC> convergence(gac, p.VolumeTolerance);
+    gac->Update();
+  }
+  iterations = static_cast<int>(gac->GetElapsedIterations());
   FloatImage::Pointer phi = gac->GetOutput();
   auto mask = vtkSmartPointer<vtkImageData>::New();
   mask->CopyStructure(speedVTK);
@@ -136,6 +156,14 @@ void Agreement(benchmark::State& state, Case& c)
   {
     state.counters["dice_plain_vs_truth"] = CompareMasks(c.PlainMask, c.Truth).Dice;
   }
+  if (c.LumenMask)
+  {
+    state.counters["lumen_iterations"] = c.LumenIterations;
+  }
+  if (c.PlainMask)
+  {
+    state.counters["plain_iterations"] = c.PlainIterations;
+  }
 }
 
 void RunLumen(benchmark::State& state, Case* c)
@@ -147,7 +175,9 @@ void RunLumen(benchmark::State& state, Case* c)
   }
   for (auto _ : state)
   {
-    c->LumenMask = Segment(c->Volume, c->Parameters).Mask;
+    const SegmentationResult r = Segment(c->Volume, c->Parameters);
+    c->LumenMask = r.Mask;
+    c->LumenIterations = r.Statistics.Iterations;
   }
   Agreement(state, *c);
 }
@@ -161,7 +191,7 @@ void RunPlain(benchmark::State& state, Case* c)
   }
   for (auto _ : state)
   {
-    c->PlainMask = PlainGAC(c->Volume, c->Parameters);
+    c->PlainMask = PlainGAC(c->Volume, c->Parameters, c->PlainIterations);
   }
   Agreement(state, *c);
 }
@@ -184,8 +214,9 @@ void BM_ChestCT_PlainGAC(benchmark::State& state)
 }
 } // namespace
 
-BENCHMARK(BM_Medium_Lumen)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
-BENCHMARK(BM_Medium_PlainGAC)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
-BENCHMARK(BM_ChestCT_Lumen)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
-BENCHMARK(BM_ChestCT_PlainGAC)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+// Lumen's cases follow --benchmark_repetitions; the plain ones run once (minutes each).
+BENCHMARK(BM_Medium_Lumen)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Medium_PlainGAC)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(1);
+BENCHMARK(BM_ChestCT_Lumen)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_ChestCT_PlainGAC)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(1);
 BENCHMARK_MAIN();
