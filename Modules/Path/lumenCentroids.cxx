@@ -552,6 +552,17 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
       }
     }
     SliceCentroid next = MakeCentroid(loop, n);
+    // A loop more than twice as wide as the last whose centroid lies well to the side of the
+    // plane's origin: the plane takes in a cavity that opens beside the lumen (the fundus beside
+    // the end of the oesophagus), and its centroid is off the lumen's line. The march goes on
+    // from it (the next planes are the cavity's own), but it is not one of the path's centroids.
+    // Never two in a row: the next plane's offset is measured from this one.
+    if (!guessed && !result.back().OffLine && lastArea > 0.0 && loop.Area > 2.0 * lastArea)
+    {
+      const Eigen::Vector3d offset = next.Point - o;
+      const double lateral = (offset - offset.dot(n) * n).norm();
+      next.OffLine = lateral > std::max(step, 0.5 * result.back().EquivalentRadius);
+    }
     // Never back along the running direction: a centroid behind the plane's origin moves up to
     // a quarter step ahead of the last one.
     const double advance = (next.Point - c).dot(d);
@@ -682,6 +693,11 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
       March(index, result, forward, options, report, progress);
     }
   }
+
+  const auto offLine = std::remove_if(
+    result.begin() + 1, result.end(), [](const SliceCentroid& c) { return c.OffLine; });
+  report.OffLinePlanes = static_cast<int>(result.end() - offLine);
+  result.erase(offLine, result.end());
 
   if (options.End)
   {

@@ -8,7 +8,9 @@
 //   20 degrees of the running direction) perpendicular to the wall it cuts: the smallest
 //   eigenvector of the cut triangles' normal tensor, a tube's or a funnel's axis. The loop that
 //   contains that point (else the nearest) gives the next centroid, its area-weighted polygon
-//   centroid; a loop far smaller than the last (a plane grazing the wall) makes the step back off.
+//   centroid; a loop far smaller than the last (a plane grazing the wall) makes the step back off,
+//   and a loop more than twice as wide whose centroid jumps sideways (a cavity opening beside the
+//   lumen, the fundus at the end of the oesophagus) is marched through but left out.
 //   The running direction (damped: it turns at most step / radius per plane) follows the plane
 //   normals and the chord over about one radius of arc; centroids never go back along it. Planes
 //   are cut only near the previous cross-section, so each costs about the triangles it crosses.
@@ -40,6 +42,9 @@ struct SliceCentroid
   double EquivalentRadius = 0.0;
   /// Largest distance from the centroid to its loop (mm).
   double Extent = 0.0;
+  /// Adaptive: a centroid the march went on from but left out of its result (a plane that took
+  /// in a cavity opening beside the lumen, see AdaptiveCentroids).
+  bool OffLine = false;
 };
 
 struct CentroidOptions
@@ -57,6 +62,7 @@ struct CentroidReport
   int Planes = 0;          ///< planes cut
   int SkippedPlanes = 0;   ///< planes that gave no usable loop
   bool ReachedEnd = false; ///< adaptive with an end point: the march got there
+  int OffLinePlanes = 0;   ///< adaptive: centroids left out, off the lumen's line
 };
 
 using ProgressFunction = std::function<void(double)>;

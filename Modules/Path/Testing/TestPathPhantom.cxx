@@ -20,7 +20,7 @@ TEST(PathPhantom, SmallAdaptivePathStaysInsideAndFollowsTheTruth)
   const auto e = lumen::test::MeasurePhantomPath(Small(), "adaptive", 5.0);
   EXPECT_EQ(e.InsideFraction, 1.0);
   EXPECT_LT(e.MeanDistance, 1.0);
-  EXPECT_LT(e.MaxDistance, 6.0);
+  EXPECT_LE(e.MaxDistance, 4.0);
   EXPECT_GT(e.Coverage, 0.95);
 }
 
@@ -31,7 +31,7 @@ TEST(PathPhantom, SmallAdaptivePathAtTwoMillimetrePlanesDoesNotDrift)
   const auto e = lumen::test::MeasurePhantomPath(Small(), "adaptive", 2.0);
   EXPECT_EQ(e.InsideFraction, 1.0);
   EXPECT_LT(e.MeanDistance, 1.0);
-  EXPECT_LT(e.MaxDistance, 8.0);
+  EXPECT_LE(e.MaxDistance, 4.0);
   EXPECT_GT(e.Coverage, 0.95);
 }
 
