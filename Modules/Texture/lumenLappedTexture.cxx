@@ -510,33 +510,63 @@ void CheckParameters(const LappedTextureParameters& p)
   }
 }
 
+// Meshes from this size on are grown in two spatial halves at once (smaller ones are not worth
+// a second thread and keep their patches whole).
+constexpr vtkIdType MinimumTrianglesToSplit = 65536;
+constexpr int SplitBins = 4096;
+
+// The growth state of one spatial half of the mesh: per vertex the patch it was last placed in
+// and its output point there (32-bit, as the dual graph), the seeds, the front, and, for the
+// second half, its own output points and patches until they are merged after the first's.
+struct GrowthPart
+{
+  std::vector<std::int32_t> PlacedIn;
+  std::vector<std::int32_t> PlacedPoint;
+  std::vector<std::int32_t> Seeds; // breadth-first seeds: triangles a patch stopped at
+  std::vector<std::array<std::int32_t, 2>> Front; // (triangle, parent half-edge 3 parent + k)
+  std::vector<std::int32_t> PatchFirstPoint;      // per patch: its first output point
+  std::vector<float> PatchArea, PatchAngle;
+  std::vector<std::int32_t> PointSource;
+  std::vector<std::array<double, 2>> PointPlane;
+  std::vector<PatchInfo> Patches;
+  vtkIdType Flipped = 0; // grown triangles mirrored against their patch
+  vtkIdType Grown = 0;   // triangles of all grown patches
+  bool Cancelled = false;
+  PatchGrid Grid;
+
+  size_t GetMemorySize() const
+  {
+    return PlacedIn.capacity() * sizeof(std::int32_t) +
+      PlacedPoint.capacity() * sizeof(std::int32_t) + Seeds.capacity() * sizeof(std::int32_t) +
+      Front.capacity() * sizeof(Front[0]) + PatchFirstPoint.capacity() * sizeof(std::int32_t) +
+      (PatchArea.capacity() + PatchAngle.capacity()) * sizeof(float) +
+      PointSource.capacity() * sizeof(std::int32_t) +
+      PointPlane.capacity() * sizeof(PointPlane[0]) + Patches.capacity() * sizeof(PatchInfo) +
+      Grid.GetMemorySize();
+  }
+};
+
 } // namespace
 
 struct LappedTextureMapper::Workspace
 {
-  // Per vertex: the patch it was last placed in and its output point there (whose PointPlane
-  // is its place in that patch's plane). 32-bit, as the dual graph.
-  std::vector<std::int32_t> PlacedIn;
-  std::vector<std::int32_t> PlacedPoint;
   std::vector<signed char> Orientation;
   std::vector<signed char> Degenerate;
   std::vector<signed char> Covered;
+  std::vector<std::uint16_t> Bin;    // per triangle: its centroid's bin along the split axis
   std::vector<vtkIdType> Order;      // triangles patch by patch, in the order they were accepted
   std::vector<vtkIdType> PatchStart; // per patch: its first entry in Order
-  std::vector<std::int32_t> Seeds;   // breadth-first seeds: triangles a patch stopped at
-  std::vector<std::array<std::int32_t, 2>> Front; // (triangle, parent half-edge 3 parent + k)
+  std::vector<std::int32_t> PatchFirstPoint; // per grown patch of the merged result, and the end
   std::vector<std::int32_t> PatchPoints;
   std::vector<float> AllArea, AllAngle;
   std::vector<float> PatchArea[2], PatchAngle[2];
   std::vector<std::uint32_t> Histogram[2];
   std::vector<float> Bucket[2];
-  double Surface = 0.0;  // of the patch being grown
   vtkIdType Flipped = 0; // grown triangles mirrored against their patch
   vtkIdType DegenerateCovered = 0;
-  bool AllFinite = true;    // every output point has finite texture coordinates
-  vtkIdType PatchCount = 0; // triangles of the patch being grown
-  vtkIdType Grown = 0;      // triangles of all grown patches
-  PatchGrid Grid;
+  bool AllFinite = true; // every output point has finite texture coordinates
+  vtkIdType Grown = 0;   // triangles of all grown patches
+  GrowthPart Parts[2];
 };
 
 LappedTextureMapper::LappedTextureMapper()
@@ -562,9 +592,9 @@ size_t LappedTextureMapper::GetMemorySize() const
   size_t n = Bytes(r.PatchOfTriangle) + Bytes(r.CornerPoint) + Bytes(r.PointSource) +
     Bytes(r.PointTCoords) + Bytes(r.PointPlane) + Bytes(r.AreaDistortion) +
     Bytes(r.AngleDistortion) + Bytes(r.Patches);
-  n += Bytes(w.PlacedIn) + Bytes(w.PlacedPoint) + Bytes(w.Orientation) + Bytes(w.Degenerate) +
-    Bytes(w.Covered) + Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.Seeds) + Bytes(w.Front) +
-    Bytes(w.PatchPoints) + Bytes(w.AllArea) + Bytes(w.AllAngle) + w.Grid.GetMemorySize();
+  n += Bytes(w.Orientation) + Bytes(w.Degenerate) + Bytes(w.Covered) + Bytes(w.Bin) +
+    Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.PatchFirstPoint) + Bytes(w.PatchPoints) +
+    Bytes(w.AllArea) + Bytes(w.AllAngle) + w.Parts[0].GetMemorySize() + w.Parts[1].GetMemorySize();
   for (int half = 0; half < 2; ++half)
   {
     n += Bytes(w.PatchArea[half]) + Bytes(w.PatchAngle[half]) + Bytes(w.Histogram[half]) +
@@ -619,22 +649,21 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   auto P = [points](vtkIdType v)
   { return Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]); };
 
-  w.PlacedIn.assign(np, -1);
-  w.PlacedPoint.resize(np);
   w.Orientation.resize(nt);
   w.Degenerate.resize(nt);
-  w.Grown = 0;
-  w.PatchCount = 0;
-  w.Seeds.clear();
-  w.Seeds.reserve(nt / 4);
-  w.Front.clear();
-  w.Flipped = 0;
+  w.Bin.resize(nt);
   w.DegenerateCovered = 0;
   w.AllFinite = true;
+  // Large meshes are split into two spatial halves grown at once (see the Workspace).
+  const bool split = nt >= MinimumTrianglesToSplit;
 
-  // Degenerate triangles, and the mean edge length from every 16th triangle's longest edge.
+  // Degenerate triangles, the mean edge length from every 16th triangle's longest edge, and
+  // the box of the centroids.
   double edgeSum[2] = { 0.0, 0.0 };
   vtkIdType edgeCount[2] = { 0, 0 };
+  const double inf = std::numeric_limits<double>::infinity();
+  double boxLo[2][3] = { { inf, inf, inf }, { inf, inf, inf } };
+  double boxHi[2][3] = { { -inf, -inf, -inf }, { -inf, -inf, -inf } };
   TwoHalves(nt,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
@@ -647,15 +676,80 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         const double twiceArea = (p1 - p0).cross(p2 - p0).norm();
         w.Degenerate[t] =
           (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(twiceArea > 1e-12 * longest));
+        w.Bin[t] = 0;
         if (t % 16 == 0)
         {
           edgeSum[half] += std::sqrt(longest);
           ++edgeCount[half];
         }
+        if (split)
+        {
+          for (int d = 0; d < 3; ++d)
+          {
+            const double x = (p0[d] + p1[d] + p2[d]) / 3.0;
+            if (std::isfinite(x))
+            {
+              boxLo[half][d] = std::min(boxLo[half][d], x);
+              boxHi[half][d] = std::max(boxHi[half][d], x);
+            }
+          }
+        }
       }
     });
   const double meanEdge =
     (edgeSum[0] + edgeSum[1]) / std::max<vtkIdType>(1, edgeCount[0] + edgeCount[1]);
+
+  // The split: the median of the centroids along the box's longest axis, to a 1/4096 of the
+  // box (a histogram; the same for the same mesh, whatever the threads do). Side 1 is every
+  // triangle whose centroid's bin is above splitBin.
+  int splitBin = std::numeric_limits<std::uint16_t>::max();
+  if (split)
+  {
+    int axis = 0;
+    double lo[3], extent[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      lo[d] = std::min(boxLo[0][d], boxLo[1][d]);
+      extent[d] = std::max(boxHi[0][d], boxHi[1][d]) - lo[d];
+      axis = extent[d] > extent[axis] ? d : axis;
+    }
+    if (std::isfinite(extent[axis]) && extent[axis] > 0.0)
+    {
+      const double origin = lo[axis];
+      const double scale = SplitBins / extent[axis];
+      TwoHalves(nt,
+        [&](vtkIdType begin, vtkIdType end, int half)
+        {
+          std::vector<std::uint32_t>& histogram = w.Histogram[half];
+          histogram.assign(SplitBins, 0);
+          for (vtkIdType t = begin; t < end; ++t)
+          {
+            const vtkIdType* c = conn + 3 * t;
+            const double x =
+              (points[3 * c[0] + axis] + points[3 * c[1] + axis] + points[3 * c[2] + axis]) / 3.0;
+            const double b = (x - origin) * scale;
+            const int bin =
+              std::isfinite(b) ? std::clamp(static_cast<int>(b), 0, SplitBins - 1) : 0;
+            w.Bin[t] = static_cast<std::uint16_t>(bin);
+            histogram[bin] += w.Degenerate[t] ? 0 : 1;
+          }
+        });
+      vtkIdType grownCount = 0;
+      for (int b = 0; b < SplitBins; ++b)
+      {
+        grownCount += w.Histogram[0][b] + w.Histogram[1][b];
+      }
+      vtkIdType below = 0;
+      splitBin = 0;
+      while (splitBin < SplitBins - 1 &&
+        2 * (below + w.Histogram[0][splitBin] + w.Histogram[1][splitBin]) < grownCount)
+      {
+        below += w.Histogram[0][splitBin] + w.Histogram[1][splitBin];
+        ++splitBin;
+      }
+    }
+  }
+
   const double radius = 0.5 * parameters.PatchSize;
   // Cells about a triangle wide: a query meets a few cells of a few triangles each.
   const double cellSize = std::max(1.5 * meanEdge, 2.0 * radius / 256.0);
@@ -663,217 +757,333 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   const double maxStretch = parameters.MaxStretch;
   const double texScaleU = parameters.TexelsPerMm / parameters.TextureWidth;
   const double texScaleV = parameters.TexelsPerMm / parameters.TextureHeight;
-
-  std::mt19937 random(parameters.Seed);
-  std::uniform_real_distribution<double> angleDistribution(0.0, 2.0 * M_PI);
-  PatchGrid& grid = w.Grid;
-  size_t seedHead = 0;
-  vtkIdType nextUnvisited = 0;
-  vtkIdType done = 0;
-  vtkIdType reported = 0;
   const std::vector<signed char>& degenerate = w.Degenerate;
 
-  auto placedUV = [&](vtkIdType v)
+  // Grows the patches of one side, from that side's own seeds, never across the split: each
+  // side writes only its own triangles and its own buffers (side 0 straight into the result),
+  // with patch and point ids of its own, renumbered when the sides are merged.
+  auto grow = [&](int side)
   {
-    const auto& q = result.PointPlane[w.PlacedPoint[v]];
-    return Vec2(q[0], q[1]);
+    GrowthPart& s = w.Parts[side];
+    std::vector<std::int32_t>& pointSource = side == 0 ? result.PointSource : s.PointSource;
+    std::vector<std::array<double, 2>>& pointPlane = side == 0 ? result.PointPlane : s.PointPlane;
+    std::vector<PatchInfo>& patches = side == 0 ? result.Patches : s.Patches;
+    if (side == 1)
+    {
+      pointSource.clear();
+      pointPlane.clear();
+      patches.clear();
+      pointSource.reserve(np - np / 4);
+      pointPlane.reserve(np - np / 4);
+    }
+    s.PlacedIn.assign(np, -1);
+    s.PlacedPoint.resize(np);
+    s.Seeds.clear();
+    s.Seeds.reserve(nt / 8);
+    s.Front.clear();
+    s.PatchFirstPoint.clear();
+    s.Flipped = 0;
+    s.Grown = 0;
+    s.Cancelled = false;
+    PatchGrid& grid = s.Grid;
+    const std::vector<std::uint16_t>& bin = w.Bin;
+    auto onSide = [&](vtkIdType t) { return (bin[t] > splitBin) == (side == 1); };
+    size_t seedHead = 0;
+    vtkIdType nextUnvisited = 0;
+    vtkIdType done = 0;
+    vtkIdType reported = 0;
+    vtkIdType patchCount = 0;
+    double surface = 0.0;
+
+    auto placedUV = [&](vtkIdType v)
+    {
+      const auto& q = pointPlane[s.PlacedPoint[v]];
+      return Vec2(q[0], q[1]);
+    };
+    auto place = [&](vtkIdType v, vtkIdType patch, const Vec2& uv)
+    {
+      s.PlacedIn[v] = static_cast<std::int32_t>(patch);
+      s.PlacedPoint[v] = static_cast<std::int32_t>(pointSource.size());
+      pointSource.push_back(static_cast<std::int32_t>(v));
+      pointPlane.push_back({ uv.x(), uv.y() });
+    };
+    // Accepting a triangle also measures it (its corners are at hand): distortion, flip, area.
+    // `measured` says s1, s2, det and twiceArea already hold this triangle's measure (taken by
+    // the closing check on the same corners).
+    auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient, const Vec2* corner,
+                    bool measured, double s1, double s2, double det, double twiceArea)
+    {
+      result.PatchOfTriangle[t] = static_cast<std::int32_t>(patch);
+      w.Orientation[t] = orient;
+      const vtkIdType* c = conn + 3 * t;
+      if (!measured)
+      {
+        Stretch(P(c[0]), P(c[1]), P(c[2]), corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
+      }
+      s.Flipped += det * orient <= 0.0 ? 1 : 0;
+      const float area = static_cast<float>(std::abs(s1 * s2 - 1.0));
+      const float angle = static_cast<float>(s2 > 0.0 ? s1 / s2 - 1.0 : HUGE_VAL);
+      result.AreaDistortion[t] = area;
+      result.AngleDistortion[t] = angle;
+      s.PatchArea.push_back(area);
+      s.PatchAngle.push_back(angle);
+      surface += 0.5 * twiceArea;
+      for (int k = 0; k < 3; ++k)
+      {
+        result.CornerPoint[3 * t + k] = s.PlacedPoint[c[k]];
+        const vtkIdType n = graph.EdgeNeighbor[3 * t + k];
+        if (n >= 0 && onSide(n) && result.PatchOfTriangle[n] < 0 && !degenerate[n])
+        {
+          s.Front.push_back({ static_cast<std::int32_t>(n), static_cast<std::int32_t>(3 * t + k) });
+        }
+      }
+      ++patchCount;
+      ++done;
+    };
+
+    while (true)
+    {
+      // The next seed: the first still uncovered triangle a previous patch stopped at (so
+      // neighbouring patches line up), or the next uncovered triangle (another component).
+      vtkIdType seed = -1;
+      while (seedHead < s.Seeds.size() && seed < 0)
+      {
+        const vtkIdType candidate = s.Seeds[seedHead++];
+        if (result.PatchOfTriangle[candidate] < 0)
+        {
+          seed = candidate;
+        }
+      }
+      while (seed < 0 && nextUnvisited < nt)
+      {
+        if (onSide(nextUnvisited) && result.PatchOfTriangle[nextUnvisited] < 0 &&
+          !degenerate[nextUnvisited])
+        {
+          seed = nextUnvisited;
+        }
+        ++nextUnvisited;
+      }
+      if (seed < 0)
+      {
+        break;
+      }
+      if (progress.IsCancelled())
+      {
+        s.Cancelled = true;
+        return;
+      }
+      const vtkIdType patch = static_cast<vtkIdType>(patches.size());
+      s.PatchFirstPoint.push_back(static_cast<std::int32_t>(pointSource.size()));
+      patchCount = 0;
+      s.Front.clear();
+      s.PatchArea.clear();
+      s.PatchAngle.clear();
+      surface = 0.0;
+      size_t frontHead = 0;
+
+      // The seed triangle in its own plane: a at the origin, b on the x axis, c above it.
+      const vtkIdType* sc = conn + 3 * seed;
+      {
+        const Vec3 a = P(sc[0]), b = P(sc[1]), c = P(sc[2]);
+        const Vec3 e1 = (b - a).normalized();
+        const Vec3 e2 = (b - a).cross(c - a).normalized().cross(e1);
+        const Vec2 ua(0.0, 0.0), ub((b - a).norm(), 0.0), uc((c - a).dot(e1), (c - a).dot(e2));
+        const Vec2 centre = (ua + ub + uc) / 3.0;
+        place(sc[0], patch, ua - centre);
+        place(sc[1], patch, ub - centre);
+        place(sc[2], patch, uc - centre);
+        grid.Reset(Vec2::Zero(), radius, cellSize);
+        const Vec2 tri[3] = { placedUV(sc[0]), placedUV(sc[1]), placedUV(sc[2]) };
+        grid.Add(PlaneTriangle(tri));
+        accept(seed, patch, 1, tri, false, 0.0, 0.0, 0.0, 0.0);
+      }
+
+      while (frontHead < s.Front.size())
+      {
+        const auto [t, parentEdge] = s.Front[frontHead++];
+        if (result.PatchOfTriangle[t] >= 0)
+        {
+          continue;
+        }
+        const vtkIdType parent = parentEdge / 3;
+        const EdgeStep step = StepAcross(conn, t, parentEdge);
+        const vtkIdType va = step.A, vb = step.B, vc = step.C, vf = step.F;
+        const vtkIdType* tc = conn + 3 * t;
+        const bool sameWinding = step.SameWinding;
+        const signed char orient =
+          static_cast<signed char>(sameWinding ? w.Orientation[parent] : -w.Orientation[parent]);
+        const Vec2 ua = placedUV(va);
+        const Vec2 ub = placedUV(vb);
+        const Vec2 uc = placedUV(vc);
+
+        Vec2 uf;
+        const bool isNew = s.PlacedIn[vf] != patch;
+        if (isNew)
+        {
+          uf = UnfoldedUV(P(va), P(vb), P(vc), P(vf), ua, ub, uc);
+          if (uf.squaredNorm() > radius * radius)
+          {
+            s.Seeds.push_back(t);
+            continue; // the patch size
+          }
+        }
+        else
+        {
+          uf = placedUV(vf);
+        }
+        // Fold: the free vertex must land across the shared edge from the parent's third vertex.
+        const double sideC = Cross2(ub - ua, uc - ua);
+        const double sideF = Cross2(ub - ua, uf - ua);
+        bool ok = sideC * sideF < 0.0;
+        Vec2 corner[3];
+        for (int i = 0; i < 3; ++i)
+        {
+          corner[i] = tc[i] == vf ? uf : placedUV(tc[i]);
+        }
+        double s1 = 0.0, s2 = 0.0, det = 0.0, twiceArea = 0.0;
+        if (ok && !isNew)
+        {
+          // Closing onto an already placed vertex: the map can stretch or flip. (A newly placed
+          // vertex extends the parent's map by a rotation, so the child has the parent's
+          // stretch and, across the edge, its orientation.)
+          Stretch(
+            P(tc[0]), P(tc[1]), P(tc[2]), corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
+          ok = det * orient > 0.0 && s1 <= maxStretch && s2 * maxStretch >= 1.0;
+        }
+        if (ok)
+        {
+          const PlaneTriangle candidate(corner);
+          ok = !parameters.CheckOverlap || !grid.Overlaps(candidate, tolerance);
+          if (ok)
+          {
+            grid.Add(candidate);
+          }
+        }
+        if (!ok)
+        {
+          s.Seeds.push_back(t);
+          continue; // overlap, stretch or fold
+        }
+        if (isNew)
+        {
+          place(vf, patch, uf);
+        }
+        accept(t, patch, orient, corner, !isNew, s1, s2, det, twiceArea);
+      }
+
+      PatchInfo info;
+      info.Seed = seed;
+      info.NumberOfTriangles = patchCount;
+      s.Grown += patchCount;
+      info.Area = surface;
+      info.Distortion = Summarise(s.PatchArea, s.PatchAngle);
+      patches.push_back(info);
+      // Only an unsplit growth runs on the calling thread, where a report may throw.
+      if (!split && done - reported > nt / 100)
+      {
+        reported = done;
+        progress.Report(0.9 * static_cast<double>(done) / static_cast<double>(nt));
+      }
+    }
   };
+  if (split)
+  {
+    vtkSMPTools::For(0, 2, 1,
+      [&grow](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType side = begin; side < end; ++side)
+        {
+          grow(static_cast<int>(side));
+        }
+      });
+  }
+  else
+  {
+    grow(0);
+  }
+  progress.CheckCancelled();
+
+  // Merge: side 1's patches and points after side 0's.
+  GrowthPart& s0 = w.Parts[0];
+  const std::int32_t patchOffset = static_cast<std::int32_t>(result.Patches.size());
+  const std::int32_t pointOffset = static_cast<std::int32_t>(result.PointSource.size());
+  w.PatchFirstPoint.assign(s0.PatchFirstPoint.begin(), s0.PatchFirstPoint.end());
+  vtkIdType grown = s0.Grown;
+  vtkIdType flippedCount = s0.Flipped;
+  if (split)
+  {
+    GrowthPart& s1 = w.Parts[1];
+    result.Patches.insert(result.Patches.end(), s1.Patches.begin(), s1.Patches.end());
+    result.PointSource.insert(
+      result.PointSource.end(), s1.PointSource.begin(), s1.PointSource.end());
+    result.PointPlane.insert(result.PointPlane.end(), s1.PointPlane.begin(), s1.PointPlane.end());
+    for (std::int32_t first : s1.PatchFirstPoint)
+    {
+      w.PatchFirstPoint.push_back(first + pointOffset);
+    }
+    grown += s1.Grown;
+    flippedCount += s1.Flipped;
+    TwoHalves(nt,
+      [&](vtkIdType begin, vtkIdType end, int)
+      {
+        for (vtkIdType t = begin; t < end; ++t)
+        {
+          if (w.Bin[t] > splitBin && result.PatchOfTriangle[t] >= 0)
+          {
+            result.PatchOfTriangle[t] += patchOffset;
+            for (int k = 0; k < 3; ++k)
+            {
+              result.CornerPoint[3 * t + k] += pointOffset;
+            }
+          }
+        }
+      });
+  }
+  const vtkIdType grownPatches = static_cast<vtkIdType>(result.Patches.size());
+  w.PatchFirstPoint.push_back(static_cast<std::int32_t>(result.PointSource.size()));
+
+  // Into the texture square: centred, at texels per mm, randomly rotated (the angles drawn in
+  // the merged patch order, so the same seed gives the same result).
+  std::mt19937 random(parameters.Seed);
+  std::uniform_real_distribution<double> angleDistribution(0.0, 2.0 * M_PI);
+  for (PatchInfo& info : result.Patches)
+  {
+    info.Rotation = parameters.RandomRotation ? angleDistribution(random) : 0.0;
+  }
+  result.PointTCoords.resize(result.PointSource.size());
+  bool finite[2] = { true, true };
+  TwoHalves(grownPatches,
+    [&](vtkIdType begin, vtkIdType end, int half)
+    {
+      for (vtkIdType patch = begin; patch < end; ++patch)
+      {
+        const double angle = result.Patches[patch].Rotation;
+        const double ca = std::cos(angle), sa = std::sin(angle);
+        for (std::int32_t point = w.PatchFirstPoint[patch]; point < w.PatchFirstPoint[patch + 1];
+             ++point)
+        {
+          const auto& uv = result.PointPlane[point];
+          auto& tcoords = result.PointTCoords[point];
+          tcoords = { static_cast<float>(0.5 + texScaleU * (ca * uv[0] - sa * uv[1])),
+            static_cast<float>(0.5 + texScaleV * (sa * uv[0] + ca * uv[1])) };
+          finite[half] = finite[half] && std::isfinite(tcoords[0]) && std::isfinite(tcoords[1]);
+        }
+      }
+    });
+  w.AllFinite = finite[0] && finite[1];
+  w.Grown = grown;
+  w.Flipped = flippedCount;
+
+  // Degenerate triangles: a patch each, laid along their longest edge (zero area in the plane).
   auto place = [&](vtkIdType v, vtkIdType patch, const Vec2& uv)
   {
-    w.PlacedIn[v] = static_cast<std::int32_t>(patch);
-    w.PlacedPoint[v] = static_cast<std::int32_t>(result.PointSource.size());
+    s0.PlacedIn[v] = static_cast<std::int32_t>(patch);
+    s0.PlacedPoint[v] = static_cast<std::int32_t>(result.PointSource.size());
     result.PointSource.push_back(static_cast<std::int32_t>(v));
     result.PointTCoords.push_back({ 0.0f, 0.0f });
     result.PointPlane.push_back({ uv.x(), uv.y() });
-    w.PatchPoints.push_back(w.PlacedPoint[v]);
+    w.PatchPoints.push_back(s0.PlacedPoint[v]);
   };
-  // Accepting a triangle also measures it (its corners are at hand): distortion, flip, area.
-  // `measured` says s1, s2, det and twiceArea already hold this triangle's measure (taken by
-  // the closing check on the same corners).
-  auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient, const Vec2* corner,
-                  bool measured, double s1, double s2, double det, double twiceArea)
-  {
-    result.PatchOfTriangle[t] = static_cast<std::int32_t>(patch);
-    w.Orientation[t] = orient;
-    const vtkIdType* c = conn + 3 * t;
-    if (!measured)
-    {
-      Stretch(P(c[0]), P(c[1]), P(c[2]), corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
-    }
-    w.Flipped += det * orient <= 0.0 ? 1 : 0;
-    const float area = static_cast<float>(std::abs(s1 * s2 - 1.0));
-    const float angle = static_cast<float>(s2 > 0.0 ? s1 / s2 - 1.0 : HUGE_VAL);
-    result.AreaDistortion[t] = area;
-    result.AngleDistortion[t] = angle;
-    w.PatchArea[0].push_back(area);
-    w.PatchAngle[0].push_back(angle);
-    w.Surface += 0.5 * twiceArea;
-    for (int k = 0; k < 3; ++k)
-    {
-      result.CornerPoint[3 * t + k] = w.PlacedPoint[c[k]];
-      const vtkIdType n = graph.EdgeNeighbor[3 * t + k];
-      if (n >= 0 && result.PatchOfTriangle[n] < 0 && !degenerate[n])
-      {
-        w.Front.push_back({ static_cast<std::int32_t>(n), static_cast<std::int32_t>(3 * t + k) });
-      }
-    }
-    ++w.PatchCount;
-    ++done;
-  };
-
-  while (true)
-  {
-    // The next seed: the first still uncovered triangle a previous patch stopped at (so
-    // neighbouring patches line up), or the next uncovered triangle (another component).
-    vtkIdType seed = -1;
-    while (seedHead < w.Seeds.size() && seed < 0)
-    {
-      const vtkIdType s = w.Seeds[seedHead++];
-      if (result.PatchOfTriangle[s] < 0 && !degenerate[s])
-      {
-        seed = s;
-      }
-    }
-    while (seed < 0 && nextUnvisited < nt)
-    {
-      if (result.PatchOfTriangle[nextUnvisited] < 0 && !degenerate[nextUnvisited])
-      {
-        seed = nextUnvisited;
-      }
-      ++nextUnvisited;
-    }
-    if (seed < 0)
-    {
-      break;
-    }
-    const vtkIdType patch = static_cast<vtkIdType>(result.Patches.size());
-    w.PatchCount = 0;
-    w.PatchPoints.clear();
-    w.Front.clear();
-    w.PatchArea[0].clear();
-    w.PatchAngle[0].clear();
-    w.Surface = 0.0;
-    size_t frontHead = 0;
-
-    // The seed triangle in its own plane: a at the origin, b on the x axis, c above it.
-    const vtkIdType* sc = conn + 3 * seed;
-    {
-      const Vec3 a = P(sc[0]), b = P(sc[1]), c = P(sc[2]);
-      const Vec3 e1 = (b - a).normalized();
-      const Vec3 e2 = (b - a).cross(c - a).normalized().cross(e1);
-      const Vec2 ua(0.0, 0.0), ub((b - a).norm(), 0.0), uc((c - a).dot(e1), (c - a).dot(e2));
-      const Vec2 centre = (ua + ub + uc) / 3.0;
-      place(sc[0], patch, ua - centre);
-      place(sc[1], patch, ub - centre);
-      place(sc[2], patch, uc - centre);
-      grid.Reset(Vec2::Zero(), radius, cellSize);
-      const Vec2 tri[3] = { placedUV(sc[0]), placedUV(sc[1]), placedUV(sc[2]) };
-      grid.Add(PlaneTriangle(tri));
-      accept(seed, patch, 1, tri, false, 0.0, 0.0, 0.0, 0.0);
-    }
-
-    while (frontHead < w.Front.size())
-    {
-      const auto [t, parentEdge] = w.Front[frontHead++];
-      if (result.PatchOfTriangle[t] >= 0)
-      {
-        continue;
-      }
-      const vtkIdType parent = parentEdge / 3;
-      const EdgeStep step = StepAcross(conn, t, parentEdge);
-      const vtkIdType va = step.A, vb = step.B, vc = step.C, vf = step.F;
-      const vtkIdType* tc = conn + 3 * t;
-      const bool sameWinding = step.SameWinding;
-      const signed char orient =
-        static_cast<signed char>(sameWinding ? w.Orientation[parent] : -w.Orientation[parent]);
-      const Vec2 ua = placedUV(va);
-      const Vec2 ub = placedUV(vb);
-      const Vec2 uc = placedUV(vc);
-
-      Vec2 uf;
-      const bool isNew = w.PlacedIn[vf] != patch;
-      if (isNew)
-      {
-        uf = UnfoldedUV(P(va), P(vb), P(vc), P(vf), ua, ub, uc);
-        if (uf.squaredNorm() > radius * radius)
-        {
-          w.Seeds.push_back(t);
-          continue; // the patch size
-        }
-      }
-      else
-      {
-        uf = placedUV(vf);
-      }
-      // Fold: the free vertex must land across the shared edge from the parent's third vertex.
-      const double sideC = Cross2(ub - ua, uc - ua);
-      const double sideF = Cross2(ub - ua, uf - ua);
-      bool ok = sideC * sideF < 0.0;
-      Vec2 corner[3];
-      for (int i = 0; i < 3; ++i)
-      {
-        corner[i] = tc[i] == vf ? uf : placedUV(tc[i]);
-      }
-      double s1 = 0.0, s2 = 0.0, det = 0.0, twiceArea = 0.0;
-      if (ok && !isNew)
-      {
-        // Closing onto an already placed vertex: the map can stretch or flip. (A newly placed
-        // vertex extends the parent's map by a rotation, so the child has the parent's stretch
-        // and, across the edge, its orientation.)
-        Stretch(
-          P(tc[0]), P(tc[1]), P(tc[2]), corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
-        ok = det * orient > 0.0 && s1 <= maxStretch && s2 * maxStretch >= 1.0;
-      }
-      if (ok)
-      {
-        const PlaneTriangle candidate(corner);
-        ok = !parameters.CheckOverlap || !grid.Overlaps(candidate, tolerance);
-        if (ok)
-        {
-          grid.Add(candidate);
-        }
-      }
-      if (!ok)
-      {
-        w.Seeds.push_back(t);
-        continue; // overlap, stretch or fold
-      }
-      if (isNew)
-      {
-        place(vf, patch, uf);
-      }
-      accept(t, patch, orient, corner, !isNew, s1, s2, det, twiceArea);
-    }
-
-    // Into the texture square: centred, at texels per mm, randomly rotated.
-    const double angle = parameters.RandomRotation ? angleDistribution(random) : 0.0;
-    const double ca = std::cos(angle), sa = std::sin(angle);
-    bool finite = true;
-    for (vtkIdType point : w.PatchPoints)
-    {
-      const Vec2 uv(result.PointPlane[point][0], result.PointPlane[point][1]);
-      auto& tcoords = result.PointTCoords[point];
-      tcoords = { static_cast<float>(0.5 + texScaleU * (ca * uv.x() - sa * uv.y())),
-        static_cast<float>(0.5 + texScaleV * (sa * uv.x() + ca * uv.y())) };
-      finite = finite && std::isfinite(tcoords[0]) && std::isfinite(tcoords[1]);
-    }
-    w.AllFinite = w.AllFinite && finite;
-    PatchInfo info;
-    info.Seed = seed;
-    info.NumberOfTriangles = w.PatchCount;
-    w.Grown += w.PatchCount;
-    info.Area = w.Surface;
-    info.Rotation = angle;
-    info.Distortion = Summarise(w.PatchArea[0], w.PatchAngle[0]);
-    result.Patches.push_back(info);
-    if (done - reported > nt / 100)
-    {
-      reported = done;
-      progress.Report(static_cast<double>(done) / static_cast<double>(nt));
-    }
-  }
-
-  // Degenerate triangles: a patch each, laid along their longest edge (zero area in the plane).
   for (vtkIdType t = 0; t < nt; ++t)
   {
     if (!degenerate[t])
@@ -899,11 +1109,11 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     const Vec3 origin = P(c[0]);
     for (int k = 0; k < 3; ++k)
     {
-      if (w.PlacedIn[c[k]] != patch)
+      if (s0.PlacedIn[c[k]] != patch)
       {
         place(c[k], patch, Vec2(direction.dot(P(c[k]) - origin), 0.0));
       }
-      result.CornerPoint[3 * t + k] = w.PlacedPoint[c[k]];
+      result.CornerPoint[3 * t + k] = s0.PlacedPoint[c[k]];
     }
     for (vtkIdType point : w.PatchPoints)
     {

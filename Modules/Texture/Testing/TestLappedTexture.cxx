@@ -14,11 +14,13 @@
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
+#include <vtkSMPTools.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Geometry>
@@ -321,6 +323,89 @@ TEST(LappedTexture, PatchesGetTheTextureScaleAndTheSameSeedGivesTheSameResult)
   const auto& v = a.Result.PointTCoords[a.Result.CornerPoint[1]];
   EXPECT_NEAR(std::hypot(u[0] - v[0], u[1] - v[1]),
     (Point(a, t0[0]) - Point(a, t0[1])).norm() * 10.0 / 256.0, 1e-5);
+}
+
+TEST(LappedTexture, SplitGrowthIsDeterministicAndCoversTheSplit)
+{
+  // Large enough to be grown in two spatial halves at once.
+  auto tube = lumen::test::MakeTube(100, 400);
+  ASSERT_GT(tube->GetNumberOfPolys(), 65536);
+  LappedTextureParameters p;
+  const Mapped a = Map(tube, p);
+  const Mapped b = Map(tube, p);
+  // One thread runs both halves one after the other: the same result again.
+  vtkSMPTools::Initialize(1);
+  const Mapped c = Map(tube, p);
+  vtkSMPTools::Initialize(0);
+  for (const Mapped* m : { &b, &c })
+  {
+    const LappedTextureResult& r = m->Result;
+    ASSERT_EQ(r.PatchOfTriangle, a.Result.PatchOfTriangle);
+    ASSERT_EQ(r.CornerPoint, a.Result.CornerPoint);
+    ASSERT_EQ(r.PointSource, a.Result.PointSource);
+    ASSERT_EQ(r.PointTCoords.size(), a.Result.PointTCoords.size());
+    EXPECT_EQ(0,
+      std::memcmp(r.PointTCoords.data(), a.Result.PointTCoords.data(),
+        r.PointTCoords.size() * sizeof(r.PointTCoords[0])));
+    ASSERT_EQ(r.PointPlane.size(), a.Result.PointPlane.size());
+    EXPECT_EQ(0,
+      std::memcmp(r.PointPlane.data(), a.Result.PointPlane.data(),
+        r.PointPlane.size() * sizeof(r.PointPlane[0])));
+    EXPECT_EQ(0,
+      std::memcmp(r.AngleDistortion.data(), a.Result.AngleDistortion.data(),
+        r.AngleDistortion.size() * sizeof(float)));
+    ASSERT_EQ(r.Patches.size(), a.Result.Patches.size());
+    for (size_t i = 0; i < r.Patches.size(); ++i)
+    {
+      ASSERT_EQ(r.Patches[i].Seed, a.Result.Patches[i].Seed);
+      ASSERT_EQ(r.Patches[i].Rotation, a.Result.Patches[i].Rotation);
+      ASSERT_EQ(r.Patches[i].NumberOfTriangles, a.Result.Patches[i].NumberOfTriangles);
+    }
+  }
+  ExpectFullCoverage(a, "split tube");
+  // The triangles along the median plane of the centroids across the tube's longest axis
+  // (where the halves meet): covered, within the stretch bound, not flipped.
+  const vtkIdType nt = a.View.NumberOfTriangles;
+  const vtkIdType* conn = a.View.Connectivity;
+  double bounds[6];
+  tube->GetBounds(bounds);
+  int axis = 0;
+  for (int d = 1; d < 3; ++d)
+  {
+    axis = bounds[2 * d + 1] - bounds[2 * d] > bounds[2 * axis + 1] - bounds[2 * axis] ? d : axis;
+  }
+  std::vector<double> centroid(nt);
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    centroid[t] = (Point(a, conn[3 * t])[axis] + Point(a, conn[3 * t + 1])[axis] +
+                    Point(a, conn[3 * t + 2])[axis]) /
+      3.0;
+  }
+  std::vector<double> sorted = centroid;
+  std::nth_element(sorted.begin(), sorted.begin() + nt / 2, sorted.end());
+  const double median = sorted[nt / 2];
+  const double width = (bounds[2 * axis + 1] - bounds[2 * axis]) / 400.0;
+  vtkIdType near = 0;
+  std::vector<vtkIdType> patchesNear;
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    if (std::abs(centroid[t] - median) > 2.0 * width)
+    {
+      continue;
+    }
+    ++near;
+    patchesNear.push_back(a.Result.PatchOfTriangle[t]);
+    const vtkIdType* c = conn + 3 * t;
+    double s1, s2, det;
+    ASSERT_TRUE(TriangleStretch(Point(a, c[0]), Point(a, c[1]), Point(a, c[2]), Plane(a, t, 0),
+      Plane(a, t, 1), Plane(a, t, 2), s1, s2, det));
+    EXPECT_LE(s1, p.MaxStretch + 1e-9) << "triangle " << t;
+    EXPECT_GE(s2 * p.MaxStretch, 1.0 - 1e-9) << "triangle " << t;
+    EXPECT_GT(det, 0.0) << "triangle " << t;
+  }
+  EXPECT_GT(near, 100);
+  std::sort(patchesNear.begin(), patchesNear.end());
+  EXPECT_GT(std::unique(patchesNear.begin(), patchesNear.end()) - patchesNear.begin(), 2);
 }
 
 TEST(LappedTexture, ReusedMapperGivesTheFreshResult)
