@@ -42,6 +42,7 @@ struct SegmentOptions
   double Upper = 0.0;
   std::vector<std::string> Bands;
   double Smoothness = 0.0;
+  double InterfaceWidth = 0.0;
   double RegionSigma = 0.0;
   int Clusters = 0;
   int Cluster = 0;
@@ -141,6 +142,10 @@ void RunSegment(const SegmentOptions& o, CLI::App* app)
   if (app->count("--smoothness"))
   {
     p.ThresholdSmoothness = o.Smoothness;
+  }
+  if (app->count("--interface-width"))
+  {
+    p.ThresholdInterfaceWidth = o.InterfaceWidth;
   }
   if (app->count("--region-sigma"))
   {
@@ -297,6 +302,9 @@ lumen::cli::Command lumen::cli::AddSegmentCommand(CLI::App& parent)
     "repeatable");
   app->add_option(
     "--smoothness", options->Smoothness, "Threshold mode: width of the ramp at each bound");
+  app->add_option("--interface-width", options->InterfaceWidth,
+    "Threshold mode: runs of voxels between two bands at most this long (mm, 0: off; default 5) "
+    "with one band on each side (a gas-fluid level) count as inside");
   app->add_option("--region-sigma", options->RegionSigma,
     "Threshold/cluster mode: Gaussian pre-smoothing (mm, 0: none)");
   app->add_option("--clusters", options->Clusters, "Cluster mode: number of classes (2..10)");

@@ -95,6 +95,7 @@ void SegmentationParameters::Validate() const
     }
   }
   CheckRange(this->ThresholdSmoothness, 1e-6, 1e9, "threshold_smoothness");
+  CheckRange(this->ThresholdInterfaceWidth, 0.0, 50.0, "threshold_interface_width");
   if (this->ClusterCount < 2 || this->ClusterCount > 10)
   {
     throw ParameterError("segmentation parameter 'cluster_count' = " +
@@ -157,10 +158,11 @@ Json SegmentationParameters::ToJson() const
     { "edge_contrast", this->EdgeContrast }, { "edge_exponent", this->EdgeExponent },
     { "threshold_lower", this->ThresholdLower }, { "threshold_upper", this->ThresholdUpper },
     { "threshold_smoothness", this->ThresholdSmoothness },
-    { "threshold_bands", this->ThresholdBands }, { "cluster_count", this->ClusterCount },
-    { "cluster", this->Cluster }, { "cluster_samples", this->ClusterSamples },
-    { "region_sigma", this->RegionSigma }, { "roi_margin", this->RoiMargin },
-    { "roi_grow", this->RoiGrow }, { "seeds", seeds } };
+    { "threshold_bands", this->ThresholdBands },
+    { "threshold_interface_width", this->ThresholdInterfaceWidth },
+    { "cluster_count", this->ClusterCount }, { "cluster", this->Cluster },
+    { "cluster_samples", this->ClusterSamples }, { "region_sigma", this->RegionSigma },
+    { "roi_margin", this->RoiMargin }, { "roi_grow", this->RoiGrow }, { "seeds", seeds } };
   json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
   return json;
 }
@@ -171,8 +173,9 @@ SegmentationParameters SegmentationParameters::FromJson(
   CheckKnownKeys(json,
     { "preset", "mode", "propagation", "curvature", "advection", "iterations", "rms_threshold",
       "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent", "threshold_lower",
-      "threshold_upper", "threshold_smoothness", "threshold_bands", "cluster_count", "cluster",
-      "cluster_samples", "region_sigma", "roi_margin", "roi", "roi_grow", "seeds" },
+      "threshold_upper", "threshold_smoothness", "threshold_bands", "threshold_interface_width",
+      "cluster_count", "cluster", "cluster_samples", "region_sigma", "roi_margin", "roi",
+      "roi_grow", "seeds" },
     context);
   SegmentationParameters p;
   // A preset first, so explicit weights in the same file override it.
@@ -205,6 +208,7 @@ SegmentationParameters SegmentationParameters::FromJson(
     }
     p.ThresholdBands.push_back({ band[0], band[1] });
   }
+  ReadIfPresent(json, "threshold_interface_width", p.ThresholdInterfaceWidth, context);
   ReadIfPresent(json, "cluster_count", p.ClusterCount, context);
   ReadIfPresent(json, "cluster", p.Cluster, context);
   ReadIfPresent(json, "cluster_samples", p.ClusterSamples, context);

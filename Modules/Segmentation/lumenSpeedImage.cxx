@@ -101,6 +101,84 @@ FloatImage::Pointer Smoothed(vtkImageData* region, int component, double sigma,
   return out;
 }
 
+/// Intensity class of a voxel against the bands sorted by lower bound and merged where they
+/// overlap: 2b inside band b, 2b + 1 in the gap between bands b and b + 1, -1 below the first or
+/// above the last.
+int BandClass(double x, const std::vector<std::array<double, 2>>& merged)
+{
+  for (size_t b = 0; b < merged.size(); ++b)
+  {
+    if (x <= merged[b][0])
+    {
+      return b == 0 ? -1 : static_cast<int>(2 * b - 1);
+    }
+    if (x < merged[b][1])
+    {
+      return static_cast<int>(2 * b);
+    }
+  }
+  return -1;
+}
+
+/// The partial-volume voxels of an interface between two lumen contents (the gas-fluid level):
+/// along one axis, a run of at most maxRun[axis] voxels in the gap between bands b and b + 1 with
+/// band b on one side and band b + 1 on the other, each side at least two voxels deep, mixes the
+/// two contents. Such a run gets the smaller speed of its two sides. Fat, whose intensity lies in
+/// the same gap, is beyond the wall and never in so short a run between the two contents; a lone
+/// band voxel in a noisy wall is not two voxels deep.
+void FillBandInterfaces(
+  const std::vector<signed char>& cls, float* speed, const int dims[3], const int maxRun[3])
+{
+  const size_t stride[3] = { 1, static_cast<size_t>(dims[0]),
+    static_cast<size_t>(dims[0]) * static_cast<size_t>(dims[1]) };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (maxRun[axis] < 1)
+    {
+      continue;
+    }
+    const int a1 = (axis + 1) % 3;
+    const int a2 = (axis + 2) % 3;
+    const int length = dims[axis];
+    const size_t s = stride[axis];
+    for (int u = 0; u < dims[a1]; ++u)
+    {
+      for (int v = 0; v < dims[a2]; ++v)
+      {
+        const size_t base = u * stride[a1] + v * stride[a2];
+        auto at = [&](int t) { return cls[base + t * s]; };
+        int t = 2;
+        while (t < length - 2)
+        {
+          const int c = at(t);
+          if (c < 0 || c % 2 == 0)
+          {
+            ++t;
+            continue;
+          }
+          int e = t;
+          while (e < length && at(e) == c)
+          {
+            ++e;
+          }
+          const int before = at(t - 1);
+          const bool sides = e + 1 < length && at(t - 2) == before && at(e + 1) == at(e) &&
+            ((before == c - 1 && at(e) == c + 1) || (before == c + 1 && at(e) == c - 1));
+          if (sides && e - t <= maxRun[axis])
+          {
+            const float inside = std::min(speed[base + (t - 1) * s], speed[base + e * s]);
+            for (int r = t; r < e; ++r)
+            {
+              speed[base + r * s] = std::max(speed[base + r * s], inside);
+            }
+          }
+          t = e;
+        }
+      }
+    }
+  }
+}
+
 vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const SegmentationParameters& p,
   const Progress& progress, const RunOptions& options)
 {
@@ -110,15 +188,49 @@ vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const Segment
   const double w = p.ThresholdSmoothness;
   std::vector<std::array<double, 2>> bands{ { p.ThresholdLower, p.ThresholdUpper } };
   bands.insert(bands.end(), p.ThresholdBands.begin(), p.ThresholdBands.end());
+  std::vector<std::array<double, 2>> merged = bands;
+  std::sort(merged.begin(), merged.end());
+  size_t m = 0;
+  for (size_t b = 1; b < merged.size(); ++b)
+  {
+    if (merged[b][0] <= merged[m][1])
+    {
+      merged[m][1] = std::max(merged[m][1], merged[b][1]);
+    }
+    else
+    {
+      merged[++m] = merged[b];
+    }
+  }
+  merged.resize(m + 1);
+  const bool interfaces = merged.size() > 1 && p.ThresholdInterfaceWidth > 0.0;
+  std::vector<signed char> cls(interfaces ? n : 0);
   for (size_t i = 0; i < n; ++i)
   {
     const double x = values[i];
+    if (interfaces)
+    {
+      cls[i] = static_cast<signed char>(BandClass(x, merged));
+    }
     double best = -1.0;
     for (const auto& band : bands)
     {
       best = std::max(best, std::min(std::tanh((x - band[0]) / w), std::tanh((band[1] - x) / w)));
     }
     values[i] = static_cast<float>(best);
+  }
+  if (interfaces)
+  {
+    const auto size = image->GetBufferedRegion().GetSize();
+    const auto spacing = image->GetSpacing();
+    int dims[3];
+    int maxRun[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      dims[d] = static_cast<int>(size[d]);
+      maxRun[d] = static_cast<int>(std::floor(p.ThresholdInterfaceWidth / spacing[d] + 1e-6));
+    }
+    FillBandInterfaces(cls, values, dims, maxRun);
   }
   return ToVTK(image);
 }

@@ -299,6 +299,7 @@ TEST(SpeedImage, ThresholdBandsAreInsideAndTheGapBetweenThemOutside)
   p.ThresholdLower = -1100.0;
   p.ThresholdUpper = -400.0;
   p.ThresholdSmoothness = 8.0;
+  p.ThresholdInterfaceWidth = 0.0; // the fat voxel alone between gas and fluid; see below
   p.Seeds = { Seed{ { 0.0, 0.0, 0.0 }, 1.0 } };
   const auto gasOnly = ComputeSpeedImage(volume, p);
   p.ThresholdBands = { { -15.0, 25.0 } };
@@ -311,4 +312,59 @@ TEST(SpeedImage, ThresholdBandsAreInsideAndTheGapBetweenThemOutside)
     EXPECT_EQ(b[i] > 0.5f, inside[i]) << "voxel " << i << " (" << hu[i] << " HU): " << b[i];
     EXPECT_EQ(a[i] > 0.5f, hu[i] < -400.0) << "voxel " << i;
   }
+}
+
+TEST(SpeedImage, PartialVolumeVoxelsBetweenGasAndFluidAreInside)
+{
+  // Along x at 2 mm: gas, a -200 HU voxel at the gas-fluid level, fluid, 6 mm of fat, gas, a
+  // -300 HU voxel before one fluid-band voxel of a wall with fat beyond, 8 mm of fat, gas, a
+  // two-voxel level (-300, -50), fluid.
+  const double hu[] = { -1000, -1000, -200, 10, 10, -100, -100, -100, -1000, -1000, -300, 10, -100,
+    -100, -100, -100, -1000, -1000, -300, -50, 10, 10 };
+  const bool inside[] = { true, true, true, true, true, false, false, false, true, true, false,
+    true, false, false, false, false, true, true, true, true, true, true };
+  const int n = static_cast<int>(sizeof(hu) / sizeof(hu[0]));
+  auto volume = vtkSmartPointer<vtkImageData>::New();
+  volume->SetDimensions(n, 1, 1);
+  volume->SetSpacing(2.0, 2.0, 2.0);
+  volume->AllocateScalars(VTK_SHORT, 1);
+  auto* v = static_cast<short*>(volume->GetScalarPointer());
+  for (int i = 0; i < n; ++i)
+  {
+    v[i] = static_cast<short>(hu[i]);
+  }
+  SegmentationParameters p;
+  p.Mode = "threshold";
+  p.ThresholdLower = -1100.0;
+  p.ThresholdUpper = -400.0;
+  p.ThresholdBands = { { -15.0, 25.0 } };
+  p.ThresholdSmoothness = 8.0;
+  p.Seeds = { Seed{ { 0.0, 0.0, 0.0 }, 1.0 } };
+  ASSERT_DOUBLE_EQ(p.ThresholdInterfaceWidth, 5.0);
+  const auto sImage = ComputeSpeedImage(volume, p);
+  const auto* s = static_cast<const float*>(sImage->GetScalarPointer());
+  for (int i = 0; i < n; ++i)
+  {
+    EXPECT_TRUE(inside[i] ? s[i] > 0.5f : s[i] < 0.0f)
+      << "voxel " << i << " (" << hu[i] << " HU): " << s[i];
+  }
+  // Off, or narrower than the two-voxel level, the level is outside.
+  p.ThresholdInterfaceWidth = 3.0;
+  const auto narrowImage = ComputeSpeedImage(volume, p);
+  const auto* narrow = static_cast<const float*>(narrowImage->GetScalarPointer());
+  EXPECT_GT(narrow[2], 0.5f);
+  EXPECT_LT(narrow[18], 0.0f);
+  EXPECT_LT(narrow[19], 0.0f);
+  p.ThresholdInterfaceWidth = 0.0;
+  const auto offImage = ComputeSpeedImage(volume, p);
+  const auto* off = static_cast<const float*>(offImage->GetScalarPointer());
+  EXPECT_LT(off[2], 0.0f);
+  // One band alone has no interface.
+  p.ThresholdInterfaceWidth = 5.0;
+  p.ThresholdBands.clear();
+  const auto gasImage = ComputeSpeedImage(volume, p);
+  const auto* gas = static_cast<const float*>(gasImage->GetScalarPointer());
+  EXPECT_LT(gas[2], 0.0f);
+  p.ThresholdInterfaceWidth = -1.0;
+  EXPECT_THROW(p.Validate(), ParameterError);
 }

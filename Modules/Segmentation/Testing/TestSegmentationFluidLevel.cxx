@@ -2,8 +2,9 @@
 // dependent stomach under the gas (-1000 HU); the wall is +40 HU and 4 mm thick, the fat around it
 // -100 HU. The truth counts the fluid as lumen. One band [-1100, 25] holds the fat too and leaks
 // through the thin wall, so the lumen is two bands, gas and fluid, and - as an ITK-SNAP user
-// would - a bubble in the fluid as well (the phantom's seeds.json has one), because the gas-fluid
-// interface stops a front grown from the gas.
+// would - a bubble in the fluid as well (the phantom's seeds.json has one). The partial-volume
+// voxels of the gas-fluid level lie between the two bands; the interface rule of the threshold
+// speed (ThresholdInterfaceWidth) counts them as inside, so the gas and fluid fronts meet.
 #include "lumenPhantom.h"
 #include "lumenSegmentation.h"
 #include "lumenSegmentationTestHelpers.h"
@@ -76,13 +77,37 @@ TEST(SegmentationFluidLevel, GasAndFluidBandsWithAFluidSeedHoldTheWholeLumen)
             << "; fluid covered " << fluidCovered << " (without the fluid seed "
             << fluidCoveredWithoutSeed << ", Dice " << CompareMasks(dry.Mask, ph.Mask).Dice << ")"
             << std::endl;
-  // Measured: Dice 0.969, volume +2.6 %, 0.87 of the fluid voxels (0.17 without the fluid seed).
+  // Measured: Dice 0.973, volume +4.2 %, 0.95 of the fluid voxels (0.95 without the fluid seed:
+  // the gas front crosses the level; 0.17 before the interface rule).
   EXPECT_GE(c.Dice, 0.95);
   EXPECT_LE(std::abs(c.VolumeDifferencePercent), 8.0);
   EXPECT_GE(fluidCovered, 0.8);
   EXPECT_FALSE(wet.Statistics.TouchesVolumeBorder);
-  // The gas-fluid interface stops the gas front: the fluid seed is what brings the fluid in.
-  EXPECT_LE(fluidCoveredWithoutSeed, 0.5);
+  // The gas front crosses the gas-fluid level into the fluid.
+  EXPECT_GE(fluidCoveredWithoutSeed, 0.8);
+
+  // The gas and fluid fronts meet: no sheet of missing voxels between them along y (the level is
+  // horizontal), where without the partial-volume interface rule the fronts stop a voxel apart.
+  SegmentationParameters noInterface = p;
+  noInterface.ThresholdInterfaceWidth = 0.0;
+  const SegmentationResult apart = Segment(ph.Volume, noInterface);
+  const std::vector<unsigned char> truth = test::Flags(ph.Mask);
+  int dims[3];
+  ph.Mask->GetDimensions(dims);
+  const std::array<int, 3> size{ dims[0], dims[1], dims[2] };
+  const long long sheet = test::SheetVoxels(test::Flags(wet.Mask), truth, size, 1, 1);
+  const long long sheetApart = test::SheetVoxels(test::Flags(apart.Mask), truth, size, 1, 1);
+  const long long sheet2 = test::SheetVoxels(test::Flags(wet.Mask), truth, size, 1, 2);
+  const long long sheet2Apart = test::SheetVoxels(test::Flags(apart.Mask), truth, size, 1, 2);
+  std::cout << "missing truth voxels with the mask on both sides along y: " << sheet
+            << " (within 2 voxels " << sheet2 << "); without the interface rule " << sheetApart
+            << " (" << sheet2Apart << "), Dice " << CompareMasks(apart.Mask, ph.Mask).Dice
+            << std::endl;
+  EXPECT_GE(sheetApart, 100);
+  // Measured 76 (127) against 353 (463); what is left is at the pool's rim, where the fluid is a
+  // voxel or two deep over the wall.
+  EXPECT_LE(sheet, sheetApart / 3);
+  EXPECT_LE(sheet2, sheet2Apart / 2);
 
   // One band from gas up to fluid holds the fat as well and leaks through the wall.
   SegmentationParameters oneBand = p;

@@ -143,6 +143,41 @@ inline double Coverage(vtkImageData* mask, const std::vector<unsigned char>& fla
   return n > 0 ? static_cast<double>(in) / n : 0.0;
 }
 
+/// Voxels of a sheet missing from the mask: truth voxels outside the mask that have mask voxels
+/// within `reach` voxels on both sides along `axis` (0, 1, 2) - the membrane a front leaves where
+/// two fronts stop short of each other.
+inline long long SheetVoxels(const std::vector<unsigned char>& mask,
+  const std::vector<unsigned char>& truth, const std::array<int, 3>& size, int axis, int reach)
+{
+  const long long stride[3] = { 1, size[0], static_cast<long long>(size[0]) * size[1] };
+  long long count = 0;
+  for (int k = 0; k < size[2]; ++k)
+    for (int j = 0; j < size[1]; ++j)
+      for (int i = 0; i < size[0]; ++i)
+      {
+        const int ijk[3] = { i, j, k };
+        const long long v = i + j * stride[1] + k * stride[2];
+        if (!truth[v] || mask[v])
+        {
+          continue;
+        }
+        bool sides[2] = { false, false };
+        for (int d = 1; d <= reach; ++d)
+        {
+          for (int side = 0; side < 2; ++side)
+          {
+            const int t = ijk[axis] + (side == 0 ? -d : d);
+            if (t >= 0 && t < size[axis] && mask[v + (t - ijk[axis]) * stride[axis]])
+            {
+              sides[side] = true;
+            }
+          }
+        }
+        count += sides[0] && sides[1] ? 1 : 0;
+      }
+  return count;
+}
+
 /// One 8-connected piece of a mask in an axial slice.
 struct SliceComponent
 {
