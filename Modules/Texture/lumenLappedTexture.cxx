@@ -520,8 +520,7 @@ constexpr int SplitBins = 4096;
 // second half, its own output points and patches until they are merged after the first's.
 struct GrowthPart
 {
-  std::vector<std::int32_t> PlacedIn;
-  std::vector<std::int32_t> PlacedPoint;
+  std::vector<std::array<std::int32_t, 2>> Placed; // (patch, output point): one load for both
   std::vector<std::int32_t> Seeds; // breadth-first seeds: triangles a patch stopped at
   std::vector<std::array<std::int32_t, 2>> Front; // (triangle, parent half-edge 3 parent + k)
   std::vector<std::int32_t> PatchFirstPoint;      // per patch: its first output point
@@ -536,8 +535,7 @@ struct GrowthPart
 
   size_t GetMemorySize() const
   {
-    return PlacedIn.capacity() * sizeof(std::int32_t) +
-      PlacedPoint.capacity() * sizeof(std::int32_t) + Seeds.capacity() * sizeof(std::int32_t) +
+    return Placed.capacity() * sizeof(Placed[0]) + Seeds.capacity() * sizeof(std::int32_t) +
       Front.capacity() * sizeof(Front[0]) + PatchFirstPoint.capacity() * sizeof(std::int32_t) +
       (PatchArea.capacity() + PatchAngle.capacity()) * sizeof(float) +
       PointSource.capacity() * sizeof(std::int32_t) +
@@ -624,8 +622,11 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   Workspace& w = *this->Work;
   LappedTextureResult& result = this->Result;
   // Buffers are reused from the last call: no allocation when this mesh is no larger.
-  result.PatchOfTriangle.assign(nt, -1);
-  result.CornerPoint.assign(3 * nt, -1);
+  // Every triangle gets a patch and its corner points (the grown ones as they are accepted,
+  // the degenerate ones a patch each), so only PatchOfTriangle needs its -1, set in the first
+  // pass below.
+  result.PatchOfTriangle.resize(nt);
+  result.CornerPoint.resize(3 * nt);
   result.AreaDistortion.resize(nt);
   result.AngleDistortion.resize(nt);
   result.PointSource.clear();
@@ -677,6 +678,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         w.Degenerate[t] =
           (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(twiceArea > 1e-12 * longest));
         w.Bin[t] = 0;
+        result.PatchOfTriangle[t] = -1;
         if (t % 16 == 0)
         {
           edgeSum[half] += std::sqrt(longest);
@@ -776,8 +778,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       pointSource.reserve(np - np / 4);
       pointPlane.reserve(np - np / 4);
     }
-    s.PlacedIn.assign(np, -1);
-    s.PlacedPoint.resize(np);
+    s.Placed.assign(np, { -1, 0 });
     s.Seeds.clear();
     s.Seeds.reserve(nt / 8);
     s.Front.clear();
@@ -797,13 +798,13 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
 
     auto placedUV = [&](vtkIdType v)
     {
-      const auto& q = pointPlane[s.PlacedPoint[v]];
+      const auto& q = pointPlane[s.Placed[v][1]];
       return Vec2(q[0], q[1]);
     };
     auto place = [&](vtkIdType v, vtkIdType patch, const Vec2& uv)
     {
-      s.PlacedIn[v] = static_cast<std::int32_t>(patch);
-      s.PlacedPoint[v] = static_cast<std::int32_t>(pointSource.size());
+      s.Placed[v][0] = static_cast<std::int32_t>(patch);
+      s.Placed[v][1] = static_cast<std::int32_t>(pointSource.size());
       pointSource.push_back(static_cast<std::int32_t>(v));
       pointPlane.push_back({ uv.x(), uv.y() });
     };
@@ -830,7 +831,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       surface += 0.5 * twiceArea;
       for (int k = 0; k < 3; ++k)
       {
-        result.CornerPoint[3 * t + k] = s.PlacedPoint[c[k]];
+        result.CornerPoint[3 * t + k] = s.Placed[c[k]][1];
         const vtkIdType n = graph.EdgeNeighbor[3 * t + k];
         if (n >= 0 && onSide(n) && result.PatchOfTriangle[n] < 0 && !degenerate[n])
         {
@@ -917,7 +918,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         const Vec2 uc = placedUV(vc);
 
         Vec2 uf;
-        const bool isNew = s.PlacedIn[vf] != patch;
+        const bool isNew = s.Placed[vf][0] != patch;
         if (isNew)
         {
           uf = UnfoldedUV(P(va), P(vb), P(vc), P(vf), ua, ub, uc);
@@ -1077,12 +1078,12 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   // Degenerate triangles: a patch each, laid along their longest edge (zero area in the plane).
   auto place = [&](vtkIdType v, vtkIdType patch, const Vec2& uv)
   {
-    s0.PlacedIn[v] = static_cast<std::int32_t>(patch);
-    s0.PlacedPoint[v] = static_cast<std::int32_t>(result.PointSource.size());
+    s0.Placed[v][0] = static_cast<std::int32_t>(patch);
+    s0.Placed[v][1] = static_cast<std::int32_t>(result.PointSource.size());
     result.PointSource.push_back(static_cast<std::int32_t>(v));
     result.PointTCoords.push_back({ 0.0f, 0.0f });
     result.PointPlane.push_back({ uv.x(), uv.y() });
-    w.PatchPoints.push_back(s0.PlacedPoint[v]);
+    w.PatchPoints.push_back(s0.Placed[v][1]);
   };
   for (vtkIdType t = 0; t < nt; ++t)
   {
@@ -1109,11 +1110,11 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     const Vec3 origin = P(c[0]);
     for (int k = 0; k < 3; ++k)
     {
-      if (s0.PlacedIn[c[k]] != patch)
+      if (s0.Placed[c[k]][0] != patch)
       {
         place(c[k], patch, Vec2(direction.dot(P(c[k]) - origin), 0.0));
       }
-      result.CornerPoint[3 * t + k] = s0.PlacedPoint[c[k]];
+      result.CornerPoint[3 * t + k] = s0.Placed[c[k]][1];
     }
     for (vtkIdType point : w.PatchPoints)
     {
