@@ -14,6 +14,7 @@
 #include "lumenSegmentationInternal.h"
 
 #include <itkConnectedThresholdImageFilter.h>
+#include <itkGeodesicActiveContourLevelSetFunction.h>
 #include <itkGeodesicActiveContourLevelSetImageFilter.h>
 #include <itkImageRegionIteratorWithIndex.h>
 #include <itkSegmentationLevelSetFunction.h>
@@ -22,6 +23,7 @@
 #include <vtkImageData.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -79,6 +81,82 @@ protected:
 
 private:
   RegionCompetitionFunction::Pointer m_Function;
+};
+
+/// The geodesic active contour on the speed image as given, with no image of its own: the
+/// propagation reads the speed image itself (ITK copies it into a speed image of the same size),
+/// and the advection field, -grad g, is the central difference of the speed image at the voxel,
+/// computed where the sparse field asks for it (ITK computes a recursive-Gaussian gradient of the
+/// whole box into a three-component image first, a third of the run for 30 iterations). The speed
+/// is already the image of a Gaussian-smoothed gradient magnitude, so the extra smoothing of
+/// ITK's DerivativeSigma is left out. The filter does not interpolate the surface location, so the
+/// field is only needed at voxel centres.
+class EdgeFunction : public itk::GeodesicActiveContourLevelSetFunction<FloatImage, FloatImage>
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(EdgeFunction);
+  using Self = EdgeFunction;
+  using Superclass = itk::GeodesicActiveContourLevelSetFunction<FloatImage, FloatImage>;
+  using Pointer = itk::SmartPointer<Self>;
+  itkNewMacro(Self);
+  itkTypeMacro(EdgeFunction, GeodesicActiveContourLevelSetFunction);
+
+  void AllocateSpeedImage() override
+  {
+    // Read-only use: the level-set function never writes its speed image.
+    this->m_SpeedImage = const_cast<FloatImage*>(this->GetFeatureImage());
+    this->m_Interpolator->SetInputImage(this->m_SpeedImage);
+    const auto size = this->m_SpeedImage->GetBufferedRegion().GetSize();
+    const auto& spacing = this->m_SpeedImage->GetSpacing();
+    m_Stride = { 1, static_cast<long>(size[0]), static_cast<long>(size[0] * size[1]) };
+    for (unsigned int a = 0; a < 3; ++a)
+    {
+      m_Size[a] = static_cast<long>(size[a]);
+      m_HalfInverseSpacing[a] = 0.5 / spacing[a];
+    }
+    m_Start = this->m_SpeedImage->GetBufferedRegion().GetIndex();
+  }
+  void CalculateSpeedImage() override {}
+  void AllocateAdvectionImage() override {}
+  void CalculateAdvectionImage() override {}
+
+protected:
+  EdgeFunction() = default;
+  ~EdgeFunction() override = default;
+
+  VectorType AdvectionField(
+    const NeighborhoodType& neighborhood, const FloatOffsetType&, GlobalDataStruct*) const override
+  {
+    const FloatImage::IndexType index = neighborhood.GetIndex();
+    const float* speed = this->m_SpeedImage->GetBufferPointer();
+    long centre = 0;
+    long position[3];
+    for (unsigned int a = 0; a < 3; ++a)
+    {
+      position[a] = index[a] - m_Start[a];
+      centre += position[a] * m_Stride[a];
+    }
+    VectorType field;
+    for (unsigned int a = 0; a < 3; ++a)
+    {
+      // One-sided (and doubled in weight) on the box's faces.
+      const long below = position[a] > 0 ? 1 : 0;
+      const long above = position[a] + 1 < m_Size[a] ? 1 : 0;
+      const float difference =
+        speed[centre + above * m_Stride[a]] - speed[centre - below * m_Stride[a]];
+      const long steps = below + above;
+      field[a] = steps == 0
+        ? 0.0f
+        : static_cast<float>(-difference * m_HalfInverseSpacing[a] * (2.0 / steps));
+    }
+    return field;
+  }
+
+private:
+  std::array<long, 3> m_Stride{};
+  std::array<long, 3> m_Size{};
+  std::array<double, 3> m_HalfInverseSpacing{};
+  FloatImage::IndexType m_Start{};
 };
 
 /// The speed above which a voxel is taken into the initial front: well inside the lumen for the
@@ -338,6 +416,7 @@ EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialLevelSet,
     {
       using GAC = itk::GeodesicActiveContourLevelSetImageFilter<FloatImage, FloatImage, float>;
       auto filter = GAC::New();
+      filter->SetSegmentationFunction(EdgeFunction::New());
       filter->SetAdvectionScaling(parameters.Advection);
       return Run(filter.GetPointer(), initial, speed, parameters, progress, options);
     }

@@ -39,6 +39,7 @@ struct Case
   vtkSmartPointer<vtkImageData> PlainMask;
   int LumenIterations = 0;
   int PlainIterations = 0;
+  SegmentationStatistics LumenStatistics;
 };
 
 /// Enough for the plain filter's front to run from the bubbles along the phantom's whole tract
@@ -178,7 +179,15 @@ void RunLumen(benchmark::State& state, Case* c)
     const SegmentationResult r = Segment(c->Volume, c->Parameters);
     c->LumenMask = r.Mask;
     c->LumenIterations = r.Statistics.Iterations;
+    c->LumenStatistics = r.Statistics;
   }
+  // The time per phase of the last run (wall seconds): speed images, initial front and evolution,
+  // and the rest (cropping, checks, pasting into the full grid).
+  const SegmentationStatistics& s = c->LumenStatistics;
+  state.counters["seconds_speed"] = s.SecondsSpeed;
+  state.counters["seconds_evolution"] = s.SecondsEvolution;
+  state.counters["seconds_other"] = s.SecondsTotal - s.SecondsSpeed - s.SecondsEvolution;
+  state.counters["roi_growths"] = s.RoiGrowths;
   Agreement(state, *c);
 }
 
