@@ -16,6 +16,8 @@ lumen_add_module(Path
     VTK::CommonDataModel
     VTK::CommonExecutionModel
   PRIVATE_DEPENDS
+    # The edge neighbours (dual graph) the march traces each plane's contour through.
+    Lumen::Texture
     VTK::FiltersCore)
 
 if(LUMEN_BUILD_TESTING)

@@ -45,10 +45,27 @@ SliceCentroid MakeCentroid(const ContourLoop& loop, const Eigen::Vector3d& norma
 
 /// Cuts the plane through `origin` and picks the closed loop containing it (the smallest when
 /// nested), growing the search ball while open chains show that a loop may reach beyond it.
-/// Without a containing loop, the nearest closed loop within `maxDistance` is taken.
+/// Without a containing loop, the nearest closed loop within `maxDistance` is taken. With
+/// `seeds` (the last loop's triangles) and the index's adjacency, the contour near them is traced
+/// first and taken when it is closed and contains the origin; the cut is the fallback.
 bool ChooseLoop(const MeshSliceIndex& index, const Eigen::Vector3d& origin,
-  const Eigen::Vector3d& normal, double& ball, double maxDistance, ContourLoop& chosen, int& planes)
+  const Eigen::Vector3d& normal, double& ball, double maxDistance, ContourLoop& chosen, int& planes,
+  const std::vector<int>* seeds = nullptr, int* tracedPlanes = nullptr)
 {
+  if (seeds && index.HasAdjacency())
+  {
+    ContourLoop traced;
+    if (index.Trace(origin, normal, *seeds, traced) && LoopContains(traced.Points, normal, origin))
+    {
+      ++planes;
+      if (tracedPlanes)
+      {
+        ++*tracedPlanes;
+      }
+      chosen = std::move(traced);
+      return true;
+    }
+  }
   const double limit = 2.0 * index.GetDiagonal();
   while (true)
   {
@@ -453,9 +470,11 @@ bool WallAxis(const ContourLoop& loop, const Eigen::Vector3d& along, Eigen::Vect
 /// fast as a centreline can bend in a lumen of that radius, and a centroid never goes back along
 /// the running direction. With `guessed` the start direction is only a guess (the probe from a
 /// surface vertex): the direction then follows the chord without the turn limit.
+/// `seeds`: the triangles of the last centroid's loop, where the first plane's contour is traced
+/// from (see ChooseLoop); each later plane's is traced from the loop before it.
 void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eigen::Vector3d d,
   const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress,
-  bool guessed = false)
+  std::vector<int> seeds, bool guessed = false)
 {
   const double spacing = options.Spacing;
   double extent = std::max(result.back().Extent, spacing);
@@ -467,6 +486,10 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
   while (true)
   {
     const Eigen::Vector3d c = result.back().Point;
+    if (!loop.Triangles.empty())
+    {
+      seeds = loop.Triangles;
+    }
     double step = guessed ? spacing : std::max(spacing, 0.2 * radius);
     if (options.End)
     {
@@ -485,7 +508,8 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
     }
     Eigen::Vector3d o = c + step * d;
     double ball = 2.0 * extent + 2.0 * step;
-    if (!ChooseLoop(index, o, d, ball, extent + step, loop, report.Planes))
+    if (!ChooseLoop(
+          index, o, d, ball, extent + step, loop, report.Planes, &seeds, &report.TracedPlanes))
     {
       break; // the lumen ends here
     }
@@ -496,7 +520,8 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
       step = narrowStep;
       o = c + step * d;
       ball = 2.0 * extent + 2.0 * step;
-      if (!ChooseLoop(index, o, d, ball, extent + step, loop, report.Planes))
+      if (!ChooseLoop(
+            index, o, d, ball, extent + step, loop, report.Planes, &seeds, &report.TracedPlanes))
       {
         break;
       }
@@ -510,7 +535,8 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
     {
       ContourLoop retry;
       double b = 2.0 * extent + 2.0 * shorter;
-      if (!ChooseLoop(index, c + shorter * d, d, b, extent + shorter, retry, report.Planes))
+      if (!ChooseLoop(index, c + shorter * d, d, b, extent + shorter, retry, report.Planes, &seeds,
+            &report.TracedPlanes))
       {
         break;
       }
@@ -543,7 +569,8 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
         }
         double b = ball;
         ContourLoop candidate;
-        if (!ChooseLoop(index, o, w, b, 0.0, candidate, report.Planes))
+        if (!ChooseLoop(
+              index, o, w, b, 0.0, candidate, report.Planes, &loop.Triangles, &report.TracedPlanes))
         {
           break;
         }
@@ -645,7 +672,7 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
       first.Point = start;
     }
     result.push_back(first);
-    March(index, result, d, options, report, progress);
+    March(index, result, d, options, report, progress, loop.Triangles);
   }
   else
   {
@@ -674,7 +701,7 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
     probe.MaximumNumberOfPlanes = std::max(
       8, static_cast<int>(std::ceil(6.0 * std::max(result.back().Extent, spacing) / spacing)));
     CentroidReport scratch;
-    March(index, result, d, probe, scratch, {}, true);
+    March(index, result, d, probe, scratch, {}, loop.Triangles, true);
     report.Planes += scratch.Planes;
     if (result.size() >= 3)
     {
@@ -683,14 +710,14 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
       std::vector<SliceCentroid> back{ result.back() };
       probe.MaximumNumberOfPlanes = options.MaximumNumberOfPlanes;
       CentroidReport backReport;
-      March(index, back, -dk, probe, backReport, {}, true);
+      March(index, back, -dk, probe, backReport, {}, {}, true);
       report.Planes += backReport.Planes;
       const Eigen::Vector3d forward = back.size() >= 2
         ? Eigen::Vector3d((back[back.size() - 2].Point - back.back().Point).normalized())
         : dk;
       result.assign(1, back.back());
       result.back().Normal = forward;
-      March(index, result, forward, options, report, progress);
+      March(index, result, forward, options, report, progress, {});
     }
   }
 

@@ -63,6 +63,7 @@ struct CentroidReport
   int SkippedPlanes = 0;   ///< planes that gave no usable loop
   bool ReachedEnd = false; ///< adaptive with an end point: the march got there
   int OffLinePlanes = 0;   ///< adaptive: centroids left out, off the lumen's line
+  int TracedPlanes = 0;    ///< adaptive: planes whose contour was traced (the rest were cut)
 };
 
 using ProgressFunction = std::function<void(double)>;

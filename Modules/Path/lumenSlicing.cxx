@@ -1,5 +1,6 @@
 #include "lumenSlicing.h"
 
+#include "lumenDualGraph.h"
 #include "lumenError.h"
 
 #include <Eigen/Eigenvalues>
@@ -161,7 +162,7 @@ void PrincipalAxis(
 }
 
 MeshSliceIndex::MeshSliceIndex(
-  std::vector<double> points, std::vector<std::array<int, 3>> triangles)
+  std::vector<double> points, std::vector<std::array<int, 3>> triangles, bool hierarchy)
   : Points(std::move(points))
 {
   const size_t count = triangles.size();
@@ -183,6 +184,11 @@ MeshSliceIndex::MeshSliceIndex(
     high = high.cwiseMax(p);
   }
   this->Diagonal = (high - low).norm();
+  if (!hierarchy)
+  {
+    this->Triangles = std::move(triangles);
+    return;
+  }
   const Eigen::Vector3d extent = (high - low).cwiseMax(1e-12);
 
   // Sort the triangles along a Morton curve of their centroids (10 bits per axis, cells of a
@@ -295,6 +301,7 @@ void MeshSliceIndex::CutTriangle(int triangle, const Eigen::Vector3d& origin,
   const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
   const double length = n.norm();
   segment.Normal = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+  segment.Triangle = triangle;
   segments.push_back(segment);
 }
 
@@ -312,7 +319,18 @@ PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3
   const int top = static_cast<int>(this->LevelOffsets.size()) - 1;
   std::vector<std::pair<int, size_t>> stack;
   stack.reserve(256);
-  stack.emplace_back(top, 0);
+  if (this->Nodes.empty())
+  {
+    // No hierarchy: every triangle (the ball only shortens a tracing's fallback, not this scan).
+    for (size_t t = 0; t < this->Triangles.size(); ++t)
+    {
+      this->CutTriangle(static_cast<int>(t), origin, normal, segments);
+    }
+  }
+  else
+  {
+    stack.emplace_back(top, 0);
+  }
   while (!stack.empty())
   {
     const auto [level, index] = stack.back();
@@ -397,6 +415,7 @@ PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3
     {
       const Segment& g = segments[segment];
       loop.WallTensor += (g.Point[1] - g.Point[0]).norm() * g.Normal * g.Normal.transpose();
+      loop.Triangles.push_back(g.Triangle);
     };
     addWall(s);
     loop.Points.push_back(segments[s].Point[0]);
@@ -474,6 +493,195 @@ PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3
     result.Loops.push_back(std::move(loop));
   }
   return result;
+}
+
+void MeshSliceIndex::BuildAdjacency()
+{
+  // Lumen::Texture's dual graph takes 64-bit vertex ids.
+  std::vector<vtkIdType> connectivity;
+  connectivity.reserve(3 * this->Triangles.size());
+  for (const auto& t : this->Triangles)
+  {
+    connectivity.insert(connectivity.end(), t.begin(), t.end());
+  }
+  lumen::texture::TriangleMesh mesh;
+  mesh.Connectivity = connectivity.data();
+  mesh.NumberOfTriangles = static_cast<vtkIdType>(this->Triangles.size());
+  mesh.NumberOfPoints = static_cast<vtkIdType>(this->Points.size() / 3);
+  this->EdgeNeighbor = lumen::texture::BuildDualGraph(mesh).EdgeNeighbor;
+}
+
+bool MeshSliceIndex::Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,
+  const std::vector<int>& seeds, ContourLoop& loop) const
+{
+  loop = ContourLoop();
+  if (this->EdgeNeighbor.empty() || seeds.empty())
+  {
+    return false;
+  }
+  const auto vertex = [this](int id)
+  {
+    const double* x = &this->Points[3 * static_cast<size_t>(id)];
+    return Eigen::Vector3d(x[0], x[1], x[2]);
+  };
+  const auto side = [&](int id) { return normal.dot(vertex(id) - origin) >= 0.0; };
+  const auto crossed = [&](int t)
+  {
+    const auto& tri = this->Triangles[static_cast<size_t>(t)];
+    const bool a = side(tri[0]);
+    return a != side(tri[1]) || a != side(tri[2]);
+  };
+  const auto height = [&](int t)
+  {
+    const auto& tri = this->Triangles[static_cast<size_t>(t)];
+    return std::abs(normal.dot((vertex(tri[0]) + vertex(tri[1]) + vertex(tri[2])) / 3.0 - origin));
+  };
+
+  // A crossed triangle: a few seeds spread over the old loop, each walking downhill in its
+  // distance to the plane through edge neighbours.
+  constexpr int Seeds = 8;
+  constexpr int Steps = 4096;
+  int start = -1;
+  for (int k = 0; k < Seeds && start < 0; ++k)
+  {
+    int t = seeds[static_cast<size_t>(k) * seeds.size() / Seeds];
+    double h = height(t);
+    for (int step = 0; step < Steps; ++step)
+    {
+      if (crossed(t))
+      {
+        start = t;
+        break;
+      }
+      int best = -1;
+      double bestHeight = h;
+      for (int e = 0; e < 3; ++e)
+      {
+        const int u = this->EdgeNeighbor[3 * static_cast<size_t>(t) + static_cast<size_t>(e)];
+        if (u >= 0)
+        {
+          const double hu = height(u);
+          if (hu < bestHeight)
+          {
+            best = u;
+            bestHeight = hu;
+          }
+        }
+      }
+      if (best < 0)
+      {
+        break; // a local minimum off the plane
+      }
+      t = best;
+      h = bestHeight;
+    }
+  }
+  if (start < 0)
+  {
+    return false;
+  }
+
+  // Around the contour: enter each triangle through one crossed edge, leave through the other.
+  const auto crossedEdges = [&](int t, int& first, int& second)
+  {
+    const auto& tri = this->Triangles[static_cast<size_t>(t)];
+    first = -1;
+    second = -1;
+    for (int e = 0; e < 3; ++e)
+    {
+      if (side(tri[e]) != side(tri[(e + 1) % 3]))
+      {
+        (first < 0 ? first : second) = e;
+      }
+    }
+  };
+  const auto edgePoint = [&](int a, int b)
+  {
+    // From the lower vertex id, as CutTriangle does, so both paths give the same points.
+    if (a > b)
+    {
+      std::swap(a, b);
+    }
+    const Eigen::Vector3d pa = vertex(a);
+    const Eigen::Vector3d pb = vertex(b);
+    const double sa = normal.dot(pa - origin);
+    const double sb = normal.dot(pb - origin);
+    return Eigen::Vector3d(pa + sa / (sa - sb) * (pb - pa));
+  };
+  int entry = 0;
+  int exit = 0;
+  crossedEdges(start, entry, exit);
+  {
+    const auto& tri = this->Triangles[static_cast<size_t>(start)];
+    loop.Points.push_back(edgePoint(tri[entry], tri[(entry + 1) % 3]));
+  }
+  int t = start;
+  const size_t limit = this->Triangles.size();
+  while (true)
+  {
+    const auto& tri = this->Triangles[static_cast<size_t>(t)];
+    const int a = tri[exit];
+    const int b = tri[(exit + 1) % 3];
+    const Eigen::Vector3d point = edgePoint(a, b);
+    const Eigen::Vector3d n =
+      (vertex(tri[1]) - vertex(tri[0])).cross(vertex(tri[2]) - vertex(tri[0]));
+    const double length = n.norm();
+    const Eigen::Vector3d unit =
+      length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+    loop.WallTensor += (point - loop.Points.back()).norm() * unit * unit.transpose();
+    loop.Triangles.push_back(t);
+    const int next = this->EdgeNeighbor[3 * static_cast<size_t>(t) + static_cast<size_t>(exit)];
+    if (next < 0 || loop.Triangles.size() > limit)
+    {
+      loop = ContourLoop();
+      return false; // a hole or a non-manifold edge on the contour
+    }
+    if (next == start)
+    {
+      break;
+    }
+    loop.Points.push_back(point);
+    // The neighbour's edge (a, b) is where it is entered.
+    const auto& other = this->Triangles[static_cast<size_t>(next)];
+    int first = 0;
+    int second = 0;
+    crossedEdges(next, first, second);
+    if (first < 0 || second < 0)
+    {
+      loop = ContourLoop();
+      return false;
+    }
+    const auto joins = [&](int e)
+    {
+      const int u = other[e];
+      const int v = other[(e + 1) % 3];
+      return (u == a && v == b) || (u == b && v == a);
+    };
+    if (joins(first))
+    {
+      entry = first;
+      exit = second;
+    }
+    else if (joins(second))
+    {
+      entry = second;
+      exit = first;
+    }
+    else
+    {
+      loop = ContourLoop();
+      return false;
+    }
+    t = next;
+  }
+  loop.Closed = loop.Points.size() >= 3;
+  if (!loop.Closed)
+  {
+    loop = ContourLoop();
+    return false;
+  }
+  LoopProperties(loop.Points, normal, loop.Centroid, loop.Area, loop.Perimeter);
+  return true;
 }
 
 } // namespace path

@@ -31,6 +31,9 @@ struct ContourLoop
   /// Sum over the loop's segments of length * n n^T, n the unit normal of the triangle cut:
   /// its smallest eigenvector is the direction the wall runs there (a tube's or a funnel's axis).
   Eigen::Matrix3d WallTensor = Eigen::Matrix3d::Zero();
+  /// The triangles the loop crosses (ids in the index's order): where the next, nearby plane's
+  /// contour is traced from (MeshSliceIndex::Trace).
+  std::vector<int> Triangles;
 };
 
 /// The result of one cut.
@@ -59,8 +62,25 @@ void PrincipalAxis(
 class MeshSliceIndex
 {
 public:
-  /// `points`: xyz triples; `triangles`: vertex-id triples. Builds the hierarchy (O(t log t)).
-  MeshSliceIndex(std::vector<double> points, std::vector<std::array<int, 3>> triangles);
+  /// `points`: xyz triples; `triangles`: vertex-id triples. With `hierarchy` builds the box
+  /// hierarchy (linear: a radix sort); without it Cut scans every triangle, for meshes that are
+  /// cut through Trace (BuildAdjacency) all but once.
+  MeshSliceIndex(
+    std::vector<double> points, std::vector<std::array<int, 3>> triangles, bool hierarchy = true);
+
+  /// Builds the triangles' edge neighbours (the dual graph of Lumen::Texture), which Trace walks.
+  void BuildAdjacency();
+  bool HasAdjacency() const { return !this->EdgeNeighbor.empty(); }
+
+  /// The contour of the plane through `origin` with unit `normal` that runs near `seeds` (the
+  /// triangles of a nearby plane's loop), traced through edge neighbours: from a few seeds it
+  /// walks towards the plane to a triangle the plane crosses, then follows the crossed edges
+  /// around. It touches only the contour's triangles (and the few on the way to it). Returns a
+  /// closed loop (with its properties) in `loop`, or false when the walk found no crossed
+  /// triangle or the contour reached a boundary or non-manifold edge: then Cut is the fallback.
+  /// Needs BuildAdjacency.
+  bool Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,
+    const std::vector<int>& seeds, ContourLoop& loop) const;
 
   /// Cuts with the plane through `origin` with unit `normal`. With ballRadius > 0 only the
   /// triangles whose box meets the ball (ballCenter, ballRadius) are cut, so loops that leave
@@ -86,6 +106,7 @@ private:
     std::uint64_t Edge[2];
     Eigen::Vector3d Point[2];
     Eigen::Vector3d Normal; // of the triangle, unit
+    int Triangle;
   };
 
   void CutTriangle(int triangle, const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,
@@ -95,6 +116,7 @@ private:
   std::vector<std::array<int, 3>> Triangles; // in Morton order
   std::vector<Box> Nodes;                    // all levels, leaves first
   std::vector<size_t> LevelOffsets;          // start of each level in Nodes
+  std::vector<std::int32_t> EdgeNeighbor;    // 3 per triangle, see lumen::texture::DualGraph
   double Diagonal = 0.0;
   static constexpr int LeafSize = 8;
 };

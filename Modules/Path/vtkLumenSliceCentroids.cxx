@@ -97,7 +97,13 @@ int vtkLumenSliceCentroids::RequestData(
       options.End = Eigen::Vector3d(this->EndPoint);
     }
     // The index keeps the only copy of the mesh (its triangles in its own order).
-    const lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
+    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
+    if (this->Mode == ADAPTIVE)
+    {
+      // The march traces each plane's contour from the last one through edge neighbours; the
+      // hierarchy is its fallback and serves the start, the inside tests and the first plane.
+      index.BuildAdjacency();
+    }
     const std::vector<double>& meshPoints = index.GetPoints();
     this->UpdateProgress(0.05);
     for (const auto& [given, name] :

@@ -3,7 +3,12 @@
 // - BM_LumenAdaptive200Planes: 200 adaptive planes with centroids on a built index (the march);
 // - BM_LumenIndexBuild: the index that vtkLumenSliceCentroids builds once per update (the mesh is
 //   moved in, as the filter does; the copy made for each repetition is not timed);
-// - BM_LumenAdaptive200PlanesWithIndex: both, what a user pays per update;
+// - BM_LumenAdaptive200PlanesWithIndex: both;
+// - BM_LumenTraced200Planes: the same march with each plane's contour traced from the last one
+//   through edge neighbours, on a mesh without the hierarchy (the first plane scans every
+//   triangle); it reports how far its centroids are from the indexed march's;
+// - BM_LumenAdjacencyBuild: the edge neighbours (Lumen::Texture's dual graph) it walks;
+// - BM_LumenTraced200PlanesWithAdjacency: both;
 // - BM_VtkCutter / BM_VtkPlaneCutter: the same planes cut one by one (one filter, its plane
 //   moved). The peers take about half a second per plane on 4M triangles, so they cut 10 of the
 //   200 planes (evenly spread): their time for all 200 is 20 x the time shown.
@@ -21,7 +26,9 @@
 #include <vtkPlaneCutter.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <type_traits>
 #include <utility>
@@ -38,7 +45,8 @@ struct Fixture
   std::vector<double> Points;
   std::vector<std::array<int, 3>> Triangles;
   std::unique_ptr<lumen::path::MeshSliceIndex> Index;
-  std::vector<lumen::path::SliceCentroid> Centroids; // Lumen's 200 planes, reused by the peers
+  std::unique_ptr<lumen::path::MeshSliceIndex> Traced; // no hierarchy, with adjacency
+  std::vector<lumen::path::SliceCentroid> Centroids;   // Lumen's 200 planes, reused by the peers
   double Spacing = 0.0;
 };
 
@@ -54,6 +62,8 @@ Fixture& GetFixture()
     size_t other = 0;
     lumen::path::ExtractTriangles(x.Mesh, x.Points, x.Triangles, degenerate, other);
     x.Index = std::make_unique<lumen::path::MeshSliceIndex>(x.Points, x.Triangles);
+    x.Traced = std::make_unique<lumen::path::MeshSliceIndex>(x.Points, x.Triangles, false);
+    x.Traced->BuildAdjacency();
     const double length = 2 * M_PI * std::hypot(HelixA, HelixB);
     x.Spacing = 0.9 * length / Planes;
     return x;
@@ -61,8 +71,8 @@ Fixture& GetFixture()
   return f;
 }
 
-std::vector<lumen::path::SliceCentroid> LumenMarch(
-  const lumen::path::MeshSliceIndex& index, const Fixture& f, int* cuts = nullptr)
+std::vector<lumen::path::SliceCentroid> LumenMarch(const lumen::path::MeshSliceIndex& index,
+  const Fixture& f, int* cuts = nullptr, int* traced = nullptr)
 {
   lumen::path::CentroidOptions options;
   options.Spacing = f.Spacing;
@@ -76,7 +86,27 @@ std::vector<lumen::path::SliceCentroid> LumenMarch(
   {
     *cuts = report.Planes;
   }
+  if (traced)
+  {
+    *traced = report.TracedPlanes;
+  }
   return centroids;
+}
+
+/// Largest distance between two marches' centroids (infinite when their counts differ).
+double LargestDifference(const std::vector<lumen::path::SliceCentroid>& a,
+  const std::vector<lumen::path::SliceCentroid>& b)
+{
+  if (a.size() != b.size())
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  double largest = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    largest = std::max(largest, (a[i].Point - b[i].Point).norm());
+  }
+  return largest;
 }
 
 void BM_LumenAdaptive200Planes(benchmark::State& state)
@@ -135,6 +165,75 @@ void BM_LumenAdaptive200PlanesWithIndex(benchmark::State& state)
   state.counters["centroids"] = static_cast<double>(count);
 }
 BENCHMARK(BM_LumenAdaptive200PlanesWithIndex)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1)
+  ->Repetitions(5)
+  ->ReportAggregatesOnly(true);
+
+void BM_LumenTraced200Planes(benchmark::State& state)
+{
+  Fixture& f = GetFixture();
+  if (f.Centroids.empty())
+  {
+    f.Centroids = LumenMarch(*f.Index, f);
+  }
+  int cuts = 0;
+  int traced = 0;
+  std::vector<lumen::path::SliceCentroid> centroids;
+  for (auto _ : state)
+  {
+    centroids = LumenMarch(*f.Traced, f, &cuts, &traced);
+    benchmark::DoNotOptimize(centroids.data());
+  }
+  state.counters["centroids"] = static_cast<double>(centroids.size());
+  state.counters["cuts"] = cuts;
+  state.counters["traced"] = traced; // of the cuts, those traced (the others scanned)
+  state.counters["max_difference_mm"] = LargestDifference(centroids, f.Centroids);
+}
+BENCHMARK(BM_LumenTraced200Planes)
+  ->Unit(benchmark::kMillisecond)
+  ->Repetitions(5)
+  ->ReportAggregatesOnly(true);
+
+void BM_LumenAdjacencyBuild(benchmark::State& state)
+{
+  Fixture& f = GetFixture();
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    std::vector<double> points = f.Points;
+    std::vector<std::array<int, 3>> triangles = f.Triangles;
+    state.ResumeTiming();
+    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles), false);
+    index.BuildAdjacency();
+    benchmark::DoNotOptimize(&index);
+  }
+}
+BENCHMARK(BM_LumenAdjacencyBuild)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1)
+  ->Repetitions(5)
+  ->ReportAggregatesOnly(true);
+
+void BM_LumenTraced200PlanesWithAdjacency(benchmark::State& state)
+{
+  Fixture& f = GetFixture();
+  size_t count = 0;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    std::vector<double> points = f.Points;
+    std::vector<std::array<int, 3>> triangles = f.Triangles;
+    state.ResumeTiming();
+    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles), false);
+    index.BuildAdjacency();
+    auto centroids = LumenMarch(index, f);
+    count = centroids.size();
+    benchmark::DoNotOptimize(centroids.data());
+  }
+  state.counters["centroids"] = static_cast<double>(count);
+}
+BENCHMARK(BM_LumenTraced200PlanesWithAdjacency)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1)
   ->Repetitions(5)

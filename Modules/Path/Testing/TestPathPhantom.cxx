@@ -1,7 +1,10 @@
 // The walk-through on the small phantom (the surface of its truth mask): the adaptive path from
 // the esophagus to the duodenum stays inside and follows the truth centreline; the report's axis
 // planes leave the lumen in the stomach, where one plane cuts it two or three times.
+#include "lumenCentroids.h"
+#include "lumenPathMesh.h"
 #include "lumenPhantomPath.h"
+#include "lumenSlicing.h"
 #include "lumenTestSupport.h"
 
 #include <iostream>
@@ -46,4 +49,41 @@ TEST(PathPhantom, SmallAxisPlanesLeaveTheLumenInTheStomach)
   EXPECT_GT(path.Samples, 400);
   EXPECT_LT(path.InsideFraction, 0.9);
   EXPECT_GT(path.MeanDistance, 5.0);
+}
+
+TEST(PathPhantom, TracedAndCutMarchesGiveTheSameCentroids)
+{
+  // Each plane's contour traced from the last one through edge neighbours, or cut through the
+  // box hierarchy: the same loops, so the same centroids, through the stomach and the junctions.
+  std::vector<double> points;
+  std::vector<std::array<int, 3>> triangles;
+  size_t degenerate = 0;
+  size_t other = 0;
+  lumen::path::ExtractTriangles(Small().Surface, points, triangles, degenerate, other);
+  const lumen::path::MeshSliceIndex cutIndex(points, triangles);
+  lumen::path::MeshSliceIndex tracedIndex(points, triangles);
+  tracedIndex.BuildAdjacency();
+  lumen::path::CentroidOptions options;
+  options.Spacing = 5.0;
+  options.Start = Eigen::Vector3d(Small().Start.data());
+  options.End = Eigen::Vector3d(Small().End.data());
+  Eigen::Vector3d direction;
+  ASSERT_TRUE(lumen::path::InitialDirection(cutIndex, *options.Start, options.End, direction));
+  lumen::path::CentroidReport cutReport;
+  const auto cut =
+    lumen::path::AdaptiveCentroids(cutIndex, *options.Start, direction, true, options, cutReport);
+  lumen::path::CentroidReport report;
+  const auto traced =
+    lumen::path::AdaptiveCentroids(tracedIndex, *options.Start, direction, true, options, report);
+  EXPECT_TRUE(report.ReachedEnd);
+  EXPECT_EQ(cutReport.TracedPlanes, 0);
+  EXPECT_GT(report.TracedPlanes, report.Planes / 2);
+  std::cout << report.TracedPlanes << " of " << report.Planes << " planes traced, "
+            << cutReport.Planes << " cut" << std::endl;
+  ASSERT_EQ(traced.size(), cut.size());
+  for (size_t i = 0; i < cut.size(); ++i)
+  {
+    EXPECT_LT((traced[i].Point - cut[i].Point).norm(), 1e-6) << i;
+    EXPECT_NEAR(traced[i].Area, cut[i].Area, 1e-6 * cut[i].Area) << i;
+  }
 }

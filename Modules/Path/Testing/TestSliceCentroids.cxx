@@ -14,6 +14,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -99,6 +100,112 @@ TEST(Slicing, CutOfACylinderIsOneClosedCircle)
   EXPECT_TRUE(index.Cut({ 0, 0, 150 }, Eigen::Vector3d::UnitZ()).Loops.empty());
   EXPECT_TRUE(lumen::path::IsInsideMesh(index, { 1, 2, 30 }));
   EXPECT_FALSE(lumen::path::IsInsideMesh(index, { 11, 0, 30 }));
+}
+
+TEST(Slicing, TraceFollowsTheContourTheCutFinds)
+{
+  auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 0, 0, 100 }), 0, 1, 101, 64, 10);
+  std::vector<double> points;
+  std::vector<std::array<int, 3>> triangles;
+  size_t degenerate = 0;
+  size_t other = 0;
+  lumen::path::ExtractTriangles(tube, points, triangles, degenerate, other);
+  lumen::path::MeshSliceIndex index(points, triangles);
+  index.BuildAdjacency();
+  ASSERT_TRUE(index.HasAdjacency());
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const auto first = index.Cut({ 0, 0, 20.5 }, z);
+  ASSERT_EQ(first.Loops.size(), 1u);
+  ASSERT_EQ(first.Loops[0].Triangles.size(), 128u);
+  // From the loop at 20.5 to planes 7 rings on (one through a ring of vertices) and tilted.
+  for (const Eigen::Vector3d& normal : { z, Eigen::Vector3d(0.3, 0.1, 1.0).normalized() })
+  {
+    for (double h : { 27.5, 50.0 })
+    {
+      const Eigen::Vector3d origin(0, 0, h);
+      const auto cut = index.Cut(origin, normal);
+      ASSERT_EQ(cut.Loops.size(), 1u);
+      lumen::path::ContourLoop traced;
+      ASSERT_TRUE(index.Trace(origin, normal, first.Loops[0].Triangles, traced)) << h;
+      EXPECT_TRUE(traced.Closed);
+      EXPECT_EQ(traced.Points.size(), cut.Loops[0].Points.size()) << h;
+      EXPECT_NEAR(traced.Area, cut.Loops[0].Area, 1e-9) << h;
+      EXPECT_NEAR(traced.Perimeter, cut.Loops[0].Perimeter, 1e-9) << h;
+      EXPECT_LT((traced.Centroid - cut.Loops[0].Centroid).norm(), 1e-9) << h;
+      EXPECT_LT((traced.WallTensor - cut.Loops[0].WallTensor).norm(), 1e-9) << h;
+      auto a = traced.Triangles;
+      auto b = cut.Loops[0].Triangles;
+      std::sort(a.begin(), a.end());
+      std::sort(b.begin(), b.end());
+      EXPECT_EQ(a, b) << h;
+    }
+  }
+  // No seeds, or a plane beyond the mesh: nothing to trace.
+  lumen::path::ContourLoop none;
+  EXPECT_FALSE(index.Trace({ 0, 0, 30 }, z, {}, none));
+  EXPECT_FALSE(index.Trace({ 0, 0, 150 }, z, first.Loops[0].Triangles, none));
+
+  // Without its end caps the tube is open: a plane through the open end has no closed contour
+  // there, and the trace says so (the cut is the fallback).
+  vtkNew<vtkCellArray> walls;
+  for (vtkIdType c = 0; c + 2 * 64 < tube->GetNumberOfCells(); ++c)
+  {
+    walls->InsertNextCell(tube->GetCell(c));
+  }
+  vtkNew<vtkPolyData> open;
+  open->SetPoints(tube->GetPoints());
+  open->SetPolys(walls);
+  lumen::path::ExtractTriangles(open, points, triangles, degenerate, other);
+  lumen::path::MeshSliceIndex openIndex(points, triangles, false);
+  openIndex.BuildAdjacency();
+  const auto openFirst = openIndex.Cut({ 0, 0, 95.5 }, z);
+  ASSERT_EQ(openFirst.Loops.size(), 1u);
+  ASSERT_TRUE(openFirst.Loops[0].Closed);
+  EXPECT_FALSE(openIndex.Trace(
+    { 0, 0, 99.0 }, Eigen::Vector3d(1, 0, 1).normalized(), openFirst.Loops[0].Triangles, none));
+}
+
+TEST(SliceCentroids, TracedAndCutMarchesGiveTheSameCentroids)
+{
+  const double a = 30.0;
+  const double b = 8.0;
+  auto tube = MakeTube(lumen::test::Helix(a, b), 0.0, 3 * M_PI, 600, 48, 6.0);
+  std::vector<double> points;
+  std::vector<std::array<int, 3>> triangles;
+  size_t degenerate = 0;
+  size_t other = 0;
+  lumen::path::ExtractTriangles(tube, points, triangles, degenerate, other);
+  const lumen::path::MeshSliceIndex cutIndex(points, triangles);
+  lumen::path::MeshSliceIndex tracedIndex(points, triangles);
+  tracedIndex.BuildAdjacency();
+  // Without the hierarchy: the planes the trace cannot follow scan every triangle.
+  lumen::path::MeshSliceIndex scanIndex(points, triangles, false);
+  scanIndex.BuildAdjacency();
+  lumen::path::CentroidOptions options;
+  options.Spacing = 1.5;
+  options.End = lumen::test::Helix(a, b)(3 * M_PI - 0.3);
+  const Eigen::Vector3d start = lumen::test::Helix(a, b)(0.3);
+  Eigen::Vector3d direction;
+  ASSERT_TRUE(lumen::path::InitialDirection(cutIndex, start, options.End, direction));
+  lumen::path::CentroidReport cutReport;
+  const auto cut =
+    lumen::path::AdaptiveCentroids(cutIndex, start, direction, true, options, cutReport);
+  EXPECT_EQ(cutReport.TracedPlanes, 0);
+  for (const lumen::path::MeshSliceIndex* index : { &tracedIndex, &scanIndex })
+  {
+    lumen::path::CentroidReport report;
+    const auto traced =
+      lumen::path::AdaptiveCentroids(*index, start, direction, true, options, report);
+    EXPECT_TRUE(report.ReachedEnd);
+    EXPECT_GT(report.TracedPlanes, 0.9 * report.Planes);
+    ASSERT_EQ(traced.size(), cut.size());
+    for (size_t i = 0; i < cut.size(); ++i)
+    {
+      EXPECT_LT((traced[i].Point - cut[i].Point).norm(), 1e-9) << i;
+      EXPECT_LT((traced[i].Normal - cut[i].Normal).norm(), 1e-9) << i;
+      EXPECT_NEAR(traced[i].Area, cut[i].Area, 1e-9) << i;
+    }
+  }
 }
 
 TEST(SliceCentroids, AdaptiveCentroidsOfAHelixTubeLieOnTheHelix)
