@@ -304,6 +304,50 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
     }
     return any && parameters.RoiGrow;
   };
+  // The speed image is computed once for a box and cropped from it for the boxes inside it (a
+  // grown box, the seeds' box again after a leaked flood). A box of more than half the volume
+  // gets the whole volume's speed: growing it would cost a second computation of about the same
+  // size (the medium phantom's seeds span half of it, and its flood grows the box to the border).
+  vtkSmartPointer<vtkImageData> speedImage;
+  Box speedBox{};
+  auto speedOf = [&](const Box& wanted, const Progress& speedProgress)
+  {
+    auto within = [](const Box& inner, const Box& outer)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        if (inner[a] < outer[a] || inner[a + 3] > outer[a + 3])
+        {
+          return false;
+        }
+      }
+      return true;
+    };
+    if (!speedImage || !within(wanted, speedBox))
+    {
+      long long voxels = 1;
+      for (int a = 0; a < 3; ++a)
+      {
+        voxels *= wanted[a + 3] - wanted[a] + 1;
+      }
+      speedBox = 2 * voxels > g.NumberOfVoxels()
+        ? Box{ 0, 0, 0, g.Size[0] - 1, g.Size[1] - 1, g.Size[2] - 1 }
+        : wanted;
+      speedImage = detail::ComputeSpeed(
+        Crop(volume, g, speedBox), volume, parameters, range[1] - range[0], speedProgress, options);
+    }
+    if (wanted == speedBox)
+    {
+      return speedImage;
+    }
+    Box relative;
+    for (int a = 0; a < 3; ++a)
+    {
+      relative[a] = wanted[a] - speedBox[a];
+      relative[a + 3] = wanted[a + 3] - speedBox[a];
+    }
+    return Crop(speedImage, io::GetGeometry(speedImage), relative);
+  };
   const int maxGrowths = 8;
   const Box seedBox = box;
   bool flood = true;
@@ -311,10 +355,8 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   {
     const double begin = attempt == 0 ? 0.0 : 0.5;
     const Progress step = progress.Sub(begin, std::min(0.95, begin + (attempt == 0 ? 0.5 : 0.1)));
-    vtkSmartPointer<vtkImageData> region = Crop(volume, g, box);
     auto t0 = std::chrono::steady_clock::now();
-    vtkSmartPointer<vtkImageData> speed = detail::ComputeSpeed(
-      region, volume, parameters, range[1] - range[0], step.Sub(0.0, 0.2, "speed image"), options);
+    vtkSmartPointer<vtkImageData> speed = speedOf(box, step.Sub(0.0, 0.2, "speed image"));
     stats.SecondsSpeed += Seconds(t0);
     if (attempt == 0)
     {
