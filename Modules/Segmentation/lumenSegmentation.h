@@ -75,10 +75,6 @@ struct SegmentationParameters
   /// band on one side and the upper band on the other (a gas-fluid level) counts as inside.
   /// Default 5 mm.
   double ThresholdInterfaceWidth = 5.0;
-  /// Edge stop of the threshold speed (intensity units per mm, 0: off): the positive speed is
-  /// multiplied by g = 1 / (1 + (|grad I_EdgeSigma| / kappa)^EdgeExponent), so the front also
-  /// stops at an edge inside a band (a thin wall against an organ of the same intensity).
-  double ThresholdEdgeKappa = 0.0;
   ///@}
   ///@{
   /// Cluster speed 2p - 1, p the posterior of the chosen class of a Gaussian mixture fitted by
