@@ -652,11 +652,11 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
 
   w.Orientation.resize(nt);
   w.Degenerate.resize(nt);
-  w.Bin.resize(nt);
   w.DegenerateCovered = 0;
   w.AllFinite = true;
   // Large meshes are split into two spatial halves grown at once (see the Workspace).
   const bool split = nt >= MinimumTrianglesToSplit;
+  w.Bin.resize(split ? nt : 0);
 
   // Degenerate triangles, the mean edge length from every 16th triangle's longest edge, and
   // the box of the centroids.
@@ -677,7 +677,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         const double twiceArea = (p1 - p0).cross(p2 - p0).norm();
         w.Degenerate[t] =
           (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(twiceArea > 1e-12 * longest));
-        w.Bin[t] = 0;
         result.PatchOfTriangle[t] = -1;
         if (t % 16 == 0)
         {
@@ -686,6 +685,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         }
         if (split)
         {
+          w.Bin[t] = 0;
           for (int d = 0; d < 3; ++d)
           {
             const double x = (p0[d] + p1[d] + p2[d]) / 3.0;
@@ -788,7 +788,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     s.Cancelled = false;
     PatchGrid& grid = s.Grid;
     const std::vector<std::uint16_t>& bin = w.Bin;
-    auto onSide = [&](vtkIdType t) { return (bin[t] > splitBin) == (side == 1); };
+    auto onSide = [&](vtkIdType t) { return !split || (bin[t] > splitBin) == (side == 1); };
     size_t seedHead = 0;
     vtkIdType nextUnvisited = 0;
     vtkIdType done = 0;
