@@ -223,11 +223,14 @@ BENCHMARK(BM_DualGraphVtkEdgeNeighbors)
   ->Arg(4007400)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
+// The mapping grows two halves of a large mesh at once: its CPU column is the whole process's
+// (both threads), not the calling thread's.
 BENCHMARK(BM_LappedTexture)
   ->Arg(2560)
   ->Arg(667900)
   ->Arg(4007400)
   ->Unit(benchmark::kMillisecond)
+  ->MeasureProcessCPUTime()
   ->UseRealTime();
 
 BENCHMARK(BM_LappedTextureCold)
