@@ -147,6 +147,8 @@ TEST(SegmentationRealData, AbdomenStomachFromSeedsAtTheReferenceMasksDeepestPoin
   // the front works in a box 15 mm around the seeds' bubbles, as an ITK-SNAP user draws one.
   p.RoiMargin = 15.0;
   p.RoiGrow = false;
+  // A stiffer front (curvature 1.0 instead of 0.2) squeezes less through the narrow contacts.
+  p.Curvature = 1.0;
   p.Seeds = test::DeepestSeeds(test::Flags(reference), g, 3, 30.0, 6.0);
   ASSERT_EQ(p.Seeds.size(), 3u);
   for (const Seed& seed : p.Seeds)
@@ -158,10 +160,11 @@ TEST(SegmentationRealData, AbdomenStomachFromSeedsAtTheReferenceMasksDeepestPoin
   const MaskComparison c = CompareMasks(r.Mask, reference);
   std::cout << "abdomen stomach: " << c.ToJson().dump() << " " << r.Statistics.ToJson().dump()
             << std::endl;
-  // Measured 0.475 (306 mL against the reference's 134 mL): inside the box the front still
-  // takes in the soft tissue that touches the stomach, which no intensity band separates. The
-  // issue's aim of 0.80 is not reached; this bound keeps what is.
-  EXPECT_GE(c.Dice, 0.43);
+  // Measured 0.487 (307 mL against the reference's 134 mL; 0.475 with curvature 0.2): inside
+  // the box the front still takes in the soft tissue that touches the stomach, which no intensity
+  // band separates; a contents band from the bubbles' histogram (median 36 +- 2 x 22 HU) and an
+  // edge stop did not help. The aim of 0.80 is not reached; this bound keeps what is.
+  EXPECT_GE(c.Dice, 0.45);
   EXPECT_LE(r.Statistics.VolumeMl, 400.0);
   // The deepest seeds lie in the fundus, the body and the antrum: every part is found.
   EXPECT_GE(test::Coverage(r.Mask, test::Flags(reference)), 0.7);
