@@ -51,19 +51,28 @@ TEST(CliRun, PhantomRunsEveryStageAndReproducesFromRunJson)
   }
 }
 
-TEST(CliRun, NoTextureSkipsTheTextureStage)
+TEST(CliRun, FluidLevelPhantomWithoutTexture)
 {
+  // Gas and gastric fluid are both lumen: the run segments them as two threshold bands from the
+  // phantom's seeds (one of them in the fluid), and the path still stays inside. --no-texture
+  // skips the texture stage.
   lumen::test::ScratchFolder scratch;
   const auto a = scratch / "out";
-  const auto r = RunLumen({ "run", "phantom", "--out", a.string(), "--no-texture" });
+  const auto r =
+    RunLumen({ "run", "phantom", "--fluid-level", "--out", a.string(), "--no-texture" });
   ASSERT_EQ(r.ExitCode, 0) << r.Err;
   EXPECT_TRUE(std::filesystem::exists(a / "path.vtp"));
   EXPECT_FALSE(std::filesystem::exists(a / "surface-textured.vtp"));
   EXPECT_FALSE(std::filesystem::exists(a / "surface-texture.png"));
   const auto run = nlohmann::json::parse(ReadFileText(a / "run.json"));
   EXPECT_EQ(run["texture"]["enabled"], false);
+  EXPECT_EQ(run["segmentation"]["mode"], "threshold");
+  EXPECT_FALSE(run["segmentation"]["threshold_bands"].empty());
   const auto evaluation = nlohmann::json::parse(ReadFileText(a / "evaluation.json"));
   EXPECT_FALSE(evaluation.contains("texture"));
+  EXPECT_GE(evaluation["segmentation"]["dice"].get<double>(), 0.95) << evaluation.dump(2);
+  EXPECT_DOUBLE_EQ(evaluation["path"]["inside_fraction"].get<double>(), 1.0) << evaluation.dump(2);
+  EXPECT_GE(evaluation["path"]["coverage"].get<double>(), 0.95) << evaluation.dump(2);
 }
 
 TEST(CliRun, RefusesToOverwriteItsOwnConfig)
