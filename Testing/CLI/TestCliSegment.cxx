@@ -142,6 +142,9 @@ TEST(CliSegment, BadInputsAreOneLineAndWriteNothing)
     2, "--band '30,10'");
   EXPECT_LUMEN_ERROR(
     Quiet({ "segment", volume, "--seeds", seeds, "--band", "30", "--out", mask }), 2, "--band");
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seeds", seeds, "--mode", "threshold",
+                       "--interface-width", "-1", "--out", mask }),
+    2, "threshold_interface_width");
   const auto config = scratch / "bad.json";
   {
     std::ofstream(config) << R"({"propagaton": 1.0})";
@@ -177,6 +180,7 @@ TEST(CliSegment, FluidLevelPhantomWithGasAndFluidBandsAndAFluidBubble)
   EXPECT_EQ(params["threshold_bands"], nlohmann::json::parse("[[-15.0, 25.0]]"));
   EXPECT_EQ(params["threshold_smoothness"], 8.0);
   EXPECT_EQ(params["region_sigma"], 1.5);
+  EXPECT_EQ(params["threshold_interface_width"], 5.0);
   const auto e = RunLumen({ "evaluate", "--mask", (out / "mask.nrrd").string(), "--truth",
     (phantom / "truth-mask.nrrd").string() });
   ASSERT_EQ(e.ExitCode, 0) << e.Err;
