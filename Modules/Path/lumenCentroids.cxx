@@ -52,6 +52,14 @@ bool ChooseLoop(const MeshSliceIndex& index, const Eigen::Vector3d& origin,
   const Eigen::Vector3d& normal, double& ball, double maxDistance, ContourLoop& chosen, int& planes,
   const std::vector<int>* seeds = nullptr, int* tracedPlanes = nullptr)
 {
+  // Without a loop to start from and without the hierarchy (whose cut would scan every
+  // triangle), start the trace at the nearest vertex.
+  std::vector<int> near;
+  if ((!seeds || seeds->empty()) && index.HasAdjacency() && !index.HasHierarchy())
+  {
+    near = index.SeedsNear(origin);
+    seeds = &near;
+  }
   if (seeds && index.HasAdjacency())
   {
     ContourLoop traced;

@@ -321,7 +321,7 @@ PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3
   stack.reserve(256);
   if (this->Nodes.empty())
   {
-    // No hierarchy: every triangle (the ball only shortens a tracing's fallback, not this scan).
+    // No hierarchy: every triangle.
     for (size_t t = 0; t < this->Triangles.size(); ++t)
     {
       this->CutTriangle(static_cast<int>(t), origin, normal, segments);
@@ -509,6 +509,34 @@ void MeshSliceIndex::BuildAdjacency()
   mesh.NumberOfTriangles = static_cast<vtkIdType>(this->Triangles.size());
   mesh.NumberOfPoints = static_cast<vtkIdType>(this->Points.size() / 3);
   this->EdgeNeighbor = lumen::texture::BuildDualGraph(mesh).EdgeNeighbor;
+}
+
+std::vector<int> MeshSliceIndex::SeedsNear(const Eigen::Vector3d& point) const
+{
+  std::vector<int> seeds;
+  int nearest = -1;
+  double best = std::numeric_limits<double>::max();
+  for (size_t i = 0; i + 2 < this->Points.size(); i += 3)
+  {
+    const double dx = this->Points[i] - point.x();
+    const double dy = this->Points[i + 1] - point.y();
+    const double dz = this->Points[i + 2] - point.z();
+    const double d = dx * dx + dy * dy + dz * dz;
+    if (d < best)
+    {
+      best = d;
+      nearest = static_cast<int>(i / 3);
+    }
+  }
+  for (size_t t = 0; t < this->Triangles.size() && nearest >= 0; ++t)
+  {
+    const auto& tri = this->Triangles[t];
+    if (tri[0] == nearest || tri[1] == nearest || tri[2] == nearest)
+    {
+      seeds.push_back(static_cast<int>(t));
+    }
+  }
+  return seeds;
 }
 
 bool MeshSliceIndex::Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,

@@ -71,6 +71,11 @@ public:
   /// Builds the triangles' edge neighbours (the dual graph of Lumen::Texture), which Trace walks.
   void BuildAdjacency();
   bool HasAdjacency() const { return !this->EdgeNeighbor.empty(); }
+  bool HasHierarchy() const { return !this->Nodes.empty(); }
+
+  /// Seeds for Trace where there is no nearby loop yet: the triangles around the vertex nearest
+  /// to `point` (a scan of the vertices and of the triangles, far cheaper than a cut of them all).
+  std::vector<int> SeedsNear(const Eigen::Vector3d& point) const;
 
   /// The contour of the plane through `origin` with unit `normal` that runs near `seeds` (the
   /// triangles of a nearby plane's loop), traced through edge neighbours: from a few seeds it

@@ -9,6 +9,9 @@
 //   triangle); it reports how far its centroids are from the indexed march's;
 // - BM_LumenAdjacencyBuild: the edge neighbours (Lumen::Texture's dual graph) it walks;
 // - BM_LumenTraced200PlanesWithAdjacency: both;
+// - BM_LumenTracedWithIndex200Planes: the traced march on a mesh with both the hierarchy and
+//   the adjacency, as vtkLumenSliceCentroids runs it (the planes the trace cannot follow, like
+//   the one past the end, are cut through the hierarchy instead of scanning every triangle);
 // - BM_VtkCutter / BM_VtkPlaneCutter: the same planes cut one by one (one filter, its plane
 //   moved). The peers take about half a second per plane on 4M triangles, so they cut 10 of the
 //   200 planes (evenly spread): their time for all 200 is 20 x the time shown.
@@ -46,6 +49,7 @@ struct Fixture
   std::vector<std::array<int, 3>> Triangles;
   std::unique_ptr<lumen::path::MeshSliceIndex> Index;
   std::unique_ptr<lumen::path::MeshSliceIndex> Traced; // no hierarchy, with adjacency
+  std::unique_ptr<lumen::path::MeshSliceIndex> Both;   // hierarchy and adjacency
   std::vector<lumen::path::SliceCentroid> Centroids;   // Lumen's 200 planes, reused by the peers
   double Spacing = 0.0;
 };
@@ -64,6 +68,8 @@ Fixture& GetFixture()
     x.Index = std::make_unique<lumen::path::MeshSliceIndex>(x.Points, x.Triangles);
     x.Traced = std::make_unique<lumen::path::MeshSliceIndex>(x.Points, x.Triangles, false);
     x.Traced->BuildAdjacency();
+    x.Both = std::make_unique<lumen::path::MeshSliceIndex>(x.Points, x.Triangles);
+    x.Both->BuildAdjacency();
     const double length = 2 * M_PI * std::hypot(HelixA, HelixB);
     x.Spacing = 0.9 * length / Planes;
     return x;
@@ -191,6 +197,31 @@ void BM_LumenTraced200Planes(benchmark::State& state)
   state.counters["max_difference_mm"] = LargestDifference(centroids, f.Centroids);
 }
 BENCHMARK(BM_LumenTraced200Planes)
+  ->Unit(benchmark::kMillisecond)
+  ->Repetitions(5)
+  ->ReportAggregatesOnly(true);
+
+void BM_LumenTracedWithIndex200Planes(benchmark::State& state)
+{
+  Fixture& f = GetFixture();
+  if (f.Centroids.empty())
+  {
+    f.Centroids = LumenMarch(*f.Index, f);
+  }
+  int cuts = 0;
+  int traced = 0;
+  std::vector<lumen::path::SliceCentroid> centroids;
+  for (auto _ : state)
+  {
+    centroids = LumenMarch(*f.Both, f, &cuts, &traced);
+    benchmark::DoNotOptimize(centroids.data());
+  }
+  state.counters["centroids"] = static_cast<double>(centroids.size());
+  state.counters["cuts"] = cuts;
+  state.counters["traced"] = traced;
+  state.counters["max_difference_mm"] = LargestDifference(centroids, f.Centroids);
+}
+BENCHMARK(BM_LumenTracedWithIndex200Planes)
   ->Unit(benchmark::kMillisecond)
   ->Repetitions(5)
   ->ReportAggregatesOnly(true);
