@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <limits>
 
@@ -174,15 +175,21 @@ void RunLumen(benchmark::State& state, Case* c)
     state.SkipWithError("real data not found under the shared data folder");
     return;
   }
+  double processSeconds = 0.0;
   for (auto _ : state)
   {
+    const std::clock_t before = std::clock();
     const SegmentationResult r = Segment(c->Volume, c->Parameters);
+    processSeconds += static_cast<double>(std::clock() - before) / CLOCKS_PER_SEC;
     c->LumenMask = r.Mask;
     c->LumenIterations = r.Statistics.Iterations;
     c->LumenStatistics = r.Statistics;
   }
   // The time per phase of the last run (wall seconds): speed images, initial front and evolution,
   // and the rest (cropping, checks, pasting into the full grid).
+  // CPU time of all threads (the CPU column is the main thread's alone, which waits for ITK's
+  // filter threads).
+  state.counters["process_cpu_seconds"] = processSeconds / static_cast<double>(state.iterations());
   const SegmentationStatistics& s = c->LumenStatistics;
   state.counters["seconds_speed"] = s.SecondsSpeed;
   state.counters["seconds_evolution"] = s.SecondsEvolution;
