@@ -97,13 +97,11 @@ int vtkLumenSliceCentroids::RequestData(
       options.End = Eigen::Vector3d(this->EndPoint);
     }
     // The index keeps the only copy of the mesh (its triangles in its own order).
-    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
-    if (this->Mode == ADAPTIVE)
-    {
-      // The march traces each plane's contour from the last one through edge neighbours; the
-      // hierarchy is its fallback and serves the start, the inside tests and the first plane.
-      index.BuildAdjacency();
-    }
+    // The filter builds the hierarchy only: the edge neighbours would let the march trace its
+    // contours (MeshSliceIndex::Trace), but on 4M triangles they take longer to build (about
+    // 0.9 s) than the trace saves (about 0.2 s of a 0.25 s march), and the start, the inside tests
+    // and the fallbacks need the hierarchy anyway.
+    const lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
     const std::vector<double>& meshPoints = index.GetPoints();
     this->UpdateProgress(0.05);
     for (const auto& [given, name] :

@@ -10,8 +10,8 @@
 // - BM_LumenAdjacencyBuild: the edge neighbours (Lumen::Texture's dual graph) it walks;
 // - BM_LumenTraced200PlanesWithAdjacency: both;
 // - BM_LumenTracedWithIndex200Planes: the traced march on a mesh with both the hierarchy and
-//   the adjacency, as vtkLumenSliceCentroids runs it (the planes the trace cannot follow, like
-//   the one past the end, are cut through the hierarchy instead of scanning every triangle);
+//   the adjacency (the planes the trace cannot follow, like the one past the end, are cut
+//   through the hierarchy instead of scanning every triangle);
 // - BM_VtkCutter / BM_VtkPlaneCutter: the same planes cut one by one (one filter, its plane
 //   moved). The peers take about half a second per plane on 4M triangles, so they cut 10 of the
 //   200 planes (evenly spread): their time for all 200 is 20 x the time shown.
