@@ -19,6 +19,7 @@
 #include <itkImageRegionIteratorWithIndex.h>
 #include <itkSegmentationLevelSetFunction.h>
 #include <itkSegmentationLevelSetImageFilter.h>
+#include <itkSmoothingRecursiveGaussianImageFilter.h>
 
 #include <vtkImageData.h>
 
@@ -83,14 +84,13 @@ private:
   RegionCompetitionFunction::Pointer m_Function;
 };
 
-/// The geodesic active contour on the speed image as given, with no image of its own: the
-/// propagation reads the speed image itself (ITK copies it into a speed image of the same size),
-/// and the advection field, -grad g, is the central difference of the speed image at the voxel,
-/// computed where the sparse field asks for it (ITK computes a recursive-Gaussian gradient of the
-/// whole box into a three-component image first, a third of the run for 30 iterations). The speed
-/// is already the image of a Gaussian-smoothed gradient magnitude, so the extra smoothing of
-/// ITK's DerivativeSigma is left out. The filter does not interpolate the surface location, so the
-/// field is only needed at voxel centres.
+/// ITK's geodesic active contour at less cost: the propagation reads the speed image as given
+/// (ITK copies it into a speed image of its own), and the advection field, -grad g, is the central
+/// difference of the speed image smoothed with DerivativeSigma, taken at the voxels the sparse
+/// field visits. ITK computes a recursive-Gaussian gradient of the whole box into a
+/// three-component image instead (nine recursive passes and a copy, where the smoothing is three
+/// passes into a scalar image): a third of the run for the medium phantom's 30 iterations. The
+/// filter does not interpolate the surface location, so the field is only needed at voxel centres.
 class EdgeFunction : public itk::GeodesicActiveContourLevelSetFunction<FloatImage, FloatImage>
 {
 public:
@@ -118,7 +118,15 @@ public:
   }
   void CalculateSpeedImage() override {}
   void AllocateAdvectionImage() override {}
-  void CalculateAdvectionImage() override {}
+  void CalculateAdvectionImage() override
+  {
+    using Smoothing = itk::SmoothingRecursiveGaussianImageFilter<FloatImage, FloatImage>;
+    auto smoothing = Smoothing::New();
+    smoothing->SetInput(this->GetFeatureImage());
+    smoothing->SetSigma(this->GetDerivativeSigma());
+    smoothing->Update();
+    m_Smoothed = smoothing->GetOutput();
+  }
 
 protected:
   EdgeFunction() = default;
@@ -128,7 +136,7 @@ protected:
     const NeighborhoodType& neighborhood, const FloatOffsetType&, GlobalDataStruct*) const override
   {
     const FloatImage::IndexType index = neighborhood.GetIndex();
-    const float* speed = this->m_SpeedImage->GetBufferPointer();
+    const float* speed = m_Smoothed->GetBufferPointer();
     long centre = 0;
     long position[3];
     for (unsigned int a = 0; a < 3; ++a)
@@ -157,6 +165,7 @@ private:
   std::array<long, 3> m_Size{};
   std::array<double, 3> m_HalfInverseSpacing{};
   FloatImage::IndexType m_Start{};
+  FloatImage::Pointer m_Smoothed;
 };
 
 /// The speed above which a voxel is taken into the initial front: well inside the lumen for the
