@@ -77,9 +77,22 @@ vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const Segmentation
   const double kappa = std::max(p.EdgeContrast * intensityRange, 1e-12);
   float* values = g->GetBufferPointer();
   const size_t n = g->GetBufferedRegion().GetNumberOfPixels();
-  for (size_t i = 0; i < n; ++i)
+  const float inverseKappa = static_cast<float>(1.0 / kappa);
+  if (p.EdgeExponent == 3.0)
   {
-    values[i] = static_cast<float>(1.0 / (1.0 + std::pow(values[i] / kappa, p.EdgeExponent)));
+    // ITK-SNAP's default exponent: a cube is far cheaper than pow over a whole volume.
+    for (size_t i = 0; i < n; ++i)
+    {
+      const float x = values[i] * inverseKappa;
+      values[i] = 1.0f / (1.0f + x * x * x);
+    }
+  }
+  else
+  {
+    for (size_t i = 0; i < n; ++i)
+    {
+      values[i] = static_cast<float>(1.0 / (1.0 + std::pow(values[i] / kappa, p.EdgeExponent)));
+    }
   }
   return ToVTK(g);
 }
