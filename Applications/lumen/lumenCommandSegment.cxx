@@ -38,6 +38,7 @@ struct SegmentOptions
   std::string Roi;
   bool NoRoiGrow = false;
   double RoiMargin = 0.0;
+  double ResampleMm = 0.0;
   double Lower = 0.0;
   double Upper = 0.0;
   std::vector<std::string> Bands;
@@ -162,6 +163,10 @@ void RunSegment(const SegmentOptions& o, CLI::App* app)
   if (app->count("--roi-margin"))
   {
     p.RoiMargin = o.RoiMargin;
+  }
+  if (app->count("--resample"))
+  {
+    p.ResampleMm = o.ResampleMm;
   }
   if (o.NoRoiGrow)
   {
@@ -314,6 +319,9 @@ lumen::cli::Command lumen::cli::AddSegmentCommand(CLI::App& parent)
   app->add_option("--roi-margin", options->RoiMargin,
     "Margin (mm) of the automatic working box around the seeds' bubbles (default 30)");
   app->add_flag("--no-roi-grow", options->NoRoiGrow, "Keep the working box fixed");
+  app->add_option("--resample", options->ResampleMm,
+    "Segment on an isotropic grid of this spacing (mm, 0.1..20) and bring the result back onto "
+    "the input's grid (default 0: the input's own grid)");
   app->add_option("--out", options->Output, "Output mask (uint8 volume)")->required();
   app->add_option("--levelset", options->LevelSet, "Also write the level set (float volume)");
   SetExample(app,

@@ -9,6 +9,7 @@ lumen_add_module(Segmentation
     lumenMaskComparison.cxx
     lumenSegmentation.cxx
     lumenSegmentationParameters.cxx
+    lumenSegmentationResample.cxx
     lumenSpeedImage.cxx
   PUBLIC_DEPENDS
     Lumen::Core
@@ -16,6 +17,7 @@ lumen_add_module(Segmentation
     VTK::CommonCore
     VTK::CommonDataModel
   PRIVATE_DEPENDS
+    VTK::ImagingCore
     ${ITK_LIBRARIES})
 target_include_directories(lumenSegmentation PRIVATE ${ITK_INCLUDE_DIRS})
 

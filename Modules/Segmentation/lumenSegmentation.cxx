@@ -5,6 +5,7 @@
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenSegmentationInternal.h"
+#include "lumenSegmentationResample.h"
 #include "lumenVolumeIO.h"
 
 #include <vtkDataArray.h>
@@ -210,6 +211,58 @@ vtkSmartPointer<vtkImageData> ComputeSpeedImage(vtkImageData* volume,
   return detail::ComputeSpeed(volume, volume, parameters, range[1] - range[0], progress, options);
 }
 
+namespace
+{
+/// Segment() on the volume resampled to parameters.ResampleMm, the level set brought back onto
+/// the input's grid and the mask made from it there.
+SegmentationResult SegmentResampled(vtkImageData* volume, const SegmentationParameters& parameters,
+  const Progress& progress, const RunOptions& options, std::chrono::steady_clock::time_point start)
+{
+  vtkSmartPointer<vtkImageData> resampled = ResampleIsotropic(volume, parameters.ResampleMm, true);
+  SegmentationParameters coarse = parameters;
+  coarse.ResampleMm = 0.0;
+  SegmentationResult result = Segment(resampled, coarse, progress.Sub(0.0, 0.95), options);
+  double levelRange[2];
+  result.LevelSet->GetPointData()->GetScalars()->GetRange(levelRange, 0);
+  vtkSmartPointer<vtkImageData> fine =
+    ResampleOntoGrid(result.LevelSet, volume, std::max(1.0, levelRange[1]));
+  const ImageGeometry g = io::GetGeometry(volume);
+  auto levelSet = vtkSmartPointer<vtkImageData>::New();
+  levelSet->SetDimensions(g.Size.data());
+  io::SetGeometry(levelSet, g);
+  levelSet->AllocateScalars(VTK_FLOAT, 1);
+  auto mask = vtkSmartPointer<vtkImageData>::New();
+  mask->SetDimensions(g.Size.data());
+  io::SetGeometry(mask, g);
+  mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  vtkDataArray* values = fine->GetPointData()->GetScalars();
+  float* ls = static_cast<float*>(levelSet->GetScalarPointer());
+  unsigned char* m = static_cast<unsigned char*>(mask->GetScalarPointer());
+  const vtkIdType n = values->GetNumberOfTuples();
+  long long inside = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    ls[i] = static_cast<float>(values->GetComponent(i, 0));
+    m[i] = ls[i] <= 0.0f ? 1 : 0;
+    inside += m[i];
+  }
+  progress.Report(1.0);
+  if (inside == 0)
+  {
+    throw Error("segmentation: the result is empty on the input's grid after resampling to " +
+      std::to_string(parameters.ResampleMm) + " mm; use a finer resample_mm");
+  }
+  result.LevelSet = levelSet;
+  result.Mask = mask;
+  SegmentationStatistics& stats = result.Statistics;
+  stats.Voxels = inside;
+  stats.VolumeMl = inside * g.Spacing[0] * g.Spacing[1] * g.Spacing[2] / 1000.0;
+  stats.SecondsTotal =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+} // namespace
+
 SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& parameters,
   const Progress& progress, const RunOptions& options)
 {
@@ -242,6 +295,10 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
         << g.Size[1] << " x " << g.Size[2] << ")";
       throw ParameterError(s.str());
     }
+  }
+  if (parameters.ResampleMm > 0.0)
+  {
+    return SegmentResampled(volume, parameters, progress, options, start);
   }
   double range[2];
   scalars->GetRange(range, 0);

@@ -93,6 +93,10 @@ struct SegmentationParameters
   std::optional<std::array<int, 6>> Roi;
   /// Grow the box when the front reaches one of its sides (not the volume's border).
   bool RoiGrow = true;
+  /// Resample the volume to this isotropic spacing (mm, 0.1 .. 20; 0: off) before segmenting,
+  /// and the level set back onto the input's grid after (linear), where the mask is its negative
+  /// part. Thin slices or fine pixels cost fewer voxels and iterations this way.
+  double ResampleMm = 0.0;
   std::vector<Seed> Seeds;
 
   /// Throws lumen::ParameterError naming the parameter (JSON key).

@@ -113,6 +113,15 @@ void SegmentationParameters::Validate() const
   }
   CheckRange(this->RegionSigma, 0.0, 20.0, "region_sigma");
   CheckRange(this->RoiMargin, 1e-3, 1e4, "roi_margin");
+  if (this->ResampleMm != 0.0)
+  {
+    CheckRange(this->ResampleMm, 0.1, 20.0, "resample_mm");
+  }
+  if (this->ResampleMm != 0.0 && this->Roi)
+  {
+    throw ParameterError("segmentation parameters 'roi' and 'resample_mm' cannot be combined: "
+                         "the box is in the input's voxels");
+  }
   if (this->Roi)
   {
     const auto& r = *this->Roi;
@@ -162,7 +171,8 @@ Json SegmentationParameters::ToJson() const
     { "threshold_interface_width", this->ThresholdInterfaceWidth },
     { "cluster_count", this->ClusterCount }, { "cluster", this->Cluster },
     { "cluster_samples", this->ClusterSamples }, { "region_sigma", this->RegionSigma },
-    { "roi_margin", this->RoiMargin }, { "roi_grow", this->RoiGrow }, { "seeds", seeds } };
+    { "roi_margin", this->RoiMargin }, { "roi_grow", this->RoiGrow },
+    { "resample_mm", this->ResampleMm }, { "seeds", seeds } };
   json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
   return json;
 }
@@ -175,7 +185,7 @@ SegmentationParameters SegmentationParameters::FromJson(
       "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent", "threshold_lower",
       "threshold_upper", "threshold_smoothness", "threshold_bands", "threshold_interface_width",
       "cluster_count", "cluster", "cluster_samples", "region_sigma", "roi_margin", "roi",
-      "roi_grow", "seeds" },
+      "roi_grow", "resample_mm", "seeds" },
     context);
   SegmentationParameters p;
   // A preset first, so explicit weights in the same file override it.
@@ -214,6 +224,7 @@ SegmentationParameters SegmentationParameters::FromJson(
   ReadIfPresent(json, "cluster_samples", p.ClusterSamples, context);
   ReadIfPresent(json, "region_sigma", p.RegionSigma, context);
   ReadIfPresent(json, "roi_margin", p.RoiMargin, context);
+  ReadIfPresent(json, "resample_mm", p.ResampleMm, context);
   ReadIfPresent(json, "roi_grow", p.RoiGrow, context);
   if (json.contains("roi") && !json["roi"].is_null())
   {

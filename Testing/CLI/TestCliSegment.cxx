@@ -145,6 +145,12 @@ TEST(CliSegment, BadInputsAreOneLineAndWriteNothing)
   EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seeds", seeds, "--mode", "threshold",
                        "--interface-width", "-1", "--out", mask }),
     2, "threshold_interface_width");
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "segment", volume, "--seeds", seeds, "--resample", "50", "--out", mask }), 2,
+    "resample_mm");
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seeds", seeds, "--resample", "2", "--roi",
+                       "0,0,0,10,10,10", "--out", mask }),
+    2, "resample_mm");
   const auto config = scratch / "bad.json";
   {
     std::ofstream(config) << R"({"propagaton": 1.0})";

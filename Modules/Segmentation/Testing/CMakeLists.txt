@@ -2,6 +2,7 @@
 lumen_add_gtest(lumenSegmentationTests
   SOURCES
     TestSegmentation.cxx
+    TestSegmentationResample.cxx
   LIBRARIES
     Lumen::Segmentation
     Lumen::Phantom)
