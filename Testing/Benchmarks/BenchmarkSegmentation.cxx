@@ -216,6 +216,20 @@ void BM_Medium_Lumen(benchmark::State& state)
 {
   RunLumen(state, &MediumPhantom());
 }
+/// The same phantom with the optional resampling (resample_mm 1.5): the front evolves on a
+/// 1.5 mm isotropic grid and the result comes back onto the input's 0.9 x 0.9 x 2.0 mm grid.
+void BM_Medium_LumenResampled(benchmark::State& state)
+{
+  const Case& m = MediumPhantom();
+  SegmentationParameters p = m.Parameters;
+  p.ResampleMm = 1.5;
+  vtkSmartPointer<vtkImageData> mask;
+  for (auto _ : state)
+  {
+    mask = Segment(m.Volume, p).Mask;
+  }
+  state.counters["dice_lumen_vs_truth"] = CompareMasks(mask, m.Truth).Dice;
+}
 void BM_Medium_PlainGAC(benchmark::State& state)
 {
   RunPlain(state, &MediumPhantom());
@@ -232,6 +246,7 @@ void BM_ChestCT_PlainGAC(benchmark::State& state)
 
 // Lumen's cases follow --benchmark_repetitions; the plain ones run once (minutes each).
 BENCHMARK(BM_Medium_Lumen)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Medium_LumenResampled)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Medium_PlainGAC)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(1);
 BENCHMARK(BM_ChestCT_Lumen)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_ChestCT_PlainGAC)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(1);
