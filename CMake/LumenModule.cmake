@@ -17,10 +17,10 @@ function(lumen_add_module stage)
   lumen_set_warnings(${target})
 endfunction()
 
-# lumen_add_gtest(<name> SOURCES ... LIBRARIES ... [LABELS ...] [TIMEOUT s])
+# lumen_add_gtest(<name> SOURCES ... LIBRARIES ... [LABELS ...] [TIMEOUT s] [RESOURCE_LOCK name])
 # One executable per module's tests; each TEST() becomes one ctest case.
 function(lumen_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;RESOURCE_LOCK" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -36,8 +36,13 @@ function(lumen_add_gtest name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
+  set(properties LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+  if(ARG_RESOURCE_LOCK)
+    # Tests holding the same lock never run at the same time (ctest --parallel).
+    list(APPEND properties RESOURCE_LOCK ${ARG_RESOURCE_LOCK})
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+    PROPERTIES ${properties})
 endfunction()

@@ -1,4 +1,6 @@
-# Rendering tests open an OpenGL window offscreen: run them under `xvfb-run -a`.
+# Rendering tests open an OpenGL window offscreen: run them under `xvfb-run -a`. They share one X
+# display, so they run one at a time (a second GL client connecting while another renders has
+# been refused by Xvfb with "bad X server connection").
 lumen_add_gtest(lumenRenderingTests
   SOURCES
     TestMucosaShader.cxx
@@ -10,7 +12,8 @@ lumen_add_gtest(lumenRenderingTests
     VTK::TestingRendering
     VTK::FiltersSources
     VTK::RenderingOpenGL2
-  LABELS rendering)
+  LABELS rendering
+  RESOURCE_LOCK display)
 vtk_module_autoinit(TARGETS lumenRenderingTests MODULES VTK::RenderingOpenGL2)
 # The regression images live in the source tree (see TestTextureImage.cxx to regenerate them).
 target_compile_definitions(lumenRenderingTests
