@@ -19,7 +19,6 @@
 #include <itkImageRegionIteratorWithIndex.h>
 #include <itkSegmentationLevelSetFunction.h>
 #include <itkSegmentationLevelSetImageFilter.h>
-#include <itkSmoothingRecursiveGaussianImageFilter.h>
 
 #include <vtkImageData.h>
 
@@ -84,13 +83,12 @@ private:
   RegionCompetitionFunction::Pointer m_Function;
 };
 
-/// ITK's geodesic active contour at less cost: the propagation reads the speed image as given
-/// (ITK copies it into a speed image of its own), and the advection field, -grad g, is the central
-/// difference of the speed image smoothed with DerivativeSigma, taken at the voxels the sparse
-/// field visits. ITK computes a recursive-Gaussian gradient of the whole box into a
-/// three-component image instead (nine recursive passes and a copy, where the smoothing is three
-/// passes into a scalar image): a third of the run for the medium phantom's 30 iterations. The
-/// filter does not interpolate the surface location, so the field is only needed at voxel centres.
+/// ITK's geodesic active contour without its copy of the speed image: the propagation reads the
+/// speed image as given. The advection field stays ITK's own (-grad g, a recursive-Gaussian
+/// derivative at DerivativeSigma, interpolated where the surface lies): central differences of
+/// the smoothed speed were a second faster on the medium phantom, but on the chest CT, where the
+/// front is still creeping into small bronchi at the iteration limit, they drifted from the plain
+/// filter's result (Dice 0.97 between them; 1.00 with ITK's field).
 class EdgeFunction : public itk::GeodesicActiveContourLevelSetFunction<FloatImage, FloatImage>
 {
 public:
@@ -106,66 +104,12 @@ public:
     // Read-only use: the level-set function never writes its speed image.
     this->m_SpeedImage = const_cast<FloatImage*>(this->GetFeatureImage());
     this->m_Interpolator->SetInputImage(this->m_SpeedImage);
-    const auto size = this->m_SpeedImage->GetBufferedRegion().GetSize();
-    const auto& spacing = this->m_SpeedImage->GetSpacing();
-    m_Stride = { 1, static_cast<long>(size[0]), static_cast<long>(size[0] * size[1]) };
-    for (unsigned int a = 0; a < 3; ++a)
-    {
-      m_Size[a] = static_cast<long>(size[a]);
-      m_HalfInverseSpacing[a] = 0.5 / spacing[a];
-    }
-    m_Start = this->m_SpeedImage->GetBufferedRegion().GetIndex();
   }
   void CalculateSpeedImage() override {}
-  void AllocateAdvectionImage() override {}
-  void CalculateAdvectionImage() override
-  {
-    using Smoothing = itk::SmoothingRecursiveGaussianImageFilter<FloatImage, FloatImage>;
-    auto smoothing = Smoothing::New();
-    smoothing->SetInput(this->GetFeatureImage());
-    smoothing->SetSigma(this->GetDerivativeSigma());
-    smoothing->Update();
-    m_Smoothed = smoothing->GetOutput();
-  }
 
 protected:
   EdgeFunction() = default;
   ~EdgeFunction() override = default;
-
-  VectorType AdvectionField(
-    const NeighborhoodType& neighborhood, const FloatOffsetType&, GlobalDataStruct*) const override
-  {
-    const FloatImage::IndexType index = neighborhood.GetIndex();
-    const float* speed = m_Smoothed->GetBufferPointer();
-    long centre = 0;
-    long position[3];
-    for (unsigned int a = 0; a < 3; ++a)
-    {
-      position[a] = index[a] - m_Start[a];
-      centre += position[a] * m_Stride[a];
-    }
-    VectorType field;
-    for (unsigned int a = 0; a < 3; ++a)
-    {
-      // One-sided (and doubled in weight) on the box's faces.
-      const long below = position[a] > 0 ? 1 : 0;
-      const long above = position[a] + 1 < m_Size[a] ? 1 : 0;
-      const float difference =
-        speed[centre + above * m_Stride[a]] - speed[centre - below * m_Stride[a]];
-      const long steps = below + above;
-      field[a] = steps == 0
-        ? 0.0f
-        : static_cast<float>(-difference * m_HalfInverseSpacing[a] * (2.0 / steps));
-    }
-    return field;
-  }
-
-private:
-  std::array<long, 3> m_Stride{};
-  std::array<long, 3> m_Size{};
-  std::array<double, 3> m_HalfInverseSpacing{};
-  FloatImage::IndexType m_Start{};
-  FloatImage::Pointer m_Smoothed;
 };
 
 /// The speed above which a voxel is taken into the initial front: well inside the lumen for the
