@@ -176,9 +176,10 @@ BENCHMARK(BM_LumenAdaptive200PlanesWithIndex)
   ->Repetitions(5)
   ->ReportAggregatesOnly(true);
 
-void BM_LumenTraced200Planes(benchmark::State& state)
+/// The march over `index` with its contours traced through edge neighbours, checked against the
+/// indexed march's centroids.
+void TracedMarch(benchmark::State& state, Fixture& f, const lumen::path::MeshSliceIndex& index)
 {
-  Fixture& f = GetFixture();
   if (f.Centroids.empty())
   {
     f.Centroids = LumenMarch(*f.Index, f);
@@ -188,13 +189,19 @@ void BM_LumenTraced200Planes(benchmark::State& state)
   std::vector<lumen::path::SliceCentroid> centroids;
   for (auto _ : state)
   {
-    centroids = LumenMarch(*f.Traced, f, &cuts, &traced);
+    centroids = LumenMarch(index, f, &cuts, &traced);
     benchmark::DoNotOptimize(centroids.data());
   }
   state.counters["centroids"] = static_cast<double>(centroids.size());
   state.counters["cuts"] = cuts;
   state.counters["traced"] = traced; // of the cuts, those traced (the others scanned)
   state.counters["max_difference_mm"] = LargestDifference(centroids, f.Centroids);
+}
+
+void BM_LumenTraced200Planes(benchmark::State& state)
+{
+  Fixture& f = GetFixture();
+  TracedMarch(state, f, *f.Traced);
 }
 BENCHMARK(BM_LumenTraced200Planes)
   ->Unit(benchmark::kMillisecond)
@@ -204,22 +211,7 @@ BENCHMARK(BM_LumenTraced200Planes)
 void BM_LumenTracedWithIndex200Planes(benchmark::State& state)
 {
   Fixture& f = GetFixture();
-  if (f.Centroids.empty())
-  {
-    f.Centroids = LumenMarch(*f.Index, f);
-  }
-  int cuts = 0;
-  int traced = 0;
-  std::vector<lumen::path::SliceCentroid> centroids;
-  for (auto _ : state)
-  {
-    centroids = LumenMarch(*f.Both, f, &cuts, &traced);
-    benchmark::DoNotOptimize(centroids.data());
-  }
-  state.counters["centroids"] = static_cast<double>(centroids.size());
-  state.counters["cuts"] = cuts;
-  state.counters["traced"] = traced;
-  state.counters["max_difference_mm"] = LargestDifference(centroids, f.Centroids);
+  TracedMarch(state, f, *f.Both);
 }
 BENCHMARK(BM_LumenTracedWithIndex200Planes)
   ->Unit(benchmark::kMillisecond)
