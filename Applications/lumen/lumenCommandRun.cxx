@@ -324,13 +324,7 @@ void Run(const RunOptions& options)
       // Gas and gastric fluid are both lumen, the fat between them (-100 HU) is not: two
       // intensity bands, and the phantom's extra bubble in the fluid (seeds.json).
       auto& s = parameters.Segmentation;
-      s.Mode = "threshold";
-      s.ApplyPreset("itksnap-region");
-      s.ThresholdLower = -1100.0;
-      s.ThresholdUpper = -400.0;
-      s.ThresholdBands = { { -15.0, 25.0 } };
-      s.ThresholdSmoothness = 8.0;
-      s.RegionSigma = 1.5;
+      s.ApplyGasAndFluidBands();
       for (segmentation::Seed& seed : s.Seeds)
       {
         seed.Radius = std::min(seed.Radius, 10.0);

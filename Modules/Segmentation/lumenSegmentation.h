@@ -105,6 +105,10 @@ struct SegmentationParameters
   /// Throws lumen::ParameterError naming `name` and the presets for an unknown one.
   void ApplyPreset(const std::string& preset, const std::string& name = "preset");
   static std::vector<std::string> PresetNames();
+  /// Threshold mode for a CT lumen holding gas and fluid (HU): gas [-1100, -400] and fluid
+  /// [-15, 25] as two bands, so the fat between them (-100) stays outside, with ITK-SNAP's region
+  /// weights, a narrow ramp (8 HU) and 1.5 mm smoothing. The fluid needs a bubble of its own.
+  void ApplyGasAndFluidBands();
   Json ToJson() const;
   /// Strict: an unknown key or a wrong type is a ParameterError naming `context` and the key.
   static SegmentationParameters FromJson(const Json& json, const std::string& context);

@@ -56,6 +56,17 @@ void SegmentationParameters::ApplyPreset(const std::string& preset, const std::s
   }
 }
 
+void SegmentationParameters::ApplyGasAndFluidBands()
+{
+  this->Mode = "threshold";
+  this->ApplyPreset("itksnap-region");
+  this->ThresholdLower = -1100.0;
+  this->ThresholdUpper = -400.0;
+  this->ThresholdBands = { { -15.0, 25.0 } };
+  this->ThresholdSmoothness = 8.0;
+  this->RegionSigma = 1.5;
+}
+
 void SegmentationParameters::Validate() const
 {
   if (this->Mode != "edge" && this->Mode != "threshold" && this->Mode != "cluster")

@@ -38,13 +38,7 @@ SegmentationParameters FluidLevelParameters(
   {
     seed.Radius = std::min(seed.Radius, 10.0);
   }
-  p.Mode = "threshold";
-  p.ApplyPreset("itksnap-region");
-  p.ThresholdLower = -1100.0;
-  p.ThresholdUpper = -400.0;
-  p.ThresholdBands = { { -15.0, 25.0 } };
-  p.ThresholdSmoothness = 8.0;
-  p.RegionSigma = 1.5;
+  p.ApplyGasAndFluidBands();
   return p;
 }
 } // namespace
