@@ -1,6 +1,7 @@
 #include "lumenDualGraph.h"
 
 #include "lumenError.h"
+#include "lumenTwoHalves.h"
 
 #include <vtkCellArray.h>
 #include <vtkIdList.h>
@@ -62,41 +63,6 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
 namespace
 {
 
-// Runs body(begin, end, half) over [0, n) in two fixed halves, as two tasks of VTK's SMP pool
-// (TBB here): an idle worker takes one, and when none is free (a loaded machine) the calling
-// thread runs both instead of waiting for a thread to be scheduled. The split does not depend
-// on the machine, so neither does the result. body must not throw.
-template <class Body>
-void TwoHalves(vtkIdType n, vtkIdType minimum, Body&& body)
-{
-  const vtkIdType middle = n / 2;
-  auto half = [&](vtkIdType h)
-  {
-    if (h == 0)
-    {
-      body(vtkIdType(0), middle, 0);
-    }
-    else
-    {
-      body(middle, n, 1);
-    }
-  };
-  if (n < minimum)
-  {
-    half(0);
-    half(1);
-    return;
-  }
-  vtkSMPTools::For(0, 2, 1,
-    [&half](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType h = begin; h < end; ++h)
-      {
-        half(h);
-      }
-    });
-}
-
 template <class T>
 size_t Bytes(const std::vector<T>& v)
 {
@@ -148,7 +114,7 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
   this->Next[1].assign(np, 0);
   vtkIdType bad[2] = { -1, -1 };
   const vtkIdType minimum = 16384;
-  TwoHalves(nt, minimum,
+  detail::TwoHalves(nt, minimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       std::uint32_t* const count = this->Next[half].data();
@@ -203,7 +169,7 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
   std::uint64_t* const entries = this->Bucket.data();
   // Each entry keeps the larger vertex with the half-edge, so the pass below reads the buckets
   // only.
-  TwoHalves(nt, minimum,
+  detail::TwoHalves(nt, minimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       std::uint32_t* const next = half == 0 ? next0 : next1;
@@ -228,7 +194,7 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
   // larger vertex, then runs of equal keys are the triangles on one edge. The vertex range is
   // split in two halves; each half writes its own half-edges and its own reports, joined in
   // vertex order.
-  TwoHalves(np, minimum,
+  detail::TwoHalves(np, minimum,
     [&, entries](vtkIdType vBegin, vtkIdType vEnd, int half)
     {
       std::vector<MeshEdge>& boundary = this->Boundary[half];

@@ -1,6 +1,7 @@
 #include "lumenLappedTexture.h"
 
 #include "lumenError.h"
+#include "lumenTwoHalves.h"
 
 #include <vtkSMPTools.h>
 
@@ -56,6 +57,9 @@ Eigen::Vector3d UnfoldAcrossEdge(const Eigen::Vector3d& a, const Eigen::Vector3d
 
 namespace
 {
+
+/// Loops shorter than this run both halves on the calling thread.
+constexpr vtkIdType TwoHalvesMinimum = 8192;
 
 // TriangleStretch, also giving twice the 3D triangle's area (the mapping needs both).
 bool Stretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
@@ -455,41 +459,6 @@ DistortionStats Summarise(std::vector<float>& area, std::vector<float>& angle)
   return s;
 }
 
-// Runs body(begin, end, half) over [0, n) in two fixed halves, as two tasks of VTK's SMP pool
-// (TBB here): an idle worker takes one, and when none is free (a loaded machine) the calling
-// thread runs both instead of waiting for a thread to be scheduled. The split does not depend
-// on the machine, so neither does the result. body must not throw.
-template <class Body>
-void TwoHalves(vtkIdType n, Body&& body)
-{
-  const vtkIdType middle = n / 2;
-  auto half = [&](vtkIdType h)
-  {
-    if (h == 0)
-    {
-      body(vtkIdType(0), middle, 0);
-    }
-    else
-    {
-      body(middle, n, 1);
-    }
-  };
-  if (n < 8192)
-  {
-    half(0);
-    half(1);
-    return;
-  }
-  vtkSMPTools::For(0, 2, 1,
-    [&half](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType h = begin; h < end; ++h)
-      {
-        half(h);
-      }
-    });
-}
-
 void CheckParameters(const LappedTextureParameters& p)
 {
   if (!(p.PatchSize > 0.0) || !std::isfinite(p.PatchSize))
@@ -665,7 +634,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   const double inf = std::numeric_limits<double>::infinity();
   double boxLo[2][3] = { { inf, inf, inf }, { inf, inf, inf } };
   double boxHi[2][3] = { { -inf, -inf, -inf }, { -inf, -inf, -inf } };
-  TwoHalves(nt,
+  detail::TwoHalves(nt, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       for (vtkIdType t = begin; t < end; ++t)
@@ -719,7 +688,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     {
       const double origin = lo[axis];
       const double scale = SplitBins / extent[axis];
-      TwoHalves(nt,
+      detail::TwoHalves(nt, TwoHalvesMinimum,
         [&](vtkIdType begin, vtkIdType end, int half)
         {
           std::vector<std::uint32_t>& histogram = w.Histogram[half];
@@ -1024,7 +993,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     }
     grown += s1.Grown;
     flippedCount += s1.Flipped;
-    TwoHalves(nt,
+    detail::TwoHalves(nt, TwoHalvesMinimum,
       [&](vtkIdType begin, vtkIdType end, int)
       {
         for (vtkIdType t = begin; t < end; ++t)
@@ -1053,7 +1022,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   }
   result.PointTCoords.resize(result.PointSource.size());
   bool finite[2] = { true, true };
-  TwoHalves(grownPatches,
+  detail::TwoHalves(grownPatches, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       for (vtkIdType patch = begin; patch < end; ++patch)
@@ -1150,7 +1119,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     DistortionStats& s = result.Distortion;
     if (w.Grown > 0)
     {
-      TwoHalves(nt,
+      detail::TwoHalves(nt, TwoHalvesMinimum,
         [&](vtkIdType, vtkIdType, int half)
         {
           if (half == 0)
@@ -1213,7 +1182,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
   w.Covered.resize(nt);
   // Metrics, measured on the output coordinates (in mm of the patch plane), two halves at once.
   vtkIdType covered[2] = { 0, 0 }, flipped[2] = { 0, 0 };
-  TwoHalves(nt,
+  detail::TwoHalves(nt, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -1261,7 +1230,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
   // Per patch: surface area and distortion over its covered triangles; overall: over all
   // covered non-degenerate triangles.
   const vtkIdType patches = static_cast<vtkIdType>(result.Patches.size());
-  TwoHalves(patches,
+  detail::TwoHalves(patches, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       std::vector<float>& area = w.PatchArea[half];
@@ -1303,7 +1272,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
   if (!w.AllArea.empty())
   {
     DistortionStats& s = result.Distortion;
-    TwoHalves(static_cast<vtkIdType>(nt),
+    detail::TwoHalves(static_cast<vtkIdType>(nt), TwoHalvesMinimum,
       [&](vtkIdType, vtkIdType, int half)
       {
         if (half == 0)
