@@ -4,6 +4,7 @@
 #include "lumenCli.h"
 #include "lumenError.h"
 #include "lumenLog.h"
+#include "lumenMemory.h"
 
 #include <iostream>
 #include <vector>
@@ -27,6 +28,8 @@ int Fail(int code, const std::string& message)
 
 int main(int argc, char** argv)
 {
+  // The stages free and allocate buffers of tens to hundreds of MB in turn: keep them for reuse.
+  lumen::RetainFreedMemory();
   CLI::App app{ "Lumen: from a CT or colour cryosection volume to a flight inside the organ." };
   app.name("lumen");
   app.require_subcommand(1, 1);
@@ -78,8 +81,8 @@ int main(int argc, char** argv)
     return Fail(2, std::string(e.what()) + " (see 'lumen --help')");
   }
 
-  lumen::log::SetLevel(
-    quiet ? lumen::log::Level::Quiet : (verbose ? lumen::log::Level::Debug : lumen::log::Level::Info));
+  lumen::log::SetLevel(quiet ? lumen::log::Level::Quiet
+                             : (verbose ? lumen::log::Level::Debug : lumen::log::Level::Info));
 
   for (const lumen::cli::Command& command : commands)
   {

@@ -5,6 +5,7 @@ lumen_add_module(Core
     lumenGeometry.cxx
     lumenJson.cxx
     lumenLog.cxx
+    lumenMemory.cxx
     lumenOutput.cxx
     lumenParse.cxx
     lumenProgress.cxx

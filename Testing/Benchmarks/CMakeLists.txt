@@ -2,32 +2,33 @@
 # Build them with the rest and run them with `cmake --build build --target benchmarks`.
 find_package(benchmark REQUIRED)
 add_custom_target(benchmarks)
+# Every program links lumenBenchmarkMemory.cxx (freed memory kept for reuse, as the lumen command does).
 
-add_executable(BenchmarkTexture BenchmarkTexture.cxx)
+add_executable(BenchmarkTexture BenchmarkTexture.cxx lumenBenchmarkMemory.cxx)
 target_link_libraries(BenchmarkTexture PRIVATE Lumen::Texture benchmark::benchmark)
 lumen_set_warnings(BenchmarkTexture)
 add_dependencies(benchmarks BenchmarkTexture)
 
 # Frame times of the shader and lapped textures: run under `xvfb-run -a`.
-add_executable(BenchmarkTextureRendering BenchmarkTextureRendering.cxx)
+add_executable(BenchmarkTextureRendering BenchmarkTextureRendering.cxx lumenBenchmarkMemory.cxx)
 target_link_libraries(BenchmarkTextureRendering PRIVATE Lumen::Rendering Lumen::Texture VTK::FiltersCore VTK::RenderingOpenGL2 benchmark::benchmark)
 vtk_module_autoinit(TARGETS BenchmarkTextureRendering MODULES VTK::RenderingOpenGL2)
 lumen_set_warnings(BenchmarkTextureRendering)
 add_dependencies(benchmarks BenchmarkTextureRendering)
 
-add_executable(BenchmarkPhantom BenchmarkPhantom.cxx)
+add_executable(BenchmarkPhantom BenchmarkPhantom.cxx lumenBenchmarkMemory.cxx)
 target_link_libraries(BenchmarkPhantom PRIVATE Lumen::Phantom benchmark::benchmark)
 lumen_set_warnings(BenchmarkPhantom)
 add_dependencies(benchmarks BenchmarkPhantom)
 
-add_executable(BenchmarkPath BenchmarkPath.cxx)
+add_executable(BenchmarkPath BenchmarkPath.cxx lumenBenchmarkMemory.cxx)
 target_link_libraries(BenchmarkPath PRIVATE Lumen::Path VTK::FiltersCore benchmark::benchmark)
 target_include_directories(BenchmarkPath PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
 lumen_set_warnings(BenchmarkPath)
 add_dependencies(benchmarks BenchmarkPath)
 
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKLevelSets ITKImageGradient ITKSmoothing)
-add_executable(BenchmarkSegmentation BenchmarkSegmentation.cxx)
+add_executable(BenchmarkSegmentation BenchmarkSegmentation.cxx lumenBenchmarkMemory.cxx)
 target_link_libraries(BenchmarkSegmentation PRIVATE Lumen::Segmentation Lumen::Phantom ${ITK_LIBRARIES} benchmark::benchmark)
 target_include_directories(BenchmarkSegmentation PRIVATE ${ITK_INCLUDE_DIRS})
 target_compile_definitions(BenchmarkSegmentation PRIVATE LUMEN_SHARED_DATA_DIR="${LUMEN_SHARED_DATA_DIR}")

@@ -4,4 +4,5 @@ lumen_add_gtest(lumenCoreTests
     TestParse.cxx
     TestProgress.cxx
     TestGeometry.cxx
+    TestMemory.cxx
   LIBRARIES Lumen::Core)
