@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -211,9 +212,10 @@ void DescendToEdge(const FloatImage* speed, float* phi)
 /// The bubbles plus, when `flood`, the voxels connected to a bubble's centre through speed >=
 /// InitialSpeed and the valley beyond them (DescendToEdge), as a level set of -0.5 inside and
 /// +0.5 outside (the sparse field rebuilds its layers from the zero crossing).
-FloatImage::Pointer InitialFront(
-  const FloatImage* speed, const std::vector<Seed>& seeds, bool flood)
+FloatImage::Pointer InitialFront(const FloatImage* speed, const std::vector<Seed>& seeds,
+  bool flood, std::map<std::string, double>* phases)
 {
+  auto t0 = std::chrono::steady_clock::now();
   using Connected = itk::ConnectedThresholdImageFilter<FloatImage, FloatImage>;
   auto connected = Connected::New();
   connected->SetInput(speed);
@@ -241,6 +243,7 @@ FloatImage::Pointer InitialFront(
     connected->Update();
     grown = connected->GetOutput();
   }
+  detail::AddPhaseSeconds(phases, "flood", t0);
   auto image = FloatImage::New();
   image->CopyInformation(speed);
   image->SetRegions(region);
@@ -308,14 +311,17 @@ FloatImage::Pointer InitialFront(
   }
   if (flood)
   {
+    t0 = std::chrono::steady_clock::now();
     DescendToEdge(speed, phi);
+    detail::AddPhaseSeconds(phases, "descent", t0);
   }
   return image;
 }
 
 template <class TFilter>
 detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const FloatImage* speed,
-  const SegmentationParameters& p, const Progress& progress, const RunOptions& options)
+  const SegmentationParameters& p, const Progress& progress, const RunOptions& options,
+  std::map<std::string, double>* phases)
 {
   filter->SetInput(initial);
   filter->SetFeatureImage(speed);
@@ -328,19 +334,58 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
   // Two layers each side of the zero level are what the curvature term's second derivatives
   // need; ITK's default (three) costs a third more per iteration for the same front.
   filter->SetNumberOfLayers(2);
+  // The setup (the sparse field's layers, the advection field) ends with the first iteration.
+  const auto start = std::chrono::steady_clock::now();
+  auto firstIteration = start;
+  auto timer = itk::CStyleCommand::New();
+  timer->SetClientData(&firstIteration);
+  timer->SetCallback(
+    [](itk::Object*, const itk::EventObject&, void* data)
+    {
+      auto* first = static_cast<std::chrono::steady_clock::time_point*>(data);
+      if (*first == std::chrono::steady_clock::time_point{})
+      {
+        *first = std::chrono::steady_clock::now();
+      }
+    });
+  firstIteration = {};
+  const unsigned long timerTag = filter->AddObserver(itk::IterationEvent(), timer);
   detail::RunITKFilter(filter, progress, options, "level-set evolution");
+  filter->RemoveObserver(timerTag);
+  if (phases)
+  {
+    const auto end = std::chrono::steady_clock::now();
+    if (firstIteration == std::chrono::steady_clock::time_point{})
+    {
+      firstIteration = end;
+    }
+    (*phases)["levelset_setup"] += std::chrono::duration<double>(firstIteration - start).count();
+    (*phases)["iterations"] += std::chrono::duration<double>(end - firstIteration).count();
+  }
+  const auto t0 = std::chrono::steady_clock::now();
   detail::EvolutionOutput out;
   out.LevelSet = io::ITKToVTK<float>(filter->GetOutput());
   out.Iterations = static_cast<int>(filter->GetElapsedIterations());
   out.RmsChange = filter->GetRMSChange();
+  detail::AddPhaseSeconds(phases, "output", t0);
   return out;
 }
 } // namespace
 
 namespace detail
 {
-vtkSmartPointer<vtkImageData> InitialLevelSet(
-  vtkImageData* speedImage, const SegmentationParameters& parameters, bool flood)
+void AddPhaseSeconds(std::map<std::string, double>* phases, const char* name,
+  std::chrono::steady_clock::time_point since)
+{
+  if (phases)
+  {
+    (*phases)[name] +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+  }
+}
+
+vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speedImage,
+  const SegmentationParameters& parameters, bool flood, std::map<std::string, double>* phases)
 {
   try
   {
@@ -349,8 +394,14 @@ vtkSmartPointer<vtkImageData> InitialLevelSet(
     // does not (in the fluid-level phantom the gas front stops at the gas-fluid interface, the
     // flood runs on into the fluid), so region modes start from the bubbles too.
     flood = flood && parameters.Propagation > 0.0 && parameters.Mode == "edge";
-    return io::ITKToVTK<float>(
-      InitialFront(io::VTKToITK<float>(speedImage), parameters.Seeds, flood));
+    auto t0 = std::chrono::steady_clock::now();
+    FloatImage::Pointer speed = io::VTKToITK<float>(speedImage);
+    AddPhaseSeconds(phases, "conversion", t0);
+    FloatImage::Pointer front = InitialFront(speed, parameters.Seeds, flood, phases);
+    t0 = std::chrono::steady_clock::now();
+    vtkSmartPointer<vtkImageData> out = io::ITKToVTK<float>(front);
+    AddPhaseSeconds(phases, "conversion", t0);
+    return out;
   }
   catch (const itk::ExceptionObject& e)
   {
@@ -359,23 +410,26 @@ vtkSmartPointer<vtkImageData> InitialLevelSet(
 }
 
 EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialLevelSet,
-  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options)
+  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options,
+  std::map<std::string, double>* phases)
 {
   try
   {
+    const auto t0 = std::chrono::steady_clock::now();
     FloatImage::Pointer speed = io::VTKToITK<float>(speedImage);
     FloatImage::Pointer initial = io::VTKToITK<float>(initialLevelSet);
+    AddPhaseSeconds(phases, "conversion", t0);
     if (parameters.Mode == "edge")
     {
       using GAC = itk::GeodesicActiveContourLevelSetImageFilter<FloatImage, FloatImage, float>;
       auto filter = GAC::New();
       filter->SetSegmentationFunction(EdgeFunction::New());
       filter->SetAdvectionScaling(parameters.Advection);
-      return Run(filter.GetPointer(), initial, speed, parameters, progress, options);
+      return Run(filter.GetPointer(), initial, speed, parameters, progress, options, phases);
     }
     auto filter = RegionCompetitionFilter::New();
     filter->SetAdvectionScaling(0.0);
-    return Run(filter.GetPointer(), initial, speed, parameters, progress, options);
+    return Run(filter.GetPointer(), initial, speed, parameters, progress, options, phases);
   }
   catch (const itk::ExceptionObject& e)
   {

@@ -390,8 +390,13 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       speedBox = 2 * voxels > g.NumberOfVoxels()
         ? Box{ 0, 0, 0, g.Size[0] - 1, g.Size[1] - 1, g.Size[2] - 1 }
         : wanted;
+      auto t = std::chrono::steady_clock::now();
+      vtkSmartPointer<vtkImageData> region = Crop(volume, g, speedBox);
+      detail::AddPhaseSeconds(&stats.PhaseSeconds, "conversion", t);
+      t = std::chrono::steady_clock::now();
       speedImage = detail::ComputeSpeed(
-        Crop(volume, g, speedBox), volume, parameters, range[1] - range[0], speedProgress, options);
+        region, volume, parameters, range[1] - range[0], speedProgress, options);
+      detail::AddPhaseSeconds(&stats.PhaseSeconds, "speed", t);
     }
     if (wanted == speedBox)
     {
@@ -403,7 +408,10 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       relative[a] = wanted[a] - speedBox[a];
       relative[a + 3] = wanted[a + 3] - speedBox[a];
     }
-    return Crop(speedImage, io::GetGeometry(speedImage), relative);
+    const auto t = std::chrono::steady_clock::now();
+    vtkSmartPointer<vtkImageData> cropped = Crop(speedImage, io::GetGeometry(speedImage), relative);
+    detail::AddPhaseSeconds(&stats.PhaseSeconds, "conversion", t);
+    return cropped;
   };
   const int maxGrowths = 8;
   const Box seedBox = box;
@@ -433,7 +441,8 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       }
     }
     t0 = std::chrono::steady_clock::now();
-    vtkSmartPointer<vtkImageData> initial = detail::InitialLevelSet(speed, parameters, flood);
+    vtkSmartPointer<vtkImageData> initial =
+      detail::InitialLevelSet(speed, parameters, flood, &stats.PhaseSeconds);
     stats.SecondsEvolution += Seconds(t0);
     Box grown;
     bool leaked = false;
@@ -461,8 +470,8 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       continue;
     }
     t0 = std::chrono::steady_clock::now();
-    evolution = detail::Evolve(
-      speed, initial, parameters, step.Sub(0.2, 1.0, "level-set evolution"), options);
+    evolution = detail::Evolve(speed, initial, parameters,
+      step.Sub(0.2, 1.0, "level-set evolution"), options, &stats.PhaseSeconds);
     stats.SecondsEvolution += Seconds(t0);
     if (stats.RoiGrowths >= maxGrowths ||
       !grow(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), grown, false))
@@ -475,6 +484,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   }
 
   // Paste the box's level set into the full grid.
+  const auto pasteStart = std::chrono::steady_clock::now();
   const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
   const float* phi = static_cast<const float*>(evolution.LevelSet->GetScalarPointer());
   float outside = 1.0f;
@@ -512,6 +522,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       }
     }
   }
+  detail::AddPhaseSeconds(&stats.PhaseSeconds, "output", pasteStart);
   stats.Voxels = inside;
   stats.VolumeMl = inside * g.Spacing[0] * g.Spacing[1] * g.Spacing[2] / 1000.0;
   stats.Iterations = evolution.Iterations;

@@ -15,6 +15,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -129,6 +130,11 @@ struct SegmentationStatistics
   double SecondsSpeed = 0.0;
   double SecondsEvolution = 0.0;
   double SecondsTotal = 0.0;
+  /// Wall seconds of each phase (summed over the box's growths): "conversion" (cropping and
+  /// copies between VTK and ITK), "speed", "flood", "descent", "levelset_setup" (the sparse
+  /// field's layers and the advection field, up to the first iteration), "iterations",
+  /// "output" (the level set and mask on the input's grid).
+  std::map<std::string, double> PhaseSeconds;
   Json ToJson() const;
 };
 

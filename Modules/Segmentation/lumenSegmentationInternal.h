@@ -6,12 +6,20 @@
 
 #include "lumenSegmentation.h"
 
+#include <chrono>
+#include <map>
+#include <string>
+
 namespace lumen
 {
 namespace segmentation
 {
 namespace detail
 {
+
+/// Adds the wall seconds since `since` to `phases[name]` (no-op without a table).
+void AddPhaseSeconds(std::map<std::string, double>* phases, const char* name,
+  std::chrono::steady_clock::time_point since);
 
 /// Speed image of `region`; the edge contrast is relative to `intensityRange` (max - min of the
 /// whole volume, so a box and the whole volume get the same speed); the cluster mixture is fitted
@@ -30,13 +38,15 @@ struct EvolutionOutput
 /// The initial front on `speed`'s grid (float, -0.5 inside, +0.5 outside): the seeds' bubbles,
 /// plus, when `flood` and the edge front inflates, the voxels connected to their centres through
 /// a clearly positive speed and the speed's valley beyond them.
-vtkSmartPointer<vtkImageData> InitialLevelSet(
-  vtkImageData* speed, const SegmentationParameters& parameters, bool flood);
+vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speed,
+  const SegmentationParameters& parameters, bool flood,
+  std::map<std::string, double>* phases = nullptr);
 
 /// Evolves the level set from `initial` (on `speed`'s grid) until the front stops moving
 /// (lumenLevelSetConvergence.h), the RMS change falls below its threshold or the iteration limit.
 EvolutionOutput Evolve(vtkImageData* speed, vtkImageData* initial,
-  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options);
+  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options,
+  std::map<std::string, double>* phases = nullptr);
 
 } // namespace detail
 } // namespace segmentation

@@ -195,6 +195,10 @@ void RunLumen(benchmark::State& state, Case* c)
   state.counters["seconds_evolution"] = s.SecondsEvolution;
   state.counters["seconds_other"] = s.SecondsTotal - s.SecondsSpeed - s.SecondsEvolution;
   state.counters["roi_growths"] = s.RoiGrowths;
+  for (const auto& [phase, seconds] : s.PhaseSeconds)
+  {
+    state.counters["phase_" + phase] = seconds;
+  }
   Agreement(state, *c);
 }
 
