@@ -610,54 +610,74 @@ bool MeshSliceIndex::Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d&
   }
 
   // Around the contour: enter each triangle through one crossed edge, leave through the other.
-  const auto crossedEdges = [&](int t, int& first, int& second)
-  {
-    const auto& tri = this->Triangles[static_cast<size_t>(t)];
-    first = -1;
-    second = -1;
-    for (int e = 0; e < 3; ++e)
-    {
-      if (side(tri[e]) != side(tri[(e + 1) % 3]))
-      {
-        (first < 0 ? first : second) = e;
-      }
-    }
-  };
-  const auto edgePoint = [&](int a, int b)
+  // The exit edge's two vertices (with their positions and signed distances) are carried to the
+  // next triangle, whose only new vertex is the one opposite that edge: one distance per step.
+  const auto distance = [&](const Eigen::Vector3d& p) { return normal.dot(p - origin); };
+  const auto edgePoint =
+    [](int a, const Eigen::Vector3d& pa, double sa, int b, const Eigen::Vector3d& pb, double sb)
   {
     // From the lower vertex id, as CutTriangle does, so both paths give the same points.
     if (a > b)
     {
-      std::swap(a, b);
+      return Eigen::Vector3d(pb + sb / (sb - sa) * (pa - pb));
     }
-    const Eigen::Vector3d pa = vertex(a);
-    const Eigen::Vector3d pb = vertex(b);
-    const double sa = normal.dot(pa - origin);
-    const double sb = normal.dot(pb - origin);
     return Eigen::Vector3d(pa + sa / (sa - sb) * (pb - pa));
   };
-  int entry = 0;
-  int exit = 0;
-  crossedEdges(start, entry, exit);
+  loop.Points.reserve(seeds.size() + 16);
+  loop.Triangles.reserve(seeds.size() + 16);
+  // The start triangle: its two crossed edges, the first entered, the second left.
+  int exit = -1;
+  int u = 0; // the exit edge's vertices
+  int v = 0;
+  Eigen::Vector3d pu;
+  Eigen::Vector3d pv;
+  double du = 0.0;
+  double dv = 0.0;
   {
     const auto& tri = this->Triangles[static_cast<size_t>(start)];
-    loop.Points.push_back(edgePoint(tri[entry], tri[(entry + 1) % 3]));
+    const Eigen::Vector3d p[3] = { vertex(tri[0]), vertex(tri[1]), vertex(tri[2]) };
+    const double d[3] = { distance(p[0]), distance(p[1]), distance(p[2]) };
+    int entry = -1;
+    for (int e = 0; e < 3; ++e)
+    {
+      const int f = e == 2 ? 0 : e + 1;
+      if ((d[e] >= 0.0) != (d[f] >= 0.0))
+      {
+        if (entry < 0)
+        {
+          entry = e;
+        }
+        else
+        {
+          exit = e;
+        }
+      }
+    }
+    const int f = entry == 2 ? 0 : entry + 1;
+    loop.Points.push_back(edgePoint(tri[entry], p[entry], d[entry], tri[f], p[f], d[f]));
+    const int g = exit == 2 ? 0 : exit + 1;
+    u = tri[exit];
+    v = tri[g];
+    pu = p[exit];
+    pv = p[g];
+    du = d[exit];
+    dv = d[g];
+    // The wall tensor needs the start triangle's normal; later ones come from the carried edge.
+    const int o = 3 - exit - g; // the vertex off the exit edge
+    const Eigen::Vector3d n = (pv - pu).cross(p[o] - pu);
+    const double nn = n.squaredNorm();
+    const Eigen::Vector3d point = edgePoint(u, pu, du, v, pv, dv);
+    if (nn > 0.0)
+    {
+      loop.WallTensor += ((point - loop.Points.back()).norm() / nn) * n * n.transpose();
+    }
+    loop.Triangles.push_back(start);
+    loop.Points.push_back(point);
   }
   int t = start;
   const size_t limit = this->Triangles.size();
   while (true)
   {
-    const auto& tri = this->Triangles[static_cast<size_t>(t)];
-    const int a = tri[exit];
-    const int b = tri[(exit + 1) % 3];
-    const Eigen::Vector3d point = edgePoint(a, b);
-    const Eigen::Vector3d n =
-      (vertex(tri[1]) - vertex(tri[0])).cross(vertex(tri[2]) - vertex(tri[0]));
-    const double length = n.norm();
-    const Eigen::Vector3d unit =
-      length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
-    loop.WallTensor += (point - loop.Points.back()).norm() * unit * unit.transpose();
-    loop.Triangles.push_back(t);
     const int next = this->EdgeNeighbor[3 * static_cast<size_t>(t) + static_cast<size_t>(exit)];
     if (next < 0 || loop.Triangles.size() > limit)
     {
@@ -666,40 +686,61 @@ bool MeshSliceIndex::Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d&
     }
     if (next == start)
     {
+      loop.Points.pop_back(); // the start triangle's entry point again
       break;
     }
-    loop.Points.push_back(point);
-    // The neighbour's edge (a, b) is where it is entered.
+    // Its neighbours are read in the next step: start that load now, beside this step's loads of
+    // its vertex ids and of its new vertex (three misses in a row otherwise, on a large mesh).
+    __builtin_prefetch(&this->EdgeNeighbor[3 * static_cast<size_t>(next)]);
+    // The neighbour holds the edge (u, v); its third vertex w decides which side it leaves by.
     const auto& other = this->Triangles[static_cast<size_t>(next)];
-    int first = 0;
-    int second = 0;
-    crossedEdges(next, first, second);
-    if (first < 0 || second < 0)
+    int k = 0;
+    int shared = 0;
+    for (int e = 0; e < 3; ++e)
+    {
+      if (other[e] == u || other[e] == v)
+      {
+        ++shared;
+      }
+      else
+      {
+        k = e;
+      }
+    }
+    if (shared != 2)
     {
       loop = ContourLoop();
       return false;
     }
-    const auto joins = [&](int e)
+    const int w = other[k];
+    const Eigen::Vector3d pw = vertex(w);
+    const double dw = distance(pw);
+    const Eigen::Vector3d n = (pv - pu).cross(pw - pu);
+    // w and the vertex on its other side of the plane make the exit edge.
+    if ((dw >= 0.0) != (du >= 0.0))
     {
-      const int u = other[e];
-      const int v = other[(e + 1) % 3];
-      return (u == a && v == b) || (u == b && v == a);
-    };
-    if (joins(first))
-    {
-      entry = first;
-      exit = second;
-    }
-    else if (joins(second))
-    {
-      entry = second;
-      exit = first;
+      v = w;
+      pv = pw;
+      dv = dw;
     }
     else
     {
-      loop = ContourLoop();
-      return false;
+      u = w;
+      pu = pw;
+      du = dw;
     }
+    // Edge k runs from w to other[k + 1], edge k - 1 from other[k - 1] to w.
+    const int kNext = k == 2 ? 0 : k + 1;
+    const int kept = u == w ? v : u;
+    exit = other[kNext] == kept ? k : (k == 0 ? 2 : k - 1);
+    const Eigen::Vector3d point = edgePoint(u, pu, du, v, pv, dv);
+    const double nn = n.squaredNorm();
+    if (nn > 0.0)
+    {
+      loop.WallTensor += ((point - loop.Points.back()).norm() / nn) * n * n.transpose();
+    }
+    loop.Triangles.push_back(next);
+    loop.Points.push_back(point);
     t = next;
   }
   loop.Closed = loop.Points.size() >= 3;

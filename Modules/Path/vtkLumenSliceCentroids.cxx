@@ -96,12 +96,15 @@ int vtkLumenSliceCentroids::RequestData(
     {
       options.End = Eigen::Vector3d(this->EndPoint);
     }
-    // The index keeps the only copy of the mesh (its triangles in its own order).
-    // The filter builds the hierarchy only: the edge neighbours would let the march trace its
-    // contours (MeshSliceIndex::Trace), but on 4M triangles they take longer to build (about
-    // 0.9 s) than the trace saves (about 0.2 s of a 0.25 s march), and the start, the inside tests
-    // and the fallbacks need the hierarchy anyway.
-    const lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
+    // The index keeps the only copy of the mesh (its triangles in its own order): the hierarchy
+    // for the start, the inside tests and the planes a trace cannot follow, and the edge
+    // neighbours, through which each adaptive plane's contour is traced from the one before
+    // (MeshSliceIndex::Trace; on 4M triangles about 5 times faster than cutting every plane).
+    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
+    if (this->Mode == ADAPTIVE)
+    {
+      index.BuildAdjacency();
+    }
     const std::vector<double>& meshPoints = index.GetPoints();
     this->UpdateProgress(0.05);
     for (const auto& [given, name] :

@@ -1,17 +1,15 @@
 // Slice centroids and the spline fit, Lumen beside its VTK peers in one run, on a 4M-triangle
 // helical tube:
-// - BM_LumenAdaptive200Planes: 200 adaptive planes with centroids on a built index (the march);
-// - BM_LumenIndexBuild: the index that vtkLumenSliceCentroids builds once per update (the mesh is
-//   moved in, as the filter does; the copy made for each repetition is not timed);
+// - BM_LumenAdaptive200Planes: 200 adaptive planes with centroids on the index that
+//   vtkLumenSliceCentroids builds (the march): each plane's contour is traced from the last one
+//   through edge neighbours, and the few planes the trace cannot follow (the first, the one past
+//   the end) are cut through the bounding-box hierarchy;
+// - BM_LumenCut200Planes: the same march with every contour cut through the hierarchy (no edge
+//   neighbours); it reports how far its centroids are from the traced march's;
+// - BM_LumenIndexBuild: the hierarchy and the edge neighbours (Lumen::Texture's dual graph), built
+//   once per update (the mesh is moved in, as the filter does; the copy made for each repetition
+//   is not timed);
 // - BM_LumenAdaptive200PlanesWithIndex: both;
-// - BM_LumenTraced200Planes: the same march with each plane's contour traced from the last one
-//   through edge neighbours, on a mesh without the hierarchy (the first plane scans every
-//   triangle); it reports how far its centroids are from the indexed march's;
-// - BM_LumenAdjacencyBuild: the edge neighbours (Lumen::Texture's dual graph) it walks;
-// - BM_LumenTraced200PlanesWithAdjacency: both;
-// - BM_LumenTracedWithIndex200Planes: the traced march on a mesh with both the hierarchy and
-//   the adjacency (the planes the trace cannot follow, like the one past the end, are cut
-//   through the hierarchy instead of scanning every triangle);
 // - BM_VtkCutter / BM_VtkPlaneCutter: the same planes cut one by one (one filter, its plane
 //   moved). The peers take about half a second per plane on 4M triangles, so they cut 10 of the
 //   200 planes (evenly spread): their time for all 200 is 20 x the time shown.
@@ -47,12 +45,21 @@ struct Fixture
   vtkSmartPointer<vtkPolyData> Mesh;
   std::vector<double> Points;
   std::vector<std::array<int, 3>> Triangles;
-  std::unique_ptr<lumen::path::MeshSliceIndex> Index;
-  std::unique_ptr<lumen::path::MeshSliceIndex> Traced; // no hierarchy, with adjacency
-  std::unique_ptr<lumen::path::MeshSliceIndex> Both;   // hierarchy and adjacency
-  std::vector<lumen::path::SliceCentroid> Centroids;   // Lumen's 200 planes, reused by the peers
+  std::unique_ptr<lumen::path::MeshSliceIndex> Index;   // hierarchy and edge neighbours
+  std::unique_ptr<lumen::path::MeshSliceIndex> CutOnly; // hierarchy only
+  std::vector<lumen::path::SliceCentroid> Centroids;    // Lumen's 200 planes, reused by the peers
   double Spacing = 0.0;
 };
+
+/// The filter's index of the mesh: the hierarchy, then the edge neighbours.
+std::unique_ptr<lumen::path::MeshSliceIndex> BuildIndex(
+  std::vector<double> points, std::vector<std::array<int, 3>> triangles)
+{
+  auto index =
+    std::make_unique<lumen::path::MeshSliceIndex>(std::move(points), std::move(triangles));
+  index->BuildAdjacency();
+  return index;
+}
 
 Fixture& GetFixture()
 {
@@ -65,11 +72,8 @@ Fixture& GetFixture()
     size_t degenerate = 0;
     size_t other = 0;
     lumen::path::ExtractTriangles(x.Mesh, x.Points, x.Triangles, degenerate, other);
-    x.Index = std::make_unique<lumen::path::MeshSliceIndex>(x.Points, x.Triangles);
-    x.Traced = std::make_unique<lumen::path::MeshSliceIndex>(x.Points, x.Triangles, false);
-    x.Traced->BuildAdjacency();
-    x.Both = std::make_unique<lumen::path::MeshSliceIndex>(x.Points, x.Triangles);
-    x.Both->BuildAdjacency();
+    x.Index = BuildIndex(x.Points, x.Triangles);
+    x.CutOnly = std::make_unique<lumen::path::MeshSliceIndex>(x.Points, x.Triangles);
     const double length = 2 * M_PI * std::hypot(HelixA, HelixB);
     x.Spacing = 0.9 * length / Planes;
     return x;
@@ -115,37 +119,77 @@ double LargestDifference(const std::vector<lumen::path::SliceCentroid>& a,
   return largest;
 }
 
+/// The march over `index`, with its counters.
+void March(benchmark::State& state, const lumen::path::MeshSliceIndex& index,
+  std::vector<lumen::path::SliceCentroid>& centroids)
+{
+  const Fixture& f = GetFixture();
+  int cuts = 0;
+  int traced = 0;
+  for (auto _ : state)
+  {
+    centroids = LumenMarch(index, f, &cuts, &traced);
+    benchmark::DoNotOptimize(centroids.data());
+  }
+  state.counters["centroids"] = static_cast<double>(centroids.size());
+  state.counters["cuts"] = cuts;     // planes cut, with the re-oriented ones
+  state.counters["traced"] = traced; // of the cuts, those traced (the others cut)
+  state.counters["triangles"] = static_cast<double>(f.Triangles.size());
+}
+
 void BM_LumenAdaptive200Planes(benchmark::State& state)
 {
   Fixture& f = GetFixture();
-  int cuts = 0;
-  for (auto _ : state)
-  {
-    auto centroids = LumenMarch(*f.Index, f, &cuts);
-    benchmark::DoNotOptimize(centroids.data());
-    f.Centroids = centroids;
-  }
-  state.counters["centroids"] = static_cast<double>(f.Centroids.size());
-  state.counters["cuts"] = cuts; // planes cut, with the re-oriented ones
-  state.counters["triangles"] = static_cast<double>(f.Triangles.size());
+  March(state, *f.Index, f.Centroids);
 }
 BENCHMARK(BM_LumenAdaptive200Planes)
   ->Unit(benchmark::kMillisecond)
   ->Repetitions(5)
   ->ReportAggregatesOnly(true);
 
-void BM_LumenIndexBuild(benchmark::State& state)
+void BM_LumenCut200Planes(benchmark::State& state)
 {
   Fixture& f = GetFixture();
+  if (f.Centroids.empty())
+  {
+    f.Centroids = LumenMarch(*f.Index, f);
+  }
+  std::vector<lumen::path::SliceCentroid> centroids;
+  March(state, *f.CutOnly, centroids);
+  state.counters["max_difference_mm"] = LargestDifference(centroids, f.Centroids);
+}
+BENCHMARK(BM_LumenCut200Planes)
+  ->Unit(benchmark::kMillisecond)
+  ->Repetitions(5)
+  ->ReportAggregatesOnly(true);
+
+/// With `march`, the march on the index as well.
+void IndexBuild(benchmark::State& state, bool march)
+{
+  Fixture& f = GetFixture();
+  size_t count = 0;
   for (auto _ : state)
   {
     state.PauseTiming();
     std::vector<double> points = f.Points;
     std::vector<std::array<int, 3>> triangles = f.Triangles;
     state.ResumeTiming();
-    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
-    benchmark::DoNotOptimize(&index);
+    const auto index = BuildIndex(std::move(points), std::move(triangles));
+    if (march)
+    {
+      count = LumenMarch(*index, f).size();
+    }
+    benchmark::DoNotOptimize(index.get());
   }
+  if (march)
+  {
+    state.counters["centroids"] = static_cast<double>(count);
+  }
+}
+
+void BM_LumenIndexBuild(benchmark::State& state)
+{
+  IndexBuild(state, false);
 }
 BENCHMARK(BM_LumenIndexBuild)
   ->Unit(benchmark::kMillisecond)
@@ -155,108 +199,9 @@ BENCHMARK(BM_LumenIndexBuild)
 
 void BM_LumenAdaptive200PlanesWithIndex(benchmark::State& state)
 {
-  Fixture& f = GetFixture();
-  size_t count = 0;
-  for (auto _ : state)
-  {
-    state.PauseTiming();
-    std::vector<double> points = f.Points;
-    std::vector<std::array<int, 3>> triangles = f.Triangles;
-    state.ResumeTiming();
-    const lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
-    auto centroids = LumenMarch(index, f);
-    count = centroids.size();
-    benchmark::DoNotOptimize(centroids.data());
-  }
-  state.counters["centroids"] = static_cast<double>(count);
+  IndexBuild(state, true);
 }
 BENCHMARK(BM_LumenAdaptive200PlanesWithIndex)
-  ->Unit(benchmark::kMillisecond)
-  ->Iterations(1)
-  ->Repetitions(5)
-  ->ReportAggregatesOnly(true);
-
-/// The march over `index` with its contours traced through edge neighbours, checked against the
-/// indexed march's centroids.
-void TracedMarch(benchmark::State& state, Fixture& f, const lumen::path::MeshSliceIndex& index)
-{
-  if (f.Centroids.empty())
-  {
-    f.Centroids = LumenMarch(*f.Index, f);
-  }
-  int cuts = 0;
-  int traced = 0;
-  std::vector<lumen::path::SliceCentroid> centroids;
-  for (auto _ : state)
-  {
-    centroids = LumenMarch(index, f, &cuts, &traced);
-    benchmark::DoNotOptimize(centroids.data());
-  }
-  state.counters["centroids"] = static_cast<double>(centroids.size());
-  state.counters["cuts"] = cuts;
-  state.counters["traced"] = traced; // of the cuts, those traced (the others scanned)
-  state.counters["max_difference_mm"] = LargestDifference(centroids, f.Centroids);
-}
-
-void BM_LumenTraced200Planes(benchmark::State& state)
-{
-  Fixture& f = GetFixture();
-  TracedMarch(state, f, *f.Traced);
-}
-BENCHMARK(BM_LumenTraced200Planes)
-  ->Unit(benchmark::kMillisecond)
-  ->Repetitions(5)
-  ->ReportAggregatesOnly(true);
-
-void BM_LumenTracedWithIndex200Planes(benchmark::State& state)
-{
-  Fixture& f = GetFixture();
-  TracedMarch(state, f, *f.Both);
-}
-BENCHMARK(BM_LumenTracedWithIndex200Planes)
-  ->Unit(benchmark::kMillisecond)
-  ->Repetitions(5)
-  ->ReportAggregatesOnly(true);
-
-void BM_LumenAdjacencyBuild(benchmark::State& state)
-{
-  Fixture& f = GetFixture();
-  for (auto _ : state)
-  {
-    state.PauseTiming();
-    std::vector<double> points = f.Points;
-    std::vector<std::array<int, 3>> triangles = f.Triangles;
-    state.ResumeTiming();
-    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles), false);
-    index.BuildAdjacency();
-    benchmark::DoNotOptimize(&index);
-  }
-}
-BENCHMARK(BM_LumenAdjacencyBuild)
-  ->Unit(benchmark::kMillisecond)
-  ->Iterations(1)
-  ->Repetitions(5)
-  ->ReportAggregatesOnly(true);
-
-void BM_LumenTraced200PlanesWithAdjacency(benchmark::State& state)
-{
-  Fixture& f = GetFixture();
-  size_t count = 0;
-  for (auto _ : state)
-  {
-    state.PauseTiming();
-    std::vector<double> points = f.Points;
-    std::vector<std::array<int, 3>> triangles = f.Triangles;
-    state.ResumeTiming();
-    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles), false);
-    index.BuildAdjacency();
-    auto centroids = LumenMarch(index, f);
-    count = centroids.size();
-    benchmark::DoNotOptimize(centroids.data());
-  }
-  state.counters["centroids"] = static_cast<double>(count);
-}
-BENCHMARK(BM_LumenTraced200PlanesWithAdjacency)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1)
   ->Repetitions(5)
