@@ -2,7 +2,7 @@
 # ITK is used by two sources only (lumenSpeedImage.cxx, lumenLevelSetEvolution.cxx); the public
 # header has no ITK in it.
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKLevelSets ITKImageGradient ITKSmoothing
-  ITKImageFeature ITKRegionGrowing ITKVTK)
+  ITKImageFeature ITKVTK)
 lumen_add_module(Segmentation
   SOURCES
     lumenLevelSetEvolution.cxx

@@ -12,21 +12,23 @@
 #include "lumenITKVTKBridge.h"
 #include "lumenLevelSetConvergence.h"
 #include "lumenSegmentationInternal.h"
+#include "lumenVolumeIO.h"
 
-#include <itkConnectedThresholdImageFilter.h>
 #include <itkGeodesicActiveContourLevelSetFunction.h>
 #include <itkGeodesicActiveContourLevelSetImageFilter.h>
-#include <itkImageRegionIteratorWithIndex.h>
 #include <itkSegmentationLevelSetFunction.h>
 #include <itkSegmentationLevelSetImageFilter.h>
 
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkPointData.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace lumen
 {
@@ -114,21 +116,20 @@ protected:
 };
 
 /// The speed above which a voxel is taken into the initial front: well inside the lumen for the
-/// edge speed (g = 0.5 where the gradient equals the contrast) and for the region speeds (a
-/// posterior of 0.75, or a quarter ramp inside a threshold bound).
+/// edge speed (g = 0.5 where the gradient equals the contrast).
 constexpr float InitialSpeed = 0.5f;
+/// The coarse guess of the flood (PredictFloodExtent) takes voxels down to this speed (a gradient
+/// 1.5 times the contrast at exponent 3), so that it rather overestimates the flood.
+constexpr float PredictedSpeed = 0.2f;
 
-/// Grows the inside of `phi` (-0.5 inside, +0.5 outside, on `speed`'s grid) from its border down
-/// the speed: a face neighbour joins while its speed is positive and lower than that of the voxel
-/// it is reached from. This stops at the speed's valley, which is the wall for the edge speed
-/// (where the advection term pulls the front) and the class border for a region speed, so the
-/// front starts at the wall rather than where the speed first drops below InitialSpeed.
-void DescendToEdge(const FloatImage* speed, float* phi)
+/// Grows the inside of `phi` (-0.5 inside, +0.5 outside, on the grid of `s`, nx x ny x nz) from
+/// its border down the speed: a face neighbour joins while its speed is positive and lower than
+/// that of the voxel it is reached from. This stops at the speed's valley, which is the wall for
+/// the edge speed (where the advection term pulls the front), so the front starts at the wall
+/// rather than where the speed first drops below InitialSpeed.
+void DescendToEdge(const float* s, const std::array<int, 3>& size, float* phi)
 {
-  const auto size = speed->GetBufferedRegion().GetSize();
-  const long nx = static_cast<long>(size[0]), ny = static_cast<long>(size[1]),
-             nz = static_cast<long>(size[2]);
-  const float* s = speed->GetBufferPointer();
+  const long nx = size[0], ny = size[1], nz = size[2];
   const long offsets[6] = { -1, 1, -nx, nx, -nx * ny, nx * ny };
   auto neighbour = [&](int d, long x, long y, long z)
   {
@@ -209,113 +210,101 @@ void DescendToEdge(const FloatImage* speed, float* phi)
   }
 }
 
-/// The bubbles plus, when `flood`, the voxels connected to a bubble's centre through speed >=
-/// InitialSpeed and the valley beyond them (DescendToEdge), as a level set of -0.5 inside and
-/// +0.5 outside (the sparse field rebuilds its layers from the zero crossing).
-FloatImage::Pointer InitialFront(const FloatImage* speed, const std::vector<Seed>& seeds,
-  bool flood, std::map<std::string, double>* phases)
+/// The voxels (rounded indices on `g`'s grid) of the seeds' centres.
+std::vector<std::array<long, 3>> SeedVoxels(const ImageGeometry& g, const std::vector<Seed>& seeds)
 {
-  auto t0 = std::chrono::steady_clock::now();
-  using Connected = itk::ConnectedThresholdImageFilter<FloatImage, FloatImage>;
-  auto connected = Connected::New();
-  connected->SetInput(speed);
-  connected->SetLower(InitialSpeed);
-  connected->SetUpper(std::numeric_limits<float>::max());
-  connected->SetReplaceValue(1.0f);
-  connected->SetConnectivity(Connected::FaceConnectivity);
-  const auto region = speed->GetBufferedRegion();
+  std::vector<std::array<long, 3>> voxels;
   for (const Seed& seed : seeds)
   {
-    FloatImage::PointType x;
-    for (int a = 0; a < 3; ++a)
-    {
-      x[a] = seed.Point[a];
-    }
-    FloatImage::IndexType index;
-    if (speed->TransformPhysicalPointToIndex(x, index) && speed->GetPixel(index) >= InitialSpeed)
-    {
-      connected->AddSeed(index);
-    }
+    const Eigen::Vector3d c =
+      g.PhysicalToIndex(Eigen::Vector3d(seed.Point[0], seed.Point[1], seed.Point[2]));
+    voxels.push_back({ static_cast<long>(std::floor(c[0] + 0.5)),
+      static_cast<long>(std::floor(c[1] + 0.5)), static_cast<long>(std::floor(c[2] + 0.5)) });
   }
-  FloatImage::Pointer grown;
-  if (flood && !connected->GetSeeds().empty())
+  return voxels;
+}
+
+/// Face-connected fill of the voxels with s >= threshold (an n[0] x n[1] x n[2] grid) from those
+/// of `starts` that qualify, into `labels` (1 filled, 0 not; left empty when no start
+/// qualifies). A scanline fill: a popped voxel fills its whole run along x and pushes the first
+/// voxel of every open run next to it in the four neighbouring rows. Returns the filled voxels'
+/// box (i0, j0, k0, i1, j1, k1).
+std::array<long, 6> ScanlineFill(const float* s, const std::array<int, 3>& n, float threshold,
+  const std::vector<std::array<long, 3>>& starts, std::vector<unsigned char>& labels)
+{
+  const long nx = n[0], ny = n[1], nz = n[2];
+  std::vector<std::array<long, 3>> stack;
+  for (const auto& v : starts)
   {
-    connected->Update();
-    grown = connected->GetOutput();
-  }
-  detail::AddPhaseSeconds(phases, "flood", t0);
-  auto image = FloatImage::New();
-  image->CopyInformation(speed);
-  image->SetRegions(region);
-  image->Allocate();
-  float* phi = image->GetBufferPointer();
-  const size_t n = region.GetNumberOfPixels();
-  if (grown)
-  {
-    const float* flood = grown->GetBufferPointer();
-    for (size_t i = 0; i < n; ++i)
+    if (v[0] >= 0 && v[0] < nx && v[1] >= 0 && v[1] < ny && v[2] >= 0 && v[2] < nz &&
+      s[v[0] + nx * (v[1] + ny * v[2])] >= threshold)
     {
-      phi[i] = flood[i] > 0.0f ? -0.5f : 0.5f;
+      stack.push_back(v);
     }
   }
-  else
+  std::array<long, 6> extent{ nx, ny, nz, -1, -1, -1 };
+  labels.clear();
+  if (stack.empty())
   {
-    std::fill_n(phi, n, 0.5f);
+    return extent;
   }
-  // The bubbles, each over the voxels of its bounding box only.
-  const auto size = region.GetSize();
-  for (const Seed& seed : seeds)
+  labels.assign(static_cast<size_t>(nx) * ny * nz, 0);
+  unsigned char* label = labels.data();
+  auto open = [&](size_t i) { return label[i] == 0 && s[i] >= threshold; };
+  while (!stack.empty())
   {
-    itk::ContinuousIndex<double, 3> mapped;
-    FloatImage::PointType corner;
-    itk::ImageRegion<3> box = region;
-    bool empty = false;
-    for (int a = 0; a < 3; ++a)
-    {
-      // An axis-aligned cube around the bubble, mapped to index space through the direction.
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (int c = 0; c < 8; ++c)
-      {
-        for (int b = 0; b < 3; ++b)
-        {
-          corner[b] = seed.Point[b] + (((c >> b) & 1) ? seed.Radius : -seed.Radius);
-        }
-        speed->TransformPhysicalPointToContinuousIndex(corner, mapped);
-        lo = std::min(lo, mapped[a]);
-        hi = std::max(hi, mapped[a]);
-      }
-      const auto first = std::max<long>(region.GetIndex(a), static_cast<long>(std::floor(lo)));
-      const auto last = std::min<long>(
-        region.GetIndex(a) + static_cast<long>(size[a]) - 1, static_cast<long>(std::ceil(hi)));
-      empty = empty || last < first;
-      box.SetIndex(a, first);
-      box.SetSize(a, empty ? 0 : static_cast<itk::SizeValueType>(last - first + 1));
-    }
-    if (empty)
+    const auto [x, y, z] = stack.back();
+    stack.pop_back();
+    const size_t row = static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z);
+    if (!open(row + x))
     {
       continue;
     }
-    itk::ImageRegionIteratorWithIndex<FloatImage> it(image, box);
-    FloatImage::PointType x;
-    for (; !it.IsAtEnd(); ++it)
+    long x0 = x, x1 = x;
+    while (x0 > 0 && open(row + x0 - 1))
     {
-      image->TransformIndexToPhysicalPoint(it.GetIndex(), x);
-      const double dx = x[0] - seed.Point[0];
-      const double dy = x[1] - seed.Point[1];
-      const double dz = x[2] - seed.Point[2];
-      if (dx * dx + dy * dy + dz * dz <= seed.Radius * seed.Radius)
+      --x0;
+    }
+    while (x1 + 1 < nx && open(row + x1 + 1))
+    {
+      ++x1;
+    }
+    std::fill(label + row + x0, label + row + x1 + 1, static_cast<unsigned char>(1));
+    extent = { std::min(extent[0], x0), std::min(extent[1], y), std::min(extent[2], z),
+      std::max(extent[3], x1), std::max(extent[4], y), std::max(extent[5], z) };
+    const std::array<long, 2> rows[4] = { { y - 1, z }, { y + 1, z }, { y, z - 1 }, { y, z + 1 } };
+    for (const auto& [ry, rz] : rows)
+    {
+      if (ry < 0 || ry >= ny || rz < 0 || rz >= nz)
       {
-        it.Set(-0.5f);
+        continue;
+      }
+      const size_t next = static_cast<size_t>(nx) * (ry + static_cast<size_t>(ny) * rz);
+      bool inRun = false;
+      for (long xx = x0; xx <= x1; ++xx)
+      {
+        const bool o = open(next + xx);
+        if (o && !inRun)
+        {
+          stack.push_back({ xx, ry, rz });
+        }
+        inRun = o;
       }
     }
   }
-  if (flood)
-  {
-    t0 = std::chrono::steady_clock::now();
-    DescendToEdge(speed, phi);
-    detail::AddPhaseSeconds(phases, "descent", t0);
-  }
-  return image;
+  return extent;
+}
+
+/// `image`'s float voxels as an ITK image that shares its buffer (no copy): the VTK image must
+/// outlive the result, and the ITK filters only read it.
+FloatImage::Pointer Wrap(vtkImageData* image)
+{
+  vtkDataArray* scalars = io::detail::CheckScalars(image, VTK_FLOAT, 1);
+  auto out = FloatImage::New();
+  io::detail::CopyFrameToITK(image, out.GetPointer());
+  out->GetPixelContainer()->SetImportPointer(static_cast<float*>(scalars->GetVoidPointer(0)),
+    static_cast<itk::SizeValueType>(scalars->GetNumberOfValues()), false);
+  return out;
 }
 
 template <class TFilter>
@@ -384,29 +373,259 @@ void AddPhaseSeconds(std::map<std::string, double>* phases, const char* name,
   }
 }
 
-vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speedImage,
-  const SegmentationParameters& parameters, bool flood, std::map<std::string, double>* phases)
+bool FloodsInitialFront(const SegmentationParameters& parameters)
 {
-  try
+  // Only an inflating edge front is flooded: a shrinking one (negative balloon) starts from the
+  // bubbles as given, and a region speed's flood crosses thin class borders that its front does
+  // not (in the fluid-level phantom the gas front stops at the gas-fluid interface, the flood
+  // runs on into the fluid), so region modes start from the bubbles too.
+  return parameters.Propagation > 0.0 && parameters.Mode == "edge";
+}
+
+Flood FloodLumen(
+  vtkImageData* speedImage, const std::array<int, 6>& box, const std::vector<Seed>& seeds)
+{
+  const ImageGeometry g = io::GetGeometry(speedImage);
+  Flood out;
+  out.Box = box;
+  const std::array<long, 6> extent =
+    ScanlineFill(static_cast<const float*>(speedImage->GetScalarPointer()), g.Size, InitialSpeed,
+      SeedVoxels(g, seeds), out.Labels);
+  for (int a = 0; a < 3 && !out.Labels.empty(); ++a)
   {
-    // Only an inflating edge front is flooded: a shrinking one (negative balloon) starts from the
-    // bubbles as given, and a region speed's flood crosses thin class borders that its front
-    // does not (in the fluid-level phantom the gas front stops at the gas-fluid interface, the
-    // flood runs on into the fluid), so region modes start from the bubbles too.
-    flood = flood && parameters.Propagation > 0.0 && parameters.Mode == "edge";
-    auto t0 = std::chrono::steady_clock::now();
-    FloatImage::Pointer speed = io::VTKToITK<float>(speedImage);
-    AddPhaseSeconds(phases, "conversion", t0);
-    FloatImage::Pointer front = InitialFront(speed, parameters.Seeds, flood, phases);
-    t0 = std::chrono::steady_clock::now();
-    vtkSmartPointer<vtkImageData> out = io::ITKToVTK<float>(front);
-    AddPhaseSeconds(phases, "conversion", t0);
-    return out;
+    out.Extent[a] = box[a] + static_cast<int>(extent[a]);
+    out.Extent[a + 3] = box[a] + static_cast<int>(extent[a + 3]);
   }
-  catch (const itk::ExceptionObject& e)
+  return out;
+}
+
+std::optional<std::array<int, 6>> PredictFloodExtent(
+  vtkImageData* volume, const SegmentationParameters& parameters, double intensityRange)
+{
+  // The volume averaged over blocks of about 2 sigma, smoothed by [1 2 1] along each axis, its
+  // gradient by central differences, and the edge speed of that: close to the edge speed at a
+  // fraction of the cost. The fill takes voxels down to a lower speed than the real flood, so
+  // its box is if anything too large; the real flood checks it.
+  const ImageGeometry g = io::GetGeometry(volume);
+  std::array<int, 3> f{}, n{};
+  for (int a = 0; a < 3; ++a)
   {
-    throw Error(std::string("segmentation: initial front failed: ") + e.GetDescription());
+    f[a] = std::max(1, static_cast<int>(std::floor(2.0 * parameters.EdgeSigma / g.Spacing[a])));
+    n[a] = (g.Size[a] + f[a] - 1) / f[a];
   }
+  const size_t nx = n[0], ny = n[1], nz = n[2];
+  const size_t count = nx * ny * nz;
+  std::vector<float> coarse(count, 0.0f);
+  std::vector<float> weight(count, 0.0f);
+  vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro({
+      const auto* in = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
+      const int nc = scalars->GetNumberOfComponents();
+      size_t i = 0;
+      for (int k = 0; k < g.Size[2]; ++k)
+      {
+        for (int j = 0; j < g.Size[1]; ++j)
+        {
+          float* c = coarse.data() + nx * (j / f[1] + ny * static_cast<size_t>(k / f[2]));
+          float* w = weight.data() + (c - coarse.data());
+          for (int x = 0, b = 0; x < g.Size[0]; ++x, ++i)
+          {
+            *c += static_cast<float>(in[i * nc]);
+            *w += 1.0f;
+            if (++b == f[0])
+            {
+              b = 0;
+              ++c;
+              ++w;
+            }
+          }
+        }
+      }
+    });
+    default:
+      return std::nullopt;
+  }
+  for (size_t i = 0; i < count; ++i)
+  {
+    coarse[i] /= weight[i];
+  }
+  // [1 2 1] / 4 along each axis (the end voxels repeated), then the edge speed of the central
+  // differences (one-sided at the ends).
+  const size_t stride[3] = { 1, nx, nx * ny };
+  std::vector<float> work(count);
+  auto forEach = [&](auto&& body)
+  {
+    for (size_t k = 0, i = 0; k < nz; ++k)
+    {
+      for (size_t j = 0; j < ny; ++j)
+      {
+        for (size_t x = 0; x < nx; ++x, ++i)
+        {
+          const size_t t[3] = { x, j, k };
+          body(i, t);
+        }
+      }
+    }
+  };
+  for (int a = 0; a < 3; ++a)
+  {
+    const size_t last = static_cast<size_t>(n[a]) - 1;
+    forEach(
+      [&](size_t i, const size_t* t)
+      {
+        const size_t lo = t[a] > 0 ? i - stride[a] : i;
+        const size_t hi = t[a] < last ? i + stride[a] : i;
+        work[i] = 0.25f * coarse[lo] + 0.5f * coarse[i] + 0.25f * coarse[hi];
+      });
+    coarse.swap(work);
+  }
+  // Speed >= PredictedSpeed where |grad| <= kappa (1 / PredictedSpeed - 1)^(1 / exponent).
+  const double kappa = std::max(parameters.EdgeContrast * intensityRange, 1e-12);
+  const double limit = kappa * std::pow(1.0 / PredictedSpeed - 1.0, 1.0 / parameters.EdgeExponent);
+  const float limitSquared = static_cast<float>(limit * limit);
+  float step[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    step[a] = static_cast<float>(f[a] * g.Spacing[a]);
+  }
+  forEach(
+    [&](size_t i, const size_t* t)
+    {
+      float squared = 0.0f;
+      for (int a = 0; a < 3; ++a)
+      {
+        const size_t lo = t[a] > 0 ? i - stride[a] : i;
+        const size_t hi = t[a] + 1 < static_cast<size_t>(n[a]) ? i + stride[a] : i;
+        const float d =
+          hi == lo ? 0.0f : (coarse[hi] - coarse[lo]) / (step[a] * ((hi - lo) / stride[a]));
+        squared += d * d;
+      }
+      work[i] = squared <= limitSquared ? 1.0f : 0.0f;
+    });
+  ImageGeometry cg = g;
+  for (int a = 0; a < 3; ++a)
+  {
+    cg.Size[a] = n[a];
+    cg.Spacing[a] = g.Spacing[a] * f[a];
+  }
+  // The coarse voxel (c) covers the fine voxels f c .. f c + f - 1, whose centre is at fine
+  // index f c + (f - 1) / 2.
+  const Eigen::Vector3d shift((f[0] - 1) / 2.0, (f[1] - 1) / 2.0, (f[2] - 1) / 2.0);
+  const Eigen::Vector3d origin = g.IndexToPhysical(shift);
+  cg.Origin = { origin[0], origin[1], origin[2] };
+  std::vector<unsigned char> labels;
+  const std::array<long, 6> extent =
+    ScanlineFill(work.data(), cg.Size, 0.5f, SeedVoxels(cg, parameters.Seeds), labels);
+  if (labels.empty())
+  {
+    return std::nullopt;
+  }
+  std::array<int, 6> box{};
+  for (int a = 0; a < 3; ++a)
+  {
+    if (extent[a] == 0 || extent[a + 3] == n[a] - 1)
+    {
+      return std::nullopt; // leaked to the border, or too close to it to tell
+    }
+    box[a] = static_cast<int>(extent[a]) * f[a];
+    box[a + 3] = std::min(g.Size[a] - 1, static_cast<int>(extent[a + 3] + 1) * f[a] - 1);
+  }
+  return box;
+}
+
+vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speedImage,
+  const std::array<int, 3>& first, const std::vector<Seed>& seeds, const Flood* flood,
+  std::map<std::string, double>* phases)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  const ImageGeometry g = io::GetGeometry(speedImage);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(g.Size.data());
+  io::SetGeometry(image, g);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  float* phi = static_cast<float*>(image->GetScalarPointer());
+  const size_t nx = g.Size[0], ny = g.Size[1];
+  std::fill_n(phi, g.NumberOfVoxels(), 0.5f);
+  if (flood && !flood->Labels.empty())
+  {
+    // The flood's labels where its box and this one overlap.
+    const std::array<int, 6>& fb = flood->Box;
+    const size_t fx = fb[3] - fb[0] + 1, fy = fb[4] - fb[1] + 1;
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::max(first[a], fb[a]);
+      hi[a] = std::min(first[a] + g.Size[a] - 1, fb[a + 3]);
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+    {
+      for (int j = lo[1]; j <= hi[1]; ++j)
+      {
+        const unsigned char* in = flood->Labels.data() +
+          (static_cast<size_t>(lo[0] - fb[0]) + fx * ((j - fb[1]) + fy * (k - fb[2])));
+        float* out = phi +
+          (static_cast<size_t>(lo[0] - first[0]) + nx * ((j - first[1]) + ny * (k - first[2])));
+        for (int i = lo[0]; i <= hi[0]; ++i, ++in, ++out)
+        {
+          *out = *in ? -0.5f : 0.5f;
+        }
+      }
+    }
+  }
+  // The bubbles, each over the voxels of its bounding box only.
+  for (const Seed& seed : seeds)
+  {
+    const Eigen::Vector3d centre(seed.Point[0], seed.Point[1], seed.Point[2]);
+    int lo[3], hi[3];
+    bool empty = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      // An axis-aligned cube around the bubble, mapped to index space through the direction.
+      double l = std::numeric_limits<double>::infinity(), h = -l;
+      for (int c = 0; c < 8; ++c)
+      {
+        Eigen::Vector3d corner = centre;
+        for (int b = 0; b < 3; ++b)
+        {
+          corner[b] += ((c >> b) & 1) ? seed.Radius : -seed.Radius;
+        }
+        const double mapped = g.PhysicalToIndex(corner)[a];
+        l = std::min(l, mapped);
+        h = std::max(h, mapped);
+      }
+      lo[a] = static_cast<int>(std::max(0.0, std::floor(l)));
+      hi[a] = static_cast<int>(std::min<double>(g.Size[a] - 1, std::ceil(h)));
+      empty = empty || hi[a] < lo[a];
+    }
+    if (empty)
+    {
+      continue;
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+    {
+      for (int j = lo[1]; j <= hi[1]; ++j)
+      {
+        for (int i = lo[0]; i <= hi[0]; ++i)
+        {
+          if ((g.IndexToPhysical(Eigen::Vector3d(i, j, k)) - centre).squaredNorm() <=
+            seed.Radius * seed.Radius)
+          {
+            phi[i + nx * (j + ny * static_cast<size_t>(k))] = -0.5f;
+          }
+        }
+      }
+    }
+  }
+  AddPhaseSeconds(phases, "initial_front", t0);
+  if (flood)
+  {
+    const auto t1 = std::chrono::steady_clock::now();
+    DescendToEdge(static_cast<const float*>(speedImage->GetScalarPointer()), g.Size, phi);
+    AddPhaseSeconds(phases, "descent", t1);
+  }
+  return image;
 }
 
 EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialLevelSet,
@@ -415,10 +634,8 @@ EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialLevelSet,
 {
   try
   {
-    const auto t0 = std::chrono::steady_clock::now();
-    FloatImage::Pointer speed = io::VTKToITK<float>(speedImage);
-    FloatImage::Pointer initial = io::VTKToITK<float>(initialLevelSet);
-    AddPhaseSeconds(phases, "conversion", t0);
+    FloatImage::Pointer speed = Wrap(speedImage);
+    FloatImage::Pointer initial = Wrap(initialLevelSet);
     if (parameters.Mode == "edge")
     {
       using GAC = itk::GeodesicActiveContourLevelSetImageFilter<FloatImage, FloatImage, float>;

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <sstream>
 
 namespace lumen
@@ -136,6 +137,9 @@ const char* FaceName(int face)
 /// The sparse-field level set keeps its layers off the image's edge (zero-flux boundary), so a
 /// front that reached a side stops this many voxels short of it.
 constexpr int Band = 3;
+
+/// Margin (mm) of the evolution's box around a flooded initial front (at least Band + 4 voxels).
+constexpr double FloodMarginMm = 6.0;
 
 /// Number of inside voxels (phi <= 0) within Band voxels of each face of a level-set image.
 std::array<long long, 6> FaceCounts(const float* phi, const std::array<int, 3>& size)
@@ -326,9 +330,8 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   SegmentationStatistics& stats = result.Statistics;
   detail::EvolutionOutput evolution;
   // The box grown on every side where `phi` (on the box) has inside voxels near it, unless that
-  // side is the volume's border (to that border when `toBorder`); false when no side needs it.
-  // `leaked` tells whether `phi` has inside voxels near a side that is the volume's border.
-  auto grow = [&](const float* phi, Box& grown, bool toBorder, bool* leaked = nullptr)
+  // side is the volume's border; false when no side needs it.
+  auto grow = [&](const float* phi, Box& grown)
   {
     const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
     const auto counts = FaceCounts(phi, size);
@@ -338,17 +341,12 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
     {
       const int a = face % 3;
       const bool atBorder = face < 3 ? box[a] == 0 : box[a + 3] == g.Size[a] - 1;
-      if (leaked && atBorder && counts[face] > 0)
-      {
-        *leaked = true;
-      }
       if (counts[face] == 0 || atBorder)
       {
         continue;
       }
-      const int step = toBorder
-        ? g.Size[a]
-        : std::max(static_cast<int>(std::ceil(parameters.RoiMargin / g.Spacing[a])), size[a] / 2);
+      const int step =
+        std::max(static_cast<int>(std::ceil(parameters.RoiMargin / g.Spacing[a])), size[a] / 2);
       if (face < 3)
       {
         grown[a] = std::max(0, box[a] - step);
@@ -367,6 +365,8 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   // size (the medium phantom's seeds span half of it, and its flood grows the box to the border).
   vtkSmartPointer<vtkImageData> speedImage;
   Box speedBox{};
+  // The box of the guessed flood (below), which gets its own speed image however large it is.
+  Box guessedBox{ 0, 0, 0, -1, -1, -1 };
   auto speedOf = [&](const Box& wanted, const Progress& speedProgress)
   {
     auto within = [](const Box& inner, const Box& outer)
@@ -387,11 +387,11 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       {
         voxels *= wanted[a + 3] - wanted[a] + 1;
       }
-      speedBox = 2 * voxels > g.NumberOfVoxels()
-        ? Box{ 0, 0, 0, g.Size[0] - 1, g.Size[1] - 1, g.Size[2] - 1 }
-        : wanted;
+      const Box whole{ 0, 0, 0, g.Size[0] - 1, g.Size[1] - 1, g.Size[2] - 1 };
+      speedBox = 2 * voxels > g.NumberOfVoxels() && wanted != guessedBox ? whole : wanted;
       auto t = std::chrono::steady_clock::now();
-      vtkSmartPointer<vtkImageData> region = Crop(volume, g, speedBox);
+      vtkSmartPointer<vtkImageData> region =
+        speedBox == whole ? vtkSmartPointer<vtkImageData>(volume) : Crop(volume, g, speedBox);
       detail::AddPhaseSeconds(&stats.PhaseSeconds, "conversion", t);
       t = std::chrono::steady_clock::now();
       speedImage = detail::ComputeSpeed(
@@ -415,7 +415,35 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   };
   const int maxGrowths = 8;
   const Box seedBox = box;
-  bool flood = true;
+  bool flood = detail::FloodsInitialFront(parameters);
+  // The margin (voxels) of the evolution's box around a flooded front.
+  auto floodMargin = [&](int a)
+  { return std::max(Band + 4, static_cast<int>(std::ceil(FloodMarginMm / g.Spacing[a]))); };
+  if (flood && parameters.RoiGrow && !parameters.Roi)
+  {
+    // The flood's box guessed on a coarse grid, so that the speed image covers it (and the
+    // evolution's box with a margin for the speed's smoothing) rather than the seeds' box and
+    // then, when the flood runs out of that, the volume up to its border on those sides. On the
+    // medium phantom that is 40 % of the volume's speed.
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::optional<Box> guess =
+      detail::PredictFloodExtent(volume, parameters, range[1] - range[0]);
+    detail::AddPhaseSeconds(&stats.PhaseSeconds, "flood_guess", t0);
+    if (guess)
+    {
+      const Box bubbles = SeedBox(g, parameters.Seeds, 0.0);
+      for (int a = 0; a < 3; ++a)
+      {
+        const int margin = 2 * floodMargin(a) + 2;
+        box[a] = std::max(0, std::min((*guess)[a], bubbles[a]) - margin);
+        box[a + 3] = std::min(g.Size[a] - 1, std::max((*guess)[a + 3], bubbles[a + 3]) + margin);
+      }
+      guessedBox = box;
+    }
+  }
+  // The flood through the lumen, once it no longer reaches a side of the region it ran in: the
+  // evolution's box grows around it and it is not run again.
+  std::optional<detail::Flood> lumen;
   for (int attempt = 0;; ++attempt)
   {
     const double begin = attempt == 0 ? 0.0 : 0.5;
@@ -440,41 +468,93 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
         }
       }
     }
+    if (flood && !lumen)
+    {
+      // The flood runs over all the speed image there is when the box may grow (it can cover
+      // more than the box), else over the box.
+      const Box region = parameters.RoiGrow ? speedBox : box;
+      t0 = std::chrono::steady_clock::now();
+      detail::Flood flooded = detail::FloodLumen(
+        parameters.RoiGrow ? speedImage.Get() : speed.Get(), region, parameters.Seeds);
+      detail::AddPhaseSeconds(&stats.PhaseSeconds, "flood", t0);
+      stats.SecondsEvolution += Seconds(t0);
+      // A flood that reaches the volume's border has leaked out of the organ through a weak
+      // wall (from the trachea into the lungs, say), where the front itself would need many
+      // iterations to follow: start again from the bubbles in the seeds' box, and let the
+      // evolution decide. One that reaches another side of its region needs the speed beyond:
+      // grow the box to the volume's border there and flood again.
+      bool leaked = false;
+      bool reachesSide = false;
+      Box grown = region;
+      for (int face = 0; face < 6 && !flooded.Labels.empty(); ++face)
+      {
+        const int a = face % 3;
+        const bool atBorder = face < 3 ? region[a] == 0 : region[a + 3] == g.Size[a] - 1;
+        // Near a side: within the box's margin of it, or of the front's layers at the border.
+        const int reach = atBorder ? Band : floodMargin(a);
+        const bool near = face < 3 ? flooded.Extent[a] - region[a] < reach
+                                   : region[a + 3] - flooded.Extent[a + 3] < reach;
+        if (near && atBorder)
+        {
+          leaked = true;
+        }
+        else if (near)
+        {
+          grown[face < 3 ? a : a + 3] = face < 3 ? 0 : g.Size[a] - 1;
+          reachesSide = true;
+        }
+      }
+      if (leaked)
+      {
+        log::Info("segmentation: the flooded initial front reaches the volume's border; starting "
+                  "from the seeds' bubbles instead");
+        flood = false;
+        box = seedBox;
+        stats.RoiGrowths = 0;
+        continue;
+      }
+      if (reachesSide && parameters.RoiGrow && stats.RoiGrowths < maxGrowths)
+      {
+        log::Debug("segmentation: the flooded initial front reaches the working box's side; "
+                   "growing it");
+        box = grown;
+        ++stats.RoiGrowths;
+        continue;
+      }
+      if (!flooded.Labels.empty() && parameters.RoiGrow)
+      {
+        // The front starts at the wall and moves a few voxels from there, so the evolution
+        // needs the flood's box (with the bubbles) and a margin, not the whole region: on the
+        // medium phantom that is the setup and the iterations of a fraction of the volume.
+        Box fitted = flooded.Extent;
+        const Box bubbles = SeedBox(g, parameters.Seeds, 0.0);
+        for (int a = 0; a < 3; ++a)
+        {
+          const int margin = floodMargin(a);
+          fitted[a] = std::max(region[a], std::min(fitted[a], bubbles[a]) - margin);
+          fitted[a + 3] = std::min(region[a + 3], std::max(fitted[a + 3], bubbles[a + 3]) + margin);
+        }
+        if (fitted != box)
+        {
+          box = fitted;
+          t0 = std::chrono::steady_clock::now();
+          speed = speedOf(box, step.Sub(0.0, 0.2, "speed image"));
+          stats.SecondsSpeed += Seconds(t0);
+        }
+      }
+      lumen = std::move(flooded);
+    }
     t0 = std::chrono::steady_clock::now();
-    vtkSmartPointer<vtkImageData> initial =
-      detail::InitialLevelSet(speed, parameters, flood, &stats.PhaseSeconds);
+    vtkSmartPointer<vtkImageData> initial = detail::InitialLevelSet(speed,
+      { box[0], box[1], box[2] }, parameters.Seeds, flood ? &*lumen : nullptr, &stats.PhaseSeconds);
     stats.SecondsEvolution += Seconds(t0);
-    Box grown;
-    bool leaked = false;
-    // The flooded front reaches a side: grow the box to the volume's border there before paying
-    // for an evolution. A flood that reaches the volume's border has leaked out of the organ
-    // through a weak wall (from the trachea into the lungs, say), where the front itself would
-    // need many iterations to follow: start again from the bubbles in the seeds' box, and let
-    // the evolution decide.
-    const bool growFlood =
-      flood && grow(static_cast<const float*>(initial->GetScalarPointer()), grown, true, &leaked);
-    if (leaked)
-    {
-      log::Info("segmentation: the flooded initial front reaches the volume's border; starting "
-                "from the seeds' bubbles instead");
-      flood = false;
-      box = seedBox;
-      stats.RoiGrowths = 0;
-      continue;
-    }
-    if (growFlood && stats.RoiGrowths < maxGrowths)
-    {
-      log::Debug("segmentation: the initial front reaches the working box's side; growing it");
-      box = grown;
-      ++stats.RoiGrowths;
-      continue;
-    }
     t0 = std::chrono::steady_clock::now();
     evolution = detail::Evolve(speed, initial, parameters,
       step.Sub(0.2, 1.0, "level-set evolution"), options, &stats.PhaseSeconds);
     stats.SecondsEvolution += Seconds(t0);
+    Box grown;
     if (stats.RoiGrowths >= maxGrowths ||
-      !grow(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), grown, false))
+      !grow(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), grown))
     {
       break;
     }

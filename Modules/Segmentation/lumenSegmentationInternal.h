@@ -6,9 +6,12 @@
 
 #include "lumenSegmentation.h"
 
+#include <array>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace lumen
 {
@@ -35,11 +38,31 @@ struct EvolutionOutput
   double RmsChange = 0.0;
 };
 
-/// The initial front on `speed`'s grid (float, -0.5 inside, +0.5 outside): the seeds' bubbles,
-/// plus, when `flood` and the edge front inflates, the voxels connected to their centres through
-/// a clearly positive speed and the speed's valley beyond them.
-vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speed,
-  const SegmentationParameters& parameters, bool flood,
+/// True when the initial front is flooded through the lumen (an inflating edge front).
+bool FloodsInitialFront(const SegmentationParameters& parameters);
+
+/// The voxels face-connected to a seed's centre through speed >= 0.5 (well inside the lumen:
+/// g = 0.5 where the gradient equals the contrast), on the grid of a speed image of `Box`.
+struct Flood
+{
+  std::vector<unsigned char> Labels; ///< 1 flooded, 0 not; empty when no seed's centre is as fast
+  std::array<int, 6> Box{};          ///< the speed image's box (volume indices, inclusive)
+  std::array<int, 6> Extent{};       ///< the flooded voxels' box (volume indices, inclusive)
+};
+Flood FloodLumen(
+  vtkImageData* speed, const std::array<int, 6>& box, const std::vector<Seed>& seeds);
+
+/// A cheap guess (a coarse grid, a simple gradient) of the box of FloodLumen's flood over the whole
+/// `volume`'s edge speed, in volume indices; none when the guess reaches the volume's border
+/// (it may leak) or no seed's centre is fast on the coarse grid.
+std::optional<std::array<int, 6>> PredictFloodExtent(
+  vtkImageData* volume, const SegmentationParameters& parameters, double intensityRange);
+
+/// The initial front on `speed`'s grid (float, -0.5 inside, +0.5 outside; `first` is the volume
+/// index of its first voxel): the seeds' bubbles, plus, with a `flood`, its voxels (where its box
+/// overlaps this one) and the speed's valley beyond them.
+vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speed, const std::array<int, 3>& first,
+  const std::vector<Seed>& seeds, const Flood* flood,
   std::map<std::string, double>* phases = nullptr);
 
 /// Evolves the level set from `initial` (on `speed`'s grid) until the front stops moving

@@ -195,6 +195,8 @@ void RunLumen(benchmark::State& state, Case* c)
   state.counters["seconds_evolution"] = s.SecondsEvolution;
   state.counters["seconds_other"] = s.SecondsTotal - s.SecondsSpeed - s.SecondsEvolution;
   state.counters["roi_growths"] = s.RoiGrowths;
+  state.counters["roi_voxels"] = static_cast<double>(s.Roi[3] - s.Roi[0] + 1) *
+    (s.Roi[4] - s.Roi[1] + 1) * (s.Roi[5] - s.Roi[2] + 1);
   for (const auto& [phase, seconds] : s.PhaseSeconds)
   {
     state.counters["phase_" + phase] = seconds;

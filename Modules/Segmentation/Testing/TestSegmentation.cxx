@@ -163,7 +163,26 @@ TEST(Segmentation, AirBallIsFoundByEdgeAndThresholdSpeed)
     truth->SetOrigin(volume->GetOrigin());
     const MaskComparison c = CompareMasks(r.Mask, truth);
     EXPECT_GE(c.Dice, 0.93) << mode;
-    EXPECT_GE(r.Statistics.RoiGrowths, 1) << mode;
+    if (p.Mode == "edge")
+    {
+      // The flooded front's box is guessed before the speed image: it holds the ball at once.
+      EXPECT_EQ(r.Statistics.RoiGrowths, 0);
+      for (int a = 0; a < 3; ++a)
+      {
+        EXPECT_LE(r.Statistics.Roi[a], 10 - 3) << a;
+        EXPECT_GE(r.Statistics.Roi[a + 3], 30 + 3) << a;
+      }
+      // An explicit box is not guessed: the flood runs out of it, and it grows.
+      p.Roi = std::array<int, 6>{ 15, 15, 15, 25, 25, 25 };
+      const SegmentationResult explicitBox = Segment(volume, p);
+      EXPECT_GE(explicitBox.Statistics.RoiGrowths, 1);
+      EXPECT_GE(CompareMasks(explicitBox.Mask, truth).Dice, 0.93);
+      EXPECT_GE(CompareMasks(explicitBox.Mask, r.Mask).Dice, 0.99);
+    }
+    else
+    {
+      EXPECT_GE(r.Statistics.RoiGrowths, 1) << mode;
+    }
     EXPECT_FALSE(r.Statistics.TouchesVolumeBorder) << mode;
     EXPECT_EQ(io::GetGeometry(r.LevelSet).Origin, io::GetGeometry(volume).Origin);
   }
