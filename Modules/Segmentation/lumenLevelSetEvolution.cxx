@@ -16,6 +16,7 @@
 
 #include <itkGeodesicActiveContourLevelSetFunction.h>
 #include <itkGeodesicActiveContourLevelSetImageFilter.h>
+#include <itkGradientRecursiveGaussianImageFilter.h>
 #include <itkSegmentationLevelSetFunction.h>
 #include <itkSegmentationLevelSetImageFilter.h>
 
@@ -109,6 +110,38 @@ public:
     this->m_Interpolator->SetInputImage(this->m_SpeedImage);
   }
   void CalculateSpeedImage() override {}
+  // ITK's advection field (-grad g, a recursive-Gaussian derivative at DerivativeSigma) without
+  // its second vector image: the derivative filter's output is negated in place and used as is.
+  void AllocateAdvectionImage() override
+  {
+    if (this->GetDerivativeSigma() == 0.0)
+    {
+      Superclass::AllocateAdvectionImage();
+    }
+  }
+  void CalculateAdvectionImage() override
+  {
+    if (this->GetDerivativeSigma() == 0.0)
+    {
+      Superclass::CalculateAdvectionImage();
+      return;
+    }
+    using Derivative = itk::GradientRecursiveGaussianImageFilter<FloatImage, VectorImageType>;
+    auto derivative = Derivative::New();
+    derivative->SetInput(this->GetFeatureImage());
+    derivative->SetSigma(this->GetDerivativeSigma());
+    derivative->Update();
+    typename VectorImageType::Pointer field = derivative->GetOutput();
+    auto* v = field->GetBufferPointer();
+    for (size_t i = 0, n = field->GetBufferedRegion().GetNumberOfPixels(); i < n; ++i)
+    {
+      for (unsigned int a = 0; a < 3; ++a)
+      {
+        v[i][a] = -v[i][a];
+      }
+    }
+    this->SetAdvectionImage(field);
+  }
 
 protected:
   EdgeFunction() = default;

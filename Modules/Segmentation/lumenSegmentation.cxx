@@ -421,10 +421,11 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   { return std::max(Band + 4, static_cast<int>(std::ceil(FloodMarginMm / g.Spacing[a]))); };
   if (flood && parameters.RoiGrow && !parameters.Roi)
   {
-    // The flood's box guessed on a coarse grid, so that the speed image covers it (and the
-    // evolution's box with a margin for the speed's smoothing) rather than the seeds' box and
-    // then, when the flood runs out of that, the volume up to its border on those sides. On the
-    // medium phantom that is 40 % of the volume's speed.
+    // The flood's box guessed on a coarse grid, so that the speed image covers it with the
+    // evolution's margin and four voxels more (for the guess's error and the speed's smoothing)
+    // rather than the seeds' box and then, when the flood runs out of that, the volume up to its
+    // border on those sides. On the medium phantom (the guess is one to three voxels larger than
+    // the flood) that is 45 % of the volume.
     const auto t0 = std::chrono::steady_clock::now();
     const std::optional<Box> guess =
       detail::PredictFloodExtent(volume, parameters, range[1] - range[0]);
@@ -434,7 +435,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       const Box bubbles = SeedBox(g, parameters.Seeds, 0.0);
       for (int a = 0; a < 3; ++a)
       {
-        const int margin = 2 * floodMargin(a) + 2;
+        const int margin = floodMargin(a) + 4;
         box[a] = std::max(0, std::min((*guess)[a], bubbles[a]) - margin);
         box[a + 3] = std::min(g.Size[a] - 1, std::max((*guess)[a + 3], bubbles[a + 3]) + margin);
       }
