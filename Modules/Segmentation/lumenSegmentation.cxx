@@ -1,7 +1,9 @@
 // Segment(): checks the input, picks the working box around the seeds, computes the speed image
 // and evolves the front there, grows the box when the front reaches one of its sides, and pastes
 // the result back into the full grid. Working in the box is what keeps a 512 x 512 x 400 CT from
-// paying whole-volume preprocessing and level-set setup for a small organ.
+// paying whole-volume preprocessing and level-set setup for a small organ. A flooded edge front
+// (the organ's lumen filled up to its wall before any evolution) sets the box itself: the speed
+// image covers a coarse guess of the flood, and the front evolves in the flood's box and a margin.
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenSegmentationInternal.h"

@@ -4,8 +4,10 @@
 // the seeds, flooded through the lumen's high speed down to the wall, give the initial level set,
 // and the front evolves (geodesic active contour for edge speed,
 // region competition for threshold/cluster speed) inside a box around the seeds that grows when
-// the front reaches its side. Everything the user sets is one SegmentationParameters struct that
-// the CLI, `lumen run`, `lumen sweep` and the viewer share and save beside their results.
+// the front reaches its side; a flooded edge front evolves in the flood's box and a margin, and
+// the speed image covers a coarse guess of that box. Everything the user sets is one
+// SegmentationParameters struct that the CLI, `lumen run`, `lumen sweep` and the viewer share and
+// save beside their results.
 #ifndef lumenSegmentation_h
 #define lumenSegmentation_h
 

@@ -186,7 +186,8 @@ void RunLumen(benchmark::State& state, Case* c)
     c->LumenStatistics = r.Statistics;
   }
   // The time per phase of the last run (wall seconds): speed images, initial front and evolution,
-  // and the rest (cropping, checks, pasting into the full grid).
+  // and the rest (cropping, checks, pasting into the full grid); phase_* the finer phases of
+  // SegmentationStatistics::PhaseSeconds; roi_voxels the final working box's size.
   // CPU time of all threads (the CPU column is the main thread's alone, which waits for ITK's
   // filter threads).
   state.counters["process_cpu_seconds"] = processSeconds / static_cast<double>(state.iterations());
