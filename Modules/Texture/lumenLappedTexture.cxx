@@ -126,6 +126,7 @@ double Cross2(const Vec2& a, const Vec2& b)
 struct EdgeStep
 {
   vtkIdType A, B, C, F;
+  int FreeCorner; // the child's corner holding F
   bool SameWinding;
 };
 
@@ -134,7 +135,7 @@ EdgeStep StepAcross(const vtkIdType* conn, vtkIdType t, vtkIdType parentEdge)
   const vtkIdType parent = parentEdge / 3;
   const int k = static_cast<int>(parentEdge % 3);
   const vtkIdType* pc = conn + 3 * parent;
-  EdgeStep step{ pc[k], pc[(k + 1) % 3], pc[(k + 2) % 3], 0, false };
+  EdgeStep step{ pc[k], pc[(k + 1) % 3], pc[(k + 2) % 3], 0, 0, false };
   const vtkIdType* tc = conn + 3 * t;
   int freeCorner = 0;
   while (tc[freeCorner] == step.A || tc[freeCorner] == step.B)
@@ -142,6 +143,7 @@ EdgeStep StepAcross(const vtkIdType* conn, vtkIdType t, vtkIdType parentEdge)
     ++freeCorner;
   }
   step.F = tc[freeCorner];
+  step.FreeCorner = freeCorner;
   step.SameWinding = tc[(freeCorner + 1) % 3] == step.B;
   return step;
 }
@@ -230,8 +232,9 @@ bool TrianglesOverlap(const PlaneTriangle& p, const PlaneTriangle& q, double tol
 }
 
 // A uniform grid over the patch's square [-R, R]^2 (around its centre) of the patch's
-// triangles, for the overlap test: per cell a linked list of entries, each triangle tested once
-// per query (stamped). Reset touches only the cells used by the last patch.
+// triangles, for the splotch growth's overlap test (a splotch starts from a whole base patch):
+// per cell a linked list of entries, each triangle tested once per query (stamped). Reset
+// touches only the cells used by the last patch.
 class PatchGrid
 {
 public:
@@ -332,6 +335,203 @@ private:
   std::uint64_t Query = 0;
   int Size = 1;
   Vec2 Origin = Vec2::Zero();
+  double InvCell = 1.0;
+};
+
+// The boundary edges of a growing patch in the plane, in a uniform grid over its square
+// [-R, R]^2, for the mapping's overlap test. A candidate triangle overlaps the patch if a
+// boundary edge passes through its interior; where none does, the patch cannot cover the
+// triangle either, except along its shared edge (a seam where the patch meets itself exactly,
+// tested apart). Only boundary edges are held, so a query meets a few of them instead of every
+// triangle near it. An edge goes inside the patch when the triangle across it joins: it stays
+// in its cells, is recognised by that triangle's patch and unlinked when a query meets it.
+class BoundaryGrid
+{
+public:
+  void Reset(double radius, double cell)
+  {
+    for (int c : this->Touched)
+    {
+      this->Head[c] = -1;
+    }
+    this->Touched.clear();
+    this->Edges.clear();
+    this->Nodes.clear();
+    this->Query = 0; // the stamps are the new patch's own
+    this->Size = std::max(1, std::min(256, static_cast<int>(std::ceil(2.0 * radius / cell))));
+    this->Origin = -radius;
+    this->InvCell = this->Size / (2.0 * radius);
+    if (this->Head.size() < static_cast<size_t>(this->Size * this->Size))
+    {
+      this->Head.resize(this->Size * this->Size, -1);
+    }
+  }
+
+  /// Edge p -> q of the patch with its half-edge id; `across` is the triangle across it when
+  /// that triangle may still join the patch (the edge is then inside), else -1.
+  void Add(const Vec2& p, const Vec2& q, std::int32_t across, std::int32_t halfEdge)
+  {
+    const int index = static_cast<int>(this->Edges.size());
+    this->Edges.push_back({ { p.x(), p.y(), q.x(), q.y() }, across, halfEdge, 0 });
+    int lo[2], hi[2];
+    this->Range(std::min(p.x(), q.x()), std::min(p.y(), q.y()), std::max(p.x(), q.x()),
+      std::max(p.y(), q.y()), lo, hi);
+    for (int y = lo[1]; y <= hi[1]; ++y)
+    {
+      for (int x = lo[0]; x <= hi[0]; ++x)
+      {
+        const int cell = y * this->Size + x;
+        if (this->Head[cell] < 0)
+        {
+          this->Touched.push_back(cell);
+        }
+        this->Nodes.push_back({ index, this->Head[cell] });
+        this->Head[cell] = static_cast<int>(this->Nodes.size()) - 1;
+      }
+    }
+  }
+
+  /// Whether the triangle with these corners overlaps the patch `patch` (patchOf: the patch
+  /// of each triangle), touching within `tolerance` allowed. (a, b) is its edge shared with
+  /// the patch, whose own half-edge `shared` is not tested.
+  bool Overlaps(const Vec2* corner, const Vec2& a, const Vec2& b, std::int32_t shared,
+    const std::int32_t* patchOf, std::int32_t patch, double tolerance)
+  {
+    ++this->Query;
+    const double tolerance2 = tolerance * tolerance;
+    // The triangle's box and its extent along each of its edge normals, once per query. The
+    // normals are not unit: a gap g along normal n is within tolerance when g <= tolerance |n|,
+    // that is g <= 0 or g^2 <= tolerance^2 |n|^2 (no square root, no division).
+    double lo[2], hi[2];
+    for (int d = 0; d < 2; ++d)
+    {
+      lo[d] = std::min({ corner[0][d], corner[1][d], corner[2][d] });
+      hi[d] = std::max({ corner[0][d], corner[1][d], corner[2][d] });
+    }
+    Vec2 normal[3];
+    double extentLo[3], extentHi[3], slack[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec2 e = corner[k == 2 ? 0 : k + 1] - corner[k];
+      normal[k] = Vec2(-e.y(), e.x());
+      const double p0 = normal[k].dot(corner[0]), p1 = normal[k].dot(corner[1]),
+                   p2 = normal[k].dot(corner[2]);
+      extentLo[k] = std::min({ p0, p1, p2 });
+      extentHi[k] = std::max({ p0, p1, p2 });
+      slack[k] = tolerance2 * e.squaredNorm();
+    }
+    auto apart = [](double gap, double slack2) { return gap <= 0.0 || gap * gap <= slack2; };
+    const Vec2 ab = b - a;
+    const double ab2 = ab.squaredNorm();
+    const Vec2 across(-ab.y(), ab.x());
+    const double seamSlack = tolerance2 * ab2;
+    int cellLo[2], cellHi[2];
+    this->Range(lo[0], lo[1], hi[0], hi[1], cellLo, cellHi);
+    for (int y = cellLo[1]; y <= cellHi[1]; ++y)
+    {
+      for (int x = cellLo[0]; x <= cellHi[0]; ++x)
+      {
+        int* link = &this->Head[y * this->Size + x];
+        while (*link >= 0)
+        {
+          const Node& node = this->Nodes[*link];
+          Edge& e = this->Edges[node.Edge];
+          if (e.Across >= 0 && patchOf[e.Across] == patch)
+          {
+            *link = node.Next; // inside the patch now
+            continue;
+          }
+          link = &this->Nodes[*link].Next;
+          if (e.Stamp == this->Query || e.HalfEdge == shared)
+          {
+            continue;
+          }
+          e.Stamp = this->Query;
+          const Vec2 p(e.X[0], e.X[1]), q(e.X[2], e.X[3]);
+          // Separating axes: the box, the triangle's edge normals, the segment's normal.
+          bool crosses = std::max(p.x(), q.x()) > lo[0] + tolerance &&
+            hi[0] > std::min(p.x(), q.x()) + tolerance &&
+            std::max(p.y(), q.y()) > lo[1] + tolerance &&
+            hi[1] > std::min(p.y(), q.y()) + tolerance;
+          for (int k = 0; crosses && k < 3; ++k)
+          {
+            const double b0 = normal[k].dot(p), b1 = normal[k].dot(q);
+            crosses = !apart(std::max(b0, b1) - extentLo[k], slack[k]) &&
+              !apart(extentHi[k] - std::min(b0, b1), slack[k]);
+          }
+          if (crosses)
+          {
+            const Vec2 d = q - p;
+            const Vec2 n(-d.y(), d.x());
+            const double offset = n.dot(p);
+            const double p0 = n.dot(corner[0]), p1 = n.dot(corner[1]), p2 = n.dot(corner[2]);
+            const double segmentSlack = tolerance2 * d.squaredNorm();
+            crosses = !apart(std::max({ p0, p1, p2 }) - offset, segmentSlack) &&
+              !apart(offset - std::min({ p0, p1, p2 }), segmentSlack);
+            if (crosses)
+            {
+              return true;
+            }
+          }
+          // Along the shared edge: a boundary edge on its line, over more than a point of it
+          // (in units of |ab|: h = |ab| times the distance from the line, s = |ab| times the
+          // coordinate along it).
+          const double hp = across.dot(p - a), hq = across.dot(q - a);
+          if (hp * hp <= seamSlack && hq * hq <= seamSlack)
+          {
+            const double sp = ab.dot(p - a), sq = ab.dot(q - a);
+            const double common = std::min(std::max(sp, sq), ab2) - std::max(std::min(sp, sq), 0.0);
+            if (!apart(common, seamSlack))
+            {
+              return true;
+            }
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+  size_t GetMemorySize() const
+  {
+    return (this->Head.capacity() + this->Touched.capacity()) * sizeof(int) +
+      this->Edges.capacity() * sizeof(Edge) + this->Nodes.capacity() * sizeof(Node);
+  }
+
+private:
+  struct Edge
+  {
+    double X[4]; // p, q
+    std::int32_t Across;
+    std::int32_t HalfEdge;
+    std::uint32_t Stamp;
+  };
+  struct Node
+  {
+    int Edge;
+    int Next;
+  };
+
+  void Range(double x0, double y0, double x1, double y1, int* lo, int* hi) const
+  {
+    // Clamped first, truncation is the floor.
+    const double box[2][2] = { { x0, y0 }, { x1, y1 } };
+    for (int d = 0; d < 2; ++d)
+    {
+      lo[d] = static_cast<int>(
+        std::clamp((box[0][d] - this->Origin) * this->InvCell, 0.0, this->Size - 1.0));
+      hi[d] = static_cast<int>(
+        std::clamp((box[1][d] - this->Origin) * this->InvCell, 0.0, this->Size - 1.0));
+    }
+  }
+
+  std::vector<int> Head;
+  std::vector<int> Touched;
+  std::vector<Edge> Edges;
+  std::vector<Node> Nodes;
+  std::uint32_t Query = 0;
+  int Size = 1;
+  double Origin = 0.0;
   double InvCell = 1.0;
 };
 
@@ -500,7 +700,7 @@ struct GrowthPart
   vtkIdType Flipped = 0; // grown triangles mirrored against their patch
   vtkIdType Grown = 0;   // triangles of all grown patches
   bool Cancelled = false;
-  PatchGrid Grid;
+  BoundaryGrid Grid;
 
   size_t GetMemorySize() const
   {
@@ -519,6 +719,7 @@ struct LappedTextureMapper::Workspace
 {
   std::vector<signed char> Orientation;
   std::vector<signed char> Degenerate;
+  std::vector<signed char> Grower; // per triangle: the side that grows it, -1 when degenerate
   std::vector<signed char> Covered;
   std::vector<std::uint16_t> Bin;    // per triangle: its centroid's bin along the split axis
   std::vector<vtkIdType> Order;      // triangles patch by patch, in the order they were accepted
@@ -559,9 +760,10 @@ size_t LappedTextureMapper::GetMemorySize() const
   size_t n = Bytes(r.PatchOfTriangle) + Bytes(r.CornerPoint) + Bytes(r.PointSource) +
     Bytes(r.PointTCoords) + Bytes(r.PointPlane) + Bytes(r.AreaDistortion) +
     Bytes(r.AngleDistortion) + Bytes(r.Patches);
-  n += Bytes(w.Orientation) + Bytes(w.Degenerate) + Bytes(w.Covered) + Bytes(w.Bin) +
-    Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.PatchFirstPoint) + Bytes(w.PatchPoints) +
-    Bytes(w.AllArea) + Bytes(w.AllAngle) + w.Parts[0].GetMemorySize() + w.Parts[1].GetMemorySize();
+  n += Bytes(w.Orientation) + Bytes(w.Degenerate) + Bytes(w.Grower) + Bytes(w.Covered) +
+    Bytes(w.Bin) + Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.PatchFirstPoint) +
+    Bytes(w.PatchPoints) + Bytes(w.AllArea) + Bytes(w.AllAngle) + w.Parts[0].GetMemorySize() +
+    w.Parts[1].GetMemorySize();
   for (int half = 0; half < 2; ++half)
   {
     n += Bytes(w.PatchArea[half]) + Bytes(w.PatchAngle[half]) + Bytes(w.Histogram[half]) +
@@ -722,13 +924,25 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   }
 
   const double radius = 0.5 * parameters.PatchSize;
-  // Cells about a triangle wide: a query meets a few cells of a few triangles each.
-  const double cellSize = std::max(1.5 * meanEdge, 2.0 * radius / 256.0);
+  // Cells about an edge wide: a query meets a few cells of a few boundary edges each.
+  const double cellSize = std::max(meanEdge, 2.0 * radius / 256.0);
   const double tolerance = 1e-9 * std::max(radius, meanEdge);
   const double maxStretch = parameters.MaxStretch;
   const double texScaleU = parameters.TexelsPerMm / parameters.TextureWidth;
   const double texScaleV = parameters.TexelsPerMm / parameters.TextureHeight;
   const std::vector<signed char>& degenerate = w.Degenerate;
+
+  // Per triangle: the side that grows it (0 when the mesh is not split), -1 for a degenerate
+  // one: one load says whether a side may take a triangle.
+  w.Grower.resize(nt);
+  detail::TwoHalves(nt, TwoHalvesMinimum,
+    [&](vtkIdType begin, vtkIdType end, int)
+    {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        w.Grower[t] = w.Degenerate[t] ? -1 : (split && w.Bin[t] > splitBin ? 1 : 0);
+      }
+    });
 
   // Grows the patches of one side, from that side's own seeds, never across the split: each
   // side writes only its own triangles and its own buffers (side 0 straight into the result),
@@ -755,9 +969,17 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     s.Flipped = 0;
     s.Grown = 0;
     s.Cancelled = false;
-    PatchGrid& grid = s.Grid;
-    const std::vector<std::uint16_t>& bin = w.Bin;
-    auto onSide = [&](vtkIdType t) { return !split || (bin[t] > splitBin) == (side == 1); };
+    BoundaryGrid& grid = s.Grid;
+    // The hot arrays as plain pointers (the vectors do not change size here).
+    std::int32_t* const patchOf = result.PatchOfTriangle.data();
+    std::int32_t* const cornerPoint = result.CornerPoint.data();
+    float* const areaDistortion = result.AreaDistortion.data();
+    float* const angleDistortion = result.AngleDistortion.data();
+    signed char* const orientation = w.Orientation.data();
+    const signed char* const grower = w.Grower.data();
+    const std::int32_t* const neighbor = graph.EdgeNeighbor.data();
+    std::array<std::int32_t, 2>* const placed = s.Placed.data();
+    const bool checkOverlap = parameters.CheckOverlap;
     size_t seedHead = 0;
     vtkIdType nextUnvisited = 0;
     vtkIdType done = 0;
@@ -765,46 +987,58 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     vtkIdType patchCount = 0;
     double surface = 0.0;
 
-    auto placedUV = [&](vtkIdType v)
+    auto P = [points](vtkIdType v)
+    { return Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]); };
+    auto planeOf = [&](std::int32_t point)
     {
-      const auto& q = pointPlane[s.Placed[v][1]];
+      const auto& q = pointPlane[point];
       return Vec2(q[0], q[1]);
     };
     auto place = [&](vtkIdType v, vtkIdType patch, const Vec2& uv)
     {
-      s.Placed[v][0] = static_cast<std::int32_t>(patch);
-      s.Placed[v][1] = static_cast<std::int32_t>(pointSource.size());
+      const std::int32_t point = static_cast<std::int32_t>(pointSource.size());
+      placed[v] = { static_cast<std::int32_t>(patch), point };
       pointSource.push_back(static_cast<std::int32_t>(v));
       pointPlane.push_back({ uv.x(), uv.y() });
+      return point;
     };
     // Accepting a triangle also measures it (its corners are at hand): distortion, flip, area.
+    // corner, xyz and point: its corners in its own order (plane, surface, output point).
     // `measured` says s1, s2, det and twiceArea already hold this triangle's measure (taken by
     // the closing check on the same corners).
     auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient, const Vec2* corner,
-                    bool measured, double s1, double s2, double det, double twiceArea)
+                    const Vec3* xyz, const std::int32_t* point, bool measured, double s1, double s2,
+                    double det, double twiceArea)
     {
-      result.PatchOfTriangle[t] = static_cast<std::int32_t>(patch);
-      w.Orientation[t] = orient;
-      const vtkIdType* c = conn + 3 * t;
+      patchOf[t] = static_cast<std::int32_t>(patch);
+      orientation[t] = orient;
       if (!measured)
       {
-        Stretch(P(c[0]), P(c[1]), P(c[2]), corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
+        Stretch(xyz[0], xyz[1], xyz[2], corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
       }
       s.Flipped += det * orient <= 0.0 ? 1 : 0;
       const float area = static_cast<float>(std::abs(s1 * s2 - 1.0));
       const float angle = static_cast<float>(s2 > 0.0 ? s1 / s2 - 1.0 : HUGE_VAL);
-      result.AreaDistortion[t] = area;
-      result.AngleDistortion[t] = angle;
+      areaDistortion[t] = area;
+      angleDistortion[t] = angle;
       s.PatchArea.push_back(area);
       s.PatchAngle.push_back(angle);
       surface += 0.5 * twiceArea;
       for (int k = 0; k < 3; ++k)
       {
-        result.CornerPoint[3 * t + k] = s.Placed[c[k]][1];
-        const vtkIdType n = graph.EdgeNeighbor[3 * t + k];
-        if (n >= 0 && onSide(n) && result.PatchOfTriangle[n] < 0 && !degenerate[n])
+        cornerPoint[3 * t + k] = point[k];
+        const std::int32_t n = neighbor[3 * t + k];
+        // The other side's triangles are not read: another thread writes them.
+        const bool mine = n >= 0 && grower[n] == side;
+        const std::int32_t across = mine ? patchOf[n] : -1;
+        if (mine && across < 0)
         {
-          s.Front.push_back({ static_cast<std::int32_t>(n), static_cast<std::int32_t>(3 * t + k) });
+          s.Front.push_back({ n, static_cast<std::int32_t>(3 * t + k) });
+        }
+        if (checkOverlap && !(mine && across == patch))
+        {
+          grid.Add(corner[k], corner[k == 2 ? 0 : k + 1], mine && across < 0 ? n : -1,
+            static_cast<std::int32_t>(3 * t + k));
         }
       }
       ++patchCount;
@@ -819,15 +1053,14 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       while (seedHead < s.Seeds.size() && seed < 0)
       {
         const vtkIdType candidate = s.Seeds[seedHead++];
-        if (result.PatchOfTriangle[candidate] < 0)
+        if (patchOf[candidate] < 0)
         {
           seed = candidate;
         }
       }
       while (seed < 0 && nextUnvisited < nt)
       {
-        if (onSide(nextUnvisited) && result.PatchOfTriangle[nextUnvisited] < 0 &&
-          !degenerate[nextUnvisited])
+        if (grower[nextUnvisited] == side && patchOf[nextUnvisited] < 0)
         {
           seed = nextUnvisited;
         }
@@ -854,43 +1087,47 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       // The seed triangle in its own plane: a at the origin, b on the x axis, c above it.
       const vtkIdType* sc = conn + 3 * seed;
       {
-        const Vec3 a = P(sc[0]), b = P(sc[1]), c = P(sc[2]);
+        const Vec3 xyz[3] = { P(sc[0]), P(sc[1]), P(sc[2]) };
+        const Vec3 &a = xyz[0], &b = xyz[1], &c = xyz[2];
         const Vec3 e1 = (b - a).normalized();
         const Vec3 e2 = (b - a).cross(c - a).normalized().cross(e1);
         const Vec2 ua(0.0, 0.0), ub((b - a).norm(), 0.0), uc((c - a).dot(e1), (c - a).dot(e2));
         const Vec2 centre = (ua + ub + uc) / 3.0;
-        place(sc[0], patch, ua - centre);
-        place(sc[1], patch, ub - centre);
-        place(sc[2], patch, uc - centre);
-        grid.Reset(Vec2::Zero(), radius, cellSize);
-        const Vec2 tri[3] = { placedUV(sc[0]), placedUV(sc[1]), placedUV(sc[2]) };
-        grid.Add(PlaneTriangle(tri));
-        accept(seed, patch, 1, tri, false, 0.0, 0.0, 0.0, 0.0);
+        const Vec2 tri[3] = { ua - centre, ub - centre, uc - centre };
+        std::int32_t point[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          point[k] = place(sc[k], patch, tri[k]);
+        }
+        grid.Reset(radius, cellSize);
+        accept(seed, patch, 1, tri, xyz, point, false, 0.0, 0.0, 0.0, 0.0);
       }
 
       while (frontHead < s.Front.size())
       {
         const auto [t, parentEdge] = s.Front[frontHead++];
-        if (result.PatchOfTriangle[t] >= 0)
+        if (patchOf[t] >= 0)
         {
           continue;
         }
         const vtkIdType parent = parentEdge / 3;
         const EdgeStep step = StepAcross(conn, t, parentEdge);
         const vtkIdType va = step.A, vb = step.B, vc = step.C, vf = step.F;
-        const vtkIdType* tc = conn + 3 * t;
+        const int fi = step.FreeCorner;
+        const int fi1 = fi == 2 ? 0 : fi + 1, fi2 = fi == 0 ? 2 : fi - 1;
         const bool sameWinding = step.SameWinding;
         const signed char orient =
-          static_cast<signed char>(sameWinding ? w.Orientation[parent] : -w.Orientation[parent]);
-        const Vec2 ua = placedUV(va);
-        const Vec2 ub = placedUV(vb);
-        const Vec2 uc = placedUV(vc);
+          static_cast<signed char>(sameWinding ? orientation[parent] : -orientation[parent]);
+        const std::int32_t pa = placed[va][1], pb = placed[vb][1], pcc = placed[vc][1];
+        const Vec2 ua = planeOf(pa), ub = planeOf(pb), uc = planeOf(pcc);
+        const Vec3 xa = P(va), xb = P(vb), xf = P(vf);
 
         Vec2 uf;
-        const bool isNew = s.Placed[vf][0] != patch;
+        std::int32_t pf = -1;
+        const bool isNew = placed[vf][0] != patch;
         if (isNew)
         {
-          uf = UnfoldedUV(P(va), P(vb), P(vc), P(vf), ua, ub, uc);
+          uf = UnfoldedUV(xa, xb, P(vc), xf, ua, ub, uc);
           if (uf.squaredNorm() > radius * radius)
           {
             s.Seeds.push_back(t);
@@ -899,35 +1136,35 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         }
         else
         {
-          uf = placedUV(vf);
+          pf = placed[vf][1];
+          uf = planeOf(pf);
         }
         // Fold: the free vertex must land across the shared edge from the parent's third vertex.
         const double sideC = Cross2(ub - ua, uc - ua);
         const double sideF = Cross2(ub - ua, uf - ua);
         bool ok = sideC * sideF < 0.0;
+        // The child's corners in its own order: f, then b, a or a, b.
         Vec2 corner[3];
-        for (int i = 0; i < 3; ++i)
-        {
-          corner[i] = tc[i] == vf ? uf : placedUV(tc[i]);
-        }
+        Vec3 xyz[3];
+        corner[fi] = uf;
+        xyz[fi] = xf;
+        corner[fi1] = sameWinding ? ub : ua;
+        xyz[fi1] = sameWinding ? xb : xa;
+        corner[fi2] = sameWinding ? ua : ub;
+        xyz[fi2] = sameWinding ? xa : xb;
         double s1 = 0.0, s2 = 0.0, det = 0.0, twiceArea = 0.0;
         if (ok && !isNew)
         {
           // Closing onto an already placed vertex: the map can stretch or flip. (A newly placed
           // vertex extends the parent's map by a rotation, so the child has the parent's
           // stretch and, across the edge, its orientation.)
-          Stretch(
-            P(tc[0]), P(tc[1]), P(tc[2]), corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
+          Stretch(xyz[0], xyz[1], xyz[2], corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
           ok = det * orient > 0.0 && s1 <= maxStretch && s2 * maxStretch >= 1.0;
         }
-        if (ok)
+        if (ok && checkOverlap)
         {
-          const PlaneTriangle candidate(corner);
-          ok = !parameters.CheckOverlap || !grid.Overlaps(candidate, tolerance);
-          if (ok)
-          {
-            grid.Add(candidate);
-          }
+          ok = !grid.Overlaps(
+            corner, ua, ub, parentEdge, patchOf, static_cast<std::int32_t>(patch), tolerance);
         }
         if (!ok)
         {
@@ -936,9 +1173,13 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         }
         if (isNew)
         {
-          place(vf, patch, uf);
+          pf = place(vf, patch, uf);
         }
-        accept(t, patch, orient, corner, !isNew, s1, s2, det, twiceArea);
+        std::int32_t point[3];
+        point[fi] = pf;
+        point[fi1] = sameWinding ? pb : pa;
+        point[fi2] = sameWinding ? pa : pb;
+        accept(t, patch, orient, corner, xyz, point, !isNew, s1, s2, det, twiceArea);
       }
 
       PatchInfo info;

@@ -256,6 +256,55 @@ TEST(Flattening, OverlapStopsGrowth)
   EXPECT_EQ(OverlappingPairs(checked), 0);
 }
 
+TEST(Flattening, OverlapStopsGrowthWhereThePatchMeetsItselfExactly)
+{
+  // A flat fan going twice round its apex: its second round lies exactly on its first (the
+  // same positions, other vertex ids). Unfolded whole, the patch would cover its own start, its
+  // boundary meeting the new triangles only along their shared edge.
+  std::vector<double> xyz{ 0, 0, 0 };
+  std::vector<vtkIdType> tri;
+  const int n = 12;
+  for (int i = 0; i <= n; ++i)
+  {
+    const double a = 4.0 * M_PI * i / n;
+    xyz.insert(xyz.end(), { 5 * std::cos(a), 5 * std::sin(a), 0.0 });
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    tri.insert(tri.end(), { 0, i + 1, i + 2 });
+  }
+  auto fan = lumen::test::MakePolyData(xyz, tri);
+  LappedTextureParameters p;
+  p.PatchSize = 1000.0;
+  p.MaxStretch = 1.0 + 1e-9;
+  p.CheckOverlap = false;
+  const Mapped unchecked = Map(fan, p);
+  EXPECT_EQ(unchecked.Result.Patches.size(), 1u);
+  EXPECT_GT(OverlappingPairs(unchecked), 0);
+  p.CheckOverlap = true;
+  const Mapped checked = Map(fan, p);
+  ExpectFullCoverage(checked, "double fan");
+  EXPECT_EQ(checked.Result.Patches.size(), 2u);
+  EXPECT_EQ(OverlappingPairs(checked), 0);
+}
+
+TEST(Flattening, OverlapStopsGrowthOnABumpySurface)
+{
+  // Marching cubes of blended spheres and a torus, with patches stopped by overlap alone (no
+  // stretch bound, no patch size): saddles fold the unfolding over itself.
+  auto mc = lumen::test::MakeMarchingCubes(24);
+  LappedTextureParameters p;
+  p.PatchSize = 1000.0;
+  p.MaxStretch = 1e6;
+  p.CheckOverlap = false;
+  EXPECT_GT(OverlappingPairs(Map(mc, p)), 0);
+  p.CheckOverlap = true;
+  const Mapped checked = Map(mc, p);
+  ExpectFullCoverage(checked, "marching cubes");
+  EXPECT_GT(checked.Result.Patches.size(), 1u);
+  EXPECT_EQ(OverlappingPairs(checked), 0);
+}
+
 TEST(Flattening, StretchAndPatchSizeStopGrowth)
 {
   auto sphere = lumen::test::MakeSphere(40, 10.0);
