@@ -61,24 +61,18 @@ namespace
 /// Loops shorter than this run both halves on the calling thread.
 constexpr vtkIdType TwoHalvesMinimum = 8192;
 
-// TriangleStretch, also giving twice the 3D triangle's area (the mapping needs both).
-bool Stretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
-  const Eigen::Vector2d& u0, const Eigen::Vector2d& u1, const Eigen::Vector2d& u2, double& s1,
-  double& s2, double& det, double& twiceArea)
+// The stretch of a triangle given in its own orthonormal frame: p0 at the origin, p1 at
+// (x1, 0), p2 at (x2, y2) with y2 >= 0, so that twiceArea = x1 y2 and |p2 - p0|^2 = d2Squared.
+bool StretchInFrame(double x1, double x2, double y2, double d2Squared, const Eigen::Vector2d& u0,
+  const Eigen::Vector2d& u1, const Eigen::Vector2d& u2, double& s1, double& s2, double& det,
+  double& twiceArea)
 {
-  const Eigen::Vector3d d1 = p1 - p0;
-  const Eigen::Vector3d d2 = p2 - p0;
-  const double x1 = d1.norm();
-  twiceArea = d1.cross(d2).norm();
-  if (x1 == 0.0 || !(twiceArea > 1e-12 * std::max(x1 * x1, d2.squaredNorm())))
+  twiceArea = x1 * y2;
+  if (x1 == 0.0 || !(twiceArea > 1e-12 * std::max(x1 * x1, d2Squared)))
   {
     s1 = s2 = det = std::numeric_limits<double>::quiet_NaN();
     return false;
   }
-  // d2 in the orthonormal frame (e1 along d1, e2 in the plane towards d2): x2 = d2 . e1 and
-  // y2 = |d1 x d2| / |d1|, without building e2.
-  const double x2 = d1.dot(d2) / x1;
-  const double y2 = twiceArea / x1;
   // J = U X^-1 with X = [x1 x2; 0 y2], U = [u1-u0, u2-u0].
   const Eigen::Vector2d c1 = (u1 - u0) / x1;
   const Eigen::Vector2d c2 = ((u2 - u0) - c1 * x2) / y2;
@@ -90,6 +84,21 @@ bool Stretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::
   s1 = 0.5 * (q + r);
   s2 = 0.5 * std::abs(q - r);
   return true;
+}
+
+// TriangleStretch, also giving twice the 3D triangle's area (the mapping needs both).
+bool Stretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+  const Eigen::Vector2d& u0, const Eigen::Vector2d& u1, const Eigen::Vector2d& u2, double& s1,
+  double& s2, double& det, double& twiceArea)
+{
+  const Eigen::Vector3d d1 = p1 - p0;
+  const Eigen::Vector3d d2 = p2 - p0;
+  const double x1 = d1.norm();
+  // d2 in the orthonormal frame (e1 along d1, e2 in the plane towards d2): x2 = d2 . e1 and
+  // y2 = |d1 x d2| / |d1|, without building e2.
+  const double cross = d1.cross(d2).norm();
+  return StretchInFrame(x1, x1 > 0.0 ? d1.dot(d2) / x1 : 0.0, x1 > 0.0 ? cross / x1 : 0.0,
+    d2.squaredNorm(), u0, u1, u2, s1, s2, det, twiceArea);
 }
 
 } // namespace
@@ -153,18 +162,27 @@ EdgeStep StepAcross(const vtkIdType* conn, vtkIdType t, vtkIdType parentEdge)
 // report section 4.2): a rotation about the edge keeps the coordinate along the edge and the
 // distance from it, so in the edge's frame (x along a -> b, y towards c) f lands at
 // (xf, -|f - a|_perp). Then carried into the patch plane with the placed triangle's own map
-// (barycentric extension of ua, ub, uc).
+// (barycentric extension of ua, ub, uc). `child` gets the child triangle (a, b, f) in its own
+// frame (|b - a|, xf, |yf|, |f - a|^2), for measuring it without going back to 3D.
+struct ChildFrame
+{
+  double X1, X2, Y2, D2Squared;
+};
+
 Vec2 UnfoldedUV(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& f, const Vec2& ua,
-  const Vec2& ub, const Vec2& uc)
+  const Vec2& ub, const Vec2& uc, ChildFrame& child)
 {
   const Vec3 ab = b - a, ac = c - a, af = f - a;
   const double length = ab.norm();
-  const Vec3 u = ab / length;
+  const double inverse = 1.0 / length;
+  const Vec3 u = ab * inverse;
   const double xc = ac.dot(u), xf = af.dot(u);
-  const double yc = std::sqrt(std::max(0.0, ac.squaredNorm() - xc * xc));
-  const double yf = -std::sqrt(std::max(0.0, af.squaredNorm() - xf * xf));
-  const double beta = yf / yc;
-  const double alpha = (xf - beta * xc) / length;
+  // The distances from the edge line as |ab x ac| / |ab|: no cancellation for thin triangles.
+  const double yc = ab.cross(ac).norm() * inverse;
+  const double yf = ab.cross(af).norm() * inverse;
+  child = { length, xf, yf, af.squaredNorm() };
+  const double beta = -yf / yc;
+  const double alpha = (xf - beta * xc) * inverse;
   return ua + alpha * (ub - ua) + beta * (uc - ua);
 }
 
@@ -1124,10 +1142,11 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
 
         Vec2 uf;
         std::int32_t pf = -1;
+        ChildFrame frame;
         const bool isNew = placed[vf][0] != patch;
         if (isNew)
         {
-          uf = UnfoldedUV(xa, xb, P(vc), xf, ua, ub, uc);
+          uf = UnfoldedUV(xa, xb, P(vc), xf, ua, ub, uc, frame);
           if (uf.squaredNorm() > radius * radius)
           {
             s.Seeds.push_back(t);
@@ -1174,12 +1193,17 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         if (isNew)
         {
           pf = place(vf, patch, uf);
+          // Measured in the frame the unfolding built: corners (a, b, f), which is the
+          // child's own order turned round when it runs the shared edge b -> a.
+          StretchInFrame(
+            frame.X1, frame.X2, frame.Y2, frame.D2Squared, ua, ub, uf, s1, s2, det, twiceArea);
+          det = sameWinding ? -det : det;
         }
         std::int32_t point[3];
         point[fi] = pf;
         point[fi1] = sameWinding ? pb : pa;
         point[fi2] = sameWinding ? pa : pb;
-        accept(t, patch, orient, corner, xyz, point, !isNew, s1, s2, det, twiceArea);
+        accept(t, patch, orient, corner, xyz, point, true, s1, s2, det, twiceArea);
       }
 
       PatchInfo info;
@@ -1670,7 +1694,8 @@ SplotchLayers ComputeSplotchLayers(const double* points, const TriangleMesh& mes
       Vec2 uf;
       if (isNew)
       {
-        uf = UnfoldedUV(P(va), P(vb), P(vc), P(vf), ua, ub, uc);
+        ChildFrame frame;
+        uf = UnfoldedUV(P(va), P(vb), P(vc), P(vf), ua, ub, uc, frame);
         if (uf.squaredNorm() > outerRadius * outerRadius)
         {
           continue;

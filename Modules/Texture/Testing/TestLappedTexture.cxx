@@ -484,6 +484,38 @@ TEST(LappedTexture, ReusedMapperGivesTheFreshResult)
   }
 }
 
+TEST(LappedTexture, EachTrianglesDistortionIsItsOutputMapsStretch)
+{
+  // The distortion the mapping records per triangle (measured as the triangle is accepted)
+  // against TriangleStretch of the mesh's points and the output's plane coordinates.
+  LappedTextureParameters p;
+  p.PatchSize = 10.0;
+  p.MaxStretch = 1.3;
+  for (vtkSmartPointer<vtkPolyData> mesh :
+    { lumen::test::MakeSphere(30, 10.0), lumen::test::MakeMarchingCubes(32) })
+  {
+    const Mapped m = Map(mesh, p);
+    ExpectFullCoverage(m, "curved mesh");
+    vtkIdType measured = 0;
+    for (vtkIdType t = 0; t < m.View.NumberOfTriangles; ++t)
+    {
+      const vtkIdType* c = m.View.Connectivity + 3 * t;
+      double s1, s2, det;
+      if (!TriangleStretch(Point(m, c[0]), Point(m, c[1]), Point(m, c[2]), Plane(m, t, 0),
+            Plane(m, t, 1), Plane(m, t, 2), s1, s2, det))
+      {
+        continue;
+      }
+      ++measured;
+      const float area = m.Result.AreaDistortion[t];
+      const float angle = m.Result.AngleDistortion[t];
+      ASSERT_NEAR(area, std::abs(s1 * s2 - 1.0), 1e-5 * (1.0 + s1 * s2)) << "triangle " << t;
+      ASSERT_NEAR(angle, s1 / s2 - 1.0, 1e-5 * s1 / s2) << "triangle " << t;
+    }
+    EXPECT_GT(measured, m.View.NumberOfTriangles / 2);
+  }
+}
+
 TEST(LappedTexture, NonFinitePointsAreNotReportedAsCovered)
 {
   // A large mesh (the percentiles take the histogram path) with one vertex at NaN: the
