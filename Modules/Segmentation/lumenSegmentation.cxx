@@ -143,21 +143,25 @@ constexpr int Band = 3;
 /// Margin (mm) of the evolution's box around a flooded initial front (at least Band + 4 voxels).
 constexpr double FloodMarginMm = 6.0;
 
-/// Number of inside voxels (phi <= 0) within Band voxels of each face of a level-set image.
-std::array<long long, 6> FaceCounts(const float* phi, const std::array<int, 3>& size)
+/// Number of inside voxels (phi <= 0) within Band voxels of each face of a grid of `size`, for a
+/// level-set image of `boxSize` voxels whose first voxel is at `first` on that grid (the rest of
+/// the grid being outside).
+std::array<long long, 6> FaceCounts(const float* phi, const std::array<int, 3>& boxSize,
+  const std::array<int, 3>& first, const std::array<int, 3>& size)
 {
   std::array<long long, 6> counts{};
-  for (int k = 0; k < size[2]; ++k)
+  for (int k = 0; k < boxSize[2]; ++k)
   {
-    for (int j = 0; j < size[1]; ++j)
+    for (int j = 0; j < boxSize[1]; ++j)
     {
-      for (int i = 0; i < size[0]; ++i)
+      for (int i = 0; i < boxSize[0]; ++i)
       {
-        if (phi[i + static_cast<size_t>(size[0]) * (j + static_cast<size_t>(size[1]) * k)] > 0.0f)
+        if (phi[i + static_cast<size_t>(boxSize[0]) * (j + static_cast<size_t>(boxSize[1]) * k)] >
+          0.0f)
         {
           continue;
         }
-        const int index[3] = { i, j, k };
+        const int index[3] = { i + first[0], j + first[1], k + first[2] };
         for (int a = 0; a < 3; ++a)
         {
           counts[a] += index[a] < Band ? 1 : 0;
@@ -336,7 +340,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   auto grow = [&](const float* phi, Box& grown)
   {
     const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
-    const auto counts = FaceCounts(phi, size);
+    const auto counts = FaceCounts(phi, size, { 0, 0, 0 }, size);
     grown = box;
     bool any = false;
     for (int face = 0; face < 6; ++face)
@@ -421,27 +425,45 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   // The margin (voxels) of the evolution's box around a flooded front.
   auto floodMargin = [&](int a)
   { return std::max(Band + 4, static_cast<int>(std::ceil(FloodMarginMm / g.Spacing[a]))); };
-  if (flood && parameters.RoiGrow && !parameters.Roi)
+  // The flood's box guessed on a coarse grid (a pass over the volume, about a twentieth of the
+  // cost of its speed image), so that the speed image covers it with the evolution's margin and
+  // four voxels more (for the guess's error and the speed's smoothing) rather than the volume up
+  // to its border on the sides the flood runs out of the seeds' box. Guessed once: before any
+  // speed image when the seeds' box is more than half the volume (its speed image would be the
+  // whole volume's), else when the flood first runs out of the seeds' box, so a small organ does
+  // not pay for it. On the medium phantom (the guess is one to three voxels larger than the
+  // flood) the speed image covers 45 % of the volume. An explicit box is never guessed.
+  bool guessed = !(flood && parameters.RoiGrow && !parameters.Roi);
+  auto guessBox = [&]()
   {
-    // The flood's box guessed on a coarse grid, so that the speed image covers it with the
-    // evolution's margin and four voxels more (for the guess's error and the speed's smoothing)
-    // rather than the seeds' box and then, when the flood runs out of that, the volume up to its
-    // border on those sides. On the medium phantom (the guess is one to three voxels larger than
-    // the flood) that is 45 % of the volume.
+    guessed = true;
     const auto t0 = std::chrono::steady_clock::now();
     const std::optional<Box> guess =
       detail::PredictFloodExtent(volume, parameters, range[1] - range[0]);
     detail::AddPhaseSeconds(&stats.PhaseSeconds, "flood_guess", t0);
-    if (guess)
+    if (!guess)
     {
-      const Box bubbles = SeedBox(g, parameters.Seeds, 0.0);
-      for (int a = 0; a < 3; ++a)
-      {
-        const int margin = floodMargin(a) + 4;
-        box[a] = std::max(0, std::min((*guess)[a], bubbles[a]) - margin);
-        box[a + 3] = std::min(g.Size[a] - 1, std::max((*guess)[a + 3], bubbles[a + 3]) + margin);
-      }
-      guessedBox = box;
+      return false;
+    }
+    const Box bubbles = SeedBox(g, parameters.Seeds, 0.0);
+    for (int a = 0; a < 3; ++a)
+    {
+      const int margin = floodMargin(a) + 4;
+      box[a] = std::max(0, std::min((*guess)[a], bubbles[a]) - margin);
+      box[a + 3] = std::min(g.Size[a] - 1, std::max((*guess)[a + 3], bubbles[a + 3]) + margin);
+    }
+    guessedBox = box;
+    return true;
+  };
+  {
+    long long seedVoxels = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      seedVoxels *= box[a + 3] - box[a] + 1;
+    }
+    if (!guessed && 2 * seedVoxels > g.NumberOfVoxels())
+    {
+      guessBox();
     }
   }
   // The flood through the lumen, once it no longer reaches a side of the region it ran in: the
@@ -520,7 +542,10 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       {
         log::Debug("segmentation: the flooded initial front reaches the working box's side; "
                    "growing it");
-        box = grown;
+        if (guessed || !guessBox())
+        {
+          box = grown;
+        }
         ++stats.RoiGrowths;
         continue;
       }
@@ -619,7 +644,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       " iterations); raise the propagation, lower the curvature or check the seeds");
   }
   // Inside voxels on the volume's own faces: the front may have leaked out of the organ.
-  const auto counts = FaceCounts(ls, g.Size);
+  const auto counts = FaceCounts(phi, size, { box[0], box[1], box[2] }, g.Size);
   std::string faces;
   for (int face = 0; face < 6; ++face)
   {

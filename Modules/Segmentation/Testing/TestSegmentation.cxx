@@ -163,10 +163,12 @@ TEST(Segmentation, AirBallIsFoundByEdgeAndThresholdSpeed)
     truth->SetOrigin(volume->GetOrigin());
     const MaskComparison c = CompareMasks(r.Mask, truth);
     EXPECT_GE(c.Dice, 0.93) << mode;
+    EXPECT_GE(r.Statistics.RoiGrowths, 1) << mode;
     if (p.Mode == "edge")
     {
-      // The flooded front's box is guessed before the speed image: it holds the ball at once.
-      EXPECT_EQ(r.Statistics.RoiGrowths, 0);
+      // The flood runs out of the seeds' box, and the box grows to the guessed flood's box,
+      // which holds the ball with its margin.
+      EXPECT_EQ(r.Statistics.RoiGrowths, 1);
       for (int a = 0; a < 3; ++a)
       {
         EXPECT_LE(r.Statistics.Roi[a], 10 - 3) << a;
@@ -178,10 +180,6 @@ TEST(Segmentation, AirBallIsFoundByEdgeAndThresholdSpeed)
       EXPECT_GE(explicitBox.Statistics.RoiGrowths, 1);
       EXPECT_GE(CompareMasks(explicitBox.Mask, truth).Dice, 0.93);
       EXPECT_GE(CompareMasks(explicitBox.Mask, r.Mask).Dice, 0.99);
-    }
-    else
-    {
-      EXPECT_GE(r.Statistics.RoiGrowths, 1) << mode;
     }
     EXPECT_FALSE(r.Statistics.TouchesVolumeBorder) << mode;
     EXPECT_EQ(io::GetGeometry(r.LevelSet).Origin, io::GetGeometry(volume).Origin);
