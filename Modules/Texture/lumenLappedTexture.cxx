@@ -556,22 +556,19 @@ private:
 // Mean and 95th percentile of v (reordered).
 void MeanP95(std::vector<float>& v, double& mean, double& p95)
 {
-  double sum = 0.0;
-  for (float x : v)
-  {
-    sum += x;
-  }
-  mean = sum / static_cast<double>(v.size());
   const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::ceil(0.95 * v.size())) - 1);
   // The k-th smallest is the smallest of the m = n - k largest: for a patch (m is about 5) a
-  // small sorted array of the largest values so far is cheaper than nth_element.
+  // small sorted array of the largest values so far is cheaper than nth_element (and the sum
+  // is taken in the same pass).
   const size_t m = v.size() - k;
+  double sum = 0.0;
   if (m <= 16)
   {
     float top[16]; // ascending
     size_t count = 0;
     for (float x : v)
     {
+      sum += x;
       if (count < m)
       {
         size_t i = count++;
@@ -591,9 +588,15 @@ void MeanP95(std::vector<float>& v, double& mean, double& p95)
         top[i - 1] = x;
       }
     }
+    mean = sum / static_cast<double>(v.size());
     p95 = top[0];
     return;
   }
+  for (float x : v)
+  {
+    sum += x;
+  }
+  mean = sum / static_cast<double>(v.size());
   std::nth_element(v.begin(), v.begin() + k, v.end());
   p95 = v[k];
 }
@@ -612,17 +615,7 @@ std::uint32_t OrderedKey(float f)
 void MeanP95OfFinite(const std::vector<float>& v, double& mean, double& p95,
   std::vector<std::uint32_t>& histogram, std::vector<float>& bucket)
 {
-  size_t count = 0;
-  for (float x : v)
-  {
-    count += std::isnan(x) ? 0 : 1;
-  }
-  if (count == 0)
-  {
-    mean = p95 = 0.0;
-    return;
-  }
-  if (count < 65536)
+  if (v.size() < 65536)
   {
     bucket.clear();
     for (float x : v)
@@ -632,18 +625,31 @@ void MeanP95OfFinite(const std::vector<float>& v, double& mean, double& p95,
         bucket.push_back(x);
       }
     }
+    if (bucket.empty())
+    {
+      mean = p95 = 0.0;
+      return;
+    }
     MeanP95(bucket, mean, p95);
     return;
   }
+  // One pass for the count, the sum and the histogram.
   histogram.assign(65536, 0);
+  size_t count = 0;
   double sum = 0.0;
   for (float x : v)
   {
     if (!std::isnan(x))
     {
+      ++count;
       sum += x;
       ++histogram[OrderedKey(x) >> 16];
     }
+  }
+  if (count == 0)
+  {
+    mean = p95 = 0.0;
+    return;
   }
   mean = sum / static_cast<double>(count);
   const size_t k = std::min(count - 1, static_cast<size_t>(std::ceil(0.95 * count)) - 1);
