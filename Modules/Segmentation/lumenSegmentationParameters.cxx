@@ -301,7 +301,8 @@ Json SegmentationStatistics::ToJson() const
     { "iterations", this->Iterations }, { "rms_change", this->RmsChange },
     { "converged", this->Converged }, { "roi", this->Roi }, { "roi_growths", this->RoiGrowths },
     { "touches_volume_border", this->TouchesVolumeBorder }, { "seconds_speed", this->SecondsSpeed },
-    { "seconds_evolution", this->SecondsEvolution }, { "seconds_total", this->SecondsTotal } };
+    { "seconds_evolution", this->SecondsEvolution }, { "seconds_total", this->SecondsTotal },
+    { "seconds_per_phase", this->PhaseSeconds } };
 }
 
 } // namespace segmentation

@@ -54,6 +54,16 @@ TEST(CliSegment, PhantomMaskParametersAndStatisticsReproducible)
   EXPECT_EQ(params["seeds"].size(), 4u);
   const auto stats = nlohmann::json::parse(ReadFileText(out / "mask.stats.json"));
   EXPECT_GT(stats["volume_ml"].get<double>(), 100.0);
+  // Time per phase: the speed image and the iterations at least, within the total.
+  const auto& phases = stats["seconds_per_phase"];
+  ASSERT_TRUE(phases.contains("speed") && phases.contains("iterations")) << phases.dump();
+  double phaseSum = 0.0;
+  for (const auto& [phase, seconds] : phases.items())
+  {
+    EXPECT_GE(seconds.get<double>(), 0.0) << phase;
+    phaseSum += seconds.get<double>();
+  }
+  EXPECT_LE(phaseSum, stats["seconds_total"].get<double>() + 0.01);
 
   // The saved parameters reproduce the mask exactly; a flag overrides the file.
   const auto again = RunLumen({ "segment", (phantom / "volume.nrrd").string(), "--config",
