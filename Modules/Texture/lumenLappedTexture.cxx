@@ -471,6 +471,18 @@ public:
             hi[0] > std::min(p.x(), q.x()) + tolerance &&
             std::max(p.y(), q.y()) > lo[1] + tolerance &&
             hi[1] > std::min(p.y(), q.y()) + tolerance;
+          if (crosses)
+          {
+            // The segment's own normal first: it parts the triangle from the boundary edges
+            // next to it along the front, the ones most often met.
+            const Vec2 d = q - p;
+            const Vec2 n(-d.y(), d.x());
+            const double offset = n.dot(p);
+            const double p0 = n.dot(corner[0]), p1 = n.dot(corner[1]), p2 = n.dot(corner[2]);
+            const double segmentSlack = tolerance2 * d.squaredNorm();
+            crosses = !apart(std::max({ p0, p1, p2 }) - offset, segmentSlack) &&
+              !apart(offset - std::min({ p0, p1, p2 }), segmentSlack);
+          }
           for (int k = 0; crosses && k < 3; ++k)
           {
             const double b0 = normal[k].dot(p), b1 = normal[k].dot(q);
@@ -479,17 +491,7 @@ public:
           }
           if (crosses)
           {
-            const Vec2 d = q - p;
-            const Vec2 n(-d.y(), d.x());
-            const double offset = n.dot(p);
-            const double p0 = n.dot(corner[0]), p1 = n.dot(corner[1]), p2 = n.dot(corner[2]);
-            const double segmentSlack = tolerance2 * d.squaredNorm();
-            crosses = !apart(std::max({ p0, p1, p2 }) - offset, segmentSlack) &&
-              !apart(offset - std::min({ p0, p1, p2 }), segmentSlack);
-            if (crosses)
-            {
-              return true;
-            }
+            return true;
           }
           // Along the shared edge: a boundary edge on its line, over more than a point of it
           // (in units of |ab|: h = |ab| times the distance from the line, s = |ab| times the
