@@ -93,7 +93,7 @@ void LoopProperties(const std::vector<Eigen::Vector3d>& points, const Eigen::Vec
   for (size_t i = 0; i < n; ++i)
   {
     const Eigen::Vector3d& a = points[i];
-    const Eigen::Vector3d& b = points[(i + 1) % n];
+    const Eigen::Vector3d& b = i + 1 < n ? points[i + 1] : p0;
     perimeter += (b - a).norm();
     mean += a;
     // Fan triangle (p0, a, b): signed area along the normal.
@@ -123,16 +123,23 @@ bool LoopContains(const std::vector<Eigen::Vector3d>& points, const Eigen::Vecto
   const double py = point.dot(v);
   bool inside = false;
   const size_t n = points.size();
-  for (size_t i = 0, j = n - 1; i < n; j = i++)
+  if (n == 0)
+  {
+    return false;
+  }
+  // Each point is projected once; the one before it is carried.
+  double xj = points[n - 1].dot(u);
+  double yj = points[n - 1].dot(v);
+  for (size_t i = 0; i < n; ++i)
   {
     const double xi = points[i].dot(u);
     const double yi = points[i].dot(v);
-    const double xj = points[j].dot(u);
-    const double yj = points[j].dot(v);
     if ((yi > py) != (yj > py) && px < (xj - xi) * (py - yi) / (yj - yi) + xi)
     {
       inside = !inside;
     }
+    xj = xi;
+    yj = yi;
   }
   return inside;
 }
@@ -625,6 +632,20 @@ bool MeshSliceIndex::Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d&
   };
   loop.Points.reserve(seeds.size() + 16);
   loop.Triangles.reserve(seeds.size() + 16);
+  // The wall tensor's six distinct sums, kept in registers over the walk.
+  struct
+  {
+    double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+    void Add(const Eigen::Vector3d& n, double w)
+    {
+      xx += w * n.x() * n.x();
+      xy += w * n.x() * n.y();
+      xz += w * n.x() * n.z();
+      yy += w * n.y() * n.y();
+      yz += w * n.y() * n.z();
+      zz += w * n.z() * n.z();
+    }
+  } wall;
   // The start triangle: its two crossed edges, the first entered, the second left.
   int exit = -1;
   int u = 0; // the exit edge's vertices
@@ -669,7 +690,7 @@ bool MeshSliceIndex::Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d&
     const Eigen::Vector3d point = edgePoint(u, pu, du, v, pv, dv);
     if (nn > 0.0)
     {
-      loop.WallTensor += ((point - loop.Points.back()).norm() / nn) * n * n.transpose();
+      wall.Add(n, (point - loop.Points.back()).norm() / nn);
     }
     loop.Triangles.push_back(start);
     loop.Points.push_back(point);
@@ -689,9 +710,21 @@ bool MeshSliceIndex::Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d&
       loop.Points.pop_back(); // the start triangle's entry point again
       break;
     }
-    // Its neighbours are read in the next step: start that load now, beside this step's loads of
-    // its vertex ids and of its new vertex (three misses in a row otherwise, on a large mesh).
-    __builtin_prefetch(&this->EdgeNeighbor[3 * static_cast<size_t>(next)]);
+    // On a large mesh each step waits for memory: the next triangle's vertex ids, then its new
+    // vertex. Its neighbours (fetched a step ago) say where the step after this one can go: start
+    // loading both candidates' vertex ids and neighbours now, so that step waits for one load only.
+    {
+      const std::int32_t* around = &this->EdgeNeighbor[3 * static_cast<size_t>(next)];
+      for (int e = 0; e < 3; ++e)
+      {
+        const int c = around[e];
+        if (c >= 0 && c != t)
+        {
+          __builtin_prefetch(&this->Triangles[static_cast<size_t>(c)]);
+          __builtin_prefetch(&this->EdgeNeighbor[3 * static_cast<size_t>(c)]);
+        }
+      }
+    }
     // The neighbour holds the edge (u, v); its third vertex w decides which side it leaves by.
     const auto& other = this->Triangles[static_cast<size_t>(next)];
     int k = 0;
@@ -737,7 +770,7 @@ bool MeshSliceIndex::Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d&
     const double nn = n.squaredNorm();
     if (nn > 0.0)
     {
-      loop.WallTensor += ((point - loop.Points.back()).norm() / nn) * n * n.transpose();
+      wall.Add(n, (point - loop.Points.back()).norm() / nn);
     }
     loop.Triangles.push_back(next);
     loop.Points.push_back(point);
@@ -749,6 +782,8 @@ bool MeshSliceIndex::Trace(const Eigen::Vector3d& origin, const Eigen::Vector3d&
     loop = ContourLoop();
     return false;
   }
+  loop.WallTensor << wall.xx, wall.xy, wall.xz, wall.xy, wall.yy, wall.yz, wall.xz, wall.yz,
+    wall.zz;
   LoopProperties(loop.Points, normal, loop.Centroid, loop.Area, loop.Perimeter);
   return true;
 }
