@@ -15,9 +15,11 @@
 #include <vtkPointData.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -77,23 +79,38 @@ vtkSmartPointer<vtkImageData> Crop(vtkImageData* volume, const ImageGeometry& g,
   return out;
 }
 
-void CheckFinite(vtkDataArray* scalars)
+/// The range of the first component, read straight from the voxels. vtkDataArray::GetRange
+/// would cache it in the array, a write: two threads segmenting one volume (lumen sweep, a
+/// viewer's worker beside its renderer) would race on that cache. Throws on NaN or infinite
+/// voxels, which leave the speed image undefined.
+std::array<double, 2> CheckedRange(vtkDataArray* scalars)
 {
+  std::array<double, 2> range{ std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::lowest() };
   long long bad = 0;
+  const vtkIdType tuples = scalars->GetNumberOfTuples();
+  const int components = scalars->GetNumberOfComponents();
   switch (scalars->GetDataType())
   {
-    case VTK_FLOAT:
-    case VTK_DOUBLE:
-    {
-      const vtkIdType n = scalars->GetNumberOfValues();
-      for (vtkIdType i = 0; i < n; ++i)
+    vtkTemplateMacro({
+      const auto* v = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
+      for (vtkIdType i = 0; i < tuples * components; ++i)
       {
-        bad += std::isfinite(scalars->GetVariantValue(i).ToDouble()) ? 0 : 1;
+        const double x = static_cast<double>(v[i]);
+        if (!std::isfinite(x))
+        {
+          ++bad;
+        }
+        else if (i % components == 0)
+        {
+          range[0] = std::min(range[0], x);
+          range[1] = std::max(range[1], x);
+        }
       }
-      break;
-    }
+    });
     default:
-      return;
+      throw Error("segmentation: the volume's voxel type (" +
+        std::string(scalars->GetDataTypeAsString()) + ") is not supported");
   }
   if (bad > 0)
   {
@@ -101,6 +118,11 @@ void CheckFinite(vtkDataArray* scalars)
       " NaN/infinite voxels, so its speed image is undefined (replace them first, e.g. with "
       "'lumen convert')");
   }
+  if (range[0] > range[1])
+  {
+    range = { 0.0, 0.0 };
+  }
+  return range;
 }
 
 Box SeedBox(const ImageGeometry& g, const std::vector<Seed>& seeds, double margin)
@@ -215,9 +237,7 @@ vtkSmartPointer<vtkImageData> ComputeSpeedImage(vtkImageData* volume,
   {
     throw Error("segmentation: the volume has no voxel values");
   }
-  CheckFinite(scalars);
-  double range[2];
-  scalars->GetRange(range, 0);
+  const std::array<double, 2> range = CheckedRange(scalars);
   return detail::ComputeSpeed(volume, volume, parameters, range[1] - range[0], progress, options);
 }
 
@@ -290,7 +310,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       std::to_string(scalars->GetNumberOfComponents()) +
       " components per voxel (use --mode cluster for colour)");
   }
-  CheckFinite(scalars);
+  const std::array<double, 2> range = CheckedRange(scalars);
   const ImageGeometry g = io::GetGeometry(volume);
   for (size_t i = 0; i < parameters.Seeds.size(); ++i)
   {
@@ -310,9 +330,6 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   {
     return SegmentResampled(volume, parameters, progress, options, start);
   }
-  double range[2];
-  scalars->GetRange(range, 0);
-
   Box box;
   if (parameters.Roi)
   {

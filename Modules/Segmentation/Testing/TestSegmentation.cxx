@@ -6,6 +6,7 @@
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkInformation.h>
 #include <vtkPointData.h>
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <thread>
 #include <vtkNew.h>
 
 using namespace lumen;
@@ -184,6 +186,31 @@ TEST(Segmentation, AirBallIsFoundByEdgeAndThresholdSpeed)
     EXPECT_FALSE(r.Statistics.TouchesVolumeBorder) << mode;
     EXPECT_EQ(io::GetGeometry(r.LevelSet).Origin, io::GetGeometry(volume).Origin);
   }
+}
+
+// lumen sweep segments one volume from several threads, and a viewer may segment the image it
+// is drawing: Segment() must only read the volume. (vtkDataArray::GetRange writes the range it
+// computes into the array's information; two threads doing that at once crashed a sweep.)
+TEST(Segmentation, TwoThreadsSegmentOneVolumeAlikeWithoutWritingIt)
+{
+  const auto volume = AirBall();
+  vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+  const vtkMTimeType before = scalars->GetMTime();
+  SegmentationParameters p;
+  p.Mode = "threshold";
+  p.ApplyPreset("itksnap-region");
+  p.Seeds = { BallCentre() };
+  RunOptions one;
+  one.Threads = 1;
+  SegmentationResult results[2];
+  std::thread other([&] { results[1] = Segment(volume, p, {}, one); });
+  results[0] = Segment(volume, p, {}, one);
+  other.join();
+  EXPECT_EQ(scalars->GetMTime(), before);
+  EXPECT_FALSE(
+    scalars->HasInformation() && scalars->GetInformation()->Has(vtkDataArray::PER_COMPONENT()))
+    << "Segment() cached a range in the input's array";
+  EXPECT_EQ(CompareMasks(results[0].Mask, results[1].Mask).Dice, 1.0);
 }
 
 TEST(Segmentation, BadInputsAreClearErrors)
