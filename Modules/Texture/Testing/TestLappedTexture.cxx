@@ -153,6 +153,26 @@ void ExpectFullCoverage(const Mapped& m, const char* what)
   }
 }
 
+/// Maps `mesh` without and with the overlap test: without it the unfolding overlaps itself (in
+/// one patch when `onePatchUnchecked`); with it every triangle is covered and no two overlap.
+/// Returns the number of patches with the test.
+size_t PatchesWithOverlapCheck(
+  vtkPolyData* mesh, LappedTextureParameters p, const char* what, bool onePatchUnchecked = true)
+{
+  p.CheckOverlap = false;
+  const Mapped unchecked = Map(mesh, p);
+  if (onePatchUnchecked)
+  {
+    EXPECT_EQ(unchecked.Result.Patches.size(), 1u) << what;
+  }
+  EXPECT_GT(OverlappingPairs(unchecked), 0) << what;
+  p.CheckOverlap = true;
+  const Mapped checked = Map(mesh, p);
+  ExpectFullCoverage(checked, what);
+  EXPECT_EQ(OverlappingPairs(checked), 0) << what;
+  return checked.Result.Patches.size();
+}
+
 } // namespace
 
 TEST(Flattening, RotationMatrixIsAProperRotation)
@@ -245,15 +265,7 @@ TEST(Flattening, OverlapStopsGrowth)
   LappedTextureParameters p;
   p.PatchSize = 1000.0;
   p.MaxStretch = 100.0;
-  p.CheckOverlap = false;
-  const Mapped unchecked = Map(fan, p);
-  EXPECT_EQ(unchecked.Result.Patches.size(), 1u);
-  EXPECT_GT(OverlappingPairs(unchecked), 0);
-  p.CheckOverlap = true;
-  const Mapped checked = Map(fan, p);
-  ExpectFullCoverage(checked, "fan");
-  EXPECT_GE(checked.Result.Patches.size(), 2u);
-  EXPECT_EQ(OverlappingPairs(checked), 0);
+  EXPECT_GE(PatchesWithOverlapCheck(fan, p, "fan"), 2u);
 }
 
 TEST(Flattening, OverlapStopsGrowthWhereThePatchMeetsItselfExactly)
@@ -277,15 +289,7 @@ TEST(Flattening, OverlapStopsGrowthWhereThePatchMeetsItselfExactly)
   LappedTextureParameters p;
   p.PatchSize = 1000.0;
   p.MaxStretch = 1.0 + 1e-9;
-  p.CheckOverlap = false;
-  const Mapped unchecked = Map(fan, p);
-  EXPECT_EQ(unchecked.Result.Patches.size(), 1u);
-  EXPECT_GT(OverlappingPairs(unchecked), 0);
-  p.CheckOverlap = true;
-  const Mapped checked = Map(fan, p);
-  ExpectFullCoverage(checked, "double fan");
-  EXPECT_EQ(checked.Result.Patches.size(), 2u);
-  EXPECT_EQ(OverlappingPairs(checked), 0);
+  EXPECT_EQ(PatchesWithOverlapCheck(fan, p, "double fan"), 2u);
 }
 
 TEST(Flattening, OverlapStopsGrowthOnABumpySurface)
@@ -296,13 +300,7 @@ TEST(Flattening, OverlapStopsGrowthOnABumpySurface)
   LappedTextureParameters p;
   p.PatchSize = 1000.0;
   p.MaxStretch = 1e6;
-  p.CheckOverlap = false;
-  EXPECT_GT(OverlappingPairs(Map(mc, p)), 0);
-  p.CheckOverlap = true;
-  const Mapped checked = Map(mc, p);
-  ExpectFullCoverage(checked, "marching cubes");
-  EXPECT_GT(checked.Result.Patches.size(), 1u);
-  EXPECT_EQ(OverlappingPairs(checked), 0);
+  EXPECT_GT(PatchesWithOverlapCheck(mc, p, "marching cubes", false), 1u);
 }
 
 TEST(Flattening, StretchAndPatchSizeStopGrowth)
