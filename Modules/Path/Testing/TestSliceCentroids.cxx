@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkAppendPolyData.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
@@ -22,6 +23,15 @@ using lumen::test::MakeTube;
 
 namespace
 {
+/// Both meshes in one polydata (two components).
+vtkSmartPointer<vtkPolyData> Appended(vtkPolyData* a, vtkPolyData* b)
+{
+  vtkNew<vtkAppendPolyData> append;
+  append->AddInputData(a);
+  append->AddInputData(b);
+  append->Update();
+  return append->GetOutput();
+}
 /// Counts VTK errors and warnings of one object (and keeps them off the console).
 struct Messages
 {
@@ -358,21 +368,8 @@ TEST(SliceCentroids, DegenerateTrianglesAndSeveralComponentsAreWarnings)
 {
   auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 60, 0, 0 }), 0, 1, 61, 24, 5);
   auto other = MakeTube(lumen::test::StraightLine({ 0, 40, 0 }, { 20, 40, 0 }), 0, 1, 21, 24, 3);
-  // Append the second tube and a degenerate triangle by hand.
-  const vtkIdType offset = tube->GetNumberOfPoints();
-  for (vtkIdType i = 0; i < other->GetNumberOfPoints(); ++i)
-  {
-    tube->GetPoints()->InsertNextPoint(other->GetPoint(i));
-  }
-  for (vtkIdType c = 0; c < other->GetNumberOfCells(); ++c)
-  {
-    vtkIdType ids[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      ids[k] = other->GetCell(c)->GetPointId(k) + offset;
-    }
-    tube->GetPolys()->InsertNextCell(3, ids);
-  }
+  // The second tube, and a degenerate triangle by hand.
+  tube = Appended(tube, other);
   const vtkIdType bad[3] = { 0, 0, 1 };
   tube->GetPolys()->InsertNextCell(3, bad);
   tube->Modified();
@@ -435,20 +432,7 @@ TEST(SliceCentroids, AxisPlanesThatMissTheMeshAreAWarning)
   // Two tubes end to end along x with a gap: the axis planes in the gap cut nothing.
   auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 20, 0, 0 }), 0, 1, 21, 24, 5);
   auto other = MakeTube(lumen::test::StraightLine({ 40, 0, 0 }, { 60, 0, 0 }), 0, 1, 21, 24, 5);
-  const vtkIdType offset = tube->GetNumberOfPoints();
-  for (vtkIdType i = 0; i < other->GetNumberOfPoints(); ++i)
-  {
-    tube->GetPoints()->InsertNextPoint(other->GetPoint(i));
-  }
-  for (vtkIdType c = 0; c < other->GetNumberOfCells(); ++c)
-  {
-    vtkIdType ids[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      ids[k] = other->GetCell(c)->GetPointId(k) + offset;
-    }
-    tube->GetPolys()->InsertNextCell(3, ids);
-  }
+  tube = Appended(tube, other);
   tube->Modified();
   vtkNew<vtkLumenSliceCentroids> filter;
   Messages messages(filter);
