@@ -12,24 +12,11 @@ using lumen::test::ScratchFolder;
 
 namespace
 {
-/// A closed, capped tube of radius `r` along the x axis from 0 to `length`, as a legacy VTK
-/// ASCII file (written by hand so the test needs no mesh library).
-void WriteTube(const std::filesystem::path& file, double length, double r)
+/// The triangles of a tube of `rings` rings of `sides` points, written as the VTK legacy
+/// POLYGONS section: the rings' quads split in two, and a fan cap at each end to the two points
+/// written after the rings (the first end's centre, then the last's).
+void WriteTubeTriangles(std::ostream& s, int rings, int sides)
 {
-  const int rings = 81;
-  const int sides = 32;
-  std::ofstream s(file);
-  s << "# vtk DataFile Version 3.0\ntube\nASCII\nDATASET POLYDATA\n";
-  s << "POINTS " << rings * sides + 2 << " double\n";
-  for (int i = 0; i < rings; ++i)
-  {
-    for (int k = 0; k < sides; ++k)
-    {
-      const double a = 2 * M_PI * k / sides;
-      s << length * i / (rings - 1) << " " << r * std::cos(a) << " " << r * std::sin(a) << "\n";
-    }
-  }
-  s << "0 0 0\n" << length << " 0 0\n";
   const int triangles = 2 * (rings - 1) * sides + 2 * sides;
   s << "POLYGONS " << triangles << " " << 4 * triangles << "\n";
   for (int i = 0; i + 1 < rings; ++i)
@@ -48,6 +35,27 @@ void WriteTube(const std::filesystem::path& file, double length, double r)
     s << "3 " << rings * sides + 1 << " " << (rings - 1) * sides + (k + 1) % sides << " "
       << (rings - 1) * sides + k << "\n";
   }
+}
+
+/// A closed, capped tube of radius `r` along the x axis from 0 to `length`, as a legacy VTK
+/// ASCII file (written by hand so the test needs no mesh library).
+void WriteTube(const std::filesystem::path& file, double length, double r)
+{
+  const int rings = 81;
+  const int sides = 32;
+  std::ofstream s(file);
+  s << "# vtk DataFile Version 3.0\ntube\nASCII\nDATASET POLYDATA\n";
+  s << "POINTS " << rings * sides + 2 << " double\n";
+  for (int i = 0; i < rings; ++i)
+  {
+    for (int k = 0; k < sides; ++k)
+    {
+      const double a = 2 * M_PI * k / sides;
+      s << length * i / (rings - 1) << " " << r * std::cos(a) << " " << r * std::sin(a) << "\n";
+    }
+  }
+  s << "0 0 0\n" << length << " 0 0\n";
+  WriteTubeTriangles(s, rings, sides);
 }
 
 /// The centre line of WriteUTube's tube at arc length `a`: point (x, y, 0), tangent (tx, ty, 0).
@@ -115,24 +123,7 @@ void WriteUTube(const std::filesystem::path& file, double length, double bend, d
     }
   }
   s << "0 0 0\n0 " << 2 * bend << " 0\n";
-  const int triangles = 2 * (rings - 1) * sides + 2 * sides;
-  s << "POLYGONS " << triangles << " " << 4 * triangles << "\n";
-  for (int i = 0; i + 1 < rings; ++i)
-  {
-    for (int k = 0; k < sides; ++k)
-    {
-      const int a = i * sides + k;
-      const int b = i * sides + (k + 1) % sides;
-      s << "3 " << a << " " << b + sides << " " << b << "\n";
-      s << "3 " << a << " " << a + sides << " " << b + sides << "\n";
-    }
-  }
-  for (int k = 0; k < sides; ++k)
-  {
-    s << "3 " << rings * sides << " " << k << " " << (k + 1) % sides << "\n";
-    s << "3 " << rings * sides + 1 << " " << (rings - 1) * sides + (k + 1) % sides << " "
-      << (rings - 1) * sides + k << "\n";
-  }
+  WriteTubeTriangles(s, rings, sides);
 }
 
 void WriteAxis(const std::filesystem::path& file, double length)
