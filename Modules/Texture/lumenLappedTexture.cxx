@@ -713,7 +713,9 @@ constexpr int SplitBins = 4096;
 // The growth state of one spatial half of the mesh: per vertex the patch it was last placed in
 // and its output point there (32-bit, as the dual graph), the seeds, the front, and, for the
 // second half, its own output points and patches until they are merged after the first's.
-struct GrowthPart
+// Each side's part on cache lines of its own: the two threads write their parts' members (the
+// vectors' ends, the counters, the grid) all the time.
+struct alignas(64) GrowthPart
 {
   std::vector<std::array<std::int32_t, 2>> Placed; // (patch, output point): one load for both
   std::vector<std::int32_t> Seeds; // breadth-first seeds: triangles a patch stopped at
@@ -865,6 +867,14 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   detail::TwoHalves(nt, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
+      // Sums and bounds in locals, stored once: the two halves' slots share a cache line, and
+      // storing to them per triangle made the two threads fight over it.
+      double sum = 0.0;
+      vtkIdType count = 0;
+      double lo[3] = { inf, inf, inf };
+      double hi[3] = { -inf, -inf, -inf };
+      signed char* const degenerate = w.Degenerate.data();
+      std::int32_t* const patchOf = result.PatchOfTriangle.data();
       for (vtkIdType t = begin; t < end; ++t)
       {
         const vtkIdType* c = conn + 3 * t;
@@ -872,27 +882,33 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         const double longest =
           std::max({ (p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm() });
         const double twiceArea = (p1 - p0).cross(p2 - p0).norm();
-        w.Degenerate[t] =
+        degenerate[t] =
           (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(twiceArea > 1e-12 * longest));
-        result.PatchOfTriangle[t] = -1;
+        patchOf[t] = -1;
         if (t % 16 == 0)
         {
-          edgeSum[half] += std::sqrt(longest);
-          ++edgeCount[half];
+          sum += std::sqrt(longest);
+          ++count;
         }
         if (split)
         {
-          w.Bin[t] = 0;
           for (int d = 0; d < 3; ++d)
           {
             const double x = (p0[d] + p1[d] + p2[d]) / 3.0;
             if (std::isfinite(x))
             {
-              boxLo[half][d] = std::min(boxLo[half][d], x);
-              boxHi[half][d] = std::max(boxHi[half][d], x);
+              lo[d] = std::min(lo[d], x);
+              hi[d] = std::max(hi[d], x);
             }
           }
         }
+      }
+      edgeSum[half] = sum;
+      edgeCount[half] = count;
+      for (int d = 0; d < 3; ++d)
+      {
+        boxLo[half][d] = lo[d];
+        boxHi[half][d] = hi[d];
       }
     });
   const double meanEdge =
@@ -1298,6 +1314,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   detail::TwoHalves(grownPatches, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
+      bool allFinite = true; // stored once: the halves' flags share a cache line
       for (vtkIdType patch = begin; patch < end; ++patch)
       {
         const double angle = result.Patches[patch].Rotation;
@@ -1309,9 +1326,10 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
           auto& tcoords = result.PointTCoords[point];
           tcoords = { static_cast<float>(0.5 + texScaleU * (ca * uv[0] - sa * uv[1])),
             static_cast<float>(0.5 + texScaleV * (sa * uv[0] + ca * uv[1])) };
-          finite[half] = finite[half] && std::isfinite(tcoords[0]) && std::isfinite(tcoords[1]);
+          allFinite = allFinite && std::isfinite(tcoords[0]) && std::isfinite(tcoords[1]);
         }
       }
+      finite[half] = allFinite;
     });
   w.AllFinite = finite[0] && finite[1];
   w.Grown = grown;
@@ -1459,6 +1477,8 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       const float nan = std::numeric_limits<float>::quiet_NaN();
+      // Counted in locals, stored once: the halves' counters share a cache line.
+      vtkIdType coveredHere = 0, flippedHere = 0;
       for (vtkIdType t = begin; t < end; ++t)
       {
         result.AreaDistortion[t] = result.AngleDistortion[t] = nan;
@@ -1484,7 +1504,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
           continue;
         }
         w.Covered[t] = 1;
-        ++covered[half];
+        ++coveredHere;
         if (degenerate[t])
         {
           continue;
@@ -1492,10 +1512,12 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
         const vtkIdType* c = conn + 3 * t;
         double s1, s2, det;
         TriangleStretch(P(c[0]), P(c[1]), P(c[2]), uv[0], uv[1], uv[2], s1, s2, det);
-        flipped[half] += det * w.Orientation[t] <= 0.0 ? 1 : 0;
+        flippedHere += det * w.Orientation[t] <= 0.0 ? 1 : 0;
         result.AreaDistortion[t] = static_cast<float>(std::abs(s1 * s2 - 1.0));
         result.AngleDistortion[t] = static_cast<float>(s2 > 0.0 ? s1 / s2 - 1.0 : HUGE_VAL);
       }
+      covered[half] = coveredHere;
+      flipped[half] = flippedHere;
     });
   result.CoveredTriangles = covered[0] + covered[1];
   result.FlippedTriangles = flipped[0] + flipped[1];
