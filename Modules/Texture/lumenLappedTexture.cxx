@@ -1147,6 +1147,22 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
 
       while (frontHead < s.Front.size())
       {
+        // The front is a queue, so what comes next is known: fetch the vertex ids eight entries
+        // ahead and, from those fetched before, the positions and placements four ahead (the
+        // mesh is far larger than the cache, and each step would otherwise wait for them).
+        if (frontHead + 8 < s.Front.size())
+        {
+          __builtin_prefetch(conn + 3 * static_cast<vtkIdType>(s.Front[frontHead + 8][0]));
+        }
+        if (frontHead + 4 < s.Front.size())
+        {
+          const vtkIdType* ahead = conn + 3 * static_cast<vtkIdType>(s.Front[frontHead + 4][0]);
+          for (int k = 0; k < 3; ++k)
+          {
+            __builtin_prefetch(points + 3 * ahead[k]);
+            __builtin_prefetch(placed + ahead[k]);
+          }
+        }
         const auto [t, parentEdge] = s.Front[frontHead++];
         if (patchOf[t] >= 0)
         {
