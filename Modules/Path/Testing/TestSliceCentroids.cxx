@@ -18,11 +18,22 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 using lumen::test::MakeTube;
 
 namespace
 {
+/// The mesh's points and triangles as the slicing index takes them.
+std::pair<std::vector<double>, std::vector<std::array<int, 3>>> Triangles(vtkPolyData* mesh)
+{
+  std::pair<std::vector<double>, std::vector<std::array<int, 3>>> out;
+  size_t degenerate = 0;
+  size_t other = 0;
+  lumen::path::ExtractTriangles(mesh, out.first, out.second, degenerate, other);
+  return out;
+}
+
 /// Both meshes in one polydata (two components).
 vtkSmartPointer<vtkPolyData> Appended(vtkPolyData* a, vtkPolyData* b)
 {
@@ -87,11 +98,7 @@ TEST(Slicing, LoopPropertiesOfASquare)
 TEST(Slicing, CutOfACylinderIsOneClosedCircle)
 {
   auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 0, 0, 100 }), 0, 1, 101, 64, 10);
-  std::vector<double> points;
-  std::vector<std::array<int, 3>> triangles;
-  size_t degenerate = 0;
-  size_t other = 0;
-  lumen::path::ExtractTriangles(tube, points, triangles, degenerate, other);
+  const auto [points, triangles] = Triangles(tube);
   const lumen::path::MeshSliceIndex index(points, triangles);
   for (double z : { 0.5, 33.3, 50.0, 99.5 }) // 50.0 passes exactly through a ring of vertices
   {
@@ -115,11 +122,7 @@ TEST(Slicing, CutOfACylinderIsOneClosedCircle)
 TEST(Slicing, TraceFollowsTheContourTheCutFinds)
 {
   auto tube = MakeTube(lumen::test::StraightLine({ 0, 0, 0 }, { 0, 0, 100 }), 0, 1, 101, 64, 10);
-  std::vector<double> points;
-  std::vector<std::array<int, 3>> triangles;
-  size_t degenerate = 0;
-  size_t other = 0;
-  lumen::path::ExtractTriangles(tube, points, triangles, degenerate, other);
+  const auto [points, triangles] = Triangles(tube);
   lumen::path::MeshSliceIndex index(points, triangles);
   index.BuildAdjacency();
   ASSERT_TRUE(index.HasAdjacency());
@@ -165,8 +168,8 @@ TEST(Slicing, TraceFollowsTheContourTheCutFinds)
   vtkNew<vtkPolyData> open;
   open->SetPoints(tube->GetPoints());
   open->SetPolys(walls);
-  lumen::path::ExtractTriangles(open, points, triangles, degenerate, other);
-  lumen::path::MeshSliceIndex openIndex(points, triangles, false);
+  const auto [openPoints, openTriangles] = Triangles(open);
+  lumen::path::MeshSliceIndex openIndex(openPoints, openTriangles, false);
   openIndex.BuildAdjacency();
   const auto openFirst = openIndex.Cut({ 0, 0, 95.5 }, z);
   ASSERT_EQ(openFirst.Loops.size(), 1u);
@@ -180,11 +183,7 @@ TEST(SliceCentroids, TracedAndCutMarchesGiveTheSameCentroids)
   const double a = 30.0;
   const double b = 8.0;
   auto tube = MakeTube(lumen::test::Helix(a, b), 0.0, 3 * M_PI, 600, 48, 6.0);
-  std::vector<double> points;
-  std::vector<std::array<int, 3>> triangles;
-  size_t degenerate = 0;
-  size_t other = 0;
-  lumen::path::ExtractTriangles(tube, points, triangles, degenerate, other);
+  const auto [points, triangles] = Triangles(tube);
   const lumen::path::MeshSliceIndex cutIndex(points, triangles);
   lumen::path::MeshSliceIndex tracedIndex(points, triangles);
   tracedIndex.BuildAdjacency();
