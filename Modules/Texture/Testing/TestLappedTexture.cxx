@@ -153,6 +153,24 @@ void ExpectFullCoverage(const Mapped& m, const char* what)
   }
 }
 
+/// A fan of `n` triangles round an apex at the origin, its rim (radius 5) going `turns` times
+/// round, every other rim point raised by `zigzag`. `xyz` gets the points.
+vtkSmartPointer<vtkPolyData> Fan(int n, double turns, double zigzag, std::vector<double>& xyz)
+{
+  xyz = { 0, 0, 0 };
+  std::vector<vtkIdType> tri;
+  for (int i = 0; i <= n; ++i)
+  {
+    const double a = 2.0 * M_PI * turns * i / n;
+    xyz.insert(xyz.end(), { 5 * std::cos(a), 5 * std::sin(a), (i % 2) * zigzag });
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    tri.insert(tri.end(), { 0, i + 1, i + 2 });
+  }
+  return lumen::test::MakePolyData(xyz, tri);
+}
+
 /// Maps `mesh` without and with the overlap test: without it the unfolding overlaps itself (in
 /// one patch when `onePatchUnchecked`); with it every triangle is covered and no two overlap.
 /// Returns the number of patches with the test.
@@ -241,19 +259,9 @@ TEST(Flattening, OverlapStopsGrowth)
 {
   // An open fan zig-zagging up and down once round the apex: its corner angles add up to more
   // than 3 pi, so flattened whole it would overlap itself.
-  std::vector<double> xyz{ 0, 0, 0 };
-  std::vector<vtkIdType> tri;
   const int n = 12;
-  for (int i = 0; i <= n; ++i)
-  {
-    const double a = 2.0 * M_PI * i / n;
-    xyz.insert(xyz.end(), { 5 * std::cos(a), 5 * std::sin(a), (i % 2) * 4.0 });
-  }
-  for (int i = 0; i < n; ++i)
-  {
-    tri.insert(tri.end(), { 0, i + 1, i + 2 });
-  }
-  auto fan = lumen::test::MakePolyData(xyz, tri);
+  std::vector<double> xyz;
+  auto fan = Fan(n, 1.0, 4.0, xyz);
   double total = 0.0;
   for (int i = 0; i < n; ++i)
   {
@@ -273,19 +281,8 @@ TEST(Flattening, OverlapStopsGrowthWhereThePatchMeetsItselfExactly)
   // A flat fan going twice round its apex: its second round lies exactly on its first (the
   // same positions, other vertex ids). Unfolded whole, the patch would cover its own start, its
   // boundary meeting the new triangles only along their shared edge.
-  std::vector<double> xyz{ 0, 0, 0 };
-  std::vector<vtkIdType> tri;
-  const int n = 12;
-  for (int i = 0; i <= n; ++i)
-  {
-    const double a = 4.0 * M_PI * i / n;
-    xyz.insert(xyz.end(), { 5 * std::cos(a), 5 * std::sin(a), 0.0 });
-  }
-  for (int i = 0; i < n; ++i)
-  {
-    tri.insert(tri.end(), { 0, i + 1, i + 2 });
-  }
-  auto fan = lumen::test::MakePolyData(xyz, tri);
+  std::vector<double> xyz;
+  auto fan = Fan(12, 2.0, 0.0, xyz);
   LappedTextureParameters p;
   p.PatchSize = 1000.0;
   p.MaxStretch = 1.0 + 1e-9;
