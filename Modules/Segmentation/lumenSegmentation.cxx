@@ -94,17 +94,18 @@ std::array<double, 2> CheckedRange(vtkDataArray* scalars)
   {
     vtkTemplateMacro({
       const auto* v = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
-      for (vtkIdType i = 0; i < tuples * components; ++i)
+      for (vtkIdType i = 0; i < tuples; ++i)
       {
-        const double x = static_cast<double>(v[i]);
-        if (!std::isfinite(x))
-        {
-          ++bad;
-        }
-        else if (i % components == 0)
+        const VTK_TT* tuple = v + i * components;
+        const double x = static_cast<double>(tuple[0]);
+        if (std::isfinite(x))
         {
           range[0] = std::min(range[0], x);
           range[1] = std::max(range[1], x);
+        }
+        for (int c = 0; c < components; ++c)
+        {
+          bad += std::isfinite(static_cast<double>(tuple[c])) ? 0 : 1;
         }
       }
     });
