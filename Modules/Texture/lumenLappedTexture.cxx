@@ -555,6 +555,208 @@ private:
   double InvCell = 1.0;
 };
 
+// Squared distance from x to the segment p-q.
+double SegmentDistance2(const Vec2& x, const Vec2& p, const Vec2& q)
+{
+  const Vec2 d = q - p;
+  const double d2 = d.squaredNorm();
+  const double t = d2 > 0.0 ? std::clamp((x - p).dot(d) / d2, 0.0, 1.0) : 0.0;
+  return (p + t * d - x).squaredNorm();
+}
+
+// The deferred overlap test of a finished patch. Each of its triangles is positively oriented
+// in the plane (the fold and flip checks), so the number of them covering a point is the
+// winding number of the patch's boundary around that point: the sum of the triangles' own,
+// in which every edge shared in the plane with opposite directions cancels. Where the
+// boundary is one simple closed curve that number is 0 or 1 everywhere, so the patch does not
+// overlap itself. Nor does any part of it, and the per-step test rejects a triangle only for a
+// real overlap with the part grown before it, so the per-step test grows this very patch.
+// The curve is tested with a clearance: edges that are not neighbours along it must stay more
+// than the tolerance apart, neighbours must not fold back onto each other. Anything else (two
+// curves, a pinch, a crossing, a touch) sends the patch back to the per-step test.
+class PatchBoundary
+{
+public:
+  /// A new patch with `points` output points (local ids 0 .. points - 1) in [-R, R]^2.
+  void Reset(int points, double radius, double cell)
+  {
+    this->Edges.clear();
+    this->Out.assign(points, -1);
+    this->Pinched = false;
+    for (int c : this->Touched)
+    {
+      this->Head[c] = -1;
+    }
+    this->Touched.clear();
+    this->Nodes.clear();
+    this->Size = std::max(1, std::min(256, static_cast<int>(std::ceil(2.0 * radius / cell))));
+    this->Origin = -radius;
+    this->InvCell = this->Size / (2.0 * radius);
+    if (this->Head.size() < static_cast<size_t>(this->Size * this->Size))
+    {
+      this->Head.resize(this->Size * this->Size, -1);
+    }
+  }
+
+  /// A boundary edge from local point `from` at p to local point `to` at q, in the direction
+  /// that has the patch on its left.
+  void Add(int from, int to, const Vec2& p, const Vec2& q)
+  {
+    if (this->Out[from] >= 0)
+    {
+      this->Pinched = true; // the boundary passes the point twice
+      return;
+    }
+    this->Out[from] = static_cast<int>(this->Edges.size());
+    this->Edges.push_back({ p, q, to, -1 });
+  }
+
+  bool IsOneSimpleLoop(double tolerance)
+  {
+    const int count = static_cast<int>(this->Edges.size());
+    if (this->Pinched || count < 3)
+    {
+      return false;
+    }
+    // One cycle through every edge. (Every point has as many edges in as out, and at most
+    // one out, so the edges form disjoint cycles.)
+    int e = 0;
+    for (int i = 0; i < count; ++i)
+    {
+      if (this->Edges[e].Position >= 0)
+      {
+        return false; // back at the start early: more than one curve
+      }
+      this->Edges[e].Position = i;
+      e = this->Out[this->Edges[e].To];
+      if (e < 0)
+      {
+        return false;
+      }
+    }
+    // Every pair of edges sharing a grid cell.
+    const double tolerance2 = tolerance * tolerance;
+    for (int i = 0; i < count; ++i)
+    {
+      const Edge& edge = this->Edges[i];
+      // Neighbours along the curve: the next edge must not run back along this one.
+      const Edge& next = this->Edges[this->Out[edge.To]];
+      if (SegmentDistance2(next.Q, edge.P, edge.Q) <= tolerance2 ||
+        SegmentDistance2(edge.P, next.P, next.Q) <= tolerance2)
+      {
+        return false;
+      }
+      int lo[2], hi[2];
+      this->Range(edge, tolerance, lo, hi);
+      for (int y = lo[1]; y <= hi[1]; ++y)
+      {
+        for (int x = lo[0]; x <= hi[0]; ++x)
+        {
+          const int cell = y * this->Size + x;
+          for (int node = this->Head[cell]; node >= 0; node = this->Nodes[node].Next)
+          {
+            const Edge& other = this->Edges[this->Nodes[node].Edge];
+            const int apart = std::abs(other.Position - edge.Position);
+            if (apart != 1 && apart != count - 1 && Meet(edge, other, tolerance, tolerance2))
+            {
+              return false;
+            }
+          }
+          if (this->Head[cell] < 0)
+          {
+            this->Touched.push_back(cell);
+          }
+          this->Nodes.push_back({ i, this->Head[cell] });
+          this->Head[cell] = static_cast<int>(this->Nodes.size()) - 1;
+        }
+      }
+    }
+    return true;
+  }
+
+  size_t GetMemorySize() const
+  {
+    return this->Edges.capacity() * sizeof(Edge) +
+      (this->Out.capacity() + this->Head.capacity() + this->Touched.capacity()) * sizeof(int) +
+      this->Nodes.capacity() * sizeof(Node);
+  }
+
+private:
+  struct Edge
+  {
+    Vec2 P, Q;
+    int To;
+    int Position; // along the curve
+  };
+  struct Node
+  {
+    int Edge;
+    int Next;
+  };
+
+  // Whether two segments cross or come within the tolerance (tolerance2 its square).
+  static bool Meet(const Edge& a, const Edge& b, double tolerance, double tolerance2)
+  {
+    for (int d = 0; d < 2; ++d)
+    {
+      if (std::min(a.P[d], a.Q[d]) > std::max(b.P[d], b.Q[d]) + tolerance ||
+        std::min(b.P[d], b.Q[d]) > std::max(a.P[d], a.Q[d]) + tolerance)
+      {
+        return false;
+      }
+    }
+    // Apart when one lies on one side of the other's line, further from it than the
+    // tolerance (a point's distance from the line along d is |d x (point - start)| / |d|).
+    auto beside = [tolerance2](double o1, double o2, const Vec2& d)
+    {
+      return ((o1 > 0.0 && o2 > 0.0) || (o1 < 0.0 && o2 < 0.0)) &&
+        std::min(o1 * o1, o2 * o2) > tolerance2 * d.squaredNorm();
+    };
+    const Vec2 da = a.Q - a.P, db = b.Q - b.P;
+    const double o1 = Cross2(da, b.P - a.P), o2 = Cross2(da, b.Q - a.P);
+    if (beside(o1, o2, da))
+    {
+      return false;
+    }
+    const double o3 = Cross2(db, a.P - b.P), o4 = Cross2(db, a.Q - b.P);
+    if (beside(o3, o4, db))
+    {
+      return false;
+    }
+    if (o1 * o2 < 0.0 && o3 * o4 < 0.0)
+    {
+      return true; // they cross
+    }
+    // Otherwise their distance is an end point's from the other segment.
+    return SegmentDistance2(a.P, b.P, b.Q) <= tolerance2 ||
+      SegmentDistance2(a.Q, b.P, b.Q) <= tolerance2 ||
+      SegmentDistance2(b.P, a.P, a.Q) <= tolerance2 ||
+      SegmentDistance2(b.Q, a.P, a.Q) <= tolerance2;
+  }
+
+  void Range(const Edge& e, double margin, int* lo, int* hi) const
+  {
+    for (int d = 0; d < 2; ++d)
+    {
+      const double a = std::min(e.P[d], e.Q[d]) - margin, b = std::max(e.P[d], e.Q[d]) + margin;
+      lo[d] =
+        static_cast<int>(std::clamp((a - this->Origin) * this->InvCell, 0.0, this->Size - 1.0));
+      hi[d] =
+        static_cast<int>(std::clamp((b - this->Origin) * this->InvCell, 0.0, this->Size - 1.0));
+    }
+  }
+
+  std::vector<Edge> Edges;
+  std::vector<int> Out; // per local point: the edge leaving it, -1
+  bool Pinched = false;
+  std::vector<int> Head;
+  std::vector<int> Touched;
+  std::vector<Node> Nodes;
+  int Size = 1;
+  double Origin = 0.0;
+  double InvCell = 1.0;
+};
+
 // Mean and 95th percentile of v (reordered).
 void MeanP95(std::vector<float>& v, double& mean, double& p95)
 {
@@ -725,10 +927,16 @@ struct alignas(64) GrowthPart
   std::vector<std::int32_t> PointSource;
   std::vector<std::array<double, 2>> PointPlane;
   std::vector<PatchInfo> Patches;
+  std::vector<std::int32_t> PatchTriangles; // the growing patch's, in the order accepted
+  // Its edges that may be on its boundary, for the deferred overlap test: from and to (output
+  // points, the patch on the left) and the triangle across that may still join it, else -1.
+  std::vector<std::array<std::int32_t, 3>> Rim;
+  bool Twisted = false;  // two of its triangles run a shared edge the same way in the plane
   vtkIdType Flipped = 0; // grown triangles mirrored against their patch
   vtkIdType Grown = 0;   // triangles of all grown patches
   bool Cancelled = false;
   BoundaryGrid Grid;
+  PatchBoundary Boundary;
 
   size_t GetMemorySize() const
   {
@@ -737,7 +945,8 @@ struct alignas(64) GrowthPart
       (PatchArea.capacity() + PatchAngle.capacity()) * sizeof(float) +
       PointSource.capacity() * sizeof(std::int32_t) +
       PointPlane.capacity() * sizeof(PointPlane[0]) + Patches.capacity() * sizeof(PatchInfo) +
-      Grid.GetMemorySize();
+      PatchTriangles.capacity() * sizeof(std::int32_t) + Rim.capacity() * sizeof(Rim[0]) +
+      Grid.GetMemorySize() + Boundary.GetMemorySize();
   }
 };
 
@@ -1022,6 +1231,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     const std::int32_t* const neighbor = graph.EdgeNeighbor.data();
     std::array<std::int32_t, 2>* const placed = s.Placed.data();
     const bool checkOverlap = parameters.CheckOverlap;
+    bool checking = checkOverlap; // the per-step overlap test is on
     size_t seedHead = 0;
     vtkIdType nextUnvisited = 0;
     vtkIdType done = 0;
@@ -1048,9 +1258,10 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     // corner, xyz and point: its corners in its own order (plane, surface, output point).
     // `measured` says s1, s2, det and twiceArea already hold this triangle's measure (taken by
     // the closing check on the same corners).
-    auto accept = [&](vtkIdType t, vtkIdType patch, signed char orient, const Vec2* corner,
-                    const Vec3* xyz, const std::int32_t* point, bool measured, double s1, double s2,
-                    double det, double twiceArea)
+    // `parent` is the triangle it was reached from (-1 for the seed).
+    auto accept = [&](vtkIdType t, vtkIdType parent, vtkIdType patch, signed char orient,
+                    const Vec2* corner, const Vec3* xyz, const std::int32_t* point, bool measured,
+                    double s1, double s2, double det, double twiceArea)
     {
       patchOf[t] = static_cast<std::int32_t>(patch);
       orientation[t] = orient;
@@ -1066,8 +1277,10 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       s.PatchArea.push_back(area);
       s.PatchAngle.push_back(angle);
       surface += 0.5 * twiceArea;
+      const vtkIdType* c = conn + 3 * t;
       for (int k = 0; k < 3; ++k)
       {
+        const int k1 = k == 2 ? 0 : k + 1;
         cornerPoint[3 * t + k] = point[k];
         const std::int32_t n = neighbor[3 * t + k];
         // The other side's triangles are not read: another thread writes them.
@@ -1077,14 +1290,56 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         {
           s.Front.push_back({ n, static_cast<std::int32_t>(3 * t + k) });
         }
-        if (checkOverlap && !(mine && across == patch))
+        if (mine && across == patch)
         {
-          grid.Add(corner[k], corner[k == 2 ? 0 : k + 1], mine && across < 0 ? n : -1,
+          // Inside the patch, unless the two run the edge the same way in the plane (a patch
+          // round a twisted strip); the parent runs it the other way (the fold check).
+          if (!checking && n != parent)
+          {
+            const vtkIdType* cn = conn + 3 * n;
+            const vtkIdType u = c[k], v = c[k1];
+            const bool agree = (cn[0] == v && cn[1] == u) || (cn[1] == v && cn[2] == u) ||
+              (cn[2] == v && cn[0] == u);
+            s.Twisted = s.Twisted || agree != (orient == orientation[n]);
+          }
+          continue;
+        }
+        if (checking)
+        {
+          grid.Add(corner[k], corner[k1], mine && across < 0 ? n : -1,
             static_cast<std::int32_t>(3 * t + k));
         }
+        else
+        {
+          // On the boundary, with the patch on its left, unless n joins later.
+          const bool forward = orient > 0;
+          s.Rim.push_back({ forward ? point[k] : point[k1], forward ? point[k1] : point[k],
+            mine && across < 0 ? n : -1 });
+        }
       }
+      s.PatchTriangles.push_back(static_cast<std::int32_t>(t));
       ++patchCount;
       ++done;
+    };
+
+    // Whether the finished patch's boundary is one simple closed curve (PatchBoundary): its rim
+    // edges but those whose triangle across joined the patch later.
+    auto boundaryIsSimple = [&](vtkIdType patch, std::int32_t firstPoint)
+    {
+      if (s.Twisted)
+      {
+        return false;
+      }
+      PatchBoundary& boundary = s.Boundary;
+      boundary.Reset(static_cast<int>(pointSource.size()) - firstPoint, radius, cellSize);
+      for (const auto& [from, to, across] : s.Rim)
+      {
+        if (across < 0 || patchOf[across] != patch)
+        {
+          boundary.Add(from - firstPoint, to - firstPoint, planeOf(from), planeOf(to));
+        }
+      }
+      return boundary.IsOneSimpleLoop(tolerance);
     };
 
     while (true)
@@ -1118,132 +1373,169 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         return;
       }
       const vtkIdType patch = static_cast<vtkIdType>(patches.size());
-      s.PatchFirstPoint.push_back(static_cast<std::int32_t>(pointSource.size()));
-      patchCount = 0;
-      s.Front.clear();
-      s.PatchArea.clear();
-      s.PatchAngle.clear();
-      surface = 0.0;
-      size_t frontHead = 0;
-
-      // The seed triangle in its own plane: a at the origin, b on the x axis, c above it.
-      const vtkIdType* sc = conn + 3 * seed;
+      const std::int32_t firstPoint = static_cast<std::int32_t>(pointSource.size());
+      s.PatchFirstPoint.push_back(firstPoint);
+      const size_t seedsBefore = s.Seeds.size();
+      const vtkIdType flippedBefore = s.Flipped;
+      auto growPatch = [&]()
       {
-        const Vec3 xyz[3] = { P(sc[0]), P(sc[1]), P(sc[2]) };
-        const Vec3 &a = xyz[0], &b = xyz[1], &c = xyz[2];
-        const Vec3 e1 = (b - a).normalized();
-        const Vec3 e2 = (b - a).cross(c - a).normalized().cross(e1);
-        const Vec2 ua(0.0, 0.0), ub((b - a).norm(), 0.0), uc((c - a).dot(e1), (c - a).dot(e2));
-        const Vec2 centre = (ua + ub + uc) / 3.0;
-        const Vec2 tri[3] = { ua - centre, ub - centre, uc - centre };
-        std::int32_t point[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          point[k] = place(sc[k], patch, tri[k]);
-        }
-        grid.Reset(radius, cellSize);
-        accept(seed, patch, 1, tri, xyz, point, false, 0.0, 0.0, 0.0, 0.0);
-      }
+        patchCount = 0;
+        s.Front.clear();
+        s.PatchArea.clear();
+        s.PatchAngle.clear();
+        s.PatchTriangles.clear();
+        s.Rim.clear();
+        s.Twisted = false;
+        surface = 0.0;
+        size_t frontHead = 0;
 
-      while (frontHead < s.Front.size())
-      {
-        // The front is a queue, so what comes next is known: fetch the vertex ids eight entries
-        // ahead and, from those fetched before, the positions and placements four ahead (the
-        // mesh is far larger than the cache, and each step would otherwise wait for them).
-        if (frontHead + 8 < s.Front.size())
+        // The seed triangle in its own plane: a at the origin, b on the x axis, c above it.
+        const vtkIdType* sc = conn + 3 * seed;
         {
-          __builtin_prefetch(conn + 3 * static_cast<vtkIdType>(s.Front[frontHead + 8][0]));
-        }
-        if (frontHead + 4 < s.Front.size())
-        {
-          const vtkIdType* ahead = conn + 3 * static_cast<vtkIdType>(s.Front[frontHead + 4][0]);
+          const Vec3 xyz[3] = { P(sc[0]), P(sc[1]), P(sc[2]) };
+          const Vec3 &a = xyz[0], &b = xyz[1], &c = xyz[2];
+          const Vec3 e1 = (b - a).normalized();
+          const Vec3 e2 = (b - a).cross(c - a).normalized().cross(e1);
+          const Vec2 ua(0.0, 0.0), ub((b - a).norm(), 0.0), uc((c - a).dot(e1), (c - a).dot(e2));
+          const Vec2 centre = (ua + ub + uc) / 3.0;
+          const Vec2 tri[3] = { ua - centre, ub - centre, uc - centre };
+          std::int32_t point[3];
           for (int k = 0; k < 3; ++k)
           {
-            __builtin_prefetch(points + 3 * ahead[k]);
-            __builtin_prefetch(placed + ahead[k]);
+            point[k] = place(sc[k], patch, tri[k]);
           }
+          if (checking)
+          {
+            grid.Reset(radius, cellSize);
+          }
+          accept(seed, -1, patch, 1, tri, xyz, point, false, 0.0, 0.0, 0.0, 0.0);
         }
-        const auto [t, parentEdge] = s.Front[frontHead++];
-        if (patchOf[t] >= 0)
-        {
-          continue;
-        }
-        const vtkIdType parent = parentEdge / 3;
-        const EdgeStep step = StepAcross(conn, t, parentEdge);
-        const vtkIdType va = step.A, vb = step.B, vc = step.C, vf = step.F;
-        const int fi = step.FreeCorner;
-        const int fi1 = fi == 2 ? 0 : fi + 1, fi2 = fi == 0 ? 2 : fi - 1;
-        const bool sameWinding = step.SameWinding;
-        const signed char orient =
-          static_cast<signed char>(sameWinding ? orientation[parent] : -orientation[parent]);
-        const std::int32_t pa = placed[va][1], pb = placed[vb][1], pcc = placed[vc][1];
-        const Vec2 ua = planeOf(pa), ub = planeOf(pb), uc = planeOf(pcc);
-        const Vec3 xa = P(va), xb = P(vb), xf = P(vf);
 
-        Vec2 uf;
-        std::int32_t pf = -1;
-        ChildFrame frame;
-        const bool isNew = placed[vf][0] != patch;
-        if (isNew)
+        while (frontHead < s.Front.size())
         {
-          uf = UnfoldedUV(xa, xb, P(vc), xf, ua, ub, uc, frame);
-          if (uf.squaredNorm() > radius * radius)
+          // The front is a queue, so what comes next is known: fetch the vertex ids eight entries
+          // ahead and, from those fetched before, the positions and placements four ahead (the
+          // mesh is far larger than the cache, and each step would otherwise wait for them).
+          if (frontHead + 8 < s.Front.size())
+          {
+            __builtin_prefetch(conn + 3 * static_cast<vtkIdType>(s.Front[frontHead + 8][0]));
+          }
+          if (frontHead + 4 < s.Front.size())
+          {
+            const vtkIdType* ahead = conn + 3 * static_cast<vtkIdType>(s.Front[frontHead + 4][0]);
+            for (int k = 0; k < 3; ++k)
+            {
+              __builtin_prefetch(points + 3 * ahead[k]);
+              __builtin_prefetch(placed + ahead[k]);
+            }
+          }
+          const auto [t, parentEdge] = s.Front[frontHead++];
+          if (patchOf[t] >= 0)
+          {
+            continue;
+          }
+          const vtkIdType parent = parentEdge / 3;
+          const EdgeStep step = StepAcross(conn, t, parentEdge);
+          const vtkIdType va = step.A, vb = step.B, vc = step.C, vf = step.F;
+          const int fi = step.FreeCorner;
+          const int fi1 = fi == 2 ? 0 : fi + 1, fi2 = fi == 0 ? 2 : fi - 1;
+          const bool sameWinding = step.SameWinding;
+          const signed char orient =
+            static_cast<signed char>(sameWinding ? orientation[parent] : -orientation[parent]);
+          const std::int32_t pa = placed[va][1], pb = placed[vb][1], pcc = placed[vc][1];
+          const Vec2 ua = planeOf(pa), ub = planeOf(pb), uc = planeOf(pcc);
+          const Vec3 xa = P(va), xb = P(vb), xf = P(vf);
+
+          Vec2 uf;
+          std::int32_t pf = -1;
+          ChildFrame frame;
+          const bool isNew = placed[vf][0] != patch;
+          if (isNew)
+          {
+            uf = UnfoldedUV(xa, xb, P(vc), xf, ua, ub, uc, frame);
+            if (uf.squaredNorm() > radius * radius)
+            {
+              s.Seeds.push_back(t);
+              continue; // the patch size
+            }
+          }
+          else
+          {
+            pf = placed[vf][1];
+            uf = planeOf(pf);
+          }
+          // Fold: the free vertex must land across the shared edge from the parent's third vertex.
+          const double sideC = Cross2(ub - ua, uc - ua);
+          const double sideF = Cross2(ub - ua, uf - ua);
+          bool ok = sideC * sideF < 0.0;
+          // The child's corners in its own order: f, then b, a or a, b.
+          Vec2 corner[3];
+          Vec3 xyz[3];
+          corner[fi] = uf;
+          xyz[fi] = xf;
+          corner[fi1] = sameWinding ? ub : ua;
+          xyz[fi1] = sameWinding ? xb : xa;
+          corner[fi2] = sameWinding ? ua : ub;
+          xyz[fi2] = sameWinding ? xa : xb;
+          double s1 = 0.0, s2 = 0.0, det = 0.0, twiceArea = 0.0;
+          if (ok && !isNew)
+          {
+            // Closing onto an already placed vertex: the map can stretch or flip. (A newly placed
+            // vertex extends the parent's map by a rotation, so the child has the parent's
+            // stretch and, across the edge, its orientation.)
+            Stretch(
+              xyz[0], xyz[1], xyz[2], corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
+            ok = det * orient > 0.0 && s1 <= maxStretch && s2 * maxStretch >= 1.0;
+          }
+          if (ok && checking)
+          {
+            ok = !grid.Overlaps(
+              corner, ua, ub, parentEdge, patchOf, static_cast<std::int32_t>(patch), tolerance);
+          }
+          if (!ok)
           {
             s.Seeds.push_back(t);
-            continue; // the patch size
+            continue; // overlap, stretch or fold
           }
+          if (isNew)
+          {
+            pf = place(vf, patch, uf);
+            // Measured in the frame the unfolding built: corners (a, b, f), which is the
+            // child's own order turned round when it runs the shared edge b -> a.
+            StretchInFrame(
+              frame.X1, frame.X2, frame.Y2, frame.D2Squared, ua, ub, uf, s1, s2, det, twiceArea);
+            det = sameWinding ? -det : det;
+          }
+          std::int32_t point[3];
+          point[fi] = pf;
+          point[fi1] = sameWinding ? pb : pa;
+          point[fi2] = sameWinding ? pa : pb;
+          accept(t, parent, patch, orient, corner, xyz, point, true, s1, s2, det, twiceArea);
         }
-        else
+      };
+      // The overlap test deferred (PatchBoundary): the patch is grown without it, then its
+      // boundary is checked, and only a patch whose boundary is not one simple closed curve is
+      // grown again with the per-step test. The same patches either way, in far less time.
+      checking = checkOverlap && !parameters.DeferOverlapTest;
+      growPatch();
+      if (checkOverlap && !checking &&
+        !(s.Flipped == flippedBefore && boundaryIsSimple(patch, firstPoint)))
+      {
+        for (std::int32_t t : s.PatchTriangles)
         {
-          pf = placed[vf][1];
-          uf = planeOf(pf);
+          patchOf[t] = -1;
         }
-        // Fold: the free vertex must land across the shared edge from the parent's third vertex.
-        const double sideC = Cross2(ub - ua, uc - ua);
-        const double sideF = Cross2(ub - ua, uf - ua);
-        bool ok = sideC * sideF < 0.0;
-        // The child's corners in its own order: f, then b, a or a, b.
-        Vec2 corner[3];
-        Vec3 xyz[3];
-        corner[fi] = uf;
-        xyz[fi] = xf;
-        corner[fi1] = sameWinding ? ub : ua;
-        xyz[fi1] = sameWinding ? xb : xa;
-        corner[fi2] = sameWinding ? ua : ub;
-        xyz[fi2] = sameWinding ? xa : xb;
-        double s1 = 0.0, s2 = 0.0, det = 0.0, twiceArea = 0.0;
-        if (ok && !isNew)
+        for (size_t point = firstPoint; point < pointSource.size(); ++point)
         {
-          // Closing onto an already placed vertex: the map can stretch or flip. (A newly placed
-          // vertex extends the parent's map by a rotation, so the child has the parent's
-          // stretch and, across the edge, its orientation.)
-          Stretch(xyz[0], xyz[1], xyz[2], corner[0], corner[1], corner[2], s1, s2, det, twiceArea);
-          ok = det * orient > 0.0 && s1 <= maxStretch && s2 * maxStretch >= 1.0;
+          placed[pointSource[point]][0] = -1;
         }
-        if (ok && checkOverlap)
-        {
-          ok = !grid.Overlaps(
-            corner, ua, ub, parentEdge, patchOf, static_cast<std::int32_t>(patch), tolerance);
-        }
-        if (!ok)
-        {
-          s.Seeds.push_back(t);
-          continue; // overlap, stretch or fold
-        }
-        if (isNew)
-        {
-          pf = place(vf, patch, uf);
-          // Measured in the frame the unfolding built: corners (a, b, f), which is the
-          // child's own order turned round when it runs the shared edge b -> a.
-          StretchInFrame(
-            frame.X1, frame.X2, frame.Y2, frame.D2Squared, ua, ub, uf, s1, s2, det, twiceArea);
-          det = sameWinding ? -det : det;
-        }
-        std::int32_t point[3];
-        point[fi] = pf;
-        point[fi1] = sameWinding ? pb : pa;
-        point[fi2] = sameWinding ? pa : pb;
-        accept(t, patch, orient, corner, xyz, point, true, s1, s2, det, twiceArea);
+        pointSource.resize(firstPoint);
+        pointPlane.resize(firstPoint);
+        s.Seeds.resize(seedsBefore);
+        s.Flipped = flippedBefore;
+        done -= patchCount;
+        checking = true;
+        growPatch();
       }
 
       PatchInfo info;

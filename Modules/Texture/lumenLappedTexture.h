@@ -45,6 +45,11 @@ struct LappedTextureParameters
   bool CheckOverlap = true;   // stop growth where the unfolded patch would overlap itself
   bool RandomRotation = true; // rotate each patch by a random angle in the texture
   std::uint32_t Seed = 1;     // random rotations (same seed, same result)
+  // How the overlap is checked: each patch grown without the test and its boundary checked
+  // once it is finished (one simple closed curve: no overlap), grown again with the test at
+  // every step only where the check fails (true); or the test at every step (false, slower).
+  // The same patches either way.
+  bool DeferOverlapTest = true;
 };
 
 /// Distortion summary over a set of triangles: area distortion |s1 s2 - 1| and angle distortion

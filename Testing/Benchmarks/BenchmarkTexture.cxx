@@ -160,7 +160,8 @@ void BM_DualGraphVtkEdgeNeighbors(benchmark::State& state)
 void BM_LappedTexture(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
-  const lumen::texture::LappedTextureParameters parameters;
+  lumen::texture::LappedTextureParameters parameters;
+  parameters.DeferOverlapTest = state.range(1) != 0;
   const auto graph = lumen::texture::BuildDualGraph(tube.View);
   lumen::texture::LappedTextureMapper mapper;
   mapper.Map(tube.Points, tube.View, graph, parameters);
@@ -225,10 +226,14 @@ BENCHMARK(BM_DualGraphVtkEdgeNeighbors)
   ->UseRealTime();
 // The mapping grows two halves of a large mesh at once: its CPU column is the whole process's
 // (both threads), not the calling thread's.
+// Second argument: the overlap test deferred to each finished patch (1, the default) or run at
+// every step (0, the same patches).
 BENCHMARK(BM_LappedTexture)
-  ->Arg(2560)
-  ->Arg(667900)
-  ->Arg(4007400)
+  ->ArgNames({ "", "deferred" })
+  ->Args({ 2560, 1 })
+  ->Args({ 667900, 1 })
+  ->Args({ 4007400, 1 })
+  ->Args({ 4007400, 0 })
   ->Unit(benchmark::kMillisecond)
   ->MeasureProcessCPUTime()
   ->UseRealTime();

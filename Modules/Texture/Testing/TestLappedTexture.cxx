@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 
 #include <Eigen/Geometry>
 
@@ -111,20 +112,24 @@ bool Overlap2d(const Vector2d* p, const Vector2d* q)
   return true;
 }
 
-// Number of pairs of triangles of one patch whose planar images overlap (brute force).
+// Number of pairs of triangles of one patch whose planar images overlap (brute force within
+// each patch).
 int OverlappingPairs(const Mapped& m)
 {
+  std::vector<vtkIdType> order(m.View.NumberOfTriangles);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+    [&m](vtkIdType a, vtkIdType b)
+    { return m.Result.PatchOfTriangle[a] < m.Result.PatchOfTriangle[b]; });
   int pairs = 0;
-  const vtkIdType nt = m.View.NumberOfTriangles;
-  for (vtkIdType s = 0; s < nt; ++s)
+  for (size_t i = 0; i < order.size(); ++i)
   {
-    for (vtkIdType t = s + 1; t < nt; ++t)
+    const vtkIdType s = order[i];
+    const Vector2d p[3] = { Plane(m, s, 0), Plane(m, s, 1), Plane(m, s, 2) };
+    for (size_t j = i + 1;
+         j < order.size() && m.Result.PatchOfTriangle[order[j]] == m.Result.PatchOfTriangle[s]; ++j)
     {
-      if (m.Result.PatchOfTriangle[s] != m.Result.PatchOfTriangle[t])
-      {
-        continue;
-      }
-      const Vector2d p[3] = { Plane(m, s, 0), Plane(m, s, 1), Plane(m, s, 2) };
+      const vtkIdType t = order[j];
       const Vector2d q[3] = { Plane(m, t, 0), Plane(m, t, 1), Plane(m, t, 2) };
       pairs += Overlap2d(p, q);
     }
@@ -171,6 +176,33 @@ vtkSmartPointer<vtkPolyData> Fan(int n, double turns, double zigzag, std::vector
   return lumen::test::MakePolyData(xyz, tri);
 }
 
+/// The two results are the same, bit for bit.
+void ExpectIdentical(const LappedTextureResult& r, const LappedTextureResult& a, const char* what)
+{
+  auto same = [](const auto& x, const auto& y)
+  {
+    return x.size() == y.size() &&
+      (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0);
+  };
+  EXPECT_EQ(r.PatchOfTriangle, a.PatchOfTriangle) << what;
+  EXPECT_EQ(r.CornerPoint, a.CornerPoint) << what;
+  EXPECT_EQ(r.PointSource, a.PointSource) << what;
+  EXPECT_TRUE(same(r.PointTCoords, a.PointTCoords)) << what;
+  EXPECT_TRUE(same(r.PointPlane, a.PointPlane)) << what;
+  EXPECT_TRUE(same(r.AreaDistortion, a.AreaDistortion)) << what;
+  EXPECT_TRUE(same(r.AngleDistortion, a.AngleDistortion)) << what;
+  ASSERT_EQ(r.Patches.size(), a.Patches.size()) << what;
+  for (size_t i = 0; i < r.Patches.size(); ++i)
+  {
+    ASSERT_EQ(r.Patches[i].Seed, a.Patches[i].Seed) << what;
+    ASSERT_EQ(r.Patches[i].Rotation, a.Patches[i].Rotation) << what;
+    ASSERT_EQ(r.Patches[i].NumberOfTriangles, a.Patches[i].NumberOfTriangles) << what;
+    ASSERT_EQ(r.Patches[i].Area, a.Patches[i].Area) << what;
+  }
+  EXPECT_EQ(r.CoveredTriangles, a.CoveredTriangles) << what;
+  EXPECT_EQ(r.FlippedTriangles, a.FlippedTriangles) << what;
+}
+
 /// Maps `mesh` without and with the overlap test: without it the unfolding overlaps itself (in
 /// one patch when `onePatchUnchecked`); with it every triangle is covered and no two overlap.
 /// Returns the number of patches with the test.
@@ -188,6 +220,9 @@ size_t PatchesWithOverlapCheck(
   const Mapped checked = Map(mesh, p);
   ExpectFullCoverage(checked, what);
   EXPECT_EQ(OverlappingPairs(checked), 0) << what;
+  // The deferred test (the default) grows the patches the test at every step grows.
+  p.DeferOverlapTest = false;
+  ExpectIdentical(Map(mesh, p).Result, checked.Result, what);
   return checked.Result.Patches.size();
 }
 
@@ -300,6 +335,45 @@ TEST(Flattening, OverlapStopsGrowthOnABumpySurface)
   EXPECT_GT(PatchesWithOverlapCheck(mc, p, "marching cubes", false), 1u);
 }
 
+TEST(Flattening, DeferredOverlapTestGrowsThePatchesOfTheTestAtEveryStep)
+{
+  // Each patch grown without the overlap test and checked once finished (its boundary one
+  // simple closed curve), or grown again with the test at every step: the same result as the
+  // test at every step, on meshes whose patches meet themselves, fold over saddles, twist
+  // round a Moebius strip, or are clipped by their neighbours.
+  struct Case
+  {
+    const char* What;
+    vtkSmartPointer<vtkPolyData> Mesh;
+    double PatchSize, MaxStretch;
+  };
+  std::vector<double> xyz;
+  const Case cases[] = {
+    { "fan", Fan(12, 1.0, 4.0, xyz), 1000.0, 100.0 },
+    { "double fan", Fan(12, 2.0, 0.0, xyz), 1000.0, 1.0 + 1e-9 },
+    { "marching cubes, no bounds", lumen::test::MakeMarchingCubes(24), 1000.0, 1e6 },
+    { "marching cubes", lumen::test::MakeMarchingCubes(48), 8.0, 1.5 },
+    { "shuffled marching cubes", lumen::test::Shuffle(lumen::test::MakeMarchingCubes(48), 3), 8.0,
+      1.5 },
+    { "sphere", lumen::test::MakeSphere(40), 12.0, 1.2 },
+    { "random soup", lumen::test::MakeRandomSoup(40, 300, 5), 8.0, 1.5 },
+    { "Moebius strip", lumen::test::MakeMoebiusStrip(60, 4), 1000.0, 1e6 },
+    { "Moebius strip, bounded", lumen::test::MakeMoebiusStrip(60, 4), 1000.0, 3.0 },
+    { "split tube", lumen::test::MakeTube(100, 400), 16.0, 1.5 },
+  };
+  for (const Case& c : cases)
+  {
+    LappedTextureParameters p;
+    p.PatchSize = c.PatchSize;
+    p.MaxStretch = c.MaxStretch;
+    const Mapped deferred = Map(c.Mesh, p);
+    EXPECT_EQ(OverlappingPairs(deferred), 0) << c.What;
+    EXPECT_EQ(deferred.Result.CoveredTriangles, deferred.View.NumberOfTriangles) << c.What;
+    p.DeferOverlapTest = false;
+    ExpectIdentical(Map(c.Mesh, p).Result, deferred.Result, c.What);
+  }
+}
+
 TEST(Flattening, StretchAndPatchSizeStopGrowth)
 {
   auto sphere = lumen::test::MakeSphere(40, 10.0);
@@ -381,31 +455,8 @@ TEST(LappedTexture, SplitGrowthIsDeterministicAndCoversTheSplit)
   vtkSMPTools::Initialize(1);
   const Mapped c = Map(tube, p);
   vtkSMPTools::Initialize(0);
-  for (const Mapped* m : { &b, &c })
-  {
-    const LappedTextureResult& r = m->Result;
-    ASSERT_EQ(r.PatchOfTriangle, a.Result.PatchOfTriangle);
-    ASSERT_EQ(r.CornerPoint, a.Result.CornerPoint);
-    ASSERT_EQ(r.PointSource, a.Result.PointSource);
-    ASSERT_EQ(r.PointTCoords.size(), a.Result.PointTCoords.size());
-    EXPECT_EQ(0,
-      std::memcmp(r.PointTCoords.data(), a.Result.PointTCoords.data(),
-        r.PointTCoords.size() * sizeof(r.PointTCoords[0])));
-    ASSERT_EQ(r.PointPlane.size(), a.Result.PointPlane.size());
-    EXPECT_EQ(0,
-      std::memcmp(r.PointPlane.data(), a.Result.PointPlane.data(),
-        r.PointPlane.size() * sizeof(r.PointPlane[0])));
-    EXPECT_EQ(0,
-      std::memcmp(r.AngleDistortion.data(), a.Result.AngleDistortion.data(),
-        r.AngleDistortion.size() * sizeof(float)));
-    ASSERT_EQ(r.Patches.size(), a.Result.Patches.size());
-    for (size_t i = 0; i < r.Patches.size(); ++i)
-    {
-      ASSERT_EQ(r.Patches[i].Seed, a.Result.Patches[i].Seed);
-      ASSERT_EQ(r.Patches[i].Rotation, a.Result.Patches[i].Rotation);
-      ASSERT_EQ(r.Patches[i].NumberOfTriangles, a.Result.Patches[i].NumberOfTriangles);
-    }
-  }
+  ExpectIdentical(b.Result, a.Result, "split tube, again");
+  ExpectIdentical(c.Result, a.Result, "split tube, one thread");
   ExpectFullCoverage(a, "split tube");
   // The triangles along the median plane of the centroids across the tube's longest axis
   // (where the halves meet): covered, within the stretch bound, not flipped.

@@ -47,6 +47,38 @@ inline vtkSmartPointer<vtkPolyData> MakePolyData(
   return mesh;
 }
 
+/// A Moebius strip of `segments` x `across` quads split in two (radius 10, width 4): one
+/// side, so no orientation of its triangles agrees across every edge.
+inline vtkSmartPointer<vtkPolyData> MakeMoebiusStrip(int segments, int across)
+{
+  std::vector<double> xyz;
+  std::vector<vtkIdType> tri;
+  for (int i = 0; i < segments; ++i)
+  {
+    const double a = 2.0 * M_PI * i / segments;
+    for (int j = 0; j <= across; ++j)
+    {
+      const double w = 4.0 * (static_cast<double>(j) / across - 0.5);
+      const double r = 10.0 + w * std::cos(0.5 * a);
+      xyz.insert(xyz.end(), { r * std::cos(a), r * std::sin(a), w * std::sin(0.5 * a) });
+    }
+  }
+  const int row = across + 1;
+  for (int i = 0; i < segments; ++i)
+  {
+    for (int j = 0; j < across; ++j)
+    {
+      // The last segment joins the first one turned over (j -> across - j).
+      const bool last = i == segments - 1;
+      const vtkIdType a = i * row + j, b = i * row + j + 1;
+      const vtkIdType c = last ? across - j - 1 : (i + 1) * row + j + 1;
+      const vtkIdType d = last ? across - j : (i + 1) * row + j;
+      tri.insert(tri.end(), { a, b, c, a, c, d });
+    }
+  }
+  return MakePolyData(xyz, tri);
+}
+
 /// An open tube along z: `around` x `along` quads split in two, radius r, length h. It has
 /// 2 * around * along triangles and 2 * around boundary edges.
 inline vtkSmartPointer<vtkPolyData> MakeTube(
