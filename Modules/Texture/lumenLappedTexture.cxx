@@ -919,7 +919,11 @@ constexpr int SplitBins = 4096;
 // vectors' ends, the counters, the grid) all the time.
 struct alignas(64) GrowthPart
 {
-  std::vector<std::array<std::int32_t, 2>> Placed; // (patch, output point): one load for both
+  std::vector<std::array<std::int32_t, 2>> Placed; // (Stamp + patch, output point): one load
+  // Patch p of this call is Stamp + p in Placed, and every call moves Stamp on past the last
+  // call's ids, so Placed needs no clearing pass (only when the stamps would run out).
+  std::int32_t Stamp = 0;
+  std::int32_t NextStamp = 0;
   std::vector<std::int32_t> Seeds; // breadth-first seeds: triangles a patch stopped at
   std::vector<std::array<std::int32_t, 2>> Front; // (triangle, parent half-edge 3 parent + k)
   std::vector<std::int32_t> PatchFirstPoint;      // per patch: its first output point
@@ -1066,44 +1070,23 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   const bool split = nt >= MinimumTrianglesToSplit;
   w.Bin.resize(split ? nt : 0);
 
-  // Degenerate triangles, the mean edge length from every 16th triangle's longest edge, and
-  // the box of the centroids.
-  double edgeSum[2] = { 0.0, 0.0 };
-  vtkIdType edgeCount[2] = { 0, 0 };
+  // The split axis: the longest of the finite points' box (every centroid lies in it).
   const double inf = std::numeric_limits<double>::infinity();
   double boxLo[2][3] = { { inf, inf, inf }, { inf, inf, inf } };
   double boxHi[2][3] = { { -inf, -inf, -inf }, { -inf, -inf, -inf } };
-  detail::TwoHalves(nt, TwoHalvesMinimum,
-    [&](vtkIdType begin, vtkIdType end, int half)
-    {
-      // Sums and bounds in locals, stored once: the two halves' slots share a cache line, and
-      // storing to them per triangle made the two threads fight over it.
-      double sum = 0.0;
-      vtkIdType count = 0;
-      double lo[3] = { inf, inf, inf };
-      double hi[3] = { -inf, -inf, -inf };
-      signed char* const degenerate = w.Degenerate.data();
-      std::int32_t* const patchOf = result.PatchOfTriangle.data();
-      for (vtkIdType t = begin; t < end; ++t)
+  if (split)
+  {
+    detail::TwoHalves(np, TwoHalvesMinimum,
+      [&](vtkIdType begin, vtkIdType end, int half)
       {
-        const vtkIdType* c = conn + 3 * t;
-        const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
-        const double longest =
-          std::max({ (p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm() });
-        const double twiceArea = (p1 - p0).cross(p2 - p0).norm();
-        degenerate[t] =
-          (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(twiceArea > 1e-12 * longest));
-        patchOf[t] = -1;
-        if (t % 16 == 0)
-        {
-          sum += std::sqrt(longest);
-          ++count;
-        }
-        if (split)
+        // Bounds in locals, stored once: the two halves' slots share a cache line.
+        double lo[3] = { inf, inf, inf };
+        double hi[3] = { -inf, -inf, -inf };
+        for (vtkIdType v = begin; v < end; ++v)
         {
           for (int d = 0; d < 3; ++d)
           {
-            const double x = (p0[d] + p1[d] + p2[d]) / 3.0;
+            const double x = points[3 * v + d];
             if (std::isfinite(x))
             {
               lo[d] = std::min(lo[d], x);
@@ -1111,66 +1094,92 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
             }
           }
         }
+        for (int d = 0; d < 3; ++d)
+        {
+          boxLo[half][d] = lo[d];
+          boxHi[half][d] = hi[d];
+        }
+      });
+  }
+  int axis = 0;
+  double lo[3], extent[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    lo[d] = std::min(boxLo[0][d], boxLo[1][d]);
+    extent[d] = std::max(boxHi[0][d], boxHi[1][d]) - lo[d];
+    axis = extent[d] > extent[axis] ? d : axis;
+  }
+  const double origin = lo[axis];
+  const bool binned = split && std::isfinite(extent[axis]) && extent[axis] > 0.0;
+  const double binScale = binned ? SplitBins / extent[axis] : 0.0;
+
+  // In one pass over the triangles: the degenerate ones, the mean edge length from every 16th
+  // triangle's longest edge, and each one's bin along the split axis (its centroid's) with a
+  // histogram of the bins per half.
+  double edgeSum[2] = { 0.0, 0.0 };
+  vtkIdType edgeCount[2] = { 0, 0 };
+  detail::TwoHalves(nt, TwoHalvesMinimum,
+    [&](vtkIdType begin, vtkIdType end, int half)
+    {
+      // Sums in locals, stored once: the two halves' slots share a cache line, and storing to
+      // them per triangle made the two threads fight over it.
+      double sum = 0.0;
+      vtkIdType count = 0;
+      signed char* const degenerate = w.Degenerate.data();
+      std::int32_t* const patchOf = result.PatchOfTriangle.data();
+      std::uint16_t* const bin = w.Bin.data();
+      std::vector<std::uint32_t>& histogram = w.Histogram[half];
+      histogram.assign(binned ? SplitBins : 0, 0);
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const vtkIdType* c = conn + 3 * t;
+        const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
+        const double longest =
+          std::max({ (p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm() });
+        const double twiceArea = (p1 - p0).cross(p2 - p0).norm();
+        const bool isDegenerate =
+          (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(twiceArea > 1e-12 * longest));
+        degenerate[t] = isDegenerate;
+        patchOf[t] = -1;
+        if (t % 16 == 0)
+        {
+          sum += std::sqrt(longest);
+          ++count;
+        }
+        if (binned)
+        {
+          const double x = (p0[axis] + p1[axis] + p2[axis]) / 3.0;
+          const double b = (x - origin) * binScale;
+          const int where =
+            std::isfinite(b) ? std::clamp(static_cast<int>(b), 0, SplitBins - 1) : 0;
+          bin[t] = static_cast<std::uint16_t>(where);
+          histogram[where] += isDegenerate ? 0 : 1;
+        }
       }
       edgeSum[half] = sum;
       edgeCount[half] = count;
-      for (int d = 0; d < 3; ++d)
-      {
-        boxLo[half][d] = lo[d];
-        boxHi[half][d] = hi[d];
-      }
     });
   const double meanEdge =
     (edgeSum[0] + edgeSum[1]) / std::max<vtkIdType>(1, edgeCount[0] + edgeCount[1]);
 
-  // The split: the median of the centroids along the box's longest axis, to a 1/4096 of the
-  // box (a histogram; the same for the same mesh, whatever the threads do). Side 1 is every
-  // triangle whose centroid's bin is above splitBin.
+  // The split: the median of the centroids along that axis, to a 1/4096 of the box (the same
+  // for the same mesh, whatever the threads do). Side 1 is every triangle whose bin is above
+  // splitBin.
   int splitBin = std::numeric_limits<std::uint16_t>::max();
-  if (split)
+  if (binned)
   {
-    int axis = 0;
-    double lo[3], extent[3];
-    for (int d = 0; d < 3; ++d)
+    vtkIdType grownCount = 0;
+    for (int b = 0; b < SplitBins; ++b)
     {
-      lo[d] = std::min(boxLo[0][d], boxLo[1][d]);
-      extent[d] = std::max(boxHi[0][d], boxHi[1][d]) - lo[d];
-      axis = extent[d] > extent[axis] ? d : axis;
+      grownCount += w.Histogram[0][b] + w.Histogram[1][b];
     }
-    if (std::isfinite(extent[axis]) && extent[axis] > 0.0)
+    vtkIdType below = 0;
+    splitBin = 0;
+    while (splitBin < SplitBins - 1 &&
+      2 * (below + w.Histogram[0][splitBin] + w.Histogram[1][splitBin]) < grownCount)
     {
-      const double origin = lo[axis];
-      const double scale = SplitBins / extent[axis];
-      detail::TwoHalves(nt, TwoHalvesMinimum,
-        [&](vtkIdType begin, vtkIdType end, int half)
-        {
-          std::vector<std::uint32_t>& histogram = w.Histogram[half];
-          histogram.assign(SplitBins, 0);
-          for (vtkIdType t = begin; t < end; ++t)
-          {
-            const vtkIdType* c = conn + 3 * t;
-            const double x =
-              (points[3 * c[0] + axis] + points[3 * c[1] + axis] + points[3 * c[2] + axis]) / 3.0;
-            const double b = (x - origin) * scale;
-            const int bin =
-              std::isfinite(b) ? std::clamp(static_cast<int>(b), 0, SplitBins - 1) : 0;
-            w.Bin[t] = static_cast<std::uint16_t>(bin);
-            histogram[bin] += w.Degenerate[t] ? 0 : 1;
-          }
-        });
-      vtkIdType grownCount = 0;
-      for (int b = 0; b < SplitBins; ++b)
-      {
-        grownCount += w.Histogram[0][b] + w.Histogram[1][b];
-      }
-      vtkIdType below = 0;
-      splitBin = 0;
-      while (splitBin < SplitBins - 1 &&
-        2 * (below + w.Histogram[0][splitBin] + w.Histogram[1][splitBin]) < grownCount)
-      {
-        below += w.Histogram[0][splitBin] + w.Histogram[1][splitBin];
-        ++splitBin;
-      }
+      below += w.Histogram[0][splitBin] + w.Histogram[1][splitBin];
+      ++splitBin;
     }
   }
 
@@ -1212,7 +1221,15 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       pointSource.reserve(np - np / 4);
       pointPlane.reserve(np - np / 4);
     }
-    s.Placed.assign(np, { -1, 0 });
+    if (s.Placed.size() != static_cast<size_t>(np) ||
+      s.NextStamp > std::numeric_limits<std::int32_t>::max() - nt)
+    {
+      s.Placed.assign(np, { -1, 0 });
+      s.NextStamp = 0;
+    }
+    s.Stamp = s.NextStamp;
+    s.NextStamp += static_cast<std::int32_t>(nt); // a call's patch ids are below nt
+    const std::int32_t stamp = s.Stamp;
     s.Seeds.clear();
     s.Seeds.reserve(nt / 8);
     s.Front.clear();
@@ -1249,7 +1266,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     auto place = [&](vtkIdType v, vtkIdType patch, const Vec2& uv)
     {
       const std::int32_t point = static_cast<std::int32_t>(pointSource.size());
-      placed[v] = { static_cast<std::int32_t>(patch), point };
+      placed[v] = { stamp + static_cast<std::int32_t>(patch), point };
       pointSource.push_back(static_cast<std::int32_t>(v));
       pointPlane.push_back({ uv.x(), uv.y() });
       return point;
@@ -1449,7 +1466,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
           Vec2 uf;
           std::int32_t pf = -1;
           ChildFrame frame;
-          const bool isNew = placed[vf][0] != patch;
+          const bool isNew = placed[vf][0] != stamp + patch;
           if (isNew)
           {
             uf = UnfoldedUV(xa, xb, P(vc), xf, ua, ub, uc, frame);
@@ -1646,7 +1663,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   // Degenerate triangles: a patch each, laid along their longest edge (zero area in the plane).
   auto place = [&](vtkIdType v, vtkIdType patch, const Vec2& uv)
   {
-    s0.Placed[v][0] = static_cast<std::int32_t>(patch);
+    s0.Placed[v][0] = s0.Stamp + static_cast<std::int32_t>(patch);
     s0.Placed[v][1] = static_cast<std::int32_t>(result.PointSource.size());
     result.PointSource.push_back(static_cast<std::int32_t>(v));
     result.PointTCoords.push_back({ 0.0f, 0.0f });
@@ -1678,7 +1695,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     const Vec3 origin = P(c[0]);
     for (int k = 0; k < 3; ++k)
     {
-      if (s0.Placed[c[k]][0] != patch)
+      if (s0.Placed[c[k]][0] != s0.Stamp + patch)
       {
         place(c[k], patch, Vec2(direction.dot(P(c[k]) - origin), 0.0));
       }
