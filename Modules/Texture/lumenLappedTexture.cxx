@@ -14,6 +14,16 @@
 #include <random>
 #include <string>
 
+// The growth's small steps, inlined into it: called, they pass their vectors through memory
+// (a tenth of the mapping's time on the 4M-triangle tube).
+#if defined(__GNUC__)
+#define LUMEN_HOT_INLINE [[gnu::always_inline]] inline
+#define LUMEN_HOT_LAMBDA __attribute__((always_inline))
+#else
+#define LUMEN_HOT_INLINE inline
+#define LUMEN_HOT_LAMBDA
+#endif
+
 namespace lumen
 {
 namespace texture
@@ -63,9 +73,9 @@ constexpr vtkIdType TwoHalvesMinimum = 8192;
 
 // The stretch of a triangle given in its own orthonormal frame: p0 at the origin, p1 at
 // (x1, 0), p2 at (x2, y2) with y2 >= 0, so that twiceArea = x1 y2 and |p2 - p0|^2 = d2Squared.
-bool StretchInFrame(double x1, double x2, double y2, double d2Squared, const Eigen::Vector2d& u0,
-  const Eigen::Vector2d& u1, const Eigen::Vector2d& u2, double& s1, double& s2, double& det,
-  double& twiceArea)
+LUMEN_HOT_INLINE bool StretchInFrame(double x1, double x2, double y2, double d2Squared,
+  const Eigen::Vector2d& u0, const Eigen::Vector2d& u1, const Eigen::Vector2d& u2, double& s1,
+  double& s2, double& det, double& twiceArea)
 {
   twiceArea = x1 * y2;
   if (x1 == 0.0 || !(twiceArea > 1e-12 * std::max(x1 * x1, d2Squared)))
@@ -87,9 +97,9 @@ bool StretchInFrame(double x1, double x2, double y2, double d2Squared, const Eig
 }
 
 // TriangleStretch, also giving twice the 3D triangle's area (the mapping needs both).
-bool Stretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
-  const Eigen::Vector2d& u0, const Eigen::Vector2d& u1, const Eigen::Vector2d& u2, double& s1,
-  double& s2, double& det, double& twiceArea)
+LUMEN_HOT_INLINE bool Stretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+  const Eigen::Vector3d& p2, const Eigen::Vector2d& u0, const Eigen::Vector2d& u1,
+  const Eigen::Vector2d& u2, double& s1, double& s2, double& det, double& twiceArea)
 {
   const Eigen::Vector3d d1 = p1 - p0;
   const Eigen::Vector3d d2 = p2 - p0;
@@ -139,7 +149,7 @@ struct EdgeStep
   bool SameWinding;
 };
 
-EdgeStep StepAcross(const vtkIdType* conn, vtkIdType t, vtkIdType parentEdge)
+LUMEN_HOT_INLINE EdgeStep StepAcross(const vtkIdType* conn, vtkIdType t, vtkIdType parentEdge)
 {
   const vtkIdType parent = parentEdge / 3;
   const int k = static_cast<int>(parentEdge % 3);
@@ -169,8 +179,8 @@ struct ChildFrame
   double X1, X2, Y2, D2Squared;
 };
 
-Vec2 UnfoldedUV(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& f, const Vec2& ua,
-  const Vec2& ub, const Vec2& uc, ChildFrame& child)
+LUMEN_HOT_INLINE Vec2 UnfoldedUV(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& f,
+  const Vec2& ua, const Vec2& ub, const Vec2& uc, ChildFrame& child)
 {
   const Vec3 ab = b - a, ac = c - a, af = f - a;
   const double length = ab.norm();
@@ -556,7 +566,7 @@ private:
 };
 
 // Squared distance from x to the segment p-q.
-double SegmentDistance2(const Vec2& x, const Vec2& p, const Vec2& q)
+LUMEN_HOT_INLINE double SegmentDistance2(const Vec2& x, const Vec2& p, const Vec2& q)
 {
   const Vec2 d = q - p;
   const double d2 = d.squaredNorm();
@@ -639,10 +649,15 @@ public:
     for (int i = 0; i < count; ++i)
     {
       const Edge& edge = this->Edges[i];
-      // Neighbours along the curve: the next edge must not run back along this one.
+      // Neighbours along the curve: the next edge must not run back along this one. Its far
+      // end is |d1 x d2| / |d1| from this edge's line and this edge's start |d1 x d2| / |d2|
+      // from its line: where both are over the tolerance, neither comes near the other edge.
       const Edge& next = this->Edges[this->Out[edge.To]];
-      if (SegmentDistance2(next.Q, edge.P, edge.Q) <= tolerance2 ||
-        SegmentDistance2(edge.P, next.P, next.Q) <= tolerance2)
+      const Vec2 d1 = edge.Q - edge.P, d2 = next.Q - next.P;
+      const double turn = Cross2(d1, d2);
+      if (turn * turn <= tolerance2 * std::max(d1.squaredNorm(), d2.squaredNorm()) &&
+        (SegmentDistance2(next.Q, edge.P, edge.Q) <= tolerance2 ||
+          SegmentDistance2(edge.P, next.P, next.Q) <= tolerance2))
       {
         return false;
       }
@@ -695,7 +710,8 @@ private:
   };
 
   // Whether two segments cross or come within the tolerance (tolerance2 its square).
-  static bool Meet(const Edge& a, const Edge& b, double tolerance, double tolerance2)
+  LUMEN_HOT_INLINE static bool Meet(
+    const Edge& a, const Edge& b, double tolerance, double tolerance2)
   {
     for (int d = 0; d < 2; ++d)
     {
@@ -760,47 +776,81 @@ private:
 // Mean and 95th percentile of v (reordered).
 void MeanP95(std::vector<float>& v, double& mean, double& p95)
 {
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::ceil(0.95 * v.size())) - 1);
-  // The k-th smallest is the smallest of the m = n - k largest: for a patch (m is about 5) a
-  // small sorted array of the largest values so far is cheaper than nth_element (and the sum
-  // is taken in the same pass).
-  const size_t m = v.size() - k;
-  double sum = 0.0;
+  const size_t n = v.size();
+  const size_t k = std::min(n - 1, static_cast<size_t>(std::ceil(0.95 * n)) - 1);
+  // Four sums, so that the additions do not wait on each other.
+  double sums[4] = { 0.0, 0.0, 0.0, 0.0 };
+  size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      sums[j] += v[i + j];
+    }
+  }
+  for (; i < n; ++i)
+  {
+    sums[0] += v[i];
+  }
+  mean = ((sums[0] + sums[1]) + (sums[2] + sums[3])) / static_cast<double>(n);
+  // The k-th smallest is the smallest of the m = n - k largest. For a patch (m is about 5):
+  // the largest of each of m blocks are m values, so the m-th largest is at least the least of
+  // them. Only the values from there on (a few more than m) are kept, and a small sorted array
+  // of the largest of those finds it: half the time of keeping the m largest of all the values
+  // as they come, whose insertions the branch predictor cannot foresee.
+  const size_t m = n - k;
   if (m <= 16)
   {
-    float top[16]; // ascending
-    size_t count = 0;
-    for (float x : v)
+    float* const x = v.data();
+    float bound = std::numeric_limits<float>::infinity();
+    const size_t block = n / m;
+    for (size_t b = 0; b < m; ++b)
     {
-      sum += x;
-      if (count < m)
+      float largest = -std::numeric_limits<float>::infinity();
+      for (size_t j = b * block; j < (b + 1) * block; ++j)
       {
-        size_t i = count++;
-        for (; i > 0 && top[i - 1] > x; --i)
-        {
-          top[i] = top[i - 1];
-        }
-        top[i] = x;
+        largest = x[j] > largest ? x[j] : largest;
       }
-      else if (x > top[0])
-      {
-        size_t i = 1;
-        for (; i < m && top[i] < x; ++i)
-        {
-          top[i - 1] = top[i];
-        }
-        top[i - 1] = x;
-      }
+      bound = largest < bound ? largest : bound;
     }
-    mean = sum / static_cast<double>(v.size());
-    p95 = top[0];
+    size_t kept = 0; // compacted in place, branch-free
+    for (size_t j = 0; j < n; ++j)
+    {
+      x[kept] = x[j];
+      kept += x[j] >= bound ? 1 : 0;
+    }
+    if (kept >= m) // fewer only where NaNs are
+    {
+      float top[16]; // ascending
+      size_t count = 0;
+      for (size_t j = 0; j < kept; ++j)
+      {
+        const float y = x[j];
+        if (count < m)
+        {
+          size_t at = count++;
+          for (; at > 0 && top[at - 1] > y; --at)
+          {
+            top[at] = top[at - 1];
+          }
+          top[at] = y;
+        }
+        else if (y > top[0])
+        {
+          size_t at = 1;
+          for (; at < m && top[at] < y; ++at)
+          {
+            top[at - 1] = top[at];
+          }
+          top[at - 1] = y;
+        }
+      }
+      p95 = top[0];
+      return;
+    }
+    p95 = std::numeric_limits<float>::quiet_NaN();
     return;
   }
-  for (float x : v)
-  {
-    sum += x;
-  }
-  mean = sum / static_cast<double>(v.size());
   std::nth_element(v.begin(), v.begin() + k, v.end());
   p95 = v[k];
 }
@@ -1278,7 +1328,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     // `parent` is the triangle it was reached from (-1 for the seed).
     auto accept = [&](vtkIdType t, vtkIdType parent, vtkIdType patch, signed char orient,
                     const Vec2* corner, const Vec3* xyz, const std::int32_t* point, bool measured,
-                    double s1, double s2, double det, double twiceArea)
+                    double s1, double s2, double det, double twiceArea) LUMEN_HOT_LAMBDA
     {
       patchOf[t] = static_cast<std::int32_t>(patch);
       orientation[t] = orient;
@@ -1305,7 +1355,11 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         const std::int32_t across = mine ? patchOf[n] : -1;
         if (mine && across < 0)
         {
-          s.Front.push_back({ n, static_cast<std::int32_t>(3 * t + k) });
+          // Stored member by member: an array built on the stack and copied whole is two
+          // 4-byte stores read back as one 8-byte load, which cannot be forwarded (a stall).
+          auto& entry = s.Front.emplace_back();
+          entry[0] = n;
+          entry[1] = static_cast<std::int32_t>(3 * t + k);
         }
         if (mine && across == patch)
         {
@@ -1330,8 +1384,10 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         {
           // On the boundary, with the patch on its left, unless n joins later.
           const bool forward = orient > 0;
-          s.Rim.push_back({ forward ? point[k] : point[k1], forward ? point[k1] : point[k],
-            mine && across < 0 ? n : -1 });
+          auto& rim = s.Rim.emplace_back(); // member by member, as the front's entries
+          rim[0] = forward ? point[k] : point[k1];
+          rim[1] = forward ? point[k1] : point[k];
+          rim[2] = mine && across < 0 ? n : -1;
         }
       }
       s.PatchTriangles.push_back(static_cast<std::int32_t>(t));
@@ -1465,7 +1521,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
 
           Vec2 uf;
           std::int32_t pf = -1;
-          ChildFrame frame;
+          ChildFrame frame{};
           const bool isNew = placed[vf][0] != stamp + patch;
           if (isNew)
           {
