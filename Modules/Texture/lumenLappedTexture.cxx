@@ -1092,7 +1092,8 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   result.AreaDistortion.resize(nt);
   result.AngleDistortion.resize(nt);
   result.PointSource.clear();
-  result.PointTCoords.clear();
+  // PointTCoords keeps its size: every entry is written again below (resized, it is not
+  // filled with zeros first).
   result.PointPlane.clear();
   result.Patches.clear();
   // Patch borders duplicate vertices: about 1.3 np output points on tubes with 16 mm patches.
@@ -1186,9 +1187,10 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
         const double longest =
           std::max({ (p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm() });
-        const double twiceArea = (p1 - p0).cross(p2 - p0).norm();
-        const bool isDegenerate =
-          (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(twiceArea > 1e-12 * longest));
+        // Twice the area over 1e-12 times the longest edge squared, compared squared.
+        const double twiceArea2 = (p1 - p0).cross(p2 - p0).squaredNorm();
+        const bool isDegenerate = (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] ||
+          !(twiceArea2 > 1e-24 * longest * longest));
         degenerate[t] = isDegenerate;
         patchOf[t] = -1;
         if (t % 16 == 0)
@@ -1492,6 +1494,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
           if (frontHead + 8 < s.Front.size())
           {
             __builtin_prefetch(conn + 3 * static_cast<vtkIdType>(s.Front[frontHead + 8][0]));
+            __builtin_prefetch(neighbor + 3 * static_cast<vtkIdType>(s.Front[frontHead + 8][0]));
           }
           if (frontHead + 4 < s.Front.size())
           {
@@ -1653,10 +1656,22 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   if (split)
   {
     GrowthPart& s1 = w.Parts[1];
-    result.Patches.insert(result.Patches.end(), s1.Patches.begin(), s1.Patches.end());
-    result.PointSource.insert(
-      result.PointSource.end(), s1.PointSource.begin(), s1.PointSource.end());
-    result.PointPlane.insert(result.PointPlane.end(), s1.PointPlane.begin(), s1.PointPlane.end());
+    // The two point arrays copied at once, one by each thread.
+    detail::TwoHalves(2, 0,
+      [&](vtkIdType, vtkIdType, int half)
+      {
+        if (half == 0)
+        {
+          result.Patches.insert(result.Patches.end(), s1.Patches.begin(), s1.Patches.end());
+          result.PointSource.insert(
+            result.PointSource.end(), s1.PointSource.begin(), s1.PointSource.end());
+        }
+        else
+        {
+          result.PointPlane.insert(
+            result.PointPlane.end(), s1.PointPlane.begin(), s1.PointPlane.end());
+        }
+      });
     for (std::int32_t first : s1.PatchFirstPoint)
     {
       w.PatchFirstPoint.push_back(first + pointOffset);
