@@ -866,6 +866,10 @@ std::uint32_t OrderedKey(float f)
 // Mean and 95th percentile of the values of v that are not NaN, v left as it is: for a large v
 // a histogram of the keys' top 16 bits finds the bucket holding the k-th value, then only that
 // bucket is selected in. The same value as nth_element.
+constexpr size_t KeyBuckets = 65536; // the top 16 bits of a key
+void MeanP95FromHistogram(const std::vector<float>& v, const std::vector<std::uint32_t>& histogram,
+  size_t count, double sum, double& mean, double& p95, std::vector<float>& bucket);
+
 void MeanP95OfFinite(const std::vector<float>& v, double& mean, double& p95,
   std::vector<std::uint32_t>& histogram, std::vector<float>& bucket)
 {
@@ -888,7 +892,7 @@ void MeanP95OfFinite(const std::vector<float>& v, double& mean, double& p95,
     return;
   }
   // One pass for the count, the sum and the histogram.
-  histogram.assign(65536, 0);
+  histogram.assign(KeyBuckets, 0);
   size_t count = 0;
   double sum = 0.0;
   for (float x : v)
@@ -900,6 +904,14 @@ void MeanP95OfFinite(const std::vector<float>& v, double& mean, double& p95,
       ++histogram[OrderedKey(x) >> 16];
     }
   }
+  MeanP95FromHistogram(v, histogram, count, sum, mean, p95, bucket);
+}
+
+// MeanP95OfFinite from its first pass made already: the count and sum of v's values that are
+// not NaN and their histogram by the top 16 bits of their keys.
+void MeanP95FromHistogram(const std::vector<float>& v, const std::vector<std::uint32_t>& histogram,
+  size_t count, double sum, double& mean, double& p95, std::vector<float>& bucket)
+{
   if (count == 0)
   {
     mean = p95 = 0.0;
@@ -981,11 +993,16 @@ struct alignas(64) GrowthPart
   std::vector<std::int32_t> PointSource;
   std::vector<std::array<double, 2>> PointPlane;
   std::vector<PatchInfo> Patches;
-  std::vector<std::int32_t> PatchTriangles; // the growing patch's, in the order accepted
   // Its edges that may be on its boundary, for the deferred overlap test: from and to (output
   // points, the patch on the left) and the triangle across that may still join it, else -1.
   std::vector<std::array<std::int32_t, 3>> Rim;
-  bool Twisted = false;  // two of its triangles run a shared edge the same way in the plane
+  bool Twisted = false; // two of its triangles run a shared edge the same way in the plane
+  // For the mapping's percentiles of a split mesh: the grown triangles' area and angle
+  // distortions that are not NaN, their sums and histograms by the top 16 bits of their keys,
+  // taken as each patch closes (its values at hand) instead of in a pass over the mesh.
+  std::vector<std::uint32_t> KeyHistogram[2];
+  double KeySum[2] = { 0.0, 0.0 };
+  size_t KeyCount[2] = { 0, 0 };
   vtkIdType Flipped = 0; // grown triangles mirrored against their patch
   vtkIdType Grown = 0;   // triangles of all grown patches
   bool Cancelled = false;
@@ -999,8 +1016,8 @@ struct alignas(64) GrowthPart
       (PatchArea.capacity() + PatchAngle.capacity()) * sizeof(float) +
       PointSource.capacity() * sizeof(std::int32_t) +
       PointPlane.capacity() * sizeof(PointPlane[0]) + Patches.capacity() * sizeof(PatchInfo) +
-      PatchTriangles.capacity() * sizeof(std::int32_t) + Rim.capacity() * sizeof(Rim[0]) +
-      Grid.GetMemorySize() + Boundary.GetMemorySize();
+      Rim.capacity() * sizeof(Rim[0]) + Grid.GetMemorySize() + Boundary.GetMemorySize() +
+      (KeyHistogram[0].capacity() + KeyHistogram[1].capacity()) * sizeof(std::uint32_t);
   }
 };
 
@@ -1289,6 +1306,12 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     s.Flipped = 0;
     s.Grown = 0;
     s.Cancelled = false;
+    for (int metric = 0; metric < 2; ++metric)
+    {
+      s.KeyHistogram[metric].assign(split ? KeyBuckets : 0, 0);
+      s.KeySum[metric] = 0.0;
+      s.KeyCount[metric] = 0;
+    }
     BoundaryGrid& grid = s.Grid;
     // The hot arrays as plain pointers (the vectors do not change size here).
     std::int32_t* const patchOf = result.PatchOfTriangle.data();
@@ -1392,7 +1415,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
           rim[2] = mine && across < 0 ? n : -1;
         }
       }
-      s.PatchTriangles.push_back(static_cast<std::int32_t>(t));
       ++patchCount;
       ++done;
     };
@@ -1458,7 +1480,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         s.Front.clear();
         s.PatchArea.clear();
         s.PatchAngle.clear();
-        s.PatchTriangles.clear();
         s.Rim.clear();
         s.Twisted = false;
         surface = 0.0;
@@ -1597,9 +1618,14 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       if (checkOverlap && !checking &&
         !(s.Flipped == flippedBefore && boundaryIsSimple(patch, firstPoint)))
       {
-        for (std::int32_t t : s.PatchTriangles)
+        // Its triangles: the seed and those of the front it took.
+        patchOf[seed] = -1;
+        for (const auto& entry : s.Front)
         {
-          patchOf[t] = -1;
+          if (patchOf[entry[0]] == patch)
+          {
+            patchOf[entry[0]] = -1;
+          }
         }
         for (size_t point = firstPoint; point < pointSource.size(); ++point)
         {
@@ -1619,6 +1645,26 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       info.NumberOfTriangles = patchCount;
       s.Grown += patchCount;
       info.Area = surface;
+      if (split)
+      {
+        for (int metric = 0; metric < 2; ++metric)
+        {
+          std::uint32_t* const histogram = s.KeyHistogram[metric].data();
+          double sum = 0.0;
+          size_t count = 0;
+          for (const float x : metric == 0 ? s.PatchArea : s.PatchAngle)
+          {
+            if (!std::isnan(x))
+            {
+              ++histogram[OrderedKey(x) >> 16];
+              sum += x;
+              ++count;
+            }
+          }
+          s.KeySum[metric] += sum;
+          s.KeyCount[metric] += count;
+        }
+      }
       info.Distortion = Summarise(s.PatchArea, s.PatchAngle);
       patches.push_back(info);
       // Only an unsplit growth runs on the calling thread, where a report may throw.
@@ -1809,16 +1855,26 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       detail::TwoHalves(nt, TwoHalvesMinimum,
         [&](vtkIdType, vtkIdType, int half)
         {
-          if (half == 0)
+          const std::vector<float>& values =
+            half == 0 ? result.AreaDistortion : result.AngleDistortion;
+          double& mean = half == 0 ? s.AreaMean : s.AngleMean;
+          double& p95 = half == 0 ? s.AreaP95 : s.AngleP95;
+          if (!split)
           {
-            MeanP95OfFinite(
-              result.AreaDistortion, s.AreaMean, s.AreaP95, w.Histogram[0], w.Bucket[0]);
+            MeanP95OfFinite(values, mean, p95, w.Histogram[half], w.Bucket[half]);
+            return;
           }
-          else
+          // The two sides' histograms, made as their patches closed.
+          const GrowthPart& s0 = w.Parts[0];
+          const GrowthPart& s1 = w.Parts[1];
+          std::vector<std::uint32_t>& histogram = w.Histogram[half];
+          histogram.resize(KeyBuckets);
+          for (size_t b = 0; b < KeyBuckets; ++b)
           {
-            MeanP95OfFinite(
-              result.AngleDistortion, s.AngleMean, s.AngleP95, w.Histogram[1], w.Bucket[1]);
+            histogram[b] = s0.KeyHistogram[half][b] + s1.KeyHistogram[half][b];
           }
+          MeanP95FromHistogram(values, histogram, s0.KeyCount[half] + s1.KeyCount[half],
+            s0.KeySum[half] + s1.KeySum[half], mean, p95, w.Bucket[half]);
         });
     }
   }
