@@ -1351,9 +1351,13 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     // `measured` says s1, s2, det and twiceArea already hold this triangle's measure (taken by
     // the closing check on the same corners).
     // `parent` is the triangle it was reached from (-1 for the seed).
-    auto accept = [&](vtkIdType t, vtkIdType parent, vtkIdType patch, signed char orient,
-                    const Vec2* corner, const Vec3* xyz, const std::int32_t* point, bool measured,
-                    double s1, double s2, double det, double twiceArea) LUMEN_HOT_LAMBDA
+    // The hot pointers captured by value (by reference, each use loads the closure's reference
+    // and then the pointer).
+    auto accept = [&, conn, patchOf, cornerPoint, areaDistortion, angleDistortion, orientation,
+                    grower, neighbor, side](vtkIdType t, vtkIdType parent, vtkIdType patch,
+                    signed char orient, const Vec2* corner, const Vec3* xyz,
+                    const std::int32_t* point, bool measured, double s1, double s2, double det,
+                    double twiceArea) LUMEN_HOT_LAMBDA
     {
       patchOf[t] = static_cast<std::int32_t>(patch);
       orientation[t] = orient;
@@ -1474,7 +1478,8 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       s.PatchFirstPoint.push_back(firstPoint);
       const size_t seedsBefore = s.Seeds.size();
       const vtkIdType flippedBefore = s.Flipped;
-      auto growPatch = [&]()
+      auto growPatch = [&, conn, points, patchOf, orientation, placed, stamp, radius, maxStretch,
+                         tolerance, neighbor]()
       {
         patchCount = 0;
         s.Front.clear();
