@@ -778,81 +778,105 @@ void MeanP95(std::vector<float>& v, double& mean, double& p95)
 {
   const size_t n = v.size();
   const size_t k = std::min(n - 1, static_cast<size_t>(std::ceil(0.95 * n)) - 1);
-  // Four sums, so that the additions do not wait on each other.
-  double sums[4] = { 0.0, 0.0, 0.0, 0.0 };
-  size_t i = 0;
-  for (; i + 4 <= n; i += 4)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      sums[j] += v[i + j];
-    }
-  }
-  for (; i < n; ++i)
-  {
-    sums[0] += v[i];
-  }
-  mean = ((sums[0] + sums[1]) + (sums[2] + sums[3])) / static_cast<double>(n);
-  // The k-th smallest is the smallest of the m = n - k largest. For a patch (m is about 5):
+  // The k-th smallest is the smallest of the m = n - k largest. For a patch (m is 1 to 20):
   // the largest of each of m blocks are m values, so the m-th largest is at least the least of
   // them. Only the values from there on (a few more than m) are kept, and a small sorted array
   // of the largest of those finds it: half the time of keeping the m largest of all the values
   // as they come, whose insertions the branch predictor cannot foresee.
   const size_t m = n - k;
-  if (m <= 16)
+  constexpr size_t MaximumM = 64; // patches of up to about 1,260 triangles
+  if (m > MaximumM)
   {
-    float* const x = v.data();
-    float bound = std::numeric_limits<float>::infinity();
-    const size_t block = n / m;
-    for (size_t b = 0; b < m; ++b)
+    double sum = 0.0;
+    for (float x : v)
     {
-      float largest = -std::numeric_limits<float>::infinity();
-      for (size_t j = b * block; j < (b + 1) * block; ++j)
+      sum += x;
+    }
+    mean = sum / static_cast<double>(n);
+    std::nth_element(v.begin(), v.begin() + k, v.end());
+    p95 = v[k];
+    return;
+  }
+  float* const x = v.data();
+  float bound = std::numeric_limits<float>::infinity();
+  const size_t block = n / m;
+  for (size_t b = 0; b < m; ++b)
+  {
+    // Four running maxima: one would be a chain of dependent comparisons.
+    const float lowest = -std::numeric_limits<float>::infinity();
+    float largest[4] = { lowest, lowest, lowest, lowest };
+    size_t j = b * block;
+    const size_t end = j + block;
+    for (; j + 4 <= end; j += 4)
+    {
+      for (int lane = 0; lane < 4; ++lane)
       {
-        largest = x[j] > largest ? x[j] : largest;
+        largest[lane] = x[j + lane] > largest[lane] ? x[j + lane] : largest[lane];
       }
-      bound = largest < bound ? largest : bound;
     }
-    size_t kept = 0; // compacted in place, branch-free
-    for (size_t j = 0; j < n; ++j)
+    for (; j < end; ++j)
     {
-      x[kept] = x[j];
-      kept += x[j] >= bound ? 1 : 0;
+      largest[0] = x[j] > largest[0] ? x[j] : largest[0];
     }
-    if (kept >= m) // fewer only where NaNs are
+    for (int lane = 1; lane < 4; ++lane)
     {
-      float top[16]; // ascending
-      size_t count = 0;
-      for (size_t j = 0; j < kept; ++j)
-      {
-        const float y = x[j];
-        if (count < m)
-        {
-          size_t at = count++;
-          for (; at > 0 && top[at - 1] > y; --at)
-          {
-            top[at] = top[at - 1];
-          }
-          top[at] = y;
-        }
-        else if (y > top[0])
-        {
-          size_t at = 1;
-          for (; at < m && top[at] < y; ++at)
-          {
-            top[at - 1] = top[at];
-          }
-          top[at - 1] = y;
-        }
-      }
-      p95 = top[0];
-      return;
+      largest[0] = largest[lane] > largest[0] ? largest[lane] : largest[0];
     }
+    bound = largest[0] < bound ? largest[0] : bound;
+  }
+  // The sum (in two parts, which do not wait on each other) and the values kept, compacted in
+  // place without a branch, in one pass.
+  double sums[2] = { 0.0, 0.0 };
+  size_t kept = 0;
+  size_t j = 0;
+  for (; j + 2 <= n; j += 2)
+  {
+    const float a = x[j], b = x[j + 1];
+    sums[0] += a;
+    sums[1] += b;
+    x[kept] = a;
+    kept += a >= bound ? 1 : 0;
+    x[kept] = b;
+    kept += b >= bound ? 1 : 0;
+  }
+  for (; j < n; ++j)
+  {
+    const float a = x[j];
+    sums[0] += a;
+    x[kept] = a;
+    kept += a >= bound ? 1 : 0;
+  }
+  mean = (sums[0] + sums[1]) / static_cast<double>(n);
+  if (kept < m) // fewer only where NaNs are
+  {
     p95 = std::numeric_limits<float>::quiet_NaN();
     return;
   }
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  p95 = v[k];
+  float top[MaximumM]; // ascending
+  size_t count = 0;
+  for (size_t i = 0; i < kept; ++i)
+  {
+    const float y = x[i];
+    if (count < m)
+    {
+      size_t at = count++;
+      for (; at > 0 && top[at - 1] > y; --at)
+      {
+        top[at] = top[at - 1];
+      }
+      top[at] = y;
+    }
+    else if (y > top[0])
+    {
+      size_t at = 1;
+      for (; at < m && top[at] < y; ++at)
+      {
+        top[at - 1] = top[at];
+      }
+      top[at - 1] = y;
+    }
+  }
+  p95 = top[0];
 }
 
 // A float's bits as an unsigned key in the same order (for non-NaN values).

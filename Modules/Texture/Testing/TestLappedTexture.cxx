@@ -600,38 +600,60 @@ TEST(LappedTexture, NonFinitePointsAreNotReportedAsCovered)
 TEST(LappedTexture, PatchPercentilesAgreeWithNthElement)
 {
   // A sphere: closing triangles stretch, so the per-patch distortions differ from triangle to
-  // triangle and the 95th percentile is a real selection.
-  LappedTextureParameters p;
-  p.PatchSize = 6.0;
-  const Mapped m = Map(lumen::test::MakeSphere(40), p);
-  ExpectFullCoverage(m, "sphere");
-  std::vector<std::vector<float>> area(m.Result.Patches.size()), angle(m.Result.Patches.size());
-  for (size_t t = 0; t < m.Result.PatchOfTriangle.size(); ++t)
+  // triangle and the 95th percentile is a real selection. Small patches (a few values above
+  // the percentile) and patches of thousands of triangles (the other selection).
+  struct Case
   {
-    if (!std::isnan(m.Result.AngleDistortion[t]))
+    double PatchSize, MaxStretch;
+  };
+  for (const Case c : { Case{ 6.0, 1.5 }, Case{ 1000.0, 1e6 } })
+  {
+    LappedTextureParameters p;
+    p.PatchSize = c.PatchSize;
+    p.MaxStretch = c.MaxStretch;
+    const Mapped m = Map(lumen::test::MakeSphere(40), p);
+    ExpectFullCoverage(m, "sphere");
+    std::vector<std::vector<float>> area(m.Result.Patches.size()), angle(m.Result.Patches.size());
+    for (size_t t = 0; t < m.Result.PatchOfTriangle.size(); ++t)
     {
-      area[m.Result.PatchOfTriangle[t]].push_back(m.Result.AreaDistortion[t]);
-      angle[m.Result.PatchOfTriangle[t]].push_back(m.Result.AngleDistortion[t]);
+      if (!std::isnan(m.Result.AngleDistortion[t]))
+      {
+        area[m.Result.PatchOfTriangle[t]].push_back(m.Result.AreaDistortion[t]);
+        angle[m.Result.PatchOfTriangle[t]].push_back(m.Result.AngleDistortion[t]);
+      }
+    }
+    size_t selective = 0, largest = 0;
+    for (size_t patch = 0; patch < m.Result.Patches.size(); ++patch)
+    {
+      std::vector<float>& a = area[patch];
+      std::vector<float>& b = angle[patch];
+      if (a.empty())
+      {
+        continue;
+      }
+      largest = std::max(largest, a.size());
+      const size_t k = std::min(a.size() - 1, static_cast<size_t>(std::ceil(0.95 * a.size())) - 1);
+      const float maxAngle = *std::max_element(b.begin(), b.end());
+      double sum = 0.0;
+      for (float x : b)
+      {
+        sum += x;
+      }
+      std::nth_element(a.begin(), a.begin() + k, a.end());
+      std::nth_element(b.begin(), b.begin() + k, b.end());
+      EXPECT_EQ(m.Result.Patches[patch].Distortion.AreaP95, a[k]) << "patch " << patch;
+      EXPECT_EQ(m.Result.Patches[patch].Distortion.AngleP95, b[k]) << "patch " << patch;
+      EXPECT_NEAR(m.Result.Patches[patch].Distortion.AngleMean, sum / b.size(),
+        1e-12 * (1.0 + sum / b.size()))
+        << "patch " << patch;
+      selective += b[k] < maxAngle ? 1 : 0;
+    }
+    EXPECT_GE(selective, c.PatchSize < 100.0 ? 10u : 1u);
+    if (c.PatchSize > 100.0)
+    {
+      EXPECT_GT(largest, 1300u); // more than 64 values above the percentile
     }
   }
-  size_t selective = 0;
-  for (size_t patch = 0; patch < m.Result.Patches.size(); ++patch)
-  {
-    std::vector<float>& a = area[patch];
-    std::vector<float>& b = angle[patch];
-    if (a.empty())
-    {
-      continue;
-    }
-    const size_t k = std::min(a.size() - 1, static_cast<size_t>(std::ceil(0.95 * a.size())) - 1);
-    const float maxAngle = *std::max_element(b.begin(), b.end());
-    std::nth_element(a.begin(), a.begin() + k, a.end());
-    std::nth_element(b.begin(), b.begin() + k, b.end());
-    EXPECT_EQ(m.Result.Patches[patch].Distortion.AreaP95, a[k]) << "patch " << patch;
-    EXPECT_EQ(m.Result.Patches[patch].Distortion.AngleP95, b[k]) << "patch " << patch;
-    selective += b[k] < maxAngle ? 1 : 0;
-  }
-  EXPECT_GE(selective, 10u);
 }
 
 namespace
