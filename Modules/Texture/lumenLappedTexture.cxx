@@ -73,9 +73,11 @@ constexpr vtkIdType TwoHalvesMinimum = 8192;
 
 // The stretch of a triangle given in its own orthonormal frame: p0 at the origin, p1 at
 // (x1, 0), p2 at (x2, y2) with y2 >= 0, so that twiceArea = x1 y2 and |p2 - p0|^2 = d2Squared.
+// invX1 and invY2 are 1 / x1 and 1 / y2 (the callers have them, or make them early, so that no
+// division waits at the end of the chain).
 LUMEN_HOT_INLINE bool StretchInFrame(double x1, double x2, double y2, double d2Squared,
-  const Eigen::Vector2d& u0, const Eigen::Vector2d& u1, const Eigen::Vector2d& u2, double& s1,
-  double& s2, double& det, double& twiceArea)
+  double invX1, double invY2, const Eigen::Vector2d& u0, const Eigen::Vector2d& u1,
+  const Eigen::Vector2d& u2, double& s1, double& s2, double& det, double& twiceArea)
 {
   twiceArea = x1 * y2;
   if (x1 == 0.0 || !(twiceArea > 1e-12 * std::max(x1 * x1, d2Squared)))
@@ -84,8 +86,8 @@ LUMEN_HOT_INLINE bool StretchInFrame(double x1, double x2, double y2, double d2S
     return false;
   }
   // J = U X^-1 with X = [x1 x2; 0 y2], U = [u1-u0, u2-u0].
-  const Eigen::Vector2d c1 = (u1 - u0) / x1;
-  const Eigen::Vector2d c2 = ((u2 - u0) - c1 * x2) / y2;
+  const Eigen::Vector2d c1 = (u1 - u0) * invX1;
+  const Eigen::Vector2d c2 = ((u2 - u0) - c1 * x2) * invY2;
   const double a = c1.x(), b = c2.x(), c = c1.y(), d = c2.y();
   det = a * d - b * c;
   // Singular values of a 2 x 2 matrix without the cancellation of the eigenvalue formula.
@@ -107,8 +109,9 @@ LUMEN_HOT_INLINE bool Stretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& 
   // d2 in the orthonormal frame (e1 along d1, e2 in the plane towards d2): x2 = d2 . e1 and
   // y2 = |d1 x d2| / |d1|, without building e2.
   const double cross = d1.cross(d2).norm();
-  return StretchInFrame(x1, x1 > 0.0 ? d1.dot(d2) / x1 : 0.0, x1 > 0.0 ? cross / x1 : 0.0,
-    d2.squaredNorm(), u0, u1, u2, s1, s2, det, twiceArea);
+  const double invX1 = x1 > 0.0 ? 1.0 / x1 : 0.0;
+  return StretchInFrame(x1, d1.dot(d2) * invX1, cross * invX1, d2.squaredNorm(), invX1, x1 / cross,
+    u0, u1, u2, s1, s2, det, twiceArea);
 }
 
 } // namespace
@@ -176,7 +179,7 @@ LUMEN_HOT_INLINE EdgeStep StepAcross(const vtkIdType* conn, vtkIdType t, vtkIdTy
 // frame (|b - a|, xf, |yf|, |f - a|^2), for measuring it without going back to 3D.
 struct ChildFrame
 {
-  double X1, X2, Y2, D2Squared;
+  double X1, X2, Y2, D2Squared, InvX1, InvY2;
 };
 
 LUMEN_HOT_INLINE Vec2 UnfoldedUV(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& f,
@@ -187,11 +190,11 @@ LUMEN_HOT_INLINE Vec2 UnfoldedUV(const Vec3& a, const Vec3& b, const Vec3& c, co
   const double inverse = 1.0 / length;
   const Vec3 u = ab * inverse;
   const double xc = ac.dot(u), xf = af.dot(u);
-  // The distances from the edge line as |ab x ac| / |ab|: no cancellation for thin triangles.
-  const double yc = ab.cross(ac).norm() * inverse;
-  const double yf = ab.cross(af).norm() * inverse;
-  child = { length, xf, yf, af.squaredNorm() };
-  const double beta = -yf / yc;
+  // The distances from the edge line are |ab x ac| / |ab| and |ab x af| / |ab| (no
+  // cancellation for thin triangles), and beta is minus their ratio.
+  const double crossC = ab.cross(ac).norm(), crossF = ab.cross(af).norm();
+  child = { length, xf, crossF * inverse, af.squaredNorm(), inverse, length / crossF };
+  const double beta = -crossF / crossC;
   const double alpha = (xf - beta * xc) * inverse;
   return ua + alpha * (ub - ua) + beta * (uc - ua);
 }
@@ -1628,8 +1631,8 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
             pf = place(vf, patch, uf);
             // Measured in the frame the unfolding built: corners (a, b, f), which is the
             // child's own order turned round when it runs the shared edge b -> a.
-            StretchInFrame(
-              frame.X1, frame.X2, frame.Y2, frame.D2Squared, ua, ub, uf, s1, s2, det, twiceArea);
+            StretchInFrame(frame.X1, frame.X2, frame.Y2, frame.D2Squared, frame.InvX1, frame.InvY2,
+              ua, ub, uf, s1, s2, det, twiceArea);
             det = sameWinding ? -det : det;
           }
           std::int32_t point[3];
