@@ -1015,11 +1015,12 @@ struct alignas(64) GrowthPart
   std::int32_t NextStamp = 0;
   std::vector<std::int32_t> Seeds; // breadth-first seeds: triangles a patch stopped at
   std::vector<std::array<std::int32_t, 2>> Front; // (triangle, parent half-edge 3 parent + k)
-  std::vector<std::int32_t> PatchFirstPoint;      // per patch: its first output point
   std::vector<float> PatchArea, PatchAngle;
   std::vector<std::int32_t> PointSource;
   std::vector<std::array<double, 2>> PointPlane;
+  std::vector<std::array<float, 2>> PointTCoords;
   std::vector<PatchInfo> Patches;
+  bool Finite = true; // every texture coordinate made is finite
   // Its edges that may be on its boundary, for the deferred overlap test: from and to (output
   // points, the patch on the left) and the triangle across that may still join it, else -1.
   std::vector<std::array<std::int32_t, 3>> Rim;
@@ -1039,10 +1040,11 @@ struct alignas(64) GrowthPart
   size_t GetMemorySize() const
   {
     return Placed.capacity() * sizeof(Placed[0]) + Seeds.capacity() * sizeof(std::int32_t) +
-      Front.capacity() * sizeof(Front[0]) + PatchFirstPoint.capacity() * sizeof(std::int32_t) +
+      Front.capacity() * sizeof(Front[0]) +
       (PatchArea.capacity() + PatchAngle.capacity()) * sizeof(float) +
       PointSource.capacity() * sizeof(std::int32_t) +
-      PointPlane.capacity() * sizeof(PointPlane[0]) + Patches.capacity() * sizeof(PatchInfo) +
+      PointPlane.capacity() * sizeof(PointPlane[0]) +
+      PointTCoords.capacity() * sizeof(PointTCoords[0]) + Patches.capacity() * sizeof(PatchInfo) +
       Rim.capacity() * sizeof(Rim[0]) + Grid.GetMemorySize() + Boundary.GetMemorySize() +
       (KeyHistogram[0].capacity() + KeyHistogram[1].capacity()) * sizeof(std::uint32_t);
   }
@@ -1059,7 +1061,6 @@ struct LappedTextureMapper::Workspace
   std::vector<std::uint16_t> Bin;    // per triangle: its centroid's bin along the split axis
   std::vector<vtkIdType> Order;      // triangles patch by patch, in the order they were accepted
   std::vector<vtkIdType> PatchStart; // per patch: its first entry in Order
-  std::vector<std::int32_t> PatchFirstPoint; // per grown patch of the merged result, and the end
   std::vector<std::int32_t> PatchPoints;
   std::vector<float> AllArea, AllAngle;
   std::vector<float> PatchArea[2], PatchAngle[2];
@@ -1096,9 +1097,8 @@ size_t LappedTextureMapper::GetMemorySize() const
     Bytes(r.PointTCoords) + Bytes(r.PointPlane) + Bytes(r.AreaDistortion) +
     Bytes(r.AngleDistortion) + Bytes(r.Patches);
   n += Bytes(w.Orientation) + Bytes(w.Degenerate) + Bytes(w.Grower) + Bytes(w.Covered) +
-    Bytes(w.Bin) + Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.PatchFirstPoint) +
-    Bytes(w.PatchPoints) + Bytes(w.AllArea) + Bytes(w.AllAngle) + w.Parts[0].GetMemorySize() +
-    w.Parts[1].GetMemorySize();
+    Bytes(w.Bin) + Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.PatchPoints) + Bytes(w.AllArea) +
+    Bytes(w.AllAngle) + w.Parts[0].GetMemorySize() + w.Parts[1].GetMemorySize();
   for (int half = 0; half < 2; ++half)
   {
     n += Bytes(w.PatchArea[half]) + Bytes(w.PatchAngle[half]) + Bytes(w.Histogram[half]) +
@@ -1136,8 +1136,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   result.AreaDistortion.resize(nt);
   result.AngleDistortion.resize(nt);
   result.PointSource.clear();
-  // PointTCoords keeps its size: every entry is written again below (resized, it is not
-  // filled with zeros first).
+  result.PointTCoords.clear();
   result.PointPlane.clear();
   result.Patches.clear();
   // Patch borders duplicate vertices: about 1.3 np output points on tubes with 16 mm patches.
@@ -1308,14 +1307,23 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     GrowthPart& s = w.Parts[side];
     std::vector<std::int32_t>& pointSource = side == 0 ? result.PointSource : s.PointSource;
     std::vector<std::array<double, 2>>& pointPlane = side == 0 ? result.PointPlane : s.PointPlane;
+    std::vector<std::array<float, 2>>& pointTCoords =
+      side == 0 ? result.PointTCoords : s.PointTCoords;
     std::vector<PatchInfo>& patches = side == 0 ? result.Patches : s.Patches;
+    // Each patch's random rotation is drawn as it closes, from its side's own generator (side
+    // 1's seeded apart), so the texture coordinates are made while its points are at hand.
+    std::mt19937 random(side == 0 ? parameters.Seed : parameters.Seed ^ 0x9E3779B9u);
+    std::uniform_real_distribution<double> angleDistribution(0.0, 2.0 * M_PI);
+    s.Finite = true;
     if (side == 1)
     {
       pointSource.clear();
       pointPlane.clear();
+      pointTCoords.clear();
       patches.clear();
       pointSource.reserve(np - np / 4);
       pointPlane.reserve(np - np / 4);
+      pointTCoords.reserve(np - np / 4);
     }
     if (s.Placed.size() != static_cast<size_t>(np) ||
       s.NextStamp > std::numeric_limits<std::int32_t>::max() - nt)
@@ -1329,7 +1337,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     s.Seeds.clear();
     s.Seeds.reserve(nt / 8);
     s.Front.clear();
-    s.PatchFirstPoint.clear();
     s.Flipped = 0;
     s.Grown = 0;
     s.Cancelled = false;
@@ -1502,7 +1509,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       }
       const vtkIdType patch = static_cast<vtkIdType>(patches.size());
       const std::int32_t firstPoint = static_cast<std::int32_t>(pointSource.size());
-      s.PatchFirstPoint.push_back(firstPoint);
       const size_t seedsBefore = s.Seeds.size();
       const vtkIdType flippedBefore = s.Flipped;
       auto growPatch = [&, conn, points, patchOf, orientation, placed, stamp, radius, maxStretch,
@@ -1677,6 +1683,22 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       info.NumberOfTriangles = patchCount;
       s.Grown += patchCount;
       info.Area = surface;
+      // Into the texture square: centred, at texels per mm, randomly rotated.
+      info.Rotation = parameters.RandomRotation ? angleDistribution(random) : 0.0;
+      {
+        const double ca = std::cos(info.Rotation), sa = std::sin(info.Rotation);
+        bool finite = true;
+        for (size_t point = firstPoint; point < pointSource.size(); ++point)
+        {
+          const auto& uv = pointPlane[point];
+          const std::array<float, 2> tcoords = { static_cast<float>(
+                                                   0.5 + texScaleU * (ca * uv[0] - sa * uv[1])),
+            static_cast<float>(0.5 + texScaleV * (sa * uv[0] + ca * uv[1])) };
+          pointTCoords.push_back(tcoords);
+          finite = finite && std::isfinite(tcoords[0]) && std::isfinite(tcoords[1]);
+        }
+        s.Finite = s.Finite && finite;
+      }
       if (split)
       {
         for (int metric = 0; metric < 2; ++metric)
@@ -1728,7 +1750,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   GrowthPart& s0 = w.Parts[0];
   const std::int32_t patchOffset = static_cast<std::int32_t>(result.Patches.size());
   const std::int32_t pointOffset = static_cast<std::int32_t>(result.PointSource.size());
-  w.PatchFirstPoint.assign(s0.PatchFirstPoint.begin(), s0.PatchFirstPoint.end());
   vtkIdType grown = s0.Grown;
   vtkIdType flippedCount = s0.Flipped;
   if (split)
@@ -1743,6 +1764,8 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
           result.Patches.insert(result.Patches.end(), s1.Patches.begin(), s1.Patches.end());
           result.PointSource.insert(
             result.PointSource.end(), s1.PointSource.begin(), s1.PointSource.end());
+          result.PointTCoords.insert(
+            result.PointTCoords.end(), s1.PointTCoords.begin(), s1.PointTCoords.end());
         }
         else
         {
@@ -1750,10 +1773,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
             result.PointPlane.end(), s1.PointPlane.begin(), s1.PointPlane.end());
         }
       });
-    for (std::int32_t first : s1.PatchFirstPoint)
-    {
-      w.PatchFirstPoint.push_back(first + pointOffset);
-    }
     grown += s1.Grown;
     flippedCount += s1.Flipped;
     detail::TwoHalves(nt, TwoHalvesMinimum,
@@ -1761,7 +1780,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       {
         for (vtkIdType t = begin; t < end; ++t)
         {
-          if (w.Bin[t] > splitBin && result.PatchOfTriangle[t] >= 0)
+          if (w.Grower[t] == 1) // side 1's (degenerate triangles are not grown)
           {
             result.PatchOfTriangle[t] += patchOffset;
             for (int k = 0; k < 3; ++k)
@@ -1772,40 +1791,8 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         }
       });
   }
-  const vtkIdType grownPatches = static_cast<vtkIdType>(result.Patches.size());
-  w.PatchFirstPoint.push_back(static_cast<std::int32_t>(result.PointSource.size()));
 
-  // Into the texture square: centred, at texels per mm, randomly rotated (the angles drawn in
-  // the merged patch order, so the same seed gives the same result).
-  std::mt19937 random(parameters.Seed);
-  std::uniform_real_distribution<double> angleDistribution(0.0, 2.0 * M_PI);
-  for (PatchInfo& info : result.Patches)
-  {
-    info.Rotation = parameters.RandomRotation ? angleDistribution(random) : 0.0;
-  }
-  result.PointTCoords.resize(result.PointSource.size());
-  bool finite[2] = { true, true };
-  detail::TwoHalves(grownPatches, TwoHalvesMinimum,
-    [&](vtkIdType begin, vtkIdType end, int half)
-    {
-      bool allFinite = true; // stored once: the halves' flags share a cache line
-      for (vtkIdType patch = begin; patch < end; ++patch)
-      {
-        const double angle = result.Patches[patch].Rotation;
-        const double ca = std::cos(angle), sa = std::sin(angle);
-        for (std::int32_t point = w.PatchFirstPoint[patch]; point < w.PatchFirstPoint[patch + 1];
-             ++point)
-        {
-          const auto& uv = result.PointPlane[point];
-          auto& tcoords = result.PointTCoords[point];
-          tcoords = { static_cast<float>(0.5 + texScaleU * (ca * uv[0] - sa * uv[1])),
-            static_cast<float>(0.5 + texScaleV * (sa * uv[0] + ca * uv[1])) };
-          allFinite = allFinite && std::isfinite(tcoords[0]) && std::isfinite(tcoords[1]);
-        }
-      }
-      finite[half] = allFinite;
-    });
-  w.AllFinite = finite[0] && finite[1];
+  w.AllFinite = w.Parts[0].Finite && (!split || w.Parts[1].Finite);
   w.Grown = grown;
   w.Flipped = flippedCount;
 
