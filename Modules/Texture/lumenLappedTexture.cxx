@@ -1243,8 +1243,8 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         }
         if (binned)
         {
-          const double x = (p0[axis] + p1[axis] + p2[axis]) / 3.0;
-          const double b = (x - origin) * binScale;
+          // The centroid's bin, the division by 3 folded into the scale (no division here).
+          const double b = (p0[axis] + p1[axis] + p2[axis] - 3.0 * origin) * (binScale / 3.0);
           const int where =
             std::isfinite(b) ? std::clamp(static_cast<int>(b), 0, SplitBins - 1) : 0;
           bin[t] = static_cast<std::uint16_t>(where);
