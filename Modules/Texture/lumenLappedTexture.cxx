@@ -262,6 +262,80 @@ bool TrianglesOverlap(const PlaneTriangle& p, const PlaneTriangle& q, double tol
   return true;
 }
 
+// A uniform grid of linked lists over a square in the patch plane, for the overlap tests: per
+// cell the head of a list of nodes, each an item and the next node. Reset clears only the cells
+// the last use filled.
+class CellLists
+{
+public:
+  struct Node
+  {
+    int Item;
+    int Next;
+  };
+
+  /// The square [origin, origin + side]^2 in cells about `cell` wide (at most 256 a side).
+  void Reset(const Vec2& origin, double side, double cell)
+  {
+    for (int c : this->Touched)
+    {
+      this->Heads[c] = -1;
+    }
+    this->Touched.clear();
+    this->Nodes.clear();
+    this->Size = std::max(1, std::min(256, static_cast<int>(std::ceil(side / cell))));
+    this->Origin = origin;
+    this->InvCell = this->Size / side;
+    if (this->Heads.size() < static_cast<size_t>(this->Size * this->Size))
+    {
+      this->Heads.resize(this->Size * this->Size, -1);
+    }
+  }
+
+  /// The cells [lo, hi] (clamped to the grid) under the box [boxLo, boxHi].
+  void Range(const double* boxLo, const double* boxHi, int* lo, int* hi) const
+  {
+    for (int d = 0; d < 2; ++d)
+    {
+      lo[d] = this->Index((boxLo[d] - this->Origin[d]) * this->InvCell);
+      hi[d] = this->Index((boxHi[d] - this->Origin[d]) * this->InvCell);
+    }
+  }
+
+  int Cell(int x, int y) const { return y * this->Size + x; }
+  void Push(int cell, int item)
+  {
+    if (this->Heads[cell] < 0)
+    {
+      this->Touched.push_back(cell);
+    }
+    this->Nodes.push_back({ item, this->Heads[cell] });
+    this->Heads[cell] = static_cast<int>(this->Nodes.size()) - 1;
+  }
+  int& Head(int cell) { return this->Heads[cell]; }
+  Node& At(int node) { return this->Nodes[node]; }
+
+  size_t GetMemorySize() const
+  {
+    return (this->Heads.capacity() + this->Touched.capacity()) * sizeof(int) +
+      this->Nodes.capacity() * sizeof(Node);
+  }
+
+private:
+  // Clamped before the conversion (truncation is then the floor); NaN goes to cell 0.
+  int Index(double v) const
+  {
+    return v >= 0.0 ? (v < this->Size ? static_cast<int>(v) : this->Size - 1) : 0;
+  }
+
+  std::vector<int> Heads;
+  std::vector<int> Touched;
+  std::vector<Node> Nodes;
+  int Size = 1;
+  Vec2 Origin = Vec2::Zero();
+  double InvCell = 1.0;
+};
+
 // A uniform grid over the patch's square [-R, R]^2 (around its centre) of the patch's
 // triangles, for the splotch growth's overlap test (a splotch starts from a whole base patch):
 // per cell a linked list of entries, each triangle tested once per query (stamped). Reset
@@ -271,35 +345,22 @@ class PatchGrid
 public:
   void Reset(const Vec2& centre, double radius, double cell)
   {
-    for (int c : this->Touched)
-    {
-      this->Head[c] = -1;
-    }
-    this->Touched.clear();
+    this->Cells.Reset(centre - Vec2(radius, radius), 2.0 * radius, cell);
     this->Triangles.clear();
     this->Stamp.clear();
-    this->Entry.clear();
-    this->Next.clear();
-    this->Size = std::max(1, std::min(256, static_cast<int>(std::ceil(2.0 * radius / cell))));
-    this->Origin = centre - Vec2(radius, radius);
-    this->InvCell = this->Size / (2.0 * radius);
-    if (this->Head.size() < static_cast<size_t>(this->Size * this->Size))
-    {
-      this->Head.resize(this->Size * this->Size, -1);
-    }
   }
   bool Overlaps(const PlaneTriangle& t, double tolerance)
   {
     ++this->Query;
     int lo[2], hi[2];
-    this->Range(t, lo, hi);
+    this->Cells.Range(t.Lo, t.Hi, lo, hi);
     for (int y = lo[1]; y <= hi[1]; ++y)
     {
       for (int x = lo[0]; x <= hi[0]; ++x)
       {
-        for (int e = this->Head[y * this->Size + x]; e >= 0; e = this->Next[e])
+        for (int e = this->Cells.Head(this->Cells.Cell(x, y)); e >= 0; e = this->Cells.At(e).Next)
         {
-          const int i = this->Entry[e];
+          const int i = this->Cells.At(e).Item;
           if (this->Stamp[i] == this->Query)
           {
             continue;
@@ -320,53 +381,27 @@ public:
     this->Triangles.push_back(t);
     this->Stamp.push_back(0);
     int lo[2], hi[2];
-    this->Range(t, lo, hi);
+    this->Cells.Range(t.Lo, t.Hi, lo, hi);
     for (int y = lo[1]; y <= hi[1]; ++y)
     {
       for (int x = lo[0]; x <= hi[0]; ++x)
       {
-        const int cell = y * this->Size + x;
-        if (this->Head[cell] < 0)
-        {
-          this->Touched.push_back(cell);
-        }
-        this->Next.push_back(this->Head[cell]);
-        this->Head[cell] = static_cast<int>(this->Entry.size());
-        this->Entry.push_back(index);
+        this->Cells.Push(this->Cells.Cell(x, y), index);
       }
     }
   }
 
   size_t GetMemorySize() const
   {
-    return this->Head.capacity() * sizeof(int) + this->Touched.capacity() * sizeof(int) +
-      this->Triangles.capacity() * sizeof(PlaneTriangle) +
-      this->Stamp.capacity() * sizeof(std::uint64_t) + this->Entry.capacity() * sizeof(int) +
-      this->Next.capacity() * sizeof(int);
+    return this->Cells.GetMemorySize() + this->Triangles.capacity() * sizeof(PlaneTriangle) +
+      this->Stamp.capacity() * sizeof(std::uint64_t);
   }
 
 private:
-  void Range(const PlaneTriangle& t, int* lo, int* hi) const
-  {
-    for (int d = 0; d < 2; ++d)
-    {
-      lo[d] = std::clamp(static_cast<int>(std::floor((t.Lo[d] - this->Origin[d]) * this->InvCell)),
-        0, this->Size - 1);
-      hi[d] = std::clamp(static_cast<int>(std::floor((t.Hi[d] - this->Origin[d]) * this->InvCell)),
-        0, this->Size - 1);
-    }
-  }
-
-  std::vector<int> Head;
-  std::vector<int> Touched;
+  CellLists Cells;
   std::vector<PlaneTriangle> Triangles;
   std::vector<std::uint64_t> Stamp;
-  std::vector<int> Entry;
-  std::vector<int> Next;
   std::uint64_t Query = 0;
-  int Size = 1;
-  Vec2 Origin = Vec2::Zero();
-  double InvCell = 1.0;
 };
 
 // The boundary edges of a growing patch in the plane, in a uniform grid over its square
@@ -381,21 +416,9 @@ class BoundaryGrid
 public:
   void Reset(double radius, double cell)
   {
-    for (int c : this->Touched)
-    {
-      this->Head[c] = -1;
-    }
-    this->Touched.clear();
+    this->Cells.Reset(Vec2(-radius, -radius), 2.0 * radius, cell);
     this->Edges.clear();
-    this->Nodes.clear();
     this->Query = 0; // the stamps are the new patch's own
-    this->Size = std::max(1, std::min(256, static_cast<int>(std::ceil(2.0 * radius / cell))));
-    this->Origin = -radius;
-    this->InvCell = this->Size / (2.0 * radius);
-    if (this->Head.size() < static_cast<size_t>(this->Size * this->Size))
-    {
-      this->Head.resize(this->Size * this->Size, -1);
-    }
   }
 
   /// Edge p -> q of the patch with its half-edge id; `across` is the triangle across it when
@@ -405,19 +428,14 @@ public:
     const int index = static_cast<int>(this->Edges.size());
     this->Edges.push_back({ { p.x(), p.y(), q.x(), q.y() }, across, halfEdge, 0 });
     int lo[2], hi[2];
-    this->Range(std::min(p.x(), q.x()), std::min(p.y(), q.y()), std::max(p.x(), q.x()),
-      std::max(p.y(), q.y()), lo, hi);
+    const double boxLo[2] = { std::min(p.x(), q.x()), std::min(p.y(), q.y()) };
+    const double boxHi[2] = { std::max(p.x(), q.x()), std::max(p.y(), q.y()) };
+    this->Cells.Range(boxLo, boxHi, lo, hi);
     for (int y = lo[1]; y <= hi[1]; ++y)
     {
       for (int x = lo[0]; x <= hi[0]; ++x)
       {
-        const int cell = y * this->Size + x;
-        if (this->Head[cell] < 0)
-        {
-          this->Touched.push_back(cell);
-        }
-        this->Nodes.push_back({ index, this->Head[cell] });
-        this->Head[cell] = static_cast<int>(this->Nodes.size()) - 1;
+        this->Cells.Push(this->Cells.Cell(x, y), index);
       }
     }
   }
@@ -457,22 +475,22 @@ public:
     const Vec2 across(-ab.y(), ab.x());
     const double seamSlack = tolerance2 * ab2;
     int cellLo[2], cellHi[2];
-    this->Range(lo[0], lo[1], hi[0], hi[1], cellLo, cellHi);
+    this->Cells.Range(lo, hi, cellLo, cellHi);
     for (int y = cellLo[1]; y <= cellHi[1]; ++y)
     {
       for (int x = cellLo[0]; x <= cellHi[0]; ++x)
       {
-        int* link = &this->Head[y * this->Size + x];
+        int* link = &this->Cells.Head(this->Cells.Cell(x, y));
         while (*link >= 0)
         {
-          const Node& node = this->Nodes[*link];
-          Edge& e = this->Edges[node.Edge];
+          const CellLists::Node& node = this->Cells.At(*link);
+          Edge& e = this->Edges[node.Item];
           if (e.Across >= 0 && patchOf[e.Across] == patch)
           {
             *link = node.Next; // inside the patch now
             continue;
           }
-          link = &this->Nodes[*link].Next;
+          link = &this->Cells.At(*link).Next;
           if (e.Stamp == this->Query || e.HalfEdge == shared)
           {
             continue;
@@ -527,8 +545,7 @@ public:
 
   size_t GetMemorySize() const
   {
-    return (this->Head.capacity() + this->Touched.capacity()) * sizeof(int) +
-      this->Edges.capacity() * sizeof(Edge) + this->Nodes.capacity() * sizeof(Node);
+    return this->Cells.GetMemorySize() + this->Edges.capacity() * sizeof(Edge);
   }
 
 private:
@@ -539,33 +556,10 @@ private:
     std::int32_t HalfEdge;
     std::uint32_t Stamp;
   };
-  struct Node
-  {
-    int Edge;
-    int Next;
-  };
 
-  void Range(double x0, double y0, double x1, double y1, int* lo, int* hi) const
-  {
-    // Clamped first, truncation is the floor.
-    const double box[2][2] = { { x0, y0 }, { x1, y1 } };
-    for (int d = 0; d < 2; ++d)
-    {
-      lo[d] = static_cast<int>(
-        std::clamp((box[0][d] - this->Origin) * this->InvCell, 0.0, this->Size - 1.0));
-      hi[d] = static_cast<int>(
-        std::clamp((box[1][d] - this->Origin) * this->InvCell, 0.0, this->Size - 1.0));
-    }
-  }
-
-  std::vector<int> Head;
-  std::vector<int> Touched;
+  CellLists Cells;
   std::vector<Edge> Edges;
-  std::vector<Node> Nodes;
   std::uint32_t Query = 0;
-  int Size = 1;
-  double Origin = 0.0;
-  double InvCell = 1.0;
 };
 
 // Squared distance from x to the segment p-q.
@@ -596,19 +590,7 @@ public:
     this->Edges.clear();
     this->Out.assign(points, -1);
     this->Pinched = false;
-    for (int c : this->Touched)
-    {
-      this->Head[c] = -1;
-    }
-    this->Touched.clear();
-    this->Nodes.clear();
-    this->Size = std::max(1, std::min(256, static_cast<int>(std::ceil(2.0 * radius / cell))));
-    this->Origin = -radius;
-    this->InvCell = this->Size / (2.0 * radius);
-    if (this->Head.size() < static_cast<size_t>(this->Size * this->Size))
-    {
-      this->Head.resize(this->Size * this->Size, -1);
-    }
+    this->Cells.Reset(Vec2(-radius, -radius), 2.0 * radius, cell);
   }
 
   /// A boundary edge from local point `from` at p to local point `to` at q, in the direction
@@ -665,27 +647,26 @@ public:
         return false;
       }
       int lo[2], hi[2];
-      this->Range(edge, tolerance, lo, hi);
+      const double boxLo[2] = { std::min(edge.P.x(), edge.Q.x()) - tolerance,
+        std::min(edge.P.y(), edge.Q.y()) - tolerance };
+      const double boxHi[2] = { std::max(edge.P.x(), edge.Q.x()) + tolerance,
+        std::max(edge.P.y(), edge.Q.y()) + tolerance };
+      this->Cells.Range(boxLo, boxHi, lo, hi);
       for (int y = lo[1]; y <= hi[1]; ++y)
       {
         for (int x = lo[0]; x <= hi[0]; ++x)
         {
-          const int cell = y * this->Size + x;
-          for (int node = this->Head[cell]; node >= 0; node = this->Nodes[node].Next)
+          const int cell = this->Cells.Cell(x, y);
+          for (int node = this->Cells.Head(cell); node >= 0; node = this->Cells.At(node).Next)
           {
-            const Edge& other = this->Edges[this->Nodes[node].Edge];
+            const Edge& other = this->Edges[this->Cells.At(node).Item];
             const int apart = std::abs(other.Position - edge.Position);
             if (apart != 1 && apart != count - 1 && Meet(edge, other, tolerance, tolerance2))
             {
               return false;
             }
           }
-          if (this->Head[cell] < 0)
-          {
-            this->Touched.push_back(cell);
-          }
-          this->Nodes.push_back({ i, this->Head[cell] });
-          this->Head[cell] = static_cast<int>(this->Nodes.size()) - 1;
+          this->Cells.Push(cell, i);
         }
       }
     }
@@ -694,9 +675,8 @@ public:
 
   size_t GetMemorySize() const
   {
-    return this->Edges.capacity() * sizeof(Edge) +
-      (this->Out.capacity() + this->Head.capacity() + this->Touched.capacity()) * sizeof(int) +
-      this->Nodes.capacity() * sizeof(Node);
+    return this->Edges.capacity() * sizeof(Edge) + this->Out.capacity() * sizeof(int) +
+      this->Cells.GetMemorySize();
   }
 
 private:
@@ -705,11 +685,6 @@ private:
     Vec2 P, Q;
     int To;
     int Position; // along the curve
-  };
-  struct Node
-  {
-    int Edge;
-    int Next;
   };
 
   // Whether two segments cross or come within the tolerance (tolerance2 its square).
@@ -753,27 +728,10 @@ private:
       SegmentDistance2(b.Q, a.P, a.Q) <= tolerance2;
   }
 
-  void Range(const Edge& e, double margin, int* lo, int* hi) const
-  {
-    for (int d = 0; d < 2; ++d)
-    {
-      const double a = std::min(e.P[d], e.Q[d]) - margin, b = std::max(e.P[d], e.Q[d]) + margin;
-      lo[d] =
-        static_cast<int>(std::clamp((a - this->Origin) * this->InvCell, 0.0, this->Size - 1.0));
-      hi[d] =
-        static_cast<int>(std::clamp((b - this->Origin) * this->InvCell, 0.0, this->Size - 1.0));
-    }
-  }
-
   std::vector<Edge> Edges;
   std::vector<int> Out; // per local point: the edge leaving it, -1
   bool Pinched = false;
-  std::vector<int> Head;
-  std::vector<int> Touched;
-  std::vector<Node> Nodes;
-  int Size = 1;
-  double Origin = 0.0;
-  double InvCell = 1.0;
+  CellLists Cells;
 };
 
 // Mean and 95th percentile of v (reordered).
