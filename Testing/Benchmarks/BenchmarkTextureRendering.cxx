@@ -7,17 +7,18 @@
 #include "lumenLappedTextureActors.h"
 #include "lumenMucosaShader.h"
 #include "lumenMucosaTexture.h"
+#include "lumenOffscreenWindow.h"
 #include "vtkLumenLappedTexture.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkImageData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
@@ -123,10 +124,7 @@ void BM_TubeFrame(benchmark::State& state)
   {
     renderer->AddActor(actor);
   }
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(800, 600);
+  vtkSmartPointer<vtkRenderWindow> window = lumen::test::NewOffscreenWindow(800, 600);
   window->AddRenderer(renderer);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(0.0, 0.0, 5.0);

@@ -10,8 +10,11 @@ lumen_set_warnings(BenchmarkTexture)
 add_dependencies(benchmarks BenchmarkTexture)
 
 # Frame times of the shader and lapped textures: run under `xvfb-run -a`.
-add_executable(BenchmarkTextureRendering BenchmarkTextureRendering.cxx lumenBenchmarkMemory.cxx)
-target_link_libraries(BenchmarkTextureRendering PRIVATE Lumen::Rendering Lumen::Texture VTK::FiltersCore VTK::RenderingOpenGL2 benchmark::benchmark)
+find_package(X11 REQUIRED)
+add_executable(BenchmarkTextureRendering BenchmarkTextureRendering.cxx lumenBenchmarkMemory.cxx
+  ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx)
+target_link_libraries(BenchmarkTextureRendering PRIVATE Lumen::Rendering Lumen::Texture VTK::FiltersCore VTK::RenderingOpenGL2 X11::X11 benchmark::benchmark)
+target_include_directories(BenchmarkTextureRendering PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
 vtk_module_autoinit(TARGETS BenchmarkTextureRendering MODULES VTK::RenderingOpenGL2)
 lumen_set_warnings(BenchmarkTextureRendering)
 add_dependencies(benchmarks BenchmarkTextureRendering)

@@ -1,11 +1,15 @@
 # Rendering tests open an OpenGL window offscreen: run them under `xvfb-run -a`. They share one X
 # display, so they run one at a time (a second GL client connecting while another renders has
-# been refused by Xvfb with "bad X server connection").
+# been refused by Xvfb with "bad X server connection"), and their windows share one connection
+# per process, opened with retries (Testing/Support/lumenOffscreenWindow.h).
+find_package(X11 REQUIRED)
 lumen_add_gtest(lumenRenderingTests
   SOURCES
     TestMucosaShader.cxx
     TestTextureImage.cxx
+    ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx
   LIBRARIES
+    X11::X11
     Lumen::Rendering
     Lumen::Texture
     VTK::IOImage

@@ -2,6 +2,7 @@
 // surface (it is a texture, not a flat colour) and goes away again. Run under xvfb-run -a.
 #include "lumenError.h"
 #include "lumenMucosaShader.h"
+#include "lumenOffscreenWindow.h"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -36,10 +37,7 @@ Stats Render(vtkActor* actor)
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
   renderer->SetBackground(0, 0, 0);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(160, 160);
+  vtkSmartPointer<vtkRenderWindow> window = lumen::test::NewOffscreenWindow(160, 160);
   window->AddRenderer(renderer);
   renderer->ResetCamera();
   window->Render();

@@ -11,6 +11,7 @@
 #include "lumenLappedTextureActors.h"
 #include "lumenMucosaShader.h"
 #include "lumenMucosaTexture.h"
+#include "lumenOffscreenWindow.h"
 #include "vtkLumenLappedTexture.h"
 
 #include <vtkActor.h>
@@ -127,10 +128,7 @@ vtkSmartPointer<vtkRenderWindow> RenderScene(
     lapped->SetAlphaMask(texture);
   }
   lapped->Update();
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
+  auto window = lumen::test::NewOffscreenWindow(width, height);
   vtkNew<vtkRenderer> left, right;
   left->SetViewport(0.0, 0.0, 0.5, 1.0);
   right->SetViewport(0.5, 0.0, 1.0, 1.0);
