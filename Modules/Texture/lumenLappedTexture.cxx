@@ -1016,7 +1016,6 @@ struct LappedTextureMapper::Workspace
   std::vector<signed char> Degenerate;
   std::vector<signed char> Grower; // per triangle: the side that grows it, -1 when degenerate
   std::vector<signed char> Covered;
-  std::vector<std::uint16_t> Bin;    // per triangle: its centroid's bin along the split axis
   std::vector<vtkIdType> Order;      // triangles patch by patch, in the order they were accepted
   std::vector<vtkIdType> PatchStart; // per patch: its first entry in Order
   std::vector<std::int32_t> PatchPoints;
@@ -1055,7 +1054,7 @@ size_t LappedTextureMapper::GetMemorySize() const
     Bytes(r.PointTCoords) + Bytes(r.PointPlane) + Bytes(r.AreaDistortion) +
     Bytes(r.AngleDistortion) + Bytes(r.Patches);
   n += Bytes(w.Orientation) + Bytes(w.Degenerate) + Bytes(w.Grower) + Bytes(w.Covered) +
-    Bytes(w.Bin) + Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.PatchPoints) + Bytes(w.AllArea) +
+    Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.PatchPoints) + Bytes(w.AllArea) +
     Bytes(w.AllAngle) + w.Parts[0].GetMemorySize() + w.Parts[1].GetMemorySize();
   for (int half = 0; half < 2; ++half)
   {
@@ -1120,7 +1119,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   w.AllFinite = true;
   // Large meshes are split into two spatial halves grown at once (see the Workspace).
   const bool split = nt >= MinimumTrianglesToSplit;
-  w.Bin.resize(split ? nt : 0);
 
   // The split axis: the longest of the finite points' box (every centroid lies in it).
   const double inf = std::numeric_limits<double>::infinity();
@@ -1165,9 +1163,45 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   const bool binned = split && std::isfinite(extent[axis]) && extent[axis] > 0.0;
   const double binScale = binned ? SplitBins / extent[axis] : 0.0;
 
+  // The split: the median of the points along that axis, to a 1/4096 of the box (the same for
+  // the same mesh, whatever the threads do; about the triangles' median, two to a vertex). Side
+  // 1 grows every triangle whose centroid's bin is above splitBin.
+  int splitBin = std::numeric_limits<std::uint16_t>::max();
+  if (binned)
+  {
+    detail::TwoHalves(np, TwoHalvesMinimum,
+      [&](vtkIdType begin, vtkIdType end, int half)
+      {
+        std::vector<std::uint32_t>& histogram = w.Histogram[half];
+        histogram.assign(SplitBins, 0);
+        for (vtkIdType v = begin; v < end; ++v)
+        {
+          const double b = (points[3 * v + axis] - origin) * binScale;
+          if (std::isfinite(b))
+          {
+            ++histogram[std::clamp(static_cast<int>(b), 0, SplitBins - 1)];
+          }
+        }
+      });
+    vtkIdType total = 0;
+    for (int b = 0; b < SplitBins; ++b)
+    {
+      total += w.Histogram[0][b] + w.Histogram[1][b];
+    }
+    vtkIdType below = 0;
+    splitBin = 0;
+    while (splitBin < SplitBins - 1 &&
+      2 * (below + w.Histogram[0][splitBin] + w.Histogram[1][splitBin]) < total)
+    {
+      below += w.Histogram[0][splitBin] + w.Histogram[1][splitBin];
+      ++splitBin;
+    }
+  }
+
   // In one pass over the triangles: the degenerate ones, the mean edge length from every 16th
-  // triangle's longest edge, and each one's bin along the split axis (its centroid's) with a
-  // histogram of the bins per half.
+  // triangle's longest edge, and the side that grows each one (0 when the mesh is not split),
+  // -1 for a degenerate one: one load says whether a side may take a triangle.
+  w.Grower.resize(nt);
   double edgeSum[2] = { 0.0, 0.0 };
   vtkIdType edgeCount[2] = { 0, 0 };
   detail::TwoHalves(nt, TwoHalvesMinimum,
@@ -1178,10 +1212,8 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       double sum = 0.0;
       vtkIdType count = 0;
       signed char* const degenerate = w.Degenerate.data();
+      signed char* const grower = w.Grower.data();
       std::int32_t* const patchOf = result.PatchOfTriangle.data();
-      std::uint16_t* const bin = w.Bin.data();
-      std::vector<std::uint32_t>& histogram = w.Histogram[half];
-      histogram.assign(binned ? SplitBins : 0, 0);
       for (vtkIdType t = begin; t < end; ++t)
       {
         const vtkIdType* c = conn + 3 * t;
@@ -1199,42 +1231,22 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
           sum += std::sqrt(longest);
           ++count;
         }
+        signed char side = 0;
         if (binned)
         {
           // The centroid's bin, the division by 3 folded into the scale (no division here).
           const double b = (p0[axis] + p1[axis] + p2[axis] - 3.0 * origin) * (binScale / 3.0);
           const int where =
             std::isfinite(b) ? std::clamp(static_cast<int>(b), 0, SplitBins - 1) : 0;
-          bin[t] = static_cast<std::uint16_t>(where);
-          histogram[where] += isDegenerate ? 0 : 1;
+          side = where > splitBin ? 1 : 0;
         }
+        grower[t] = isDegenerate ? -1 : side;
       }
       edgeSum[half] = sum;
       edgeCount[half] = count;
     });
   const double meanEdge =
     (edgeSum[0] + edgeSum[1]) / std::max<vtkIdType>(1, edgeCount[0] + edgeCount[1]);
-
-  // The split: the median of the centroids along that axis, to a 1/4096 of the box (the same
-  // for the same mesh, whatever the threads do). Side 1 is every triangle whose bin is above
-  // splitBin.
-  int splitBin = std::numeric_limits<std::uint16_t>::max();
-  if (binned)
-  {
-    vtkIdType grownCount = 0;
-    for (int b = 0; b < SplitBins; ++b)
-    {
-      grownCount += w.Histogram[0][b] + w.Histogram[1][b];
-    }
-    vtkIdType below = 0;
-    splitBin = 0;
-    while (splitBin < SplitBins - 1 &&
-      2 * (below + w.Histogram[0][splitBin] + w.Histogram[1][splitBin]) < grownCount)
-    {
-      below += w.Histogram[0][splitBin] + w.Histogram[1][splitBin];
-      ++splitBin;
-    }
-  }
 
   const double radius = 0.5 * parameters.PatchSize;
   // Cells about an edge wide: a query meets a few cells of a few boundary edges each.
@@ -1244,18 +1256,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   const double texScaleU = parameters.TexelsPerMm / parameters.TextureWidth;
   const double texScaleV = parameters.TexelsPerMm / parameters.TextureHeight;
   const std::vector<signed char>& degenerate = w.Degenerate;
-
-  // Per triangle: the side that grows it (0 when the mesh is not split), -1 for a degenerate
-  // one: one load says whether a side may take a triangle.
-  w.Grower.resize(nt);
-  detail::TwoHalves(nt, TwoHalvesMinimum,
-    [&](vtkIdType begin, vtkIdType end, int)
-    {
-      for (vtkIdType t = begin; t < end; ++t)
-      {
-        w.Grower[t] = w.Degenerate[t] ? -1 : (split && w.Bin[t] > splitBin ? 1 : 0);
-      }
-    });
 
   // Grows the patches of one side, from that side's own seeds, never across the split: each
   // side writes only its own triangles and its own buffers (side 0 straight into the result),
