@@ -96,10 +96,10 @@ struct LappedTextureResult
 /// and non-manifold edges are not grown into; they are reached by later seeds. Reports progress
 /// through `progress` (and throws lumen::CancelledError when cancelled). Throws
 /// lumen::ParameterError for parameters out of range. A mesh of 65,536 triangles or more is
-/// split at the median of its triangles' centroids along the longest axis of its points' box
-/// and the two halves are grown at once (two vtkSMPTools tasks), no patch crossing the split,
-/// each half drawing its patches' rotations from a generator of its own; the result does not
-/// depend on the number of threads or their timing.
+/// split at the median of its points along the longest axis of their box (each triangle going
+/// with its centroid) and the two halves are grown at once (two vtkSMPTools tasks), no patch
+/// crossing the split, each half drawing its patches' rotations from a generator of its own; the
+/// result does not depend on the number of threads or their timing.
 LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMesh& mesh,
   const DualGraph& graph, const LappedTextureParameters& parameters,
   const Progress& progress = Progress());
