@@ -1013,7 +1013,6 @@ struct alignas(64) GrowthPart
 struct LappedTextureMapper::Workspace
 {
   std::vector<signed char> Orientation;
-  std::vector<signed char> Degenerate;
   std::vector<signed char> Grower; // per triangle: the side that grows it, -1 when degenerate
   std::vector<signed char> Covered;
   std::vector<vtkIdType> Order;      // triangles patch by patch, in the order they were accepted
@@ -1053,9 +1052,9 @@ size_t LappedTextureMapper::GetMemorySize() const
   size_t n = Bytes(r.PatchOfTriangle) + Bytes(r.CornerPoint) + Bytes(r.PointSource) +
     Bytes(r.PointTCoords) + Bytes(r.PointPlane) + Bytes(r.AreaDistortion) +
     Bytes(r.AngleDistortion) + Bytes(r.Patches);
-  n += Bytes(w.Orientation) + Bytes(w.Degenerate) + Bytes(w.Grower) + Bytes(w.Covered) +
-    Bytes(w.Order) + Bytes(w.PatchStart) + Bytes(w.PatchPoints) + Bytes(w.AllArea) +
-    Bytes(w.AllAngle) + w.Parts[0].GetMemorySize() + w.Parts[1].GetMemorySize();
+  n += Bytes(w.Orientation) + Bytes(w.Grower) + Bytes(w.Covered) + Bytes(w.Order) +
+    Bytes(w.PatchStart) + Bytes(w.PatchPoints) + Bytes(w.AllArea) + Bytes(w.AllAngle) +
+    w.Parts[0].GetMemorySize() + w.Parts[1].GetMemorySize();
   for (int half = 0; half < 2; ++half)
   {
     n += Bytes(w.PatchArea[half]) + Bytes(w.PatchAngle[half]) + Bytes(w.Histogram[half]) +
@@ -1114,7 +1113,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   { return Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]); };
 
   w.Orientation.resize(nt);
-  w.Degenerate.resize(nt);
   w.DegenerateCovered = 0;
   w.AllFinite = true;
   // Large meshes are split into two spatial halves grown at once (see the Workspace).
@@ -1211,7 +1209,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       // them per triangle made the two threads fight over it.
       double sum = 0.0;
       vtkIdType count = 0;
-      signed char* const degenerate = w.Degenerate.data();
       signed char* const grower = w.Grower.data();
       std::int32_t* const patchOf = result.PatchOfTriangle.data();
       for (vtkIdType t = begin; t < end; ++t)
@@ -1224,7 +1221,6 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
         const double twiceArea2 = (p1 - p0).cross(p2 - p0).squaredNorm();
         const bool isDegenerate = (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] ||
           !(twiceArea2 > 1e-24 * longest * longest));
-        degenerate[t] = isDegenerate;
         patchOf[t] = -1;
         if (t % 16 == 0)
         {
@@ -1255,7 +1251,8 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   const double maxStretch = parameters.MaxStretch;
   const double texScaleU = parameters.TexelsPerMm / parameters.TextureWidth;
   const double texScaleV = parameters.TexelsPerMm / parameters.TextureHeight;
-  const std::vector<signed char>& degenerate = w.Degenerate;
+  // A degenerate triangle is grown by no side.
+  const auto degenerate = [&w](vtkIdType t) { return w.Grower[t] < 0; };
 
   // Grows the patches of one side, from that side's own seeds, never across the split: each
   // side writes only its own triangles and its own buffers (side 0 straight into the result),
@@ -1766,7 +1763,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   };
   for (vtkIdType t = 0; t < nt; ++t)
   {
-    if (!degenerate[t])
+    if (!degenerate(t))
     {
       continue;
     }
@@ -1871,7 +1868,8 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
   LappedTextureResult& result = this->Result;
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType* conn = mesh.Connectivity;
-  const std::vector<signed char>& degenerate = w.Degenerate;
+  // A degenerate triangle is grown by no side.
+  const auto degenerate = [&w](vtkIdType t) { return w.Grower[t] < 0; };
   auto P = [points](vtkIdType v)
   { return Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]); };
   // The triangles patch by patch (counting sort).
@@ -1934,7 +1932,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
         }
         w.Covered[t] = 1;
         ++coveredHere;
-        if (degenerate[t])
+        if (degenerate(t))
         {
           continue;
         }
@@ -1973,7 +1971,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
           }
           const vtkIdType* c = conn + 3 * t;
           surface += 0.5 * (P(c[1]) - P(c[0])).cross(P(c[2]) - P(c[0])).norm();
-          if (!degenerate[t])
+          if (!degenerate(t))
           {
             area.push_back(result.AreaDistortion[t]);
             angle.push_back(result.AngleDistortion[t]);
@@ -1987,7 +1985,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
   w.AllAngle.clear();
   for (vtkIdType t = 0; t < nt; ++t)
   {
-    if (w.Covered[t] && !degenerate[t])
+    if (w.Covered[t] && !degenerate(t))
     {
       w.AllArea.push_back(result.AreaDistortion[t]);
       w.AllAngle.push_back(result.AngleDistortion[t]);
