@@ -18,11 +18,38 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-/// A parameter that is malformed or out of range (the CLI exits 2 for these).
+/// A parameter that is malformed or out of range (the CLI exits 2 for these). When it names the
+/// parameter by its JSON key (the same name in run.json, e.g. "plane_spacing" or "seeds[2]"),
+/// the front end can say where the value came from: the CLI prints the flag that set it, the
+/// viewer marks the field.
 class ParameterError : public Error
 {
 public:
   using Error::Error;
+  /// what() is "<parameter>: <reason>".
+  ParameterError(const std::string& parameter, const std::string& reason)
+    : Error(parameter + ": " + reason)
+    , Parameter(parameter)
+    , Reason(reason)
+  {
+  }
+
+  /// The parameter's key (empty when the message does not name a single parameter).
+  const std::string& GetParameter() const { return this->Parameter; }
+  /// The message without the parameter's name.
+  const std::string& GetReason() const { return this->Reason; }
+
+  /// The same error with the key qualified by its section ("path" + "plane_spacing" ->
+  /// "path.plane_spacing"); an error without a key is returned as it is.
+  ParameterError Within(const std::string& section) const
+  {
+    return this->Parameter.empty() ? *this
+                                   : ParameterError(section + "." + this->Parameter, this->Reason);
+  }
+
+private:
+  std::string Parameter;
+  std::string Reason;
 };
 
 /// Thrown by Progress::Report once the user has asked to cancel.

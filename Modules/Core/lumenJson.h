@@ -3,6 +3,8 @@
 #ifndef lumenJson_h
 #define lumenJson_h
 
+#include "lumenError.h"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -26,7 +28,23 @@ void CheckKnownKeys(
   const Json& object, std::initializer_list<const char*> known, const std::string& context);
 
 /// Throws lumen::ParameterError "<context>: key '<key>': <reason>".
-[[noreturn]] void ThrowKeyError(const std::string& context, const char* key, const std::string& reason);
+[[noreturn]] void ThrowKeyError(
+  const std::string& context, const char* key, const std::string& reason);
+
+/// Runs `parameters.Validate()` on parameters read from `context` (a file and section): an error
+/// is rethrown with the context in front, so it reads as coming from the file, not a flag.
+template <class P>
+void ValidateFromFile(const P& parameters, const std::string& context)
+{
+  try
+  {
+    parameters.Validate();
+  }
+  catch (const ParameterError& e)
+  {
+    throw ParameterError(context + ": " + e.what());
+  }
+}
 
 /// Reads `object[key]` into `value` when present; a value of the wrong type is a ParameterError
 /// naming `context` and `key`.

@@ -1,11 +1,13 @@
 # Lumen::IO — reading and writing volumes, meshes and textures; the ITK->VTK image hand-over
-# (lumenITKVTKBridge.h, the one header with ITK in it, used by later stages too).
+# (lumenITKVTKBridge.h, the one header with ITK in it, used by later stages too); the adapter
+# every stage runs a VTK filter through (lumenVTKFilter.h: progress, cancel, errors).
 lumen_add_module(IO
   SOURCES
     lumenMeshIO.cxx
     lumenObjBin.cxx
     lumenTextureIO.cxx
     lumenVolumeIO.cxx
+    lumenVTKFilter.cxx
   PUBLIC_DEPENDS
     Lumen::Core
     VTK::CommonCore

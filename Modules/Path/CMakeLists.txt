@@ -12,6 +12,7 @@ lumen_add_module(Path
     vtkLumenSliceCentroids.cxx
   PUBLIC_DEPENDS
     Lumen::Core
+    Lumen::IO
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonExecutionModel

@@ -3,14 +3,12 @@
 #include "lumenClearance.h"
 #include "lumenError.h"
 #include "lumenLog.h"
+#include "lumenVTKFilter.h"
 #include "vtkLumenBSplinePath.h"
 #include "vtkLumenSliceCentroids.h"
 
-#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
-#include <vtkCommand.h>
-#include <vtkExecutive.h>
 #include <vtkPolyData.h>
 
 #include <Eigen/Core>
@@ -26,40 +24,6 @@ namespace path
 
 namespace
 {
-/// Collects a filter's errors and warnings instead of VTK's output window.
-class MessageCatcher
-{
-public:
-  explicit MessageCatcher(vtkObject* object)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(&MessageCatcher::Callback);
-    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    object->AddObserver(vtkCommand::WarningEvent, this->Command);
-  }
-  std::vector<std::string> Errors;
-  std::vector<std::string> Warnings;
-
-private:
-  static void Callback(vtkObject*, unsigned long event, void* client, void* data)
-  {
-    auto* self = static_cast<MessageCatcher*>(client);
-    std::string message = data ? static_cast<const char*>(data) : "";
-    // VTK prefixes "ERROR: In <file>, line <n>\n<class> (<address>): "; keep the text.
-    const size_t colon = message.find("): ");
-    if (colon != std::string::npos)
-    {
-      message = message.substr(colon + 3);
-    }
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-    {
-      message.pop_back();
-    }
-    (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings).push_back(message);
-  }
-  vtkNew<vtkCallbackCommand> Command;
-};
-
 std::vector<std::vector<Eigen::Vector3d>> Polylines(vtkPolyData* data)
 {
   std::vector<std::vector<Eigen::Vector3d>> lines;
@@ -126,41 +90,54 @@ void PathParameters::Validate() const
   if (this->Planes != "adaptive" && this->Planes != "axis")
   {
     throw lumen::ParameterError(
-      "--planes: must be 'adaptive' or 'axis', got '" + this->Planes + "'");
+      "planes", "must be 'adaptive' or 'axis', got '" + this->Planes + "'");
   }
-  if (!(this->PlaneSpacing > 0.0 && this->PlaneSpacing <= 1000.0))
+  if (!(this->PlaneSpacing > 0.0 && this->PlaneSpacing <= MaximumPlaneSpacing))
   {
-    throw lumen::ParameterError("--spacing: must be in (0, 1000] mm");
+    throw lumen::ParameterError("plane_spacing", "must be in (0, 1000] mm");
   }
-  if (this->Degree < 1 || this->Degree > 7)
+  if (this->Degree < 1 || this->Degree > MaximumDegree)
   {
-    throw lumen::ParameterError("--degree: must be 1..7, got " + std::to_string(this->Degree));
+    throw lumen::ParameterError("degree", "must be 1..7, got " + std::to_string(this->Degree));
   }
-  if (this->Controls != 0 && this->Controls < this->Degree + 1)
+  if (this->NumberOfControlPoints != 0 &&
+    (this->NumberOfControlPoints < this->Degree + 1 ||
+      this->NumberOfControlPoints > MaximumControlPoints))
   {
-    throw lumen::ParameterError("--controls: must be 0 (automatic) or at least degree + 1 (" +
-      std::to_string(this->Degree + 1) + "), got " + std::to_string(this->Controls));
+    throw lumen::ParameterError("control_points",
+      "must be 0 (automatic) or at least degree + 1 (" + std::to_string(this->Degree + 1) +
+        ") and at most " + std::to_string(MaximumControlPoints) + ", got " +
+        std::to_string(this->NumberOfControlPoints));
   }
   if (!(this->Step > 0.0 && this->Step <= 1000.0))
   {
-    throw lumen::ParameterError("--step: must be in (0, 1000] mm");
+    throw lumen::ParameterError("step", "must be in (0, 1000] mm");
   }
   if (!(this->MinimumClearanceRatio >= 0.0 && this->MinimumClearanceRatio <= 1.0))
   {
-    throw lumen::ParameterError("--clearance: must be in [0, 1]");
+    throw lumen::ParameterError("clearance", "must be in [0, 1]");
   }
   if (this->MaximumRefinements < 0 || this->MaximumRefinements > 1000)
   {
-    throw lumen::ParameterError("--refinements: must be 0..1000");
+    throw lumen::ParameterError("refinements", "must be 0..1000");
+  }
+  for (const auto& [key, point] :
+    { std::make_pair("start", this->Start), std::make_pair("end", this->End) })
+  {
+    if (point &&
+      !std::all_of(point->begin(), point->end(), [](double v) { return std::isfinite(v); }))
+    {
+      throw lumen::ParameterError(key, "the point is not finite");
+    }
   }
 }
 
 Json PathParameters::ToJson() const
 {
-  Json j{ { "planes", this->Planes }, { "spacing", this->PlaneSpacing }, { "degree", this->Degree },
-    { "controls", this->Controls }, { "step", this->Step },
-    { "clearance", this->MinimumClearanceRatio }, { "refinements", this->MaximumRefinements },
-    { "allow_outside", this->AllowOutside } };
+  Json j{ { "planes", this->Planes }, { "plane_spacing", this->PlaneSpacing },
+    { "degree", this->Degree }, { "control_points", this->NumberOfControlPoints },
+    { "step", this->Step }, { "clearance", this->MinimumClearanceRatio },
+    { "refinements", this->MaximumRefinements }, { "allow_outside", this->AllowOutside } };
   if (this->Start)
   {
     j["start"] = *this->Start;
@@ -175,14 +152,14 @@ Json PathParameters::ToJson() const
 PathParameters PathParameters::FromJson(const Json& json, const std::string& context)
 {
   CheckKnownKeys(json,
-    { "planes", "spacing", "degree", "controls", "step", "clearance", "refinements",
+    { "planes", "plane_spacing", "degree", "control_points", "step", "clearance", "refinements",
       "allow_outside", "start", "end" },
     context);
   PathParameters p;
   ReadIfPresent(json, "planes", p.Planes, context);
-  ReadIfPresent(json, "spacing", p.PlaneSpacing, context);
+  ReadIfPresent(json, "plane_spacing", p.PlaneSpacing, context);
   ReadIfPresent(json, "degree", p.Degree, context);
-  ReadIfPresent(json, "controls", p.Controls, context);
+  ReadIfPresent(json, "control_points", p.NumberOfControlPoints, context);
   ReadIfPresent(json, "step", p.Step, context);
   ReadIfPresent(json, "clearance", p.MinimumClearanceRatio, context);
   ReadIfPresent(json, "refinements", p.MaximumRefinements, context);
@@ -198,7 +175,7 @@ PathParameters PathParameters::FromJson(const Json& json, const std::string& con
     ReadIfPresent(json, "end", point, context);
     p.End = point;
   }
-  p.Validate();
+  ValidateFromFile(p, context);
   return p;
 }
 
@@ -212,9 +189,6 @@ PathResult ComputePath(
   }
   PathResult result;
   vtkNew<vtkLumenSliceCentroids> centroids;
-  MessageCatcher centroidMessages(centroids);
-  // The executive repeats a failure as its own error; the filter's message says more.
-  MessageCatcher centroidExecutive(centroids->GetExecutive());
   centroids->SetInputData(surface);
   centroids->SetMode(
     parameters.Planes == "axis" ? vtkLumenSliceCentroids::AXIS : vtkLumenSliceCentroids::ADAPTIVE);
@@ -229,43 +203,12 @@ PathResult ComputePath(
     centroids->SetEndPoint(parameters.End->data());
     centroids->UseEndPointOn();
   }
-  const Progress centroidProgress = progress.Sub(0.0, 0.7, "slice centroids");
-  vtkNew<vtkCallbackCommand> progressCommand;
-  struct ProgressClient
-  {
-    const Progress* Target;
-    bool Cancelled = false;
-  };
-  ProgressClient client{ &centroidProgress };
-  progressCommand->SetClientData(&client);
-  progressCommand->SetCallback(
-    [](vtkObject* caller, unsigned long, void* clientData, void*)
-    {
-      auto* c = static_cast<ProgressClient*>(clientData);
-      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
-      if (c->Target->IsCancelled())
-      {
-        c->Cancelled = true;
-        algorithm->SetAbortExecute(1);
-        return;
-      }
-      c->Target->Report(algorithm->GetProgress());
-    });
-  centroids->AddObserver(vtkCommand::ProgressEvent, progressCommand);
-  centroids->Update();
-  if (client.Cancelled)
-  {
-    throw lumen::CancelledError();
-  }
-  if (!centroidMessages.Errors.empty())
-  {
-    throw lumen::Error("path: " + centroidMessages.Errors.front());
-  }
+  const io::VTKFilterMessages centroidMessages =
+    io::RunVTKFilter(centroids, progress.Sub(0.0, 0.7, "slice centroids"), "path");
   result.PlanesCut = centroids->GetNumberOfPlanesCut();
   result.Warnings = centroidMessages.Warnings;
   result.Centroids = vtkSmartPointer<vtkPolyData>::New();
   result.Centroids->DeepCopy(centroids->GetOutput());
-  progress.Sub(0.0, 0.7).Report(1.0);
   if (result.Centroids->GetNumberOfPoints() < parameters.Degree + 1)
   {
     throw lumen::Error("path: only " + std::to_string(result.Centroids->GetNumberOfPoints()) +
@@ -276,21 +219,16 @@ PathResult ComputePath(
   }
 
   vtkNew<vtkLumenBSplinePath> spline;
-  MessageCatcher splineMessages(spline);
-  MessageCatcher splineExecutive(spline->GetExecutive());
   spline->SetInputData(result.Centroids);
   spline->SetSurfaceData(surface);
   spline->SetDegree(parameters.Degree);
-  spline->SetNumberOfControlPoints(parameters.Controls);
+  spline->SetNumberOfControlPoints(parameters.NumberOfControlPoints);
   spline->SetStep(parameters.Step);
   spline->SetMinimumClearanceRatio(parameters.MinimumClearanceRatio);
   spline->SetMaximumNumberOfRefinements(parameters.MaximumRefinements);
   spline->SetAllowOutside(parameters.AllowOutside);
-  spline->Update();
-  if (!splineMessages.Errors.empty())
-  {
-    throw lumen::Error("path: " + splineMessages.Errors.front());
-  }
+  const io::VTKFilterMessages splineMessages =
+    io::RunVTKFilter(spline, progress.Sub(0.7, 1.0, "B-spline"), "path");
   result.Warnings.insert(
     result.Warnings.end(), splineMessages.Warnings.begin(), splineMessages.Warnings.end());
   result.Report = spline->GetRefinementReport();

@@ -21,14 +21,22 @@ namespace lumen
 namespace path
 {
 
-/// Everything a user sets for the path; read from and written to JSON.
+///@{
+/// Valid ranges that the path stage and its VTK filters share.
+constexpr double MaximumPlaneSpacing = 1000.0; ///< mm
+constexpr int MaximumDegree = 7;
+constexpr int MaximumControlPoints = 100000;
+///@}
+
+/// Everything a user sets for the path; read from and written to JSON (the `path` section of
+/// run.json, keys in snake case of the member names: plane_spacing, control_points, ...).
 struct PathParameters
 {
   std::string Planes = "adaptive";    ///< adaptive or axis
   double PlaneSpacing = 5.0;          ///< mm between planes, (0, 1000]; the march is fragile
                                       ///< at spacings near the mesh's triangle size
   int Degree = 3;                     ///< B-spline degree, 1..7
-  int Controls = 0;                   ///< control points (0: one per three centroids)
+  int NumberOfControlPoints = 0;      ///< 0: one per three centroids
   double Step = 1.0;                  ///< output arc-length step, mm, (0, 1000]
   double MinimumClearanceRatio = 0.3; ///< clearance / local radius every sample needs, [0, 1]
   int MaximumRefinements = 20;        ///< refinement rounds, 0..1000
@@ -36,7 +44,7 @@ struct PathParameters
   std::optional<std::array<double, 3>> Start; ///< mm; default: found automatically
   std::optional<std::array<double, 3>> End;   ///< mm; default: where the lumen ends
 
-  /// Throws lumen::ParameterError naming the parameter.
+  /// Throws lumen::ParameterError naming the parameter by its JSON key.
   void Validate() const;
   Json ToJson() const;
   static PathParameters FromJson(const Json& json, const std::string& context);

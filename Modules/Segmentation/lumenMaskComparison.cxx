@@ -25,7 +25,7 @@ namespace segmentation
 
 namespace
 {
-std::vector<unsigned char> Binary(vtkImageData* image, const char* what)
+std::vector<unsigned char> Binary(vtkImageData* image, const char* what, const Progress& progress)
 {
   vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
   if (!scalars || scalars->GetNumberOfComponents() != 1)
@@ -35,15 +35,22 @@ std::vector<unsigned char> Binary(vtkImageData* image, const char* what)
   }
   const vtkIdType n = scalars->GetNumberOfTuples();
   std::vector<unsigned char> out(static_cast<size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
+  constexpr vtkIdType Block = 1 << 20;
+  for (vtkIdType begin = 0; begin < n; begin += Block)
   {
-    out[i] = scalars->GetComponent(i, 0) != 0.0 ? 1 : 0;
+    progress.Report(static_cast<double>(begin) / n);
+    const vtkIdType end = std::min(n, begin + Block);
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      out[i] = scalars->GetComponent(i, 0) != 0.0 ? 1 : 0;
+    }
   }
   return out;
 }
 
 /// Physical points of the boundary voxels (inside, with a 6-neighbour outside or on the edge).
-vtkSmartPointer<vtkPoints> Boundary(const std::vector<unsigned char>& m, const ImageGeometry& g)
+vtkSmartPointer<vtkPoints> Boundary(
+  const std::vector<unsigned char>& m, const ImageGeometry& g, const Progress& progress)
 {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
@@ -51,6 +58,8 @@ vtkSmartPointer<vtkPoints> Boundary(const std::vector<unsigned char>& m, const I
   auto at = [&](int i, int j, int k)
   { return m[i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k)]; };
   for (int k = 0; k < nz; ++k)
+  {
+    progress.Report(static_cast<double>(k) / nz);
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
       {
@@ -66,10 +75,11 @@ vtkSmartPointer<vtkPoints> Boundary(const std::vector<unsigned char>& m, const I
           points->InsertNextPoint(p.data());
         }
       }
+  }
   return points;
 }
 
-void Distances(vtkPoints* from, vtkPoints* to, std::vector<double>& out)
+void Distances(vtkPoints* from, vtkPoints* to, std::vector<double>& out, const Progress& progress)
 {
   vtkNew<vtkPolyData> target;
   target->SetPoints(to);
@@ -77,8 +87,13 @@ void Distances(vtkPoints* from, vtkPoints* to, std::vector<double>& out)
   locator->SetDataSet(target);
   locator->BuildLocator();
   double p[3], q[3];
-  for (vtkIdType i = 0; i < from->GetNumberOfPoints(); ++i)
+  const vtkIdType n = from->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i)
   {
+    if (i % 4096 == 0)
+    {
+      progress.Report(static_cast<double>(i) / n);
+    }
     from->GetPoint(i, p);
     to->GetPoint(locator->FindClosestPoint(p), q);
     out.push_back(std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
@@ -86,7 +101,7 @@ void Distances(vtkPoints* from, vtkPoints* to, std::vector<double>& out)
 }
 } // namespace
 
-MaskComparison CompareMasks(vtkImageData* mask, vtkImageData* truth)
+MaskComparison CompareMasks(vtkImageData* mask, vtkImageData* truth, const Progress& progress)
 {
   if (!mask || !truth)
   {
@@ -112,8 +127,8 @@ MaskComparison CompareMasks(vtkImageData* mask, vtkImageData* truth)
       << ", or different spacing, origin or direction)";
     throw Error(s.str());
   }
-  const auto m = Binary(mask, "mask");
-  const auto t = Binary(truth, "truth");
+  const auto m = Binary(mask, "mask", progress.Sub(0.0, 0.15));
+  const auto t = Binary(truth, "truth", progress.Sub(0.15, 0.3));
   long long nm = 0, nt = 0, both = 0;
   for (size_t i = 0; i < m.size(); ++i)
   {
@@ -135,12 +150,12 @@ MaskComparison CompareMasks(vtkImageData* mask, vtkImageData* truth)
     c.Hausdorff95Mm = std::numeric_limits<double>::quiet_NaN();
     return c;
   }
-  auto pm = Boundary(m, a);
-  auto pt = Boundary(t, a);
+  auto pm = Boundary(m, a, progress.Sub(0.3, 0.45));
+  auto pt = Boundary(t, a, progress.Sub(0.45, 0.6));
   std::vector<double> d;
   d.reserve(pm->GetNumberOfPoints() + pt->GetNumberOfPoints());
-  Distances(pm, pt, d);
-  Distances(pt, pm, d);
+  Distances(pm, pt, d, progress.Sub(0.6, 0.8));
+  Distances(pt, pm, d, progress.Sub(0.8, 1.0));
   double sum = 0.0;
   for (double v : d)
   {

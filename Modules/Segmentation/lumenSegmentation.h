@@ -181,8 +181,9 @@ struct MaskComparison
   Json ToJson() const;
 };
 
-/// Throws lumen::Error when the grids differ (size, spacing, origin) or a mask is not scalar.
-MaskComparison CompareMasks(vtkImageData* mask, vtkImageData* truth);
+/// Throws lumen::Error when the grids differ (size, spacing, origin) or a mask is not scalar,
+/// lumen::CancelledError when cancelled.
+MaskComparison CompareMasks(vtkImageData* mask, vtkImageData* truth, const Progress& progress = {});
 
 } // namespace segmentation
 } // namespace lumen

@@ -17,9 +17,8 @@ void CheckRange(double value, double lo, double hi, const char* name)
   if (!std::isfinite(value) || value < lo || value > hi)
   {
     std::ostringstream s;
-    s << "segmentation parameter '" << name << "' = " << value << " is out of range [" << lo << ", "
-      << hi << "]";
-    throw ParameterError(s.str());
+    s << value << " is out of range [" << lo << ", " << hi << "]";
+    throw ParameterError(name, s.str());
   }
 }
 } // namespace
@@ -71,16 +70,16 @@ void SegmentationParameters::Validate() const
 {
   if (this->Mode != "edge" && this->Mode != "threshold" && this->Mode != "cluster")
   {
-    throw ParameterError("segmentation parameter 'mode': unknown mode '" + this->Mode +
-      "' (modes: edge, threshold, cluster)");
+    throw ParameterError(
+      "mode", "unknown mode '" + this->Mode + "' (modes: edge, threshold, cluster)");
   }
   CheckRange(this->Propagation, -100.0, 100.0, "propagation");
   CheckRange(this->Curvature, 0.0, 100.0, "curvature");
   CheckRange(this->Advection, 0.0, 100.0, "advection");
   if (this->Iterations < 1 || this->Iterations > 100000)
   {
-    throw ParameterError("segmentation parameter 'iterations' = " +
-      std::to_string(this->Iterations) + " must be in [1, 100000]");
+    throw ParameterError(
+      "iterations", std::to_string(this->Iterations) + " must be in [1, 100000]");
   }
   CheckRange(this->RmsThreshold, 0.0, 1.0, "rms_threshold");
   CheckRange(this->VolumeTolerance, 0.0, 1.0, "volume_tolerance");
@@ -91,8 +90,7 @@ void SegmentationParameters::Validate() const
   CheckRange(this->ThresholdUpper, -1e9, 1e9, "threshold_upper");
   if (this->ThresholdUpper <= this->ThresholdLower)
   {
-    throw ParameterError("segmentation parameters 'threshold_lower' and 'threshold_upper': the "
-                         "lower bound must be below the upper one");
+    throw ParameterError("threshold_upper", "must be above threshold_lower");
   }
   for (size_t i = 0; i < this->ThresholdBands.size(); ++i)
   {
@@ -100,27 +98,27 @@ void SegmentationParameters::Validate() const
     if (!std::isfinite(band[0]) || !std::isfinite(band[1]) || band[1] <= band[0])
     {
       std::ostringstream s;
-      s << "segmentation parameter 'threshold_bands'[" << i << "] = [" << band[0] << ", " << band[1]
-        << "]: needs finite bounds, the lower below the upper";
-      throw ParameterError(s.str());
+      s << "[" << band[0] << ", " << band[1] << "] needs finite bounds, the lower below the upper";
+      throw ParameterError("threshold_bands[" + std::to_string(i) + "]", s.str());
     }
   }
   CheckRange(this->ThresholdSmoothness, 1e-6, 1e9, "threshold_smoothness");
   CheckRange(this->ThresholdInterfaceWidth, 0.0, 50.0, "threshold_interface_width");
   if (this->ClusterCount < 2 || this->ClusterCount > 10)
   {
-    throw ParameterError("segmentation parameter 'cluster_count' = " +
-      std::to_string(this->ClusterCount) + " must be in [2, 10]");
+    throw ParameterError(
+      "cluster_count", std::to_string(this->ClusterCount) + " must be in [2, 10]");
   }
   if (this->Cluster < -1 || this->Cluster >= this->ClusterCount)
   {
-    throw ParameterError("segmentation parameter 'cluster' = " + std::to_string(this->Cluster) +
-      " must be -1 (the seeds' class) or in [0, cluster_count - 1]");
+    throw ParameterError("cluster",
+      std::to_string(this->Cluster) +
+        " must be -1 (the seeds' class) or in [0, cluster_count - 1]");
   }
   if (this->ClusterSamples < 100 || this->ClusterSamples > 10000000)
   {
-    throw ParameterError("segmentation parameter 'cluster_samples' = " +
-      std::to_string(this->ClusterSamples) + " must be in [100, 10000000]");
+    throw ParameterError(
+      "cluster_samples", std::to_string(this->ClusterSamples) + " must be in [100, 10000000]");
   }
   CheckRange(this->RegionSigma, 0.0, 20.0, "region_sigma");
   CheckRange(this->RoiMargin, 1e-3, 1e4, "roi_margin");
@@ -130,21 +128,20 @@ void SegmentationParameters::Validate() const
   }
   if (this->ResampleMm != 0.0 && this->Roi)
   {
-    throw ParameterError("segmentation parameters 'roi' and 'resample_mm' cannot be combined: "
-                         "the box is in the input's voxels");
+    throw ParameterError(
+      "roi", "cannot be combined with resample_mm: the box is in the input's voxels");
   }
   if (this->Roi)
   {
     const auto& r = *this->Roi;
     if (r[0] > r[3] || r[1] > r[4] || r[2] > r[5])
     {
-      throw ParameterError(
-        "segmentation parameter 'roi': each lower index must not exceed the upper one");
+      throw ParameterError("roi", "each lower index must not exceed the upper one");
     }
   }
   if (this->Seeds.empty())
   {
-    throw ParameterError("segmentation parameter 'seeds': at least one seed is needed");
+    throw ParameterError("seeds", "at least one seed is needed");
   }
   for (size_t i = 0; i < this->Seeds.size(); ++i)
   {
@@ -153,13 +150,13 @@ void SegmentationParameters::Validate() const
     {
       if (!std::isfinite(v))
       {
-        throw ParameterError("seed " + std::to_string(i + 1) + ": the point is not finite");
+        throw ParameterError("seeds[" + std::to_string(i) + "]", "the point is not finite");
       }
     }
     if (!std::isfinite(seed.Radius) || seed.Radius <= 0.0 || seed.Radius > 1000.0)
     {
       throw ParameterError(
-        "seed " + std::to_string(i + 1) + ": the radius must be in (0, 1000] mm");
+        "seeds[" + std::to_string(i) + "]", "the radius must be in (0, 1000] mm");
     }
   }
 }

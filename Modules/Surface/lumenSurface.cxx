@@ -2,6 +2,7 @@
 
 #include "lumenError.h"
 #include "lumenGeometry.h"
+#include "lumenVTKFilter.h"
 #include "lumenVolumeIO.h"
 
 #include <vtkCellArray.h>
@@ -71,7 +72,7 @@ int CountComponents(vtkPolyData* mesh)
   return components;
 }
 
-vtkSmartPointer<vtkPolyData> OutwardNormals(vtkPolyData* mesh)
+vtkSmartPointer<vtkPolyData> OutwardNormals(vtkPolyData* mesh, const Progress& progress)
 {
   vtkNew<vtkPolyDataNormals> normals;
   normals->SetInputData(mesh);
@@ -80,7 +81,7 @@ vtkSmartPointer<vtkPolyData> OutwardNormals(vtkPolyData* mesh)
   normals->AutoOrientNormalsOn();
   normals->ComputePointNormalsOn();
   normals->ComputeCellNormalsOff();
-  normals->Update();
+  lumen::io::RunVTKFilter(normals, progress, "surface: normals");
   return normals->GetOutput();
 }
 } // namespace
@@ -89,25 +90,24 @@ void SurfaceParameters::Validate() const
 {
   if (this->Input != "mask" && this->Input != "levelset")
   {
-    throw lumen::ParameterError(
-      "surface input: must be 'mask' or 'levelset', got '" + this->Input + "'");
+    throw lumen::ParameterError("input", "must be 'mask' or 'levelset', got '" + this->Input + "'");
   }
   if (this->IsoValue && !std::isfinite(*this->IsoValue))
   {
-    throw lumen::ParameterError("--iso: must be a finite number");
+    throw lumen::ParameterError("iso", "must be a finite number");
   }
   if (this->SmoothingIterations < 0 || this->SmoothingIterations > 500)
   {
     throw lumen::ParameterError(
-      "--smoothing: must be 0..500 iterations, got " + std::to_string(this->SmoothingIterations));
+      "smoothing", "must be 0..500 iterations, got " + std::to_string(this->SmoothingIterations));
   }
   if (!(this->PassBand > 0.0 && this->PassBand <= 2.0))
   {
-    throw lumen::ParameterError("--pass-band: must be in (0, 2]");
+    throw lumen::ParameterError("pass_band", "must be in (0, 2]");
   }
   if (this->DecimatedTriangles < 0)
   {
-    throw lumen::ParameterError("--model-triangles: must be >= 0 (0: no model copy)");
+    throw lumen::ParameterError("model_triangles", "must be >= 0 (0: no model copy)");
   }
 }
 
@@ -147,7 +147,7 @@ SurfaceParameters SurfaceParameters::FromJson(const Json& json, const std::strin
     ReadIfPresent(json, "seed", seed, context);
     p.Seed = seed;
   }
-  p.Validate();
+  ValidateFromFile(p, context);
   return p;
 }
 
@@ -330,8 +330,7 @@ SurfaceResult ExtractSurface(
   contour->ComputeNormalsOff();
   contour->ComputeGradientsOff();
   contour->ComputeScalarsOff();
-  contour->Update();
-  progress.Report(0.3);
+  io::RunVTKFilter(contour, progress.Sub(0.0, 0.3, "contour"), "surface: contour");
   vtkSmartPointer<vtkPolyData> mesh = contour->GetOutput();
   if (mesh->GetNumberOfPolys() == 0)
   {
@@ -360,7 +359,7 @@ SurfaceResult ExtractSurface(
     connectivity->SetExtractionModeToLargestRegion();
   }
   connectivity->ColorRegionsOff();
-  connectivity->Update();
+  io::RunVTKFilter(connectivity, progress.Sub(0.3, 0.4, "components"), "surface: components");
   const int components = CountComponents(mesh);
   if (components > 1)
   {
@@ -368,7 +367,6 @@ SurfaceResult ExtractSurface(
       " surface components (" + (parameters.Seed ? "the one nearest the seed" : "the largest") +
       ")");
   }
-  progress.Report(0.45);
   vtkSmartPointer<vtkPolyData> smoothed = connectivity->GetOutput();
   if (parameters.SmoothingIterations > 0)
   {
@@ -380,11 +378,11 @@ SurfaceResult ExtractSurface(
     smoother->BoundarySmoothingOff();
     smoother->FeatureEdgeSmoothingOff();
     smoother->NonManifoldSmoothingOn();
-    smoother->Update();
+    io::RunVTKFilter(smoother, progress.Sub(0.4, 0.65, "smoothing"), "surface: smoothing");
     smoothed = smoother->GetOutput();
   }
-  progress.Report(0.7);
-  result.Mesh = OutwardNormals(smoothed);
+  result.Mesh = OutwardNormals(smoothed, progress.Sub(0.65, 0.75, "normals"));
+  progress.CheckCancelled();
   result.Quality = AnalyzeSurface(result.Mesh);
   progress.Report(0.8);
   if (parameters.DecimatedTriangles > 0)
@@ -396,8 +394,8 @@ SurfaceResult ExtractSurface(
       decimate->SetInputData(result.Mesh);
       decimate->SetTargetReduction(1.0 - parameters.DecimatedTriangles / triangles);
       decimate->VolumePreservationOn();
-      decimate->Update();
-      result.Decimated = OutwardNormals(decimate->GetOutput());
+      io::RunVTKFilter(decimate, progress.Sub(0.8, 0.97, "decimation"), "surface: decimation");
+      result.Decimated = OutwardNormals(decimate->GetOutput(), progress.Sub(0.97, 1.0));
     }
     else
     {

@@ -69,7 +69,7 @@ double PeriodicNoise(double x, double y, int period, std::uint32_t seed)
 
 vtkSmartPointer<vtkImageData> GenerateMucosaTexture(const MucosaTextureParameters& p)
 {
-  if (p.Size < 16 || p.Size > 8192)
+  if (p.Size < MinimumMucosaTextureSize || p.Size > MaximumMucosaTextureSize)
   {
     throw lumen::ParameterError(
       "texture size " + std::to_string(p.Size) + " is outside [16, 8192] texels");
@@ -118,7 +118,7 @@ vtkSmartPointer<vtkImageData> GenerateMucosaTexture(const MucosaTextureParameter
 
 vtkSmartPointer<vtkImageData> GenerateSplotchMask(int size, double inner, std::uint32_t seed)
 {
-  if (size < 16 || size > 8192)
+  if (size < MinimumMucosaTextureSize || size > MaximumMucosaTextureSize)
   {
     throw lumen::ParameterError(
       "splotch mask size " + std::to_string(size) + " is outside [16, 8192] texels");

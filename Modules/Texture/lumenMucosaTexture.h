@@ -16,6 +16,10 @@ namespace lumen
 namespace texture
 {
 
+/// Valid width and height of a generated texture or splotch mask (texels).
+constexpr int MinimumMucosaTextureSize = 16;
+constexpr int MaximumMucosaTextureSize = 8192;
+
 struct MucosaTextureParameters
 {
   int Size = 512;             // width and height in texels, [16, 8192]

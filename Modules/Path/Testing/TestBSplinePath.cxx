@@ -153,7 +153,7 @@ TEST(BSplinePath, RefinementFixesACutCornerAndReportsIt)
   lumen::path::PathParameters parameters;
   parameters.Start = { 0, 0, 85 };
   parameters.End = { 85, 0, 0 };
-  parameters.Controls = 5;
+  parameters.NumberOfControlPoints = 5;
   const auto result = lumen::path::ComputePath(tube, parameters);
   EXPECT_NE(result.Report.find("refinement rounds"), std::string::npos);
   EXPECT_EQ(result.Report.find(" 0 refinement rounds"), std::string::npos) << result.Report;
@@ -261,7 +261,7 @@ TEST(BSplinePath, ParametersRoundTripThroughJsonAndRejectUnknownKeys)
   lumen::path::PathParameters p;
   p.Planes = "axis";
   p.Start = { 1, 2, 3 };
-  p.Controls = 12;
+  p.NumberOfControlPoints = 12;
   const auto q = lumen::path::PathParameters::FromJson(p.ToJson(), "path.json");
   EXPECT_EQ(q.ToJson(), p.ToJson());
   EXPECT_THROW(lumen::path::PathParameters::FromJson({ { "plnes", "axis" } }, "path.json"),
