@@ -3,40 +3,41 @@
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenMucosaTexture.h"
+#include "lumenVTKFilter.h"
 #include "vtkLumenLappedTexture.h"
 
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 namespace lumen
 {
-namespace cli
+namespace texture
 {
 
 void TextureStageParameters::Validate() const
 {
-  auto check = [](double value, double low, double high, const char* name)
+  auto check = [](double value, double low, double high, const char* key)
   {
     if (!std::isfinite(value) || value < low || value > high)
     {
-      throw ParameterError(std::string(name) + " " + std::to_string(value) + " is outside [" +
-        std::to_string(low) + ", " + std::to_string(high) + "]");
+      throw ParameterError(key,
+        std::to_string(value) + " is outside [" + std::to_string(low) + ", " +
+          std::to_string(high) + "]");
     }
   };
-  check(this->PatchSize, 1e-3, 1e5, "texture patch_size (mm)");
-  check(this->TexelsPerMm, 1e-3, 1e4, "texture texels_per_mm");
-  check(this->MaxStretch, 1.0, 100.0, "texture max_stretch");
-  if (this->TextureSize < 16 || this->TextureSize > 8192)
+  check(this->PatchSize, 1e-3, 1e5, "patch_size");
+  check(this->TexelsPerMm, 1e-3, 1e4, "texels_per_mm");
+  check(this->MaxStretch, 1.0, 100.0, "max_stretch");
+  if (this->TextureSize < MinimumMucosaTextureSize || this->TextureSize > MaximumMucosaTextureSize)
   {
-    throw ParameterError("texture texture_size " + std::to_string(this->TextureSize) +
-      " is outside [16, 8192] texels");
+    throw ParameterError("texture_size",
+      std::to_string(this->TextureSize) + " is outside [" +
+        std::to_string(MinimumMucosaTextureSize) + ", " + std::to_string(MaximumMucosaTextureSize) +
+        "] texels");
   }
 }
 
@@ -63,16 +64,16 @@ TextureStageParameters TextureStageParameters::FromJson(const Json& j, const std
   ReadIfPresent(j, "max_stretch", p.MaxStretch, context);
   ReadIfPresent(j, "seed", p.Seed, context);
   ReadIfPresent(j, "texture_size", p.TextureSize, context);
-  p.Validate();
+  ValidateFromFile(p, context);
   return p;
 }
 
 vtkSmartPointer<vtkImageData> DefaultTexture(const TextureStageParameters& parameters)
 {
-  texture::MucosaTextureParameters mucosa;
+  MucosaTextureParameters mucosa;
   mucosa.Size = parameters.TextureSize;
   mucosa.Seed = parameters.Seed;
-  return texture::GenerateMucosaTexture(mucosa);
+  return GenerateMucosaTexture(mucosa);
 }
 
 TextureStageResult ApplyLappedTexture(vtkPolyData* mesh, int width, int height,
@@ -96,57 +97,14 @@ TextureStageResult ApplyLappedTexture(vtkPolyData* mesh, int width, int height,
   {
     filter->SetAlphaMask(alphaMask);
   }
-
-  // The filter reports through VTK events: errors become one exception, warnings are passed on.
-  struct Messages
+  const io::VTKFilterMessages messages =
+    io::RunVTKFilter(filter, progress, "cannot texture " + what);
+  for (const std::string& warning : messages.Warnings)
   {
-    std::string Error;
-    Progress Report;
-  };
-  auto messages = std::make_shared<Messages>();
-  messages->Report = progress;
-  vtkNew<vtkCallbackCommand> callback;
-  callback->SetClientData(messages.get());
-  callback->SetCallback(
-    [](vtkObject*, unsigned long event, void* client, void* data)
-    {
-      auto* m = static_cast<Messages*>(client);
-      if (event == vtkCommand::ProgressEvent)
-      {
-        m->Report.Report(*static_cast<double*>(data));
-        return;
-      }
-      std::string text = data ? static_cast<const char*>(data) : "";
-      // VTK's messages start with the class and object; keep what follows the last "): ".
-      const size_t colon = text.find("): ");
-      text = colon == std::string::npos ? text : text.substr(colon + 3);
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      {
-        text.pop_back();
-      }
-      if (event == vtkCommand::ErrorEvent)
-      {
-        m->Error = m->Error.empty() ? text : m->Error;
-      }
-      else
-      {
-        log::Warning(text);
-      }
-    });
-  filter->AddObserver(vtkCommand::ErrorEvent, callback);
-  filter->AddObserver(vtkCommand::WarningEvent, callback);
-  filter->AddObserver(vtkCommand::ProgressEvent, callback);
-  filter->Update();
-  if (progress.IsCancelled())
-  {
-    throw CancelledError();
-  }
-  if (!messages->Error.empty())
-  {
-    throw Error("cannot texture " + what + ": " + messages->Error);
+    log::Warning(warning);
   }
 
-  const texture::LappedTextureResult& r = filter->GetResult();
+  const LappedTextureResult& r = filter->GetResult();
   TextureStageResult result;
   result.Mesh = filter->GetOutput();
   result.OverlayCells = filter->GetNumberOfOverlayCells();
@@ -173,5 +131,5 @@ TextureStageResult ApplyLappedTexture(vtkPolyData* mesh, int width, int height,
   return result;
 }
 
-} // namespace cli
+} // namespace texture
 } // namespace lumen

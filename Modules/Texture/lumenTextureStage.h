@@ -1,11 +1,13 @@
-// The texture stage shared by `lumen texture` and `lumen run`: lapped texture coordinates for a
-// surface (vtkLumenLappedTexture), with the stage's parameters as one JSON-backed struct, VTK's
-// error and warning events turned into lumen errors and log lines, and the coverage checked on
-// the result rather than assumed.
+// The texture stage shared by `lumen texture`, `lumen run` and the viewer: lapped texture
+// coordinates for a surface (vtkLumenLappedTexture), with the stage's parameters as one
+// JSON-backed struct, the filter run through the VTK adapter (progress, cancel, errors), and the
+// coverage checked on the result rather than assumed.
 #ifndef lumenTextureStage_h
 #define lumenTextureStage_h
 
 #include "lumenJson.h"
+#include "lumenLappedTexture.h"
+#include "lumenMucosaTexture.h"
 #include "lumenProgress.h"
 
 #include <vtkSmartPointer.h>
@@ -17,18 +19,19 @@ class vtkPolyData;
 
 namespace lumen
 {
-namespace cli
+namespace texture
 {
 
-/// What a user sets for the lapped texture; the `texture` section of run.json.
+/// What a user sets for the lapped texture; the `texture` section of run.json. The mapping's
+/// defaults and valid ranges are LappedTextureParameters' (lumenLappedTexture.h).
 struct TextureStageParameters
 {
-  bool Enabled = true;       ///< `lumen run` only: false skips the stage
-  double PatchSize = 16.0;   ///< mm, diameter of a patch on the surface
-  double TexelsPerMm = 24.0; ///< texture resolution on the surface
-  double MaxStretch = 1.5;   ///< largest stretch before a patch stops growing, >= 1
-  unsigned int Seed = 1;     ///< random patch rotations and the generated texture
-  int TextureSize = 512;     ///< texels of the generated mucosa texture (no texture image given)
+  bool Enabled = true; ///< `lumen run` only: false skips the stage
+  double PatchSize = LappedTextureParameters().PatchSize;     ///< mm, patch diameter
+  double TexelsPerMm = LappedTextureParameters().TexelsPerMm; ///< texture resolution
+  double MaxStretch = LappedTextureParameters().MaxStretch;   ///< stretch that stops growth
+  unsigned int Seed = LappedTextureParameters().Seed; ///< patch rotations, generated texture
+  int TextureSize = MucosaTextureParameters().Size;   ///< texels of the generated texture
 
   void Validate() const;
   Json ToJson() const;
@@ -53,12 +56,12 @@ vtkSmartPointer<vtkImageData> DefaultTexture(const TextureStageParameters& param
 /// Lapped texture coordinates for `mesh` in a `width` x `height` texture. With `alphaMask` (an
 /// RGBA image whose alpha is the splotch mask) the patches also overlap their neighbours.
 /// Throws lumen::Error naming `what` when the mesh cannot be textured or a triangle is left
-/// without coordinates.
+/// without coordinates, lumen::CancelledError when cancelled.
 TextureStageResult ApplyLappedTexture(vtkPolyData* mesh, int width, int height,
   vtkImageData* alphaMask, const TextureStageParameters& parameters, const Progress& progress,
   const std::string& what);
 
-} // namespace cli
+} // namespace texture
 } // namespace lumen
 
 #endif

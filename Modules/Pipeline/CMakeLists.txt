@@ -1,0 +1,21 @@
+# Lumen::Pipeline — the stages and the whole run as library calls (lumenPipeline.h) with their
+# parameters (lumenRunParameters.h, run.json): what `lumen run`, each single-stage command and the
+# viewer call. No Qt here.
+lumen_add_module(Pipeline
+  SOURCES
+    lumenPipeline.cxx
+    lumenPipelineOutputs.cxx
+    lumenRunParameters.cxx
+  PUBLIC_DEPENDS
+    Lumen::Core
+    Lumen::IO
+    Lumen::Phantom
+    Lumen::Segmentation
+    Lumen::Surface
+    Lumen::Path
+    Lumen::Texture
+    VTK::CommonDataModel)
+
+if(LUMEN_BUILD_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Testing/CMakeLists.txt)
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,290 @@
+#include "lumenPipeline.h"
+
+#include "lumenError.h"
+#include "lumenLog.h"
+#include "lumenMeshIO.h"
+#include "lumenOutput.h"
+#include "lumenTextureIO.h"
+#include "lumenVolumeIO.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace fs = std::filesystem;
+
+namespace lumen
+{
+namespace pipeline
+{
+
+namespace
+{
+
+std::string Fixed(double value, int digits)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
+std::array<double, 3> SeedsPoint(const Json& seeds, const char* key)
+{
+  return seeds.at(key).at("point").get<std::array<double, 3>>();
+}
+
+/// The phantom's own choices, for what the user left open.
+void AdaptToPhantom(RunParameters& parameters, const phantom::Phantom& truth)
+{
+  if (parameters.Segmentation.Seeds.empty())
+  {
+    parameters.Segmentation.Seeds =
+      segmentation::SegmentationParameters::SeedsFromJson(truth.Seeds, "phantom seeds");
+  }
+  if (!parameters.Path.Start && !parameters.Path.End)
+  {
+    parameters.Path.Start = SeedsPoint(truth.Seeds, "start");
+    parameters.Path.End = SeedsPoint(truth.Seeds, "end");
+  }
+  auto& s = parameters.Segmentation;
+  if (parameters.SegmentationModeChosen || s.Mode != "edge")
+  {
+    return;
+  }
+  if (parameters.Phantom.FluidLevel && parameters.Phantom.Modality == "ct")
+  {
+    // Gas and gastric fluid are both lumen, the fat between them (-100 HU) is not: two
+    // intensity bands, and the phantom's extra bubble in the fluid (seeds.json).
+    s.ApplyGasAndFluidBands();
+    for (segmentation::Seed& seed : s.Seeds)
+    {
+      seed.Radius = std::min(seed.Radius, 10.0);
+    }
+  }
+  if (parameters.Phantom.Modality == "rgb")
+  {
+    // Edge speed needs one intensity; a colour volume is segmented by its colour clusters.
+    s.Mode = "cluster";
+    s.ApplyPreset("itksnap-region");
+  }
+}
+
+/// The plane spacings the path tries, in order.
+std::vector<double> SpacingsToTry(double configured, double meanEdgeLength)
+{
+  const double resolution = 2.0 * meanEdgeLength;
+  std::vector<double> spacings{ configured };
+  for (double factor : { 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0 })
+  {
+    const double candidate = std::max(configured, resolution) * factor;
+    if (candidate > spacings.back() * 1.05)
+    {
+      spacings.push_back(candidate);
+    }
+  }
+  return spacings;
+}
+
+} // namespace
+
+const char* StageName(Stage stage)
+{
+  switch (stage)
+  {
+    case Stage::Source:
+      return "source";
+    case Stage::Segmentation:
+      return "segment";
+    case Stage::Surface:
+      return "surface";
+    case Stage::Texture:
+      return "texture";
+    case Stage::Path:
+      return "path";
+    case Stage::Evaluation:
+      return "evaluation";
+  }
+  return "?";
+}
+
+path::PathResult ComputePathWithRetry(vtkPolyData* surface, path::PathParameters& parameters,
+  double meanEdgeLength, const Progress& progress)
+{
+  parameters.Validate();
+  if (meanEdgeLength <= 0.0)
+  {
+    meanEdgeLength = surface::AnalyzeSurface(surface).MeanEdgeLength;
+  }
+  const double configured = parameters.PlaneSpacing;
+  const std::vector<double> spacings = SpacingsToTry(configured, meanEdgeLength);
+  std::string failures;
+  for (size_t attempt = 0; attempt < spacings.size(); ++attempt)
+  {
+    path::PathParameters tried = parameters;
+    tried.PlaneSpacing = spacings[attempt];
+    const double begin = static_cast<double>(attempt) / spacings.size();
+    try
+    {
+      path::PathResult result =
+        path::ComputePath(surface, tried, progress.Sub(begin, begin + 1.0 / spacings.size()));
+      parameters = tried;
+      if (attempt > 0)
+      {
+        log::Info("path: planes every " + Fixed(tried.PlaneSpacing, 2) + " mm (at " +
+          Fixed(configured, 2) + " mm the path did not stay inside the lumen)");
+      }
+      progress.Report(1.0);
+      return result;
+    }
+    catch (const CancelledError&)
+    {
+      throw;
+    }
+    catch (const ParameterError&)
+    {
+      throw;
+    }
+    catch (const Error& e)
+    {
+      failures +=
+        (failures.empty() ? "" : "; ") + Fixed(tried.PlaneSpacing, 2) + " mm: " + e.what();
+      log::Debug("path: plane spacing " + Fixed(tried.PlaneSpacing, 2) + " mm failed: " + e.what());
+    }
+  }
+  throw Error("path: no plane spacing gave a path that stays inside the lumen (" + failures + ")");
+}
+
+RunResult LoadSource(RunParameters& parameters, const Progress& progress)
+{
+  parameters.Validate();
+  RunResult result;
+  if (parameters.IsPhantom())
+  {
+    result.Truth = phantom::Generate(parameters.Phantom, progress);
+    result.Volume = result.Truth->Volume;
+    AdaptToPhantom(parameters, *result.Truth);
+  }
+  else
+  {
+    io::VolumeReadOptions options;
+    options.StackSpacing = parameters.StackSpacing;
+    options.SeriesUid = parameters.SeriesUid;
+    result.Volume = io::ReadVolume(parameters.Source, options, progress);
+  }
+  progress.CheckCancelled();
+  return result;
+}
+
+void RunSegmentationStage(
+  const RunParameters& parameters, RunResult& result, const Progress& progress)
+{
+  parameters.CheckSeeds();
+  result.Segmentation = segmentation::Segment(result.Volume, parameters.Segmentation, progress);
+}
+
+void RunSurfaceStage(RunParameters& parameters, RunResult& result, const Progress& progress)
+{
+  if (!parameters.Surface.Seed && !parameters.Segmentation.Seeds.empty())
+  {
+    parameters.Surface.Seed = parameters.Segmentation.Seeds.front().Point;
+  }
+  vtkImageData* image = parameters.Surface.Input == "levelset" ? result.Segmentation.LevelSet
+                                                               : result.Segmentation.Mask;
+  result.Surface = surface::ExtractSurface(image, parameters.Surface, progress);
+}
+
+void RunTextureStage(const RunParameters& parameters, RunResult& result, const Progress& progress)
+{
+  result.TextureImage = texture::DefaultTexture(parameters.Texture);
+  int dims[3];
+  result.TextureImage->GetDimensions(dims);
+  result.Texture = texture::ApplyLappedTexture(
+    result.Surface.Mesh, dims[0], dims[1], nullptr, parameters.Texture, progress, "the surface");
+}
+
+void RunPathStage(RunParameters& parameters, RunResult& result, const Progress& progress)
+{
+  result.Path = ComputePathWithRetry(
+    result.Surface.Mesh, parameters.Path, result.Surface.Quality.MeanEdgeLength, progress);
+}
+
+void RunEvaluationStage(
+  const RunParameters& parameters, RunResult& result, const Progress& progress)
+{
+  if (!result.Truth)
+  {
+    return;
+  }
+  const auto masks = segmentation::CompareMasks(
+    result.Segmentation.Mask, result.Truth->Mask, progress.Sub(0.0, 0.8));
+  const auto pathError =
+    path::EvaluatePath(result.Path.Path, result.Truth->Centerline, result.Surface.Mesh);
+  Json evaluation;
+  evaluation["segmentation"] = masks.ToJson();
+  evaluation["path"] = pathError.ToJson();
+  if (result.Texture && parameters.Texture.Enabled)
+  {
+    const texture::TextureStageResult& t = *result.Texture;
+    evaluation["texture"] = { { "triangles", t.Triangles }, { "patches", t.Patches },
+      { "coverage", t.Coverage }, { "flipped_triangles", t.Flipped },
+      { "area_distortion_mean", t.AreaMean }, { "area_distortion_p95", t.AreaP95 },
+      { "angle_distortion_mean", t.AngleMean }, { "angle_distortion_p95", t.AngleP95 } };
+  }
+  result.Evaluation = evaluation;
+  progress.Report(1.0);
+}
+
+void RunStages(RunParameters& parameters, RunResult& result, const RunCallbacks& callbacks)
+{
+  const auto begin = [&](Stage stage)
+  { return callbacks.Begin ? callbacks.Begin(stage) : Progress(); };
+  const auto end = [&](Stage stage)
+  {
+    if (callbacks.End)
+    {
+      callbacks.End(stage, parameters, result);
+    }
+  };
+  RunSegmentationStage(parameters, result, begin(Stage::Segmentation));
+  end(Stage::Segmentation);
+  RunSurfaceStage(parameters, result, begin(Stage::Surface));
+  end(Stage::Surface);
+  if (parameters.Texture.Enabled)
+  {
+    RunTextureStage(parameters, result, begin(Stage::Texture));
+    end(Stage::Texture);
+  }
+  RunPathStage(parameters, result, begin(Stage::Path));
+  end(Stage::Path);
+  if (result.Truth)
+  {
+    RunEvaluationStage(parameters, result, begin(Stage::Evaluation));
+    end(Stage::Evaluation);
+  }
+}
+
+RunResult ExecuteRun(RunParameters& parameters, const RunCallbacks& callbacks)
+{
+  RunResult result =
+    LoadSource(parameters, callbacks.Begin ? callbacks.Begin(Stage::Source) : Progress());
+  if (callbacks.End)
+  {
+    callbacks.End(Stage::Source, parameters, result);
+  }
+  RunStages(parameters, result, callbacks);
+  return result;
+}
+
+void WriteRunParameters(const RunParameters& parameters, const fs::path& folder)
+{
+  WriteJsonFile(folder / "run.json", parameters.ToJson());
+}
+
+std::vector<std::string> RunOutputNames()
+{
+  return { "volume.nrrd", "truth-mask.nrrd", "truth-centerline.vtp", "seeds.json", "phantom.json",
+    "mask.nrrd", "levelset.nrrd", "surface.vtp", "surface-model.vtp", "surface-textured.vtp",
+    "surface-texture.png", "centroids.vtp", "path.vtp", "evaluation.json", "run.json" };
+}
+
+} // namespace pipeline
+} // namespace lumen
