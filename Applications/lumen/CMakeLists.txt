@@ -7,7 +7,6 @@ add_executable(lumen
   lumenCommandSegment.cxx
   lumenCommandSweep.cxx
   lumenCommandTexture.cxx
-  lumenTextureStage.cxx
   lumenCommandRun.cxx
   lumenCommandSurface.cxx
   lumenCommandPath.cxx
@@ -15,6 +14,6 @@ add_executable(lumen
 target_link_libraries(lumen PRIVATE Lumen::Core Lumen::IO Lumen::Phantom CLI11::CLI11)
 target_link_libraries(lumen PRIVATE Lumen::Texture VTK::IOImage)
 target_link_libraries(lumen PRIVATE Lumen::Surface Lumen::Path)
-target_link_libraries(lumen PRIVATE Lumen::Segmentation)
+target_link_libraries(lumen PRIVATE Lumen::Segmentation Lumen::Pipeline)
 target_compile_definitions(lumen PRIVATE LUMEN_VERSION="${PROJECT_VERSION}")
 lumen_set_warnings(lumen)

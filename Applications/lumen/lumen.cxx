@@ -97,7 +97,7 @@ int main(int argc, char** argv)
     }
     catch (const lumen::ParameterError& e)
     {
-      return Fail(2, e.what());
+      return Fail(2, lumen::cli::DescribeParameterError(command.App, e));
     }
     catch (const std::bad_alloc&)
     {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include <unistd.h>
@@ -13,6 +14,44 @@ namespace lumen
 {
 namespace cli
 {
+
+namespace
+{
+/// Per subcommand: parameter key -> the flag that sets it.
+std::map<const CLI::App*, std::map<std::string, CLI::Option*>>& FlagRegistry()
+{
+  static std::map<const CLI::App*, std::map<std::string, CLI::Option*>> registry;
+  return registry;
+}
+} // namespace
+
+void RecordFlag(CLI::App* app, const std::string& key, CLI::Option* flag)
+{
+  FlagRegistry()[app][key] = flag;
+}
+
+std::string DescribeParameterError(CLI::App* app, const ParameterError& error)
+{
+  const auto& registry = FlagRegistry();
+  const auto flags = registry.find(app);
+  if (error.GetParameter().empty() || flags == registry.end())
+  {
+    return error.what();
+  }
+  const auto flag = flags->second.find(error.GetParameter());
+  if (flag == flags->second.end() || flag->second->count() == 0)
+  {
+    return error.what();
+  }
+  // The longest name the user may have typed: "--spacing" rather than "-s".
+  std::string name = flag->second->get_name();
+  const auto& longNames = flag->second->get_lnames();
+  if (!longNames.empty())
+  {
+    name = "--" + longNames.front();
+  }
+  return name + ": " + error.GetReason();
+}
 
 ProgressPrinter::ProgressPrinter(std::string label)
   : Label(std::move(label))

@@ -8,6 +8,7 @@
 #include "lumenOutput.h"
 #include "lumenParse.h"
 #include "lumenPath.h"
+#include "lumenPipeline.h"
 
 #include <vtkPolyData.h>
 
@@ -17,14 +18,21 @@
 
 namespace
 {
+using lumen::path::PathParameters;
+
 struct PathOptions
 {
+  PathOptions(CLI::App* app)
+    : Flags(app)
+  {
+  }
   std::string Mesh;
   std::string Out;
+  std::string Config;
   std::string Start;
   std::string End;
   std::string Seeds;
-  lumen::path::PathParameters Parameters;
+  lumen::cli::ParameterFlags<PathParameters> Flags;
 };
 
 std::array<double, 3> SeedPoint(const lumen::Json& seeds, const char* key, const std::string& file)
@@ -37,14 +45,43 @@ std::array<double, 3> SeedPoint(const lumen::Json& seeds, const char* key, const
   lumen::ReadIfPresent(seeds[key], "point", p, file + ": " + key);
   return p;
 }
+
+/// --config (a run.json or the path's own parameters), then the flags given.
+PathParameters EffectiveParameters(const PathOptions& options)
+{
+  PathParameters parameters;
+  if (!options.Config.empty())
+  {
+    parameters = PathParameters::FromJson(
+      lumen::pipeline::StageSection(lumen::ReadJsonFile(options.Config), "path"),
+      options.Config + ": path");
+  }
+  options.Flags.Apply(parameters);
+  if (!options.Seeds.empty())
+  {
+    const lumen::Json seeds = lumen::ReadJsonFile(options.Seeds);
+    parameters.Start = SeedPoint(seeds, "start", options.Seeds);
+    parameters.End = SeedPoint(seeds, "end", options.Seeds);
+  }
+  if (!options.Start.empty())
+  {
+    parameters.Start = lumen::ParsePoint(options.Start, "--start");
+  }
+  if (!options.End.empty())
+  {
+    parameters.End = lumen::ParsePoint(options.End, "--end");
+  }
+  parameters.Validate();
+  return parameters;
+}
 } // namespace
 
 lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
 {
-  auto options = std::make_shared<PathOptions>();
   Command command;
   CLI::App* app = parent.add_subcommand(
     "path", "Compute the walk-through path inside a lumen surface (slice centroids + B-spline)");
+  auto options = std::make_shared<PathOptions>(app);
   command.App = app;
   app->add_option("mesh", options->Mesh, "Lumen surface (.vtp, .vtk, .stl, .obj, .ply)")
     ->required();
@@ -52,45 +89,36 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
     ->add_option("--out", options->Out,
       "Path polyline to write (.vtp); <name>-centroids.vtp and <name>-path.json go beside it")
     ->required();
-  app->add_option("--planes", options->Parameters.Planes,
+  app->add_option("--config", options->Config,
+    "Parameters JSON: a run.json (its 'path' section) or a path's own parameters; flags win");
+  auto& flags = options->Flags;
+  flags.Add("--planes", &PathParameters::Planes, "planes",
     "Plane family: adaptive (perpendicular to the running path) or axis (the report's parallel "
     "planes, for comparison)");
-  app->add_option("--spacing", options->Parameters.PlaneSpacing, "Distance between planes (mm)")
-    ->capture_default_str();
-  app->add_option("--degree", options->Parameters.Degree, "B-spline degree (1-7)");
-  app->add_option("--controls", options->Parameters.Controls,
+  flags.Add("--spacing", &PathParameters::PlaneSpacing, "plane_spacing",
+    "Distance between planes (mm); coarser spacings are tried when the path does not stay "
+    "inside the lumen");
+  flags.Add("--degree", &PathParameters::Degree, "degree", "B-spline degree (1-7)");
+  flags.Add("--controls", &PathParameters::NumberOfControlPoints, "control_points",
     "Number of control points (0: one per three centroids)");
-  app->add_option("--step", options->Parameters.Step, "Arc-length step of the output (mm)");
-  app->add_option("--clearance", options->Parameters.MinimumClearanceRatio,
+  flags.Add("--step", &PathParameters::Step, "step", "Arc-length step of the output (mm)");
+  flags.Add("--clearance", &PathParameters::MinimumClearanceRatio, "clearance",
     "Clearance every sample needs, as a fraction of the local lumen radius");
-  app->add_option("--refinements", options->Parameters.MaximumRefinements,
+  flags.Add("--refinements", &PathParameters::MaximumRefinements, "refinements",
     "Refinement rounds before a path that leaves the lumen is an error");
-  app->add_option("--start", options->Start, "First point x,y,z (mm, inside the lumen)");
-  app->add_option("--end", options->End, "Last point x,y,z (mm, inside the lumen)");
+  RecordFlag(app, "start",
+    app->add_option("--start", options->Start, "First point x,y,z (mm, inside the lumen)"));
+  RecordFlag(
+    app, "end", app->add_option("--end", options->End, "Last point x,y,z (mm, inside the lumen)"));
   app->add_option("--seeds", options->Seeds,
     "seeds.json with 'start' and 'end' points (as `lumen phantom` writes)");
-  app->add_flag("--allow-outside", options->Parameters.AllowOutside,
+  flags.AddSwitch("--allow-outside", &PathParameters::AllowOutside, true, "allow_outside",
     "Write a path even where it leaves the lumen (a warning; for comparing plane families)");
   SetExample(app, "lumen path surface.vtp --out path.vtp --seeds phantom/seeds.json");
 
   command.Run = [options]
   {
-    lumen::path::PathParameters parameters = options->Parameters;
-    if (!options->Seeds.empty())
-    {
-      const lumen::Json seeds = lumen::ReadJsonFile(options->Seeds);
-      parameters.Start = SeedPoint(seeds, "start", options->Seeds);
-      parameters.End = SeedPoint(seeds, "end", options->Seeds);
-    }
-    if (!options->Start.empty())
-    {
-      parameters.Start = lumen::ParsePoint(options->Start, "--start");
-    }
-    if (!options->End.empty())
-    {
-      parameters.End = lumen::ParsePoint(options->End, "--end");
-    }
-    parameters.Validate();
+    PathParameters parameters = EffectiveParameters(*options);
     const std::filesystem::path out(options->Out);
     if (out.extension() != ".vtp")
     {
@@ -98,9 +126,12 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
     }
     const std::filesystem::path mesh(options->Mesh);
     std::vector<std::filesystem::path> inputs{ mesh };
-    if (!options->Seeds.empty())
+    for (const std::string& file : { options->Seeds, options->Config })
     {
-      inputs.emplace_back(options->Seeds);
+      if (!file.empty())
+      {
+        inputs.emplace_back(file);
+      }
     }
     const std::string stem = out.stem().string();
     const std::filesystem::path folder =
@@ -115,9 +146,14 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
     lumen::path::PathResult result;
     try
     {
-      result = lumen::path::ComputePath(surface, parameters, printer.GetProgress());
+      result =
+        lumen::pipeline::ComputePathWithRetry(surface, parameters, 0.0, printer.GetProgress());
     }
     catch (const lumen::ParameterError&)
+    {
+      throw;
+    }
+    catch (const lumen::CancelledError&)
     {
       throw;
     }

@@ -8,6 +8,7 @@
 #include "lumenLog.h"
 #include "lumenOutput.h"
 #include "lumenParse.h"
+#include "lumenPipeline.h"
 #include "lumenSegmentation.h"
 #include "lumenVolumeIO.h"
 
@@ -23,32 +24,21 @@ using lumen::segmentation::SegmentationParameters;
 
 struct SegmentOptions
 {
+  SegmentOptions(CLI::App* app)
+    : Flags(app)
+  {
+  }
   std::string Input;
   std::vector<std::string> Seeds;
   bool Index = false;
   std::string SeedsFile;
   std::string Config;
   std::string Preset;
-  std::string Mode;
-  double Propagation = 0.0;
-  double Curvature = 0.0;
-  double Advection = 0.0;
-  int Iterations = 0;
-  double Rms = 0.0;
   std::string Roi;
-  bool NoRoiGrow = false;
-  double RoiMargin = 0.0;
-  double ResampleMm = 0.0;
-  double Lower = 0.0;
-  double Upper = 0.0;
   std::vector<std::string> Bands;
-  double Smoothness = 0.0;
-  double InterfaceWidth = 0.0;
-  double RegionSigma = 0.0;
-  int Clusters = 0;
-  int Cluster = 0;
   std::string Output;
   std::string LevelSet;
+  lumen::cli::ParameterFlags<SegmentationParameters> Flags;
 };
 
 /// "mask.nrrd" -> "mask", "mask.nii.gz" -> "mask".
@@ -66,7 +56,7 @@ std::string Stem(const fs::path& path)
   return path.stem().string();
 }
 
-void RunSegment(const SegmentOptions& o, CLI::App* app)
+void RunSegment(const SegmentOptions& o)
 {
   const fs::path input = o.Input;
   const fs::path output = o.Output;
@@ -88,44 +78,14 @@ void RunSegment(const SegmentOptions& o, CLI::App* app)
   SegmentationParameters p;
   if (!o.Config.empty())
   {
-    p = SegmentationParameters::FromJson(lumen::ReadJsonFile(o.Config), o.Config);
+    p = SegmentationParameters::FromJson(
+      lumen::pipeline::StageSection(lumen::ReadJsonFile(o.Config), "segmentation"), o.Config);
   }
   if (!o.Preset.empty())
   {
     p.ApplyPreset(o.Preset, "--preset");
   }
-  if (app->count("--mode"))
-  {
-    p.Mode = o.Mode;
-  }
-  if (app->count("--propagation"))
-  {
-    p.Propagation = o.Propagation;
-  }
-  if (app->count("--curvature"))
-  {
-    p.Curvature = o.Curvature;
-  }
-  if (app->count("--advection"))
-  {
-    p.Advection = o.Advection;
-  }
-  if (app->count("--iterations"))
-  {
-    p.Iterations = o.Iterations;
-  }
-  if (app->count("--rms"))
-  {
-    p.RmsThreshold = o.Rms;
-  }
-  if (app->count("--lower"))
-  {
-    p.ThresholdLower = o.Lower;
-  }
-  if (app->count("--upper"))
-  {
-    p.ThresholdUpper = o.Upper;
-  }
+  o.Flags.Apply(p);
   if (!o.Bands.empty())
   {
     p.ThresholdBands.clear();
@@ -139,38 +99,6 @@ void RunSegment(const SegmentOptions& o, CLI::App* app)
       }
       p.ThresholdBands.push_back({ v[0], v[1] });
     }
-  }
-  if (app->count("--smoothness"))
-  {
-    p.ThresholdSmoothness = o.Smoothness;
-  }
-  if (app->count("--interface-width"))
-  {
-    p.ThresholdInterfaceWidth = o.InterfaceWidth;
-  }
-  if (app->count("--region-sigma"))
-  {
-    p.RegionSigma = o.RegionSigma;
-  }
-  if (app->count("--clusters"))
-  {
-    p.ClusterCount = o.Clusters;
-  }
-  if (app->count("--cluster"))
-  {
-    p.Cluster = o.Cluster;
-  }
-  if (app->count("--roi-margin"))
-  {
-    p.RoiMargin = o.RoiMargin;
-  }
-  if (app->count("--resample"))
-  {
-    p.ResampleMm = o.ResampleMm;
-  }
-  if (o.NoRoiGrow)
-  {
-    p.RoiGrow = false;
   }
   if (!o.Roi.empty())
   {
@@ -279,54 +207,63 @@ void RunSegment(const SegmentOptions& o, CLI::App* app)
 
 lumen::cli::Command lumen::cli::AddSegmentCommand(CLI::App& parent)
 {
-  auto options = std::make_shared<SegmentOptions>();
   Command command;
   CLI::App* app = parent.add_subcommand("segment",
     "Segment an organ's lumen from seeds with a level-set active contour (ITK-SNAP's edge, "
     "threshold or cluster speed); writes the mask, its parameters and statistics");
+  auto options = std::make_shared<SegmentOptions>(app);
   app->add_option("VOLUME", options->Input, "Input volume or DICOM folder")->required();
-  app->add_option("--seed", options->Seeds,
-    "Seed x,y,z[,r]: a bubble centre (mm, LPS) and radius (mm, default 3); repeatable; "
-    "adds to --seeds, replaces the seeds of --config");
+  RecordFlag(app, "seeds",
+    app->add_option("--seed", options->Seeds,
+      "Seed x,y,z[,r]: a bubble centre (mm, LPS) and radius (mm, default 3); repeatable; "
+      "adds to --seeds, replaces the seeds of --config"));
   app->add_flag("--index", options->Index, "--seed values are voxel indices, not mm");
   app->add_option(
     "--seeds", options->SeedsFile, "A seeds.json (e.g. a phantom's) with a \"seeds\" list");
-  app->add_option("--config", options->Config, "Parameters JSON (as written beside a mask)");
+  app->add_option("--config", options->Config,
+    "Parameters JSON (as written beside a mask, or a run.json: its 'segmentation' section)");
   app->add_option("--preset", options->Preset,
     "report (1, 0.2, 5), itksnap-edge (1, 0.2, 2) or itksnap-region (1, 0.2, 0)");
-  app->add_option("--mode", options->Mode, "Speed image: edge, threshold or cluster");
-  app->add_option("--propagation", options->Propagation, "Balloon weight");
-  app->add_option("--curvature", options->Curvature, "Curvature weight");
-  app->add_option("--advection", options->Advection, "Advection weight (edge mode)");
-  app->add_option("--iterations", options->Iterations, "Iteration limit (>= 1)");
-  app->add_option("--rms", options->Rms, "RMS-change convergence threshold");
-  app->add_option("--lower", options->Lower, "Threshold mode: lower intensity bound");
-  app->add_option("--upper", options->Upper, "Threshold mode: upper intensity bound");
-  app->add_option("--band", options->Bands,
-    "Threshold mode: one more band lower,upper that counts as inside (e.g. fluid besides gas); "
-    "repeatable");
-  app->add_option(
-    "--smoothness", options->Smoothness, "Threshold mode: width of the ramp at each bound");
-  app->add_option("--interface-width", options->InterfaceWidth,
-    "Threshold mode: runs of voxels between two bands at most this long (mm, 0: off; default 5) "
-    "with one band on each side (a gas-fluid level) count as inside");
-  app->add_option("--region-sigma", options->RegionSigma,
+  using P = SegmentationParameters;
+  auto& flags = options->Flags;
+  flags.Add("--mode", &P::Mode, "mode", "Speed image: edge, threshold or cluster");
+  flags.Add("--propagation", &P::Propagation, "propagation", "Balloon weight");
+  flags.Add("--curvature", &P::Curvature, "curvature", "Curvature weight");
+  flags.Add("--advection", &P::Advection, "advection", "Advection weight (edge mode)");
+  flags.Add("--iterations", &P::Iterations, "iterations", "Iteration limit (>= 1)");
+  flags.Add("--rms", &P::RmsThreshold, "rms_threshold", "RMS-change convergence threshold");
+  flags.Add(
+    "--lower", &P::ThresholdLower, "threshold_lower", "Threshold mode: lower intensity bound");
+  flags.Add(
+    "--upper", &P::ThresholdUpper, "threshold_upper", "Threshold mode: upper intensity bound");
+  RecordFlag(app, "threshold_bands",
+    app->add_option("--band", options->Bands,
+      "Threshold mode: one more band lower,upper that counts as inside (e.g. fluid besides gas); "
+      "repeatable"));
+  flags.Add("--smoothness", &P::ThresholdSmoothness, "threshold_smoothness",
+    "Threshold mode: width of the ramp at each bound");
+  flags.Add("--interface-width", &P::ThresholdInterfaceWidth, "threshold_interface_width",
+    "Threshold mode: runs of voxels between two bands at most this long (mm, 0: off) with one "
+    "band on each side (a gas-fluid level) count as inside");
+  flags.Add("--region-sigma", &P::RegionSigma, "region_sigma",
     "Threshold/cluster mode: Gaussian pre-smoothing (mm, 0: none)");
-  app->add_option("--clusters", options->Clusters, "Cluster mode: number of classes (2..10)");
-  app->add_option(
-    "--cluster", options->Cluster, "Cluster mode: class index by brightness (-1: the seeds')");
-  app->add_option("--roi", options->Roi, "Working box i0,j0,k0,i1,j1,k1 (voxels, inclusive)");
-  app->add_option("--roi-margin", options->RoiMargin,
-    "Margin (mm) of the automatic working box around the seeds' bubbles (default 30)");
-  app->add_flag("--no-roi-grow", options->NoRoiGrow, "Keep the working box fixed");
-  app->add_option("--resample", options->ResampleMm,
+  flags.Add(
+    "--clusters", &P::ClusterCount, "cluster_count", "Cluster mode: number of classes (2..10)");
+  flags.Add("--cluster", &P::Cluster, "cluster",
+    "Cluster mode: class index by brightness (-1: the seeds')");
+  RecordFlag(app, "roi",
+    app->add_option("--roi", options->Roi, "Working box i0,j0,k0,i1,j1,k1 (voxels, inclusive)"));
+  flags.Add("--roi-margin", &P::RoiMargin, "roi_margin",
+    "Margin (mm) of the automatic working box around the seeds' bubbles");
+  flags.AddSwitch("--no-roi-grow", &P::RoiGrow, false, "roi_grow", "Keep the working box fixed");
+  flags.Add("--resample", &P::ResampleMm, "resample_mm",
     "Segment on an isotropic grid of this spacing (mm, 0.1..20) and bring the result back onto "
-    "the input's grid (default 0: the input's own grid)");
+    "the input's grid (0: the input's own grid)");
   app->add_option("--out", options->Output, "Output mask (uint8 volume)")->required();
   app->add_option("--levelset", options->LevelSet, "Also write the level set (float volume)");
   SetExample(app,
     "lumen segment phantom/volume.nrrd --seeds phantom/seeds.json --preset report --out mask.nrrd");
   command.App = app;
-  command.Run = [options, app] { RunSegment(*options, app); };
+  command.Run = [options] { RunSegment(*options); };
   return command;
 }

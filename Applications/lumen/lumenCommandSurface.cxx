@@ -7,6 +7,7 @@
 #include "lumenMeshIO.h"
 #include "lumenOutput.h"
 #include "lumenParse.h"
+#include "lumenPipeline.h"
 #include "lumenSurface.h"
 #include "lumenVolumeIO.h"
 
@@ -19,23 +20,57 @@
 
 namespace
 {
+using lumen::surface::SurfaceParameters;
+
 struct SurfaceOptions
 {
+  SurfaceOptions(CLI::App* app)
+    : Flags(app)
+  {
+  }
   std::string Volume;
   std::string Out;
+  std::string Config;
   std::string Seed;
   double Iso = 0.0;
   bool LevelSet = false;
-  lumen::surface::SurfaceParameters Parameters;
+  lumen::cli::ParameterFlags<SurfaceParameters> Flags;
 };
+
+/// --config (a run.json or the surface's own parameters), then the flags given.
+SurfaceParameters EffectiveParameters(const SurfaceOptions& options, const CLI::Option* iso)
+{
+  SurfaceParameters parameters;
+  if (!options.Config.empty())
+  {
+    parameters = SurfaceParameters::FromJson(
+      lumen::pipeline::StageSection(lumen::ReadJsonFile(options.Config), "surface"),
+      options.Config + ": surface");
+  }
+  options.Flags.Apply(parameters);
+  if (options.LevelSet)
+  {
+    parameters.Input = "levelset";
+  }
+  if (iso->count() > 0)
+  {
+    parameters.IsoValue = options.Iso;
+  }
+  if (!options.Seed.empty())
+  {
+    parameters.Seed = lumen::ParsePoint(options.Seed, "--seed");
+  }
+  parameters.Validate();
+  return parameters;
+}
 } // namespace
 
 lumen::cli::Command lumen::cli::AddSurfaceCommand(CLI::App& parent)
 {
-  auto options = std::make_shared<SurfaceOptions>();
   Command command;
   CLI::App* app =
     parent.add_subcommand("surface", "Extract the lumen surface from a mask or a level set");
+  auto options = std::make_shared<SurfaceOptions>(app);
   command.App = app;
   app->add_option("volume", options->Volume, "Mask (lumen > 0) or level set (lumen < 0) volume")
     ->required();
@@ -44,30 +79,27 @@ lumen::cli::Command lumen::cli::AddSurfaceCommand(CLI::App& parent)
       "Surface to write (.vtp, .vtk, .stl, .obj, .ply); <name>-model.<ext> (decimated) and "
       "<name>-quality.json go beside it")
     ->required();
-  app->add_flag("--levelset", options->LevelSet, "The volume is a level set (zero crossing)");
+  app->add_option("--config", options->Config,
+    "Parameters JSON: a run.json (its 'surface' section) or a surface's own parameters; flags "
+    "win");
+  RecordFlag(app, "input",
+    app->add_flag("--levelset", options->LevelSet, "The volume is a level set (zero crossing)"));
   CLI::Option* iso =
     app->add_option("--iso", options->Iso, "Iso-value (default 0.5 for a mask, 0 for a level set)");
-  app->add_option("--seed", options->Seed, "Keep the surface component nearest x,y,z (mm)");
-  app->add_option("--smoothing", options->Parameters.SmoothingIterations,
+  RecordFlag(app, "iso", iso);
+  RecordFlag(app, "seed",
+    app->add_option("--seed", options->Seed, "Keep the surface component nearest x,y,z (mm)"));
+  options->Flags.Add("--smoothing", &SurfaceParameters::SmoothingIterations, "smoothing",
     "Windowed-sinc smoothing iterations (0: none)");
-  app->add_option("--pass-band", options->Parameters.PassBand, "Windowed-sinc pass band (0, 2]");
-  app->add_option("--model-triangles", options->Parameters.DecimatedTriangles,
+  options->Flags.Add(
+    "--pass-band", &SurfaceParameters::PassBand, "pass_band", "Windowed-sinc pass band (0, 2]");
+  options->Flags.Add("--model-triangles", &SurfaceParameters::DecimatedTriangles, "model_triangles",
     "Triangles of the decimated model-view copy (0: none)");
   SetExample(app, "lumen surface phantom/truth-mask.nrrd --out surface.vtp");
 
   command.Run = [options, iso]
   {
-    lumen::surface::SurfaceParameters parameters = options->Parameters;
-    parameters.Input = options->LevelSet ? "levelset" : "mask";
-    if (iso->count() > 0)
-    {
-      parameters.IsoValue = options->Iso;
-    }
-    if (!options->Seed.empty())
-    {
-      parameters.Seed = lumen::ParsePoint(options->Seed, "--seed");
-    }
-    parameters.Validate();
+    const SurfaceParameters parameters = EffectiveParameters(*options, iso);
     const std::filesystem::path out(options->Out);
     if (!lumen::io::IsMeshPath(out) || out.extension() == ".3ds")
     {
@@ -78,9 +110,14 @@ lumen::cli::Command lumen::cli::AddSurfaceCommand(CLI::App& parent)
     const std::string modelName = stem + "-model" + out.extension().string();
     const std::filesystem::path folder =
       out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
+    std::vector<std::filesystem::path> inputs{ volume };
+    if (!options->Config.empty())
+    {
+      inputs.emplace_back(options->Config);
+    }
     for (const auto& name : { out.filename().string(), modelName, stem + "-quality.json" })
     {
-      lumen::CheckOutputNotInput(folder / name, { volume });
+      lumen::CheckOutputNotInput(folder / name, inputs);
     }
     ProgressPrinter printer("surface");
     vtkSmartPointer<vtkImageData> image =
@@ -110,7 +147,7 @@ lumen::cli::Command lumen::cli::AddSurfaceCommand(CLI::App& parent)
     }
     lumen::Json report{ { "volume", volume.filename().string() },
       { "parameters", parameters.ToJson() }, { "surface", result.Quality.ToJson() } };
-    lumen::OutputTransaction transaction(folder, { volume });
+    lumen::OutputTransaction transaction(folder, inputs);
     lumen::io::WriteMesh(result.Mesh, transaction.Stage(out.filename().string()));
     if (result.Decimated)
     {

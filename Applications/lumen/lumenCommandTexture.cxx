@@ -8,6 +8,7 @@
 #include "lumenMeshIO.h"
 #include "lumenMucosaTexture.h"
 #include "lumenOutput.h"
+#include "lumenPipeline.h"
 #include "lumenTextureIO.h"
 #include "lumenTextureStage.h"
 
@@ -25,20 +26,38 @@
 namespace
 {
 
+using lumen::texture::TextureStageParameters;
+
 struct TextureOptions
 {
+  TextureOptions(CLI::App* app)
+    : Flags(app)
+  {
+  }
   std::string Input;
   std::string Output;
+  std::string Config;
   std::string Texture;
   std::string Alpha;
-  double TexelsPerMm = 24.0;
-  double PatchSize = 16.0;
-  double MaxStretch = 1.5;
-  unsigned int Seed = 1;
   bool Generate = false;
   bool Splotch = false;
-  int Size = 512;
+  lumen::cli::ParameterFlags<TextureStageParameters> Flags;
 };
+
+/// --config (a run.json or the texture's own parameters), then the flags given.
+TextureStageParameters EffectiveParameters(const TextureOptions& options)
+{
+  TextureStageParameters parameters;
+  if (!options.Config.empty())
+  {
+    parameters = TextureStageParameters::FromJson(
+      lumen::pipeline::StageSection(lumen::ReadJsonFile(options.Config), "texture"),
+      options.Config + ": texture");
+  }
+  options.Flags.Apply(parameters);
+  parameters.Validate();
+  return parameters;
+}
 
 std::string Lower(const std::filesystem::path& path)
 {
@@ -55,7 +74,7 @@ std::string Fixed(double v, int digits)
   return buffer;
 }
 
-void RunGenerate(const TextureOptions& options)
+void RunGenerate(const TextureOptions& options, const TextureStageParameters& p)
 {
   const std::filesystem::path output = options.Output;
   if (!options.Input.empty())
@@ -72,49 +91,41 @@ void RunGenerate(const TextureOptions& options)
     throw lumen::ParameterError(
       "--out '" + output.string() + "': --generate writes a PNG image (.png)");
   }
-  lumen::texture::MucosaTextureParameters parameters;
-  parameters.Size = options.Size;
-  parameters.Seed = options.Seed;
-  if (options.Size < 16 || options.Size > 8192)
-  {
-    throw lumen::ParameterError(
-      "--size " + std::to_string(options.Size) + " is outside [16, 8192] texels");
-  }
   vtkSmartPointer<vtkImageData> image;
   std::string what = "mucosa texture";
   if (options.Splotch)
   {
     // Opaque over a patch (its diameter in texels over the square's), fading out beyond it.
-    const double inner = options.PatchSize * options.TexelsPerMm / options.Size;
+    const double inner = p.PatchSize * p.TexelsPerMm / p.TextureSize;
     if (inner >= 0.95)
     {
-      throw lumen::ParameterError("--patch-size " + Fixed(options.PatchSize, 2) + " mm at " +
-        Fixed(options.TexelsPerMm, 2) + " texels/mm is " +
-        Fixed(options.PatchSize * options.TexelsPerMm, 0) + " texels: no room to fade inside a " +
-        "--size " + std::to_string(options.Size) + " splotch mask (make it at least " +
-        std::to_string(
-          static_cast<int>(std::ceil(options.PatchSize * options.TexelsPerMm / 0.75))) +
-        ")");
+      throw lumen::ParameterError("patch_size",
+        Fixed(p.PatchSize, 2) + " mm at " + Fixed(p.TexelsPerMm, 2) + " texels/mm is " +
+          Fixed(p.PatchSize * p.TexelsPerMm, 0) +
+          " texels: no room to fade inside a texture_size " + std::to_string(p.TextureSize) +
+          " splotch mask (make it at least " +
+          std::to_string(static_cast<int>(std::ceil(p.PatchSize * p.TexelsPerMm / 0.75))) + ")");
     }
-    image = lumen::texture::GenerateSplotchMask(options.Size, inner, options.Seed);
+    image = lumen::texture::GenerateSplotchMask(p.TextureSize, inner, p.Seed);
     what = "splotch alpha mask, opaque to " + Fixed(100.0 * inner, 0) + " % of the circle";
   }
   else
   {
-    image = lumen::texture::GenerateMucosaTexture(parameters);
+    image = lumen::texture::DefaultTexture(p);
   }
   lumen::OutputTransaction transaction(output.has_parent_path() ? output.parent_path() : ".");
   lumen::io::WriteTexture(image, transaction.Stage(output.filename().string()));
   transaction.Commit();
-  lumen::log::Info("wrote " + output.string() + " (" + std::to_string(options.Size) + " x " +
-    std::to_string(options.Size) + " " + what + ", seed " + std::to_string(options.Seed) + ")");
+  lumen::log::Info("wrote " + output.string() + " (" + std::to_string(p.TextureSize) + " x " +
+    std::to_string(p.TextureSize) + " " + what + ", seed " + std::to_string(p.Seed) + ")");
 }
 
 void RunTexture(const TextureOptions& options)
 {
+  const TextureStageParameters parameters = EffectiveParameters(options);
   if (options.Generate)
   {
-    RunGenerate(options);
+    RunGenerate(options, parameters);
     return;
   }
   if (options.Input.empty())
@@ -124,6 +135,10 @@ void RunTexture(const TextureOptions& options)
   const std::filesystem::path input = options.Input;
   const std::filesystem::path output = options.Output;
   std::vector<std::filesystem::path> inputs{ input };
+  if (!options.Config.empty())
+  {
+    inputs.push_back(options.Config);
+  }
   if (!options.Texture.empty())
   {
     inputs.push_back(options.Texture);
@@ -162,9 +177,7 @@ void RunTexture(const TextureOptions& options)
   }
   else
   {
-    lumen::cli::TextureStageParameters defaults;
-    defaults.Seed = options.Seed;
-    texture = lumen::cli::DefaultTexture(defaults);
+    texture = lumen::texture::DefaultTexture(parameters);
   }
   int dims[3];
   texture->GetDimensions(dims);
@@ -175,20 +188,16 @@ void RunTexture(const TextureOptions& options)
     throw lumen::Error("'" + input.string() + "' has no triangles to texture");
   }
 
-  lumen::cli::TextureStageParameters parameters;
-  parameters.PatchSize = options.PatchSize;
-  parameters.TexelsPerMm = options.TexelsPerMm;
-  parameters.MaxStretch = options.MaxStretch;
-  parameters.Seed = options.Seed;
-  if (options.PatchSize * options.TexelsPerMm > std::min(dims[0], dims[1]))
+  if (parameters.PatchSize * parameters.TexelsPerMm > std::min(dims[0], dims[1]))
   {
-    lumen::log::Warning("a patch (" + Fixed(options.PatchSize, 1) + " mm at " +
-      Fixed(options.TexelsPerMm, 1) + " texels/mm) is larger than the " + std::to_string(dims[0]) +
-      " x " + std::to_string(dims[1]) + " texture: it repeats the texture inside the patch");
+    lumen::log::Warning("a patch (" + Fixed(parameters.PatchSize, 1) + " mm at " +
+      Fixed(parameters.TexelsPerMm, 1) + " texels/mm) is larger than the " +
+      std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+      " texture: it repeats the texture inside the patch");
   }
   lumen::cli::ProgressPrinter printer("texturing " + input.filename().string());
-  const lumen::cli::TextureStageResult r = lumen::cli::ApplyLappedTexture(mesh, dims[0], dims[1],
-    options.Alpha.empty() ? nullptr : texture.Get(), parameters, printer.GetProgress(),
+  const lumen::texture::TextureStageResult r = lumen::texture::ApplyLappedTexture(mesh, dims[0],
+    dims[1], options.Alpha.empty() ? nullptr : texture.Get(), parameters, printer.GetProgress(),
     "'" + input.string() + "'");
   printer.Finish();
 
@@ -234,17 +243,20 @@ void RunTexture(const TextureOptions& options)
 
 lumen::cli::Command lumen::cli::AddTextureCommand(CLI::App& parent)
 {
-  auto options = std::make_shared<TextureOptions>();
   Command command;
   CLI::App* app = parent.add_subcommand("texture",
     "Map a stochastic texture onto a mesh with lapped patches (texture coordinates, PatchId and "
     "distortion arrays in the output), or --generate the tileable mucosa texture");
+  auto options = std::make_shared<TextureOptions>(app);
   app->add_option(
     "MESH", options->Input, "Input mesh (.vtp, .vtk, .stl, .obj, .ply, .3ds, .objbin)");
   app
     ->add_option("--out", options->Output,
       "Output mesh (.vtp keeps everything), or the PNG image with --generate")
     ->required();
+  app->add_option("--config", options->Config,
+    "Parameters JSON: a run.json (its 'texture' section) or the texture's own parameters; flags "
+    "win");
   app->add_option("--texture", options->Texture,
     "Texture image (.png, .jpg, .bmp); default: the generated mucosa texture, written beside "
     "--out");
@@ -252,28 +264,23 @@ lumen::cli::Command lumen::cli::AddTextureCommand(CLI::App& parent)
     "Greyscale image (.bmp as in the report) of the texture's size: its alpha channel, the "
     "splotch mask; patches then overlap their neighbours as overlay cells (Layer 1) blended "
     "through it");
-  app
-    ->add_option(
-      "--texels-per-mm", options->TexelsPerMm, "Texture resolution on the surface (texels per mm)")
-    ->check(CLI::Range(1e-3, 1e4))
-    ->capture_default_str();
-  app->add_option("--patch-size", options->PatchSize, "Diameter of a patch on the surface (mm)")
-    ->check(CLI::Range(1e-3, 1e5))
-    ->capture_default_str();
-  app
-    ->add_option("--max-stretch", options->MaxStretch,
-      "Largest stretch a patch may reach before it stops growing (>= 1)")
-    ->check(CLI::Range(1.0, 100.0))
-    ->capture_default_str();
-  app->add_option("--seed", options->Seed, "Seed of the random patch rotations (and of --generate)")
-    ->capture_default_str();
+  auto& flags = options->Flags;
+  flags.Add("--texels-per-mm", &TextureStageParameters::TexelsPerMm, "texels_per_mm",
+    "Texture resolution on the surface (texels per mm)");
+  flags.Add("--patch-size", &TextureStageParameters::PatchSize, "patch_size",
+    "Diameter of a patch on the surface (mm)");
+  flags.Add("--max-stretch", &TextureStageParameters::MaxStretch, "max_stretch",
+    "Largest stretch a patch may reach before it stops growing (>= 1)");
+  flags.Add("--seed", &TextureStageParameters::Seed, "seed",
+    "Seed of the random patch rotations and of the generated texture");
   app->add_flag("--generate", options->Generate,
     "Write the stochastic, tileable mucosa texture to --out (PNG) instead of mapping a mesh");
   app->add_flag("--splotch", options->Splotch,
     "With --generate: write a grey splotch alpha mask for --alpha instead (opaque over a "
     "--patch-size patch at --texels-per-mm, fading out towards the square's rim)");
-  app->add_option("--size", options->Size, "Width and height of the --generate texture (texels)")
-    ->capture_default_str();
+  flags.Add("--size", &TextureStageParameters::TextureSize, "texture_size",
+    "Width and height of the generated texture (texels): --generate's, or the default texture's "
+    "when no --texture is given");
   SetExample(app,
     "lumen texture colon.vtp --out colon-textured.vtp --patch-size 16 --texels-per-mm 24\n"
     "  lumen texture --generate --out mucosa.png --size 512 --seed 7\n"
