@@ -6,6 +6,7 @@ add_executable(lumen
   lumenCommandPhantom.cxx
   lumenCommandSegment.cxx
   lumenCommandSweep.cxx
+  lumenSweepGrid.cxx
   lumenCommandTexture.cxx
   lumenTextureStage.cxx
   lumenCommandRun.cxx

@@ -4,28 +4,22 @@
 // (same volume and parameters) are skipped, so an interrupted sweep resumes.
 #include "lumenCli.h"
 #include "lumenError.h"
-#include "lumenJson.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
-#include "lumenSegmentation.h"
-#include "lumenVolumeIO.h"
-
-#include <vtkImageData.h>
+#include "lumenSweepGrid.h"
 
 #include <atomic>
-#include <chrono>
 #include <iostream>
-#include <map>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <thread>
 
 namespace
 {
 namespace fs = std::filesystem;
 using lumen::Json;
-using lumen::segmentation::SegmentationParameters;
+using lumen::cli::sweep::SweepGrid;
+using lumen::cli::sweep::SweepJob;
 
 struct SweepOptions
 {
@@ -34,264 +28,45 @@ struct SweepOptions
   int Threads = 0;
 };
 
-struct SweepVolume
+/// The rows of an earlier run in `jsonPath` (none when it does not exist yet).
+Json ReadPreviousRows(const fs::path& jsonPath)
 {
-  std::string Name;
-  fs::path Volume;
-  fs::path Truth;
-  std::vector<lumen::segmentation::Seed> Seeds;
-  vtkSmartPointer<vtkImageData> Image;
-  vtkSmartPointer<vtkImageData> TruthImage;
-};
-
-struct Job
-{
-  size_t Volume = 0;
-  Json Parameters;
-  std::string Key;
-};
-
-const char* const MetricKeys[] = { "dice", "jaccard", "volume_difference_percent",
-  "mean_surface_distance_mm", "hausdorff95_mm" };
-
-std::string CsvField(const Json& value)
-{
-  if (value.is_null())
+  if (!fs::exists(jsonPath))
   {
-    return "";
+    return Json::array();
   }
-  if (value.is_string())
+  const Json previous = lumen::ReadJsonFile(jsonPath);
+  if (!previous.is_object() || !previous.contains("rows") || !previous["rows"].is_array())
   {
-    std::string s = value.get<std::string>();
-    std::string quoted = "\"";
-    for (char c : s)
-    {
-      quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-    }
-    return quoted + "\"";
+    throw lumen::Error(jsonPath.string() + ": not a sweep result (no \"rows\" list)");
   }
-  return value.dump();
+  return previous["rows"];
 }
 
-std::string ToCsv(const Json& rows)
+/// The jobs whose key is not among `rows` yet.
+std::vector<SweepJob> JobsNotDone(const std::vector<SweepJob>& jobs, const Json& rows)
 {
-  std::vector<std::string> parameterKeys;
-  const Json defaults = SegmentationParameters().ToJson();
-  for (const auto& [key, value] : defaults.items())
-  {
-    if (key != "seeds" && key != "roi")
-    {
-      parameterKeys.push_back(key);
-    }
-  }
-  std::ostringstream s;
-  s << "volume";
-  for (const std::string& key : parameterKeys)
-  {
-    s << "," << key;
-  }
-  for (const char* key : MetricKeys)
-  {
-    s << "," << key;
-  }
-  s << ",volume_ml,iterations_run,converged,seconds,error\n";
+  std::set<std::string> done;
   for (const Json& row : rows)
   {
-    s << CsvField(row["volume"]);
-    for (const std::string& key : parameterKeys)
-    {
-      s << "," << CsvField(row["parameters"].value(key, Json()));
-    }
-    for (const char* key : MetricKeys)
-    {
-      s << "," << CsvField(row.contains("metrics") ? row["metrics"].value(key, Json()) : Json());
-    }
-    for (const char* key : { "volume_ml", "iterations_run", "converged", "seconds", "error" })
-    {
-      s << "," << CsvField(row.value(key, Json()));
-    }
-    s << "\n";
+    done.insert(row.value("key", std::string()));
   }
-  return s.str();
-}
-
-void RunSweep(const SweepOptions& o)
-{
-  const fs::path configPath = o.Config;
-  const Json config = lumen::ReadJsonFile(configPath);
-  const std::string context = configPath.string();
-  lumen::CheckKnownKeys(config, { "volumes", "base", "grid", "list" }, context);
-  const fs::path base = configPath.has_parent_path() ? configPath.parent_path() : fs::path(".");
-  auto resolve = [&](const std::string& p)
-  { return fs::path(p).is_absolute() ? fs::path(p) : base / p; };
-
-  if (!config.contains("volumes") || !config["volumes"].is_array() || config["volumes"].empty())
-  {
-    throw lumen::ParameterError(context +
-      ": key 'volumes': give a non-empty list of "
-      "{\"name\", \"volume\", \"seeds\", [\"truth\"]}");
-  }
-  std::vector<SweepVolume> volumes;
-  std::vector<fs::path> inputs{ configPath };
-  for (size_t i = 0; i < config["volumes"].size(); ++i)
-  {
-    const Json& v = config["volumes"][i];
-    const std::string where = context + ": volumes[" + std::to_string(i) + "]";
-    lumen::CheckKnownKeys(v, { "name", "volume", "truth", "seeds" }, where);
-    SweepVolume volume;
-    std::string path, truth;
-    lumen::ReadIfPresent(v, "volume", path, where);
-    lumen::ReadIfPresent(v, "truth", truth, where);
-    if (path.empty())
-    {
-      lumen::ThrowKeyError(where, "volume", "is missing");
-    }
-    volume.Volume = resolve(path);
-    volume.Name = v.value("name", volume.Volume.filename().string());
-    if (!truth.empty())
-    {
-      volume.Truth = resolve(truth);
-      inputs.push_back(volume.Truth);
-    }
-    inputs.push_back(volume.Volume);
-    if (!v.contains("seeds"))
-    {
-      lumen::ThrowKeyError(where, "seeds", "is missing (a seeds.json file or a list of seeds)");
-    }
-    if (v["seeds"].is_string())
-    {
-      const fs::path seeds = resolve(v["seeds"].get<std::string>());
-      volume.Seeds =
-        SegmentationParameters::SeedsFromJson(lumen::ReadJsonFile(seeds), seeds.string());
-    }
-    else
-    {
-      volume.Seeds = SegmentationParameters::SeedsFromJson(Json{ { "seeds", v["seeds"] } }, where);
-    }
-    volumes.push_back(std::move(volume));
-  }
-
-  // Parameter sets: base, then each grid combination and/or list entry overriding it.
-  const Json baseParameters = config.value("base", Json::object());
-  SegmentationParameters::FromJson(baseParameters, context + ": base");
-  std::vector<Json> sets;
-  if (config.contains("grid"))
-  {
-    const Json& grid = config["grid"];
-    if (!grid.is_object())
-    {
-      lumen::ThrowKeyError(context, "grid", "must map parameter names to lists of values");
-    }
-    std::vector<Json> partial{ baseParameters };
-    for (const auto& [key, values] : grid.items())
-    {
-      if (!values.is_array() || values.empty())
-      {
-        lumen::ThrowKeyError(context + ": grid", key.c_str(), "must be a non-empty list");
-      }
-      std::vector<Json> next;
-      for (const Json& p : partial)
-      {
-        for (const Json& value : values)
-        {
-          Json q = p;
-          q[key] = value;
-          next.push_back(q);
-        }
-      }
-      partial = next;
-    }
-    sets.insert(sets.end(), partial.begin(), partial.end());
-  }
-  if (config.contains("list"))
-  {
-    if (!config["list"].is_array())
-    {
-      lumen::ThrowKeyError(context, "list", "must be a list of parameter objects");
-    }
-    for (const Json& entry : config["list"])
-    {
-      Json q = baseParameters;
-      q.update(entry);
-      sets.push_back(q);
-    }
-  }
-  if (sets.empty())
-  {
-    sets.push_back(baseParameters);
-  }
-  std::vector<Job> jobs;
-  for (size_t s = 0; s < sets.size(); ++s)
-  {
-    // Validate every set before any work, naming the set.
-    const auto parsed = SegmentationParameters::FromJson(
-      sets[s], context + ": parameter set " + std::to_string(s + 1));
-    for (size_t v = 0; v < volumes.size(); ++v)
-    {
-      SegmentationParameters p = parsed;
-      if (p.Seeds.empty())
-      {
-        p.Seeds = volumes[v].Seeds;
-      }
-      SegmentationParameters check = p;
-      check.Validate();
-      Job job;
-      job.Volume = v;
-      job.Parameters = p.ToJson();
-      job.Key = volumes[v].Name + " " + job.Parameters.dump();
-      jobs.push_back(job);
-    }
-  }
-
-  const fs::path out = o.Output;
-  const fs::path jsonPath = out / "sweep.json";
-  const fs::path csvPath = out / "sweep.csv";
-  lumen::CheckOutputNotInput(jsonPath, inputs, "--out");
-  lumen::CheckOutputNotInput(csvPath, inputs, "--out");
-  Json rows = Json::array();
-  std::set<std::string> done;
-  if (fs::exists(jsonPath))
-  {
-    const Json previous = lumen::ReadJsonFile(jsonPath);
-    if (!previous.is_object() || !previous.contains("rows") || !previous["rows"].is_array())
-    {
-      throw lumen::Error(jsonPath.string() + ": not a sweep result (no \"rows\" list)");
-    }
-    rows = previous["rows"];
-    for (const Json& row : rows)
-    {
-      done.insert(row.value("key", std::string()));
-    }
-  }
-  std::vector<Job> todo;
-  for (const Job& job : jobs)
+  std::vector<SweepJob> todo;
+  for (const SweepJob& job : jobs)
   {
     if (!done.count(job.Key))
     {
       todo.push_back(job);
     }
   }
-  lumen::log::Info("sweep: " + std::to_string(jobs.size()) + " rows, " +
-    std::to_string(jobs.size() - todo.size()) + " already done");
-  for (const Job& job : todo)
-  {
-    SweepVolume& v = volumes[job.Volume];
-    if (!v.Image)
-    {
-      v.Image = lumen::io::ReadVolume(v.Volume);
-      if (!v.Truth.empty())
-      {
-        v.TruthImage = lumen::io::ReadVolume(v.Truth);
-      }
-    }
-  }
-  fs::create_directories(out);
+  return todo;
+}
+
+/// Runs `todo` on `threads` threads; `onRow` is called with each result row, one call at a time.
+void RunJobsOnThreads(const SweepGrid& grid, const std::vector<SweepJob>& todo,
+  unsigned int threads, const std::function<void(const Json&)>& onRow)
+{
   std::mutex mutex;
-  auto save = [&]
-  {
-    lumen::WriteJsonFile(jsonPath, Json{ { "rows", rows } });
-    lumen::WriteTextFile(csvPath, ToCsv(rows));
-  };
   std::atomic<size_t> next{ 0 };
   std::atomic<size_t> finished{ 0 };
   lumen::cli::ProgressPrinter printer("sweep");
@@ -300,33 +75,10 @@ void RunSweep(const SweepOptions& o)
   {
     for (size_t i = next++; i < todo.size(); i = next++)
     {
-      const Job& job = todo[i];
-      const SweepVolume& v = volumes[job.Volume];
-      Json row = { { "key", job.Key }, { "volume", v.Name }, { "parameters", job.Parameters } };
-      const auto start = std::chrono::steady_clock::now();
-      try
-      {
-        const auto p = SegmentationParameters::FromJson(job.Parameters, job.Key);
-        lumen::segmentation::RunOptions run;
-        run.Threads = 1;
-        const auto result = lumen::segmentation::Segment(v.Image, p, {}, run);
-        row["volume_ml"] = result.Statistics.VolumeMl;
-        row["iterations_run"] = result.Statistics.Iterations;
-        row["converged"] = result.Statistics.Converged;
-        if (v.TruthImage)
-        {
-          row["metrics"] = lumen::segmentation::CompareMasks(result.Mask, v.TruthImage).ToJson();
-        }
-      }
-      catch (const std::exception& e)
-      {
-        row["error"] = e.what();
-      }
-      row["seconds"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const SweepJob& job = todo[i];
+      const Json row = lumen::cli::sweep::RunSweepJob(job, grid.Volumes[job.Volume]);
       std::lock_guard<std::mutex> lock(mutex);
-      rows.push_back(row);
-      save();
+      onRow(row);
       try
       {
         progress.Report(static_cast<double>(++finished) / todo.size());
@@ -336,8 +88,6 @@ void RunSweep(const SweepOptions& o)
       }
     }
   };
-  const unsigned int threads = o.Threads > 0 ? static_cast<unsigned int>(o.Threads)
-                                             : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
   for (unsigned int t = 0; t < std::min<size_t>(threads, std::max<size_t>(todo.size(), 1)); ++t)
   {
@@ -348,7 +98,31 @@ void RunSweep(const SweepOptions& o)
     t.join();
   }
   printer.Finish();
-  save();
+}
+
+void RunSweep(const SweepOptions& o)
+{
+  SweepGrid grid = lumen::cli::sweep::ReadSweepGrid(o.Config);
+  const fs::path out = o.Output;
+  const fs::path jsonPath = out / "sweep.json";
+  const fs::path csvPath = out / "sweep.csv";
+  lumen::CheckOutputNotInput(jsonPath, grid.Inputs, "--out");
+  lumen::CheckOutputNotInput(csvPath, grid.Inputs, "--out");
+  Json rows = ReadPreviousRows(jsonPath);
+  const std::vector<SweepJob> todo = JobsNotDone(grid.Jobs, rows);
+  lumen::log::Info("sweep: " + std::to_string(grid.Jobs.size()) + " rows, " +
+    std::to_string(grid.Jobs.size() - todo.size()) + " already done");
+  lumen::cli::sweep::ReadVolumeImages(grid, todo);
+  fs::create_directories(out);
+  const unsigned int threads = o.Threads > 0 ? static_cast<unsigned int>(o.Threads)
+                                             : std::max(1u, std::thread::hardware_concurrency());
+  RunJobsOnThreads(grid, todo, threads,
+    [&](const Json& row)
+    {
+      rows.push_back(row);
+      lumen::cli::sweep::WriteSweepFiles(out, rows);
+    });
+  lumen::cli::sweep::WriteSweepFiles(out, rows);
   std::cout << "wrote " << csvPath.string() << " and " << jsonPath.string() << " (" << rows.size()
             << " rows, " << todo.size() << " run now)" << std::endl;
 }
