@@ -1,15 +1,18 @@
 // lumen sweep --config sweep.json --out DIR: a grid (or list) of segmentation parameter sets over
 // one or more volumes, run on all cores (one job per thread, ITK single-threaded inside each),
-// written to DIR/sweep.csv and DIR/sweep.json after every row; rows already in DIR/sweep.json
-// (same volume and parameters) are skipped, so an interrupted sweep resumes.
+// written to DIR/sweep.csv and DIR/sweep.json (in the grid's order) after every row; rows already
+// in DIR/sweep.json (same volume and parameters) are skipped, so an interrupted sweep resumes.
 #include "lumenCli.h"
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
 #include "lumenSweepGrid.h"
 
+#include <algorithm>
 #include <atomic>
+#include <functional>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -62,6 +65,31 @@ std::vector<SweepJob> JobsNotDone(const std::vector<SweepJob>& jobs, const Json&
   return todo;
 }
 
+/// `rows` in the grid's order (rows of parameter sets no longer in the config last, as they
+/// were), so the files do not depend on which thread finished first and a collected sweep
+/// matches a local one.
+Json InGridOrder(const std::vector<SweepJob>& jobs, const Json& rows)
+{
+  std::map<std::string, size_t> position;
+  for (size_t i = 0; i < jobs.size(); ++i)
+  {
+    position.emplace(jobs[i].Key, i);
+  }
+  std::vector<std::pair<size_t, size_t>> order; // (grid position or past the end, row index)
+  for (size_t r = 0; r < rows.size(); ++r)
+  {
+    const auto it = position.find(rows[r].value("key", std::string()));
+    order.emplace_back(it == position.end() ? jobs.size() : it->second, r);
+  }
+  std::sort(order.begin(), order.end());
+  Json ordered = Json::array();
+  for (const auto& [where, r] : order)
+  {
+    ordered.push_back(rows[r]);
+  }
+  return ordered;
+}
+
 /// Runs `todo` on `threads` threads; `onRow` is called with each result row, one call at a time.
 void RunJobsOnThreads(const SweepGrid& grid, const std::vector<SweepJob>& todo,
   unsigned int threads, const std::function<void(const Json&)>& onRow)
@@ -108,7 +136,7 @@ void RunSweep(const SweepOptions& o)
   const fs::path csvPath = out / "sweep.csv";
   lumen::CheckOutputNotInput(jsonPath, grid.Inputs, "--out");
   lumen::CheckOutputNotInput(csvPath, grid.Inputs, "--out");
-  Json rows = ReadPreviousRows(jsonPath);
+  Json rows = InGridOrder(grid.Jobs, ReadPreviousRows(jsonPath));
   const std::vector<SweepJob> todo = JobsNotDone(grid.Jobs, rows);
   lumen::log::Info("sweep: " + std::to_string(grid.Jobs.size()) + " rows, " +
     std::to_string(grid.Jobs.size() - todo.size()) + " already done");
@@ -120,6 +148,7 @@ void RunSweep(const SweepOptions& o)
     [&](const Json& row)
     {
       rows.push_back(row);
+      rows = InGridOrder(grid.Jobs, rows);
       lumen::cli::sweep::WriteSweepFiles(out, rows);
     });
   lumen::cli::sweep::WriteSweepFiles(out, rows);
