@@ -7,6 +7,7 @@ add_executable(lumen
   lumenCommandSegment.cxx
   lumenCommandSweep.cxx
   lumenSweepGrid.cxx
+  lumenSweepCluster.cxx
   lumenCommandTexture.cxx
   lumenTextureStage.cxx
   lumenCommandRun.cxx
