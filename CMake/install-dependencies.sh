@@ -8,6 +8,7 @@ packages=(
   libvtk9-dev libvtk9-qt-dev libinsighttoolkit5-dev qtbase5-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri libx11-dev
+  parallel # the CLI tests run an emitted `lumen sweep --emit parallel` file with it
 )
 
 missing=()

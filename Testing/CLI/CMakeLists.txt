@@ -9,5 +9,6 @@ lumen_add_gtest(lumenCliTests
     TestCliRun.cxx
     TestCliSegment.cxx
     TestCliPhantom.cxx
+    TestCliSweep.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)
