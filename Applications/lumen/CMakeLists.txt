@@ -6,6 +6,8 @@ add_executable(lumen
   lumenCommandPhantom.cxx
   lumenCommandSegment.cxx
   lumenCommandSweep.cxx
+  lumenSweepGrid.cxx
+  lumenSweepCluster.cxx
   lumenCommandTexture.cxx
   lumenCommandRun.cxx
   lumenCommandSurface.cxx
