@@ -187,6 +187,14 @@ TEST(CliPath, BadInputIsOneLineAndWritesNothing)
     RunLumen({ "-q", "path", tube, "--out", out, "--start", "0,20,0" }), 1, "start point");
   EXPECT_LUMEN_ERROR(RunLumen({ "path", tube, "--out", out, "--start", "1,2" }), 2, "--start");
   EXPECT_LUMEN_ERROR(RunLumen({ "path", tube, "--out", out, "--degree", "9" }), 2, "--degree");
+  // A parameter is named by the flag that set it, or by its key (and file) when --config did.
+  EXPECT_LUMEN_ERROR(RunLumen({ "path", tube, "--out", out, "--spacing", "-1" }), 2,
+    "--spacing: must be in (0, 1000] mm");
+  const std::string config = (scratch / "run.json").string();
+  lumen::test::WriteBytes(config, R"({"source": "phantom", "path": {"plane_spacing": -1}})");
+  const auto fromFile = RunLumen({ "path", tube, "--out", out, "--config", config });
+  EXPECT_LUMEN_ERROR(fromFile, 2, "run.json: path: plane_spacing: must be in (0, 1000] mm");
+  EXPECT_EQ(fromFile.Err.find("--spacing"), std::string::npos) << fromFile.Err;
   EXPECT_LUMEN_ERROR(
     RunLumen({ "path", tube, "--out", (scratch / "path.stl").string() }), 2, "--out");
   EXPECT_EQ(lumen::test::CountFiles(scratch / "out"), 0u);
@@ -195,7 +203,7 @@ TEST(CliPath, BadInputIsOneLineAndWritesNothing)
   EXPECT_LUMEN_ERROR(RunLumen({ "surface", (scratch / "none.nrrd").string(), "--out",
                        (scratch / "s.vtp").string() }),
     1, "none.nrrd");
-  EXPECT_EQ(lumen::test::CountFiles(scratch.path()), 1u);
+  EXPECT_EQ(lumen::test::CountFiles(scratch.path()), 2u); // tube.vtk and run.json
 }
 
 TEST(CliPath, AxisPlanesThroughAUTubeLeaveTheLumenAnErrorUnlessAllowed)

@@ -154,10 +154,17 @@ TEST(CliSegment, BadInputsAreOneLineAndWriteNothing)
     Quiet({ "segment", volume, "--seeds", seeds, "--band", "30", "--out", mask }), 2, "--band");
   EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seeds", seeds, "--mode", "threshold",
                        "--interface-width", "-1", "--out", mask }),
-    2, "threshold_interface_width");
+    2, "--interface-width: -1 is out of range");
   EXPECT_LUMEN_ERROR(
     Quiet({ "segment", volume, "--seeds", seeds, "--resample", "50", "--out", mask }), 2,
-    "resample_mm");
+    "--resample: 50");
+  // A value from --config is named by its key and the file, not by a flag.
+  const std::string paramsFile = (scratch / "params.json").string();
+  lumen::test::WriteBytes(paramsFile, R"({"resample_mm": 50})");
+  const auto fromFile =
+    Quiet({ "segment", volume, "--seeds", seeds, "--config", paramsFile, "--out", mask });
+  EXPECT_LUMEN_ERROR(fromFile, 2, "resample_mm: 50");
+  EXPECT_EQ(fromFile.Err.find("--resample"), std::string::npos) << fromFile.Err;
   EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seeds", seeds, "--resample", "2", "--roi",
                        "0,0,0,10,10,10", "--out", mask }),
     2, "resample_mm");

@@ -319,7 +319,7 @@ TEST(SegmentationParameters, ThresholdBandsAreCheckedByIndex)
   }
   catch (const ParameterError& e)
   {
-    EXPECT_NE(std::string(e.what()).find("threshold_bands'[1]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("threshold_bands[1]"), std::string::npos) << e.what();
   }
   Json bad = SegmentationParameters().ToJson();
   bad["threshold_bands"] = { { 1.0, 2.0, 3.0 } };
