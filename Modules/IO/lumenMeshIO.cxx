@@ -254,54 +254,60 @@ void CheckBinarySTLLength(const fs::path& path)
   }
 }
 
-/// VTK's PLY reader can crash on a damaged file, so the file is walked first: the header's
-/// elements and properties must account for the data, ASCII or binary, without running past
-/// the end. Nothing is allocated for the counts.
-void CheckPLY(const fs::path& path)
+[[noreturn]] void PlyDamaged(const fs::path& path, const std::string& why)
 {
-  const auto damaged = [&](const std::string& why)
-  { throw Error("cannot read " + Quoted(path) + ": not a valid PLY file (" + why + ")"); };
-  std::ifstream stream(path, std::ios::binary);
+  throw Error("cannot read " + Quoted(path) + ": not a valid PLY file (" + why + ")");
+}
+
+struct PlyProperty
+{
+  int Size = 0;      // bytes of a scalar, or of a list's items
+  int CountSize = 0; // bytes of a list's count; 0 for a scalar
+};
+
+struct PlyElement
+{
+  std::uint64_t Count = 0;
+  std::vector<PlyProperty> Properties;
+};
+
+struct PlyHeader
+{
+  std::string Format;
+  std::vector<PlyElement> Elements;
+};
+
+int PlyTypeSize(const fs::path& path, const std::string& type)
+{
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
+  {
+    return 1;
+  }
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
+  {
+    return 2;
+  }
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+    type == "float32")
+  {
+    return 4;
+  }
+  if (type == "double" || type == "float64")
+  {
+    return 8;
+  }
+  PlyDamaged(path, "unknown property type '" + type + "'");
+}
+
+/// The header's format and elements, the stream left at the first byte of the data.
+PlyHeader ReadPlyHeader(const fs::path& path, std::istream& stream)
+{
   std::string line;
   if (!std::getline(stream, line) || (line != "ply" && line != "ply\r"))
   {
-    damaged("no 'ply' magic line");
+    PlyDamaged(path, "no 'ply' magic line");
   }
-  struct Property
-  {
-    int Size = 0;      // bytes of a scalar, or of a list's items
-    int CountSize = 0; // bytes of a list's count; 0 for a scalar
-  };
-  struct Element
-  {
-    std::uint64_t Count = 0;
-    std::vector<Property> Properties;
-  };
-  const auto typeSize = [&](const std::string& type)
-  {
-    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
-    {
-      return 1;
-    }
-    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
-    {
-      return 2;
-    }
-    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-      type == "float32")
-    {
-      return 4;
-    }
-    if (type == "double" || type == "float64")
-    {
-      return 8;
-    }
-    damaged("unknown property type '" + type + "'");
-    return 0;
-  };
-  std::string format;
-  std::vector<Element> elements;
-  bool ended = false;
+  PlyHeader header;
   while (std::getline(stream, line))
   {
     if (!line.empty() && line.back() == '\r')
@@ -313,94 +319,86 @@ void CheckPLY(const fs::path& path)
     words >> keyword;
     if (keyword == "format")
     {
-      words >> format;
+      words >> header.Format;
     }
     else if (keyword == "element")
     {
       std::string name;
-      Element element;
+      PlyElement element;
       if (!(words >> name >> element.Count))
       {
-        damaged("bad element line '" + line + "'");
+        PlyDamaged(path, "bad element line '" + line + "'");
       }
-      elements.push_back(element);
+      header.Elements.push_back(element);
     }
     else if (keyword == "property")
     {
-      if (elements.empty())
+      if (header.Elements.empty())
       {
-        damaged("property before any element");
+        PlyDamaged(path, "property before any element");
       }
       std::string type;
       words >> type;
-      Property property;
+      PlyProperty property;
       if (type == "list")
       {
         std::string countType;
         std::string itemType;
         words >> countType >> itemType;
-        property.CountSize = typeSize(countType);
-        property.Size = typeSize(itemType);
+        property.CountSize = PlyTypeSize(path, countType);
+        property.Size = PlyTypeSize(path, itemType);
       }
       else
       {
-        property.Size = typeSize(type);
+        property.Size = PlyTypeSize(path, type);
       }
-      elements.back().Properties.push_back(property);
+      header.Elements.back().Properties.push_back(property);
     }
     else if (keyword == "end_header")
     {
-      ended = true;
-      break;
+      return header;
     }
   }
-  if (!ended)
+  PlyDamaged(path, "no end_header");
+}
+
+void CheckPlyAsciiData(const fs::path& path, std::istream& stream, const PlyHeader& header)
+{
+  std::string token;
+  for (const PlyElement& element : header.Elements)
   {
-    damaged("no end_header");
-  }
-  if (format == "ascii")
-  {
-    std::string token;
-    for (const Element& element : elements)
+    for (std::uint64_t i = 0; i < element.Count && !element.Properties.empty(); ++i)
     {
-      for (std::uint64_t i = 0; i < element.Count && !element.Properties.empty(); ++i)
+      for (const PlyProperty& property : element.Properties)
       {
-        for (const Property& property : element.Properties)
+        if (!(stream >> token))
+        {
+          PlyDamaged(path, "truncated");
+        }
+        const long long items = property.CountSize > 0 ? std::atoll(token.c_str()) : 0;
+        for (long long k = 0; k < items; ++k)
         {
           if (!(stream >> token))
           {
-            damaged("truncated");
-          }
-          if (property.CountSize > 0)
-          {
-            const long long items = std::atoll(token.c_str());
-            for (long long k = 0; k < items; ++k)
-            {
-              if (!(stream >> token))
-              {
-                damaged("truncated");
-              }
-            }
+            PlyDamaged(path, "truncated");
           }
         }
       }
     }
-    return;
   }
-  if (format != "binary_little_endian" && format != "binary_big_endian")
-  {
-    damaged("unknown format '" + format + "'");
-  }
-  const bool little = format == "binary_little_endian";
+}
+
+void CheckPlyBinaryData(const fs::path& path, std::istream& stream, const PlyHeader& header)
+{
+  const bool little = header.Format == "binary_little_endian";
   std::error_code ec;
   const std::uint64_t size = fs::file_size(path, ec);
   std::uint64_t offset = static_cast<std::uint64_t>(stream.tellg());
-  std::vector<char> bytes;
-  for (const Element& element : elements)
+  for (const PlyElement& element : header.Elements)
   {
     for (std::uint64_t i = 0; i < element.Count && !element.Properties.empty(); ++i)
     {
-      for (const Property& property : element.Properties)
+      for (const PlyProperty& property : element.Properties)
       {
         if (property.CountSize == 0)
         {
@@ -412,7 +410,7 @@ void CheckPLY(const fs::path& path)
         if (offset + property.CountSize > size ||
           !stream.read(reinterpret_cast<char*>(count), property.CountSize))
         {
-          damaged("truncated");
+          PlyDamaged(path, "truncated");
         }
         std::uint64_t items = 0;
         for (int b = 0; b < property.CountSize; ++b)
@@ -424,9 +422,30 @@ void CheckPLY(const fs::path& path)
       }
       if (offset > size)
       {
-        damaged("truncated");
+        PlyDamaged(path, "truncated");
       }
     }
+  }
+}
+
+/// VTK's PLY reader can crash on a damaged file, so the file is walked first: the header's
+/// elements and properties must account for the data, ASCII or binary, without running past
+/// the end. Nothing is allocated for the counts.
+void CheckPLY(const fs::path& path)
+{
+  std::ifstream stream(path, std::ios::binary);
+  const PlyHeader header = ReadPlyHeader(path, stream);
+  if (header.Format == "ascii")
+  {
+    CheckPlyAsciiData(path, stream, header);
+  }
+  else if (header.Format == "binary_little_endian" || header.Format == "binary_big_endian")
+  {
+    CheckPlyBinaryData(path, stream, header);
+  }
+  else
+  {
+    PlyDamaged(path, "unknown format '" + header.Format + "'");
   }
 }
 

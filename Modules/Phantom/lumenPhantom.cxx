@@ -502,37 +502,14 @@ ImageGeometry GetGrid(const PhantomParameters& parameters)
 
 // ---- generation ------------------------------------------------------------------------------
 
-Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
+namespace
 {
-  parameters.Validate();
-  const Anatomy& shape = Anatomy::Get();
-  const ImageGeometry grid = GetGrid(parameters);
-  const bool colour = parameters.Modality == "rgb";
 
-  Phantom result;
-  result.Parameters = parameters;
-  result.Volume = NewImage(grid, colour ? VTK_UNSIGNED_CHAR : VTK_SHORT, colour ? 3 : 1);
-  result.Volume->GetPointData()->GetScalars()->SetName(colour ? "RGB" : "HU");
-  result.Mask = NewImage(grid, VTK_UNSIGNED_CHAR, 1);
-  result.Mask->GetPointData()->GetScalars()->SetName("Lumen");
-
-  SliceRasteriser rasteriser{ shape, grid,
-    Eigen::Vector3d(FieldOfViewCentre[0], FieldOfViewCentre[1], FieldOfViewCentre[2]),
-    colour ? RGBPalette() : CTPalette() };
-  rasteriser.Colour = colour;
-  rasteriser.Fluid = parameters.FluidLevel;
-  rasteriser.Noise = parameters.NoiseHU;
-  rasteriser.SeedKey = SplitMix(0x6C756D656E000000ull ^ parameters.Seed);
-  rasteriser.Mask = static_cast<unsigned char*>(result.Mask->GetScalarPointer());
-  if (colour)
-  {
-    rasteriser.RGB = static_cast<unsigned char*>(result.Volume->GetScalarPointer());
-  }
-  else
-  {
-    rasteriser.CT = static_cast<short*>(result.Volume->GetScalarPointer());
-  }
-
+/// Fills the volume and mask slice by slice on all cores (each slice's noise depends only on the
+/// seed and the voxel, so the bytes do not depend on the thread count).
+void Rasterise(
+  const SliceRasteriser& rasteriser, const ImageGeometry& grid, const Progress& progress)
+{
   const Progress rasterising = progress.Sub(0.0, 0.98, "voxels");
   const int slices = grid.Size[2];
   std::atomic<int> next{ 0 };
@@ -585,9 +562,12 @@ Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
     std::rethrow_exception(failure);
   }
   progress.CheckCancelled();
+}
 
-  // The analytic centreline, every 0.5 mm, in the volume's physical frame.
-  const Eigen::Vector3d centre(FieldOfViewCentre[0], FieldOfViewCentre[1], FieldOfViewCentre[2]);
+/// The analytic centreline, every 0.5 mm, in the volume's physical frame, with its inscribed
+/// radius and arc length as point data.
+vtkSmartPointer<vtkPolyData> Centerline(const Anatomy& shape, const Eigen::Vector3d& centre)
+{
   const double length = shape.GetLength();
   const int samples = static_cast<int>(std::ceil(length / 0.5)) + 1;
   vtkNew<vtkPoints> points;
@@ -609,11 +589,91 @@ Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
   }
   vtkNew<vtkCellArray> lines;
   lines->InsertNextCell(line);
-  result.Centerline = vtkSmartPointer<vtkPolyData>::New();
-  result.Centerline->SetPoints(points);
-  result.Centerline->SetLines(lines);
-  result.Centerline->GetPointData()->AddArray(radius);
-  result.Centerline->GetPointData()->AddArray(arcLength);
+  auto centerline = vtkSmartPointer<vtkPolyData>::New();
+  centerline->SetPoints(points);
+  centerline->SetLines(lines);
+  centerline->GetPointData()->AddArray(radius);
+  centerline->GetPointData()->AddArray(arcLength);
+  return centerline;
+}
+
+/// A bubble in the gastric fluid: the gas-fluid interface is an edge that stops a front grown
+/// from the gas, so (as an ITK-SNAP user would) the fluid gets its own seed. The point is the
+/// one, on posterior rays from the stomach's centreline, farthest from both the wall and the
+/// fluid's surface. Null when no point is clear of both by more than 1 mm.
+Json FluidSeed(const Anatomy& shape, const Eigen::Vector3d& centre, const ImageGeometry& grid)
+{
+  Eigen::Vector3d best = Eigen::Vector3d::Zero();
+  double bestClearance = 0.0, bestS = 0.0;
+  for (const LumenSegment& segment : shape.GetSegments())
+  {
+    for (double s = segment.Begin; s < segment.End; s += 2.0)
+    {
+      if (!shape.IsStomach(s))
+      {
+        continue;
+      }
+      const Eigen::Vector3d c = shape.Point(s);
+      for (double t = 0.0; t <= shape.NominalRadius(s); t += 1.0)
+      {
+        const Eigen::Vector3d q = c + Eigen::Vector3d(0.0, t, 0.0);
+        const double clearance =
+          std::min(-shape.Evaluate(q).Distance, q.y() - shape.GetFluidLevelY());
+        if (clearance > bestClearance)
+        {
+          bestClearance = clearance;
+          best = q;
+          bestS = s;
+        }
+      }
+    }
+  }
+  if (bestClearance <= 1.0)
+  {
+    return nullptr;
+  }
+  // Half the clearance: the bubble stays clear of the wall and of the gas over the noise.
+  return PointJson("gastric fluid", centre + best, 0.5 * bestClearance, bestS, grid);
+}
+
+} // namespace
+
+Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
+{
+  parameters.Validate();
+  const Anatomy& shape = Anatomy::Get();
+  const ImageGeometry grid = GetGrid(parameters);
+  const bool colour = parameters.Modality == "rgb";
+
+  Phantom result;
+  result.Parameters = parameters;
+  result.Volume = NewImage(grid, colour ? VTK_UNSIGNED_CHAR : VTK_SHORT, colour ? 3 : 1);
+  result.Volume->GetPointData()->GetScalars()->SetName(colour ? "RGB" : "HU");
+  result.Mask = NewImage(grid, VTK_UNSIGNED_CHAR, 1);
+  result.Mask->GetPointData()->GetScalars()->SetName("Lumen");
+
+  SliceRasteriser rasteriser{ shape, grid,
+    Eigen::Vector3d(FieldOfViewCentre[0], FieldOfViewCentre[1], FieldOfViewCentre[2]),
+    colour ? RGBPalette() : CTPalette() };
+  rasteriser.Colour = colour;
+  rasteriser.Fluid = parameters.FluidLevel;
+  rasteriser.Noise = parameters.NoiseHU;
+  rasteriser.SeedKey = SplitMix(0x6C756D656E000000ull ^ parameters.Seed);
+  rasteriser.Mask = static_cast<unsigned char*>(result.Mask->GetScalarPointer());
+  if (colour)
+  {
+    rasteriser.RGB = static_cast<unsigned char*>(result.Volume->GetScalarPointer());
+  }
+  else
+  {
+    rasteriser.CT = static_cast<short*>(result.Volume->GetScalarPointer());
+  }
+
+  Rasterise(rasteriser, grid, progress);
+
+  const Eigen::Vector3d centre(FieldOfViewCentre[0], FieldOfViewCentre[1], FieldOfViewCentre[2]);
+  const double length = shape.GetLength();
+  result.Centerline = Centerline(shape, centre);
   result.AnalyticLumenVolumeMl = shape.VolumeMm3() / 1000.0;
 
   // Seeds: the path's two ends and one point in the middle of each main segment.
@@ -635,40 +695,10 @@ Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
   }
   if (parameters.FluidLevel)
   {
-    // A bubble in the gastric fluid: the gas-fluid interface is an edge that stops a front grown
-    // from the gas, so (as an ITK-SNAP user would) the fluid gets its own seed. The point is the
-    // one, on posterior rays from the stomach's centreline, farthest from both the wall and the
-    // fluid's surface.
-    Eigen::Vector3d best = Eigen::Vector3d::Zero();
-    double bestClearance = 0.0, bestS = 0.0;
-    for (const LumenSegment& segment : shape.GetSegments())
+    const Json fluid = FluidSeed(shape, centre, grid);
+    if (!fluid.is_null())
     {
-      for (double s = segment.Begin; s < segment.End; s += 2.0)
-      {
-        if (!shape.IsStomach(s))
-        {
-          continue;
-        }
-        const Eigen::Vector3d c = shape.Point(s);
-        for (double t = 0.0; t <= shape.NominalRadius(s); t += 1.0)
-        {
-          const Eigen::Vector3d q = c + Eigen::Vector3d(0.0, t, 0.0);
-          const double clearance =
-            std::min(-shape.Evaluate(q).Distance, q.y() - shape.GetFluidLevelY());
-          if (clearance > bestClearance)
-          {
-            bestClearance = clearance;
-            best = q;
-            bestS = s;
-          }
-        }
-      }
-    }
-    if (bestClearance > 1.0)
-    {
-      // Half the clearance: the bubble stays clear of the wall and of the gas over the noise.
-      seeds["seeds"].push_back(
-        PointJson("gastric fluid", centre + best, 0.5 * bestClearance, bestS, grid));
+      seeds["seeds"].push_back(fluid);
     }
   }
   seeds["segments"] = Json::array();
