@@ -37,7 +37,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources FiltersTexture
   FiltersExtraction FiltersHybrid
   ImagingCore ImagingGeneral ImagingMath
-  IOCore IOGeometry IOImage IOImport IOLegacy IOPLY IOXML
+  IOCore IOGeometry IOImage IOImport IOLegacy IOOggTheora IOPLY IOXML
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
   TestingRendering)
 find_package(ITK 5.2 REQUIRED COMPONENTS

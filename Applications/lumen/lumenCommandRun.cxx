@@ -8,9 +8,12 @@
 #include "lumenCli.h"
 #include "lumenError.h"
 #include "lumenJson.h"
+#include "lumenLog.h"
 #include "lumenOutput.h"
 #include "lumenParse.h"
 #include "lumenPipeline.h"
+#include "lumenRenderWindow.h"
+#include "lumenRunViews.h"
 #include "lumenVolumeIO.h"
 
 #include <vtkImageData.h>
@@ -180,6 +183,20 @@ void NoteEvaluation(const Json& evaluation, Summary& summary)
     Fixed(100.0 * path["inside_fraction"].get<double>(), 1) + " % of samples inside the lumen");
 }
 
+/// The run's pictures; without an X display one line says so and the run still succeeds.
+void WriteViews(const pipeline::RunResult& result, const fs::path& out, Summary& summary)
+{
+  std::string noDisplay;
+  if (!rendering::HasDisplay(&noDisplay))
+  {
+    log::Warning("no view pictures: " + noDisplay);
+    return;
+  }
+  ProgressPrinter printer("views");
+  summary.Add(rendering::WriteRunViews(result, out));
+  printer.Finish();
+}
+
 void Run(const RunFlags& flags)
 {
   const RunOptions& options = flags.Options;
@@ -201,6 +218,10 @@ void Run(const RunFlags& flags)
     inputs.push_back(parameters.Source);
   }
   for (const std::string& name : pipeline::RunOutputNames())
+  {
+    CheckOutputNotInput(out / name, inputs);
+  }
+  for (const char* name : { "view-model.png", "view-external.png", "view-internal.png" })
   {
     CheckOutputNotInput(out / name, inputs);
   }
@@ -240,6 +261,7 @@ void Run(const RunFlags& flags)
   }
   pipeline::WriteRunParameters(parameters, out);
   summary.Add({ { "run.json", "this run's parameters (lumen run --config run.json)" } });
+  WriteViews(result, out, summary);
   summary.Print(out);
 }
 

@@ -1,14 +1,28 @@
-# Lumen::Rendering — what the renderer draws beyond plain VTK: the solid procedural mucosa
-# texture in the fragment shader (no texture coordinates needed). No Qt here.
+# Lumen::Rendering — what the renderer draws beyond plain VTK: the scene of a run and its views
+# (lumenScene.h), offscreen windows on a shared X display, the solid procedural mucosa texture in
+# the fragment shader (no texture coordinates needed). No Qt here.
+find_package(X11 REQUIRED)
 lumen_add_module(Rendering
   SOURCES
     lumenLappedTextureActors.cxx
     lumenMucosaShader.cxx
+    lumenRenderWindow.cxx
+    lumenRunViews.cxx
+    lumenScene.cxx
+    lumenSceneExport.cxx
   PUBLIC_DEPENDS
     Lumen::Core
+    Lumen::IO
+    Lumen::Path
+    Lumen::Pipeline
     VTK::RenderingCore
   PRIVATE_DEPENDS
-    VTK::RenderingOpenGL2)
+    VTK::FiltersCore
+    VTK::FiltersGeneral
+    VTK::ImagingCore
+    VTK::IOOggTheora
+    VTK::RenderingOpenGL2
+    X11::X11)
 
 if(LUMEN_BUILD_TESTING)
   add_subdirectory(Testing)

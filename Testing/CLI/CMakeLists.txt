@@ -12,3 +12,13 @@ lumen_add_gtest(lumenCliTests
     TestCliSweep.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)
+
+# `lumen render` and `lumen run`'s pictures open an offscreen window: one at a time on the shared
+# X display, like the rendering tests.
+lumen_add_gtest(lumenCliRenderTests
+  SOURCES
+    TestCliRender.cxx
+  LIBRARIES Lumen::Core
+  LABELS rendering
+  RESOURCE_LOCK display)
+add_dependencies(lumenCliRenderTests lumen)

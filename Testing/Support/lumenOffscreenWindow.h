@@ -1,4 +1,5 @@
-// Offscreen render windows for the rendering tests and benchmarks, all on one X connection per
+// Offscreen render windows for the rendering tests and benchmarks (the Rendering module's, see
+// lumenRenderWindow.h), all on one X connection per
 // process, opened with retries: Xvfb now and then refuses a connection for a moment ("bad X
 // server connection"), and VTK aborts the whole process when its own attempt fails.
 #ifndef lumenOffscreenWindow_h

@@ -7,6 +7,7 @@ lumen_add_gtest(lumenRenderingTests
   SOURCES
     TestMucosaShader.cxx
     TestTextureImage.cxx
+    TestScene.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx
   LIBRARIES
     X11::X11

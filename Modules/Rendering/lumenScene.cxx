@@ -1,0 +1,450 @@
+#include "lumenScene.h"
+
+#include "lumenClearance.h"
+#include "lumenError.h"
+#include "lumenLappedTextureActors.h"
+#include "lumenMucosaShader.h"
+#include "lumenVolumeIO.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkImageData.h>
+#include <vtkImageShrink3D.h>
+#include <vtkLight.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkQuadricClustering.h>
+#include <vtkRenderer.h>
+#include <vtkTubeFilter.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lumen
+{
+namespace rendering
+{
+
+namespace
+{
+
+vtkSmartPointer<vtkPolyData> WithNormals(vtkPolyData* mesh)
+{
+  if (mesh->GetPointData()->GetNormals())
+  {
+    return mesh;
+  }
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(mesh);
+  normals->SplittingOff();
+  normals->ConsistencyOn();
+  normals->AutoOrientNormalsOn();
+  normals->Update();
+  return normals->GetOutput();
+}
+
+vtkSmartPointer<vtkActor> MeshActor(vtkPolyData* mesh, double r, double g, double b)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetSpecular(0.2);
+  actor->GetProperty()->SetSpecularPower(20.0);
+  return actor;
+}
+
+vtkDataArray* PathArray(vtkPolyData* path, const char* name, int components)
+{
+  vtkDataArray* array = std::string(name) == "Normals" ? path->GetPointData()->GetNormals()
+                                                       : path->GetPointData()->GetArray(name);
+  if (!array || array->GetNumberOfComponents() != components ||
+    array->GetNumberOfTuples() != path->GetNumberOfPoints())
+  {
+    throw Error(std::string("path: no '") + name +
+      "' point array (a path written by lumen path or lumen run has ArcLength, Tangent and "
+      "Normals)");
+  }
+  return array;
+}
+
+/// Every path sample must lie inside the surface: a camera outside it shows the lumen's
+/// outside, which is not a view of the organ.
+void CheckPathInside(vtkPolyData* path, vtkPolyData* surface)
+{
+  const path::LumenClearance clearance(surface);
+  vtkDataArray* arc = PathArray(path, "ArcLength", 1);
+  for (vtkIdType i = 0; i < path->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    path->GetPoint(i, x);
+    if (clearance.SignedDistance(Eigen::Vector3d(x[0], x[1], x[2])) > 0.0)
+    {
+      throw Error("path: sample " + std::to_string(i) + " (arc length " +
+        std::to_string(arc->GetComponent(i, 0)) +
+        " mm) lies outside the surface: the path does "
+        "not belong to this mesh");
+    }
+  }
+}
+
+void AddLamp(vtkRenderer* renderer, double fieldOfView)
+{
+  // The endoscope's own lamp at the tip: a spotlight along the view whose light falls off with
+  // distance (half at 50 mm), so near wall is bright and the far lumen dark, as in an endoscope.
+  vtkNew<vtkLight> lamp;
+  lamp->SetLightTypeToHeadlight();
+  lamp->PositionalOn();
+  lamp->SetConeAngle(std::min(85.0, 0.5 * fieldOfView + 25.0));
+  lamp->SetExponent(0.5);
+  lamp->SetAttenuationValues(1.0, 0.01, 0.0);
+  renderer->AddLight(lamp);
+}
+
+} // namespace
+
+const char* ViewName(View view)
+{
+  switch (view)
+  {
+    case View::Model:
+      return "model";
+    case View::External:
+      return "external";
+    case View::Internal:
+      return "internal";
+    case View::Walk:
+      return "walk";
+  }
+  return "?";
+}
+
+std::vector<std::string> ViewNames()
+{
+  return { "model", "external", "internal", "walk" };
+}
+
+View ParseView(const std::string& name, const std::string& key)
+{
+  for (View view : { View::Model, View::External, View::Internal, View::Walk })
+  {
+    if (name == ViewName(view))
+    {
+      return view;
+    }
+  }
+  throw ParameterError(key, "unknown view '" + name + "' (views: model, external, internal, walk)");
+}
+
+vtkSmartPointer<vtkPolyData> ExtractBones(vtkImageData* volume, double threshold, int triangles)
+{
+  if (!volume || volume->GetNumberOfScalarComponents() != 1 ||
+    volume->GetScalarType() == VTK_UNSIGNED_CHAR || volume->GetScalarRange()[1] < threshold)
+  {
+    return nullptr;
+  }
+  const ImageGeometry geometry = io::GetGeometry(volume);
+  vtkNew<vtkImageData> indexImage;
+  indexImage->ShallowCopy(volume);
+  indexImage->SetOrigin(0.0, 0.0, 0.0);
+  indexImage->SetSpacing(1.0, 1.0, 1.0);
+  indexImage->SetDirectionMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1);
+  int factors[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    factors[a] = std::max(1, static_cast<int>(std::floor(2.0 / geometry.Spacing[a])));
+  }
+  vtkNew<vtkImageShrink3D> shrink;
+  shrink->SetInputData(indexImage);
+  shrink->SetShrinkFactors(factors);
+  shrink->AveragingOn();
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputConnection(shrink->GetOutputPort());
+  contour->SetValue(0, threshold);
+  contour->ComputeNormalsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkPolyData* iso = contour->GetOutput();
+  if (iso->GetNumberOfPolys() == 0)
+  {
+    return nullptr;
+  }
+  // Index space (of the shrunk grid, whose origin and spacing the filter kept) -> physical.
+  vtkPoints* points = iso->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    const Eigen::Vector3d p = geometry.IndexToPhysical(Eigen::Vector3d(x[0], x[1], x[2]));
+    points->SetPoint(i, p.data());
+  }
+  vtkSmartPointer<vtkPolyData> bones = iso;
+  if (iso->GetNumberOfPolys() > triangles)
+  {
+    vtkNew<vtkQuadricClustering> cluster;
+    cluster->SetInputData(iso);
+    const double ratio = std::sqrt(static_cast<double>(triangles) / iso->GetNumberOfPolys());
+    const int divisions = std::clamp(static_cast<int>(256 * ratio), 16, 512);
+    cluster->SetNumberOfDivisions(divisions, divisions, divisions);
+    cluster->Update();
+    bones = cluster->GetOutput();
+  }
+  return WithNormals(bones);
+}
+
+Scene::Scene(SceneData data, const SceneOptions& options)
+  : Data(std::move(data))
+  , Options(options)
+{
+  if (!(options.FieldOfView >= 30.0 && options.FieldOfView <= 170.0))
+  {
+    throw ParameterError(
+      "fov", std::to_string(options.FieldOfView) + " is outside [30, 170] degrees");
+  }
+  if (!this->Data.Surface || this->Data.Surface->GetNumberOfPolys() == 0)
+  {
+    throw Error("surface: no triangles to draw");
+  }
+  this->Data.Surface = WithNormals(this->Data.Surface);
+  this->Data.Model = this->Data.Model ? WithNormals(this->Data.Model) : this->Data.Surface;
+  if (this->Data.Textured && !this->Data.Textured->GetPointData()->GetTCoords())
+  {
+    throw Error("textured surface: no texture coordinates (write it with lumen texture)");
+  }
+  if (this->Data.Textured && !this->Data.Texture)
+  {
+    throw Error("textured surface: no texture image to map");
+  }
+  if (this->Data.Path)
+  {
+    if (this->Data.Path->GetNumberOfPoints() < 2)
+    {
+      throw Error("path: fewer than two samples");
+    }
+    PathArray(this->Data.Path, "Tangent", 3);
+    PathArray(this->Data.Path, "Normals", 3);
+    CheckPathInside(this->Data.Path, this->Data.Surface);
+  }
+  this->Bones = ExtractBones(this->Data.Volume, options.BoneThreshold, options.BoneTriangles);
+  this->BuildActors();
+}
+
+Scene::~Scene() = default;
+
+void Scene::BuildActors()
+{
+  // A mucosa pink for the lumen, ivory for bone, green for the path.
+  this->ModelActor = MeshActor(this->Data.Model, 0.85, 0.55, 0.5);
+  this->ModelActor->GetProperty()->SetOpacity(0.5); // the path shows through
+  this->SurfaceActor = MeshActor(this->Data.Surface, 0.85, 0.55, 0.5);
+  if (this->Options.TranslucentLumen)
+  {
+    this->SurfaceActor->GetProperty()->SetOpacity(0.35);
+  }
+  if (this->Bones)
+  {
+    this->BonesActor = MeshActor(this->Bones, 0.93, 0.9, 0.8);
+  }
+  if (this->Data.Path)
+  {
+    vtkNew<vtkPolyData> line;
+    line->SetPoints(this->Data.Path->GetPoints());
+    line->SetLines(this->Data.Path->GetLines());
+    vtkNew<vtkTubeFilter> tube;
+    tube->SetInputData(line);
+    tube->SetRadius(0.8);
+    tube->SetNumberOfSides(12);
+    tube->CappingOn();
+    tube->Update();
+    this->PathActor = MeshActor(tube->GetOutput(), 0.1, 0.85, 0.2);
+  }
+  if (this->Data.Textured)
+  {
+    this->InsideActors = MakeLappedTextureActors(this->Data.Textured, this->Data.Texture);
+  }
+  else
+  {
+    auto actor = MeshActor(this->Data.Surface, 1.0, 1.0, 1.0);
+    ApplyMucosaShader(actor);
+    this->InsideActors = { actor };
+  }
+  for (auto& actor : this->InsideActors)
+  {
+    actor->GetProperty()->SetAmbient(0.1);
+    actor->GetProperty()->BackfaceCullingOff();
+  }
+}
+
+vtkSmartPointer<vtkActor> Scene::PathAhead(double arcLength) const
+{
+  // The route ahead as a line from 5 mm in front of the camera to the path's end: on the
+  // camera's own path it starts at the centre of the view and bends with the lumen.
+  vtkPolyData* path = this->Data.Path;
+  vtkDataArray* arc = PathArray(path, "ArcLength", 1);
+  vtkNew<vtkPoints> points;
+  for (vtkIdType i = 0; i < path->GetNumberOfPoints(); ++i)
+  {
+    if (arc->GetComponent(i, 0) >= arcLength + 5.0)
+    {
+      points->InsertNextPoint(path->GetPoint(i));
+    }
+  }
+  vtkNew<vtkPolyData> line;
+  line->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  cells->InsertNextCell(points->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    cells->InsertCellPoint(i);
+  }
+  line->SetLines(cells);
+  auto actor = MeshActor(line, 0.2, 1.0, 0.3);
+  actor->GetProperty()->SetLineWidth(3.0);
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+
+double Scene::GetPathLength() const
+{
+  if (!this->Data.Path)
+  {
+    return 0.0;
+  }
+  vtkDataArray* arc = PathArray(this->Data.Path, "ArcLength", 1);
+  return arc->GetComponent(arc->GetNumberOfTuples() - 1, 0);
+}
+
+CameraPose Scene::PathPose(double arcLength) const
+{
+  if (!this->Data.Path)
+  {
+    throw ParameterError("path", "this view needs a walk-through path");
+  }
+  const double length = this->GetPathLength();
+  if (!(arcLength >= 0.0 && arcLength <= length))
+  {
+    throw ParameterError("at",
+      std::to_string(arcLength) + " mm is outside the path (0 .. " + std::to_string(length) +
+        " mm)");
+  }
+  vtkPolyData* path = this->Data.Path;
+  vtkDataArray* arc = PathArray(path, "ArcLength", 1);
+  vtkDataArray* tangent = PathArray(path, "Tangent", 3);
+  vtkDataArray* normal = PathArray(path, "Normals", 3);
+  const vtkIdType n = path->GetNumberOfPoints();
+  vtkIdType i = 0;
+  while (i + 2 < n && arc->GetComponent(i + 1, 0) < arcLength)
+  {
+    ++i;
+  }
+  const double a0 = arc->GetComponent(i, 0);
+  const double a1 = arc->GetComponent(i + 1, 0);
+  const double w = a1 > a0 ? std::clamp((arcLength - a0) / (a1 - a0), 0.0, 1.0) : 0.0;
+  const auto point = [&](vtkDataArray* array, vtkIdType k)
+  {
+    double x[3];
+    if (array)
+    {
+      array->GetTuple(k, x);
+    }
+    else
+    {
+      path->GetPoint(k, x);
+    }
+    return Eigen::Vector3d(x[0], x[1], x[2]);
+  };
+  CameraPose pose;
+  pose.Position = (1.0 - w) * point(nullptr, i) + w * point(nullptr, i + 1);
+  pose.Direction = ((1.0 - w) * point(tangent, i) + w * point(tangent, i + 1)).normalized();
+  const Eigen::Vector3d up = (1.0 - w) * point(normal, i) + w * point(normal, i + 1);
+  pose.Up = (up - up.dot(pose.Direction) * pose.Direction).normalized();
+  return pose;
+}
+
+void Scene::PlaceEndoscope(vtkRenderer* renderer, const CameraPose& pose) const
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const Eigen::Vector3d focal = pose.Position + 10.0 * pose.Direction;
+  camera->SetPosition(pose.Position.data());
+  camera->SetFocalPoint(focal.data());
+  camera->SetViewUp(pose.Up.data());
+  camera->SetViewAngle(this->Options.FieldOfView);
+  camera->SetClippingRange(0.2, 1000.0);
+}
+
+void Scene::ShowFromFront(vtkRenderer* renderer, vtkActor* main) const
+{
+  // Seen from the front (anterior, -Y in LPS), head up (+Z).
+  double bounds[6];
+  main->GetBounds(bounds);
+  const Eigen::Vector3d centre(
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(centre.data());
+  const Eigen::Vector3d eye = centre - Eigen::Vector3d(0.0, 1000.0, 0.0);
+  camera->SetPosition(eye.data());
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCamera(bounds);
+  renderer->ResetCameraClippingRange();
+}
+
+void Scene::Show(View view, vtkRenderer* renderer, double arcLength) const
+{
+  renderer->RemoveAllViewProps();
+  renderer->RemoveAllLights();
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  switch (view)
+  {
+    case View::Model:
+      renderer->AddActor(this->ModelActor);
+      if (this->PathActor)
+      {
+        renderer->AddActor(this->PathActor);
+      }
+      renderer->SetBackground(0.12, 0.12, 0.16);
+      renderer->AutomaticLightCreationOn();
+      this->ShowFromFront(renderer, this->ModelActor);
+      return;
+    case View::External:
+      renderer->AddActor(this->SurfaceActor);
+      if (this->BonesActor)
+      {
+        renderer->AddActor(this->BonesActor);
+      }
+      if (this->PathActor)
+      {
+        renderer->AddActor(this->PathActor);
+      }
+      renderer->SetBackground(0.12, 0.12, 0.16);
+      renderer->AutomaticLightCreationOn();
+      this->ShowFromFront(renderer, this->BonesActor ? this->BonesActor : this->SurfaceActor);
+      return;
+    case View::Internal:
+    case View::Walk:
+      for (const auto& actor : this->InsideActors)
+      {
+        renderer->AddActor(actor);
+      }
+      if (view == View::Walk && this->Data.Path)
+      {
+        renderer->AddActor(this->PathAhead(arcLength));
+      }
+      AddLamp(renderer, this->Options.FieldOfView);
+      this->PlaceEndoscope(renderer, this->PathPose(arcLength));
+      return;
+  }
+}
+
+} // namespace rendering
+} // namespace lumen

@@ -1,0 +1,129 @@
+// lumen render as a user runs it: every view of a run as a PNG, the walk-through as a video,
+// `lumen run`'s own view pictures, and one-line errors that write nothing.
+#include "lumenTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+using lumen::test::RunLumen;
+using lumen::test::ScratchFolder;
+
+namespace
+{
+
+bool IsPng(const fs::path& path)
+{
+  return fs::exists(path) && lumen::test::ReadFileText(path).rfind("\x89PNG", 0) == 0;
+}
+
+/// The small phantom's run, once for the tests (its view pictures included).
+const fs::path& RunFolder()
+{
+  static const fs::path folder = []
+  {
+    const fs::path f =
+      fs::temp_directory_path() / ("lumen-render-run-" + std::to_string(::getpid()));
+    fs::remove_all(f);
+    const auto run = RunLumen({ "-q", "run", "phantom", "--out", f.string() });
+    EXPECT_EQ(run.ExitCode, 0) << run.Err;
+    return f;
+  }();
+  return folder;
+}
+
+} // namespace
+
+TEST(CliRender, RunWritesItsViewPictures)
+{
+  for (const char* name : { "view-model.png", "view-external.png", "view-internal.png" })
+  {
+    EXPECT_TRUE(IsPng(RunFolder() / name)) << name;
+  }
+}
+
+TEST(CliRender, EveryViewOfARunAsAPicture)
+{
+  ScratchFolder scratch;
+  for (const char* view : { "model", "external", "internal", "walk" })
+  {
+    const fs::path out = scratch / (std::string(view) + ".png");
+    const auto r = RunLumen({ "-q", "render", "--run", RunFolder().string(), "--view", view,
+      "--at-fraction", "0.2", "--size", "200x150", "--out", out.string() });
+    EXPECT_EQ(r.ExitCode, 0) << view << ": " << r.Err;
+    EXPECT_TRUE(IsPng(out)) << view;
+  }
+  // The files named one by one render the same view as the run folder.
+  const fs::path named = scratch / "named.png";
+  const auto r =
+    RunLumen({ "-q", "render", (RunFolder() / "surface-textured.vtp").string(), "--texture",
+      (RunFolder() / "surface-texture.png").string(), "--path", (RunFolder() / "path.vtp").string(),
+      "--view", "internal", "--at", "50", "--size", "200x150", "--out", named.string() });
+  EXPECT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_TRUE(IsPng(named));
+}
+
+TEST(CliRender, WalkThroughVideo)
+{
+  ScratchFolder scratch;
+  const fs::path out = scratch / "walk.ogv";
+  const auto r = RunLumen({ "-q", "render", "--run", RunFolder().string(), "--video", out.string(),
+    "--frames", "20", "--size", "160x120" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_EQ(lumen::test::ReadFileText(out).rfind("OggS", 0), 0u);
+}
+
+TEST(CliRender, BadInputIsOneLineAndWritesNothing)
+{
+  ScratchFolder scratch;
+  const std::string run = RunFolder().string();
+  const std::string out = (scratch / "out" / "shot.png").string();
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "render", "--run", run, "--view", "walk", "--at", "100000", "--out", out }), 2,
+    "--at:");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "render", "--run", run, "--size", "0x100", "--out", out }), 2, "--size");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "render", "--run", run, "--size", "100000x100", "--out", out }), 2, "--size");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "render", "--run", run, "--view", "sideways", "--out", out }), 2, "--view");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "render", "--run", run, "--out", (scratch / "shot.jpg").string() }), 2, "--out");
+  EXPECT_LUMEN_ERROR(RunLumen({ "render", (fs::path(run) / "surface-textured.vtp").string(),
+                       "--texture", (scratch / "missing.png").string(), "--out", out }),
+    1, "missing.png");
+  // A path that belongs to another mesh: a tube far from this surface.
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "render", (fs::path(run) / "surface.vtp").string(), "--path",
+      (fs::path(run) / "truth-centerline.vtp").string(), "--view", "walk", "--out", out }),
+    1, "path");
+  EXPECT_LUMEN_ERROR(RunLumen({ "render", "--run", run, "--video", (scratch / "v.ogv").string(),
+                       "--size", "161x120" }),
+    2, "--size");
+  EXPECT_FALSE(fs::exists(scratch / "out"));
+  EXPECT_FALSE(fs::exists(scratch / "v.ogv"));
+}
+
+TEST(CliRender, WithoutADisplayItSaysSo)
+{
+  ScratchFolder scratch;
+  const std::string run = RunFolder().string();
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  ::unsetenv("DISPLAY");
+  const auto r = RunLumen({ "render", "--run", run, "--out", (scratch / "shot.png").string() });
+  const auto noViews =
+    RunLumen({ "run", "phantom", "--no-texture", "--out", (scratch / "run").string() });
+  if (display)
+  {
+    ::setenv("DISPLAY", saved.c_str(), 1);
+  }
+  EXPECT_LUMEN_ERROR(r, 1, "DISPLAY");
+  EXPECT_FALSE(fs::exists(scratch / "shot.png"));
+  EXPECT_EQ(noViews.ExitCode, 0) << noViews.Err;
+  EXPECT_NE(noViews.Err.find("no view pictures"), std::string::npos) << noViews.Err;
+  EXPECT_TRUE(fs::exists(scratch / "run" / "path.vtp"));
+  EXPECT_FALSE(fs::exists(scratch / "run" / "view-model.png"));
+}
