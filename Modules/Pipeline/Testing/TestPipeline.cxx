@@ -138,7 +138,7 @@ TEST(Pipeline, MediumPhantomRunMatchesSavedDigestsAndReportsProgressOften)
   // The digests were taken from the outputs of `lumen run phantom --size medium` before the
   // pipeline layer existed (run.json is left out: its keys were renamed since). After a
   // deliberate change of the results, regenerate them with
-  //   (cd OUT && sha256sum $(ls | grep -v run.json)) > Testing/Data/run-phantom-medium.sha256
+  //   (cd OUT && sha256sum $(ls | grep -v 'run.json\|view-')) > Testing/Data/run-phantom-medium.sha256
   const std::string command = "cd '" + scratch.path().string() + "' && sha256sum --quiet -c '" +
     std::string(LUMEN_RUN_DIGESTS) + "' 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
