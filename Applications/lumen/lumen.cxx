@@ -39,6 +39,8 @@ int main(int argc, char** argv)
   app.add_flag("-q,--quiet", quiet, "Print only errors (no progress, no warnings)");
   app.add_flag("-v,--verbose", verbose, "Print debugging messages");
   app.footer("Run 'lumen <command> --help' for a command's options and an example.");
+  // -q and -v are also accepted after the subcommand (lumen convert a b -q).
+  app.fallthrough();
 
   std::vector<lumen::cli::Command> commands;
   // In pipeline order, as `lumen --help` lists them.

@@ -8,7 +8,7 @@ TEST(CliGeneral, HelpListsEveryCommandAndExitsZero)
 {
   const auto r = RunLumen({ "--help" });
   EXPECT_EQ(r.ExitCode, 0) << r.Err;
-  for (const char* command : { "run", "phantom", "info", "convert" })
+  for (const char* command : { "run", "phantom", "info", "convert", "render" })
   {
     EXPECT_NE(r.Out.find(command), std::string::npos) << command << " missing from:\n" << r.Out;
   }
@@ -16,7 +16,7 @@ TEST(CliGeneral, HelpListsEveryCommandAndExitsZero)
 
 TEST(CliGeneral, EverySubcommandHasHelpWithAnExample)
 {
-  for (const char* command : { "run", "phantom", "info", "convert" })
+  for (const char* command : { "run", "phantom", "info", "convert", "render" })
   {
     const auto r = RunLumen({ command, "--help" });
     EXPECT_EQ(r.ExitCode, 0) << command << ": " << r.Err;
@@ -37,4 +37,17 @@ TEST(CliGeneral, VersionPrintsTheVersion)
   const auto r = RunLumen({ "--version" });
   EXPECT_EQ(r.ExitCode, 0);
   EXPECT_NE(r.Out.find("lumen "), std::string::npos) << r.Out;
+}
+
+TEST(CliGeneral, QuietAndVerboseAlsoAfterTheSubcommand)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto quiet = RunLumen(
+    { "convert", (scratch / "missing.nrrd").string(), (scratch / "out.nrrd").string(), "-q" });
+  EXPECT_LUMEN_ERROR(quiet, 1, "missing.nrrd");
+  const auto phantom = RunLumen({ "phantom", "--out", (scratch / "p").string(), "-q" });
+  EXPECT_EQ(phantom.ExitCode, 0) << phantom.Err;
+  EXPECT_TRUE(phantom.Err.empty()) << phantom.Err; // no progress lines
+  const auto verbose = RunLumen({ "phantom", "--out", (scratch / "v").string(), "--verbose" });
+  EXPECT_EQ(verbose.ExitCode, 0) << verbose.Err;
 }

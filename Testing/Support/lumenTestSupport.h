@@ -167,12 +167,26 @@ inline int CountLines(const std::string& text)
 } // namespace test
 } // namespace lumen
 
-/// Skips the current test with a message when `sub` is missing from the shared data folder.
+/// True when running in CI (CI=true), where the real data must be there.
+inline bool InContinuousIntegration()
+{
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
+
+/// Skips the current test with a message when `sub` is missing from the shared data folder; in
+/// CI (CI=true) a missing data folder fails the test instead, so no accuracy check is skipped
+/// there unnoticed.
 #define LUMEN_REQUIRE_SHARED_DATA(sub)                                                             \
   do                                                                                               \
   {                                                                                                \
     if (!std::filesystem::exists(::lumen::test::SharedDataDir() / (sub)))                          \
     {                                                                                              \
+      if (::lumen::test::InContinuousIntegration())                                                \
+      {                                                                                            \
+        FAIL() << "real data '" << (sub) << "' not found under "                                   \
+               << ::lumen::test::SharedDataDir() << " (CI=true: the data must be there)";          \
+      }                                                                                            \
       GTEST_SKIP() << "real data '" << (sub) << "' not found under "                               \
                    << ::lumen::test::SharedDataDir() << "; skipping";                              \
     }                                                                                              \
