@@ -167,12 +167,18 @@ inline int CountLines(const std::string& text)
 } // namespace test
 } // namespace lumen
 
+namespace lumen
+{
+namespace test
+{
 /// True when running in CI (CI=true), where the real data must be there.
 inline bool InContinuousIntegration()
 {
   const char* ci = std::getenv("CI");
   return ci && std::string(ci) == "true";
 }
+} // namespace test
+} // namespace lumen
 
 /// Skips the current test with a message when `sub` is missing from the shared data folder; in
 /// CI (CI=true) a missing data folder fails the test instead, so no accuracy check is skipped
