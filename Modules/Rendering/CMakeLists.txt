@@ -10,12 +10,14 @@ lumen_add_module(Rendering
     lumenRunViews.cxx
     lumenScene.cxx
     lumenSceneExport.cxx
+    vtkLumenTrackballStyle.cxx
   PUBLIC_DEPENDS
     Lumen::Core
     Lumen::IO
     Lumen::Path
     Lumen::Pipeline
     VTK::RenderingCore
+    VTK::InteractionStyle
   PRIVATE_DEPENDS
     VTK::FiltersCore
     VTK::FiltersGeneral
