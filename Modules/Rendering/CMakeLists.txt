@@ -4,6 +4,7 @@
 find_package(X11 REQUIRED)
 lumen_add_module(Rendering
   SOURCES
+    lumenChunkedActors.cxx
     lumenLappedTextureActors.cxx
     lumenMucosaShader.cxx
     lumenRenderWindow.cxx

@@ -1,5 +1,6 @@
 #include "lumenScene.h"
 
+#include "lumenChunkedActors.h"
 #include "lumenClearance.h"
 #include "lumenError.h"
 #include "lumenLappedTextureActors.h"
@@ -278,11 +279,19 @@ void Scene::BuildActors()
     ApplyMucosaShader(actor);
     this->InsideActors = { actor };
   }
+  // Inside the lumen the endoscope sees a small part of the wall: chunks let the renderer
+  // cull the rest.
+  std::vector<vtkSmartPointer<vtkActor>> chunks;
   for (auto& actor : this->InsideActors)
   {
     actor->GetProperty()->SetAmbient(0.1);
     actor->GetProperty()->BackfaceCullingOff();
+    for (auto& chunk : ChunkActor(actor, this->Options.TrianglesPerChunk))
+    {
+      chunks.push_back(chunk);
+    }
   }
+  this->InsideActors = chunks;
 }
 
 vtkSmartPointer<vtkActor> Scene::PathAhead(double arcLength) const

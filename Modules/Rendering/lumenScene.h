@@ -62,6 +62,7 @@ struct SceneOptions
   int BoneTriangles = 150000;    ///< the bones are decimated to about this many triangles
   double FieldOfView = 110.0;    ///< degrees, [30, 170], the endoscope's
   bool TranslucentLumen = false; ///< external view: the surface at 35 % opacity
+  int TrianglesPerChunk = 20000; ///< the inside views' actors: spatial chunks of this size
 };
 
 /// A camera pose: position, unit view direction, unit view-up (orthogonal to the direction).

@@ -9,6 +9,7 @@ lumen_add_gtest(lumenRenderingTests
     TestTextureImage.cxx
     TestScene.cxx
     TestTrackball.cxx
+    TestChunkedActors.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx
   LIBRARIES
     X11::X11
@@ -22,5 +23,6 @@ lumen_add_gtest(lumenRenderingTests
   RESOURCE_LOCK display)
 vtk_module_autoinit(TARGETS lumenRenderingTests MODULES VTK::RenderingOpenGL2)
 # The regression images live in the source tree (see TestTextureImage.cxx to regenerate them).
+target_include_directories(lumenRenderingTests PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
 target_compile_definitions(lumenRenderingTests
   PRIVATE LUMEN_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
