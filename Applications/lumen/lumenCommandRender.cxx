@@ -9,6 +9,7 @@
 #include "lumenRenderWindow.h"
 #include "lumenScene.h"
 #include "lumenSceneExport.h"
+#include "lumenSurface.h"
 #include "lumenTextureIO.h"
 #include "lumenVolumeIO.h"
 
@@ -141,6 +142,24 @@ lumen::rendering::SceneData ReadScene(const SceneFiles& files)
   return data;
 }
 
+/// From inside, an open surface shows the outside through its holes: an error for the views
+/// from inside the lumen, a warning for those from outside.
+void CheckClosed(vtkPolyData* surface, const fs::path& file, View view, bool video)
+{
+  const auto quality = lumen::surface::AnalyzeSurface(surface);
+  if (quality.BoundaryEdges == 0)
+  {
+    return;
+  }
+  const std::string problem = "'" + file.string() + "' is open (" +
+    std::to_string(quality.BoundaryEdges) + " boundary edges bound its holes)";
+  if (video || view == View::Internal || view == View::Walk)
+  {
+    throw lumen::Error(problem + ": a view from inside it would look out through the holes");
+  }
+  lumen::log::Warning(problem);
+}
+
 void RunRender(const RenderOptions& o)
 {
   const View view = lumen::rendering::ParseView(o.View, "--view");
@@ -199,7 +218,9 @@ void RunRender(const RenderOptions& o)
   lumen::rendering::SceneOptions sceneOptions;
   sceneOptions.FieldOfView = o.FieldOfView;
   sceneOptions.TranslucentLumen = o.Translucent;
-  const lumen::rendering::Scene scene(ReadScene(files), sceneOptions);
+  lumen::rendering::SceneData data = ReadScene(files);
+  CheckClosed(data.Surface, files.Surface, view, !o.Video.empty());
+  const lumen::rendering::Scene scene(data, sceneOptions);
   if (!o.Video.empty())
   {
     lumen::cli::ProgressPrinter printer("video");

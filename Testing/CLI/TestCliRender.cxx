@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -32,6 +33,35 @@ const fs::path& RunFolder()
     return f;
   }();
   return folder;
+}
+
+/// A legacy VTK file of an open tube: 8 sides, 4 rings, no caps.
+std::string OpenTube()
+{
+  std::string text =
+    "# vtk DataFile Version 3.0\nopen tube\nASCII\nDATASET POLYDATA\nPOINTS 32 double\n";
+  for (int ring = 0; ring < 4; ++ring)
+  {
+    for (int side = 0; side < 8; ++side)
+    {
+      const double a = 2.0 * M_PI * side / 8;
+      text += std::to_string(10.0 * std::cos(a)) + " " + std::to_string(10.0 * std::sin(a)) + " " +
+        std::to_string(10.0 * ring) + "\n";
+    }
+  }
+  text += "POLYGONS 48 192\n";
+  for (int ring = 0; ring < 3; ++ring)
+  {
+    for (int side = 0; side < 8; ++side)
+    {
+      const int a = ring * 8 + side, b = ring * 8 + (side + 1) % 8;
+      text +=
+        "3 " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(b + 8) + "\n";
+      text +=
+        "3 " + std::to_string(a) + " " + std::to_string(b + 8) + " " + std::to_string(a + 8) + "\n";
+    }
+  }
+  return text;
 }
 
 } // namespace
@@ -99,6 +129,16 @@ TEST(CliRender, BadInputIsOneLineAndWritesNothing)
     RunLumen({ "render", (fs::path(run) / "surface.vtp").string(), "--path",
       (fs::path(run) / "truth-centerline.vtp").string(), "--view", "walk", "--out", out }),
     1, "path");
+  // An open tube (no caps) cannot be seen from inside; from outside it is a warning.
+  const std::string open = (scratch / "open.vtk").string();
+  lumen::test::WriteBytes(open, OpenTube());
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "render", open, "--view", "internal", "--out", out }), 1, "boundary edges");
+  const auto outside = RunLumen({ "render", open, "--view", "model", "--size", "64x48", "--out",
+    (scratch / "open.png").string() });
+  EXPECT_EQ(outside.ExitCode, 0) << outside.Err;
+  EXPECT_NE(outside.Err.find("is open"), std::string::npos) << outside.Err;
+  fs::remove(scratch / "open.png");
   EXPECT_LUMEN_ERROR(RunLumen({ "render", "--run", run, "--video", (scratch / "v.ogv").string(),
                        "--size", "161x120" }),
     2, "--size");
