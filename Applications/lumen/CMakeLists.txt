@@ -6,8 +6,6 @@ add_executable(lumen
   lumenCommandPhantom.cxx
   lumenCommandSegment.cxx
   lumenCommandSweep.cxx
-  lumenSweepGrid.cxx
-  lumenSweepCluster.cxx
   lumenCommandTexture.cxx
   lumenCommandRun.cxx
   lumenCommandSurface.cxx

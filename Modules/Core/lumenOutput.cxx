@@ -44,7 +44,7 @@ void CheckOutputNotInput(
     if (!input.empty() && SameFile(output, input))
     {
       throw ParameterError(
-        parameter + ": '" + output.string() + "' is an input of this run; refusing to overwrite it");
+        parameter, "'" + output.string() + "' is an input of this run; refusing to overwrite it");
     }
   }
 }

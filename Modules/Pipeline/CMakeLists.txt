@@ -1,11 +1,14 @@
 # Lumen::Pipeline — the stages and the whole run as library calls (lumenPipeline.h) with their
 # parameters (lumenRunParameters.h, run.json): what `lumen run`, each single-stage command and the
-# viewer call. No Qt here.
+# viewer call, and the segmentation parameter sweep (lumenSweep.h, on all cores or as job files
+# for a scheduler, lumenSweepCluster.h). No Qt here.
 lumen_add_module(Pipeline
   SOURCES
     lumenPipeline.cxx
     lumenPipelineOutputs.cxx
     lumenRunParameters.cxx
+    lumenSweep.cxx
+    lumenSweepCluster.cxx
   PUBLIC_DEPENDS
     Lumen::Core
     Lumen::IO

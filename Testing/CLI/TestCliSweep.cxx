@@ -305,7 +305,7 @@ TEST(CliSweep, CollectNamesMissingAndFailedRows)
   }
   const auto collect = RunLumen({ "sweep", "--collect", out });
   ASSERT_EQ(collect.ExitCode, 0) << collect.Err;
-  EXPECT_NE(collect.Err.find("lumen: warning: --collect: row 4 failed"), std::string::npos)
+  EXPECT_NE(collect.Err.find("lumen: warning: " + out + ": row 4 failed"), std::string::npos)
     << collect.Err;
   const auto rows =
     nlohmann::json::parse(ReadFileText(scratch / "rows-out" / "sweep.json"))["rows"];
@@ -326,9 +326,9 @@ TEST(CliSweep, BadEmitRowAndCollectAreOneLineErrors)
   const fs::path out = scratch / "out";
   const std::string c = config.string(), o = out.string();
   EXPECT_LUMEN_ERROR(
-    RunLumen({ "-q", "sweep", "--config", c, "--row", "4", "--out", o }), 2, "--row 4");
+    RunLumen({ "-q", "sweep", "--config", c, "--row", "4", "--out", o }), 2, "--row: 4 is out of range");
   EXPECT_LUMEN_ERROR(
-    RunLumen({ "-q", "sweep", "--config", c, "--row", "-1", "--out", o }), 2, "--row -1");
+    RunLumen({ "-q", "sweep", "--config", c, "--row", "-1", "--out", o }), 2, "--row: -1 is out of range");
   EXPECT_LUMEN_ERROR(RunLumen({ "-q", "sweep", "--config", c, "--emit", "pbs", "--out", o }), 2,
     "--emit: unknown scheduler 'pbs'");
   EXPECT_LUMEN_ERROR(
@@ -336,7 +336,7 @@ TEST(CliSweep, BadEmitRowAndCollectAreOneLineErrors)
   EXPECT_LUMEN_ERROR(
     RunLumen({ "-q", "sweep", "--config", c, "--emit", "slurm", "--row", "0", "--out", o }), 2,
     "--emit excludes --row");
-  EXPECT_LUMEN_ERROR(RunLumen({ "-q", "sweep", "--collect", o }), 2, "--collect " + o);
+  EXPECT_LUMEN_ERROR(RunLumen({ "-q", "sweep", "--collect", o }), 2, "--collect: " + o);
   fs::create_directories(out / "rows");
   EXPECT_LUMEN_ERROR(RunLumen({ "-q", "sweep", "--collect", o }), 2, "no rows in");
   EXPECT_LUMEN_ERROR(RunLumen({ "-q", "sweep", "--out", o }), 2, "--config");

@@ -4,7 +4,7 @@
 #include "lumenJson.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
-#include "lumenSweepGrid.h"
+#include "lumenSweep.h"
 
 #include <algorithm>
 #include <cctype>
@@ -13,8 +13,6 @@
 #include <sstream>
 
 namespace lumen
-{
-namespace cli
 {
 namespace sweep
 {
@@ -42,7 +40,7 @@ fs::path RunningBinary()
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec)
   {
-    throw Error("--emit: cannot find the running lumen binary (/proc/self/exe): " + ec.message());
+    throw Error("emit: cannot find the running lumen binary (/proc/self/exe): " + ec.message());
   }
   return exe;
 }
@@ -194,8 +192,9 @@ std::map<size_t, fs::path> ListRowFiles(const fs::path& folder)
   }
   if (files.empty())
   {
-    throw ParameterError("--collect " + folder.string() + ": no rows in " + rows.string() +
-      " (written by lumen sweep --row K --out " + folder.string() + ")");
+    throw ParameterError("collect",
+      folder.string() + ": no rows in " + rows.string() +
+        " (written by lumen sweep --row K --out " + folder.string() + ")");
   }
   return files;
 }
@@ -207,12 +206,12 @@ std::vector<std::string> SchedulerNames()
   return { "slurm", "parallel" };
 }
 
-void EmitSweep(const fs::path& config, const std::string& scheduler, const fs::path& out)
+std::string EmitSweep(const fs::path& config, const std::string& scheduler, const fs::path& out)
 {
   const std::vector<std::string> names = SchedulerNames();
   if (std::find(names.begin(), names.end(), scheduler) == names.end())
   {
-    throw ParameterError("--emit: unknown scheduler '" + scheduler + "' (use slurm or parallel)");
+    throw ParameterError("emit", "unknown scheduler '" + scheduler + "' (use slurm or parallel)");
   }
   const fs::path configPath = AbsolutePath(config);
   const SweepGrid grid = ReadSweepGrid(configPath);
@@ -226,45 +225,45 @@ void EmitSweep(const fs::path& config, const std::string& scheduler, const fs::p
   }
   const fs::path folder = AbsolutePath(out);
   const fs::path file = folder / ("sweep." + scheduler);
-  CheckOutputNotInput(file, grid.Inputs, "--out");
+  CheckOutputNotInput(file, grid.Inputs, "out");
   const fs::path exe = RunningBinary();
   const size_t rows = grid.Jobs.size();
   if (scheduler == "slurm" && rows > SlurmDefaultArrayLimit)
   {
-    log::Warning("--emit slurm: " + std::to_string(rows) +
+    log::Warning("slurm: " + std::to_string(rows) +
       " array tasks; Slurm's default MaxArraySize allows " +
       std::to_string(SlurmDefaultArrayLimit));
   }
   WriteTextFile(file,
     scheduler == "slurm" ? SlurmScript(exe, configPath, folder, rows)
                          : ParallelFile(exe, configPath, folder, rows));
-  std::cout << "wrote " << file.string() << " (" << rows << " rows); submit with "
-            << (scheduler == "slurm" ? "sbatch " : "parallel --jobs N < ") << file.string()
-            << ", then run lumen sweep --collect " << folder.string() << std::endl;
+  return "wrote " + file.string() + " (" + std::to_string(rows) + " rows); submit with " +
+    (scheduler == "slurm" ? "sbatch " : "parallel --jobs N < ") + file.string() +
+    ", then run lumen sweep --collect " + folder.string();
 }
 
-void RunSweepRow(const fs::path& config, long long row, const fs::path& out)
+std::string RunSweepRow(const fs::path& config, long long row, const fs::path& out)
 {
   const fs::path configPath = AbsolutePath(config);
   SweepGrid grid = ReadSweepGrid(configPath);
   const size_t rows = grid.Jobs.size();
   if (row < 0 || static_cast<size_t>(row) >= rows)
   {
-    throw ParameterError("--row " + std::to_string(row) + ": out of range, " + configPath.string() +
-      " has " + std::to_string(rows) + " rows (0 to " + std::to_string(rows - 1) + ")");
+    throw ParameterError("row",
+      std::to_string(row) + " is out of range, " + configPath.string() + " has " +
+        std::to_string(rows) + " rows (0 to " + std::to_string(rows - 1) + ")");
   }
   const size_t index = static_cast<size_t>(row);
   const SweepJob& job = grid.Jobs[index];
   const fs::path path = out / "rows" / RowFileName(index, rows);
-  CheckOutputNotInput(path, grid.Inputs, "--out");
+  CheckOutputNotInput(path, grid.Inputs, "out");
   if (fs::exists(path))
   {
     const Json previous = ReadRowFile(path, index);
     if (previous["row"].value("key", std::string()) == job.Key &&
       !previous["row"].contains("error"))
     {
-      std::cout << "row " << index << " already done: " << path.string() << std::endl;
-      return;
+      return "row " + std::to_string(index) + " already done: " + path.string();
     }
   }
   ReadVolumeImages(grid, { job });
@@ -278,10 +277,10 @@ void RunSweepRow(const fs::path& config, long long row, const fs::path& out)
     throw Error(path.string() + ": row " + std::to_string(index) +
       " failed: " + result["error"].get<std::string>());
   }
-  std::cout << "wrote " << path.string() << std::endl;
+  return "wrote " + path.string();
 }
 
-void CollectSweep(const fs::path& folder)
+std::string CollectSweep(const fs::path& folder)
 {
   const std::map<size_t, fs::path> files = ListRowFiles(folder);
   std::vector<Json> loaded;
@@ -324,24 +323,23 @@ void CollectSweep(const fs::path& folder)
   }
   if (!missing.empty())
   {
-    throw Error("--collect " + folder.string() + ": " + std::to_string(missing.size()) + " of " +
+    throw Error(folder.string() + ": " + std::to_string(missing.size()) + " of " +
       std::to_string(rows) + " rows missing: " + IndexList(missing) +
       " (run them with lumen sweep --row K, or resubmit)");
   }
   if (!failed.empty())
   {
-    log::Warning(std::string("--collect: ") + (failed.size() > 1 ? "rows " : "row ") +
+    log::Warning(folder.string() + ": " + (failed.size() > 1 ? "rows " : "row ") +
       IndexList(failed) + " failed; the errors are in sweep.csv and sweep.json");
   }
   OutputTransaction output(folder, inputs);
   WriteJsonFile(output.Stage("sweep.json"), Json{ { "rows", collected } });
   WriteTextFile(output.Stage("sweep.csv"), SweepCsv(collected));
   output.Commit();
-  std::cout << "wrote " << output.Destination("sweep.csv").string() << " and "
-            << output.Destination("sweep.json").string() << " (" << rows << " rows, "
-            << failed.size() << " failed)" << std::endl;
+  return "wrote " + output.Destination("sweep.csv").string() + " and " +
+    output.Destination("sweep.json").string() + " (" + std::to_string(rows) + " rows, " +
+    std::to_string(failed.size()) + " failed)";
 }
 
 } // namespace sweep
-} // namespace cli
 } // namespace lumen

@@ -1,17 +1,23 @@
-#include "lumenSweepGrid.h"
+#include "lumenSweep.h"
 
 #include "lumenError.h"
+#include "lumenLog.h"
 #include "lumenOutput.h"
 #include "lumenVolumeIO.h"
 
 #include <vtkImageData.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <set>
 #include <sstream>
+#include <thread>
 
 namespace lumen
-{
-namespace cli
 {
 namespace sweep
 {
@@ -276,6 +282,142 @@ void WriteSweepFiles(const fs::path& folder, const Json& rows)
   WriteTextFile(folder / "sweep.csv", SweepCsv(rows));
 }
 
+namespace
+{
+
+/// The rows of an earlier run in `jsonPath` (none when it does not exist yet).
+Json ReadPreviousRows(const fs::path& jsonPath)
+{
+  if (!fs::exists(jsonPath))
+  {
+    return Json::array();
+  }
+  const Json previous = ReadJsonFile(jsonPath);
+  if (!previous.is_object() || !previous.contains("rows") || !previous["rows"].is_array())
+  {
+    throw Error(jsonPath.string() + ": not a sweep result (no \"rows\" list)");
+  }
+  return previous["rows"];
+}
+
+/// The jobs whose key is not among `rows` yet.
+std::vector<SweepJob> JobsNotDone(const std::vector<SweepJob>& jobs, const Json& rows)
+{
+  std::set<std::string> done;
+  for (const Json& row : rows)
+  {
+    done.insert(row.value("key", std::string()));
+  }
+  std::vector<SweepJob> todo;
+  for (const SweepJob& job : jobs)
+  {
+    if (!done.count(job.Key))
+    {
+      todo.push_back(job);
+    }
+  }
+  return todo;
+}
+
+/// `rows` in the grid's order (rows of parameter sets no longer in the config last, as they
+/// were), so the files do not depend on which thread finished first and a collected sweep
+/// matches a local one.
+Json InGridOrder(const std::vector<SweepJob>& jobs, const Json& rows)
+{
+  std::map<std::string, size_t> position;
+  for (size_t i = 0; i < jobs.size(); ++i)
+  {
+    position.emplace(jobs[i].Key, i);
+  }
+  std::vector<std::pair<size_t, size_t>> order; // (grid position or past the end, row index)
+  for (size_t r = 0; r < rows.size(); ++r)
+  {
+    const auto it = position.find(rows[r].value("key", std::string()));
+    order.emplace_back(it == position.end() ? jobs.size() : it->second, r);
+  }
+  std::sort(order.begin(), order.end());
+  Json ordered = Json::array();
+  for (const auto& [where, r] : order)
+  {
+    ordered.push_back(rows[r]);
+  }
+  return ordered;
+}
+
+/// Runs `todo` on `threads` threads; `onRow` is called with each result row, one call at a time.
+void RunJobsOnThreads(const SweepGrid& grid, const std::vector<SweepJob>& todo,
+  unsigned int threads, const Progress& progress, const std::function<void(const Json&)>& onRow)
+{
+  std::mutex mutex;
+  std::atomic<size_t> next{ 0 };
+  std::atomic<size_t> finished{ 0 };
+  auto work = [&]
+  {
+    for (size_t i = next++; i < todo.size(); i = next++)
+    {
+      const SweepJob& job = todo[i];
+      if (progress.IsCancelled())
+      {
+        return;
+      }
+      const Json row = RunSweepJob(job, grid.Volumes[job.Volume]);
+      std::lock_guard<std::mutex> lock(mutex);
+      onRow(row);
+      try
+      {
+        progress.Report(static_cast<double>(++finished) / todo.size());
+      }
+      catch (const CancelledError&)
+      {
+        // The rows run so far are written; the rest stop at the next row.
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned int t = 0; t < std::min<size_t>(threads, std::max<size_t>(todo.size(), 1)); ++t)
+  {
+    pool.emplace_back(work);
+  }
+  for (std::thread& t : pool)
+  {
+    t.join();
+  }
+}
+
+} // namespace
+
+SweepRunSummary RunSweep(const std::filesystem::path& config, const std::filesystem::path& out,
+  int threadCount, const Progress& progress)
+{
+  SweepGrid grid = ReadSweepGrid(config);
+  const fs::path jsonPath = out / "sweep.json";
+  const fs::path csvPath = out / "sweep.csv";
+  CheckOutputNotInput(jsonPath, grid.Inputs, "out");
+  CheckOutputNotInput(csvPath, grid.Inputs, "out");
+  Json rows = InGridOrder(grid.Jobs, ReadPreviousRows(jsonPath));
+  const std::vector<SweepJob> todo = JobsNotDone(grid.Jobs, rows);
+  log::Info("sweep: " + std::to_string(grid.Jobs.size()) + " rows, " +
+    std::to_string(grid.Jobs.size() - todo.size()) + " already done");
+  ReadVolumeImages(grid, todo);
+  fs::create_directories(out);
+  const unsigned int threads = threadCount > 0 ? static_cast<unsigned int>(threadCount)
+                                               : std::max(1u, std::thread::hardware_concurrency());
+  RunJobsOnThreads(grid, todo, threads, progress,
+    [&](const Json& row)
+    {
+      rows.push_back(row);
+      rows = InGridOrder(grid.Jobs, rows);
+      WriteSweepFiles(out, rows);
+    });
+  WriteSweepFiles(out, rows);
+  progress.CheckCancelled();
+  SweepRunSummary summary;
+  summary.Rows = rows.size();
+  summary.Ran = todo.size();
+  summary.Csv = csvPath;
+  summary.Json = jsonPath;
+  return summary;
+}
+
 } // namespace sweep
-} // namespace cli
 } // namespace lumen

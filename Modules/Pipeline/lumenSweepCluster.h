@@ -10,8 +10,6 @@
 
 namespace lumen
 {
-namespace cli
-{
 namespace sweep
 {
 
@@ -20,24 +18,23 @@ namespace sweep
 std::vector<std::string> SchedulerNames();
 
 /// Writes the job file for `scheduler` into `out`: one task per row of `config`'s grid, each
-/// running this same `lumen` binary with `--row K`. Throws lumen::ParameterError naming --emit
-/// for an unknown scheduler.
-void EmitSweep(const std::filesystem::path& config, const std::string& scheduler,
+/// running this same `lumen` binary with `--row K`. Throws lumen::ParameterError("emit", ...)
+/// for an unknown scheduler. Returns a line saying what was written and how to submit it.
+std::string EmitSweep(const std::filesystem::path& config, const std::string& scheduler,
   const std::filesystem::path& out);
 
 /// Runs row `row` (0-based) of `config`'s grid and writes it atomically to
 /// `out`/rows/row-<K>.json. A row already there with the same key and no error is kept. Throws
-/// lumen::ParameterError naming --row when `row` is out of range, and lumen::Error when the row
+/// lumen::ParameterError("row", ...) when `row` is out of range, and lumen::Error when the row
 /// failed (after writing it, so the collected sweep shows the error).
-void RunSweepRow(
+std::string RunSweepRow(
   const std::filesystem::path& config, long long row, const std::filesystem::path& out);
 
 /// Merges `folder`/rows/row-*.json into `folder`/sweep.csv and sweep.json in row order. Missing
 /// rows are an error naming their indices (nothing is written); failed rows are a warning.
-void CollectSweep(const std::filesystem::path& folder);
+std::string CollectSweep(const std::filesystem::path& folder);
 
 } // namespace sweep
-} // namespace cli
 } // namespace lumen
 
 #endif

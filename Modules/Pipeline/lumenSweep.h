@@ -2,10 +2,11 @@
 // row-at-a-time form a cluster scheduler runs: reading sweep.json (volumes, base parameters, grid
 // and list), expanding it into rows in a fixed order, running one row, and writing the rows as
 // sweep.csv and sweep.json.
-#ifndef lumenSweepGrid_h
-#define lumenSweepGrid_h
+#ifndef lumenSweep_h
+#define lumenSweep_h
 
 #include "lumenJson.h"
+#include "lumenProgress.h"
 #include "lumenSegmentation.h"
 
 #include <vtkSmartPointer.h>
@@ -17,8 +18,6 @@
 class vtkImageData;
 
 namespace lumen
-{
-namespace cli
 {
 namespace sweep
 {
@@ -65,11 +64,27 @@ Json RunSweepJob(const SweepJob& job, const SweepVolume& volume);
 /// The rows as CSV: volume, each scalar parameter, the metrics, then the run's statistics.
 std::string SweepCsv(const Json& rows);
 
+/// What a local sweep did.
+struct SweepRunSummary
+{
+  size_t Rows = 0; ///< rows in sweep.json (the grid's, and earlier rows no longer in it)
+  size_t Ran = 0;  ///< rows run now (the others were done before)
+  std::filesystem::path Csv;
+  std::filesystem::path Json;
+};
+
+/// The whole grid of `config` on `threads` threads (0: all cores; ITK single-threaded inside
+/// each row) into `out`/sweep.csv and sweep.json, written in the grid's order after every row;
+/// rows already in `out`/sweep.json (same volume and parameters) are not run again, so an
+/// interrupted sweep resumes. A cancel request stops it after the rows running then, with their
+/// rows written (lumen::CancelledError).
+SweepRunSummary RunSweep(const std::filesystem::path& config, const std::filesystem::path& out,
+  int threads = 0, const Progress& progress = {});
+
 /// Writes `folder`/sweep.json ({"rows": rows}) and `folder`/sweep.csv, each atomically.
 void WriteSweepFiles(const std::filesystem::path& folder, const Json& rows);
 
 } // namespace sweep
-} // namespace cli
 } // namespace lumen
 
 #endif
