@@ -3,6 +3,7 @@ lumen_add_gtest(lumenPathTests
     TestBSpline.cxx
     TestSliceCentroids.cxx
     TestBSplinePath.cxx
+    TestPathDigest.cxx
     TestPathRealData.cxx
   LIBRARIES Lumen::Path Lumen::IO VTK::FiltersCore VTK::FiltersSources)
 

@@ -2,6 +2,7 @@
 // the esophagus to the duodenum stays inside and follows the truth centreline; the report's axis
 // planes leave the lumen in the stomach, where one plane cuts it two or three times.
 #include "lumenCentroids.h"
+#include "lumenDigest.h"
 #include "lumenPathMesh.h"
 #include "lumenPhantomPath.h"
 #include "lumenSlicing.h"
@@ -86,4 +87,40 @@ TEST(PathPhantom, TracedAndCutMarchesGiveTheSameCentroids)
     EXPECT_LT((traced[i].Point - cut[i].Point).norm(), 1e-6) << i;
     EXPECT_NEAR(traced[i].Area, cut[i].Area, 1e-6 * cut[i].Area) << i;
   }
+}
+
+namespace
+{
+/// Digests of the centroids and of the path (with its refinement report) between the small
+/// phantom's start and end, recorded from the code as it is (see TestPathDigest.cxx).
+void ExpectPhantomPathDigest(const std::string& planes, std::uint64_t centroids, std::uint64_t path)
+{
+  lumen::path::PathParameters parameters;
+  parameters.Start = Small().Start;
+  parameters.End = Small().End;
+  parameters.Planes = planes;
+  parameters.AllowOutside = true;
+  const lumen::path::PathResult result = lumen::path::ComputePath(Small().Surface, parameters);
+  lumen::test::Fnv1a c;
+  lumen::test::AddPolyData(c, result.Centroids);
+  lumen::test::Fnv1a p;
+  lumen::test::AddPolyData(p, result.Path);
+  p.AddString(result.Report);
+  std::cout << planes << " digest: centroids " << lumen::test::Hex(c.Get()) << " path "
+            << lumen::test::Hex(p.Get()) << " (" << result.Report << ")" << std::endl;
+  EXPECT_EQ(lumen::test::Hex(c.Get()), lumen::test::Hex(centroids));
+  EXPECT_EQ(lumen::test::Hex(p.Get()), lumen::test::Hex(path));
+}
+} // namespace
+
+TEST(PathPhantom, SmallAdaptivePathDigest)
+{
+  ExpectPhantomPathDigest("adaptive", 0xdfc4f957cc4ae496ULL, 0x98d751f5dbfaf54fULL);
+}
+
+TEST(PathPhantom, SmallAxisPathDigest)
+{
+  // The axis path leaves the lumen in the stomach: the refinement runs its rounds, raises
+  // weights and keeps its best round.
+  ExpectPhantomPathDigest("axis", 0xa97d769265a33a20ULL, 0xe2ba020484b48decULL);
 }

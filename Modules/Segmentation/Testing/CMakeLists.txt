@@ -2,6 +2,7 @@
 lumen_add_gtest(lumenSegmentationTests
   SOURCES
     TestSegmentation.cxx
+    TestSegmentationDigest.cxx
     TestSegmentationResample.cxx
   LIBRARIES
     Lumen::Segmentation
