@@ -294,11 +294,16 @@ SegmentationResult SegmentResampled(vtkImageData* volume, const SegmentationPara
 }
 } // namespace
 
-SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& parameters,
-  const Progress& progress, const RunOptions& options)
+namespace
 {
-  const auto start = std::chrono::steady_clock::now();
-  parameters.Validate();
+/// The box grows at most this many times (the flood's growths and the front's together).
+constexpr int MaxGrowths = 8;
+
+/// Checks the volume and the seeds against it (the parameters are validated already) and returns
+/// the range of the first component.
+std::array<double, 2> CheckVolumeAndSeeds(
+  vtkImageData* volume, const SegmentationParameters& parameters)
+{
   vtkDataArray* scalars = volume ? volume->GetPointData()->GetScalars() : nullptr;
   if (!scalars || scalars->GetNumberOfTuples() == 0)
   {
@@ -327,122 +332,162 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       throw ParameterError(s.str());
     }
   }
-  if (parameters.ResampleMm > 0.0)
+  return range;
+}
+
+/// The first working box: the explicit one, checked against the volume, or the seeds' bubbles
+/// with the margin.
+Box FirstBox(const ImageGeometry& g, const SegmentationParameters& parameters)
+{
+  if (!parameters.Roi)
   {
-    return SegmentResampled(volume, parameters, progress, options, start);
+    return SeedBox(g, parameters.Seeds, parameters.RoiMargin);
   }
-  Box box;
-  if (parameters.Roi)
+  const Box box = *parameters.Roi;
+  for (int a = 0; a < 3; ++a)
   {
-    box = *parameters.Roi;
-    for (int a = 0; a < 3; ++a)
+    if (box[a] < 0 || box[a + 3] >= g.Size[a])
     {
-      if (box[a] < 0 || box[a + 3] >= g.Size[a])
-      {
-        throw ParameterError("--roi: the box exceeds the volume (size " +
-          std::to_string(g.Size[0]) + " x " + std::to_string(g.Size[1]) + " x " +
-          std::to_string(g.Size[2]) + ")");
-      }
+      throw ParameterError("--roi: the box exceeds the volume (size " + std::to_string(g.Size[0]) +
+        " x " + std::to_string(g.Size[1]) + " x " + std::to_string(g.Size[2]) + ")");
     }
   }
-  else
+  return box;
+}
+
+long long NumberOfVoxels(const Box& box)
+{
+  long long voxels = 1;
+  for (int a = 0; a < 3; ++a)
   {
-    box = SeedBox(g, parameters.Seeds, parameters.RoiMargin);
+    voxels *= box[a + 3] - box[a] + 1;
+  }
+  return voxels;
+}
+
+bool Within(const Box& inner, const Box& outer)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (inner[a] < outer[a] || inner[a + 3] > outer[a + 3])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Throws when the speed over a seed's bubble is too low for the front to start there.
+void CheckSeedSpeeds(vtkImageData* speed, const SegmentationParameters& parameters)
+{
+  const double minimum = parameters.Mode == "edge" ? 0.1 : 0.0;
+  for (size_t i = 0; i < parameters.Seeds.size(); ++i)
+  {
+    const double v = BubbleSpeed(speed, parameters.Seeds[i]);
+    if (v <= minimum)
+    {
+      std::ostringstream s;
+      s << "seed " << i + 1 << " at " << PointText(parameters.Seeds[i].Point)
+        << " lies where the speed is " << v << " (at most " << minimum
+        << "): it is in the wall, on an edge or outside the chosen intensity class; move it "
+           "into the lumen";
+      throw Error(s.str());
+    }
+  }
+}
+
+/// `box` grown on every side where `phi` (on the box) has inside voxels near it, unless that
+/// side is the volume's border; false when no side needs it or the box may not grow.
+bool GrowBox(const float* phi, const Box& box, const ImageGeometry& g,
+  const SegmentationParameters& parameters, Box& grown)
+{
+  const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
+  const auto counts = FaceCounts(phi, size, { 0, 0, 0 }, size);
+  grown = box;
+  bool any = false;
+  for (int face = 0; face < 6; ++face)
+  {
+    const int a = face % 3;
+    const bool atBorder = face < 3 ? box[a] == 0 : box[a + 3] == g.Size[a] - 1;
+    if (counts[face] == 0 || atBorder)
+    {
+      continue;
+    }
+    const int step =
+      std::max(static_cast<int>(std::ceil(parameters.RoiMargin / g.Spacing[a])), size[a] / 2);
+    if (face < 3)
+    {
+      grown[a] = std::max(0, box[a] - step);
+    }
+    else
+    {
+      grown[a + 3] = std::min(g.Size[a] - 1, box[a + 3] + step);
+    }
+    any = true;
+  }
+  return any && parameters.RoiGrow;
+}
+
+/// Segment() on the input's own grid: the working box, its speed image, the flood of the lumen
+/// and the front's evolution in the box while the box grows.
+class BoxedSegmentation
+{
+public:
+  BoxedSegmentation(vtkImageData* volume, const SegmentationParameters& parameters,
+    double intensityRange, const Progress& progress, const RunOptions& options,
+    SegmentationStatistics& stats)
+    : Volume(volume)
+    , G(io::GetGeometry(volume))
+    , Parameters(parameters)
+    , IntensityRange(intensityRange)
+    , Reporter(progress)
+    , Options(options)
+    , Stats(stats)
+    , WorkingBox(FirstBox(this->G, parameters))
+    , SeedsBox(this->WorkingBox)
+    , Flooded(detail::FloodsInitialFront(parameters))
+    , Guessed(!(this->Flooded && parameters.RoiGrow && !parameters.Roi))
+  {
   }
 
-  SegmentationResult result;
-  SegmentationStatistics& stats = result.Statistics;
-  detail::EvolutionOutput evolution;
-  // The box grown on every side where `phi` (on the box) has inside voxels near it, unless that
-  // side is the volume's border; false when no side needs it.
-  auto grow = [&](const float* phi, Box& grown)
+  /// Evolves the front until it no longer reaches a side of the box that may grow; returns the
+  /// last evolution (on GetBox()).
+  detail::EvolutionOutput Run();
+  const Box& GetBox() const { return this->WorkingBox; }
+
+private:
+  enum class FloodOutcome
   {
-    const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
-    const auto counts = FaceCounts(phi, size, { 0, 0, 0 }, size);
-    grown = box;
-    bool any = false;
-    for (int face = 0; face < 6; ++face)
-    {
-      const int a = face % 3;
-      const bool atBorder = face < 3 ? box[a] == 0 : box[a + 3] == g.Size[a] - 1;
-      if (counts[face] == 0 || atBorder)
-      {
-        continue;
-      }
-      const int step =
-        std::max(static_cast<int>(std::ceil(parameters.RoiMargin / g.Spacing[a])), size[a] / 2);
-      if (face < 3)
-      {
-        grown[a] = std::max(0, box[a] - step);
-      }
-      else
-      {
-        grown[a + 3] = std::min(g.Size[a] - 1, box[a + 3] + step);
-      }
-      any = true;
-    }
-    return any && parameters.RoiGrow;
+    Restart, ///< the box changed: compute its speed and flood again (or start from the bubbles)
+    Evolve   ///< the flood is done (or there is none): evolve in the box
   };
+
+  vtkSmartPointer<vtkImageData> SpeedOf(const Box& wanted, const Progress& progress);
+  vtkSmartPointer<vtkImageData> TimedSpeedOf(const Box& wanted, const Progress& progress);
+  bool GuessBox();
+  FloodOutcome FloodFront(const Progress& step, vtkSmartPointer<vtkImageData>& speed);
+  /// The margin (voxels) of the evolution's box around a flooded front along axis a.
+  int FloodMargin(int a) const
+  {
+    return std::max(Band + 4, static_cast<int>(std::ceil(FloodMarginMm / this->G.Spacing[a])));
+  }
+
+  vtkImageData* Volume;
+  const ImageGeometry G;
+  const SegmentationParameters& Parameters;
+  const double IntensityRange;
+  const Progress Reporter;
+  const RunOptions& Options;
+  SegmentationStatistics& Stats;
+  Box WorkingBox;
+  const Box SeedsBox;
+  bool Flooded;
   // The speed image is computed once for a box and cropped from it for the boxes inside it (a
   // grown box, the seeds' box again after a leaked flood). A box of more than half the volume
   // gets the whole volume's speed: growing it would cost a second computation of about the same
   // size (the medium phantom's seeds span half of it, and its flood grows the box to the border).
-  vtkSmartPointer<vtkImageData> speedImage;
-  Box speedBox{};
-  // The box of the guessed flood (below), which gets its own speed image however large it is.
-  Box guessedBox{ 0, 0, 0, -1, -1, -1 };
-  auto speedOf = [&](const Box& wanted, const Progress& speedProgress)
-  {
-    auto within = [](const Box& inner, const Box& outer)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        if (inner[a] < outer[a] || inner[a + 3] > outer[a + 3])
-        {
-          return false;
-        }
-      }
-      return true;
-    };
-    if (!speedImage || !within(wanted, speedBox))
-    {
-      long long voxels = 1;
-      for (int a = 0; a < 3; ++a)
-      {
-        voxels *= wanted[a + 3] - wanted[a] + 1;
-      }
-      const Box whole{ 0, 0, 0, g.Size[0] - 1, g.Size[1] - 1, g.Size[2] - 1 };
-      speedBox = 2 * voxels > g.NumberOfVoxels() && wanted != guessedBox ? whole : wanted;
-      auto t = std::chrono::steady_clock::now();
-      vtkSmartPointer<vtkImageData> region =
-        speedBox == whole ? vtkSmartPointer<vtkImageData>(volume) : Crop(volume, g, speedBox);
-      detail::AddPhaseSeconds(&stats.PhaseSeconds, "conversion", t);
-      t = std::chrono::steady_clock::now();
-      speedImage = detail::ComputeSpeed(
-        region, volume, parameters, range[1] - range[0], speedProgress, options);
-      detail::AddPhaseSeconds(&stats.PhaseSeconds, "speed", t);
-    }
-    if (wanted == speedBox)
-    {
-      return speedImage;
-    }
-    Box relative;
-    for (int a = 0; a < 3; ++a)
-    {
-      relative[a] = wanted[a] - speedBox[a];
-      relative[a + 3] = wanted[a + 3] - speedBox[a];
-    }
-    const auto t = std::chrono::steady_clock::now();
-    vtkSmartPointer<vtkImageData> cropped = Crop(speedImage, io::GetGeometry(speedImage), relative);
-    detail::AddPhaseSeconds(&stats.PhaseSeconds, "conversion", t);
-    return cropped;
-  };
-  const int maxGrowths = 8;
-  const Box seedBox = box;
-  bool flood = detail::FloodsInitialFront(parameters);
-  // The margin (voxels) of the evolution's box around a flooded front.
-  auto floodMargin = [&](int a)
-  { return std::max(Band + 4, static_cast<int>(std::ceil(FloodMarginMm / g.Spacing[a]))); };
+  vtkSmartPointer<vtkImageData> SpeedImage;
+  Box SpeedBox{};
   // The flood's box guessed on a coarse grid (a pass over the volume, about a twentieth of the
   // cost of its speed image), so that the speed image covers it with the evolution's margin and
   // four voxels more (for the guess's error and the speed's smoothing) rather than the volume up
@@ -450,169 +495,219 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   // speed image when the seeds' box is more than half the volume (its speed image would be the
   // whole volume's), else when the flood first runs out of the seeds' box, so a small organ does
   // not pay for it. On the medium phantom (the guess is one to three voxels larger than the
-  // flood) the speed image covers 45 % of the volume. An explicit box is never guessed.
-  bool guessed = !(flood && parameters.RoiGrow && !parameters.Roi);
-  auto guessBox = [&]()
+  // flood) the speed image covers 45 % of the volume. An explicit box is never guessed. The
+  // guessed box gets its own speed image however large it is.
+  bool Guessed;
+  Box GuessedBox{ 0, 0, 0, -1, -1, -1 };
+  // The flood through the lumen, once it no longer reaches a side of the region it ran in: the
+  // evolution's box grows around it and it is not run again.
+  std::optional<detail::Flood> Lumen;
+};
+
+vtkSmartPointer<vtkImageData> BoxedSegmentation::SpeedOf(
+  const Box& wanted, const Progress& progress)
+{
+  const ImageGeometry& g = this->G;
+  if (!this->SpeedImage || !Within(wanted, this->SpeedBox))
   {
-    guessed = true;
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::optional<Box> guess =
-      detail::PredictFloodExtent(volume, parameters, range[1] - range[0]);
-    detail::AddPhaseSeconds(&stats.PhaseSeconds, "flood_guess", t0);
-    if (!guess)
+    const Box whole{ 0, 0, 0, g.Size[0] - 1, g.Size[1] - 1, g.Size[2] - 1 };
+    this->SpeedBox = 2 * NumberOfVoxels(wanted) > g.NumberOfVoxels() && wanted != this->GuessedBox
+      ? whole
+      : wanted;
+    auto t = std::chrono::steady_clock::now();
+    vtkSmartPointer<vtkImageData> region = this->SpeedBox == whole
+      ? vtkSmartPointer<vtkImageData>(this->Volume)
+      : Crop(this->Volume, g, this->SpeedBox);
+    detail::AddPhaseSeconds(&this->Stats.PhaseSeconds, "conversion", t);
+    t = std::chrono::steady_clock::now();
+    this->SpeedImage = detail::ComputeSpeed(
+      region, this->Volume, this->Parameters, this->IntensityRange, progress, this->Options);
+    detail::AddPhaseSeconds(&this->Stats.PhaseSeconds, "speed", t);
+  }
+  if (wanted == this->SpeedBox)
+  {
+    return this->SpeedImage;
+  }
+  Box relative;
+  for (int a = 0; a < 3; ++a)
+  {
+    relative[a] = wanted[a] - this->SpeedBox[a];
+    relative[a + 3] = wanted[a + 3] - this->SpeedBox[a];
+  }
+  const auto t = std::chrono::steady_clock::now();
+  vtkSmartPointer<vtkImageData> cropped =
+    Crop(this->SpeedImage, io::GetGeometry(this->SpeedImage), relative);
+  detail::AddPhaseSeconds(&this->Stats.PhaseSeconds, "conversion", t);
+  return cropped;
+}
+
+vtkSmartPointer<vtkImageData> BoxedSegmentation::TimedSpeedOf(
+  const Box& wanted, const Progress& progress)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  vtkSmartPointer<vtkImageData> speed = this->SpeedOf(wanted, progress);
+  this->Stats.SecondsSpeed += Seconds(t0);
+  return speed;
+}
+
+bool BoxedSegmentation::GuessBox()
+{
+  this->Guessed = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::optional<Box> guess =
+    detail::PredictFloodExtent(this->Volume, this->Parameters, this->IntensityRange);
+  detail::AddPhaseSeconds(&this->Stats.PhaseSeconds, "flood_guess", t0);
+  if (!guess)
+  {
+    return false;
+  }
+  const Box bubbles = SeedBox(this->G, this->Parameters.Seeds, 0.0);
+  for (int a = 0; a < 3; ++a)
+  {
+    const int margin = this->FloodMargin(a) + 4;
+    this->WorkingBox[a] = std::max(0, std::min((*guess)[a], bubbles[a]) - margin);
+    this->WorkingBox[a + 3] =
+      std::min(this->G.Size[a] - 1, std::max((*guess)[a + 3], bubbles[a + 3]) + margin);
+  }
+  this->GuessedBox = this->WorkingBox;
+  return true;
+}
+
+BoxedSegmentation::FloodOutcome BoxedSegmentation::FloodFront(
+  const Progress& step, vtkSmartPointer<vtkImageData>& speed)
+{
+  const ImageGeometry& g = this->G;
+  const SegmentationParameters& parameters = this->Parameters;
+  Box& box = this->WorkingBox;
+  // The flood runs over all the speed image there is when the box may grow (it can cover more
+  // than the box), else over the box.
+  const Box region = parameters.RoiGrow ? this->SpeedBox : box;
+  const auto t0 = std::chrono::steady_clock::now();
+  detail::Flood flooded = detail::FloodLumen(
+    parameters.RoiGrow ? this->SpeedImage.Get() : speed.Get(), region, parameters.Seeds);
+  detail::AddPhaseSeconds(&this->Stats.PhaseSeconds, "flood", t0);
+  this->Stats.SecondsEvolution += Seconds(t0);
+  // A flood that reaches the volume's border has leaked out of the organ through a weak wall
+  // (from the trachea into the lungs, say), where the front itself would need many iterations
+  // to follow: start again from the bubbles in the seeds' box, and let the evolution decide. One
+  // that reaches another side of its region needs the speed beyond: grow the box to the volume's
+  // border there and flood again.
+  bool leaked = false;
+  bool reachesSide = false;
+  Box grown = region;
+  for (int face = 0; face < 6 && !flooded.Labels.empty(); ++face)
+  {
+    const int a = face % 3;
+    const bool atBorder = face < 3 ? region[a] == 0 : region[a + 3] == g.Size[a] - 1;
+    // Near a side: within the box's margin of it, or of the front's layers at the border.
+    const int reach = atBorder ? Band : this->FloodMargin(a);
+    const bool near = face < 3 ? flooded.Extent[a] - region[a] < reach
+                               : region[a + 3] - flooded.Extent[a + 3] < reach;
+    if (near && atBorder)
     {
-      return false;
+      leaked = true;
     }
+    else if (near)
+    {
+      grown[face < 3 ? a : a + 3] = face < 3 ? 0 : g.Size[a] - 1;
+      reachesSide = true;
+    }
+  }
+  if (leaked)
+  {
+    log::Info("segmentation: the flooded initial front reaches the volume's border; starting "
+              "from the seeds' bubbles instead");
+    this->Flooded = false;
+    box = this->SeedsBox;
+    this->Stats.RoiGrowths = 0;
+    return FloodOutcome::Restart;
+  }
+  if (reachesSide && parameters.RoiGrow && this->Stats.RoiGrowths < MaxGrowths)
+  {
+    log::Debug("segmentation: the flooded initial front reaches the working box's side; "
+               "growing it");
+    if (this->Guessed || !this->GuessBox())
+    {
+      box = grown;
+    }
+    ++this->Stats.RoiGrowths;
+    return FloodOutcome::Restart;
+  }
+  if (!flooded.Labels.empty() && parameters.RoiGrow)
+  {
+    // The front starts at the wall and moves a few voxels from there, so the evolution needs
+    // the flood's box (with the bubbles) and a margin, not the whole region: on the medium
+    // phantom that is the setup and the iterations of a fraction of the volume.
+    Box fitted = flooded.Extent;
     const Box bubbles = SeedBox(g, parameters.Seeds, 0.0);
     for (int a = 0; a < 3; ++a)
     {
-      const int margin = floodMargin(a) + 4;
-      box[a] = std::max(0, std::min((*guess)[a], bubbles[a]) - margin);
-      box[a + 3] = std::min(g.Size[a] - 1, std::max((*guess)[a + 3], bubbles[a + 3]) + margin);
+      const int margin = this->FloodMargin(a);
+      fitted[a] = std::max(region[a], std::min(fitted[a], bubbles[a]) - margin);
+      fitted[a + 3] = std::min(region[a + 3], std::max(fitted[a + 3], bubbles[a + 3]) + margin);
     }
-    guessedBox = box;
-    return true;
-  };
-  {
-    long long seedVoxels = 1;
-    for (int a = 0; a < 3; ++a)
+    if (fitted != box)
     {
-      seedVoxels *= box[a + 3] - box[a] + 1;
-    }
-    if (!guessed && 2 * seedVoxels > g.NumberOfVoxels())
-    {
-      guessBox();
+      box = fitted;
+      speed = this->TimedSpeedOf(box, step.Sub(0.0, 0.2, "speed image"));
     }
   }
-  // The flood through the lumen, once it no longer reaches a side of the region it ran in: the
-  // evolution's box grows around it and it is not run again.
-  std::optional<detail::Flood> lumen;
+  this->Lumen = std::move(flooded);
+  return FloodOutcome::Evolve;
+}
+
+detail::EvolutionOutput BoxedSegmentation::Run()
+{
+  if (!this->Guessed && 2 * NumberOfVoxels(this->WorkingBox) > this->G.NumberOfVoxels())
+  {
+    this->GuessBox();
+  }
+  detail::EvolutionOutput evolution;
   for (int attempt = 0;; ++attempt)
   {
     const double begin = attempt == 0 ? 0.0 : 0.5;
-    const Progress step = progress.Sub(begin, std::min(0.95, begin + (attempt == 0 ? 0.5 : 0.1)));
-    auto t0 = std::chrono::steady_clock::now();
-    vtkSmartPointer<vtkImageData> speed = speedOf(box, step.Sub(0.0, 0.2, "speed image"));
-    stats.SecondsSpeed += Seconds(t0);
+    const Progress step =
+      this->Reporter.Sub(begin, std::min(0.95, begin + (attempt == 0 ? 0.5 : 0.1)));
+    vtkSmartPointer<vtkImageData> speed =
+      this->TimedSpeedOf(this->WorkingBox, step.Sub(0.0, 0.2, "speed image"));
     if (attempt == 0)
     {
-      const double minimum = parameters.Mode == "edge" ? 0.1 : 0.0;
-      for (size_t i = 0; i < parameters.Seeds.size(); ++i)
-      {
-        const double v = BubbleSpeed(speed, parameters.Seeds[i]);
-        if (v <= minimum)
-        {
-          std::ostringstream s;
-          s << "seed " << i + 1 << " at " << PointText(parameters.Seeds[i].Point)
-            << " lies where the speed is " << v << " (at most " << minimum
-            << "): it is in the wall, on an edge or outside the chosen intensity class; move it "
-               "into the lumen";
-          throw Error(s.str());
-        }
-      }
+      CheckSeedSpeeds(speed, this->Parameters);
     }
-    if (flood && !lumen)
+    if (this->Flooded && !this->Lumen && this->FloodFront(step, speed) == FloodOutcome::Restart)
     {
-      // The flood runs over all the speed image there is when the box may grow (it can cover
-      // more than the box), else over the box.
-      const Box region = parameters.RoiGrow ? speedBox : box;
-      t0 = std::chrono::steady_clock::now();
-      detail::Flood flooded = detail::FloodLumen(
-        parameters.RoiGrow ? speedImage.Get() : speed.Get(), region, parameters.Seeds);
-      detail::AddPhaseSeconds(&stats.PhaseSeconds, "flood", t0);
-      stats.SecondsEvolution += Seconds(t0);
-      // A flood that reaches the volume's border has leaked out of the organ through a weak
-      // wall (from the trachea into the lungs, say), where the front itself would need many
-      // iterations to follow: start again from the bubbles in the seeds' box, and let the
-      // evolution decide. One that reaches another side of its region needs the speed beyond:
-      // grow the box to the volume's border there and flood again.
-      bool leaked = false;
-      bool reachesSide = false;
-      Box grown = region;
-      for (int face = 0; face < 6 && !flooded.Labels.empty(); ++face)
-      {
-        const int a = face % 3;
-        const bool atBorder = face < 3 ? region[a] == 0 : region[a + 3] == g.Size[a] - 1;
-        // Near a side: within the box's margin of it, or of the front's layers at the border.
-        const int reach = atBorder ? Band : floodMargin(a);
-        const bool near = face < 3 ? flooded.Extent[a] - region[a] < reach
-                                   : region[a + 3] - flooded.Extent[a + 3] < reach;
-        if (near && atBorder)
-        {
-          leaked = true;
-        }
-        else if (near)
-        {
-          grown[face < 3 ? a : a + 3] = face < 3 ? 0 : g.Size[a] - 1;
-          reachesSide = true;
-        }
-      }
-      if (leaked)
-      {
-        log::Info("segmentation: the flooded initial front reaches the volume's border; starting "
-                  "from the seeds' bubbles instead");
-        flood = false;
-        box = seedBox;
-        stats.RoiGrowths = 0;
-        continue;
-      }
-      if (reachesSide && parameters.RoiGrow && stats.RoiGrowths < maxGrowths)
-      {
-        log::Debug("segmentation: the flooded initial front reaches the working box's side; "
-                   "growing it");
-        if (guessed || !guessBox())
-        {
-          box = grown;
-        }
-        ++stats.RoiGrowths;
-        continue;
-      }
-      if (!flooded.Labels.empty() && parameters.RoiGrow)
-      {
-        // The front starts at the wall and moves a few voxels from there, so the evolution
-        // needs the flood's box (with the bubbles) and a margin, not the whole region: on the
-        // medium phantom that is the setup and the iterations of a fraction of the volume.
-        Box fitted = flooded.Extent;
-        const Box bubbles = SeedBox(g, parameters.Seeds, 0.0);
-        for (int a = 0; a < 3; ++a)
-        {
-          const int margin = floodMargin(a);
-          fitted[a] = std::max(region[a], std::min(fitted[a], bubbles[a]) - margin);
-          fitted[a + 3] = std::min(region[a + 3], std::max(fitted[a + 3], bubbles[a + 3]) + margin);
-        }
-        if (fitted != box)
-        {
-          box = fitted;
-          t0 = std::chrono::steady_clock::now();
-          speed = speedOf(box, step.Sub(0.0, 0.2, "speed image"));
-          stats.SecondsSpeed += Seconds(t0);
-        }
-      }
-      lumen = std::move(flooded);
+      continue;
     }
+    const Box& box = this->WorkingBox;
+    auto t0 = std::chrono::steady_clock::now();
+    vtkSmartPointer<vtkImageData> initial =
+      detail::InitialLevelSet(speed, { box[0], box[1], box[2] }, this->Parameters.Seeds,
+        this->Flooded ? &*this->Lumen : nullptr, &this->Stats.PhaseSeconds);
+    this->Stats.SecondsEvolution += Seconds(t0);
     t0 = std::chrono::steady_clock::now();
-    vtkSmartPointer<vtkImageData> initial = detail::InitialLevelSet(speed,
-      { box[0], box[1], box[2] }, parameters.Seeds, flood ? &*lumen : nullptr, &stats.PhaseSeconds);
-    stats.SecondsEvolution += Seconds(t0);
-    t0 = std::chrono::steady_clock::now();
-    evolution = detail::Evolve(speed, initial, parameters,
-      step.Sub(0.2, 1.0, "level-set evolution"), options, &stats.PhaseSeconds);
-    stats.SecondsEvolution += Seconds(t0);
+    evolution = detail::Evolve(speed, initial, this->Parameters,
+      step.Sub(0.2, 1.0, "level-set evolution"), this->Options, &this->Stats.PhaseSeconds);
+    this->Stats.SecondsEvolution += Seconds(t0);
     Box grown;
-    if (stats.RoiGrowths >= maxGrowths ||
-      !grow(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), grown))
+    if (this->Stats.RoiGrowths >= MaxGrowths ||
+      !GrowBox(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), box, this->G,
+        this->Parameters, grown))
     {
       break;
     }
     log::Debug("segmentation: the front reached the working box's side; growing it");
-    box = grown;
-    ++stats.RoiGrowths;
+    this->WorkingBox = grown;
+    ++this->Stats.RoiGrowths;
   }
+  return evolution;
+}
 
-  // Paste the box's level set into the full grid.
-  const auto pasteStart = std::chrono::steady_clock::now();
+/// The box's level set `phi` pasted into a mask and a level set on the whole grid (outside the
+/// box: the level set's largest value, at least 1); returns the number of inside voxels.
+long long PasteIntoGrid(
+  const float* phi, const Box& box, const ImageGeometry& g, SegmentationResult& result)
+{
   const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
-  const float* phi = static_cast<const float*>(evolution.LevelSet->GetScalarPointer());
   float outside = 1.0f;
   for (size_t i = 0, n = static_cast<size_t>(size[0]) * size[1] * size[2]; i < n; ++i)
   {
@@ -648,6 +743,55 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       }
     }
   }
+  return inside;
+}
+
+/// Inside voxels on the volume's own faces: the front may have leaked out of the organ. Warns
+/// and returns true when there are any.
+bool WarnAtVolumeBorder(const float* phi, const Box& box, const ImageGeometry& g)
+{
+  const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
+  const auto counts = FaceCounts(phi, size, { box[0], box[1], box[2] }, g.Size);
+  std::string faces;
+  for (int face = 0; face < 6; ++face)
+  {
+    if (counts[face] > 0)
+    {
+      faces += std::string(faces.empty() ? "" : ", ") + FaceName(face) + " face (" +
+        std::to_string(counts[face]) + " voxels)";
+    }
+  }
+  if (faces.empty())
+  {
+    return false;
+  }
+  log::Warning("segmentation reaches the volume's border at the " + faces +
+    ": it may have leaked out of "
+    "the organ");
+  return true;
+}
+} // namespace
+
+SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& parameters,
+  const Progress& progress, const RunOptions& options)
+{
+  const auto start = std::chrono::steady_clock::now();
+  parameters.Validate();
+  const std::array<double, 2> range = CheckVolumeAndSeeds(volume, parameters);
+  if (parameters.ResampleMm > 0.0)
+  {
+    return SegmentResampled(volume, parameters, progress, options, start);
+  }
+  const ImageGeometry g = io::GetGeometry(volume);
+  SegmentationResult result;
+  SegmentationStatistics& stats = result.Statistics;
+  BoxedSegmentation run(volume, parameters, range[1] - range[0], progress, options, stats);
+  const detail::EvolutionOutput evolution = run.Run();
+  const Box& box = run.GetBox();
+
+  const auto pasteStart = std::chrono::steady_clock::now();
+  const float* phi = static_cast<const float*>(evolution.LevelSet->GetScalarPointer());
+  const long long inside = PasteIntoGrid(phi, box, g, result);
   detail::AddPhaseSeconds(&stats.PhaseSeconds, "output", pasteStart);
   stats.Voxels = inside;
   stats.VolumeMl = inside * g.Spacing[0] * g.Spacing[1] * g.Spacing[2] / 1000.0;
@@ -661,23 +805,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
       std::to_string(evolution.Iterations) +
       " iterations); raise the propagation, lower the curvature or check the seeds");
   }
-  // Inside voxels on the volume's own faces: the front may have leaked out of the organ.
-  const auto counts = FaceCounts(phi, size, { box[0], box[1], box[2] }, g.Size);
-  std::string faces;
-  for (int face = 0; face < 6; ++face)
-  {
-    if (counts[face] > 0)
-    {
-      faces += std::string(faces.empty() ? "" : ", ") + FaceName(face) + " face (" +
-        std::to_string(counts[face]) + " voxels)";
-    }
-  }
-  if (!faces.empty())
-  {
-    stats.TouchesVolumeBorder = true;
-    log::Warning("segmentation reaches the volume's border at the " + faces +
-      ": it may have leaked out of the organ");
-  }
+  stats.TouchesVolumeBorder = WarnAtVolumeBorder(phi, box, g);
   stats.SecondsTotal = Seconds(start);
   progress.Report(1.0);
   return result;
