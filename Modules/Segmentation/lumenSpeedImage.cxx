@@ -285,33 +285,14 @@ struct Mixture
   }
 };
 
-vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* sampleSource,
-  const SegmentationParameters& p, const Progress& progress, const RunOptions& options)
+/// `m` samples (D values each, row by row) of `source`: all its voxels when it has no more than
+/// m, else voxels drawn with a fixed seed (deterministic).
+std::vector<double> DrawSamples(vtkDataArray* source, int D, size_t& m, int wanted)
 {
-  const int D = region->GetPointData()->GetScalars()->GetNumberOfComponents();
-  const int K = p.ClusterCount;
-  std::vector<FloatImage::Pointer> channels;
-  for (int d = 0; d < D; ++d)
-  {
-    channels.push_back(
-      Smoothed(region, d, p.RegionSigma, progress.Sub(0.3 * d / D, 0.3 * (d + 1) / D), options));
-  }
-  const size_t n = channels[0]->GetBufferedRegion().GetNumberOfPixels();
-  // Planar copy: value of voxel i, component d at data[d * n + i].
-  std::vector<float> data(n * D);
-  for (int d = 0; d < D; ++d)
-  {
-    std::copy_n(channels[d]->GetBufferPointer(), n, data.begin() + d * n);
-  }
-  channels.clear();
-
-  // The mixture is fitted to samples of the whole volume, so the classes do not depend on the
-  // working box (a box inside the organ would otherwise split the organ itself into classes).
-  vtkDataArray* source = sampleSource->GetPointData()->GetScalars();
   const size_t sourceCount = static_cast<size_t>(source->GetNumberOfTuples());
   std::mt19937 random(12345);
   std::uniform_int_distribution<size_t> pick(0, sourceCount - 1);
-  const size_t m = std::min<size_t>(sourceCount, static_cast<size_t>(p.ClusterSamples));
+  m = std::min<size_t>(sourceCount, static_cast<size_t>(wanted));
   std::vector<double> samples(m * D);
   for (size_t s = 0; s < m; ++s)
   {
@@ -321,24 +302,17 @@ vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* s
       samples[s * D + d] = source->GetComponent(static_cast<vtkIdType>(i), d);
     }
   }
-  // k-means, initialised at quantiles of the summed intensity (deterministic).
-  std::vector<size_t> order(m);
-  std::vector<double> total(m, 0.0);
-  for (size_t s = 0; s < m; ++s)
-  {
-    order[s] = s;
-    for (int d = 0; d < D; ++d)
-    {
-      total[s] += samples[s * D + d];
-    }
-  }
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return total[a] < total[b]; });
-  Mixture mixture;
-  mixture.K = K;
-  mixture.D = D;
-  mixture.Mean.assign(K * D, 0.0);
-  mixture.Variance.assign(K * D, 0.0);
-  mixture.Weight.assign(K, 1.0 / K);
+  return samples;
+}
+
+/// k-means of the samples into mixture.K classes, initialised at quantiles of the summed
+/// intensity (`order`: the samples sorted by it), so deterministic; sets the mixture's means and
+/// returns each sample's class.
+std::vector<int> KMeans(
+  const std::vector<double>& samples, size_t m, const std::vector<size_t>& order, Mixture& mixture)
+{
+  const int K = mixture.K;
+  const int D = mixture.D;
   for (int k = 0; k < K; ++k)
   {
     const size_t s = order[std::min(m - 1, static_cast<size_t>((k + 0.5) * m / K))];
@@ -397,7 +371,31 @@ vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* s
       break;
     }
   }
-  // Variances and weights of the classes (a floor keeps a near-constant class usable).
+  return label;
+}
+
+/// A Gaussian mixture of K classes fitted to the samples (D values each) by k-means: the classes'
+/// means, variances (with a floor that keeps a near-constant class usable) and weights.
+Mixture FitMixture(const std::vector<double>& samples, size_t m, int D, int K)
+{
+  std::vector<size_t> order(m);
+  std::vector<double> total(m, 0.0);
+  for (size_t s = 0; s < m; ++s)
+  {
+    order[s] = s;
+    for (int d = 0; d < D; ++d)
+    {
+      total[s] += samples[s * D + d];
+    }
+  }
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return total[a] < total[b]; });
+  Mixture mixture;
+  mixture.K = K;
+  mixture.D = D;
+  mixture.Mean.assign(K * D, 0.0);
+  mixture.Variance.assign(K * D, 0.0);
+  mixture.Weight.assign(K, 1.0 / K);
+  const std::vector<int> label = KMeans(samples, m, order, mixture);
   const double spread = total[order[m - 1]] - total[order[0]];
   const double floor = std::max(1e-6, std::pow(1e-3 * spread / D, 2.0));
   std::vector<double> count(K, 0.0);
@@ -419,7 +417,14 @@ vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* s
         std::max(floor, mixture.Variance[k * D + d] / std::max(count[k], 1.0));
     }
   }
-  // Classes sorted by mean summed intensity, so "cluster": 0 is the darkest.
+  return mixture;
+}
+
+/// The mixture's class indices sorted by mean summed intensity, so "cluster": 0 is the darkest.
+std::vector<int> ClassesByIntensity(const Mixture& mixture)
+{
+  const int K = mixture.K;
+  const int D = mixture.D;
   std::vector<int> rank(K);
   for (int k = 0; k < K; ++k)
   {
@@ -435,48 +440,80 @@ vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* s
     return s;
   };
   std::sort(rank.begin(), rank.end(), [&](int a, int b) { return meanSum(a) < meanSum(b); });
+  return rank;
+}
 
-  int chosen = p.Cluster >= 0 ? rank[p.Cluster] : -1;
-  std::vector<double> post(K);
-  if (chosen < 0)
+/// The class that the voxels inside the seeds' bubbles belong to most; `data` holds the region's
+/// n voxels per component, one component after the other.
+int SeedsClass(vtkImageData* region, const std::vector<Seed>& seeds, const Mixture& mixture,
+  const std::vector<float>& data, size_t n)
+{
+  const ImageGeometry geometry = io::GetGeometry(region);
+  std::vector<double> votes(mixture.K, 0.0);
+  std::vector<double> post(mixture.K);
+  for (const Seed& seed : seeds)
   {
-    // The class that the voxels inside the seeds' bubbles belong to most.
-    const ImageGeometry geometry = io::GetGeometry(region);
-    std::vector<double> votes(K, 0.0);
-    std::vector<float> x(D);
-    for (const Seed& seed : p.Seeds)
-    {
-      const Eigen::Vector3d centre(seed.Point[0], seed.Point[1], seed.Point[2]);
-      const Eigen::Vector3d c = geometry.PhysicalToIndex(centre);
-      const int reach = 1 + static_cast<int>(seed.Radius / geometry.Spacing[0]);
-      for (int dk = -reach; dk <= reach; ++dk)
-        for (int dj = -reach; dj <= reach; ++dj)
-          for (int di = -reach; di <= reach; ++di)
+    const Eigen::Vector3d centre(seed.Point[0], seed.Point[1], seed.Point[2]);
+    const Eigen::Vector3d c = geometry.PhysicalToIndex(centre);
+    const int reach = 1 + static_cast<int>(seed.Radius / geometry.Spacing[0]);
+    for (int dk = -reach; dk <= reach; ++dk)
+      for (int dj = -reach; dj <= reach; ++dj)
+        for (int di = -reach; di <= reach; ++di)
+        {
+          const Eigen::Vector3d index(
+            std::round(c[0]) + di, std::round(c[1]) + dj, std::round(c[2]) + dk);
+          if (!geometry.ContainsIndex(index) ||
+            (geometry.IndexToPhysical(index) - centre).norm() > seed.Radius)
           {
-            const Eigen::Vector3d index(
-              std::round(c[0]) + di, std::round(c[1]) + dj, std::round(c[2]) + dk);
-            if (!geometry.ContainsIndex(index) ||
-              (geometry.IndexToPhysical(index) - centre).norm() > seed.Radius)
-            {
-              continue;
-            }
-            const size_t i = static_cast<size_t>(index[0]) +
-              geometry.Size[0] *
-                (static_cast<size_t>(index[1]) + geometry.Size[1] * static_cast<size_t>(index[2]));
-            mixture.Posterior(&data[i], n, post.data());
-            for (int k = 0; k < K; ++k)
-            {
-              votes[k] += post[k];
-            }
+            continue;
           }
-    }
-    chosen = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+          const size_t i = static_cast<size_t>(index[0]) +
+            geometry.Size[0] *
+              (static_cast<size_t>(index[1]) + geometry.Size[1] * static_cast<size_t>(index[2]));
+          mixture.Posterior(&data[i], n, post.data());
+          for (int k = 0; k < mixture.K; ++k)
+          {
+            votes[k] += post[k];
+          }
+        }
   }
+  return static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+}
+
+vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* sampleSource,
+  const SegmentationParameters& p, const Progress& progress, const RunOptions& options)
+{
+  const int D = region->GetPointData()->GetScalars()->GetNumberOfComponents();
+  const int K = p.ClusterCount;
+  std::vector<FloatImage::Pointer> channels;
+  for (int d = 0; d < D; ++d)
+  {
+    channels.push_back(
+      Smoothed(region, d, p.RegionSigma, progress.Sub(0.3 * d / D, 0.3 * (d + 1) / D), options));
+  }
+  const size_t n = channels[0]->GetBufferedRegion().GetNumberOfPixels();
+  // Planar copy: value of voxel i, component d at data[d * n + i].
+  std::vector<float> data(n * D);
+  for (int d = 0; d < D; ++d)
+  {
+    std::copy_n(channels[d]->GetBufferPointer(), n, data.begin() + d * n);
+  }
+  channels.clear();
+  // The mixture is fitted to samples of the whole volume, so the classes do not depend on the
+  // working box (a box inside the organ would otherwise split the organ itself into classes).
+  size_t m = 0;
+  const std::vector<double> samples =
+    DrawSamples(sampleSource->GetPointData()->GetScalars(), D, m, p.ClusterSamples);
+  const Mixture mixture = FitMixture(samples, m, D, K);
+  const std::vector<int> rank = ClassesByIntensity(mixture);
+  const int chosen =
+    p.Cluster >= 0 ? rank[p.Cluster] : SeedsClass(region, p.Seeds, mixture, data, n);
   progress.Report(0.6);
   auto speed = vtkSmartPointer<vtkImageData>::New();
   speed->CopyStructure(region);
   speed->AllocateScalars(VTK_FLOAT, 1);
   float* out = static_cast<float*>(speed->GetScalarPointer());
+  std::vector<double> post(K);
   for (size_t i = 0; i < n; ++i)
   {
     mixture.Posterior(&data[i], n, post.data());
