@@ -7,6 +7,7 @@ lumen_add_module(Path
     lumenClearance.cxx
     lumenPath.cxx
     lumenPathMesh.cxx
+    lumenPathRefinement.cxx
     lumenSlicing.cxx
     vtkLumenBSplinePath.cxx
     vtkLumenSliceCentroids.cxx

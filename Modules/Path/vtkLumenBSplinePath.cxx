@@ -2,13 +2,13 @@
 
 #include "lumenBSpline.h"
 #include "lumenClearance.h"
+#include "lumenPathRefinement.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
-#include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -18,34 +18,123 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <memory>
-#include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkLumenBSplinePath);
 
 namespace
 {
-/// Linear interpolation of per-centroid values at parameter u.
-double Interpolate(
-  const std::vector<double>& parameters, const std::vector<double>& values, double u)
+/// The rotation-minimising frames of the curve at the samples: positions, unit tangents
+/// (the chord to the previous sample where the derivative vanishes) and normals.
+void SampleFrames(const lumen::path::BSplineCurve& curve, const std::vector<double>& sampleU,
+  lumen::path::PointMatrix& positions, lumen::path::PointMatrix& tangents,
+  lumen::path::PointMatrix& normals)
 {
-  const auto it = std::upper_bound(parameters.begin(), parameters.end(), u);
-  if (it == parameters.begin())
+  const Eigen::Index m = static_cast<Eigen::Index>(sampleU.size());
+  positions.resize(m, 3);
+  tangents.resize(m, 3);
+  for (Eigen::Index k = 0; k < m; ++k)
   {
-    return values.front();
+    Eigen::Vector3d x;
+    Eigen::Vector3d dx;
+    lumen::path::EvaluateWithDerivative(curve, sampleU[static_cast<size_t>(k)], x, dx);
+    positions.row(k) = x.transpose();
+    if (dx.norm() == 0.0 && k > 0)
+    {
+      dx = (positions.row(k) - positions.row(k - 1)).transpose();
+    }
+    tangents.row(k) = dx.normalized().transpose();
   }
-  if (it == parameters.end())
+  lumen::path::RotationMinimizingFrames(positions, tangents, normals);
+}
+
+/// The path's polyline and point data: "ArcLength", "Tangent", "Normal" (the normals),
+/// "Binormal", and "Radius" with radii, "Clearance" and "Inside" with a clearance check.
+void WritePath(const lumen::path::BSplineCurve& curve, const lumen::path::PathSamples& samples,
+  bool withRadius, bool withClearance, vtkPolyData* output)
+{
+  lumen::path::PointMatrix positions;
+  lumen::path::PointMatrix tangents;
+  lumen::path::PointMatrix normals;
+  SampleFrames(curve, samples.U, positions, tangents, normals);
+  const Eigen::Index m = positions.rows();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(m);
+  const auto makeArray = [](const char* name, int components)
   {
-    return values.back();
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(components);
+    return vtkSmartPointer<vtkDoubleArray>(a);
+  };
+  auto arc = makeArray("ArcLength", 1);
+  auto tangent = makeArray("Tangent", 3);
+  auto normal = makeArray("Normal", 3);
+  auto binormal = makeArray("Binormal", 3);
+  auto radiusArray = makeArray("Radius", 1);
+  auto clearanceArray = makeArray("Clearance", 1);
+  vtkNew<vtkUnsignedCharArray> insideArray;
+  insideArray->SetName("Inside");
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(m);
+  for (Eigen::Index k = 0; k < m; ++k)
+  {
+    const size_t ks = static_cast<size_t>(k);
+    points->SetPoint(k, positions(k, 0), positions(k, 1), positions(k, 2));
+    arc->InsertNextValue(samples.ArcLengths[ks]);
+    const Eigen::Vector3d t = tangents.row(k).transpose();
+    const Eigen::Vector3d nn = normals.row(k).transpose();
+    const Eigen::Vector3d b = t.cross(nn);
+    tangent->InsertNextTuple(t.data());
+    normal->InsertNextTuple(nn.data());
+    binormal->InsertNextTuple(b.data());
+    radiusArray->InsertNextValue(samples.Radius[ks]);
+    clearanceArray->InsertNextValue(samples.Clearance[ks]);
+    insideArray->InsertNextValue(samples.Clearance[ks] > 0.0 ? 1 : 0);
+    lines->InsertCellPoint(k);
   }
-  const size_t j = static_cast<size_t>(it - parameters.begin());
-  const double u0 = parameters[j - 1];
-  const double u1 = parameters[j];
-  const double t = u1 > u0 ? (u - u0) / (u1 - u0) : 0.0;
-  return (1.0 - t) * values[j - 1] + t * values[j];
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(arc);
+  output->GetPointData()->AddArray(tangent);
+  output->GetPointData()->SetNormals(normal);
+  output->GetPointData()->AddArray(binormal);
+  if (withRadius)
+  {
+    output->GetPointData()->AddArray(radiusArray);
+  }
+  if (withClearance)
+  {
+    output->GetPointData()->AddArray(clearanceArray);
+    output->GetPointData()->AddArray(insideArray);
+  }
+}
+/// What the fit and the refinement did, for GetRefinementReport().
+std::string ReportText(
+  int degree, const lumen::path::RefinedPath& refined, int centroids, bool checked)
+{
+  std::ostringstream report;
+  report.precision(3);
+  report << "degree " << degree << ", " << refined.Controls << " control points, " << centroids
+         << " centroids";
+  if (checked)
+  {
+    report << "; " << refined.Rounds << " refinement rounds (" << refined.KnotsInserted
+           << " knots inserted, " << refined.WeightsRaised << " centroid weights raised); minimum "
+           << "clearance " << refined.Samples.MinimumRatio << " x local radius at "
+           << refined.Samples.WorstArc << " mm, " << refined.Samples.Outside << " samples outside";
+    if (refined.KeptRound >= 0)
+    {
+      report << "; kept round " << refined.KeptRound
+             << (refined.Diverged ? " (the next fit ran away from the centroids)"
+                                  : " (later rounds did not do better)");
+    }
+  }
+  return report.str();
 }
 } // namespace
 
@@ -126,264 +215,54 @@ int vtkLumenBSplinePath::RequestData(
     const std::vector<double> parameters = lumen::path::ChordLengthParameters(data);
 
     std::unique_ptr<lumen::path::LumenClearance> clearance;
+    lumen::path::ClearanceFunction clearanceOf;
     if (surface && surface->GetNumberOfPolys() > 0)
     {
       clearance = std::make_unique<lumen::path::LumenClearance>(surface);
+      clearanceOf = [&clearance](const Eigen::Vector3d& x)
+      { return -clearance->SignedDistance(x); };
     }
     // The local radius at each centroid: its distance to the wall when the surface is known,
     // else the cross-section's equivalent radius.
     std::vector<double> radius;
     vtkDataArray* equivalent = input->GetPointData()->GetArray("EquivalentRadius");
-    if (clearance)
+    for (int i = 0; i < n && (clearance || equivalent); ++i)
     {
-      for (int i = 0; i < n; ++i)
-      {
-        radius.push_back(std::max(0.0, -clearance->SignedDistance(data.row(i).transpose())));
-      }
+      radius.push_back(
+        clearance ? std::max(0.0, clearanceOf(data.row(i).transpose())) : equivalent->GetTuple1(i));
     }
-    else if (equivalent)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        radius.push_back(equivalent->GetTuple1(i));
-      }
-    }
+    this->UpdateProgress(0.1);
 
-    std::vector<double> weights(static_cast<size_t>(n), 1.0);
-    std::vector<double> knots = lumen::path::LeastSquaresKnots(parameters, p, controls);
-    lumen::path::BSplineCurve curve;
-    std::vector<double> sampleU;
-    std::vector<double> arcLengths;
-    std::vector<double> sampleClearance;
-    std::vector<double> sampleRadius;
-    int knotsInserted = 0;
-    int weightsRaised = 0;
-    double worstArc = 0.0;
-    // The length of the centroid polyline: a fit several times longer has lost the data (an
-    // ill-conditioned refinement), and its far-off samples make the clearance check slow.
-    double dataLength = 0.0;
-    for (int i = 0; i + 1 < n; ++i)
+    lumen::path::RefinementOptions options;
+    options.Degree = p;
+    options.Controls = controls;
+    options.Step = this->Step;
+    options.MinimumClearanceRatio = this->MinimumClearanceRatio;
+    options.MaximumRounds = this->MaximumNumberOfRefinements;
+    options.Progress = [this](double f) { this->UpdateProgress(0.1 + 0.8 * f); };
+    options.Abort = [this]() { return this->GetAbortExecute() != 0; };
+    const lumen::path::RefinedPath refined =
+      lumen::path::FitWithClearance(data, parameters, radius, clearanceOf, options);
+    if (refined.Cancelled)
     {
-      dataLength += (data.row(i + 1) - data.row(i)).norm();
+      output->Initialize();
+      return 1;
     }
-    // The best round so far (fewest samples outside, then the largest clearance ratio): a
-    // refinement that makes the path worse is undone, and a few rounds without progress end it.
-    struct Round
-    {
-      lumen::path::BSplineCurve Curve;
-      std::vector<double> SampleU, ArcLengths, SampleClearance, SampleRadius;
-      int Controls = 0;
-      int Outside = 0;
-      double Ratio = 0.0;
-      double WorstArc = 0.0;
-      int Number = 0;
-    };
-    std::unique_ptr<Round> best;
-    int bestRound = 0;
-    bool diverged = false;
-    for (int round = 0;; ++round)
-    {
-      curve = lumen::path::FitBSpline(data, parameters, p, controls, weights, knots);
-      sampleU = lumen::path::ArcLengthSamples(curve, this->Step, arcLengths);
-      if (best && !arcLengths.empty() && arcLengths.back() > 3.0 * dataLength + 10.0 * this->Step)
-      {
-        diverged = true;
-        break;
-      }
-      sampleClearance.assign(sampleU.size(), 0.0);
-      sampleRadius.assign(sampleU.size(), 0.0);
-      if (!radius.empty())
-      {
-        for (size_t k = 0; k < sampleU.size(); ++k)
-        {
-          sampleRadius[k] = Interpolate(parameters, radius, sampleU[k]);
-        }
-      }
-      if (!clearance)
-      {
-        break;
-      }
-      std::set<int> badSpans;
-      this->MinimumRatio = std::numeric_limits<double>::max();
-      this->SamplesOutside = 0;
-      for (size_t k = 0; k < sampleU.size(); ++k)
-      {
-        const double c = -clearance->SignedDistance(lumen::path::Evaluate(curve, sampleU[k]));
-        sampleClearance[k] = c;
-        const double ratio = sampleRadius[k] > 0.0 ? c / sampleRadius[k] : (c > 0.0 ? 1.0 : -1.0);
-        if (ratio < this->MinimumRatio)
-        {
-          this->MinimumRatio = ratio;
-          worstArc = arcLengths[k];
-        }
-        this->SamplesOutside += c <= 0.0;
-        if (c <= 0.0 || c < this->MinimumClearanceRatio * sampleRadius[k])
-        {
-          badSpans.insert(lumen::path::FindKnotSpan(p, knots, controls, sampleU[k]));
-        }
-      }
-      if (!best || this->SamplesOutside < best->Outside ||
-        (this->SamplesOutside == best->Outside && this->MinimumRatio > best->Ratio))
-      {
-        best = std::make_unique<Round>(Round{ curve, sampleU, arcLengths, sampleClearance,
-          sampleRadius, controls, this->SamplesOutside, this->MinimumRatio, worstArc, round });
-        bestRound = round;
-      }
-      if (badSpans.empty() || round >= this->MaximumNumberOfRefinements || round - bestRound >= 3)
-      {
-        break;
-      }
-      ++this->Refinements;
-      std::vector<double> newKnots;
-      for (const int span : badSpans)
-      {
-        std::vector<int> inside;
-        for (int i = 0; i < n; ++i)
-        {
-          const double u = parameters[static_cast<size_t>(i)];
-          if (u >= knots[static_cast<size_t>(span)] && u < knots[static_cast<size_t>(span) + 1])
-          {
-            inside.push_back(i);
-          }
-        }
-        if (inside.size() >= 2 && controls + static_cast<int>(newKnots.size()) < n)
-        {
-          const double mid = parameters[static_cast<size_t>(inside[inside.size() / 2])];
-          if (mid > knots[static_cast<size_t>(span)])
-          {
-            newKnots.push_back(mid);
-            continue;
-          }
-        }
-        // No room for a knot: pull the curve to the centroids this span's basis reaches.
-        const double lo = knots[static_cast<size_t>(std::max(0, span - p))];
-        const double hi = knots[static_cast<size_t>(std::min<int>(span + p + 1, knots.size() - 1))];
-        for (int i = 0; i < n; ++i)
-        {
-          const double u = parameters[static_cast<size_t>(i)];
-          if (u >= lo && u <= hi)
-          {
-            weights[static_cast<size_t>(i)] *= 4.0;
-            ++weightsRaised;
-          }
-        }
-      }
-      knots.insert(knots.end(), newKnots.begin(), newKnots.end());
-      std::sort(knots.begin(), knots.end());
-      controls += static_cast<int>(newKnots.size());
-      knotsInserted += static_cast<int>(newKnots.size());
-    }
-    if (best && best->Number != this->Refinements)
-    {
-      curve = std::move(best->Curve);
-      sampleU = std::move(best->SampleU);
-      arcLengths = std::move(best->ArcLengths);
-      sampleClearance = std::move(best->SampleClearance);
-      sampleRadius = std::move(best->SampleRadius);
-      controls = best->Controls;
-      this->SamplesOutside = best->Outside;
-      this->MinimumRatio = best->Ratio;
-      worstArc = best->WorstArc;
-    }
-    this->ControlPointsUsed = controls;
-
-    // Samples, tangents and rotation-minimising frames.
-    const Eigen::Index m = static_cast<Eigen::Index>(sampleU.size());
-    PointMatrix positions(m, 3);
-    PointMatrix tangents(m, 3);
-    for (Eigen::Index k = 0; k < m; ++k)
-    {
-      Eigen::Vector3d x;
-      Eigen::Vector3d dx;
-      lumen::path::EvaluateWithDerivative(curve, sampleU[static_cast<size_t>(k)], x, dx);
-      positions.row(k) = x.transpose();
-      if (dx.norm() == 0.0 && k > 0)
-      {
-        dx = (positions.row(k) - positions.row(k - 1)).transpose();
-      }
-      tangents.row(k) = dx.normalized().transpose();
-    }
-    PointMatrix normals;
-    lumen::path::RotationMinimizingFrames(positions, tangents, normals);
-
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(m);
-    const auto makeArray = [](const char* name, int components)
-    {
-      vtkNew<vtkDoubleArray> a;
-      a->SetName(name);
-      a->SetNumberOfComponents(components);
-      return vtkSmartPointer<vtkDoubleArray>(a);
-    };
-    auto arc = makeArray("ArcLength", 1);
-    auto tangent = makeArray("Tangent", 3);
-    auto normal = makeArray("Normal", 3);
-    auto binormal = makeArray("Binormal", 3);
-    auto radiusArray = makeArray("Radius", 1);
-    auto clearanceArray = makeArray("Clearance", 1);
-    vtkNew<vtkUnsignedCharArray> insideArray;
-    insideArray->SetName("Inside");
-    vtkNew<vtkCellArray> lines;
-    lines->InsertNextCell(m);
-    for (Eigen::Index k = 0; k < m; ++k)
-    {
-      const size_t ks = static_cast<size_t>(k);
-      points->SetPoint(k, positions(k, 0), positions(k, 1), positions(k, 2));
-      arc->InsertNextValue(arcLengths[ks]);
-      const Eigen::Vector3d t = tangents.row(k).transpose();
-      const Eigen::Vector3d nn = normals.row(k).transpose();
-      const Eigen::Vector3d b = t.cross(nn);
-      tangent->InsertNextTuple(t.data());
-      normal->InsertNextTuple(nn.data());
-      binormal->InsertNextTuple(b.data());
-      radiusArray->InsertNextValue(sampleRadius[ks]);
-      clearanceArray->InsertNextValue(sampleClearance[ks]);
-      insideArray->InsertNextValue(sampleClearance[ks] > 0.0 ? 1 : 0);
-      lines->InsertCellPoint(k);
-    }
-    output->SetPoints(points);
-    output->SetLines(lines);
-    output->GetPointData()->AddArray(arc);
-    output->GetPointData()->AddArray(tangent);
-    output->GetPointData()->SetNormals(normal);
-    output->GetPointData()->AddArray(binormal);
-    if (!radius.empty())
-    {
-      output->GetPointData()->AddArray(radiusArray);
-    }
-    if (clearance)
-    {
-      output->GetPointData()->AddArray(clearanceArray);
-      output->GetPointData()->AddArray(insideArray);
-    }
-
-    std::ostringstream report;
-    report.precision(3);
-    report << "degree " << p << ", " << controls << " control points, " << n << " centroids";
-    if (clearance)
-    {
-      report << "; " << this->Refinements << " refinement rounds (" << knotsInserted
-             << " knots inserted, " << weightsRaised << " centroid weights raised); minimum "
-             << "clearance " << this->MinimumRatio << " x local radius at " << worstArc << " mm, "
-             << this->SamplesOutside << " samples outside";
-      if (best && best->Number != this->Refinements)
-      {
-        report << "; kept round " << best->Number
-               << (diverged ? " (the next fit ran away from the centroids)"
-                            : " (later rounds did not do better)");
-      }
-    }
-    this->RefinementReport = report.str();
+    this->Refinements = refined.Rounds;
+    this->ControlPointsUsed = refined.Controls;
+    this->MinimumRatio = refined.Samples.MinimumRatio;
+    this->SamplesOutside = refined.Samples.Outside;
+    WritePath(refined.Curve, refined.Samples, !radius.empty(), clearance != nullptr, output);
+    this->RefinementReport = ReportText(p, refined, n, clearance != nullptr);
     if (clearance && this->MinimumRatio < this->MinimumClearanceRatio)
     {
       std::ostringstream message;
       message.precision(3);
       message << "the path leaves the lumen or comes closer to the wall than "
-              << this->MinimumClearanceRatio << " x the local radius at arc length " << worstArc
-              << " mm (clearance " << this->MinimumRatio << " x radius, " << this->SamplesOutside
-              << " of " << m << " samples outside) after " << this->Refinements
-              << " refinement rounds";
+              << this->MinimumClearanceRatio << " x the local radius at arc length "
+              << refined.Samples.WorstArc << " mm (clearance " << this->MinimumRatio
+              << " x radius, " << this->SamplesOutside << " of " << refined.Samples.U.size()
+              << " samples outside) after " << this->Refinements << " refinement rounds";
       if (!this->AllowOutside)
       {
         output->Initialize();
@@ -399,5 +278,6 @@ int vtkLumenBSplinePath::RequestData(
     vtkErrorMacro(<< e.what());
     return 0;
   }
+  this->UpdateProgress(1.0);
   return 1;
 }

@@ -4,6 +4,7 @@ lumen_add_gtest(lumenPathTests
     TestSliceCentroids.cxx
     TestBSplinePath.cxx
     TestPathDigest.cxx
+    TestPathRefinement.cxx
     TestPathRealData.cxx
   LIBRARIES Lumen::Path Lumen::IO VTK::FiltersCore VTK::FiltersSources)
 
