@@ -30,31 +30,29 @@ double InterpolateAtParameter(
 }
 
 std::set<int> CheckClearance(const BSplineCurve& curve, const ClearanceFunction& clearance,
-  const RefinementOptions& options, PathSamples& samples, bool& completed)
+  double ratio, PathSamples& samples, const Progress& progress)
 {
   std::set<int> badSpans;
-  completed = true;
   samples.MinimumRatio = std::numeric_limits<double>::max();
   samples.Outside = 0;
   const int controls = curve.GetNumberOfControls();
   for (size_t k = 0; k < samples.U.size(); ++k)
   {
-    if (k % 256 == 255 && options.Abort && options.Abort())
+    if (k % 256 == 255)
     {
-      completed = false;
-      return badSpans;
+      progress.Report(static_cast<double>(k) / samples.U.size());
     }
     const double c = clearance(Evaluate(curve, samples.U[k]));
     samples.Clearance[k] = c;
     const double radius = samples.Radius[k];
-    const double ratio = radius > 0.0 ? c / radius : (c > 0.0 ? 1.0 : -1.0);
-    if (ratio < samples.MinimumRatio)
+    const double r = radius > 0.0 ? c / radius : (c > 0.0 ? 1.0 : -1.0);
+    if (r < samples.MinimumRatio)
     {
-      samples.MinimumRatio = ratio;
+      samples.MinimumRatio = r;
       samples.WorstArc = samples.ArcLengths[k];
     }
     samples.Outside += c <= 0.0;
-    if (c <= 0.0 || c < options.MinimumClearanceRatio * radius)
+    if (c <= 0.0 || c < ratio * radius)
     {
       badSpans.insert(FindKnotSpan(curve.Degree, curve.Knots, controls, samples.U[k]));
     }
@@ -137,7 +135,7 @@ bool Better(const PathSamples& a, const PathSamples& b)
 
 RefinedPath FitWithClearance(const PointMatrix& data, const std::vector<double>& parameters,
   const std::vector<double>& radius, const ClearanceFunction& clearance,
-  const RefinementOptions& options)
+  const RefinementOptions& options, const Progress& progress)
 {
   const int n = static_cast<int>(data.rows());
   const int p = options.Degree;
@@ -153,25 +151,13 @@ RefinedPath FitWithClearance(const PointMatrix& data, const std::vector<double>&
     dataLength += (data.row(i + 1) - data.row(i)).norm();
   }
   const double rounds = options.MaximumRounds + 1.0;
-  const auto report = [&](double fraction)
-  {
-    if (options.Progress)
-    {
-      options.Progress(std::min(1.0, fraction / rounds));
-    }
-    return !(options.Abort && options.Abort());
-  };
   // The best round so far: a refinement that makes the path worse is undone, and a few rounds
   // without progress end it.
   std::unique_ptr<RefinedPath> best;
   int bestRound = 0;
   for (int round = 0;; ++round)
   {
-    if (!report(round))
-    {
-      result.Cancelled = true;
-      return result;
-    }
+    progress.Report(round / rounds);
     BSplineCurve curve = FitBSpline(data, parameters, p, controls, weights, knots);
     PathSamples samples = Sample(curve, parameters, radius, options.Step);
     if (best && !samples.ArcLengths.empty() &&
@@ -187,16 +173,8 @@ RefinedPath FitWithClearance(const PointMatrix& data, const std::vector<double>&
       result.Controls = controls;
       return result;
     }
-    RefinementOptions checkOptions = options;
-    checkOptions.Abort = [&]() { return !report(round + 0.5); };
-    bool completed = true;
-    const std::set<int> badSpans =
-      CheckClearance(curve, clearance, checkOptions, samples, completed);
-    if (!completed)
-    {
-      result.Cancelled = true;
-      return result;
-    }
+    const std::set<int> badSpans = CheckClearance(curve, clearance, options.MinimumClearanceRatio,
+      samples, progress.Sub(round / rounds, (round + 1) / rounds));
     if (!best || Better(samples, best->Samples))
     {
       best = std::make_unique<RefinedPath>();

@@ -14,6 +14,7 @@
 #define lumenPathRefinement_h
 
 #include "lumenBSpline.h"
+#include "lumenProgress.h"
 
 #include <functional>
 #include <set>
@@ -38,11 +39,6 @@ struct RefinementOptions
   double MinimumClearanceRatio = 0.3;
   /// Refinement rounds after the first fit before giving up.
   int MaximumRounds = 20;
-  /// Told the fraction of the work done, now and then (at least once per round and every 256
-  /// samples checked).
-  std::function<void(double)> Progress;
-  /// Asked as often as Progress is told; true stops the refinement (RefinedPath::Cancelled).
-  std::function<bool()> Abort;
 };
 
 /// The samples of a curve and how they pass the clearance check.
@@ -71,8 +67,6 @@ struct RefinedPath
   /// ran away from the centroids.
   int KeptRound = -1;
   bool Diverged = false;
-  /// Stopped by RefinementOptions::Abort: the rest of the result is not meaningful.
-  bool Cancelled = false;
 };
 
 /// Linear interpolation at parameter u of per-centroid values given at the centroids'
@@ -82,9 +76,10 @@ double InterpolateAtParameter(
 
 /// Fills samples.Clearance, MinimumRatio, WorstArc and Outside for `curve` at samples.U (with
 /// samples.Radius), and returns the knot spans of the samples that fail the check (clearance <= 0
-/// or below ratio x radius). False in `completed` when `options.Abort` stopped it.
+/// or below `ratio` x radius). Reports progress every 256 samples (so it throws CancelledError
+/// when cancelled).
 std::set<int> CheckClearance(const BSplineCurve& curve, const ClearanceFunction& clearance,
-  const RefinementOptions& options, PathSamples& samples, bool& completed);
+  double ratio, PathSamples& samples, const Progress& progress = {});
 
 /// One refinement round over the failing `spans` of a fit to `n` centroids at `parameters`: new
 /// knots (sorted into `knots`, `controls` grows by their number) and raised `weights`. Returns
@@ -94,11 +89,12 @@ int RefineSpans(const std::set<int>& spans, const std::vector<double>& parameter
 
 /// The least-squares fit to `data` at `parameters` (chord length), sampled at options.Step,
 /// with the local `radius` at each centroid (empty: none) interpolated along it; with a
-/// `clearance` function, checked and refined round by round as the file's comment says. Throws
-/// what FitBSpline throws.
+/// `clearance` function, checked and refined round by round as the file's comment says. Reports
+/// progress once per round and every 256 samples checked, over all the rounds there may be.
+/// Throws what FitBSpline throws, and CancelledError when cancelled.
 RefinedPath FitWithClearance(const PointMatrix& data, const std::vector<double>& parameters,
   const std::vector<double>& radius, const ClearanceFunction& clearance,
-  const RefinementOptions& options);
+  const RefinementOptions& options, const Progress& progress = {});
 
 } // namespace path
 } // namespace lumen

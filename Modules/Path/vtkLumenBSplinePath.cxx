@@ -2,6 +2,7 @@
 
 #include "lumenBSpline.h"
 #include "lumenClearance.h"
+#include "lumenError.h"
 #include "lumenPathRefinement.h"
 
 #include <vtkCellArray.h>
@@ -203,6 +204,16 @@ int vtkLumenBSplinePath::RequestData(
     this->NumberOfControlPoints > 0 ? this->NumberOfControlPoints : std::max(p + 1, (n + 2) / 3);
   controls = std::max(controls, p + 1);
 
+  // Progress for the maths; an abort (VTK 9.1 has no CheckAbort) stops it by CancelledError.
+  const lumen::Progress progress(
+    [this](double fraction, const std::string&)
+    {
+      if (this->GetAbortExecute())
+      {
+        throw lumen::CancelledError();
+      }
+      this->UpdateProgress(fraction);
+    });
   try
   {
     PointMatrix data(n, 3);
@@ -228,10 +239,14 @@ int vtkLumenBSplinePath::RequestData(
     vtkDataArray* equivalent = input->GetPointData()->GetArray("EquivalentRadius");
     for (int i = 0; i < n && (clearance || equivalent); ++i)
     {
+      if (i % 64 == 0)
+      {
+        progress.Report(0.1 * i / n);
+      }
       radius.push_back(
         clearance ? std::max(0.0, clearanceOf(data.row(i).transpose())) : equivalent->GetTuple1(i));
     }
-    this->UpdateProgress(0.1);
+    progress.Report(0.1);
 
     lumen::path::RefinementOptions options;
     options.Degree = p;
@@ -239,15 +254,8 @@ int vtkLumenBSplinePath::RequestData(
     options.Step = this->Step;
     options.MinimumClearanceRatio = this->MinimumClearanceRatio;
     options.MaximumRounds = this->MaximumNumberOfRefinements;
-    options.Progress = [this](double f) { this->UpdateProgress(0.1 + 0.8 * f); };
-    options.Abort = [this]() { return this->GetAbortExecute() != 0; };
-    const lumen::path::RefinedPath refined =
-      lumen::path::FitWithClearance(data, parameters, radius, clearanceOf, options);
-    if (refined.Cancelled)
-    {
-      output->Initialize();
-      return 1;
-    }
+    const lumen::path::RefinedPath refined = lumen::path::FitWithClearance(
+      data, parameters, radius, clearanceOf, options, progress.Sub(0.1, 0.9));
     this->Refinements = refined.Rounds;
     this->ControlPointsUsed = refined.Controls;
     this->MinimumRatio = refined.Samples.MinimumRatio;
@@ -271,6 +279,11 @@ int vtkLumenBSplinePath::RequestData(
       }
       vtkWarningMacro(<< message.str());
     }
+  }
+  catch (const lumen::CancelledError&)
+  {
+    output->Initialize();
+    return 1;
   }
   catch (const std::exception& e)
   {

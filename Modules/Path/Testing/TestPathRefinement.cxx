@@ -1,14 +1,17 @@
 // The path's clearance check and refinement (lumenPathRefinement.h) alone, on tubes whose wall is
 // known analytically: the clearance of a point is the tube's radius minus its distance to the
 // centreline, so every expected value is exact.
+#include "lumenError.h"
 #include "lumenPathRefinement.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 using lumen::path::PointMatrix;
@@ -156,7 +159,6 @@ TEST(PathRefinement, RefinementBringsACutCornerBackWithinClearance)
   options.MaximumRounds = 20;
   const lumen::path::RefinedPath refined =
     lumen::path::FitWithClearance(data, parameters, radius, clearance, options);
-  EXPECT_FALSE(refined.Cancelled);
   EXPECT_GE(refined.Rounds, 1);
   EXPECT_GE(refined.KnotsInserted, 1);
   EXPECT_EQ(refined.Controls, 5 + refined.KnotsInserted);
@@ -196,7 +198,6 @@ TEST(PathRefinement, CentroidsOutsideTheLumenCannotBeRefinedAndSaySo)
   options.MaximumRounds = 10;
   const lumen::path::RefinedPath refined =
     lumen::path::FitWithClearance(data, parameters, radius, StraightTubeClearance, options);
-  EXPECT_FALSE(refined.Cancelled);
   EXPECT_GE(refined.Rounds, 1);
   EXPECT_LE(refined.Rounds, 10);
   EXPECT_GT(refined.Samples.Outside, 0);
@@ -231,30 +232,38 @@ TEST(PathRefinement, WithoutAClearanceFunctionTheFitIsOnlySampled)
   }
 }
 
-TEST(PathRefinement, AbortStopsTheRoundsAndProgressOnlyGrows)
+TEST(PathRefinement, CancelStopsTheRoundsAndProgressOnlyGrows)
 {
   const PointMatrix data = LCentroids();
   const std::vector<double> parameters = lumen::path::ChordLengthParameters(data);
   const std::vector<double> radius(26, 5.0);
   const lumen::path::ClearanceFunction clearance = LTubeClearance();
-  lumen::path::RefinementOptions options = FiveControls();
+  // Uncancelled: progress from the first round on, never backwards, within [0, 1].
   std::vector<double> told;
-  options.Progress = [&](double f) { told.push_back(f); };
-  int asked = 0;
-  options.Abort = [&]() { return ++asked >= 2; };
-  const lumen::path::RefinedPath stopped =
-    lumen::path::FitWithClearance(data, parameters, radius, clearance, options);
-  EXPECT_TRUE(stopped.Cancelled);
-  EXPECT_EQ(asked, 2);
-  ASSERT_GE(told.size(), 2u);
+  const lumen::Progress watched([&](double f, const std::string&) { told.push_back(f); });
+  const lumen::path::RefinedPath refined =
+    lumen::path::FitWithClearance(data, parameters, radius, clearance, FiveControls(), watched);
+  ASSERT_GE(told.size(), static_cast<size_t>(refined.Rounds + 1));
   for (size_t i = 0; i < told.size(); ++i)
   {
     EXPECT_GE(told[i], 0.0);
     EXPECT_LE(told[i], 1.0);
     EXPECT_TRUE(i == 0 || told[i] >= told[i - 1]) << i;
   }
-  // Asked once before the first fit: an abort that is already set stops it before any work.
-  options.Abort = []() { return true; };
-  EXPECT_TRUE(
-    lumen::path::FitWithClearance(data, parameters, radius, clearance, options).Cancelled);
+  // Cancelled at the second report (the second round): CancelledError, no third report.
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  int reports = 0;
+  const lumen::Progress cancelling(
+    [&](double, const std::string&)
+    {
+      if (++reports == 1)
+      {
+        *cancel = true;
+      }
+    },
+    cancel);
+  EXPECT_THROW(
+    lumen::path::FitWithClearance(data, parameters, radius, clearance, FiveControls(), cancelling),
+    lumen::CancelledError);
+  EXPECT_EQ(reports, 1);
 }
