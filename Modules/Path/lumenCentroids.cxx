@@ -139,7 +139,8 @@ double NearestVertexDistance(const std::vector<double>& points, const Eigen::Vec
 }
 
 bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
-  const std::optional<Eigen::Vector3d>& towards, Eigen::Vector3d& direction)
+  const std::optional<Eigen::Vector3d>& towards, Eigen::Vector3d& direction,
+  const Progress& progress)
 {
   const double diagonal = index.GetDiagonal();
   const auto areaOf = [&](const Eigen::Vector3d& normal)
@@ -159,6 +160,7 @@ bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
   Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
   for (int i = 0; i < candidates; ++i)
   {
+    progress.Report(0.5 * i / candidates);
     const double z = 1.0 - (i + 0.5) / candidates;
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
     const double phi = i * Pi * (3.0 - std::sqrt(5.0));
@@ -176,6 +178,8 @@ bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
   }
   for (double angle = 0.15; angle > 0.002; angle *= 0.5)
   {
+    // Seven halvings from 0.15 to 0.002.
+    progress.Report(0.5 + 0.5 * std::log(0.15 / angle) / std::log(128.0));
     bool improved = true;
     while (improved)
     {
@@ -186,6 +190,7 @@ bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
       const Eigen::Vector3d v = best.cross(u);
       for (int k = 0; k < 8; ++k)
       {
+        progress.CheckCancelled();
         const double a = 2.0 * Pi * k / 8;
         const Eigen::Vector3d n =
           (best + std::tan(angle) * (std::cos(a) * u + std::sin(a) * v)).normalized();
@@ -218,7 +223,8 @@ bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
 }
 
 std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& points,
-  const std::vector<std::array<int, 3>>& triangles, double& geodesicLength, size_t& unreached)
+  const std::vector<std::array<int, 3>>& triangles, double& geodesicLength, size_t& unreached,
+  const Progress& progress)
 {
   const int n = static_cast<int>(points.size() / 3);
   geodesicLength = 0.0;
@@ -261,8 +267,9 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
       points[3 * static_cast<size_t>(i) + 1], points[3 * static_cast<size_t>(i) + 2]);
   };
   std::vector<double> distance(static_cast<size_t>(n));
-  const auto sweep = [&](int source)
+  const auto sweep = [&](int source, const Progress& sweepProgress)
   {
+    size_t settled = 0;
     std::fill(distance.begin(), distance.end(), std::numeric_limits<double>::infinity());
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
@@ -276,6 +283,10 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
       if (d > distance[static_cast<size_t>(v)])
       {
         continue;
+      }
+      if (++settled % (size_t(1) << 16) == 0)
+      {
+        sweepProgress.Report(static_cast<double>(settled) / n);
       }
       if (d > distance[static_cast<size_t>(farthest)])
       {
@@ -295,8 +306,8 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
     }
     return farthest;
   };
-  const int a = sweep(triangles[0][0]);
-  const int b = sweep(a);
+  const int a = sweep(triangles[0][0], progress.Sub(0.0, 0.5));
+  const int b = sweep(a, progress.Sub(0.5, 1.0));
   geodesicLength = distance[static_cast<size_t>(b)];
   for (int i = 0; i < n; ++i)
   {
@@ -335,7 +346,7 @@ bool IsInsideMesh(const MeshSliceIndex& index, const Eigen::Vector3d& point)
 }
 
 std::vector<SliceCentroid> AxisCentroids(const MeshSliceIndex& index,
-  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress)
+  const CentroidOptions& options, CentroidReport& report, const Progress& progress)
 {
   std::vector<SliceCentroid> result;
   const std::vector<double>& points = index.GetPoints();
@@ -385,6 +396,7 @@ std::vector<SliceCentroid> AxisCentroids(const MeshSliceIndex& index,
   }
   for (int i = 0; i < planes; ++i)
   {
+    progress.Report(static_cast<double>(i) / planes);
     const double t = low + (i + 0.5) * (high - low) / planes;
     const PlaneCut cut = index.Cut(mean + t * axis, axis);
     ++report.Planes;
@@ -410,11 +422,8 @@ std::vector<SliceCentroid> AxisCentroids(const MeshSliceIndex& index,
     c.Point = sum / static_cast<double>(count);
     c.EquivalentRadius = std::sqrt(c.Area / Pi);
     result.push_back(c);
-    if (progress)
-    {
-      progress(static_cast<double>(i + 1) / planes);
-    }
   }
+  progress.Report(1.0);
   if (options.End)
   {
     SliceCentroid c = result.empty() ? SliceCentroid{} : result.back();
@@ -481,7 +490,7 @@ bool WallAxis(const ContourLoop& loop, const Eigen::Vector3d& along, Eigen::Vect
 /// `seeds`: the triangles of the last centroid's loop, where the first plane's contour is traced
 /// from (see ChooseLoop); each later plane's is traced from the loop before it.
 void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eigen::Vector3d d,
-  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress,
+  const CentroidOptions& options, CentroidReport& report, const Progress& progress,
   std::vector<int> seeds, bool guessed = false)
 {
   const double spacing = options.Spacing;
@@ -640,16 +649,13 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
         " (64 planes in a row found no cross-section ahead of the last)");
       break;
     }
-    if (progress)
+    if (options.End && distanceToEnd0 > 0.0)
     {
-      if (options.End && distanceToEnd0 > 0.0)
-      {
-        progress(std::clamp(1.0 - (*options.End - next.Point).norm() / distanceToEnd0, 0.0, 1.0));
-      }
-      else
-      {
-        progress(static_cast<double>(planes) / options.MaximumNumberOfPlanes);
-      }
+      progress.Report(1.0 - (*options.End - next.Point).norm() / distanceToEnd0);
+    }
+    else
+    {
+      progress.Report(static_cast<double>(planes) / options.MaximumNumberOfPlanes);
     }
   }
 }
@@ -657,7 +663,7 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
 
 std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
   const Eigen::Vector3d& start, const Eigen::Vector3d& direction, bool startIsCentroid,
-  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress)
+  const CentroidOptions& options, CentroidReport& report, const Progress& progress)
 {
   std::vector<SliceCentroid> result;
   const double spacing = options.Spacing;
@@ -708,8 +714,11 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
     probe.End.reset();
     probe.MaximumNumberOfPlanes = std::max(
       8, static_cast<int>(std::ceil(6.0 * std::max(result.back().Extent, spacing) / spacing)));
+    // The probes report no progress of their own (the march from the lumen's end does), but
+    // they are cancelled like it.
+    const Progress probeProgress = progress.Sub(0.0, 0.0);
     CentroidReport scratch;
-    March(index, result, d, probe, scratch, {}, loop.Triangles, true);
+    March(index, result, d, probe, scratch, probeProgress, loop.Triangles, true);
     report.Planes += scratch.Planes;
     if (result.size() >= 3)
     {
@@ -718,7 +727,7 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
       std::vector<SliceCentroid> back{ result.back() };
       probe.MaximumNumberOfPlanes = options.MaximumNumberOfPlanes;
       CentroidReport backReport;
-      March(index, back, -dk, probe, backReport, {}, {}, true);
+      March(index, back, -dk, probe, backReport, probeProgress, {}, true);
       report.Planes += backReport.Planes;
       const Eigen::Vector3d forward = back.size() >= 2
         ? Eigen::Vector3d((back[back.size() - 2].Point - back.back().Point).normalized())

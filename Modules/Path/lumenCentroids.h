@@ -21,7 +21,6 @@
 
 #include <Eigen/Core>
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -66,19 +65,21 @@ struct CentroidReport
   int TracedPlanes = 0;    ///< adaptive: planes whose contour was traced (the rest were cut)
 };
 
-using ProgressFunction = std::function<void(double)>;
+// Progress: the functions below report through a lumen::Progress, at least once per plane (or
+// every 2^16 vertices), so a cancelled one throws CancelledError within milliseconds.
 
 /// The two surface vertices farthest apart along the mesh's edges (a double Dijkstra sweep),
 /// and how many vertices the sweep did not reach (other components).
 std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& points,
-  const std::vector<std::array<int, 3>>& triangles, double& geodesicLength, size_t& unreached);
+  const std::vector<std::array<int, 3>>& triangles, double& geodesicLength, size_t& unreached,
+  const Progress& progress = {});
 
 /// Inside test on a closed mesh: the point lies inside an odd number of closed loops of a plane
 /// through it (tried with three orthogonal planes; open loops are ignored).
 bool IsInsideMesh(const MeshSliceIndex& index, const Eigen::Vector3d& point);
 
 std::vector<SliceCentroid> AxisCentroids(const MeshSliceIndex& index,
-  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress = {});
+  const CentroidOptions& options, CentroidReport& report, const Progress& progress = {});
 
 /// Adaptive centroids from `start` along `direction` (unit). With `startIsCentroid` the start
 /// point is the first centroid (a given seed). Otherwise (a surface vertex) the march steps in
@@ -88,7 +89,7 @@ std::vector<SliceCentroid> AxisCentroids(const MeshSliceIndex& index,
 /// MaximumNumberOfPlanes.
 std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
   const Eigen::Vector3d& start, const Eigen::Vector3d& direction, bool startIsCentroid,
-  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress = {});
+  const CentroidOptions& options, CentroidReport& report, const Progress& progress = {});
 
 /// The lumen's direction at a point inside it: the normal of the plane through the point whose
 /// cross-section (the closed loop around the point) has the smallest area, searched over a
@@ -96,7 +97,8 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
 /// the mesh's vertex centroid (away from the nearer end). Returns false when no plane through
 /// the point has a closed loop around it.
 bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
-  const std::optional<Eigen::Vector3d>& towards, Eigen::Vector3d& direction);
+  const std::optional<Eigen::Vector3d>& towards, Eigen::Vector3d& direction,
+  const Progress& progress = {});
 
 /// Distance from a point to the nearest mesh vertex (a cheap local radius for dense meshes).
 double NearestVertexDistance(const std::vector<double>& points, const Eigen::Vector3d& at);

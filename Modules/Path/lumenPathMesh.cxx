@@ -13,8 +13,15 @@ namespace lumen
 namespace path
 {
 
+namespace
+{
+/// Loops over millions of items report every this many (a few milliseconds of work).
+constexpr size_t ReportEvery = size_t(1) << 18;
+} // namespace
+
 void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
-  std::vector<std::array<int, 3>>& triangles, size_t& degenerate, size_t& nonTriangles)
+  std::vector<std::array<int, 3>>& triangles, size_t& degenerate, size_t& nonTriangles,
+  const Progress& progress)
 {
   points.clear();
   triangles.clear();
@@ -28,6 +35,10 @@ void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
   points.resize(3 * static_cast<size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
+    if (static_cast<size_t>(i) % ReportEvery == 0)
+    {
+      progress.Report(0.2 * i / n);
+    }
     mesh->GetPoints()->GetPoint(i, &points[3 * static_cast<size_t>(i)]);
   }
   vtkCellArray* polys = mesh->GetPolys();
@@ -35,10 +46,16 @@ void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
   {
     return;
   }
-  triangles.reserve(static_cast<size_t>(polys->GetNumberOfCells()));
+  const size_t cells = static_cast<size_t>(polys->GetNumberOfCells());
+  triangles.reserve(cells);
   auto it = vtk::TakeSmartPointer(polys->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  size_t cell = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
   {
+    if (cell % ReportEvery == 0)
+    {
+      progress.Report(0.2 + 0.8 * cell / cells);
+    }
     vtkIdType size = 0;
     const vtkIdType* ids = nullptr;
     it->GetCurrentCell(size, ids);
@@ -61,7 +78,7 @@ void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
 }
 
 void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vertices,
-  size_t& boundary, size_t& nonManifold)
+  size_t& boundary, size_t& nonManifold, const Progress& progress)
 {
   boundary = 0;
   nonManifold = 0;
@@ -71,8 +88,14 @@ void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vert
     return a >= 0 && b >= 0 && static_cast<size_t>(a) < vertices &&
       static_cast<size_t>(b) < vertices;
   };
-  for (const auto& t : triangles)
+  const double count = static_cast<double>(triangles.size());
+  for (size_t i = 0; i < triangles.size(); ++i)
   {
+    if (i % ReportEvery == 0)
+    {
+      progress.Report(0.3 * i / count);
+    }
+    const auto& t = triangles[i];
     for (int k = 0; k < 3; ++k)
     {
       const int a = t[k];
@@ -88,8 +111,13 @@ void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vert
     start[v] += start[v - 1];
   }
   std::vector<int> higher(start.back());
-  for (const auto& t : triangles)
+  for (size_t i = 0; i < triangles.size(); ++i)
   {
+    if (i % ReportEvery == 0)
+    {
+      progress.Report(0.3 + 0.3 * i / count);
+    }
+    const auto& t = triangles[i];
     for (int k = 0; k < 3; ++k)
     {
       const int a = t[k];
@@ -102,6 +130,10 @@ void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vert
   }
   for (size_t v = 0; v < vertices; ++v)
   {
+    if (v % ReportEvery == 0)
+    {
+      progress.Report(0.6 + 0.4 * v / vertices);
+    }
     const auto begin = higher.begin() + static_cast<std::ptrdiff_t>(start[v]);
     const auto end = higher.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
     std::sort(begin, end);

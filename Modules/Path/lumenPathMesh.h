@@ -2,6 +2,8 @@
 #ifndef lumenPathMesh_h
 #define lumenPathMesh_h
 
+#include "lumenProgress.h"
+
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -15,15 +17,17 @@ namespace path
 
 /// Copies the mesh's points (xyz triples) and its polygons as triangles (polygons with more
 /// than three vertices are split as fans). Triangles that repeat a vertex are dropped and
-/// counted in `degenerate`; `nonTriangles` counts polygons that were not triangles.
+/// counted in `degenerate`; `nonTriangles` counts polygons that were not triangles. Reports
+/// progress every 2^18 points and cells (CancelledError when cancelled).
 void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
-  std::vector<std::array<int, 3>>& triangles, size_t& degenerate, size_t& nonTriangles);
+  std::vector<std::array<int, 3>>& triangles, size_t& degenerate, size_t& nonTriangles,
+  const Progress& progress = {});
 
 /// Counts the mesh's edges used by one triangle only (`boundary`: the mesh is open there) and by
 /// more than two (`nonManifold`). Linear in the number of triangles (a counting sort of the edges
-/// by their lower vertex id).
+/// by their lower vertex id). Reports progress every 2^18 triangles and vertices.
 void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vertices,
-  size_t& boundary, size_t& nonManifold);
+  size_t& boundary, size_t& nonManifold, const Progress& progress = {});
 
 } // namespace path
 } // namespace lumen

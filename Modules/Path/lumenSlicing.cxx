@@ -32,13 +32,14 @@ std::uint32_t SpreadBits(std::uint32_t x)
 /// Stable LSD radix sort of (30-bit Morton key << 32 | triangle) values by their key, in three
 /// passes of 10 bits: linear in the number of triangles, where a comparison sort of millions of
 /// triangles dominated the index build.
-void RadixSortByKey(std::vector<std::uint64_t>& values)
+void RadixSortByKey(std::vector<std::uint64_t>& values, const Progress& progress)
 {
   std::vector<std::uint64_t> scratch(values.size());
   constexpr int Bits = 10;
   constexpr size_t Buckets = size_t(1) << Bits;
   for (int pass = 0; pass < 3; ++pass)
   {
+    progress.Report(pass / 3.0);
     const int shift = 32 + pass * Bits;
     size_t count[Buckets] = {};
     for (const std::uint64_t v : values)
@@ -168,10 +169,12 @@ void PrincipalAxis(
   axis = solver.eigenvectors().col(2).normalized();
 }
 
-MeshSliceIndex::MeshSliceIndex(
-  std::vector<double> points, std::vector<std::array<int, 3>> triangles, bool hierarchy)
+MeshSliceIndex::MeshSliceIndex(std::vector<double> points,
+  std::vector<std::array<int, 3>> triangles, bool hierarchy, const Progress& progress)
   : Points(std::move(points))
 {
+  // Every 2^18 triangles (a few milliseconds of work) the loops below report.
+  constexpr size_t reportEvery = size_t(1) << 18;
   const size_t count = triangles.size();
   if (count == 0)
   {
@@ -203,6 +206,10 @@ MeshSliceIndex::MeshSliceIndex(
   std::vector<std::uint64_t> keys(count);
   for (size_t t = 0; t < count; ++t)
   {
+    if (t % reportEvery == 0)
+    {
+      progress.Report(0.4 * t / count);
+    }
     const auto& tri = triangles[t];
     const Eigen::Vector3d c = (vertex(tri[0]) + vertex(tri[1]) + vertex(tri[2])) / 3.0;
     const Eigen::Vector3d q = ((c - low).cwiseQuotient(extent) * 1023.0).cwiseMax(0.0);
@@ -211,7 +218,8 @@ MeshSliceIndex::MeshSliceIndex(
       static_cast<std::uint64_t>(SpreadBits(static_cast<std::uint32_t>(q.z()))) << 2;
     keys[t] = morton << 32 | static_cast<std::uint64_t>(t);
   }
-  RadixSortByKey(keys);
+  RadixSortByKey(keys, progress.Sub(0.4, 0.6));
+  progress.Report(0.6);
   this->Triangles.reserve(count);
   for (size_t t = 0; t < count; ++t)
   {
@@ -226,6 +234,10 @@ MeshSliceIndex::MeshSliceIndex(
   this->Nodes.resize(leaves);
   for (size_t leaf = 0; leaf < leaves; ++leaf)
   {
+    if ((leaf * LeafSize) % reportEvery == 0)
+    {
+      progress.Report(0.6 + 0.4 * leaf / leaves);
+    }
     Box box{ { std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
                std::numeric_limits<float>::max() },
       { -std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),

@@ -8,6 +8,8 @@
 #ifndef lumenSlicing_h
 #define lumenSlicing_h
 
+#include "lumenProgress.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -64,9 +66,10 @@ class MeshSliceIndex
 public:
   /// `points`: xyz triples; `triangles`: vertex-id triples. With `hierarchy` builds the box
   /// hierarchy (linear: a radix sort); without it Cut scans every triangle, for meshes that are
-  /// cut through Trace (BuildAdjacency) all but once.
-  MeshSliceIndex(
-    std::vector<double> points, std::vector<std::array<int, 3>> triangles, bool hierarchy = true);
+  /// cut through Trace (BuildAdjacency) all but once. Reports progress every 2^18 triangles
+  /// (CancelledError when cancelled).
+  MeshSliceIndex(std::vector<double> points, std::vector<std::array<int, 3>> triangles,
+    bool hierarchy = true, const Progress& progress = {});
 
   /// Builds the triangles' edge neighbours (the dual graph of Lumen::Texture), which Trace walks.
   void BuildAdjacency();

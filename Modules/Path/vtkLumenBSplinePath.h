@@ -14,8 +14,13 @@
 // AllowOutside is on (then a warning; "Inside" marks each sample). Point data "Clearance" (mm)
 // and "Inside" are added; GetRefinementReport() says what was done.
 //
+// The fit and the refinement are lumen::path::FitWithClearance (lumenPathRefinement.h); progress
+// is reported once per refinement round and every 256 samples checked, and an abort
+// (SetAbortExecute) is checked as often.
+//
 // Error policy: no centroids gives an empty output. Fewer centroids than the degree needs, more
 // control points than centroids, or a path outside the lumen: vtkErrorMacro, the request fails.
+// An abort: an empty output, success.
 #ifndef vtkLumenBSplinePath_h
 #define vtkLumenBSplinePath_h
 

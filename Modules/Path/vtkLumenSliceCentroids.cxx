@@ -3,6 +3,7 @@
 #include "lumenCentroids.h"
 #include "lumenError.h"
 #include "lumenPathMesh.h"
+#include "lumenProgress.h"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -37,6 +38,74 @@ void vtkLumenSliceCentroids::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Warnings: " << this->Warnings.size() << "\n";
 }
 
+namespace
+{
+/// The march's start from a surface end: the first of the two vertices farthest apart along the
+/// surface, heading towards the nearby part of the surface. `unreached` counts the vertices of
+/// other components.
+void AutomaticStart(const lumen::path::MeshSliceIndex& index, double spacing,
+  Eigen::Vector3d& start, Eigen::Vector3d& direction, size_t& unreached,
+  const lumen::Progress& progress)
+{
+  const std::vector<double>& meshPoints = index.GetPoints();
+  double length = 0.0;
+  const auto ends = lumen::path::FarthestVerticesAlongSurface(
+    meshPoints, index.GetTriangles(), length, unreached, progress);
+  start = Eigen::Vector3d(&meshPoints[3 * static_cast<size_t>(ends.first)]);
+  const double radius = std::max(0.05 * length, 4.0 * spacing);
+  std::vector<Eigen::Vector3d> near;
+  for (size_t i = 0; i + 2 < meshPoints.size(); i += 3)
+  {
+    const Eigen::Vector3d p(meshPoints[i], meshPoints[i + 1], meshPoints[i + 2]);
+    if ((p - start).norm() <= radius)
+    {
+      near.push_back(p);
+    }
+  }
+  Eigen::Vector3d mean;
+  Eigen::Vector3d axis;
+  lumen::path::PrincipalAxis(near, mean, axis);
+  direction = (mean - start).norm() > 0.0 ? Eigen::Vector3d((mean - start).normalized()) : axis;
+}
+
+/// The centroids as points joined by one polyline, with "Normal", "Area", "Perimeter" and
+/// "EquivalentRadius".
+void WriteCentroids(const std::vector<lumen::path::SliceCentroid>& centroids, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normal");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> areas;
+  areas->SetName("Area");
+  vtkNew<vtkDoubleArray> perimeters;
+  perimeters->SetName("Perimeter");
+  vtkNew<vtkDoubleArray> radii;
+  radii->SetName("EquivalentRadius");
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(centroids.size()));
+  for (const auto& c : centroids)
+  {
+    const vtkIdType id = outPoints->InsertNextPoint(c.Point.data());
+    normals->InsertNextTuple(c.Normal.data());
+    areas->InsertNextValue(c.Area);
+    perimeters->InsertNextValue(c.Perimeter);
+    radii->InsertNextValue(c.EquivalentRadius);
+    lines->InsertCellPoint(id);
+  }
+  output->SetPoints(outPoints);
+  if (!centroids.empty())
+  {
+    output->SetLines(lines);
+  }
+  output->GetPointData()->AddArray(normals);
+  output->GetPointData()->AddArray(areas);
+  output->GetPointData()->AddArray(perimeters);
+  output->GetPointData()->AddArray(radii);
+}
+} // namespace
+
 int vtkLumenSliceCentroids::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -48,11 +117,44 @@ int vtkLumenSliceCentroids::RequestData(
   {
     return 1;
   }
+  // Progress for the maths (at least once per plane and every few milliseconds of the index's
+  // loops); an abort (VTK 9.1 has no CheckAbort) stops it by CancelledError, caught below.
+  const lumen::Progress progress(
+    [this](double fraction, const std::string&)
+    {
+      if (this->GetAbortExecute())
+      {
+        throw lumen::CancelledError();
+      }
+      this->UpdateProgress(fraction);
+    });
+  try
+  {
+    return this->Centroids(input, output, progress);
+  }
+  catch (const lumen::CancelledError&)
+  {
+    output->Initialize();
+    this->PlanesCut = 0;
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    output->Initialize();
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+}
+
+int vtkLumenSliceCentroids::Centroids(
+  vtkPolyData* input, vtkPolyData* output, const lumen::Progress& progress)
+{
   std::vector<double> points;
   std::vector<std::array<int, 3>> triangles;
   size_t degenerate = 0;
   size_t nonTriangles = 0;
-  lumen::path::ExtractTriangles(input, points, triangles, degenerate, nonTriangles);
+  lumen::path::ExtractTriangles(
+    input, points, triangles, degenerate, nonTriangles, progress.Sub(0.0, 0.02));
   if (triangles.empty())
   {
     vtkErrorMacro("the mesh has no triangles (" << input->GetNumberOfCells() << " cells)");
@@ -69,7 +171,8 @@ int vtkLumenSliceCentroids::RequestData(
   }
   size_t boundary = 0;
   size_t nonManifold = 0;
-  lumen::path::CountEdgeUses(triangles, points.size() / 3, boundary, nonManifold);
+  lumen::path::CountEdgeUses(
+    triangles, points.size() / 3, boundary, nonManifold, progress.Sub(0.02, 0.03));
   if (boundary > 0)
   {
     warn("the mesh is open: " + std::to_string(boundary) +
@@ -82,139 +185,85 @@ int vtkLumenSliceCentroids::RequestData(
       " edges are shared by more than two triangles; cross-sections through them are skipped");
   }
 
-  try
+  lumen::path::CentroidOptions options;
+  options.Spacing = this->PlaneSpacing;
+  options.NumberOfPlanes = this->NumberOfPlanes;
+  options.MaximumNumberOfPlanes = this->MaximumNumberOfPlanes;
+  if (this->UseStartPoint)
   {
-    lumen::path::CentroidOptions options;
-    options.Spacing = this->PlaneSpacing;
-    options.NumberOfPlanes = this->NumberOfPlanes;
-    options.MaximumNumberOfPlanes = this->MaximumNumberOfPlanes;
-    if (this->UseStartPoint)
+    options.Start = Eigen::Vector3d(this->StartPoint);
+  }
+  if (this->UseEndPoint)
+  {
+    options.End = Eigen::Vector3d(this->EndPoint);
+  }
+  // The index keeps the only copy of the mesh (its triangles in its own order): the hierarchy
+  // for the start, the inside tests and the planes a trace cannot follow, and the edge
+  // neighbours, through which each adaptive plane's contour is traced from the one before
+  // (MeshSliceIndex::Trace; on 4M triangles about 5 times faster than cutting every plane).
+  // The edge neighbours are Lumen::Texture's dual graph, one call that reports nothing: the
+  // abort is checked before and after it.
+  lumen::path::MeshSliceIndex index(
+    std::move(points), std::move(triangles), true, progress.Sub(0.03, 0.05));
+  if (this->Mode == ADAPTIVE)
+  {
+    progress.Report(0.05);
+    index.BuildAdjacency();
+  }
+  progress.Report(0.05);
+  for (const auto& [given, name] :
+    { std::make_pair(options.Start, "start"), std::make_pair(options.End, "end") })
+  {
+    if (given && !lumen::path::IsInsideMesh(index, *given))
     {
-      options.Start = Eigen::Vector3d(this->StartPoint);
+      vtkErrorMacro(<< "the " << name << " point (" << given->x() << ", " << given->y() << ", "
+                    << given->z() << ") is outside the lumen surface");
+      return 0;
     }
-    if (this->UseEndPoint)
+  }
+  lumen::path::CentroidReport report;
+  std::vector<lumen::path::SliceCentroid> centroids;
+  if (this->Mode == AXIS)
+  {
+    centroids = lumen::path::AxisCentroids(index, options, report, progress.Sub(0.1, 1.0));
+  }
+  else
+  {
+    Eigen::Vector3d start;
+    Eigen::Vector3d direction;
+    bool startIsCentroid = true;
+    if (options.Start)
     {
-      options.End = Eigen::Vector3d(this->EndPoint);
-    }
-    // The index keeps the only copy of the mesh (its triangles in its own order): the hierarchy
-    // for the start, the inside tests and the planes a trace cannot follow, and the edge
-    // neighbours, through which each adaptive plane's contour is traced from the one before
-    // (MeshSliceIndex::Trace; on 4M triangles about 5 times faster than cutting every plane).
-    lumen::path::MeshSliceIndex index(std::move(points), std::move(triangles));
-    if (this->Mode == ADAPTIVE)
-    {
-      index.BuildAdjacency();
-    }
-    const std::vector<double>& meshPoints = index.GetPoints();
-    this->UpdateProgress(0.05);
-    for (const auto& [given, name] :
-      { std::make_pair(options.Start, "start"), std::make_pair(options.End, "end") })
-    {
-      if (given && !lumen::path::IsInsideMesh(index, *given))
+      start = *options.Start;
+      if (!lumen::path::InitialDirection(
+            index, start, options.End, direction, progress.Sub(0.05, 0.1)))
       {
-        vtkErrorMacro(<< "the " << name << " point (" << given->x() << ", " << given->y() << ", "
-                      << given->z() << ") is outside the lumen surface");
+        vtkErrorMacro(<< "no cross-section of the lumen surrounds the start point (" << start.x()
+                      << ", " << start.y() << ", " << start.z() << ")");
         return 0;
       }
     }
-    lumen::path::CentroidReport report;
-    const auto progress = [this](double f) { this->UpdateProgress(0.1 + 0.9 * f); };
-    std::vector<lumen::path::SliceCentroid> centroids;
-    if (this->Mode == AXIS)
-    {
-      centroids = lumen::path::AxisCentroids(index, options, report, progress);
-    }
     else
     {
-      Eigen::Vector3d start;
-      Eigen::Vector3d direction;
-      bool startIsCentroid = true;
-      if (options.Start)
+      size_t unreached = 0;
+      AutomaticStart(
+        index, this->PlaneSpacing, start, direction, unreached, progress.Sub(0.05, 0.1));
+      if (unreached > 0)
       {
-        start = *options.Start;
-        if (!lumen::path::InitialDirection(index, start, options.End, direction))
-        {
-          vtkErrorMacro(<< "no cross-section of the lumen surrounds the start point (" << start.x()
-                        << ", " << start.y() << ", " << start.z() << ")");
-          return 0;
-        }
+        warn("the mesh has several components: " + std::to_string(unreached) +
+          " vertices are not connected to the path's component");
       }
-      else
-      {
-        double length = 0.0;
-        size_t unreached = 0;
-        const auto [a, b] = lumen::path::FarthestVerticesAlongSurface(
-          meshPoints, index.GetTriangles(), length, unreached);
-        if (unreached > 0)
-        {
-          warn("the mesh has several components: " + std::to_string(unreached) +
-            " vertices are not connected to the path's component");
-        }
-        start = Eigen::Vector3d(&meshPoints[3 * static_cast<size_t>(a)]);
-        // From a surface end, the way in is towards the nearby part of the surface.
-        const double radius = std::max(0.05 * length, 4.0 * this->PlaneSpacing);
-        std::vector<Eigen::Vector3d> near;
-        for (size_t i = 0; i + 2 < meshPoints.size(); i += 3)
-        {
-          const Eigen::Vector3d p(meshPoints[i], meshPoints[i + 1], meshPoints[i + 2]);
-          if ((p - start).norm() <= radius)
-          {
-            near.push_back(p);
-          }
-        }
-        Eigen::Vector3d mean;
-        Eigen::Vector3d axis;
-        lumen::path::PrincipalAxis(near, mean, axis);
-        direction =
-          (mean - start).norm() > 0.0 ? Eigen::Vector3d((mean - start).normalized()) : axis;
-        startIsCentroid = false;
-      }
-      centroids = lumen::path::AdaptiveCentroids(
-        index, start, direction, startIsCentroid, options, report, progress);
+      startIsCentroid = false;
     }
-    this->PlanesCut = report.Planes;
-    for (const std::string& w : report.Warnings)
-    {
-      warn(w);
-    }
-
-    vtkNew<vtkPoints> outPoints;
-    outPoints->SetDataTypeToDouble();
-    vtkNew<vtkDoubleArray> normals;
-    normals->SetName("Normal");
-    normals->SetNumberOfComponents(3);
-    vtkNew<vtkDoubleArray> areas;
-    areas->SetName("Area");
-    vtkNew<vtkDoubleArray> perimeters;
-    perimeters->SetName("Perimeter");
-    vtkNew<vtkDoubleArray> radii;
-    radii->SetName("EquivalentRadius");
-    vtkNew<vtkCellArray> lines;
-    lines->InsertNextCell(static_cast<vtkIdType>(centroids.size()));
-    for (const auto& c : centroids)
-    {
-      const vtkIdType id = outPoints->InsertNextPoint(c.Point.data());
-      normals->InsertNextTuple(c.Normal.data());
-      areas->InsertNextValue(c.Area);
-      perimeters->InsertNextValue(c.Perimeter);
-      radii->InsertNextValue(c.EquivalentRadius);
-      lines->InsertCellPoint(id);
-    }
-    output->SetPoints(outPoints);
-    if (!centroids.empty())
-    {
-      output->SetLines(lines);
-    }
-    output->GetPointData()->AddArray(normals);
-    output->GetPointData()->AddArray(areas);
-    output->GetPointData()->AddArray(perimeters);
-    output->GetPointData()->AddArray(radii);
+    centroids = lumen::path::AdaptiveCentroids(
+      index, start, direction, startIsCentroid, options, report, progress.Sub(0.1, 1.0));
   }
-  catch (const std::exception& e)
+  this->PlanesCut = report.Planes;
+  for (const std::string& w : report.Warnings)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    warn(w);
   }
+  WriteCentroids(centroids, output);
   this->UpdateProgress(1.0);
   return 1;
 }

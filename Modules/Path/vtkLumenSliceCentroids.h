@@ -6,9 +6,12 @@
 // Error policy: an empty input gives an empty output. A start or end point outside the lumen,
 // or a mesh without triangles, is an error (vtkErrorMacro, the request fails). Degenerate
 // triangles, several components, non-manifold edges on a plane, planes that miss the mesh and a
-// march that stops short of the end point are warnings.
+// march that stops short of the end point are warnings. Progress is reported at least once per
+// plane; an abort (SetAbortExecute) is checked as often, and gives an empty output and success.
 #ifndef vtkLumenSliceCentroids_h
 #define vtkLumenSliceCentroids_h
+
+#include "lumenProgress.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
@@ -84,6 +87,8 @@ protected:
 
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
+  /// RequestData's work on a non-empty input; throws lumen::CancelledError on abort.
+  int Centroids(vtkPolyData* input, vtkPolyData* output, const lumen::Progress& progress);
 
   int Mode = ADAPTIVE;
   double PlaneSpacing = 2.0;

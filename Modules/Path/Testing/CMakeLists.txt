@@ -13,6 +13,15 @@ lumen_add_gtest(lumenPathPhantomTests
     TestPathPhantom.cxx
   LIBRARIES Lumen::Path Lumen::Phantom Lumen::Surface)
 
+# Cancel latency and progress gaps on a 4M-triangle tube (about 15 s): timed, so heavy and alone on
+# the machine's cores. The abort's logic is tested in lumenPathTests without timing.
+lumen_add_gtest(lumenPathCancelTests
+  SOURCES
+    TestPathCancel.cxx
+  LIBRARIES Lumen::Path
+  LABELS heavy
+  RESOURCE_LOCK cores)
+
 lumen_add_gtest(lumenPathPhantomHeavyTests
   SOURCES
     TestPathPhantomHeavy.cxx

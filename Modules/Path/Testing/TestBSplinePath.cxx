@@ -4,6 +4,7 @@
 #include "lumenPath.h"
 #include "lumenTubeMesh.h"
 #include "vtkLumenBSplinePath.h"
+#include "vtkLumenSliceCentroids.h"
 
 #include <gtest/gtest.h>
 
@@ -268,4 +269,73 @@ TEST(BSplinePath, ParametersRoundTripThroughJsonAndRejectUnknownKeys)
     lumen::ParameterError);
   p.Planes = "diagonal";
   EXPECT_THROW(p.Validate(), lumen::ParameterError);
+}
+
+TEST(BSplinePath, AnAbortDuringTheRefinementGivesAnEmptyOutputAndNoError)
+{
+  // The L-shaped tube of RefinementFixesACutCornerAndReportsIt, whose five-control fit is refined.
+  const auto l = [](double t)
+  {
+    if (t < 1.0)
+    {
+      return Eigen::Vector3d(0, 0, 80 * (1 - t) + 8);
+    }
+    if (t < 2.0)
+    {
+      const double a = 0.5 * M_PI * (t - 1.0);
+      return Eigen::Vector3d(8 - 8 * std::cos(a), 0, 8 - 8 * std::sin(a));
+    }
+    return Eigen::Vector3d(8 + 80 * (t - 2.0), 0, 0);
+  };
+  auto tube = MakeTube(l, 0.0, 3.0, 700, 40, 5.0);
+  vtkNew<vtkLumenSliceCentroids> centroids;
+  centroids->SetInputData(tube);
+  centroids->SetPlaneSpacing(5.0);
+  centroids->SetStartPoint(0, 0, 85);
+  centroids->UseStartPointOn();
+  centroids->SetEndPoint(85, 0, 0);
+  centroids->UseEndPointOn();
+  vtkNew<vtkLumenBSplinePath> filter;
+  filter->SetInputConnection(centroids->GetOutputPort());
+  filter->SetSurfaceData(tube);
+  filter->SetNumberOfControlPoints(5);
+  ErrorCatcher errors(filter);
+  filter->Update();
+  ASSERT_GT(filter->GetNumberOfRefinements(), 0) << filter->GetRefinementReport();
+  const vtkIdType samples = filter->GetOutput()->GetNumberOfPoints();
+  ASSERT_GT(samples, 100);
+
+  // Aborted from a progress observer at its n-th event (the first is the pipeline's own 0):
+  // before the fit, and in the first and second refinement rounds.
+  struct Abort
+  {
+    int At = 0;
+    int Events = 0;
+  } abort;
+  vtkNew<vtkCallbackCommand> command;
+  command->SetClientData(&abort);
+  command->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void*)
+    {
+      auto* a = static_cast<Abort*>(client);
+      if (++a->Events == a->At)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
+    });
+  filter->AddObserver(vtkCommand::ProgressEvent, command);
+  for (const int at : { 2, 4, 5 })
+  {
+    abort = { at, 0 };
+    filter->Modified();
+    filter->Update();
+    EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0) << "abort at event " << at;
+    EXPECT_LE(abort.Events, at + 1) << "abort at event " << at;
+  }
+  EXPECT_TRUE(errors.Errors.empty()) << errors.Errors;
+  // The next update runs in full again.
+  abort = { -1, 0 };
+  filter->Modified();
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), samples);
 }

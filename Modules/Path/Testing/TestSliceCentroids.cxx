@@ -475,3 +475,55 @@ TEST(SliceCentroids, PrintSelfNamesEveryParameter)
   filter->SetPlaneSpacing(-1.0);
   EXPECT_EQ(filter->GetPlaneSpacing(), 0.01); // clamped
 }
+
+TEST(SliceCentroids, AnAbortGivesAnEmptyOutputAndNoError)
+{
+  // A helix tube, marched from its automatic start and cut by axis planes, aborted from a
+  // progress observer at its n-th event: in the mesh's copy, the index and the march.
+  auto tube = MakeTube(lumen::test::Helix(25.0, 6.0), 0.0, 4 * M_PI, 800, 40, 5.0);
+  struct Abort
+  {
+    int At = 0;
+    int Events = 0;
+  };
+  for (const int mode : { vtkLumenSliceCentroids::ADAPTIVE, vtkLumenSliceCentroids::AXIS })
+  {
+    vtkNew<vtkLumenSliceCentroids> filter;
+    filter->SetInputData(tube);
+    filter->SetMode(mode);
+    filter->SetPlaneSpacing(1.5);
+    Messages messages(filter);
+    Abort abort{ -1, 0 };
+    vtkNew<vtkCallbackCommand> command;
+    command->SetClientData(&abort);
+    command->SetCallback(
+      [](vtkObject* caller, unsigned long, void* client, void*)
+      {
+        auto* a = static_cast<Abort*>(client);
+        if (++a->Events == a->At)
+        {
+          static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+        }
+      });
+    filter->AddObserver(vtkCommand::ProgressEvent, command);
+    filter->Update();
+    const vtkIdType centroids = filter->GetOutput()->GetNumberOfPoints();
+    const int events = abort.Events;
+    ASSERT_GT(centroids, 50) << mode;
+    // Once per plane at least, so a march reports as often as it cuts.
+    EXPECT_GE(events, filter->GetNumberOfPlanesCut() / 2) << mode;
+    for (const int at : { 2, 5, events / 2, events - 3 })
+    {
+      abort = { at, 0 };
+      filter->Modified();
+      filter->Update();
+      EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0) << mode << ", event " << at;
+      EXPECT_LE(abort.Events, at + 1) << mode << ", event " << at;
+    }
+    EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+    abort = { -1, 0 };
+    filter->Modified();
+    filter->Update();
+    EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), centroids) << mode;
+  }
+}
