@@ -130,7 +130,7 @@ public:
     auto derivative = Derivative::New();
     derivative->SetInput(this->GetFeatureImage());
     derivative->SetSigma(this->GetDerivativeSigma());
-    derivative->Update();
+    detail::RunITKFilter(derivative.GetPointer(), this->Reporter, this->Options, "advection field");
     typename VectorImageType::Pointer field = derivative->GetOutput();
     auto* v = field->GetBufferPointer();
     for (size_t i = 0, n = field->GetBufferedRegion().GetNumberOfPixels(); i < n; ++i)
@@ -143,10 +143,79 @@ public:
     this->SetAdvectionImage(field);
   }
 
+  /// The progress and options of the advection field's derivative (CalculateAdvectionImage runs
+  /// it through RunITKFilter, so it must be called outside the level-set filter's Update).
+  void SetReporting(const Progress& progress, const RunOptions& options)
+  {
+    this->Reporter = progress;
+    this->Options = options;
+  }
+
 protected:
   EdgeFunction() = default;
   ~EdgeFunction() override = default;
+
+private:
+  Progress Reporter;
+  RunOptions Options;
 };
+
+/// A level-set filter whose setup reports progress and can be cancelled between its steps (the
+/// initial front's zero crossing, the sparse field's layers, the background) and before its
+/// output's last pass: ITK's setup takes seconds on a few million voxels and reports nothing
+/// before the first iteration. Each
+/// checkpoint fires a progress event, whose observer (RunITKFilter) sets AbortGenerateData on a
+/// cancel; the checkpoint then throws ProcessAborted as ITK's own iteration loop does.
+template <class TFilter>
+class ReportingSetup : public TFilter
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(ReportingSetup);
+  using Self = ReportingSetup;
+  using Pointer = itk::SmartPointer<Self>;
+  itkNewMacro(Self);
+
+protected:
+  ReportingSetup() = default;
+  ~ReportingSetup() override = default;
+
+  void CopyInputToOutput() override
+  {
+    this->Checkpoint();
+    TFilter::CopyInputToOutput();
+    this->Checkpoint();
+  }
+  void Initialize() override
+  {
+    TFilter::Initialize();
+    this->Checkpoint();
+  }
+  void InitializeBackgroundPixels() override
+  {
+    this->Checkpoint();
+    TFilter::InitializeBackgroundPixels();
+  }
+  void PostProcessOutput() override
+  {
+    this->Checkpoint();
+    TFilter::PostProcessOutput();
+  }
+
+private:
+  /// Reports the progress as it stands (0 in the setup, the iterations' share at the end).
+  void Checkpoint()
+  {
+    this->UpdateProgress(this->GetProgress());
+    if (this->GetAbortGenerateData())
+    {
+      throw itk::ProcessAborted(__FILE__, __LINE__);
+    }
+  }
+};
+
+/// The voxel loops report progress every this many voxels (a few milliseconds of work), so a
+/// cancel is seen within that.
+constexpr size_t ReportEvery = size_t(1) << 20;
 
 /// The speed above which a voxel is taken into the initial front: well inside the lumen for the
 /// edge speed (g = 0.5 where the gradient equals the contrast).
@@ -160,7 +229,8 @@ constexpr float PredictedSpeed = 0.2f;
 /// that of the voxel it is reached from. This stops at the speed's valley, which is the wall for
 /// the edge speed (where the advection term pulls the front), so the front starts at the wall
 /// rather than where the speed first drops below InitialSpeed.
-void DescendToEdge(const float* s, const std::array<int, 3>& size, float* phi)
+void DescendToEdge(
+  const float* s, const std::array<int, 3>& size, float* phi, const Progress& progress)
 {
   const long nx = size[0], ny = size[1], nz = size[2];
   const long offsets[6] = { -1, 1, -nx, nx, -nx * ny, nx * ny };
@@ -185,6 +255,7 @@ void DescendToEdge(const float* s, const std::array<int, 3>& size, float* phi)
   std::vector<long> queue;
   for (long z = 0, i = 0; z < nz; ++z)
   {
+    progress.Report(0.3 * z / nz);
     for (long y = 0; y < ny; ++y)
     {
       for (long x = 0; x < nx; ++x, ++i)
@@ -206,6 +277,10 @@ void DescendToEdge(const float* s, const std::array<int, 3>& size, float* phi)
   }
   for (size_t q = 0; q < queue.size(); ++q)
   {
+    if (q % ReportEvery == 0)
+    {
+      progress.Report(0.3 + 0.4 * q / queue.size());
+    }
     const long i = queue[q];
     const long x = i % nx, y = (i / nx) % ny, z = i / (nx * ny);
     for (int d = 0; d < 6; ++d)
@@ -225,8 +300,13 @@ void DescendToEdge(const float* s, const std::array<int, 3>& size, float* phi)
   // The grown region's border voxels are the valley itself: the wall passes through their
   // centres, so the zero level goes there too.
   std::vector<long> border;
-  for (const long i : queue)
+  for (size_t q = 0; q < queue.size(); ++q)
   {
+    if (q % ReportEvery == 0)
+    {
+      progress.Report(0.7 + 0.3 * q / queue.size());
+    }
+    const long i = queue[q];
     const long x = i % nx, y = (i / nx) % ny, z = i / (nx * ny);
     for (int d = 0; d < 6; ++d)
     {
@@ -263,7 +343,8 @@ std::vector<std::array<long, 3>> SeedVoxels(const ImageGeometry& g, const std::v
 /// voxel of every open run next to it in the four neighbouring rows. Returns the filled voxels'
 /// box (i0, j0, k0, i1, j1, k1).
 std::array<long, 6> ScanlineFill(const float* s, const std::array<int, 3>& n, float threshold,
-  const std::vector<std::array<long, 3>>& starts, std::vector<unsigned char>& labels)
+  const std::vector<std::array<long, 3>>& starts, std::vector<unsigned char>& labels,
+  const Progress& progress)
 {
   const long nx = n[0], ny = n[1], nz = n[2];
   std::vector<std::array<long, 3>> stack;
@@ -284,8 +365,14 @@ std::array<long, 6> ScanlineFill(const float* s, const std::array<int, 3>& n, fl
   labels.assign(static_cast<size_t>(nx) * ny * nz, 0);
   unsigned char* label = labels.data();
   auto open = [&](size_t i) { return label[i] == 0 && s[i] >= threshold; };
+  // The number of voxels filled is not known before: the progress only says the fill goes on.
+  size_t runs = 0;
   while (!stack.empty())
   {
+    if (++runs % (size_t(1) << 16) == 0)
+    {
+      progress.Report(0.0);
+    }
     const auto [x, y, z] = stack.back();
     stack.pop_back();
     const size_t row = static_cast<size_t>(nx) * (y + static_cast<size_t>(ny) * z);
@@ -358,6 +445,19 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
   filter->SetNumberOfLayers(2);
   // The setup (the sparse field's layers, the advection field) ends with the first iteration.
   const auto start = std::chrono::steady_clock::now();
+  // The speed and advection images are made here, before the filter's Update (which would make
+  // them without progress): the advection field's derivative reports and can be cancelled.
+  filter->AutoGenerateSpeedAdvectionOff();
+  progress.CheckCancelled();
+  auto* function = filter->GetSegmentationFunction();
+  if (itk::Math::NotExactlyEquals(function->GetPropagationWeight(), 0))
+  {
+    filter->GenerateSpeedImage();
+  }
+  if (itk::Math::NotExactlyEquals(function->GetAdvectionWeight(), 0))
+  {
+    filter->GenerateAdvectionImage();
+  }
   auto firstIteration = start;
   auto timer = itk::CStyleCommand::New();
   timer->SetClientData(&firstIteration);
@@ -415,15 +515,15 @@ bool FloodsInitialFront(const SegmentationParameters& parameters)
   return parameters.Propagation > 0.0 && parameters.Mode == "edge";
 }
 
-Flood FloodLumen(
-  vtkImageData* speedImage, const std::array<int, 6>& box, const std::vector<Seed>& seeds)
+Flood FloodLumen(vtkImageData* speedImage, const std::array<int, 6>& box,
+  const std::vector<Seed>& seeds, const Progress& progress)
 {
   const ImageGeometry g = io::GetGeometry(speedImage);
   Flood out;
   out.Box = box;
   const std::array<long, 6> extent =
     ScanlineFill(static_cast<const float*>(speedImage->GetScalarPointer()), g.Size, InitialSpeed,
-      SeedVoxels(g, seeds), out.Labels);
+      SeedVoxels(g, seeds), out.Labels, progress);
   for (int a = 0; a < 3 && !out.Labels.empty(); ++a)
   {
     out.Extent[a] = box[a] + static_cast<int>(extent[a]);
@@ -432,8 +532,8 @@ Flood FloodLumen(
   return out;
 }
 
-std::optional<std::array<int, 6>> PredictFloodExtent(
-  vtkImageData* volume, const SegmentationParameters& parameters, double intensityRange)
+std::optional<std::array<int, 6>> PredictFloodExtent(vtkImageData* volume,
+  const SegmentationParameters& parameters, double intensityRange, const Progress& progress)
 {
   // The volume averaged over blocks of about 2 sigma, smoothed by [1 2 1] along each axis, its
   // gradient by central differences, and the edge speed of that: close to the edge speed at a
@@ -459,6 +559,7 @@ std::optional<std::array<int, 6>> PredictFloodExtent(
       size_t i = 0;
       for (int k = 0; k < g.Size[2]; ++k)
       {
+        progress.Report(0.5 * k / g.Size[2]);
         for (int j = 0; j < g.Size[1]; ++j)
         {
           float* c = coarse.data() + nx * (j / f[1] + ny * static_cast<size_t>(k / f[2]));
@@ -488,10 +589,11 @@ std::optional<std::array<int, 6>> PredictFloodExtent(
   // differences (one-sided at the ends).
   const size_t stride[3] = { 1, nx, nx * ny };
   std::vector<float> work(count);
-  auto forEach = [&](auto&& body)
+  auto forEach = [&](double begin, auto&& body)
   {
     for (size_t k = 0, i = 0; k < nz; ++k)
     {
+      progress.Report(begin + 0.1 * k / nz);
       for (size_t j = 0; j < ny; ++j)
       {
         for (size_t x = 0; x < nx; ++x, ++i)
@@ -505,7 +607,7 @@ std::optional<std::array<int, 6>> PredictFloodExtent(
   for (int a = 0; a < 3; ++a)
   {
     const size_t last = static_cast<size_t>(n[a]) - 1;
-    forEach(
+    forEach(0.5 + 0.1 * a,
       [&](size_t i, const size_t* t)
       {
         const size_t lo = t[a] > 0 ? i - stride[a] : i;
@@ -523,7 +625,7 @@ std::optional<std::array<int, 6>> PredictFloodExtent(
   {
     step[a] = static_cast<float>(f[a] * g.Spacing[a]);
   }
-  forEach(
+  forEach(0.8,
     [&](size_t i, const size_t* t)
     {
       float squared = 0.0f;
@@ -549,8 +651,8 @@ std::optional<std::array<int, 6>> PredictFloodExtent(
   const Eigen::Vector3d origin = g.IndexToPhysical(shift);
   cg.Origin = { origin[0], origin[1], origin[2] };
   std::vector<unsigned char> labels;
-  const std::array<long, 6> extent =
-    ScanlineFill(work.data(), cg.Size, 0.5f, SeedVoxels(cg, parameters.Seeds), labels);
+  const std::array<long, 6> extent = ScanlineFill(
+    work.data(), cg.Size, 0.5f, SeedVoxels(cg, parameters.Seeds), labels, progress.Sub(0.9, 1.0));
   if (labels.empty())
   {
     return std::nullopt;
@@ -570,7 +672,7 @@ std::optional<std::array<int, 6>> PredictFloodExtent(
 
 vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speedImage,
   const std::array<int, 3>& first, const std::vector<Seed>& seeds, const Flood* flood,
-  std::map<std::string, double>* phases)
+  const Progress& progress, std::map<std::string, double>* phases)
 {
   const auto t0 = std::chrono::steady_clock::now();
   const ImageGeometry g = io::GetGeometry(speedImage);
@@ -594,6 +696,7 @@ vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speedImage,
     }
     for (int k = lo[2]; k <= hi[2]; ++k)
     {
+      progress.Report(0.0);
       for (int j = lo[1]; j <= hi[1]; ++j)
       {
         const unsigned char* in = flood->Labels.data() +
@@ -638,6 +741,7 @@ vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speedImage,
     }
     for (int k = lo[2]; k <= hi[2]; ++k)
     {
+      progress.Report(0.0);
       for (int j = lo[1]; j <= hi[1]; ++j)
       {
         for (int i = lo[0]; i <= hi[0]; ++i)
@@ -655,7 +759,7 @@ vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speedImage,
   if (flood)
   {
     const auto t1 = std::chrono::steady_clock::now();
-    DescendToEdge(static_cast<const float*>(speedImage->GetScalarPointer()), g.Size, phi);
+    DescendToEdge(static_cast<const float*>(speedImage->GetScalarPointer()), g.Size, phi, progress);
     AddPhaseSeconds(phases, "descent", t1);
   }
   return image;
@@ -671,13 +775,17 @@ EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialLevelSet,
     FloatImage::Pointer initial = Wrap(initialLevelSet);
     if (parameters.Mode == "edge")
     {
-      using GAC = itk::GeodesicActiveContourLevelSetImageFilter<FloatImage, FloatImage, float>;
+      using GAC = ReportingSetup<
+        itk::GeodesicActiveContourLevelSetImageFilter<FloatImage, FloatImage, float>>;
       auto filter = GAC::New();
-      filter->SetSegmentationFunction(EdgeFunction::New());
+      auto function = EdgeFunction::New();
+      function->SetReporting(progress.Sub(0.0, 0.05), options);
+      filter->SetSegmentationFunction(function);
       filter->SetAdvectionScaling(parameters.Advection);
-      return Run(filter.GetPointer(), initial, speed, parameters, progress, options, phases);
+      return Run(
+        filter.GetPointer(), initial, speed, parameters, progress.Sub(0.05, 1.0), options, phases);
     }
-    auto filter = RegionCompetitionFilter::New();
+    auto filter = ReportingSetup<RegionCompetitionFilter>::New();
     filter->SetAdvectionScaling(0.0);
     return Run(filter.GetPointer(), initial, speed, parameters, progress, options, phases);
   }

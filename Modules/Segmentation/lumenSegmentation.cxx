@@ -82,8 +82,8 @@ vtkSmartPointer<vtkImageData> Crop(vtkImageData* volume, const ImageGeometry& g,
 /// The range of the first component, read straight from the voxels. vtkDataArray::GetRange
 /// would cache it in the array, a write: two threads segmenting one volume (lumen sweep, a
 /// viewer's worker beside its renderer) would race on that cache. Throws on NaN or infinite
-/// voxels, which leave the speed image undefined.
-std::array<double, 2> CheckedRange(vtkDataArray* scalars)
+/// voxels, which leave the speed image undefined. Reports progress every 2^20 voxels.
+std::array<double, 2> CheckedRange(vtkDataArray* scalars, const Progress& progress)
 {
   std::array<double, 2> range{ std::numeric_limits<double>::max(),
     std::numeric_limits<double>::lowest() };
@@ -96,6 +96,10 @@ std::array<double, 2> CheckedRange(vtkDataArray* scalars)
       const auto* v = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
       for (vtkIdType i = 0; i < tuples; ++i)
       {
+        if (i % (vtkIdType(1) << 20) == 0)
+        {
+          progress.Report(static_cast<double>(i) / tuples);
+        }
         const VTK_TT* tuple = v + i * components;
         const double x = static_cast<double>(tuple[0]);
         if (std::isfinite(x))
@@ -238,7 +242,7 @@ vtkSmartPointer<vtkImageData> ComputeSpeedImage(vtkImageData* volume,
   {
     throw Error("segmentation: the volume has no voxel values");
   }
-  const std::array<double, 2> range = CheckedRange(scalars);
+  const std::array<double, 2> range = CheckedRange(scalars, progress.Sub(0.0, 0.0));
   return detail::ComputeSpeed(volume, volume, parameters, range[1] - range[0], progress, options);
 }
 
@@ -271,8 +275,13 @@ SegmentationResult SegmentResampled(vtkImageData* volume, const SegmentationPara
   unsigned char* m = static_cast<unsigned char*>(mask->GetScalarPointer());
   const vtkIdType n = values->GetNumberOfTuples();
   long long inside = 0;
+  const Progress output = progress.Sub(0.95, 1.0, "output");
   for (vtkIdType i = 0; i < n; ++i)
   {
+    if (i % (vtkIdType(1) << 20) == 0)
+    {
+      output.Report(static_cast<double>(i) / n);
+    }
     ls[i] = static_cast<float>(values->GetComponent(i, 0));
     m[i] = ls[i] <= 0.0f ? 1 : 0;
     inside += m[i];
@@ -302,7 +311,7 @@ constexpr int MaxGrowths = 8;
 /// Checks the volume and the seeds against it (the parameters are validated already) and returns
 /// the range of the first component.
 std::array<double, 2> CheckVolumeAndSeeds(
-  vtkImageData* volume, const SegmentationParameters& parameters)
+  vtkImageData* volume, const SegmentationParameters& parameters, const Progress& progress)
 {
   vtkDataArray* scalars = volume ? volume->GetPointData()->GetScalars() : nullptr;
   if (!scalars || scalars->GetNumberOfTuples() == 0)
@@ -316,7 +325,7 @@ std::array<double, 2> CheckVolumeAndSeeds(
       std::to_string(scalars->GetNumberOfComponents()) +
       " components per voxel (use --mode cluster for colour)");
   }
-  const std::array<double, 2> range = CheckedRange(scalars);
+  const std::array<double, 2> range = CheckedRange(scalars, progress);
   const ImageGeometry g = io::GetGeometry(volume);
   for (size_t i = 0; i < parameters.Seeds.size(); ++i)
   {
@@ -554,8 +563,8 @@ bool BoxedSegmentation::GuessBox()
 {
   this->Guessed = true;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::optional<Box> guess =
-    detail::PredictFloodExtent(this->Volume, this->Parameters, this->IntensityRange);
+  const std::optional<Box> guess = detail::PredictFloodExtent(
+    this->Volume, this->Parameters, this->IntensityRange, this->Reporter.Sub(0.0, 0.0));
   detail::AddPhaseSeconds(&this->Stats.PhaseSeconds, "flood_guess", t0);
   if (!guess)
   {
@@ -583,8 +592,9 @@ BoxedSegmentation::FloodOutcome BoxedSegmentation::FloodFront(
   // than the box), else over the box.
   const Box region = parameters.RoiGrow ? this->SpeedBox : box;
   const auto t0 = std::chrono::steady_clock::now();
-  detail::Flood flooded = detail::FloodLumen(
-    parameters.RoiGrow ? this->SpeedImage.Get() : speed.Get(), region, parameters.Seeds);
+  detail::Flood flooded =
+    detail::FloodLumen(parameters.RoiGrow ? this->SpeedImage.Get() : speed.Get(), region,
+      parameters.Seeds, step.Sub(0.2, 0.2));
   detail::AddPhaseSeconds(&this->Stats.PhaseSeconds, "flood", t0);
   this->Stats.SecondsEvolution += Seconds(t0);
   // A flood that reaches the volume's border has leaked out of the organ through a weak wall
@@ -682,7 +692,7 @@ detail::EvolutionOutput BoxedSegmentation::Run()
     auto t0 = std::chrono::steady_clock::now();
     vtkSmartPointer<vtkImageData> initial =
       detail::InitialLevelSet(speed, { box[0], box[1], box[2] }, this->Parameters.Seeds,
-        this->Flooded ? &*this->Lumen : nullptr, &this->Stats.PhaseSeconds);
+        this->Flooded ? &*this->Lumen : nullptr, step.Sub(0.2, 0.2), &this->Stats.PhaseSeconds);
     this->Stats.SecondsEvolution += Seconds(t0);
     t0 = std::chrono::steady_clock::now();
     evolution = detail::Evolve(speed, initial, this->Parameters,
@@ -703,9 +713,10 @@ detail::EvolutionOutput BoxedSegmentation::Run()
 }
 
 /// The box's level set `phi` pasted into a mask and a level set on the whole grid (outside the
-/// box: the level set's largest value, at least 1); returns the number of inside voxels.
-long long PasteIntoGrid(
-  const float* phi, const Box& box, const ImageGeometry& g, SegmentationResult& result)
+/// box: the level set's largest value, at least 1); returns the number of inside voxels. Reports
+/// progress once per slice.
+long long PasteIntoGrid(const float* phi, const Box& box, const ImageGeometry& g,
+  SegmentationResult& result, const Progress& progress)
 {
   const std::array<int, 3> size{ box[3] - box[0] + 1, box[4] - box[1] + 1, box[5] - box[2] + 1 };
   float outside = 1.0f;
@@ -723,11 +734,18 @@ long long PasteIntoGrid(
   io::SetGeometry(result.LevelSet, g);
   auto* mask = static_cast<unsigned char*>(result.Mask->GetScalarPointer());
   auto* ls = static_cast<float*>(result.LevelSet->GetScalarPointer());
-  std::fill_n(mask, g.NumberOfVoxels(), static_cast<unsigned char>(0));
-  std::fill_n(ls, g.NumberOfVoxels(), outside);
+  // The fill touches the new images' pages first, which costs as much as the copy below.
+  const size_t voxels = static_cast<size_t>(g.NumberOfVoxels());
+  for (size_t at = 0, chunk = size_t(1) << 21; at < voxels; at += chunk)
+  {
+    progress.Report(0.5 * at / voxels);
+    std::fill_n(mask + at, std::min(chunk, voxels - at), static_cast<unsigned char>(0));
+    std::fill_n(ls + at, std::min(chunk, voxels - at), outside);
+  }
   long long inside = 0;
   for (int k = 0; k < size[2]; ++k)
   {
+    progress.Report(0.5 + 0.5 * k / size[2]);
     for (int j = 0; j < size[1]; ++j)
     {
       for (int i = 0; i < size[0]; ++i)
@@ -777,7 +795,9 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
 {
   const auto start = std::chrono::steady_clock::now();
   parameters.Validate();
-  const std::array<double, 2> range = CheckVolumeAndSeeds(volume, parameters);
+  // The checks and (in Run) the flood's guess have no share of the progress, but report it.
+  const std::array<double, 2> range =
+    CheckVolumeAndSeeds(volume, parameters, progress.Sub(0.0, 0.0));
   if (parameters.ResampleMm > 0.0)
   {
     return SegmentResampled(volume, parameters, progress, options, start);
@@ -791,7 +811,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
 
   const auto pasteStart = std::chrono::steady_clock::now();
   const float* phi = static_cast<const float*>(evolution.LevelSet->GetScalarPointer());
-  const long long inside = PasteIntoGrid(phi, box, g, result);
+  const long long inside = PasteIntoGrid(phi, box, g, result, progress.Sub(0.95, 1.0, "output"));
   detail::AddPhaseSeconds(&stats.PhaseSeconds, "output", pasteStart);
   stats.Voxels = inside;
   stats.VolumeMl = inside * g.Spacing[0] * g.Spacing[1] * g.Spacing[2] / 1000.0;

@@ -1,6 +1,7 @@
 // Hand-over between the segmentation's translation units (not installed, no ITK): the speed image
 // of a box with a given intensity range, the initial front and the level-set evolution on a speed
-// image.
+// image. Each takes a Progress and reports it at least every few milliseconds of its loops, so a
+// cancel (CancelledError) is seen within that.
 #ifndef lumenSegmentationInternal_h
 #define lumenSegmentationInternal_h
 
@@ -49,20 +50,20 @@ struct Flood
   std::array<int, 6> Box{};          ///< the speed image's box (volume indices, inclusive)
   std::array<int, 6> Extent{};       ///< the flooded voxels' box (volume indices, inclusive)
 };
-Flood FloodLumen(
-  vtkImageData* speed, const std::array<int, 6>& box, const std::vector<Seed>& seeds);
+Flood FloodLumen(vtkImageData* speed, const std::array<int, 6>& box, const std::vector<Seed>& seeds,
+  const Progress& progress = {});
 
 /// A cheap guess (a coarse grid, a simple gradient) of the box of FloodLumen's flood over the whole
 /// `volume`'s edge speed, in volume indices; none when the guess reaches the volume's border
 /// (it may leak) or no seed's centre is fast on the coarse grid.
-std::optional<std::array<int, 6>> PredictFloodExtent(
-  vtkImageData* volume, const SegmentationParameters& parameters, double intensityRange);
+std::optional<std::array<int, 6>> PredictFloodExtent(vtkImageData* volume,
+  const SegmentationParameters& parameters, double intensityRange, const Progress& progress = {});
 
 /// The initial front on `speed`'s grid (float, -0.5 inside, +0.5 outside; `first` is the volume
 /// index of its first voxel): the seeds' bubbles, plus, with a `flood`, its voxels (where its box
 /// overlaps this one) and the speed's valley beyond them.
 vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speed, const std::array<int, 3>& first,
-  const std::vector<Seed>& seeds, const Flood* flood,
+  const std::vector<Seed>& seeds, const Flood* flood, const Progress& progress = {},
   std::map<std::string, double>* phases = nullptr);
 
 /// Evolves the level set from `initial` (on `speed`'s grid) until the front stops moving

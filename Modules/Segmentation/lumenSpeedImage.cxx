@@ -33,8 +33,12 @@ namespace
 {
 using FloatImage = itk::Image<float, 3>;
 
+/// The voxel loops report progress every this many voxels (a few milliseconds of work), so a
+/// cancel is seen within that.
+constexpr size_t ReportEvery = size_t(1) << 20;
+
 /// One component of a VTK volume as an ITK float image with the same frame.
-FloatImage::Pointer ComponentToITK(vtkImageData* input, int component)
+FloatImage::Pointer ComponentToITK(vtkImageData* input, int component, const Progress& progress)
 {
   vtkDataArray* scalars = input->GetPointData()->GetScalars();
   auto image = FloatImage::New();
@@ -49,6 +53,10 @@ FloatImage::Pointer ComponentToITK(vtkImageData* input, int component)
       const auto* in = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
       for (vtkIdType i = 0; i < n; ++i)
       {
+        if (static_cast<size_t>(i) % ReportEvery == 0)
+        {
+          progress.Report(static_cast<double>(i) / n);
+        }
         out[i] = static_cast<float>(in[i * nc + component]);
       }
     });
@@ -67,12 +75,14 @@ vtkSmartPointer<vtkImageData> ToVTK(const FloatImage* image)
 vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const SegmentationParameters& p,
   double intensityRange, const Progress& progress, const RunOptions& options)
 {
-  auto input = ComponentToITK(region, 0);
+  auto input = ComponentToITK(region, 0, progress.Sub(0.0, 0.05));
   using Gradient = itk::GradientMagnitudeRecursiveGaussianImageFilter<FloatImage, FloatImage>;
   auto gradient = Gradient::New();
   gradient->SetInput(input);
   gradient->SetSigma(p.EdgeSigma);
-  detail::RunITKFilter(gradient.GetPointer(), progress, options, "edge speed (gradient magnitude)");
+  detail::RunITKFilter(
+    gradient.GetPointer(), progress.Sub(0.05, 0.9), options, "edge speed (gradient magnitude)");
+  const Progress last = progress.Sub(0.9, 1.0);
   FloatImage::Pointer g = gradient->GetOutput();
   const double kappa = std::max(p.EdgeContrast * intensityRange, 1e-12);
   float* values = g->GetBufferPointer();
@@ -83,6 +93,10 @@ vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const Segmentation
     // ITK-SNAP's default exponent: a cube is far cheaper than pow over a whole volume.
     for (size_t i = 0; i < n; ++i)
     {
+      if (i % ReportEvery == 0)
+      {
+        last.Report(static_cast<double>(i) / n);
+      }
       const float x = values[i] * inverseKappa;
       values[i] = 1.0f / (1.0f + x * x * x);
     }
@@ -91,6 +105,10 @@ vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const Segmentation
   {
     for (size_t i = 0; i < n; ++i)
     {
+      if (i % ReportEvery == 0)
+      {
+        last.Report(static_cast<double>(i) / n);
+      }
       values[i] = static_cast<float>(1.0 / (1.0 + std::pow(values[i] / kappa, p.EdgeExponent)));
     }
   }
@@ -100,7 +118,7 @@ vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const Segmentation
 FloatImage::Pointer Smoothed(vtkImageData* region, int component, double sigma,
   const Progress& progress, const RunOptions& options)
 {
-  auto input = ComponentToITK(region, component);
+  auto input = ComponentToITK(region, component, progress.Sub(0.0, 0.1));
   if (sigma <= 0.0)
   {
     return input;
@@ -109,7 +127,7 @@ FloatImage::Pointer Smoothed(vtkImageData* region, int component, double sigma,
   auto smoothing = Smoothing::New();
   smoothing->SetInput(input);
   smoothing->SetSigma(sigma);
-  detail::RunITKFilter(smoothing.GetPointer(), progress, options, "smoothing");
+  detail::RunITKFilter(smoothing.GetPointer(), progress.Sub(0.1, 1.0), options, "smoothing");
   FloatImage::Pointer out = smoothing->GetOutput();
   return out;
 }
@@ -139,8 +157,8 @@ int BandClass(double x, const std::vector<std::array<double, 2>>& merged)
 /// two contents. Such a run gets the smaller speed of its two sides. Fat, whose intensity lies in
 /// the same gap, is beyond the wall and never in so short a run between the two contents; a lone
 /// band voxel in a noisy wall is not two voxels deep.
-void FillBandInterfaces(
-  const std::vector<signed char>& cls, float* speed, const int dims[3], const int maxRun[3])
+void FillBandInterfaces(const std::vector<signed char>& cls, float* speed, const int dims[3],
+  const int maxRun[3], const Progress& progress)
 {
   const size_t stride[3] = { 1, static_cast<size_t>(dims[0]),
     static_cast<size_t>(dims[0]) * static_cast<size_t>(dims[1]) };
@@ -156,6 +174,7 @@ void FillBandInterfaces(
     const size_t s = stride[axis];
     for (int u = 0; u < dims[a1]; ++u)
     {
+      progress.Report((axis + static_cast<double>(u) / dims[a1]) / 3.0);
       for (int v = 0; v < dims[a2]; ++v)
       {
         const size_t base = u * stride[a1] + v * stride[a2];
@@ -195,7 +214,8 @@ void FillBandInterfaces(
 vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const SegmentationParameters& p,
   const Progress& progress, const RunOptions& options)
 {
-  FloatImage::Pointer image = Smoothed(region, 0, p.RegionSigma, progress, options);
+  FloatImage::Pointer image = Smoothed(region, 0, p.RegionSigma, progress.Sub(0.0, 0.5), options);
+  const Progress bandsProgress = progress.Sub(0.5, 0.8);
   float* values = image->GetBufferPointer();
   const size_t n = image->GetBufferedRegion().GetNumberOfPixels();
   const double w = p.ThresholdSmoothness;
@@ -220,6 +240,10 @@ vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const Segment
   std::vector<signed char> cls(interfaces ? n : 0);
   for (size_t i = 0; i < n; ++i)
   {
+    if (i % ReportEvery == 0)
+    {
+      bandsProgress.Report(static_cast<double>(i) / n);
+    }
     const double x = values[i];
     if (interfaces)
     {
@@ -243,7 +267,7 @@ vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const Segment
       dims[d] = static_cast<int>(size[d]);
       maxRun[d] = static_cast<int>(std::floor(p.ThresholdInterfaceWidth / spacing[d] + 1e-6));
     }
-    FillBandInterfaces(cls, values, dims, maxRun);
+    FillBandInterfaces(cls, values, dims, maxRun, progress.Sub(0.8, 1.0));
   }
   return ToVTK(image);
 }
@@ -516,6 +540,10 @@ vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* s
   std::vector<double> post(K);
   for (size_t i = 0; i < n; ++i)
   {
+    if (i % ReportEvery == 0)
+    {
+      progress.Report(0.6 + 0.4 * i / n);
+    }
     mixture.Posterior(&data[i], n, post.data());
     out[i] = static_cast<float>(2.0 * post[chosen] - 1.0);
   }

@@ -17,3 +17,13 @@ lumen_add_gtest(lumenSegmentationHeavyTests
     Lumen::Phantom
   LABELS heavy
   TIMEOUT 900)
+# Cancel latency and progress gaps of Segment() on the medium phantom (about 30 s): timed, so
+# heavy and alone on the machine's cores.
+lumen_add_gtest(lumenSegmentationCancelTests
+  SOURCES
+    TestSegmentationCancel.cxx
+  LIBRARIES
+    Lumen::Segmentation
+    Lumen::Phantom
+  LABELS heavy
+  RESOURCE_LOCK cores)
