@@ -320,10 +320,10 @@ std::array<double, 2> CheckVolumeAndSeeds(
   }
   if (parameters.Mode != "cluster" && scalars->GetNumberOfComponents() != 1)
   {
-    throw ParameterError("--mode " + parameters.Mode +
-      " needs a scalar (grey) volume, this one has " +
+    throw ParameterError("segmentation parameter 'mode' = '" + parameters.Mode +
+      "' needs a scalar (grey) volume, this one has " +
       std::to_string(scalars->GetNumberOfComponents()) +
-      " components per voxel (use --mode cluster for colour)");
+      " components per voxel (use mode 'cluster' for colour)");
   }
   const std::array<double, 2> range = CheckedRange(scalars, progress);
   const ImageGeometry g = io::GetGeometry(volume);
@@ -357,8 +357,9 @@ Box FirstBox(const ImageGeometry& g, const SegmentationParameters& parameters)
   {
     if (box[a] < 0 || box[a + 3] >= g.Size[a])
     {
-      throw ParameterError("--roi: the box exceeds the volume (size " + std::to_string(g.Size[0]) +
-        " x " + std::to_string(g.Size[1]) + " x " + std::to_string(g.Size[2]) + ")");
+      throw ParameterError("segmentation parameter 'roi': the box exceeds the volume (size " +
+        std::to_string(g.Size[0]) + " x " + std::to_string(g.Size[1]) + " x " +
+        std::to_string(g.Size[2]) + ")");
     }
   }
   return box;

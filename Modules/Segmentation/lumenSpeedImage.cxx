@@ -566,9 +566,9 @@ vtkSmartPointer<vtkImageData> ComputeSpeed(vtkImageData* region, vtkImageData* s
   const int components = scalars->GetNumberOfComponents();
   if (parameters.Mode != "cluster" && components != 1)
   {
-    throw ParameterError("--mode " + parameters.Mode +
-      " needs a scalar (grey) volume, this one has " + std::to_string(components) +
-      " components per voxel (use --mode cluster for colour)");
+    throw ParameterError("segmentation parameter 'mode' = '" + parameters.Mode +
+      "' needs a scalar (grey) volume, this one has " + std::to_string(components) +
+      " components per voxel (use mode 'cluster' for colour)");
   }
   if (parameters.Mode == "edge")
   {

@@ -241,7 +241,17 @@ TEST(Segmentation, BadInputsAreClearErrors)
   rgb->SetDimensions(40, 40, 40);
   rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   rgb->SetOrigin(volume->GetOrigin());
-  EXPECT_NE(ErrorOf([&] { Segment(rgb, p); }).find("cluster"), std::string::npos);
+  // The messages name the parameter's JSON key (the CLI maps keys to its flags).
+  const std::string colour = ErrorOf([&] { Segment(rgb, p); });
+  EXPECT_NE(colour.find("parameter 'mode' = 'edge'"), std::string::npos) << colour;
+  EXPECT_NE(colour.find("cluster"), std::string::npos) << colour;
+  EXPECT_EQ(colour.find("--"), std::string::npos) << colour;
+  EXPECT_THROW(Segment(rgb, p), ParameterError);
+  p.Roi = std::array<int, 6>{ 0, 0, 0, 10, 10, 1000 };
+  const std::string roi = ErrorOf([&] { Segment(volume, p); });
+  EXPECT_NE(roi.find("parameter 'roi': the box exceeds the volume"), std::string::npos) << roi;
+  EXPECT_EQ(roi.find("--"), std::string::npos) << roi;
+  p.Roi.reset();
 
   vtkNew<vtkImageData> nan;
   nan->SetDimensions(40, 40, 40);
