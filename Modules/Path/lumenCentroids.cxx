@@ -478,6 +478,68 @@ bool WallAxis(const ContourLoop& loop, const Eigen::Vector3d& along, Eigen::Vect
   return true;
 }
 
+/// Re-orients the plane through `o` to the direction the wall runs through `loop` (perpendicular to
+/// the cut triangles' normals), within 20 degrees of the running direction `d`, and cuts again, up
+/// to twice; `loop` becomes the last cut's loop. Returns the plane's normal.
+Eigen::Vector3d ReorientToWall(const MeshSliceIndex& index, const Eigen::Vector3d& o,
+  const Eigen::Vector3d& d, double ball, ContourLoop& loop, CentroidReport& report)
+{
+  Eigen::Vector3d n = d;
+  for (int k = 0; k < 2; ++k)
+  {
+    Eigen::Vector3d w;
+    if (!WallAxis(loop, n, w))
+    {
+      break;
+    }
+    w = TurnTowards(d, w, 0.35);
+    if (w.dot(n) > std::cos(0.01))
+    {
+      break;
+    }
+    double b = ball;
+    ContourLoop candidate;
+    if (!ChooseLoop(
+          index, o, w, b, 0.0, candidate, report.Planes, &loop.Triangles, &report.TracedPlanes))
+    {
+      break;
+    }
+    n = w;
+    loop = std::move(candidate);
+  }
+  return n;
+}
+
+/// The running direction after the centroid `next` (of the plane with normal `n`): the normal
+/// blended with the chord to a centroid about one radius back, turned at most step / radius from
+/// the last direction `d`. A guessed march (`guessedLookBack` >= 0, how far back its chord
+/// reaches) follows the chord alone, once it is longer than `minimumChord`.
+Eigen::Vector3d NextDirection(const std::vector<SliceCentroid>& result, const SliceCentroid& next,
+  const Eigen::Vector3d& n, const Eigen::Vector3d& d, double step, double radius,
+  double guessedLookBack, double minimumChord)
+{
+  const bool guessed = guessedLookBack >= 0.0;
+  const double lookBack = guessed ? guessedLookBack : std::max(next.EquivalentRadius, step);
+  size_t back = result.size() - 1;
+  double travelled = (next.Point - result[back].Point).norm();
+  while (back > 0 && travelled < lookBack)
+  {
+    travelled += (result[back].Point - result[back - 1].Point).norm();
+    --back;
+  }
+  Eigen::Vector3d target = n.dot(d) >= 0.0 ? n : Eigen::Vector3d(-n);
+  const Eigen::Vector3d chord = next.Point - result[back].Point;
+  if (guessed && chord.norm() > minimumChord)
+  {
+    target = chord.normalized();
+  }
+  else if (chord.norm() > 0.5 * step)
+  {
+    target = (target + chord.normalized()).normalized();
+  }
+  return guessed ? target : TurnTowards(d, target, std::min(0.5, step / radius));
+}
+
 /// Extends `result` (at least one centroid) plane by plane along the running direction `d`
 /// until the lumen ends, the end point is near or MaximumNumberOfPlanes planes were cut.
 /// In a wide, folded cavity (the stomach) the centroids of successive planes wobble, and a
@@ -570,30 +632,7 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
     if (!guessed && (o - result.front().Point).norm() > 2.0 * extent &&
       LoopContains(loop.Points, d, o))
     {
-      // Re-orient the plane to the direction the wall runs (perpendicular to the cut triangles'
-      // normals), within 20 degrees of the running direction, and cut again.
-      for (int k = 0; k < 2; ++k)
-      {
-        Eigen::Vector3d w;
-        if (!WallAxis(loop, n, w))
-        {
-          break;
-        }
-        w = TurnTowards(d, w, 0.35);
-        if (w.dot(n) > std::cos(0.01))
-        {
-          break;
-        }
-        double b = ball;
-        ContourLoop candidate;
-        if (!ChooseLoop(
-              index, o, w, b, 0.0, candidate, report.Planes, &loop.Triangles, &report.TracedPlanes))
-        {
-          break;
-        }
-        n = w;
-        loop = std::move(candidate);
-      }
+      n = ReorientToWall(index, o, d, ball, loop, report);
     }
     SliceCentroid next = MakeCentroid(loop, n);
     // A loop more than twice as wide as the last whose centroid lies well to the side of the
@@ -619,28 +658,9 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
     {
       stalled = 0;
     }
-    // The running direction: the plane's normal blended with the chord to a centroid
-    // about one radius back, turned at most step / radius from the last direction.
-    const double lookBack = guessed ? 0.5 * extent : std::max(next.EquivalentRadius, step);
-    size_t back = result.size() - 1;
-    double travelled = (next.Point - result[back].Point).norm();
-    while (back > 0 && travelled < lookBack)
-    {
-      travelled += (result[back].Point - result[back - 1].Point).norm();
-      --back;
-    }
-    Eigen::Vector3d target = n.dot(d) >= 0.0 ? n : Eigen::Vector3d(-n);
-    const Eigen::Vector3d chord = next.Point - result[back].Point;
-    if (guessed && chord.norm() > 1e-9 * index.GetDiagonal())
-    {
-      target = chord.normalized();
-    }
-    else if (chord.norm() > 0.5 * step)
-    {
-      target = (target + chord.normalized()).normalized();
-    }
     radius = std::max(next.EquivalentRadius, spacing);
-    d = guessed ? target : TurnTowards(d, target, std::min(0.5, step / radius));
+    d = NextDirection(
+      result, next, n, d, step, radius, guessed ? 0.5 * extent : -1.0, 1e-9 * index.GetDiagonal());
     extent = std::max(next.Extent, spacing);
     result.push_back(next);
     if (stalled >= 64)
