@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <sstream>
 
@@ -234,9 +235,16 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
     return { -1, -1 };
   }
   // Undirected edge lists in CSR form (each triangle edge both ways; duplicates are harmless).
+  // The edge lists take about as long as the two sweeps: a fifth of the progress.
+  constexpr size_t reportEvery = size_t(1) << 18;
   std::vector<int> degree(static_cast<size_t>(n) + 1, 0);
-  for (const auto& t : triangles)
+  for (size_t i = 0; i < triangles.size(); ++i)
   {
+    if (i % reportEvery == 0)
+    {
+      progress.Report(0.1 * i / triangles.size());
+    }
+    const auto& t = triangles[i];
     for (int k = 0; k < 3; ++k)
     {
       ++degree[static_cast<size_t>(t[k])];
@@ -250,9 +258,16 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
       start[static_cast<size_t>(i)] + degree[static_cast<size_t>(i)];
   }
   std::vector<int> fill(start.begin(), start.end() - 1);
-  std::vector<int> neighbours(static_cast<size_t>(start.back()));
-  for (const auto& t : triangles)
+  // Not zeroed: the loop below writes every entry (and reports progress while it touches the
+  // memory first, which costs as much as the writing).
+  const std::unique_ptr<int[]> neighbours(new int[static_cast<size_t>(start.back())]);
+  for (size_t i = 0; i < triangles.size(); ++i)
   {
+    if (i % reportEvery == 0)
+    {
+      progress.Report(0.1 + 0.1 * i / triangles.size());
+    }
+    const auto& t = triangles[i];
     for (int k = 0; k < 3; ++k)
     {
       const int a = t[k];
@@ -306,8 +321,8 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
     }
     return farthest;
   };
-  const int a = sweep(triangles[0][0], progress.Sub(0.0, 0.5));
-  const int b = sweep(a, progress.Sub(0.5, 1.0));
+  const int a = sweep(triangles[0][0], progress.Sub(0.2, 0.6));
+  const int b = sweep(a, progress.Sub(0.6, 1.0));
   geodesicLength = distance[static_cast<size_t>(b)];
   for (int i = 0; i < n; ++i)
   {

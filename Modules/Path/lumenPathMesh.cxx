@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
 
 namespace lumen
 {
@@ -32,14 +33,17 @@ void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
     return;
   }
   const vtkIdType n = mesh->GetNumberOfPoints();
-  points.resize(3 * static_cast<size_t>(n));
+  // Reserved, not resized: the loop touches the memory first, and reports while it does.
+  points.reserve(3 * static_cast<size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
     if (static_cast<size_t>(i) % ReportEvery == 0)
     {
       progress.Report(0.2 * i / n);
     }
-    mesh->GetPoints()->GetPoint(i, &points[3 * static_cast<size_t>(i)]);
+    double x[3];
+    mesh->GetPoints()->GetPoint(i, x);
+    points.insert(points.end(), x, x + 3);
   }
   vtkCellArray* polys = mesh->GetPolys();
   if (!polys)
@@ -110,7 +114,9 @@ void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vert
   {
     start[v] += start[v - 1];
   }
-  std::vector<int> higher(start.back());
+  // Not zeroed: every entry is written below, and zeroing 3 ints per triangle costs as much as
+  // the loop that writes them (which reports progress).
+  const std::unique_ptr<int[]> higher(new int[start.back()]);
   for (size_t i = 0; i < triangles.size(); ++i)
   {
     if (i % ReportEvery == 0)
@@ -134,8 +140,8 @@ void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vert
     {
       progress.Report(0.6 + 0.4 * v / vertices);
     }
-    const auto begin = higher.begin() + static_cast<std::ptrdiff_t>(start[v]);
-    const auto end = higher.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
+    int* const begin = higher.get() + start[v];
+    int* const end = higher.get() + start[v + 1];
     std::sort(begin, end);
     for (auto i = begin; i != end;)
     {

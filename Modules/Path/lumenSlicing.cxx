@@ -34,17 +34,23 @@ std::uint32_t SpreadBits(std::uint32_t x)
 /// triangles dominated the index build.
 void RadixSortByKey(std::vector<std::uint64_t>& values, const Progress& progress)
 {
+  progress.Report(0.0);
   std::vector<std::uint64_t> scratch(values.size());
   constexpr int Bits = 10;
   constexpr size_t Buckets = size_t(1) << Bits;
+  constexpr size_t reportEvery = size_t(1) << 18;
+  const double n = static_cast<double>(values.size());
   for (int pass = 0; pass < 3; ++pass)
   {
-    progress.Report(pass / 3.0);
     const int shift = 32 + pass * Bits;
     size_t count[Buckets] = {};
-    for (const std::uint64_t v : values)
+    for (size_t i = 0; i < values.size(); ++i)
     {
-      ++count[(v >> shift) & (Buckets - 1)];
+      if (i % reportEvery == 0)
+      {
+        progress.Report((pass + 0.5 * i / n) / 3.0);
+      }
+      ++count[(values[i] >> shift) & (Buckets - 1)];
     }
     size_t offset = 0;
     for (size_t& c : count)
@@ -53,8 +59,13 @@ void RadixSortByKey(std::vector<std::uint64_t>& values, const Progress& progress
       c = offset;
       offset += n;
     }
-    for (const std::uint64_t v : values)
+    for (size_t i = 0; i < values.size(); ++i)
     {
+      if (i % reportEvery == 0)
+      {
+        progress.Report((pass + 0.5 + 0.5 * i / n) / 3.0);
+      }
+      const std::uint64_t v = values[i];
       scratch[count[(v >> shift) & (Buckets - 1)]++] = v;
     }
     values.swap(scratch);
@@ -189,6 +200,10 @@ MeshSliceIndex::MeshSliceIndex(std::vector<double> points,
   Eigen::Vector3d high = -low;
   for (size_t i = 0; i + 2 < this->Points.size(); i += 3)
   {
+    if (i % (3 * reportEvery) == 0)
+    {
+      progress.Report(0.1 * i / this->Points.size());
+    }
     const Eigen::Vector3d p(this->Points[i], this->Points[i + 1], this->Points[i + 2]);
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
@@ -208,7 +223,7 @@ MeshSliceIndex::MeshSliceIndex(std::vector<double> points,
   {
     if (t % reportEvery == 0)
     {
-      progress.Report(0.4 * t / count);
+      progress.Report(0.1 + 0.3 * t / count);
     }
     const auto& tri = triangles[t];
     const Eigen::Vector3d c = (vertex(tri[0]) + vertex(tri[1]) + vertex(tri[2])) / 3.0;
@@ -219,10 +234,13 @@ MeshSliceIndex::MeshSliceIndex(std::vector<double> points,
     keys[t] = morton << 32 | static_cast<std::uint64_t>(t);
   }
   RadixSortByKey(keys, progress.Sub(0.4, 0.6));
-  progress.Report(0.6);
   this->Triangles.reserve(count);
   for (size_t t = 0; t < count; ++t)
   {
+    if (t % reportEvery == 0)
+    {
+      progress.Report(0.6 + 0.1 * t / count);
+    }
     this->Triangles.push_back(triangles[static_cast<size_t>(keys[t] & 0xffffffffULL)]);
   }
 
@@ -236,7 +254,7 @@ MeshSliceIndex::MeshSliceIndex(std::vector<double> points,
   {
     if ((leaf * LeafSize) % reportEvery == 0)
     {
-      progress.Report(0.6 + 0.4 * leaf / leaves);
+      progress.Report(0.7 + 0.2 * leaf / leaves);
     }
     Box box{ { std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
                std::numeric_limits<float>::max() },
@@ -260,6 +278,7 @@ MeshSliceIndex::MeshSliceIndex(std::vector<double> points,
   size_t levelSize = leaves;
   while (levelSize > 1)
   {
+    progress.Report(0.9 + 0.1 * (1.0 - static_cast<double>(levelSize) / leaves));
     const size_t begin = this->LevelOffsets.back();
     const size_t parents = (levelSize + 1) / 2;
     this->LevelOffsets.push_back(this->Nodes.size());

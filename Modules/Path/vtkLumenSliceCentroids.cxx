@@ -210,7 +210,7 @@ int vtkLumenSliceCentroids::Centroids(
     progress.Report(0.05);
     index.BuildAdjacency();
   }
-  progress.Report(0.05);
+  progress.Report(0.06);
   for (const auto& [given, name] :
     { std::make_pair(options.Start, "start"), std::make_pair(options.End, "end") })
   {
@@ -236,7 +236,7 @@ int vtkLumenSliceCentroids::Centroids(
     {
       start = *options.Start;
       if (!lumen::path::InitialDirection(
-            index, start, options.End, direction, progress.Sub(0.05, 0.1)))
+            index, start, options.End, direction, progress.Sub(0.06, 0.1)))
       {
         vtkErrorMacro(<< "no cross-section of the lumen surrounds the start point (" << start.x()
                       << ", " << start.y() << ", " << start.z() << ")");
@@ -247,7 +247,7 @@ int vtkLumenSliceCentroids::Centroids(
     {
       size_t unreached = 0;
       AutomaticStart(
-        index, this->PlaneSpacing, start, direction, unreached, progress.Sub(0.05, 0.1));
+        index, this->PlaneSpacing, start, direction, unreached, progress.Sub(0.06, 0.1));
       if (unreached > 0)
       {
         warn("the mesh has several components: " + std::to_string(unreached) +

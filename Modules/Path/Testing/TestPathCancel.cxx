@@ -132,9 +132,10 @@ TEST(PathCancel, SliceCentroidsReportProgressOftenOnFourMillionTriangles)
   ProgressTimes times(filter);
   const double total = UpdateAndAbort(filter, -1.0);
   // The index's loops report up to 0.05; the edge neighbours (Lumen::Texture's dual graph, one
-  // call) come between the two reports at 0.05; the start's search and the march follow.
-  const double index = times.LongestGap(0.0, 0.05);
-  const double march = times.LongestGap(0.05 + 1e-9, 1.1);
+  // call that reports nothing) run between the reports at 0.05 and 0.06; the start's search and
+  // the march report from 0.06 on.
+  const double index = times.LongestGap(0.0, 0.05 + 1e-9);
+  const double march = times.LongestGap(0.06 - 1e-9, 1.1);
   std::cout << "full run " << total << " s, " << filter->GetOutput()->GetNumberOfPoints()
             << " centroids, " << times.Times.size() << " progress events; longest gap " << index
             << " s in the index, " << march << " s in the start's search and the march, "
