@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <sstream>
 
@@ -139,7 +140,8 @@ double NearestVertexDistance(const std::vector<double>& points, const Eigen::Vec
 }
 
 bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
-  const std::optional<Eigen::Vector3d>& towards, Eigen::Vector3d& direction)
+  const std::optional<Eigen::Vector3d>& towards, Eigen::Vector3d& direction,
+  const Progress& progress)
 {
   const double diagonal = index.GetDiagonal();
   const auto areaOf = [&](const Eigen::Vector3d& normal)
@@ -159,6 +161,7 @@ bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
   Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
   for (int i = 0; i < candidates; ++i)
   {
+    progress.Report(0.5 * i / candidates);
     const double z = 1.0 - (i + 0.5) / candidates;
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
     const double phi = i * Pi * (3.0 - std::sqrt(5.0));
@@ -176,6 +179,8 @@ bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
   }
   for (double angle = 0.15; angle > 0.002; angle *= 0.5)
   {
+    // Seven halvings from 0.15 to 0.002.
+    progress.Report(0.5 + 0.5 * std::log(0.15 / angle) / std::log(128.0));
     bool improved = true;
     while (improved)
     {
@@ -186,6 +191,7 @@ bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
       const Eigen::Vector3d v = best.cross(u);
       for (int k = 0; k < 8; ++k)
       {
+        progress.CheckCancelled();
         const double a = 2.0 * Pi * k / 8;
         const Eigen::Vector3d n =
           (best + std::tan(angle) * (std::cos(a) * u + std::sin(a) * v)).normalized();
@@ -218,7 +224,8 @@ bool InitialDirection(const MeshSliceIndex& index, const Eigen::Vector3d& at,
 }
 
 std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& points,
-  const std::vector<std::array<int, 3>>& triangles, double& geodesicLength, size_t& unreached)
+  const std::vector<std::array<int, 3>>& triangles, double& geodesicLength, size_t& unreached,
+  const Progress& progress)
 {
   const int n = static_cast<int>(points.size() / 3);
   geodesicLength = 0.0;
@@ -228,9 +235,16 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
     return { -1, -1 };
   }
   // Undirected edge lists in CSR form (each triangle edge both ways; duplicates are harmless).
+  // The edge lists take about as long as the two sweeps: a fifth of the progress.
+  constexpr size_t reportEvery = size_t(1) << 18;
   std::vector<int> degree(static_cast<size_t>(n) + 1, 0);
-  for (const auto& t : triangles)
+  for (size_t i = 0; i < triangles.size(); ++i)
   {
+    if (i % reportEvery == 0)
+    {
+      progress.Report(0.1 * i / triangles.size());
+    }
+    const auto& t = triangles[i];
     for (int k = 0; k < 3; ++k)
     {
       ++degree[static_cast<size_t>(t[k])];
@@ -244,9 +258,16 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
       start[static_cast<size_t>(i)] + degree[static_cast<size_t>(i)];
   }
   std::vector<int> fill(start.begin(), start.end() - 1);
-  std::vector<int> neighbours(static_cast<size_t>(start.back()));
-  for (const auto& t : triangles)
+  // Not zeroed: the loop below writes every entry (and reports progress while it touches the
+  // memory first, which costs as much as the writing).
+  const std::unique_ptr<int[]> neighbours(new int[static_cast<size_t>(start.back())]);
+  for (size_t i = 0; i < triangles.size(); ++i)
   {
+    if (i % reportEvery == 0)
+    {
+      progress.Report(0.1 + 0.1 * i / triangles.size());
+    }
+    const auto& t = triangles[i];
     for (int k = 0; k < 3; ++k)
     {
       const int a = t[k];
@@ -261,8 +282,9 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
       points[3 * static_cast<size_t>(i) + 1], points[3 * static_cast<size_t>(i) + 2]);
   };
   std::vector<double> distance(static_cast<size_t>(n));
-  const auto sweep = [&](int source)
+  const auto sweep = [&](int source, const Progress& sweepProgress)
   {
+    size_t settled = 0;
     std::fill(distance.begin(), distance.end(), std::numeric_limits<double>::infinity());
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
@@ -276,6 +298,10 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
       if (d > distance[static_cast<size_t>(v)])
       {
         continue;
+      }
+      if (++settled % (size_t(1) << 16) == 0)
+      {
+        sweepProgress.Report(static_cast<double>(settled) / n);
       }
       if (d > distance[static_cast<size_t>(farthest)])
       {
@@ -295,8 +321,8 @@ std::pair<int, int> FarthestVerticesAlongSurface(const std::vector<double>& poin
     }
     return farthest;
   };
-  const int a = sweep(triangles[0][0]);
-  const int b = sweep(a);
+  const int a = sweep(triangles[0][0], progress.Sub(0.2, 0.6));
+  const int b = sweep(a, progress.Sub(0.6, 1.0));
   geodesicLength = distance[static_cast<size_t>(b)];
   for (int i = 0; i < n; ++i)
   {
@@ -335,7 +361,7 @@ bool IsInsideMesh(const MeshSliceIndex& index, const Eigen::Vector3d& point)
 }
 
 std::vector<SliceCentroid> AxisCentroids(const MeshSliceIndex& index,
-  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress)
+  const CentroidOptions& options, CentroidReport& report, const Progress& progress)
 {
   std::vector<SliceCentroid> result;
   const std::vector<double>& points = index.GetPoints();
@@ -385,6 +411,7 @@ std::vector<SliceCentroid> AxisCentroids(const MeshSliceIndex& index,
   }
   for (int i = 0; i < planes; ++i)
   {
+    progress.Report(static_cast<double>(i) / planes);
     const double t = low + (i + 0.5) * (high - low) / planes;
     const PlaneCut cut = index.Cut(mean + t * axis, axis);
     ++report.Planes;
@@ -410,11 +437,8 @@ std::vector<SliceCentroid> AxisCentroids(const MeshSliceIndex& index,
     c.Point = sum / static_cast<double>(count);
     c.EquivalentRadius = std::sqrt(c.Area / Pi);
     result.push_back(c);
-    if (progress)
-    {
-      progress(static_cast<double>(i + 1) / planes);
-    }
   }
+  progress.Report(1.0);
   if (options.End)
   {
     SliceCentroid c = result.empty() ? SliceCentroid{} : result.back();
@@ -469,6 +493,68 @@ bool WallAxis(const ContourLoop& loop, const Eigen::Vector3d& along, Eigen::Vect
   return true;
 }
 
+/// Re-orients the plane through `o` to the direction the wall runs through `loop` (perpendicular to
+/// the cut triangles' normals), within 20 degrees of the running direction `d`, and cuts again, up
+/// to twice; `loop` becomes the last cut's loop. Returns the plane's normal.
+Eigen::Vector3d ReorientToWall(const MeshSliceIndex& index, const Eigen::Vector3d& o,
+  const Eigen::Vector3d& d, double ball, ContourLoop& loop, CentroidReport& report)
+{
+  Eigen::Vector3d n = d;
+  for (int k = 0; k < 2; ++k)
+  {
+    Eigen::Vector3d w;
+    if (!WallAxis(loop, n, w))
+    {
+      break;
+    }
+    w = TurnTowards(d, w, 0.35);
+    if (w.dot(n) > std::cos(0.01))
+    {
+      break;
+    }
+    double b = ball;
+    ContourLoop candidate;
+    if (!ChooseLoop(
+          index, o, w, b, 0.0, candidate, report.Planes, &loop.Triangles, &report.TracedPlanes))
+    {
+      break;
+    }
+    n = w;
+    loop = std::move(candidate);
+  }
+  return n;
+}
+
+/// The running direction after the centroid `next` (of the plane with normal `n`): the normal
+/// blended with the chord to a centroid about one radius back, turned at most step / radius from
+/// the last direction `d`. A guessed march (`guessedLookBack` >= 0, how far back its chord
+/// reaches) follows the chord alone, once it is longer than `minimumChord`.
+Eigen::Vector3d NextDirection(const std::vector<SliceCentroid>& result, const SliceCentroid& next,
+  const Eigen::Vector3d& n, const Eigen::Vector3d& d, double step, double radius,
+  double guessedLookBack, double minimumChord)
+{
+  const bool guessed = guessedLookBack >= 0.0;
+  const double lookBack = guessed ? guessedLookBack : std::max(next.EquivalentRadius, step);
+  size_t back = result.size() - 1;
+  double travelled = (next.Point - result[back].Point).norm();
+  while (back > 0 && travelled < lookBack)
+  {
+    travelled += (result[back].Point - result[back - 1].Point).norm();
+    --back;
+  }
+  Eigen::Vector3d target = n.dot(d) >= 0.0 ? n : Eigen::Vector3d(-n);
+  const Eigen::Vector3d chord = next.Point - result[back].Point;
+  if (guessed && chord.norm() > minimumChord)
+  {
+    target = chord.normalized();
+  }
+  else if (chord.norm() > 0.5 * step)
+  {
+    target = (target + chord.normalized()).normalized();
+  }
+  return guessed ? target : TurnTowards(d, target, std::min(0.5, step / radius));
+}
+
 /// Extends `result` (at least one centroid) plane by plane along the running direction `d`
 /// until the lumen ends, the end point is near or MaximumNumberOfPlanes planes were cut.
 /// In a wide, folded cavity (the stomach) the centroids of successive planes wobble, and a
@@ -481,7 +567,7 @@ bool WallAxis(const ContourLoop& loop, const Eigen::Vector3d& along, Eigen::Vect
 /// `seeds`: the triangles of the last centroid's loop, where the first plane's contour is traced
 /// from (see ChooseLoop); each later plane's is traced from the loop before it.
 void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eigen::Vector3d d,
-  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress,
+  const CentroidOptions& options, CentroidReport& report, const Progress& progress,
   std::vector<int> seeds, bool guessed = false)
 {
   const double spacing = options.Spacing;
@@ -561,30 +647,7 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
     if (!guessed && (o - result.front().Point).norm() > 2.0 * extent &&
       LoopContains(loop.Points, d, o))
     {
-      // Re-orient the plane to the direction the wall runs (perpendicular to the cut triangles'
-      // normals), within 20 degrees of the running direction, and cut again.
-      for (int k = 0; k < 2; ++k)
-      {
-        Eigen::Vector3d w;
-        if (!WallAxis(loop, n, w))
-        {
-          break;
-        }
-        w = TurnTowards(d, w, 0.35);
-        if (w.dot(n) > std::cos(0.01))
-        {
-          break;
-        }
-        double b = ball;
-        ContourLoop candidate;
-        if (!ChooseLoop(
-              index, o, w, b, 0.0, candidate, report.Planes, &loop.Triangles, &report.TracedPlanes))
-        {
-          break;
-        }
-        n = w;
-        loop = std::move(candidate);
-      }
+      n = ReorientToWall(index, o, d, ball, loop, report);
     }
     SliceCentroid next = MakeCentroid(loop, n);
     // A loop more than twice as wide as the last whose centroid lies well to the side of the
@@ -610,28 +673,9 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
     {
       stalled = 0;
     }
-    // The running direction: the plane's normal blended with the chord to a centroid
-    // about one radius back, turned at most step / radius from the last direction.
-    const double lookBack = guessed ? 0.5 * extent : std::max(next.EquivalentRadius, step);
-    size_t back = result.size() - 1;
-    double travelled = (next.Point - result[back].Point).norm();
-    while (back > 0 && travelled < lookBack)
-    {
-      travelled += (result[back].Point - result[back - 1].Point).norm();
-      --back;
-    }
-    Eigen::Vector3d target = n.dot(d) >= 0.0 ? n : Eigen::Vector3d(-n);
-    const Eigen::Vector3d chord = next.Point - result[back].Point;
-    if (guessed && chord.norm() > 1e-9 * index.GetDiagonal())
-    {
-      target = chord.normalized();
-    }
-    else if (chord.norm() > 0.5 * step)
-    {
-      target = (target + chord.normalized()).normalized();
-    }
     radius = std::max(next.EquivalentRadius, spacing);
-    d = guessed ? target : TurnTowards(d, target, std::min(0.5, step / radius));
+    d = NextDirection(
+      result, next, n, d, step, radius, guessed ? 0.5 * extent : -1.0, 1e-9 * index.GetDiagonal());
     extent = std::max(next.Extent, spacing);
     result.push_back(next);
     if (stalled >= 64)
@@ -640,16 +684,13 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
         " (64 planes in a row found no cross-section ahead of the last)");
       break;
     }
-    if (progress)
+    if (options.End && distanceToEnd0 > 0.0)
     {
-      if (options.End && distanceToEnd0 > 0.0)
-      {
-        progress(std::clamp(1.0 - (*options.End - next.Point).norm() / distanceToEnd0, 0.0, 1.0));
-      }
-      else
-      {
-        progress(static_cast<double>(planes) / options.MaximumNumberOfPlanes);
-      }
+      progress.Report(1.0 - (*options.End - next.Point).norm() / distanceToEnd0);
+    }
+    else
+    {
+      progress.Report(static_cast<double>(planes) / options.MaximumNumberOfPlanes);
     }
   }
 }
@@ -657,7 +698,7 @@ void March(const MeshSliceIndex& index, std::vector<SliceCentroid>& result, Eige
 
 std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
   const Eigen::Vector3d& start, const Eigen::Vector3d& direction, bool startIsCentroid,
-  const CentroidOptions& options, CentroidReport& report, const ProgressFunction& progress)
+  const CentroidOptions& options, CentroidReport& report, const Progress& progress)
 {
   std::vector<SliceCentroid> result;
   const double spacing = options.Spacing;
@@ -708,8 +749,11 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
     probe.End.reset();
     probe.MaximumNumberOfPlanes = std::max(
       8, static_cast<int>(std::ceil(6.0 * std::max(result.back().Extent, spacing) / spacing)));
+    // The probes report no progress of their own (the march from the lumen's end does), but
+    // they are cancelled like it.
+    const Progress probeProgress = progress.Sub(0.0, 0.0);
     CentroidReport scratch;
-    March(index, result, d, probe, scratch, {}, loop.Triangles, true);
+    March(index, result, d, probe, scratch, probeProgress, loop.Triangles, true);
     report.Planes += scratch.Planes;
     if (result.size() >= 3)
     {
@@ -718,7 +762,7 @@ std::vector<SliceCentroid> AdaptiveCentroids(const MeshSliceIndex& index,
       std::vector<SliceCentroid> back{ result.back() };
       probe.MaximumNumberOfPlanes = options.MaximumNumberOfPlanes;
       CentroidReport backReport;
-      March(index, back, -dk, probe, backReport, {}, {}, true);
+      March(index, back, -dk, probe, backReport, probeProgress, {}, true);
       report.Planes += backReport.Planes;
       const Eigen::Vector3d forward = back.size() >= 2
         ? Eigen::Vector3d((back[back.size() - 2].Point - back.back().Point).normalized())

@@ -32,18 +32,25 @@ std::uint32_t SpreadBits(std::uint32_t x)
 /// Stable LSD radix sort of (30-bit Morton key << 32 | triangle) values by their key, in three
 /// passes of 10 bits: linear in the number of triangles, where a comparison sort of millions of
 /// triangles dominated the index build.
-void RadixSortByKey(std::vector<std::uint64_t>& values)
+void RadixSortByKey(std::vector<std::uint64_t>& values, const Progress& progress)
 {
+  progress.Report(0.0);
   std::vector<std::uint64_t> scratch(values.size());
   constexpr int Bits = 10;
   constexpr size_t Buckets = size_t(1) << Bits;
+  constexpr size_t reportEvery = size_t(1) << 18;
+  const double n = static_cast<double>(values.size());
   for (int pass = 0; pass < 3; ++pass)
   {
     const int shift = 32 + pass * Bits;
     size_t count[Buckets] = {};
-    for (const std::uint64_t v : values)
+    for (size_t i = 0; i < values.size(); ++i)
     {
-      ++count[(v >> shift) & (Buckets - 1)];
+      if (i % reportEvery == 0)
+      {
+        progress.Report((pass + 0.5 * i / n) / 3.0);
+      }
+      ++count[(values[i] >> shift) & (Buckets - 1)];
     }
     size_t offset = 0;
     for (size_t& c : count)
@@ -52,8 +59,13 @@ void RadixSortByKey(std::vector<std::uint64_t>& values)
       c = offset;
       offset += n;
     }
-    for (const std::uint64_t v : values)
+    for (size_t i = 0; i < values.size(); ++i)
     {
+      if (i % reportEvery == 0)
+      {
+        progress.Report((pass + 0.5 + 0.5 * i / n) / 3.0);
+      }
+      const std::uint64_t v = values[i];
       scratch[count[(v >> shift) & (Buckets - 1)]++] = v;
     }
     values.swap(scratch);
@@ -168,10 +180,12 @@ void PrincipalAxis(
   axis = solver.eigenvectors().col(2).normalized();
 }
 
-MeshSliceIndex::MeshSliceIndex(
-  std::vector<double> points, std::vector<std::array<int, 3>> triangles, bool hierarchy)
+MeshSliceIndex::MeshSliceIndex(std::vector<double> points,
+  std::vector<std::array<int, 3>> triangles, bool hierarchy, const Progress& progress)
   : Points(std::move(points))
 {
+  // Every 2^18 triangles (a few milliseconds of work) the loops below report.
+  constexpr size_t reportEvery = size_t(1) << 18;
   const size_t count = triangles.size();
   if (count == 0)
   {
@@ -186,6 +200,10 @@ MeshSliceIndex::MeshSliceIndex(
   Eigen::Vector3d high = -low;
   for (size_t i = 0; i + 2 < this->Points.size(); i += 3)
   {
+    if (i % (3 * reportEvery) == 0)
+    {
+      progress.Report(0.1 * i / this->Points.size());
+    }
     const Eigen::Vector3d p(this->Points[i], this->Points[i + 1], this->Points[i + 2]);
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
@@ -203,6 +221,10 @@ MeshSliceIndex::MeshSliceIndex(
   std::vector<std::uint64_t> keys(count);
   for (size_t t = 0; t < count; ++t)
   {
+    if (t % reportEvery == 0)
+    {
+      progress.Report(0.1 + 0.3 * t / count);
+    }
     const auto& tri = triangles[t];
     const Eigen::Vector3d c = (vertex(tri[0]) + vertex(tri[1]) + vertex(tri[2])) / 3.0;
     const Eigen::Vector3d q = ((c - low).cwiseQuotient(extent) * 1023.0).cwiseMax(0.0);
@@ -211,10 +233,14 @@ MeshSliceIndex::MeshSliceIndex(
       static_cast<std::uint64_t>(SpreadBits(static_cast<std::uint32_t>(q.z()))) << 2;
     keys[t] = morton << 32 | static_cast<std::uint64_t>(t);
   }
-  RadixSortByKey(keys);
+  RadixSortByKey(keys, progress.Sub(0.4, 0.6));
   this->Triangles.reserve(count);
   for (size_t t = 0; t < count; ++t)
   {
+    if (t % reportEvery == 0)
+    {
+      progress.Report(0.6 + 0.1 * t / count);
+    }
     this->Triangles.push_back(triangles[static_cast<size_t>(keys[t] & 0xffffffffULL)]);
   }
 
@@ -226,6 +252,10 @@ MeshSliceIndex::MeshSliceIndex(
   this->Nodes.resize(leaves);
   for (size_t leaf = 0; leaf < leaves; ++leaf)
   {
+    if ((leaf * LeafSize) % reportEvery == 0)
+    {
+      progress.Report(0.7 + 0.2 * leaf / leaves);
+    }
     Box box{ { std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
                std::numeric_limits<float>::max() },
       { -std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
@@ -248,6 +278,7 @@ MeshSliceIndex::MeshSliceIndex(
   size_t levelSize = leaves;
   while (levelSize > 1)
   {
+    progress.Report(0.9 + 0.1 * (1.0 - static_cast<double>(levelSize) / leaves));
     const size_t begin = this->LevelOffsets.back();
     const size_t parents = (levelSize + 1) / 2;
     this->LevelOffsets.push_back(this->Nodes.size());

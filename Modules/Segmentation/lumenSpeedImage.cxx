@@ -33,8 +33,12 @@ namespace
 {
 using FloatImage = itk::Image<float, 3>;
 
+/// The voxel loops report progress every this many voxels (a few milliseconds of work), so a
+/// cancel is seen within that.
+constexpr size_t ReportEvery = size_t(1) << 20;
+
 /// One component of a VTK volume as an ITK float image with the same frame.
-FloatImage::Pointer ComponentToITK(vtkImageData* input, int component)
+FloatImage::Pointer ComponentToITK(vtkImageData* input, int component, const Progress& progress)
 {
   vtkDataArray* scalars = input->GetPointData()->GetScalars();
   auto image = FloatImage::New();
@@ -49,6 +53,10 @@ FloatImage::Pointer ComponentToITK(vtkImageData* input, int component)
       const auto* in = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
       for (vtkIdType i = 0; i < n; ++i)
       {
+        if (static_cast<size_t>(i) % ReportEvery == 0)
+        {
+          progress.Report(static_cast<double>(i) / n);
+        }
         out[i] = static_cast<float>(in[i * nc + component]);
       }
     });
@@ -67,12 +75,14 @@ vtkSmartPointer<vtkImageData> ToVTK(const FloatImage* image)
 vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const SegmentationParameters& p,
   double intensityRange, const Progress& progress, const RunOptions& options)
 {
-  auto input = ComponentToITK(region, 0);
+  auto input = ComponentToITK(region, 0, progress.Sub(0.0, 0.05));
   using Gradient = itk::GradientMagnitudeRecursiveGaussianImageFilter<FloatImage, FloatImage>;
   auto gradient = Gradient::New();
   gradient->SetInput(input);
   gradient->SetSigma(p.EdgeSigma);
-  detail::RunITKFilter(gradient.GetPointer(), progress, options, "edge speed (gradient magnitude)");
+  detail::RunITKFilter(
+    gradient.GetPointer(), progress.Sub(0.05, 0.9), options, "edge speed (gradient magnitude)");
+  const Progress last = progress.Sub(0.9, 1.0);
   FloatImage::Pointer g = gradient->GetOutput();
   const double kappa = std::max(p.EdgeContrast * intensityRange, 1e-12);
   float* values = g->GetBufferPointer();
@@ -83,6 +93,10 @@ vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const Segmentation
     // ITK-SNAP's default exponent: a cube is far cheaper than pow over a whole volume.
     for (size_t i = 0; i < n; ++i)
     {
+      if (i % ReportEvery == 0)
+      {
+        last.Report(static_cast<double>(i) / n);
+      }
       const float x = values[i] * inverseKappa;
       values[i] = 1.0f / (1.0f + x * x * x);
     }
@@ -91,6 +105,10 @@ vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const Segmentation
   {
     for (size_t i = 0; i < n; ++i)
     {
+      if (i % ReportEvery == 0)
+      {
+        last.Report(static_cast<double>(i) / n);
+      }
       values[i] = static_cast<float>(1.0 / (1.0 + std::pow(values[i] / kappa, p.EdgeExponent)));
     }
   }
@@ -100,7 +118,7 @@ vtkSmartPointer<vtkImageData> EdgeSpeed(vtkImageData* region, const Segmentation
 FloatImage::Pointer Smoothed(vtkImageData* region, int component, double sigma,
   const Progress& progress, const RunOptions& options)
 {
-  auto input = ComponentToITK(region, component);
+  auto input = ComponentToITK(region, component, progress.Sub(0.0, 0.1));
   if (sigma <= 0.0)
   {
     return input;
@@ -109,7 +127,7 @@ FloatImage::Pointer Smoothed(vtkImageData* region, int component, double sigma,
   auto smoothing = Smoothing::New();
   smoothing->SetInput(input);
   smoothing->SetSigma(sigma);
-  detail::RunITKFilter(smoothing.GetPointer(), progress, options, "smoothing");
+  detail::RunITKFilter(smoothing.GetPointer(), progress.Sub(0.1, 1.0), options, "smoothing");
   FloatImage::Pointer out = smoothing->GetOutput();
   return out;
 }
@@ -139,8 +157,8 @@ int BandClass(double x, const std::vector<std::array<double, 2>>& merged)
 /// two contents. Such a run gets the smaller speed of its two sides. Fat, whose intensity lies in
 /// the same gap, is beyond the wall and never in so short a run between the two contents; a lone
 /// band voxel in a noisy wall is not two voxels deep.
-void FillBandInterfaces(
-  const std::vector<signed char>& cls, float* speed, const int dims[3], const int maxRun[3])
+void FillBandInterfaces(const std::vector<signed char>& cls, float* speed, const int dims[3],
+  const int maxRun[3], const Progress& progress)
 {
   const size_t stride[3] = { 1, static_cast<size_t>(dims[0]),
     static_cast<size_t>(dims[0]) * static_cast<size_t>(dims[1]) };
@@ -156,6 +174,7 @@ void FillBandInterfaces(
     const size_t s = stride[axis];
     for (int u = 0; u < dims[a1]; ++u)
     {
+      progress.Report((axis + static_cast<double>(u) / dims[a1]) / 3.0);
       for (int v = 0; v < dims[a2]; ++v)
       {
         const size_t base = u * stride[a1] + v * stride[a2];
@@ -195,7 +214,8 @@ void FillBandInterfaces(
 vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const SegmentationParameters& p,
   const Progress& progress, const RunOptions& options)
 {
-  FloatImage::Pointer image = Smoothed(region, 0, p.RegionSigma, progress, options);
+  FloatImage::Pointer image = Smoothed(region, 0, p.RegionSigma, progress.Sub(0.0, 0.5), options);
+  const Progress bandsProgress = progress.Sub(0.5, 0.8);
   float* values = image->GetBufferPointer();
   const size_t n = image->GetBufferedRegion().GetNumberOfPixels();
   const double w = p.ThresholdSmoothness;
@@ -220,6 +240,10 @@ vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const Segment
   std::vector<signed char> cls(interfaces ? n : 0);
   for (size_t i = 0; i < n; ++i)
   {
+    if (i % ReportEvery == 0)
+    {
+      bandsProgress.Report(static_cast<double>(i) / n);
+    }
     const double x = values[i];
     if (interfaces)
     {
@@ -243,7 +267,7 @@ vtkSmartPointer<vtkImageData> ThresholdSpeed(vtkImageData* region, const Segment
       dims[d] = static_cast<int>(size[d]);
       maxRun[d] = static_cast<int>(std::floor(p.ThresholdInterfaceWidth / spacing[d] + 1e-6));
     }
-    FillBandInterfaces(cls, values, dims, maxRun);
+    FillBandInterfaces(cls, values, dims, maxRun, progress.Sub(0.8, 1.0));
   }
   return ToVTK(image);
 }
@@ -285,33 +309,14 @@ struct Mixture
   }
 };
 
-vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* sampleSource,
-  const SegmentationParameters& p, const Progress& progress, const RunOptions& options)
+/// `m` samples (D values each, row by row) of `source`: all its voxels when it has no more than
+/// m, else voxels drawn with a fixed seed (deterministic).
+std::vector<double> DrawSamples(vtkDataArray* source, int D, size_t& m, int wanted)
 {
-  const int D = region->GetPointData()->GetScalars()->GetNumberOfComponents();
-  const int K = p.ClusterCount;
-  std::vector<FloatImage::Pointer> channels;
-  for (int d = 0; d < D; ++d)
-  {
-    channels.push_back(
-      Smoothed(region, d, p.RegionSigma, progress.Sub(0.3 * d / D, 0.3 * (d + 1) / D), options));
-  }
-  const size_t n = channels[0]->GetBufferedRegion().GetNumberOfPixels();
-  // Planar copy: value of voxel i, component d at data[d * n + i].
-  std::vector<float> data(n * D);
-  for (int d = 0; d < D; ++d)
-  {
-    std::copy_n(channels[d]->GetBufferPointer(), n, data.begin() + d * n);
-  }
-  channels.clear();
-
-  // The mixture is fitted to samples of the whole volume, so the classes do not depend on the
-  // working box (a box inside the organ would otherwise split the organ itself into classes).
-  vtkDataArray* source = sampleSource->GetPointData()->GetScalars();
   const size_t sourceCount = static_cast<size_t>(source->GetNumberOfTuples());
   std::mt19937 random(12345);
   std::uniform_int_distribution<size_t> pick(0, sourceCount - 1);
-  const size_t m = std::min<size_t>(sourceCount, static_cast<size_t>(p.ClusterSamples));
+  m = std::min<size_t>(sourceCount, static_cast<size_t>(wanted));
   std::vector<double> samples(m * D);
   for (size_t s = 0; s < m; ++s)
   {
@@ -321,24 +326,17 @@ vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* s
       samples[s * D + d] = source->GetComponent(static_cast<vtkIdType>(i), d);
     }
   }
-  // k-means, initialised at quantiles of the summed intensity (deterministic).
-  std::vector<size_t> order(m);
-  std::vector<double> total(m, 0.0);
-  for (size_t s = 0; s < m; ++s)
-  {
-    order[s] = s;
-    for (int d = 0; d < D; ++d)
-    {
-      total[s] += samples[s * D + d];
-    }
-  }
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return total[a] < total[b]; });
-  Mixture mixture;
-  mixture.K = K;
-  mixture.D = D;
-  mixture.Mean.assign(K * D, 0.0);
-  mixture.Variance.assign(K * D, 0.0);
-  mixture.Weight.assign(K, 1.0 / K);
+  return samples;
+}
+
+/// k-means of the samples into mixture.K classes, initialised at quantiles of the summed
+/// intensity (`order`: the samples sorted by it), so deterministic; sets the mixture's means and
+/// returns each sample's class.
+std::vector<int> KMeans(
+  const std::vector<double>& samples, size_t m, const std::vector<size_t>& order, Mixture& mixture)
+{
+  const int K = mixture.K;
+  const int D = mixture.D;
   for (int k = 0; k < K; ++k)
   {
     const size_t s = order[std::min(m - 1, static_cast<size_t>((k + 0.5) * m / K))];
@@ -397,7 +395,31 @@ vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* s
       break;
     }
   }
-  // Variances and weights of the classes (a floor keeps a near-constant class usable).
+  return label;
+}
+
+/// A Gaussian mixture of K classes fitted to the samples (D values each) by k-means: the classes'
+/// means, variances (with a floor that keeps a near-constant class usable) and weights.
+Mixture FitMixture(const std::vector<double>& samples, size_t m, int D, int K)
+{
+  std::vector<size_t> order(m);
+  std::vector<double> total(m, 0.0);
+  for (size_t s = 0; s < m; ++s)
+  {
+    order[s] = s;
+    for (int d = 0; d < D; ++d)
+    {
+      total[s] += samples[s * D + d];
+    }
+  }
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return total[a] < total[b]; });
+  Mixture mixture;
+  mixture.K = K;
+  mixture.D = D;
+  mixture.Mean.assign(K * D, 0.0);
+  mixture.Variance.assign(K * D, 0.0);
+  mixture.Weight.assign(K, 1.0 / K);
+  const std::vector<int> label = KMeans(samples, m, order, mixture);
   const double spread = total[order[m - 1]] - total[order[0]];
   const double floor = std::max(1e-6, std::pow(1e-3 * spread / D, 2.0));
   std::vector<double> count(K, 0.0);
@@ -419,7 +441,14 @@ vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* s
         std::max(floor, mixture.Variance[k * D + d] / std::max(count[k], 1.0));
     }
   }
-  // Classes sorted by mean summed intensity, so "cluster": 0 is the darkest.
+  return mixture;
+}
+
+/// The mixture's class indices sorted by mean summed intensity, so "cluster": 0 is the darkest.
+std::vector<int> ClassesByIntensity(const Mixture& mixture)
+{
+  const int K = mixture.K;
+  const int D = mixture.D;
   std::vector<int> rank(K);
   for (int k = 0; k < K; ++k)
   {
@@ -435,50 +464,86 @@ vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* s
     return s;
   };
   std::sort(rank.begin(), rank.end(), [&](int a, int b) { return meanSum(a) < meanSum(b); });
+  return rank;
+}
 
-  int chosen = p.Cluster >= 0 ? rank[p.Cluster] : -1;
-  std::vector<double> post(K);
-  if (chosen < 0)
+/// The class that the voxels inside the seeds' bubbles belong to most; `data` holds the region's
+/// n voxels per component, one component after the other.
+int SeedsClass(vtkImageData* region, const std::vector<Seed>& seeds, const Mixture& mixture,
+  const std::vector<float>& data, size_t n)
+{
+  const ImageGeometry geometry = io::GetGeometry(region);
+  std::vector<double> votes(mixture.K, 0.0);
+  std::vector<double> post(mixture.K);
+  for (const Seed& seed : seeds)
   {
-    // The class that the voxels inside the seeds' bubbles belong to most.
-    const ImageGeometry geometry = io::GetGeometry(region);
-    std::vector<double> votes(K, 0.0);
-    std::vector<float> x(D);
-    for (const Seed& seed : p.Seeds)
-    {
-      const Eigen::Vector3d centre(seed.Point[0], seed.Point[1], seed.Point[2]);
-      const Eigen::Vector3d c = geometry.PhysicalToIndex(centre);
-      const int reach = 1 + static_cast<int>(seed.Radius / geometry.Spacing[0]);
-      for (int dk = -reach; dk <= reach; ++dk)
-        for (int dj = -reach; dj <= reach; ++dj)
-          for (int di = -reach; di <= reach; ++di)
+    const Eigen::Vector3d centre(seed.Point[0], seed.Point[1], seed.Point[2]);
+    const Eigen::Vector3d c = geometry.PhysicalToIndex(centre);
+    const int reach = 1 + static_cast<int>(seed.Radius / geometry.Spacing[0]);
+    for (int dk = -reach; dk <= reach; ++dk)
+      for (int dj = -reach; dj <= reach; ++dj)
+        for (int di = -reach; di <= reach; ++di)
+        {
+          const Eigen::Vector3d index(
+            std::round(c[0]) + di, std::round(c[1]) + dj, std::round(c[2]) + dk);
+          if (!geometry.ContainsIndex(index) ||
+            (geometry.IndexToPhysical(index) - centre).norm() > seed.Radius)
           {
-            const Eigen::Vector3d index(
-              std::round(c[0]) + di, std::round(c[1]) + dj, std::round(c[2]) + dk);
-            if (!geometry.ContainsIndex(index) ||
-              (geometry.IndexToPhysical(index) - centre).norm() > seed.Radius)
-            {
-              continue;
-            }
-            const size_t i = static_cast<size_t>(index[0]) +
-              geometry.Size[0] *
-                (static_cast<size_t>(index[1]) + geometry.Size[1] * static_cast<size_t>(index[2]));
-            mixture.Posterior(&data[i], n, post.data());
-            for (int k = 0; k < K; ++k)
-            {
-              votes[k] += post[k];
-            }
+            continue;
           }
-    }
-    chosen = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+          const size_t i = static_cast<size_t>(index[0]) +
+            geometry.Size[0] *
+              (static_cast<size_t>(index[1]) + geometry.Size[1] * static_cast<size_t>(index[2]));
+          mixture.Posterior(&data[i], n, post.data());
+          for (int k = 0; k < mixture.K; ++k)
+          {
+            votes[k] += post[k];
+          }
+        }
   }
+  return static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+}
+
+vtkSmartPointer<vtkImageData> ClusterSpeed(vtkImageData* region, vtkImageData* sampleSource,
+  const SegmentationParameters& p, const Progress& progress, const RunOptions& options)
+{
+  const int D = region->GetPointData()->GetScalars()->GetNumberOfComponents();
+  const int K = p.ClusterCount;
+  std::vector<FloatImage::Pointer> channels;
+  for (int d = 0; d < D; ++d)
+  {
+    channels.push_back(
+      Smoothed(region, d, p.RegionSigma, progress.Sub(0.3 * d / D, 0.3 * (d + 1) / D), options));
+  }
+  const size_t n = channels[0]->GetBufferedRegion().GetNumberOfPixels();
+  // Planar copy: value of voxel i, component d at data[d * n + i].
+  std::vector<float> data(n * D);
+  for (int d = 0; d < D; ++d)
+  {
+    std::copy_n(channels[d]->GetBufferPointer(), n, data.begin() + d * n);
+  }
+  channels.clear();
+  // The mixture is fitted to samples of the whole volume, so the classes do not depend on the
+  // working box (a box inside the organ would otherwise split the organ itself into classes).
+  size_t m = 0;
+  const std::vector<double> samples =
+    DrawSamples(sampleSource->GetPointData()->GetScalars(), D, m, p.ClusterSamples);
+  const Mixture mixture = FitMixture(samples, m, D, K);
+  const std::vector<int> rank = ClassesByIntensity(mixture);
+  const int chosen =
+    p.Cluster >= 0 ? rank[p.Cluster] : SeedsClass(region, p.Seeds, mixture, data, n);
   progress.Report(0.6);
   auto speed = vtkSmartPointer<vtkImageData>::New();
   speed->CopyStructure(region);
   speed->AllocateScalars(VTK_FLOAT, 1);
   float* out = static_cast<float*>(speed->GetScalarPointer());
+  std::vector<double> post(K);
   for (size_t i = 0; i < n; ++i)
   {
+    if (i % ReportEvery == 0)
+    {
+      progress.Report(0.6 + 0.4 * i / n);
+    }
     mixture.Posterior(&data[i], n, post.data());
     out[i] = static_cast<float>(2.0 * post[chosen] - 1.0);
   }
@@ -501,9 +566,9 @@ vtkSmartPointer<vtkImageData> ComputeSpeed(vtkImageData* region, vtkImageData* s
   const int components = scalars->GetNumberOfComponents();
   if (parameters.Mode != "cluster" && components != 1)
   {
-    throw ParameterError("--mode " + parameters.Mode +
-      " needs a scalar (grey) volume, this one has " + std::to_string(components) +
-      " components per voxel (use --mode cluster for colour)");
+    throw ParameterError("segmentation parameter 'mode' = '" + parameters.Mode +
+      "' needs a scalar (grey) volume, this one has " + std::to_string(components) +
+      " components per voxel (use mode 'cluster' for colour)");
   }
   if (parameters.Mode == "edge")
   {

@@ -3,6 +3,8 @@ lumen_add_gtest(lumenPathTests
     TestBSpline.cxx
     TestSliceCentroids.cxx
     TestBSplinePath.cxx
+    TestPathDigest.cxx
+    TestPathRefinement.cxx
     TestPathRealData.cxx
   LIBRARIES Lumen::Path Lumen::IO VTK::FiltersCore VTK::FiltersSources)
 
@@ -10,6 +12,15 @@ lumen_add_gtest(lumenPathPhantomTests
   SOURCES
     TestPathPhantom.cxx
   LIBRARIES Lumen::Path Lumen::Phantom Lumen::Surface)
+
+# Cancel latency and progress gaps on a 4M-triangle tube (about 15 s): timed, so heavy and alone on
+# the machine's cores. The abort's logic is tested in lumenPathTests without timing.
+lumen_add_gtest(lumenPathCancelTests
+  SOURCES
+    TestPathCancel.cxx
+  LIBRARIES Lumen::Path
+  LABELS heavy
+  RESOURCE_LOCK cores)
 
 lumen_add_gtest(lumenPathPhantomHeavyTests
   SOURCES
