@@ -2,6 +2,7 @@ lumen_add_gtest(lumenTextureTests
   SOURCES
     TestDualGraph.cxx
     TestLappedTexture.cxx
+    TestLappedTextureDigest.cxx
     TestMucosaTexture.cxx
   LIBRARIES
     Lumen::Texture
