@@ -17,7 +17,7 @@ lumen_add_module(Path
     VTK::CommonExecutionModel
   PRIVATE_DEPENDS
     # The edge neighbours (dual graph) the march traces each plane's contour through.
-    Lumen::Texture
+    Lumen::Mesh
     VTK::FiltersCore)
 
 if(LUMEN_BUILD_TESTING)

@@ -504,18 +504,18 @@ PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3
 
 void MeshSliceIndex::BuildAdjacency()
 {
-  // Lumen::Texture's dual graph takes 64-bit vertex ids.
+  // Lumen::Mesh's dual graph takes 64-bit vertex ids.
   std::vector<vtkIdType> connectivity;
   connectivity.reserve(3 * this->Triangles.size());
   for (const auto& t : this->Triangles)
   {
     connectivity.insert(connectivity.end(), t.begin(), t.end());
   }
-  lumen::texture::TriangleMesh mesh;
+  lumen::mesh::TriangleMesh mesh;
   mesh.Connectivity = connectivity.data();
   mesh.NumberOfTriangles = static_cast<vtkIdType>(this->Triangles.size());
   mesh.NumberOfPoints = static_cast<vtkIdType>(this->Points.size() / 3);
-  this->EdgeNeighbor = lumen::texture::BuildDualGraph(mesh).EdgeNeighbor;
+  this->EdgeNeighbor = lumen::mesh::BuildDualGraph(mesh).EdgeNeighbor;
 }
 
 std::vector<int> MeshSliceIndex::SeedsNear(const Eigen::Vector3d& point) const

@@ -68,7 +68,7 @@ public:
   MeshSliceIndex(
     std::vector<double> points, std::vector<std::array<int, 3>> triangles, bool hierarchy = true);
 
-  /// Builds the triangles' edge neighbours (the dual graph of Lumen::Texture), which Trace walks.
+  /// Builds the triangles' edge neighbours (the dual graph of Lumen::Mesh), which Trace walks.
   void BuildAdjacency();
   bool HasAdjacency() const { return !this->EdgeNeighbor.empty(); }
   bool HasHierarchy() const { return !this->Nodes.empty(); }
@@ -121,7 +121,7 @@ private:
   std::vector<std::array<int, 3>> Triangles; // in Morton order
   std::vector<Box> Nodes;                    // all levels, leaves first
   std::vector<size_t> LevelOffsets;          // start of each level in Nodes
-  std::vector<std::int32_t> EdgeNeighbor;    // 3 per triangle, see lumen::texture::DualGraph
+  std::vector<std::int32_t> EdgeNeighbor;    // 3 per triangle, see lumen::mesh::DualGraph
   double Diagonal = 0.0;
   static constexpr int LeafSize = 8;
 };

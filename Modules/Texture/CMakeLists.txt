@@ -1,14 +1,14 @@
-# Lumen::Texture — the dual graph of a mesh (the report's Algorithm 1, faithful and fast),
-# flattening by rotation about shared edges (§4.2), lapped texture patches (§4.3, Algorithm 2) and
-# a stochastic mucosa texture generator.
+# Lumen::Texture — flattening by rotation about shared edges (§4.2), lapped texture patches grown
+# over the dual graph of Lumen::Mesh (§4.3, Algorithm 2) and a stochastic mucosa texture
+# generator.
 lumen_add_module(Texture
   SOURCES
-    lumenDualGraph.cxx
     lumenLappedTexture.cxx
     lumenMucosaTexture.cxx
     vtkLumenLappedTexture.cxx
   PUBLIC_DEPENDS
     Lumen::Core
+    Lumen::Mesh
     VTK::CommonDataModel
     VTK::CommonExecutionModel
   PRIVATE_DEPENDS

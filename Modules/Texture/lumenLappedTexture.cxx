@@ -29,6 +29,11 @@ namespace lumen
 namespace texture
 {
 
+using mesh::DualGraph;
+using mesh::MaxDualGraphIndex;
+using mesh::TriangleMesh;
+using mesh::detail::TwoHalves;
+
 Eigen::Matrix3d RotationAboutAxis(const Eigen::Vector3d& axis, double angle)
 {
   const double c = std::cos(angle);
@@ -1124,7 +1129,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   double boxHi[2][3] = { { -inf, -inf, -inf }, { -inf, -inf, -inf } };
   if (split)
   {
-    detail::TwoHalves(np, TwoHalvesMinimum,
+    TwoHalves(np, TwoHalvesMinimum,
       [&](vtkIdType begin, vtkIdType end, int half)
       {
         // Bounds in locals, stored once: the two halves' slots share a cache line.
@@ -1167,7 +1172,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   int splitBin = std::numeric_limits<std::uint16_t>::max();
   if (binned)
   {
-    detail::TwoHalves(np, TwoHalvesMinimum,
+    TwoHalves(np, TwoHalvesMinimum,
       [&](vtkIdType begin, vtkIdType end, int half)
       {
         std::vector<std::uint32_t>& histogram = w.Histogram[half];
@@ -1202,7 +1207,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   w.Grower.resize(nt);
   double edgeSum[2] = { 0.0, 0.0 };
   vtkIdType edgeCount[2] = { 0, 0 };
-  detail::TwoHalves(nt, TwoHalvesMinimum,
+  TwoHalves(nt, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       // Sums in locals, stored once: the two halves' slots share a cache line, and storing to
@@ -1711,7 +1716,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   {
     GrowthPart& s1 = w.Parts[1];
     // The two point arrays copied at once, one by each thread.
-    detail::TwoHalves(2, 0,
+    TwoHalves(2, 0,
       [&](vtkIdType, vtkIdType, int half)
       {
         if (half == 0)
@@ -1730,7 +1735,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
       });
     grown += s1.Grown;
     flippedCount += s1.Flipped;
-    detail::TwoHalves(nt, TwoHalvesMinimum,
+    TwoHalves(nt, TwoHalvesMinimum,
       [&](vtkIdType begin, vtkIdType end, int)
       {
         for (vtkIdType t = begin; t < end; ++t)
@@ -1826,7 +1831,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
     DistortionStats& s = result.Distortion;
     if (w.Grown > 0)
     {
-      detail::TwoHalves(nt, TwoHalvesMinimum,
+      TwoHalves(nt, TwoHalvesMinimum,
         [&](vtkIdType, vtkIdType, int half)
         {
           const std::vector<float>& values =
@@ -1900,7 +1905,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
   w.Covered.resize(nt);
   // Metrics, measured on the output coordinates (in mm of the patch plane), two halves at once.
   vtkIdType covered[2] = { 0, 0 }, flipped[2] = { 0, 0 };
-  detail::TwoHalves(nt, TwoHalvesMinimum,
+  TwoHalves(nt, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -1952,7 +1957,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
   // Per patch: surface area and distortion over its covered triangles; overall: over all
   // covered non-degenerate triangles.
   const vtkIdType patches = static_cast<vtkIdType>(result.Patches.size());
-  detail::TwoHalves(patches, TwoHalvesMinimum,
+  TwoHalves(patches, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       std::vector<float>& area = w.PatchArea[half];
@@ -1994,7 +1999,7 @@ void LappedTextureMapper::MeasureAgain(const double* points, const TriangleMesh&
   if (!w.AllArea.empty())
   {
     DistortionStats& s = result.Distortion;
-    detail::TwoHalves(static_cast<vtkIdType>(nt), TwoHalvesMinimum,
+    TwoHalves(static_cast<vtkIdType>(nt), TwoHalvesMinimum,
       [&](vtkIdType, vtkIdType, int half)
       {
         if (half == 0)

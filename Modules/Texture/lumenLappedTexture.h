@@ -74,7 +74,7 @@ struct PatchInfo
 
 struct LappedTextureResult
 {
-  // Ids are 32-bit, as the dual graph's (MaxDualGraphIndex): half the memory of 64-bit ones.
+  // Ids are 32-bit, as the dual graph's (mesh::MaxDualGraphIndex): half the memory of 64-bit ones.
   std::vector<std::int32_t> PatchOfTriangle;      // per triangle, -1 when not covered
   std::vector<std::int32_t> CornerPoint;          // 3 per triangle: its output point
   std::vector<std::int32_t> PointSource;          // per output point: the input vertex it copies
@@ -100,8 +100,8 @@ struct LappedTextureResult
 /// with its centroid) and the two halves are grown at once (two vtkSMPTools tasks), no patch
 /// crossing the split, each half drawing its patches' rotations from a generator of its own; the
 /// result does not depend on the number of threads or their timing.
-LappedTextureResult ComputeLappedTexture(const double* points, const TriangleMesh& mesh,
-  const DualGraph& graph, const LappedTextureParameters& parameters,
+LappedTextureResult ComputeLappedTexture(const double* points, const mesh::TriangleMesh& mesh,
+  const mesh::DualGraph& graph, const LappedTextureParameters& parameters,
   const Progress& progress = Progress());
 
 /// ComputeLappedTexture with its buffers (result and working memory) kept between calls: no
@@ -114,8 +114,8 @@ public:
   LappedTextureMapper(const LappedTextureMapper&) = delete;
   LappedTextureMapper& operator=(const LappedTextureMapper&) = delete;
 
-  const LappedTextureResult& Map(const double* points, const TriangleMesh& mesh,
-    const DualGraph& graph, const LappedTextureParameters& parameters,
+  const LappedTextureResult& Map(const double* points, const mesh::TriangleMesh& mesh,
+    const mesh::DualGraph& graph, const LappedTextureParameters& parameters,
     const Progress& progress = Progress());
   const LappedTextureResult& GetResult() const { return this->Result; }
   LappedTextureResult&& TakeResult() { return std::move(this->Result); }
@@ -123,7 +123,7 @@ public:
   std::size_t GetMemorySize() const;
 
 private:
-  void MeasureAgain(const double* points, const TriangleMesh& mesh);
+  void MeasureAgain(const double* points, const mesh::TriangleMesh& mesh);
 
   struct Workspace;
   std::unique_ptr<Workspace> Work;
@@ -149,8 +149,8 @@ struct SplotchLayers
 /// The splotch layers of a lapped mapping `base` (from ComputeLappedTexture with the same mesh,
 /// graph and parameters). outerRadius > PatchSize / 2, else there is nothing to overlap and the
 /// layers are empty. Throws lumen::ParameterError for parameters out of range.
-SplotchLayers ComputeSplotchLayers(const double* points, const TriangleMesh& mesh,
-  const DualGraph& graph, const LappedTextureResult& base,
+SplotchLayers ComputeSplotchLayers(const double* points, const mesh::TriangleMesh& mesh,
+  const mesh::DualGraph& graph, const LappedTextureResult& base,
   const LappedTextureParameters& parameters, double outerRadius,
   const Progress& progress = Progress());
 

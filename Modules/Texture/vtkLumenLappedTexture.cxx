@@ -149,9 +149,9 @@ int vtkLumenLappedTexture::RequestData(
   lumen::texture::SplotchLayers layers;
   try
   {
-    const lumen::texture::TriangleMesh triangles = lumen::texture::ViewTriangles(mesh, storage);
+    const lumen::mesh::TriangleMesh triangles = lumen::mesh::ViewTriangles(mesh, storage);
     this->UpdateProgress(0.0);
-    const lumen::texture::DualGraph graph = lumen::texture::BuildDualGraph(triangles);
+    const lumen::mesh::DualGraph graph = lumen::mesh::BuildDualGraph(triangles);
     if (!graph.NonManifoldEdges.empty())
     {
       vtkWarningMacro(<< graph.NonManifoldEdges.size()

@@ -4,6 +4,7 @@
 // the lapped texture mapping (Algorithm 2). Counters: triangles, coverage, flipped triangles and
 // the working memory over the mesh's own.
 #include "lumenDualGraph.h"
+#include "lumenDualGraphPeers.h"
 #include "lumenLappedTexture.h"
 
 #include <vtkCellArray.h>
@@ -26,7 +27,7 @@ struct Tube
 {
   vtkSmartPointer<vtkPolyData> Mesh;
   std::vector<vtkIdType> Storage;
-  lumen::texture::TriangleMesh View;
+  lumen::mesh::TriangleMesh View;
   const double* Points = nullptr;
 };
 
@@ -74,7 +75,7 @@ const Tube& GetTube(int64_t triangles)
   }
   tube.Mesh->SetPoints(points);
   tube.Mesh->SetPolys(polys);
-  tube.View = lumen::texture::ViewTriangles(tube.Mesh, tube.Storage);
+  tube.View = lumen::mesh::ViewTriangles(tube.Mesh, tube.Storage);
   tube.Points = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
   return tube;
 }
@@ -93,11 +94,11 @@ double MeshBytes(const Tube& tube)
 }
 
 // The dual graph's own arrays (not the builder's working buffers).
-double GraphBytes(const lumen::texture::DualGraph& graph)
+double GraphBytes(const lumen::mesh::DualGraph& graph)
 {
   double bytes = static_cast<double>(graph.EdgeNeighbor.capacity() * sizeof(std::int32_t) +
     (graph.BoundaryEdges.capacity() + graph.NonManifoldEdges.capacity()) *
-      sizeof(lumen::texture::MeshEdge));
+      sizeof(lumen::mesh::MeshEdge));
   for (const auto& around : graph.NonManifoldTriangles)
   {
     bytes += static_cast<double>(around.capacity() * sizeof(vtkIdType));
@@ -110,7 +111,7 @@ void BM_DualGraphFast(benchmark::State& state)
   const Tube& tube = GetTube(state.range(0));
   for (auto _ : state)
   {
-    auto graph = lumen::texture::BuildDualGraph(tube.View);
+    auto graph = lumen::mesh::BuildDualGraph(tube.View);
     benchmark::DoNotOptimize(graph.EdgeNeighbor.data());
   }
   SetCounters(state, tube);
@@ -120,7 +121,7 @@ void BM_DualGraphFast(benchmark::State& state)
 void BM_DualGraphFastReused(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
-  lumen::texture::DualGraphBuilder builder;
+  lumen::mesh::DualGraphBuilder builder;
   builder.Build(tube.View); // first touch of the buffers outside the timing
   for (auto _ : state)
   {
@@ -138,7 +139,7 @@ void BM_DualGraphFaithful(benchmark::State& state)
   const Tube& tube = GetTube(state.range(0));
   for (auto _ : state)
   {
-    auto graph = lumen::texture::BuildDualGraphFaithful(tube.View);
+    auto graph = lumen::test::BuildDualGraphFaithful(tube.View);
     benchmark::DoNotOptimize(graph.Edges.data());
   }
   SetCounters(state, tube);
@@ -149,7 +150,7 @@ void BM_DualGraphVtkEdgeNeighbors(benchmark::State& state)
   const Tube& tube = GetTube(state.range(0));
   for (auto _ : state)
   {
-    auto graph = lumen::texture::BuildDualGraphVtk(tube.Mesh);
+    auto graph = lumen::test::BuildDualGraphVtk(tube.Mesh);
     benchmark::DoNotOptimize(graph.EdgeNeighbor.data());
   }
   SetCounters(state, tube);
@@ -162,7 +163,7 @@ void BM_LappedTexture(benchmark::State& state)
   const Tube& tube = GetTube(state.range(0));
   lumen::texture::LappedTextureParameters parameters;
   parameters.DeferOverlapTest = state.range(1) != 0;
-  const auto graph = lumen::texture::BuildDualGraph(tube.View);
+  const auto graph = lumen::mesh::BuildDualGraph(tube.View);
   lumen::texture::LappedTextureMapper mapper;
   mapper.Map(tube.Points, tube.View, graph, parameters);
   for (auto _ : state)
@@ -189,7 +190,7 @@ void BM_LappedTextureCold(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
   const lumen::texture::LappedTextureParameters parameters;
-  const auto graph = lumen::texture::BuildDualGraph(tube.View);
+  const auto graph = lumen::mesh::BuildDualGraph(tube.View);
   for (auto _ : state)
   {
     auto result = lumen::texture::ComputeLappedTexture(tube.Points, tube.View, graph, parameters);

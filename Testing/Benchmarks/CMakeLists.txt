@@ -4,8 +4,10 @@ find_package(benchmark REQUIRED)
 add_custom_target(benchmarks)
 # Every program links lumenBenchmarkMemory.cxx (freed memory kept for reuse, as the lumen command does).
 
-add_executable(BenchmarkTexture BenchmarkTexture.cxx lumenBenchmarkMemory.cxx)
+add_executable(BenchmarkTexture BenchmarkTexture.cxx lumenBenchmarkMemory.cxx
+  ${PROJECT_SOURCE_DIR}/Testing/Support/lumenDualGraphPeers.cxx)
 target_link_libraries(BenchmarkTexture PRIVATE Lumen::Texture benchmark::benchmark)
+target_include_directories(BenchmarkTexture PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
 lumen_set_warnings(BenchmarkTexture)
 add_dependencies(benchmarks BenchmarkTexture)
 

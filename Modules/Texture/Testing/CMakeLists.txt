@@ -1,6 +1,5 @@
 lumen_add_gtest(lumenTextureTests
   SOURCES
-    TestDualGraph.cxx
     TestLappedTexture.cxx
     TestLappedTextureDigest.cxx
     TestMucosaTexture.cxx

@@ -1,10 +1,9 @@
 // Flattening (the report's §4.2) and the lapped texture mapping (§4.3): exact unfolding of
 // developable strips, growth stopped by overlap, stretch and patch size, full coverage with no
 // flipped triangles, and the filter's output and error policy.
-#include "lumenDualGraph.h"
 #include "lumenLappedTexture.h"
 #include "lumenMucosaTexture.h"
-#include "lumenTextureTestMeshes.h"
+#include "lumenTestMeshes.h"
 #include "vtkLumenLappedTexture.h"
 
 #include <vtkCallbackCommand.h>
@@ -29,6 +28,9 @@
 using namespace lumen::texture;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
+using lumen::mesh::BuildDualGraph;
+using lumen::mesh::TriangleMesh;
+using lumen::mesh::ViewTriangles;
 
 namespace
 {

@@ -10,9 +10,8 @@
 // layers over a tube. A digest that changes on purpose (the algorithm changed) is recorded
 // again from the output of LUMEN_PRINT_DIGESTS=1 build/bin/lumenTextureTests
 // --gtest_filter='LappedTextureDigest.*'.
-#include "lumenDualGraph.h"
 #include "lumenLappedTexture.h"
-#include "lumenTextureTestMeshes.h"
+#include "lumenTestMeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -24,6 +23,10 @@
 #include <vector>
 
 using namespace lumen::texture;
+using lumen::mesh::BuildDualGraph;
+using lumen::mesh::DualGraph;
+using lumen::mesh::TriangleMesh;
+using lumen::mesh::ViewTriangles;
 
 namespace
 {

@@ -1,32 +1,31 @@
 // The dual graph of a triangle mesh: one node per triangle, one edge per pair of triangles that
-// share a mesh edge (the 2013 report's Algorithm 1, generateGraphFromMesh, §4.3). Boundary edges
-// (one triangle) and non-manifold edges (three or more triangles) are reported.
+// share a mesh edge (the 2013 report's Algorithm 1, generateGraphFromMesh, §4.3), held as each
+// triangle's edge neighbours. Boundary edges (one triangle) and non-manifold edges (three or more
+// triangles) are reported. The lapped texture mapping grows its patches over it and the slice
+// centroids trace each plane's contour through it.
 //
-// Three implementations that give the same graph:
-// - BuildDualGraphFaithful: Algorithm 1 as written — a triplet <u, v, t> per edge (u < v), the
-//   triplets sorted, equal (u, v) pairs linked. The reference.
-// - BuildDualGraph: a counting sort of the half-edges by their smaller vertex id into
-//   preallocated buckets, then one pass over each (small) bucket. The one Lumen uses.
-// - BuildDualGraphVtk: vtkPolyData::BuildLinks + GetCellEdgeNeighbors, the VTK peer.
+// BuildDualGraph gives the same graph as Algorithm 1 as written (a triplet <u, v, t> per edge,
+// the triplets sorted, equal (u, v) pairs linked) by a counting sort of the half-edges by their
+// smaller vertex id into preallocated buckets, then one pass over each (small) bucket. The tests
+// and benchmarks compare it with Algorithm 1 and with VTK's BuildLinks + GetCellEdgeNeighbors.
 //
 // Triangles with a repeated vertex id have no well-defined edges: they are left out of the graph
-// (no neighbours) and listed in DegenerateTriangles by every implementation.
+// (no neighbours) and listed in DegenerateTriangles.
 #ifndef lumenDualGraph_h
 #define lumenDualGraph_h
 
+#include "lumenTriangleMesh.h"
+
 #include <vtkType.h>
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
 
-class vtkPolyData;
-
 namespace lumen
 {
-namespace texture
+namespace mesh
 {
 
 /// A mesh edge (U < V) and how many triangles use it.
@@ -43,17 +42,9 @@ struct MeshEdge
 constexpr std::int32_t BoundaryEdge = -1;
 constexpr std::int32_t NonManifoldEdge = -2;
 
-/// The fast dual graph and the lapped texture mapping use 32-bit ids: 3 * triangles and the
+/// The dual graph and the lapped texture mapping use 32-bit ids: 3 * triangles and the
 /// number of points must not pass this (a mesh that large would not fit in memory here anyway).
 constexpr vtkIdType MaxDualGraphIndex = 0x7fffffff;
-
-/// Triangles as three vertex ids each (Connectivity has 3 * NumberOfTriangles entries).
-struct TriangleMesh
-{
-  const vtkIdType* Connectivity = nullptr;
-  vtkIdType NumberOfTriangles = 0;
-  vtkIdType NumberOfPoints = 0;
-};
 
 /// The dual graph as edge neighbours: EdgeNeighbor[3 t + k] is the triangle across edge k of
 /// triangle t (edge k joins corners k and (k + 1) % 3), or BoundaryEdge, or NonManifoldEdge (as
@@ -69,22 +60,11 @@ struct DualGraph
   std::vector<vtkIdType> DegenerateTriangles;               // sorted
 };
 
-/// Algorithm 1's own output: the graph's edges as (t1, t2) pairs, t1 < t2, in the order the
-/// sorted triplets give them, plus the same boundary/non-manifold/degenerate reports.
-struct DualGraphEdgeList
-{
-  vtkIdType NumberOfTriangles = 0;
-  std::vector<std::array<vtkIdType, 2>> Edges;
-  std::vector<MeshEdge> BoundaryEdges;
-  std::vector<MeshEdge> NonManifoldEdges;
-  std::vector<vtkIdType> DegenerateTriangles;
-};
-
-/// Fast dual graph (counting sort by the smaller vertex id). Throws lumen::Error when a vertex id
+/// The dual graph (counting sort by the smaller vertex id). Throws lumen::Error when a vertex id
 /// is outside [0, NumberOfPoints) or the mesh is larger than MaxDualGraphIndex allows.
 DualGraph BuildDualGraph(const TriangleMesh& mesh);
 
-/// The fast dual graph with buffers kept between calls (no allocation when the next mesh is no
+/// The dual graph with buffers kept between calls (no allocation when the next mesh is no
 /// larger): for rebuilding the graph of a mesh being edited.
 class DualGraphBuilder
 {
@@ -108,29 +88,7 @@ private:
   std::vector<std::vector<vtkIdType>> Around[2];
 };
 
-/// The report's Algorithm 1, faithfully (sorted triplets). Same error policy.
-DualGraphEdgeList BuildDualGraphFaithful(const TriangleMesh& mesh);
-
-/// The VTK peer: BuildLinks + GetCellEdgeNeighbors on a polydata of triangles only.
-DualGraph BuildDualGraphVtk(vtkPolyData* triangles);
-
-/// Each triangle's neighbour set (sorted, with multiplicity) as offsets + ids: the common form
-/// the three implementations are compared in.
-struct NeighborSets
-{
-  std::vector<vtkIdType> Offsets; // NumberOfTriangles + 1
-  std::vector<vtkIdType> Ids;
-  bool operator==(const NeighborSets& o) const { return Offsets == o.Offsets && Ids == o.Ids; }
-};
-NeighborSets ToNeighborSets(const DualGraph& graph);
-NeighborSets ToNeighborSets(const DualGraphEdgeList& graph);
-
-/// The triangles (polys) of a polydata as a TriangleMesh. Throws lumen::Error when a polygon is
-/// not a triangle. The view points into the polydata's own 64-bit connectivity when it has one,
-/// otherwise into `storage`; it is valid while both live.
-TriangleMesh ViewTriangles(vtkPolyData* mesh, std::vector<vtkIdType>& storage);
-
-} // namespace texture
+} // namespace mesh
 } // namespace lumen
 
 #endif

@@ -1,12 +1,18 @@
-// The fast dual graph must equal the report's Algorithm 1 (and VTK's edge neighbours) exactly:
+// The dual graph must equal the report's Algorithm 1 (and VTK's edge neighbours) exactly:
 // the same neighbour set per triangle and the same boundary, non-manifold and degenerate reports.
 #include "lumenDualGraph.h"
+#include "lumenDualGraphPeers.h"
 #include "lumenError.h"
-#include "lumenTextureTestMeshes.h"
+#include "lumenTestMeshes.h"
 
 #include <gtest/gtest.h>
 
-using namespace lumen::texture;
+using namespace lumen::mesh;
+using lumen::test::BuildDualGraphFaithful;
+using lumen::test::BuildDualGraphVtk;
+using lumen::test::DualGraphEdgeList;
+using lumen::test::NeighborSets;
+using lumen::test::ToNeighborSets;
 
 namespace
 {

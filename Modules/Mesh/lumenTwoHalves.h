@@ -1,5 +1,6 @@
-// Internal to Lumen::Texture: a fixed two-way split of a loop for the dual graph and the lapped
-// texture mapping, whose results must not depend on the machine or the thread count.
+// For the Mesh and Texture stages' own loops: a fixed two-way split of a loop for the dual graph
+// and the lapped texture mapping, whose results must not depend on the machine or the thread
+// count.
 #ifndef lumenTwoHalves_h
 #define lumenTwoHalves_h
 
@@ -8,7 +9,7 @@
 
 namespace lumen
 {
-namespace texture
+namespace mesh
 {
 namespace detail
 {
@@ -50,7 +51,7 @@ void TwoHalves(vtkIdType n, vtkIdType minimum, Body&& body)
 }
 
 } // namespace detail
-} // namespace texture
+} // namespace mesh
 } // namespace lumen
 
 #endif

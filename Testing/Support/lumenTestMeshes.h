@@ -1,7 +1,7 @@
-// Meshes for the texture tests and benchmarks, made in code: tubes, spheres, marching cubes of an
+// Meshes for the mesh and texture tests, made in code: tubes, spheres, marching cubes of an
 // analytic field, random triangle soups, shuffled ids, and meshes with non-manifold edges.
-#ifndef lumenTextureTestMeshes_h
-#define lumenTextureTestMeshes_h
+#ifndef lumenTestMeshes_h
+#define lumenTestMeshes_h
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
