@@ -12,6 +12,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 
 // The growth's small steps, inlined into it: called, they pass their vectors through memory
@@ -127,6 +128,28 @@ bool TriangleStretch(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
 {
   double twiceArea;
   return Stretch(p0, p1, p2, u0, u1, u2, s1, s2, det, twiceArea);
+}
+
+namespace
+{
+void CheckRange(double value, double low, double high, const char* name, const char* unit)
+{
+  if (!(value >= low && value <= high))
+  {
+    std::ostringstream message;
+    message << name << ": " << value << unit << " is outside [" << low << ", " << high << "]";
+    throw lumen::ParameterError(message.str());
+  }
+}
+} // namespace
+
+void LappedTextureParameters::Validate() const
+{
+  CheckRange(this->PatchSize, MinimumPatchSize, MaximumPatchSize, "patch_size", " mm");
+  CheckRange(this->TexelsPerMm, MinimumTexelsPerMm, MaximumTexelsPerMm, "texels_per_mm", "");
+  CheckRange(this->TextureWidth, MinimumTextureSize, MaximumTextureSize, "texture_width", "");
+  CheckRange(this->TextureHeight, MinimumTextureSize, MaximumTextureSize, "texture_height", "");
+  CheckRange(this->MaxStretch, MinimumMaxStretch, MaximumMaxStretch, "max_stretch", "");
 }
 
 double LappedTextureResult::Coverage() const
@@ -939,26 +962,6 @@ DistortionStats Summarise(std::vector<float>& area, std::vector<float>& angle)
   return s;
 }
 
-void CheckParameters(const LappedTextureParameters& p)
-{
-  if (!(p.PatchSize > 0.0) || !std::isfinite(p.PatchSize))
-  {
-    throw lumen::ParameterError("patch size must be a positive number of mm");
-  }
-  if (!(p.TexelsPerMm > 0.0) || !std::isfinite(p.TexelsPerMm))
-  {
-    throw lumen::ParameterError("texels per mm must be positive");
-  }
-  if (p.TextureWidth < 1 || p.TextureHeight < 1)
-  {
-    throw lumen::ParameterError("texture size must be at least 1 x 1 texels");
-  }
-  if (!(p.MaxStretch >= 1.0) || !std::isfinite(p.MaxStretch))
-  {
-    throw lumen::ParameterError("maximum stretch must be a number >= 1");
-  }
-}
-
 // Meshes from this size on are grown in two spatial halves at once (smaller ones are not worth
 // a second thread and keep their patches whole).
 constexpr vtkIdType MinimumTrianglesToSplit = 65536;
@@ -1071,7 +1074,7 @@ size_t LappedTextureMapper::GetMemorySize() const
 const LappedTextureResult& LappedTextureMapper::Map(const double* points, const TriangleMesh& mesh,
   const DualGraph& graph, const LappedTextureParameters& parameters, const Progress& progress)
 {
-  CheckParameters(parameters);
+  parameters.Validate();
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType np = mesh.NumberOfPoints;
   const vtkIdType* conn = mesh.Connectivity;
@@ -2018,7 +2021,7 @@ SplotchLayers ComputeSplotchLayers(const double* points, const TriangleMesh& mes
   const DualGraph& graph, const LappedTextureResult& base,
   const LappedTextureParameters& parameters, double outerRadius, const Progress& progress)
 {
-  CheckParameters(parameters);
+  parameters.Validate();
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType np = mesh.NumberOfPoints;
   const vtkIdType* conn = mesh.Connectivity;

@@ -35,14 +35,25 @@ Eigen::Matrix3d RotationAboutAxis(const Eigen::Vector3d& axis, double angle);
 Eigen::Vector3d UnfoldAcrossEdge(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   const Eigen::Vector3d& c, const Eigen::Vector3d& f);
 
+/// The valid ranges of the mapping's parameters, shared by LappedTextureParameters::Validate,
+/// vtkLumenLappedTexture's setters and the stages that read the parameters from JSON.
+constexpr double MinimumPatchSize = 1e-3; // mm
+constexpr double MaximumPatchSize = 1e5;  // mm
+constexpr double MinimumTexelsPerMm = 1e-3;
+constexpr double MaximumTexelsPerMm = 1e4;
+constexpr double MinimumMaxStretch = 1.0;
+constexpr double MaximumMaxStretch = 100.0;
+constexpr int MinimumTextureSize = 1;     // texels, width and height
+constexpr int MaximumTextureSize = 65536; // texels, width and height
+
 struct LappedTextureParameters
 {
-  double PatchSize = 16.0;    // mm, diameter of a patch on the surface, > 0
-  double TexelsPerMm = 24.0;  // texture resolution on the surface, > 0
-  int TextureWidth = 512;     // texels, >= 1
-  int TextureHeight = 512;    // texels, >= 1
-  double MaxStretch = 1.5;    // singular values of the 3D->plane map stay in [1/s, s], s >= 1
-  bool CheckOverlap = true;   // stop growth where the unfolded patch would overlap itself
+  double PatchSize = 16.0;   // mm, diameter of a patch on the surface, [1e-3, 1e5]
+  double TexelsPerMm = 24.0; // texture resolution on the surface, [1e-3, 1e4]
+  int TextureWidth = 512;    // texels, [1, 65536]
+  int TextureHeight = 512;   // texels, [1, 65536]
+  double MaxStretch = 1.5;   // singular values of the 3D->plane map stay in [1/s, s], s in [1, 100]
+  bool CheckOverlap = true;  // stop growth where the unfolded patch would overlap itself
   bool RandomRotation = true; // rotate each patch by a random angle in the texture
   std::uint32_t Seed = 1;     // random rotations (same seed, same result)
   // How the overlap is checked: each patch grown without the test and its boundary checked
@@ -50,6 +61,10 @@ struct LappedTextureParameters
   // every step only where the check fails (true); or the test at every step (false, slower).
   // The same patches either way.
   bool DeferOverlapTest = true;
+
+  /// Throws lumen::ParameterError for a value outside its range (or not a number), with a
+  /// message that starts with the parameter's JSON name ("patch_size: ...").
+  void Validate() const;
 };
 
 /// Distortion summary over a set of triangles: area distortion |s1 s2 - 1| and angle distortion
@@ -95,11 +110,11 @@ struct LappedTextureResult
 /// Maps the mesh (points: 3 doubles per vertex) with lapped patches. Triangles across boundary
 /// and non-manifold edges are not grown into; they are reached by later seeds. Reports progress
 /// through `progress` (and throws lumen::CancelledError when cancelled). Throws
-/// lumen::ParameterError for parameters out of range. A mesh of 65,536 triangles or more is
-/// split at the median of its points along the longest axis of their box (each triangle going
-/// with its centroid) and the two halves are grown at once (two vtkSMPTools tasks), no patch
-/// crossing the split, each half drawing its patches' rotations from a generator of its own; the
-/// result does not depend on the number of threads or their timing.
+/// lumen::ParameterError for parameters out of range (LappedTextureParameters::Validate). A mesh of
+/// 65,536 triangles or more is split at the median of its points along the longest axis of their
+/// box (each triangle going with its centroid) and the two halves are grown at once (two
+/// vtkSMPTools tasks), no patch crossing the split, each half drawing its patches' rotations from a
+/// generator of its own; the result does not depend on the number of threads or their timing.
 LappedTextureResult ComputeLappedTexture(const double* points, const mesh::TriangleMesh& mesh,
   const mesh::DualGraph& graph, const LappedTextureParameters& parameters,
   const Progress& progress = Progress());

@@ -170,7 +170,7 @@ int vtkLumenLappedTexture::RequestData(
       {
         vtkWarningMacro("no room for splotches: the texture square covers "
           << 2.0 * outer << " mm of surface, not more than the patch size " << this->PatchSize
-          << " mm (lower --texels-per-mm or --patch-size)");
+          << " mm (lower texels_per_mm or patch_size)");
       }
       layers = lumen::texture::ComputeSplotchLayers(
         coordinates->GetPointer(0), triangles, graph, this->Result, this->GetParameters(), outer);

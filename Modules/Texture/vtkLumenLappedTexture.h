@@ -43,29 +43,34 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Diameter of a patch on the surface, in mm. Default 16, range [1e-6, 1e6].
-  vtkSetClampMacro(PatchSize, double, 1e-6, 1e6);
+  /// Diameter of a patch on the surface, in mm. Default 16, range [1e-3, 1e5].
+  vtkSetClampMacro(
+    PatchSize, double, lumen::texture::MinimumPatchSize, lumen::texture::MaximumPatchSize);
   vtkGetMacro(PatchSize, double);
   ///@}
 
   ///@{
-  /// Texture resolution on the surface, in texels per mm. Default 24, range [1e-6, 1e6].
-  vtkSetClampMacro(TexelsPerMm, double, 1e-6, 1e6);
+  /// Texture resolution on the surface, in texels per mm. Default 24, range [1e-3, 1e4].
+  vtkSetClampMacro(
+    TexelsPerMm, double, lumen::texture::MinimumTexelsPerMm, lumen::texture::MaximumTexelsPerMm);
   vtkGetMacro(TexelsPerMm, double);
   ///@}
 
   ///@{
   /// Size of the texture image in texels (for the scale). Default 512 x 512, range [1, 65536].
-  vtkSetClampMacro(TextureWidth, int, 1, 65536);
+  vtkSetClampMacro(
+    TextureWidth, int, lumen::texture::MinimumTextureSize, lumen::texture::MaximumTextureSize);
   vtkGetMacro(TextureWidth, int);
-  vtkSetClampMacro(TextureHeight, int, 1, 65536);
+  vtkSetClampMacro(
+    TextureHeight, int, lumen::texture::MinimumTextureSize, lumen::texture::MaximumTextureSize);
   vtkGetMacro(TextureHeight, int);
   ///@}
 
   ///@{
   /// Largest stretch (singular value of the surface-to-plane map, or its inverse) a patch may
   /// reach before it stops growing. Default 1.5, range [1, 100].
-  vtkSetClampMacro(MaxStretch, double, 1.0, 100.0);
+  vtkSetClampMacro(
+    MaxStretch, double, lumen::texture::MinimumMaxStretch, lumen::texture::MaximumMaxStretch);
   vtkGetMacro(MaxStretch, double);
   ///@}
 
@@ -112,14 +117,15 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double PatchSize = 16.0;
-  double TexelsPerMm = 24.0;
-  int TextureWidth = 512;
-  int TextureHeight = 512;
-  double MaxStretch = 1.5;
-  bool CheckOverlap = true;
-  bool RandomRotation = true;
-  unsigned int Seed = 1;
+  // The defaults are those of LappedTextureParameters.
+  double PatchSize = lumen::texture::LappedTextureParameters().PatchSize;
+  double TexelsPerMm = lumen::texture::LappedTextureParameters().TexelsPerMm;
+  int TextureWidth = lumen::texture::LappedTextureParameters().TextureWidth;
+  int TextureHeight = lumen::texture::LappedTextureParameters().TextureHeight;
+  double MaxStretch = lumen::texture::LappedTextureParameters().MaxStretch;
+  bool CheckOverlap = lumen::texture::LappedTextureParameters().CheckOverlap;
+  bool RandomRotation = lumen::texture::LappedTextureParameters().RandomRotation;
+  unsigned int Seed = lumen::texture::LappedTextureParameters().Seed;
 
   lumen::texture::LappedTextureResult Result;
   vtkSmartPointer<vtkImageData> AlphaMask;

@@ -1,6 +1,7 @@
 // Flattening (the report's §4.2) and the lapped texture mapping (§4.3): exact unfolding of
 // developable strips, growth stopped by overlap, stretch and patch size, full coverage with no
 // flipped triangles, and the filter's output and error policy.
+#include "lumenError.h"
 #include "lumenLappedTexture.h"
 #include "lumenMucosaTexture.h"
 #include "lumenTestMeshes.h"
@@ -328,12 +329,12 @@ TEST(Flattening, OverlapStopsGrowthWhereThePatchMeetsItselfExactly)
 
 TEST(Flattening, OverlapStopsGrowthOnABumpySurface)
 {
-  // Marching cubes of blended spheres and a torus, with patches stopped by overlap alone (no
-  // stretch bound, no patch size): saddles fold the unfolding over itself.
+  // Marching cubes of blended spheres and a torus, with patches stopped by overlap alone (the
+  // largest stretch bound, no patch size): saddles fold the unfolding over itself.
   auto mc = lumen::test::MakeMarchingCubes(24);
   LappedTextureParameters p;
   p.PatchSize = 1000.0;
-  p.MaxStretch = 1e6;
+  p.MaxStretch = 100.0;
   EXPECT_GT(PatchesWithOverlapCheck(mc, p, "marching cubes", false), 1u);
 }
 
@@ -353,13 +354,13 @@ TEST(Flattening, DeferredOverlapTestGrowsThePatchesOfTheTestAtEveryStep)
   const Case cases[] = {
     { "fan", Fan(12, 1.0, 4.0, xyz), 1000.0, 100.0 },
     { "double fan", Fan(12, 2.0, 0.0, xyz), 1000.0, 1.0 + 1e-9 },
-    { "marching cubes, no bounds", lumen::test::MakeMarchingCubes(24), 1000.0, 1e6 },
+    { "marching cubes, loosest bounds", lumen::test::MakeMarchingCubes(24), 1000.0, 100.0 },
     { "marching cubes", lumen::test::MakeMarchingCubes(48), 8.0, 1.5 },
     { "shuffled marching cubes", lumen::test::Shuffle(lumen::test::MakeMarchingCubes(48), 3), 8.0,
       1.5 },
     { "sphere", lumen::test::MakeSphere(40), 12.0, 1.2 },
     { "random soup", lumen::test::MakeRandomSoup(40, 300, 5), 8.0, 1.5 },
-    { "Moebius strip", lumen::test::MakeMoebiusStrip(60, 4), 1000.0, 1e6 },
+    { "Moebius strip", lumen::test::MakeMoebiusStrip(60, 4), 1000.0, 100.0 },
     { "Moebius strip, bounded", lumen::test::MakeMoebiusStrip(60, 4), 1000.0, 3.0 },
     { "split tube", lumen::test::MakeTube(100, 400), 16.0, 1.5 },
   };
@@ -403,6 +404,56 @@ TEST(Flattening, StretchAndPatchSizeStopGrowth)
   // Smaller patches, more of them.
   p.PatchSize = 6.0;
   EXPECT_GT(Map(sphere, p).Result.Patches.size(), m.Result.Patches.size());
+}
+
+TEST(LappedTexture, ParametersOutsideTheirRangesAreErrorsNamingTheParameter)
+{
+  EXPECT_NO_THROW(LappedTextureParameters().Validate());
+  struct Case
+  {
+    const char* Name;
+    void (*Set)(LappedTextureParameters&);
+  };
+  const Case cases[] = {
+    { "patch_size: ", [](LappedTextureParameters& p) { p.PatchSize = 0.5 * MinimumPatchSize; } },
+    { "patch_size: ", [](LappedTextureParameters& p) { p.PatchSize = 2.0 * MaximumPatchSize; } },
+    { "patch_size: ", [](LappedTextureParameters& p) { p.PatchSize = std::nan(""); } },
+    { "texels_per_mm: ",
+      [](LappedTextureParameters& p) { p.TexelsPerMm = 0.5 * MinimumTexelsPerMm; } },
+    { "texels_per_mm: ",
+      [](LappedTextureParameters& p) { p.TexelsPerMm = 2.0 * MaximumTexelsPerMm; } },
+    { "max_stretch: ", [](LappedTextureParameters& p) { p.MaxStretch = 0.99; } },
+    { "max_stretch: ",
+      [](LappedTextureParameters& p) { p.MaxStretch = std::numeric_limits<double>::infinity(); } },
+    { "texture_width: ", [](LappedTextureParameters& p) { p.TextureWidth = 0; } },
+    { "texture_width: ",
+      [](LappedTextureParameters& p) { p.TextureWidth = MaximumTextureSize + 1; } },
+    { "texture_height: ", [](LappedTextureParameters& p) { p.TextureHeight = -1; } },
+  };
+  auto tube = lumen::test::MakeTube(8, 4);
+  for (const Case& c : cases)
+  {
+    LappedTextureParameters p;
+    c.Set(p);
+    try
+    {
+      p.Validate();
+      ADD_FAILURE() << c.Name << "no error";
+    }
+    catch (const lumen::ParameterError& e)
+    {
+      EXPECT_EQ(std::string(e.what()).rfind(c.Name, 0), 0u) << e.what();
+    }
+    EXPECT_THROW(Map(tube, p), lumen::ParameterError) << c.Name;
+  }
+  // The ends of each range are valid.
+  LappedTextureParameters p;
+  p.PatchSize = MaximumPatchSize;
+  p.TexelsPerMm = MinimumTexelsPerMm;
+  p.MaxStretch = MaximumMaxStretch;
+  p.TextureWidth = MaximumTextureSize;
+  p.TextureHeight = MinimumTextureSize;
+  EXPECT_NO_THROW(p.Validate());
 }
 
 TEST(LappedTexture, CoversMarchingCubesShuffledAndBrokenMeshes)
@@ -608,7 +659,7 @@ TEST(LappedTexture, PatchPercentilesAgreeWithNthElement)
   {
     double PatchSize, MaxStretch;
   };
-  for (const Case c : { Case{ 6.0, 1.5 }, Case{ 1000.0, 1e6 } })
+  for (const Case c : { Case{ 6.0, 1.5 }, Case{ 1000.0, 100.0 } })
   {
     LappedTextureParameters p;
     p.PatchSize = c.PatchSize;
@@ -721,6 +772,39 @@ TEST(LappedTextureFilter, OutputRendersWithAPlainTexture)
   }
   EXPECT_EQ(filter->GetResult().FlippedTriangles, 0);
   EXPECT_EQ(filter->GetResult().CoveredTriangles, sphere->GetNumberOfPolys());
+}
+
+TEST(LappedTextureFilter, DefaultsAndRangesAreThoseOfTheParameters)
+{
+  vtkNew<vtkLumenLappedTexture> filter;
+  const LappedTextureParameters defaults;
+  const LappedTextureParameters p = filter->GetParameters();
+  EXPECT_EQ(p.PatchSize, defaults.PatchSize);
+  EXPECT_EQ(p.TexelsPerMm, defaults.TexelsPerMm);
+  EXPECT_EQ(p.TextureWidth, defaults.TextureWidth);
+  EXPECT_EQ(p.TextureHeight, defaults.TextureHeight);
+  EXPECT_EQ(p.MaxStretch, defaults.MaxStretch);
+  EXPECT_EQ(p.CheckOverlap, defaults.CheckOverlap);
+  EXPECT_EQ(p.RandomRotation, defaults.RandomRotation);
+  EXPECT_EQ(p.Seed, defaults.Seed);
+  // Values outside the ranges are clamped to their ends, which Validate accepts.
+  filter->SetPatchSize(0.0);
+  EXPECT_EQ(filter->GetPatchSize(), MinimumPatchSize);
+  filter->SetPatchSize(1e9);
+  EXPECT_EQ(filter->GetPatchSize(), MaximumPatchSize);
+  filter->SetTexelsPerMm(0.0);
+  EXPECT_EQ(filter->GetTexelsPerMm(), MinimumTexelsPerMm);
+  filter->SetTexelsPerMm(1e9);
+  EXPECT_EQ(filter->GetTexelsPerMm(), MaximumTexelsPerMm);
+  filter->SetMaxStretch(0.5);
+  EXPECT_EQ(filter->GetMaxStretch(), MinimumMaxStretch);
+  filter->SetMaxStretch(1e9);
+  EXPECT_EQ(filter->GetMaxStretch(), MaximumMaxStretch);
+  filter->SetTextureWidth(0);
+  EXPECT_EQ(filter->GetTextureWidth(), MinimumTextureSize);
+  filter->SetTextureHeight(1 << 20);
+  EXPECT_EQ(filter->GetTextureHeight(), MaximumTextureSize);
+  EXPECT_NO_THROW(filter->GetParameters().Validate());
 }
 
 TEST(LappedTextureFilter, ErrorPolicy)

@@ -166,7 +166,7 @@ TEST(LappedTextureDigest, BrokenAndTwistedMeshes)
   p.PatchSize = 8.0;
   ExpectMapping(lumen::test::MakeRandomSoup(40, 300, 5), p, 0x23406786f2ea117bull, "random soup");
   p.PatchSize = 1000.0;
-  p.MaxStretch = 1e6;
+  p.MaxStretch = 100.0;
   ExpectMapping(lumen::test::MakeMoebiusStrip(60, 4), p, 0x15911c394b1384f1ull, "Moebius strip");
 }
 
