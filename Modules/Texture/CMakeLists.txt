@@ -4,7 +4,11 @@
 lumen_add_module(Texture
   SOURCES
     lumenLappedTexture.cxx
+    lumenLappedTextureGrowth.cxx
+    lumenLappedTextureOverlap.cxx
+    lumenLappedTextureStatistics.cxx
     lumenMucosaTexture.cxx
+    lumenSplotchLayers.cxx
     vtkLumenLappedTexture.cxx
   PUBLIC_DEPENDS
     Lumen::Core
