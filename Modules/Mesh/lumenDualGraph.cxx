@@ -18,6 +18,9 @@ bool IsDegenerate(const vtkIdType* c)
   return c[0] == c[1] || c[1] == c[2] || c[2] == c[0];
 }
 
+// Loops shorter than this run both halves on the calling thread.
+constexpr vtkIdType TwoHalvesMinimum = 16384;
+
 // 32-bit ids (half the memory traffic of 64-bit ones): every half-edge and vertex id must fit.
 void CheckSize(const TriangleMesh& mesh)
 {
@@ -32,10 +35,10 @@ void CheckSize(const TriangleMesh& mesh)
 
 } // namespace
 
-DualGraph BuildDualGraph(const TriangleMesh& mesh)
+DualGraph BuildDualGraph(const TriangleMesh& mesh, const Progress& progress)
 {
   DualGraphBuilder builder;
-  builder.Build(mesh);
+  builder.Build(mesh, progress);
   return builder.TakeGraph();
 }
 
@@ -67,11 +70,10 @@ size_t DualGraphBuilder::GetMemorySize() const
   return n;
 }
 
-const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
+const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh, const Progress& progress)
 {
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType np = mesh.NumberOfPoints;
-  const vtkIdType* conn = mesh.Connectivity;
   if (nt < 0 || np < 0)
   {
     throw lumen::Error("dual graph: negative number of triangles or points");
@@ -84,16 +86,34 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
   graph.NonManifoldEdges.clear();
   graph.NonManifoldTriangles.clear();
   graph.DegenerateTriangles.clear();
-  std::int32_t* const neighbor = graph.EdgeNeighbor.data();
+  progress.Report(0.0);
+  this->CountHalfEdges(mesh, progress);
+  progress.Report(0.3);
+  this->ScatterHalfEdges(mesh, progress);
+  progress.Report(0.6);
+  this->LinkBuckets(np, progress);
+  progress.CheckCancelled();
+  this->JoinReports();
+  progress.Report(1.0);
+  return graph;
+}
 
+// How often the passes look at the cancel flag.
+constexpr vtkIdType CancelInterval = 65536;
+
+void DualGraphBuilder::CountHalfEdges(const TriangleMesh& mesh, const Progress& progress)
+{
+  const vtkIdType nt = mesh.NumberOfTriangles;
+  const vtkIdType np = mesh.NumberOfPoints;
+  const vtkIdType* conn = mesh.Connectivity;
+  std::int32_t* const neighbor = this->Graph.EdgeNeighbor.data();
   // Counting sort of the half-edges (3 t + k) by their smaller vertex, the triangles in two
   // halves (one per core): each half counts its own half-edges per vertex, so that bucket v
   // holds half 0's entries of v, then half 1's. The ids are checked on the way.
   this->Next[0].assign(np, 0);
   this->Next[1].assign(np, 0);
   vtkIdType bad[2] = { -1, -1 };
-  const vtkIdType minimum = 16384;
-  detail::TwoHalves(nt, minimum,
+  detail::TwoHalves(nt, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       std::uint32_t* const count = this->Next[half].data();
@@ -102,6 +122,10 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
       const auto n = static_cast<std::uint64_t>(np);
       for (vtkIdType t = begin; t < end; ++t)
       {
+        if (t % CancelInterval == 0 && progress.IsCancelled())
+        {
+          return;
+        }
         const vtkIdType* c = conn + 3 * t;
         if (static_cast<std::uint64_t>(c[0]) >= n || static_cast<std::uint64_t>(c[1]) >= n ||
           static_cast<std::uint64_t>(c[2]) >= n)
@@ -132,6 +156,7 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
         std::to_string(id) + ", outside [0, " + std::to_string(np) + ")");
     }
   }
+  progress.CheckCancelled();
   // Prefix sum: Next[0][v] becomes where half 0 writes v's entries, Next[1][v] where half 1
   // does. After the scatter Next[1][v] is the end of bucket v (the start of bucket v + 1).
   std::uint32_t* const next0 = this->Next[0].data();
@@ -145,15 +170,27 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
     running += c0 + c1;
   }
   this->Bucket.resize(running);
+}
+
+void DualGraphBuilder::ScatterHalfEdges(const TriangleMesh& mesh, const Progress& progress)
+{
+  const vtkIdType nt = mesh.NumberOfTriangles;
+  const vtkIdType* conn = mesh.Connectivity;
+  std::uint32_t* const next0 = this->Next[0].data();
+  std::uint32_t* const next1 = this->Next[1].data();
   std::uint64_t* const entries = this->Bucket.data();
   // Each entry keeps the larger vertex with the half-edge, so the pass below reads the buckets
   // only.
-  detail::TwoHalves(nt, minimum,
+  detail::TwoHalves(nt, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       std::uint32_t* const next = half == 0 ? next0 : next1;
       for (vtkIdType t = begin; t < end; ++t)
       {
+        if (t % CancelInterval == 0 && progress.IsCancelled())
+        {
+          return;
+        }
         const vtkIdType* c = conn + 3 * t;
         if (IsDegenerate(c))
         {
@@ -168,12 +205,19 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
         }
       }
     });
+  progress.CheckCancelled();
+}
 
+void DualGraphBuilder::LinkBuckets(vtkIdType np, const Progress& progress)
+{
+  std::int32_t* const neighbor = this->Graph.EdgeNeighbor.data();
+  const std::uint32_t* const next1 = this->Next[1].data();
+  std::uint64_t* const entries = this->Bucket.data();
   // One pass over each bucket (a vertex's edges to larger vertices, a handful): sort by the
   // larger vertex, then runs of equal keys are the triangles on one edge. The vertex range is
   // split in two halves; each half writes its own half-edges and its own reports, joined in
   // vertex order.
-  detail::TwoHalves(np, minimum,
+  detail::TwoHalves(np, TwoHalvesMinimum,
     [&, entries](vtkIdType vBegin, vtkIdType vEnd, int half)
     {
       std::vector<MeshEdge>& boundary = this->Boundary[half];
@@ -184,6 +228,10 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
       around.clear();
       for (vtkIdType v = vBegin; v < vEnd; ++v)
       {
+        if (v % CancelInterval == 0 && progress.IsCancelled())
+        {
+          return;
+        }
         std::uint64_t* const first = entries + (v == 0 ? 0 : next1[v - 1]);
         std::uint64_t* const last = entries + next1[v];
         if (last - first == 2)
@@ -245,6 +293,11 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
         }
       }
     });
+}
+
+void DualGraphBuilder::JoinReports()
+{
+  DualGraph& graph = this->Graph;
   for (int half = 0; half < 2; ++half)
   {
     graph.DegenerateTriangles.insert(graph.DegenerateTriangles.end(),
@@ -258,7 +311,6 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
       graph.NonManifoldTriangles.push_back(std::move(triangles));
     }
   }
-  return graph;
 }
 
 } // namespace mesh

@@ -14,6 +14,7 @@
 #ifndef lumenDualGraph_h
 #define lumenDualGraph_h
 
+#include "lumenProgress.h"
 #include "lumenTriangleMesh.h"
 
 #include <vtkType.h>
@@ -61,21 +62,30 @@ struct DualGraph
 };
 
 /// The dual graph (counting sort by the smaller vertex id). Throws lumen::Error when a vertex id
-/// is outside [0, NumberOfPoints) or the mesh is larger than MaxDualGraphIndex allows.
-DualGraph BuildDualGraph(const TriangleMesh& mesh);
+/// is outside [0, NumberOfPoints) or the mesh is larger than MaxDualGraphIndex allows. Reports
+/// progress after each of its passes over the mesh and throws lumen::CancelledError soon after
+/// `progress` is cancelled.
+DualGraph BuildDualGraph(const TriangleMesh& mesh, const Progress& progress = Progress());
 
 /// The dual graph with buffers kept between calls (no allocation when the next mesh is no
 /// larger): for rebuilding the graph of a mesh being edited.
 class DualGraphBuilder
 {
 public:
-  const DualGraph& Build(const TriangleMesh& mesh);
+  const DualGraph& Build(const TriangleMesh& mesh, const Progress& progress = Progress());
   const DualGraph& GetGraph() const { return this->Graph; }
   DualGraph&& TakeGraph() { return std::move(this->Graph); }
   /// Bytes held: the graph (output) and the working buffers (capacities).
   std::size_t GetMemorySize() const;
 
 private:
+  // The passes of Build: the half-edges counted per smaller vertex (and the ids checked), put
+  // into their vertices' buckets, the buckets' runs linked, the halves' reports joined.
+  void CountHalfEdges(const TriangleMesh& mesh, const Progress& progress);
+  void ScatterHalfEdges(const TriangleMesh& mesh, const Progress& progress);
+  void LinkBuckets(vtkIdType np, const Progress& progress);
+  void JoinReports();
+
   DualGraph Graph;
   // Per half of the triangles (the second counted and scattered on another thread): the counts
   // per smaller vertex, then where that half writes its next entry of each vertex.

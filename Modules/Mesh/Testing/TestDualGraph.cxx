@@ -7,6 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <memory>
+#include <string>
+
 using namespace lumen::mesh;
 using lumen::test::BuildDualGraphFaithful;
 using lumen::test::BuildDualGraphVtk;
@@ -141,4 +146,25 @@ TEST(DualGraph, MeshTooLargeForThirtyTwoBitIdsIsAnError)
   const TriangleMesh points{ conn.data(), 1, MaxDualGraphIndex + 1 };
   EXPECT_THROW(BuildDualGraph(points), lumen::Error);
   EXPECT_NO_THROW(BuildDualGraph(TriangleMesh{ conn.data(), 1, 3 }));
+}
+
+TEST(DualGraph, ReportsProgressAndStopsWhenCancelled)
+{
+  auto tube = lumen::test::MakeTube(100, 400);
+  std::vector<vtkIdType> storage;
+  const TriangleMesh view = ViewTriangles(tube, storage);
+  std::vector<double> reported;
+  const lumen::Progress progress(
+    [&reported](double fraction, const std::string&) { reported.push_back(fraction); });
+  const DualGraph graph = BuildDualGraph(view, progress);
+  EXPECT_TRUE(graph.EdgeNeighbor == BuildDualGraph(view).EdgeNeighbor);
+  ASSERT_GE(reported.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_EQ(reported.back(), 1.0);
+
+  // Cancelled from the first report on: no graph.
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  const lumen::Progress cancelling(
+    [cancel](double, const std::string&) { cancel->store(true); }, cancel);
+  EXPECT_THROW(BuildDualGraph(view, cancelling), lumen::CancelledError);
 }
