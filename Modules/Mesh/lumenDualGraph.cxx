@@ -79,14 +79,14 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh, const Progres
     throw lumen::Error("dual graph: negative number of triangles or points");
   }
   CheckSize(mesh);
+  progress.Report(0.0);
   DualGraph& graph = this->Graph;
   // Every half-edge is written once below; no fill needed.
-  graph.EdgeNeighbor.resize(3 * nt);
+  detail::ResizeInSteps(graph.EdgeNeighbor, 3 * nt, progress, 0.0);
   graph.BoundaryEdges.clear();
   graph.NonManifoldEdges.clear();
   graph.NonManifoldTriangles.clear();
   graph.DegenerateTriangles.clear();
-  progress.Report(0.0);
   this->CountHalfEdges(mesh, progress);
   progress.Report(0.3);
   this->ScatterHalfEdges(mesh, progress);
@@ -98,11 +98,9 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh, const Progres
   return graph;
 }
 
-// How often the passes look at the cancel flag.
-constexpr vtkIdType CancelInterval = 65536;
-
 void DualGraphBuilder::CountHalfEdges(const TriangleMesh& mesh, const Progress& progress)
 {
+  detail::HalvesProgress steps(progress, mesh.NumberOfTriangles, 0.0, 0.3);
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType np = mesh.NumberOfPoints;
   const vtkIdType* conn = mesh.Connectivity;
@@ -122,7 +120,7 @@ void DualGraphBuilder::CountHalfEdges(const TriangleMesh& mesh, const Progress& 
       const auto n = static_cast<std::uint64_t>(np);
       for (vtkIdType t = begin; t < end; ++t)
       {
-        if (t % CancelInterval == 0 && progress.IsCancelled())
+        if (!steps.Step(t))
         {
           return;
         }
@@ -169,11 +167,12 @@ void DualGraphBuilder::CountHalfEdges(const TriangleMesh& mesh, const Progress& 
     next1[v] = running + c0;
     running += c0 + c1;
   }
-  this->Bucket.resize(running);
+  detail::ResizeInSteps(this->Bucket, running, progress, 0.3);
 }
 
 void DualGraphBuilder::ScatterHalfEdges(const TriangleMesh& mesh, const Progress& progress)
 {
+  detail::HalvesProgress steps(progress, mesh.NumberOfTriangles, 0.3, 0.6);
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType* conn = mesh.Connectivity;
   std::uint32_t* const next0 = this->Next[0].data();
@@ -187,7 +186,7 @@ void DualGraphBuilder::ScatterHalfEdges(const TriangleMesh& mesh, const Progress
       std::uint32_t* const next = half == 0 ? next0 : next1;
       for (vtkIdType t = begin; t < end; ++t)
       {
-        if (t % CancelInterval == 0 && progress.IsCancelled())
+        if (!steps.Step(t))
         {
           return;
         }
@@ -210,6 +209,7 @@ void DualGraphBuilder::ScatterHalfEdges(const TriangleMesh& mesh, const Progress
 
 void DualGraphBuilder::LinkBuckets(vtkIdType np, const Progress& progress)
 {
+  detail::HalvesProgress steps(progress, np, 0.6, 1.0);
   std::int32_t* const neighbor = this->Graph.EdgeNeighbor.data();
   const std::uint32_t* const next1 = this->Next[1].data();
   std::uint64_t* const entries = this->Bucket.data();
@@ -228,7 +228,7 @@ void DualGraphBuilder::LinkBuckets(vtkIdType np, const Progress& progress)
       around.clear();
       for (vtkIdType v = vBegin; v < vEnd; ++v)
       {
-        if (v % CancelInterval == 0 && progress.IsCancelled())
+        if (!steps.Step(v))
         {
           return;
         }

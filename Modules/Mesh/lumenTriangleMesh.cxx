@@ -13,7 +13,8 @@ namespace lumen
 namespace mesh
 {
 
-TriangleMesh ViewTriangles(vtkPolyData* mesh, std::vector<vtkIdType>& storage)
+TriangleMesh ViewTriangles(
+  vtkPolyData* mesh, std::vector<vtkIdType>& storage, const Progress& progress)
 {
   TriangleMesh view;
   if (!mesh)
@@ -33,12 +34,17 @@ TriangleMesh ViewTriangles(vtkPolyData* mesh, std::vector<vtkIdType>& storage)
   }
   for (vtkIdType c = 0; c < nc; ++c)
   {
+    if (c % 65536 == 0)
+    {
+      progress.Report(static_cast<double>(c) / static_cast<double>(nc));
+    }
     if (polys->GetCellSize(c) != 3)
     {
       throw lumen::Error(
         "mesh polygon " + std::to_string(c) + " is not a triangle (triangulate it first)");
     }
   }
+  progress.Report(1.0);
   view.NumberOfTriangles = nc;
   if (polys->IsStorage64Bit() && sizeof(vtkIdType) == 8)
   {

@@ -3,6 +3,8 @@
 #ifndef lumenTriangleMesh_h
 #define lumenTriangleMesh_h
 
+#include "lumenProgress.h"
+
 #include <vtkType.h>
 
 #include <vector>
@@ -24,8 +26,10 @@ struct TriangleMesh
 
 /// The triangles (polys) of a polydata as a TriangleMesh. Throws lumen::Error when a polygon is
 /// not a triangle. The view points into the polydata's own 64-bit connectivity when it has one,
-/// otherwise into `storage`; it is valid while both live.
-TriangleMesh ViewTriangles(vtkPolyData* mesh, std::vector<vtkIdType>& storage);
+/// otherwise into `storage`; it is valid while both live. Reports progress every 65,536
+/// polygons checked (throwing lumen::CancelledError once `progress` is cancelled).
+TriangleMesh ViewTriangles(
+  vtkPolyData* mesh, std::vector<vtkIdType>& storage, const Progress& progress = Progress());
 
 } // namespace mesh
 } // namespace lumen
