@@ -6,8 +6,6 @@
 #include "lumenLappedTextureStretch.h"
 #include "lumenTwoHalves.h"
 
-#include <vtkSMPTools.h>
-
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -15,6 +13,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace lumen
 {
@@ -25,6 +24,9 @@ using mesh::DualGraph;
 using mesh::MaxDualGraphIndex;
 using mesh::TriangleMesh;
 using mesh::detail::TwoHalves;
+
+using mesh::detail::HalvesProgress;
+using mesh::detail::ResizeInSteps;
 
 using detail::GrowSide;
 using detail::GrowthPart;
@@ -158,12 +160,12 @@ namespace
 // triangle gets a patch and its corner points (the grown ones as they are accepted, the
 // degenerate ones a patch each), so only PatchOfTriangle needs its -1, set by
 // ClassifyTriangles. Buffers are kept: no allocation when this mesh is no larger than the last.
-void ResetResult(LappedTextureResult& result, vtkIdType nt, vtkIdType np)
+void ResetResult(LappedTextureResult& result, vtkIdType nt, vtkIdType np, const Progress& progress)
 {
-  result.PatchOfTriangle.resize(nt);
-  result.CornerPoint.resize(3 * nt);
-  result.AreaDistortion.resize(nt);
-  result.AngleDistortion.resize(nt);
+  ResizeInSteps(result.PatchOfTriangle, nt, progress, 0.0);
+  ResizeInSteps(result.CornerPoint, 3 * nt, progress, 0.0);
+  ResizeInSteps(result.AreaDistortion, nt, progress, 0.0);
+  ResizeInSteps(result.AngleDistortion, nt, progress, 0.0);
   result.PointSource.clear();
   result.PointTCoords.clear();
   result.PointPlane.clear();
@@ -194,8 +196,10 @@ struct SplitPlane
 // The split axis is the longest of the finite points' box (every centroid lies in it), the
 // split the median of the points along it, to a 1/SplitBins of the box (the same for the same
 // mesh, whatever the threads do; about the triangles' median, two to a vertex).
-SplitPlane FindSplit(const double* points, vtkIdType np, MapperWorkspace& w)
+SplitPlane FindSplit(
+  const double* points, vtkIdType np, MapperWorkspace& w, const Progress& progress)
 {
+  HalvesProgress boxSteps(progress, np, 0.0, 0.5);
   const double inf = std::numeric_limits<double>::infinity();
   double boxLo[2][3] = { { inf, inf, inf }, { inf, inf, inf } };
   double boxHi[2][3] = { { -inf, -inf, -inf }, { -inf, -inf, -inf } };
@@ -205,7 +209,7 @@ SplitPlane FindSplit(const double* points, vtkIdType np, MapperWorkspace& w)
       // Bounds in locals, stored once: the two halves' slots share a cache line.
       double lo[3] = { inf, inf, inf };
       double hi[3] = { -inf, -inf, -inf };
-      for (vtkIdType v = begin; v < end; ++v)
+      for (vtkIdType v = begin; v < end && boxSteps.Step(v); ++v)
       {
         for (int d = 0; d < 3; ++d)
         {
@@ -223,6 +227,7 @@ SplitPlane FindSplit(const double* points, vtkIdType np, MapperWorkspace& w)
         boxHi[half][d] = hi[d];
       }
     });
+  boxSteps.CheckCancelled();
   SplitPlane plane;
   double lo[3], extent[3];
   for (int d = 0; d < 3; ++d)
@@ -240,12 +245,13 @@ SplitPlane FindSplit(const double* points, vtkIdType np, MapperWorkspace& w)
   }
   plane.BinScale = SplitBins / extent[axis];
   const double origin = plane.Origin, binScale = plane.BinScale;
+  HalvesProgress binSteps(progress, np, 0.5, 1.0);
   TwoHalves(np, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       std::vector<std::uint32_t>& histogram = w.Histogram[half];
       histogram.assign(SplitBins, 0);
-      for (vtkIdType v = begin; v < end; ++v)
+      for (vtkIdType v = begin; v < end && binSteps.Step(v); ++v)
       {
         const double b = (points[3 * v + axis] - origin) * binScale;
         if (std::isfinite(b))
@@ -254,6 +260,7 @@ SplitPlane FindSplit(const double* points, vtkIdType np, MapperWorkspace& w)
         }
       }
     });
+  binSteps.CheckCancelled();
   vtkIdType total = 0;
   for (int b = 0; b < SplitBins; ++b)
   {
@@ -276,8 +283,9 @@ SplitPlane FindSplit(const double* points, vtkIdType np, MapperWorkspace& w)
 // triangle), and every triangle's patch set to none. Returns the mean edge length, from every
 // 16th triangle's longest edge.
 double ClassifyTriangles(const double* points, const TriangleMesh& mesh, const SplitPlane& plane,
-  MapperWorkspace& w, LappedTextureResult& result)
+  MapperWorkspace& w, LappedTextureResult& result, const Progress& progress)
 {
+  HalvesProgress steps(progress, mesh.NumberOfTriangles);
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType* conn = mesh.Connectivity;
   auto P = [points](vtkIdType v)
@@ -297,7 +305,7 @@ double ClassifyTriangles(const double* points, const TriangleMesh& mesh, const S
       vtkIdType count = 0;
       signed char* const grower = w.Grower.data();
       std::int32_t* const patchOf = result.PatchOfTriangle.data();
-      for (vtkIdType t = begin; t < end; ++t)
+      for (vtkIdType t = begin; t < end && steps.Step(t); ++t)
       {
         const vtkIdType* c = conn + 3 * t;
         const Vec3 p0 = P(c[0]), p1 = P(c[1]), p2 = P(c[2]);
@@ -327,12 +335,14 @@ double ClassifyTriangles(const double* points, const TriangleMesh& mesh, const S
       edgeSum[half] = sum;
       edgeCount[half] = count;
     });
+  steps.CheckCancelled();
   return (edgeSum[0] + edgeSum[1]) / std::max<vtkIdType>(1, edgeCount[0] + edgeCount[1]);
 }
 
 // Side 1's patches and points after side 0's (their ids moved on by side 0's counts), and the
 // totals of both sides.
-void MergeSides(MapperWorkspace& w, LappedTextureResult& result, vtkIdType nt, bool split)
+void MergeSides(MapperWorkspace& w, LappedTextureResult& result, vtkIdType nt, bool split,
+  const Progress& progress)
 {
   GrowthPart& s0 = w.Parts[0];
   const std::int32_t patchOffset = static_cast<std::int32_t>(result.Patches.size());
@@ -342,30 +352,43 @@ void MergeSides(MapperWorkspace& w, LappedTextureResult& result, vtkIdType nt, b
   if (split)
   {
     GrowthPart& s1 = w.Parts[1];
-    // The two point arrays copied at once, one by each thread.
+    // The point arrays copied at once, one by each thread, in pieces between progress steps.
+    HalvesProgress copySteps(progress, 3 * static_cast<vtkIdType>(s1.PointSource.size()), 0.0, 0.5);
+    auto append = [&copySteps](auto& to, const auto& from)
+    {
+      constexpr size_t Piece = HalvesProgress::Interval;
+      for (size_t i = 0; i < from.size(); i += Piece)
+      {
+        to.insert(to.end(), from.begin() + i, from.begin() + std::min(from.size(), i + Piece));
+        if (!copySteps.Step(HalvesProgress::Interval))
+        {
+          return;
+        }
+      }
+    };
     TwoHalves(2, 0,
       [&](vtkIdType, vtkIdType, int half)
       {
         if (half == 0)
         {
           result.Patches.insert(result.Patches.end(), s1.Patches.begin(), s1.Patches.end());
-          result.PointSource.insert(
-            result.PointSource.end(), s1.PointSource.begin(), s1.PointSource.end());
-          result.PointTCoords.insert(
-            result.PointTCoords.end(), s1.PointTCoords.begin(), s1.PointTCoords.end());
+          append(result.PointSource, s1.PointSource);
+          append(result.PointTCoords, s1.PointTCoords);
         }
         else
         {
-          result.PointPlane.insert(
-            result.PointPlane.end(), s1.PointPlane.begin(), s1.PointPlane.end());
+          append(result.PointPlane, s1.PointPlane);
         }
       });
+    copySteps.CheckCancelled();
     grown += s1.Grown;
     flippedCount += s1.Flipped;
+    progress.Report(0.5);
+    HalvesProgress steps(progress, nt, 0.5, 1.0);
     TwoHalves(nt, TwoHalvesMinimum,
       [&](vtkIdType begin, vtkIdType end, int)
       {
-        for (vtkIdType t = begin; t < end; ++t)
+        for (vtkIdType t = begin; t < end && steps.Step(t); ++t)
         {
           if (w.Grower[t] == 1) // side 1's (degenerate triangles are not grown)
           {
@@ -377,6 +400,7 @@ void MergeSides(MapperWorkspace& w, LappedTextureResult& result, vtkIdType nt, b
           }
         }
       });
+    steps.CheckCancelled();
   }
   w.AllFinite = w.Parts[0].Finite && (!split || w.Parts[1].Finite);
   w.Grown = grown;
@@ -386,7 +410,7 @@ void MergeSides(MapperWorkspace& w, LappedTextureResult& result, vtkIdType nt, b
 // Degenerate triangles (grown by no side): a patch each, laid along their longest edge (zero
 // area in the plane).
 void PlaceDegenerateTriangles(const double* points, const TriangleMesh& mesh, double texScaleU,
-  MapperWorkspace& w, LappedTextureResult& result)
+  MapperWorkspace& w, LappedTextureResult& result, const Progress& progress)
 {
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType* conn = mesh.Connectivity;
@@ -404,6 +428,10 @@ void PlaceDegenerateTriangles(const double* points, const TriangleMesh& mesh, do
   };
   for (vtkIdType t = 0; t < nt; ++t)
   {
+    if (t % HalvesProgress::Interval == 0)
+    {
+      progress.Report(static_cast<double>(t) / static_cast<double>(nt));
+    }
     if (w.Grower[t] >= 0)
     {
       continue;
@@ -544,7 +572,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   }
   Workspace& w = *this->Work;
   LappedTextureResult& result = this->Result;
-  ResetResult(result, nt, np);
+  ResetResult(result, nt, np, progress);
   if (nt == 0)
   {
     return result;
@@ -554,8 +582,10 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   w.AllFinite = true;
   // Large meshes are split into two spatial halves grown at once.
   const bool split = nt >= MinimumTrianglesToSplit;
-  const SplitPlane plane = split ? FindSplit(points, np, w) : SplitPlane();
-  const double meanEdge = ClassifyTriangles(points, mesh, plane, w, result);
+  // Progress: the passes over the mesh, then the growth (most of the time), then the merge.
+  const SplitPlane plane = split ? FindSplit(points, np, w, progress.Sub(0.0, 0.02)) : SplitPlane();
+  const double meanEdge =
+    ClassifyTriangles(points, mesh, plane, w, result, progress.Sub(0.02, 0.05));
 
   GrowthSetup setup;
   setup.Points = points;
@@ -572,25 +602,22 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   setup.Tolerance = 1e-9 * std::max(setup.Radius, meanEdge);
   setup.TexScaleU = parameters.TexelsPerMm / parameters.TextureWidth;
   setup.TexScaleV = parameters.TexelsPerMm / parameters.TextureHeight;
+  setup.ReportingThread = std::this_thread::get_id();
+  setup.ProgressBegin = 0.05;
+  setup.ProgressEnd = 0.9;
+  w.Finished.store(0);
   if (split)
   {
-    vtkSMPTools::For(0, 2, 1,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType side = begin; side < end; ++side)
-        {
-          GrowSide(setup, w, result, static_cast<int>(side));
-        }
-      });
+    detail::GrowBothSides(setup, w, result);
   }
   else
   {
     GrowSide(setup, w, result, 0);
   }
-  progress.CheckCancelled();
+  progress.Report(0.9);
 
-  MergeSides(w, result, nt, split);
-  PlaceDegenerateTriangles(points, mesh, setup.TexScaleU, w, result);
+  MergeSides(w, result, nt, split, progress.Sub(0.9, 0.93));
+  PlaceDegenerateTriangles(points, mesh, setup.TexScaleU, w, result, progress.Sub(0.93, 0.96));
   if (w.AllFinite)
   {
     SummariseMetrics(w, result, nt, split);

@@ -109,7 +109,9 @@ struct LappedTextureResult
 
 /// Maps the mesh (points: 3 doubles per vertex) with lapped patches. Triangles across boundary
 /// and non-manifold edges are not grown into; they are reached by later seeds. Reports progress
-/// through `progress` (and throws lumen::CancelledError when cancelled). Throws
+/// through `progress`, from the calling thread only, at least every 20 ms while the patches grow
+/// (the two halves too), and throws lumen::CancelledError soon (within a patch or a pass over the
+/// mesh) after it is cancelled. Throws
 /// lumen::ParameterError for parameters out of range (LappedTextureParameters::Validate). A mesh of
 /// 65,536 triangles or more is split at the median of its points along the longest axis of their
 /// box (each triangle going with its centroid) and the two halves are grown at once (two

@@ -1,8 +1,12 @@
 #include "lumenLappedTextureGrowth.h"
 
+#include "lumenError.h"
 #include "lumenLappedTextureStatistics.h"
 #include "lumenLappedTextureStretch.h"
 
+#include <vtkSMPTools.h>
+
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -15,6 +19,40 @@ namespace detail
 {
 namespace
 {
+
+using Clock = std::chrono::steady_clock;
+
+enum SideStates
+{
+  NotStarted = 0,
+  Growing = 1,
+  Grown = 2
+};
+
+// Reports the fraction of triangles in finished patches, at most every ReportInterval (when
+// `force` is false). Returns false when the progress was cancelled (the report throws then).
+bool ReportFinished(
+  const GrowthSetup& setup, const MapperWorkspace& w, Clock::time_point& last, bool force)
+{
+  const Clock::time_point now = Clock::now();
+  if (!force && std::chrono::duration<double>(now - last).count() < ReportInterval)
+  {
+    return true;
+  }
+  last = now;
+  const double done = static_cast<double>(w.Finished.load(std::memory_order_relaxed)) /
+    static_cast<double>(setup.NumberOfTriangles);
+  try
+  {
+    setup.Reporter->Report(
+      setup.ProgressBegin + (setup.ProgressEnd - setup.ProgressBegin) * std::min(done, 1.0));
+  }
+  catch (const lumen::CancelledError&)
+  {
+    return false;
+  }
+  return true;
+}
 
 // The arrays the growth reads and writes at every step, copied into a local of the growth
 // loop: as members they would be loaded again after every store through a `signed char*` (which
@@ -77,6 +115,7 @@ private:
 
   const GrowthSetup& Setup;
   const LappedTextureParameters& Parameters;
+  MapperWorkspace& W;
   LappedTextureResult& Result;
   GrowthPart& S;
   HotArrays Hot;
@@ -92,9 +131,9 @@ private:
   bool Checking = false; // the per-step overlap test is on
   size_t SeedHead = 0;
   vtkIdType NextUnvisited = 0;
-  vtkIdType Done = 0;     // triangles of this side's patches so far
-  vtkIdType Reported = 0; // Done at the last progress report
   vtkIdType PatchCount = 0;
+  bool Reports = false; // this side grows on the reporting thread
+  Clock::time_point LastReport = Clock::now();
   double Surface = 0.0;
 };
 
@@ -102,6 +141,7 @@ SideGrowth::SideGrowth(
   const GrowthSetup& setup, MapperWorkspace& w, LappedTextureResult& result, int side)
   : Setup(setup)
   , Parameters(*setup.Parameters)
+  , W(w)
   , Result(result)
   , S(w.Parts[side])
   , PointSource(side == 0 ? result.PointSource : w.Parts[side].PointSource)
@@ -148,6 +188,7 @@ SideGrowth::SideGrowth(
     result.PatchOfTriangle.data(), result.CornerPoint.data(), result.AreaDistortion.data(),
     result.AngleDistortion.data(), w.Orientation.data(), s.Placed.data(), s.Stamp, side };
   this->Checking = this->Parameters.CheckOverlap;
+  this->Reports = std::this_thread::get_id() == setup.ReportingThread;
 }
 
 // The next seed: the first still uncovered triangle a previous patch stopped at (so
@@ -181,7 +222,6 @@ void SideGrowth::Run()
 {
   GrowthPart& s = this->S;
   const Progress& progress = *this->Setup.Reporter;
-  const vtkIdType nt = this->Setup.NumberOfTriangles;
   const bool checkOverlap = this->Parameters.CheckOverlap;
   while (true)
   {
@@ -212,11 +252,11 @@ void SideGrowth::Run()
       this->GrowPatch(seed, patch);
     }
     this->ClosePatch(seed, firstPoint);
-    // Only an unsplit growth runs on the calling thread, where a report may throw.
-    if (!this->Setup.Split && this->Done - this->Reported > nt / 100)
+    this->W.Finished.fetch_add(this->PatchCount, std::memory_order_relaxed);
+    if (this->Reports && !ReportFinished(this->Setup, this->W, this->LastReport, false))
     {
-      this->Reported = this->Done;
-      progress.Report(0.9 * static_cast<double>(this->Done) / static_cast<double>(nt));
+      s.Cancelled = true;
+      return;
     }
   }
 }
@@ -450,7 +490,6 @@ LUMEN_HOT_INLINE void SideGrowth::Accept(const HotArrays& h, vtkIdType t, vtkIdT
     }
   }
   ++this->PatchCount;
-  ++this->Done;
 }
 
 // Whether the finished patch's boundary is one simple closed curve (PatchBoundary): its rim
@@ -498,7 +537,6 @@ void SideGrowth::Retract(vtkIdType seed, vtkIdType patch, std::int32_t firstPoin
   this->PointPlane.resize(firstPoint);
   s.Seeds.resize(seedsBefore);
   s.Flipped = flippedBefore;
-  this->Done -= this->PatchCount;
 }
 
 // A patch is finished: into the texture square (centred, at texels per mm, randomly rotated),
@@ -556,6 +594,62 @@ void GrowSide(const GrowthSetup& setup, MapperWorkspace& w, LappedTextureResult&
 {
   SideGrowth growth(setup, w, result, side);
   growth.Run();
+}
+
+namespace
+{
+
+bool Claim(std::atomic<int>& state)
+{
+  int expected = NotStarted;
+  return state.compare_exchange_strong(expected, Growing);
+}
+
+// Grows `side` unless another thread claimed it first; on the reporting thread then sees to the
+// other side: grows it when nobody has, else reports progress until it is grown.
+void GrowClaimedSide(
+  const GrowthSetup& setup, MapperWorkspace& w, LappedTextureResult& result, int side)
+{
+  if (!Claim(w.SideState[side]))
+  {
+    return;
+  }
+  GrowSide(setup, w, result, side);
+  w.SideState[side].store(Grown, std::memory_order_release);
+  if (std::this_thread::get_id() != setup.ReportingThread)
+  {
+    return;
+  }
+  const int other = 1 - side;
+  if (Claim(w.SideState[other]))
+  {
+    GrowSide(setup, w, result, other);
+    w.SideState[other].store(Grown, std::memory_order_release);
+    return;
+  }
+  // A worker grows it: wait, reporting. A cancel needs no action here, the worker sees it too.
+  Clock::time_point last = Clock::now();
+  while (w.SideState[other].load(std::memory_order_acquire) != Grown)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ReportFinished(setup, w, last, false);
+  }
+}
+
+} // namespace
+
+void GrowBothSides(const GrowthSetup& setup, MapperWorkspace& w, LappedTextureResult& result)
+{
+  w.SideState[0].store(NotStarted);
+  w.SideState[1].store(NotStarted);
+  vtkSMPTools::For(0, 2, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType side = begin; side < end; ++side)
+      {
+        GrowClaimedSide(setup, w, result, static_cast<int>(side));
+      }
+    });
 }
 
 } // namespace detail

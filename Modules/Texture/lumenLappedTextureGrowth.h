@@ -7,8 +7,10 @@
 #include "lumenLappedTextureOverlap.h"
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 namespace lumen
@@ -94,6 +96,10 @@ struct MapperWorkspace
   bool AllFinite = true; // every output point has finite texture coordinates
   vtkIdType Grown = 0;   // triangles of all grown patches
   GrowthPart Parts[2];
+  // While the two halves grow: the triangles of their finished patches (for the progress) and
+  // each half's state (NotStarted, Growing, Grown: whichever thread claims a half grows it).
+  std::atomic<vtkIdType> Finished{ 0 };
+  std::atomic<int> SideState[2] = { { 0 }, { 0 } };
 };
 
 /// What the growth of either half reads: the mesh, its dual graph, the parameters and the
@@ -113,13 +119,30 @@ struct GrowthSetup
   double Tolerance = 0.0; // touching within this is no overlap
   double TexScaleU = 0.0; // texture units per mm
   double TexScaleV = 0.0;
+  // Progress is reported from this thread only (the caller's: a report reaches the filter's
+  // observers), as the fraction of the triangles in finished patches mapped onto
+  // [ProgressBegin, ProgressEnd] of Reporter.
+  std::thread::id ReportingThread;
+  double ProgressBegin = 0.0;
+  double ProgressEnd = 1.0;
 };
 
 /// Grows the patches of one side (w.Grower[t] == side), from that side's own seeds, never
 /// across the split: side 0 writes straight into `result`, side 1 into its GrowthPart, with
-/// patch and point ids of its own, renumbered when the sides are merged. Does not throw; sets
-/// the part's Cancelled when the progress was cancelled.
+/// patch and point ids of its own, renumbered when the sides are merged. Adds the triangles of
+/// each finished patch to w.Finished and, on the reporting thread, reports progress at least
+/// every ReportInterval. Does not throw; stops and sets the part's Cancelled soon after the
+/// progress is cancelled.
 void GrowSide(const GrowthSetup& setup, MapperWorkspace& w, LappedTextureResult& result, int side);
+
+/// Grows both halves of a split mesh, each by the thread that claims it first: two tasks of
+/// VTK's SMP pool, and the reporting thread, once its own half is grown, grows the other when
+/// no worker has taken it yet, or else waits for it reporting progress. So progress keeps
+/// coming while either half grows, and the result does not depend on which thread grew what.
+void GrowBothSides(const GrowthSetup& setup, MapperWorkspace& w, LappedTextureResult& result);
+
+/// The longest a growth on the reporting thread goes without reporting progress.
+constexpr double ReportInterval = 0.02; // s
 
 } // namespace detail
 } // namespace texture

@@ -24,7 +24,9 @@
 //
 // Error policy: empty input gives empty output; a mesh without polygons is an error; degenerate
 // triangles and non-manifold edges are warnings (the triangles still get coordinates, each
-// degenerate one in a patch of its own).
+// degenerate one in a patch of its own). Progress is reported at least every 0.1 s of work;
+// SetAbortExecute(1), from any thread, stops the execution within about as long and leaves an
+// empty output.
 #ifndef vtkLumenLappedTexture_h
 #define vtkLumenLappedTexture_h
 
@@ -32,6 +34,9 @@
 
 #include <vtkPolyDataAlgorithm.h>
 #include <vtkSmartPointer.h>
+
+#include <atomic>
+#include <memory>
 
 class vtkImageData;
 
@@ -111,11 +116,30 @@ public:
   /// The parameters as the free function takes them.
   lumen::texture::LappedTextureParameters GetParameters() const;
 
+  /// Also stops a running execution, from any thread: every loop of the filter and of the
+  /// mapping looks at the flag (the mapping within a patch or a pass over the mesh), and the
+  /// output is left empty with success returned, as VTK's convention for an aborted filter.
+  void SetAbortExecute(vtkTypeBool abort) override;
+
 protected:
   vtkLumenLappedTexture();
   ~vtkLumenLappedTexture() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  // The steps of RequestData. Each returns false (or null, or -1 for MapTriangles) when the
+  // execution was aborted; MapTriangles returns 0 after an error.
+  bool CheckAlphaMask();
+  vtkSmartPointer<vtkPolyData> PrepareTriangles(vtkPolyData* input);
+  vtkSmartPointer<vtkPolyData> AddPointNormals(vtkPolyData* mesh);
+  void RunInnerFilter(vtkAlgorithm* inner, double begin, double end);
+  int MapTriangles(
+    vtkPolyData* mesh, const double* coordinates, lumen::texture::SplotchLayers& layers);
+  bool FillPoints(
+    vtkPolyData* mesh, const lumen::texture::SplotchLayers& layers, vtkPolyData* output);
+  bool FillCells(
+    vtkPolyData* mesh, const lumen::texture::SplotchLayers& layers, vtkPolyData* output);
+  bool IsAborted() const;
 
   // The defaults are those of LappedTextureParameters.
   double PatchSize = lumen::texture::LappedTextureParameters().PatchSize;
@@ -130,6 +154,8 @@ protected:
   lumen::texture::LappedTextureResult Result;
   vtkSmartPointer<vtkImageData> AlphaMask;
   vtkIdType NumberOfOverlayCells = 0;
+  // AbortExecute as the mapping's threads read it (the cancel flag of its lumen::Progress).
+  std::shared_ptr<std::atomic<bool>> Cancel;
 
 private:
   vtkLumenLappedTexture(const vtkLumenLappedTexture&) = delete;

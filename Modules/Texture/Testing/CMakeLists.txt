@@ -2,6 +2,7 @@ lumen_add_gtest(lumenTextureTests
   SOURCES
     TestLappedTexture.cxx
     TestLappedTextureDigest.cxx
+    TestLappedTextureFilterProgress.cxx
     TestMucosaTexture.cxx
   LIBRARIES
     Lumen::Texture
