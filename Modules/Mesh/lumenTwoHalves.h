@@ -10,6 +10,7 @@
 #include <vtkSMPTools.h>
 #include <vtkType.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <thread>
@@ -94,7 +95,8 @@ public:
     {
       try
       {
-        this->Reporter.Report(this->Begin + (this->End - this->Begin) * done / this->Total);
+        this->Reporter.Report(
+          this->Begin + (this->End - this->Begin) * std::min(done / this->Total, 1.0));
       }
       catch (const CancelledError&)
       {

@@ -223,6 +223,12 @@ void SideGrowth::Run()
   GrowthPart& s = this->S;
   const Progress& progress = *this->Setup.Reporter;
   const bool checkOverlap = this->Parameters.CheckOverlap;
+  // A report as the growth starts: setting the side up took its time too.
+  if (this->Reports && !ReportFinished(this->Setup, this->W, this->LastReport, true))
+  {
+    s.Cancelled = true;
+    return;
+  }
   while (true)
   {
     const vtkIdType seed = this->NextSeed();

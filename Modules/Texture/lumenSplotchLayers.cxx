@@ -5,6 +5,7 @@
 #include "lumenLappedTexture.h"
 #include "lumenLappedTextureOverlap.h"
 #include "lumenLappedTextureStretch.h"
+#include "lumenTwoHalves.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,7 @@ namespace texture
 
 using mesh::DualGraph;
 using mesh::TriangleMesh;
+using mesh::detail::ResizeInSteps;
 
 namespace
 {
@@ -37,8 +39,8 @@ struct BasePatches
   double MeanEdge = 0.0;
 };
 
-BasePatches SortByPatch(
-  const double* points, const TriangleMesh& mesh, const LappedTextureResult& base)
+BasePatches SortByPatch(const double* points, const TriangleMesh& mesh,
+  const LappedTextureResult& base, const Progress& progress)
 {
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType* conn = mesh.Connectivity;
@@ -47,12 +49,16 @@ BasePatches SortByPatch(
   { return Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]); };
   BasePatches sorted;
   sorted.Start.assign(nPatches + 1, 0);
-  sorted.Order.resize(nt);
-  sorted.Degenerate.assign(nt, 0);
+  ResizeInSteps(sorted.Order, nt, progress, 0.0);
+  ResizeInSteps(sorted.Degenerate, nt, progress, 0.0);
   double edgeSum = 0.0;
   vtkIdType edgeCount = 0;
   for (vtkIdType t = 0; t < nt; ++t)
   {
+    if (t % 65536 == 0)
+    {
+      progress.Report(0.0);
+    }
     const vtkIdType patch = base.PatchOfTriangle[t];
     if (patch < 0 || patch >= nPatches)
     {
@@ -91,7 +97,7 @@ class SplotchGrowth
 public:
   SplotchGrowth(const double* points, const TriangleMesh& mesh, const DualGraph& graph,
     const LappedTextureResult& base, const LappedTextureParameters& parameters, double outerRadius,
-    const BasePatches& sorted, SplotchLayers& layers)
+    const BasePatches& sorted, SplotchLayers& layers, const Progress& progress)
     : Points(points)
     , Conn(mesh.Connectivity)
     , Graph(graph)
@@ -100,18 +106,24 @@ public:
     , OuterRadius(outerRadius)
     , Sorted(sorted)
     , Layers(layers)
-    , VertexPatch(mesh.NumberOfPoints, -1)
-    , VertexPoint(mesh.NumberOfPoints, -1)
-    , VertexUV(mesh.NumberOfPoints)
-    , TrianglePatch(mesh.NumberOfTriangles, -1)
-    , Orientation(mesh.NumberOfTriangles, 0)
   {
+    // Per vertex and triangle the patch that last placed / took it: none yet. Grown in steps
+    // with reports between them (a mesh of millions of triangles needs some 100 MB here).
+    ResizeInSteps(this->VertexPatch, mesh.NumberOfPoints, progress, 0.0);
+    ResizeInSteps(this->VertexPoint, mesh.NumberOfPoints, progress, 0.0);
+    ResizeInSteps(this->VertexUV, mesh.NumberOfPoints, progress, 0.0);
+    ResizeInSteps(this->TrianglePatch, mesh.NumberOfTriangles, progress, 0.0);
+    ResizeInSteps(this->Orientation, mesh.NumberOfTriangles, progress, 0.0);
+    std::fill(this->VertexPatch.begin(), this->VertexPatch.end(), -1);
+    std::fill(this->VertexPoint.begin(), this->VertexPoint.end(), -1);
+    std::fill(this->TrianglePatch.begin(), this->TrianglePatch.end(), -1);
     this->CellSize = std::max(1.5 * sorted.MeanEdge, 2.0 * outerRadius / 256.0);
     this->Tolerance = 1e-9 * std::max(outerRadius, sorted.MeanEdge);
   }
 
-  /// The overlays of one patch (none for an empty or degenerate one).
-  void Grow(vtkIdType patch)
+  /// The overlays of one patch (none for an empty or degenerate one), reporting `progress` at
+  /// `fraction` now and then (a patch can take long where its overlays meet many triangles).
+  void Grow(vtkIdType patch, const Progress& progress, double fraction)
   {
     const vtkIdType first = this->Sorted.Start[patch], last = this->Sorted.Start[patch + 1];
     if (last - first == 0 || this->Sorted.Degenerate[this->Sorted.Order[first]])
@@ -125,6 +137,10 @@ public:
     const double ca = std::cos(angle), sa = std::sin(angle);
     for (size_t head = 0; head < this->Front.size(); ++head)
     {
+      if (head % 4096 == 4095)
+      {
+        progress.Report(fraction);
+      }
       const auto [t, parentEdge] = this->Front[head];
       if (this->TrianglePatch[t] != patch)
       {
@@ -299,15 +315,35 @@ SplotchLayers ComputeSplotchLayers(const double* points, const TriangleMesh& mes
   {
     return layers;
   }
-  const BasePatches sorted = SortByPatch(points, mesh, base);
-  SplotchGrowth growth(points, mesh, graph, base, parameters, outerRadius, sorted, layers);
+  // Room for about as many overlay cells as the patches' outer discs hold beyond the patches
+  // themselves (reserved, not touched: a vector of millions of entries that outgrew its
+  // capacity would be copied whole, for seconds without a progress report).
+  double surface = 0.0;
+  for (const PatchInfo& info : base.Patches)
+  {
+    surface += info.Area;
+  }
+  const double discs = static_cast<double>(base.Patches.size()) * M_PI * outerRadius * outerRadius;
+  const double perTriangle = surface / static_cast<double>(nt);
+  const double estimate = perTriangle > 0.0 ? 1.1 * (discs - surface) / perTriangle : 0.0;
+  const auto expected =
+    static_cast<size_t>(std::clamp(estimate, 0.0, 16.0 * static_cast<double>(nt)));
+  layers.Triangle.reserve(expected);
+  layers.Patch.reserve(expected);
+  layers.CornerPoint.reserve(3 * expected);
+  layers.PointSource.reserve(expected / 2);
+  layers.PointTCoords.reserve(expected / 2);
+  const BasePatches sorted = SortByPatch(points, mesh, base, progress);
+  SplotchGrowth growth(
+    points, mesh, graph, base, parameters, outerRadius, sorted, layers, progress);
   const vtkIdType nPatches = static_cast<vtkIdType>(base.Patches.size());
   for (vtkIdType patch = 0; patch < nPatches; ++patch)
   {
-    growth.Grow(patch);
-    if (patch % 256 == 0)
+    const double fraction = static_cast<double>(patch) / static_cast<double>(nPatches);
+    growth.Grow(patch, progress, fraction);
+    if (patch % 32 == 0)
     {
-      progress.Report(static_cast<double>(patch) / static_cast<double>(nPatches));
+      progress.Report(fraction);
     }
   }
   progress.Report(1.0);

@@ -338,7 +338,7 @@ bool vtkLumenLappedTexture::FillPoints(
     {
       return false;
     }
-    this->UpdateProgress(0.9 + 0.05 * static_cast<double>(chunk) / static_cast<double>(nOut));
+    this->UpdateProgress(0.9 + 0.04 * static_cast<double>(chunk) / static_cast<double>(nOut));
     for (vtkIdType i = chunk; i < std::min(nOut, chunk + OutputChunk); ++i)
     {
       points->SetPoint(i, mesh->GetPoint(source(i)));
@@ -355,6 +355,14 @@ bool vtkLumenLappedTexture::FillPoints(
     alpha->SetNumberOfTuples(nOut);
     for (vtkIdType i = 0; i < nOut; ++i)
     {
+      if (i % OutputChunk == 0)
+      {
+        if (this->IsAborted())
+        {
+          return false;
+        }
+        this->UpdateProgress(0.94 + 0.01 * static_cast<double>(i) / static_cast<double>(nOut));
+      }
       const float* uv = tcoords->GetPointer(2 * i);
       alpha->SetValue(i, static_cast<float>(SampleAlpha(this->AlphaMask, uv[0], uv[1])));
     }
@@ -381,7 +389,7 @@ bool vtkLumenLappedTexture::FillCells(
     {
       return false;
     }
-    this->UpdateProgress(0.95 + 0.03 * static_cast<double>(chunk) / static_cast<double>(nCells));
+    this->UpdateProgress(0.95 + 0.02 * static_cast<double>(chunk) / static_cast<double>(nCells));
     for (vtkIdType c = chunk; c < std::min(nCells, chunk + OutputChunk); ++c)
     {
       offsets->SetValue(c, 3 * c);
@@ -410,9 +418,13 @@ bool vtkLumenLappedTexture::FillCells(
     outCD->CopyAllocate(mesh->GetCellData(), nCells);
     for (vtkIdType c = 0; c < nCells; ++c)
     {
-      if (c % OutputChunk == 0 && this->IsAborted())
+      if (c % OutputChunk == 0)
       {
-        return false;
+        if (this->IsAborted())
+        {
+          return false;
+        }
+        this->UpdateProgress(0.97 + 0.01 * static_cast<double>(c) / static_cast<double>(nCells));
       }
       outCD->CopyData(mesh->GetCellData(), c < nt ? c : layers.Triangle[c - nt], c);
     }

@@ -1,6 +1,8 @@
 // vtkLumenLappedTexture on a mesh of the report's largest size (4,007,400 triangles): progress
-// events keep coming through every step (the two halves growing at once included), and
+// events keep coming through every step (the two halves growing at once and the splotch layers
+// included), and
 // SetAbortExecute from another thread stops the execution promptly with an empty output.
+#include "lumenMucosaTexture.h"
 #include "lumenTestMeshes.h"
 #include "vtkLumenLappedTexture.h"
 
@@ -76,21 +78,32 @@ TEST(LappedTextureFilterProgress, ProgressArrivesAtLeastEveryQuarterSecondOnFour
 {
   vtkPolyData* tube = LargeTube();
   ASSERT_EQ(tube->GetNumberOfPolys(), 4007400);
-  vtkNew<vtkLumenLappedTexture> filter;
-  filter->SetInputData(tube);
-  ProgressLog log(filter);
-  const Clock::time_point start = Clock::now();
-  filter->Update();
-  const double total = Seconds(Clock::now() - start);
-  ASSERT_EQ(filter->GetOutput()->GetNumberOfPolys(), 4007400);
-  ASSERT_GE(log.Times.size(), 3u);
-  double at = 0.0;
-  const double longest = log.LongestGap(at);
-  std::printf("mapped 4,007,400 triangles in %.2f s: %zu progress events, longest gap %.3f s "
-              "(after progress %.3f)\n",
-    total, log.Times.size(), longest, at);
-  EXPECT_LT(longest, 0.25) << "after progress " << at;
-  EXPECT_TRUE(std::is_sorted(log.Fractions.begin() + 1, log.Fractions.end() - 1));
+  // Without and with splotch layers.
+  for (const bool splotches : { false, true })
+  {
+    vtkNew<vtkLumenLappedTexture> filter;
+    filter->SetInputData(tube);
+    if (splotches)
+    {
+      filter->SetAlphaMask(lumen::texture::GenerateSplotchMask(512, 0.75));
+    }
+    ProgressLog log(filter);
+    const Clock::time_point start = Clock::now();
+    filter->Update();
+    const double total = Seconds(Clock::now() - start);
+    ASSERT_EQ(filter->GetOutput()->GetNumberOfPolys(), 4007400 + filter->GetNumberOfOverlayCells());
+    EXPECT_EQ(filter->GetNumberOfOverlayCells() > 0, splotches);
+    ASSERT_GE(log.Times.size(), 3u);
+    double at = 0.0;
+    const double longest = log.LongestGap(at);
+    std::printf("mapped 4,007,400 triangles%s in %.2f s: %zu progress events, longest gap "
+                "%.3f s (after progress %.3f)\n",
+      splotches ? " with splotches" : "", total, log.Times.size(), longest, at);
+    EXPECT_LT(longest, 0.25) << "after progress " << at;
+    const auto down = std::is_sorted_until(log.Fractions.begin() + 1, log.Fractions.end() - 1);
+    EXPECT_EQ(down, log.Fractions.end() - 1)
+      << "progress goes back from " << *(down - 1) << " to " << *down;
+  }
 }
 
 TEST(LappedTextureFilterProgress, AbortFromAnotherThreadStopsTheMappingWithAnEmptyOutput)
