@@ -6,8 +6,9 @@ add_executable(lumen
   lumenCommandPhantom.cxx
   lumenCommandSegment.cxx
   lumenCommandSweep.cxx
+  lumenSweepGrid.cxx
+  lumenSweepCluster.cxx
   lumenCommandTexture.cxx
-  lumenTextureStage.cxx
   lumenCommandRun.cxx
   lumenCommandSurface.cxx
   lumenCommandPath.cxx
@@ -15,6 +16,6 @@ add_executable(lumen
 target_link_libraries(lumen PRIVATE Lumen::Core Lumen::IO Lumen::Phantom CLI11::CLI11)
 target_link_libraries(lumen PRIVATE Lumen::Texture VTK::IOImage)
 target_link_libraries(lumen PRIVATE Lumen::Surface Lumen::Path)
-target_link_libraries(lumen PRIVATE Lumen::Segmentation)
+target_link_libraries(lumen PRIVATE Lumen::Segmentation Lumen::Pipeline)
 target_compile_definitions(lumen PRIVATE LUMEN_VERSION="${PROJECT_VERSION}")
 lumen_set_warnings(lumen)

@@ -1,6 +1,6 @@
 # Lumen::Texture — flattening by rotation about shared edges (§4.2), lapped texture patches grown
-# over the dual graph of Lumen::Mesh (§4.3, Algorithm 2) and a stochastic mucosa texture
-# generator.
+# over the dual graph of Lumen::Mesh (§4.3, Algorithm 2), a stochastic mucosa texture generator,
+# and the texture stage (lumenTextureStage.h) that the CLI, `lumen run` and the viewer share.
 lumen_add_module(Texture
   SOURCES
     lumenLappedTexture.cxx
@@ -9,9 +9,11 @@ lumen_add_module(Texture
     lumenLappedTextureStatistics.cxx
     lumenMucosaTexture.cxx
     lumenSplotchLayers.cxx
+    lumenTextureStage.cxx
     vtkLumenLappedTexture.cxx
   PUBLIC_DEPENDS
     Lumen::Core
+    Lumen::IO
     Lumen::Mesh
     VTK::CommonDataModel
     VTK::CommonExecutionModel
