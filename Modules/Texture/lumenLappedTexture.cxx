@@ -93,9 +93,9 @@ void CheckRange(double value, double low, double high, const char* name, const c
 {
   if (!(value >= low && value <= high))
   {
-    std::ostringstream message;
-    message << name << ": " << value << unit << " is outside [" << low << ", " << high << "]";
-    throw lumen::ParameterError(message.str());
+    std::ostringstream reason;
+    reason << value << unit << " is outside [" << low << ", " << high << "]";
+    throw lumen::ParameterError(name, reason.str());
   }
 }
 } // namespace
@@ -606,6 +606,7 @@ const LappedTextureResult& LappedTextureMapper::Map(const double* points, const 
   setup.ProgressBegin = 0.05;
   setup.ProgressEnd = 0.9;
   w.Finished.store(0);
+  detail::PreparePlacements(setup, w, split ? 2 : 1);
   if (split)
   {
     detail::GrowBothSides(setup, w, result);

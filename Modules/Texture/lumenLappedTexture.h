@@ -62,8 +62,8 @@ struct LappedTextureParameters
   // The same patches either way.
   bool DeferOverlapTest = true;
 
-  /// Throws lumen::ParameterError for a value outside its range (or not a number), with a
-  /// message that starts with the parameter's JSON name ("patch_size: ...").
+  /// Throws lumen::ParameterError for a value outside its range (or not a number), naming the
+  /// parameter by its JSON key (what() starts "patch_size: ...").
   void Validate() const;
 };
 

@@ -6,6 +6,7 @@
 
 #include <vtkSMPTools.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -163,12 +164,6 @@ SideGrowth::SideGrowth(
     this->PointSource.reserve(np - np / 4);
     this->PointPlane.reserve(np - np / 4);
     this->PointTCoords.reserve(np - np / 4);
-  }
-  if (s.Placed.size() != static_cast<size_t>(np) ||
-    s.NextStamp > std::numeric_limits<std::int32_t>::max() - nt)
-  {
-    s.Placed.assign(np, { -1, 0 });
-    s.NextStamp = 0;
   }
   s.Stamp = s.NextStamp;
   s.NextStamp += static_cast<std::int32_t>(nt); // a call's patch ids are below nt
@@ -595,6 +590,30 @@ void SideGrowth::ClosePatch(vtkIdType seed, std::int32_t firstPoint)
 }
 
 } // namespace
+
+void PreparePlacements(const GrowthSetup& setup, MapperWorkspace& w, int sides)
+{
+  const vtkIdType nt = setup.NumberOfTriangles;
+  const auto np = static_cast<size_t>(setup.NumberOfPoints);
+  for (int side = 0; side < sides; ++side)
+  {
+    GrowthPart& s = w.Parts[side];
+    if (s.Placed.size() == np && s.NextStamp <= std::numeric_limits<std::int32_t>::max() - nt)
+    {
+      continue;
+    }
+    // Filled a piece at a time with a report between pieces.
+    constexpr size_t Piece = size_t(1) << 20;
+    s.Placed.clear();
+    s.Placed.reserve(np);
+    for (size_t v = 0; v < np; v += Piece)
+    {
+      s.Placed.insert(s.Placed.end(), std::min(Piece, np - v), { -1, 0 });
+      setup.Reporter->Report(setup.ProgressBegin);
+    }
+    s.NextStamp = 0;
+  }
+}
 
 void GrowSide(const GrowthSetup& setup, MapperWorkspace& w, LappedTextureResult& result, int side)
 {

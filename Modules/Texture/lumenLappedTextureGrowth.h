@@ -127,6 +127,11 @@ struct GrowthSetup
   double ProgressEnd = 1.0;
 };
 
+/// Makes the per-vertex placements of the first `sides` parts ready for a growth (kept from
+/// the last call when they fit), reporting progress at setup.ProgressBegin as it goes. On the
+/// reporting thread, before GrowSide or GrowBothSides.
+void PreparePlacements(const GrowthSetup& setup, MapperWorkspace& w, int sides);
+
 /// Grows the patches of one side (w.Grower[t] == side), from that side's own seeds, never
 /// across the split: side 0 writes straight into `result`, side 1 into its GrowthPart, with
 /// patch and point ids of its own, renumbered when the sides are merged. Adds the triangles of

@@ -250,9 +250,13 @@ vtkSmartPointer<vtkPolyData> vtkLumenLappedTexture::AddPointNormals(vtkPolyData*
   normals->SetNumberOfTuples(np);
   for (vtkIdType v = 0; v < np; ++v)
   {
-    if (v % OutputChunk == 0 && this->IsAborted())
+    if (v % OutputChunk == 0)
     {
-      return nullptr;
+      if (this->IsAborted())
+      {
+        return nullptr;
+      }
+      this->UpdateProgress(0.045 + 0.005 * static_cast<double>(v) / static_cast<double>(np));
     }
     double* s = &sum[3 * static_cast<size_t>(v)];
     vtkMath::Normalize(s);

@@ -443,6 +443,7 @@ TEST(LappedTexture, ParametersOutsideTheirRangesAreErrorsNamingTheParameter)
     catch (const lumen::ParameterError& e)
     {
       EXPECT_EQ(std::string(e.what()).rfind(c.Name, 0), 0u) << e.what();
+      EXPECT_EQ(e.GetParameter() + ": ", c.Name);
     }
     EXPECT_THROW(Map(tube, p), lumen::ParameterError) << c.Name;
   }
