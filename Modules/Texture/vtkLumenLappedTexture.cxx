@@ -99,7 +99,7 @@ void vtkLumenLappedTexture::SetAbortExecute(vtkTypeBool abort)
 namespace
 {
 // How many points or cells the output loops make between two looks at the abort flag.
-constexpr vtkIdType OutputChunk = 65536;
+constexpr vtkIdType OutputChunk = 16384;
 } // namespace
 
 bool vtkLumenLappedTexture::CheckAlphaMask()
