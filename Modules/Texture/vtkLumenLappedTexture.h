@@ -24,7 +24,9 @@
 //
 // Error policy: empty input gives empty output; a mesh without polygons is an error; degenerate
 // triangles and non-manifold edges are warnings (the triangles still get coordinates, each
-// degenerate one in a patch of its own).
+// degenerate one in a patch of its own). Progress is reported at least every 0.1 s of work;
+// SetAbortExecute(1), from any thread, stops the execution within about as long and leaves an
+// empty output.
 #ifndef vtkLumenLappedTexture_h
 #define vtkLumenLappedTexture_h
 
@@ -32,6 +34,9 @@
 
 #include <vtkPolyDataAlgorithm.h>
 #include <vtkSmartPointer.h>
+
+#include <atomic>
+#include <memory>
 
 class vtkImageData;
 
@@ -43,29 +48,34 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Diameter of a patch on the surface, in mm. Default 16, range [1e-6, 1e6].
-  vtkSetClampMacro(PatchSize, double, 1e-6, 1e6);
+  /// Diameter of a patch on the surface, in mm. Default 16, range [1e-3, 1e5].
+  vtkSetClampMacro(
+    PatchSize, double, lumen::texture::MinimumPatchSize, lumen::texture::MaximumPatchSize);
   vtkGetMacro(PatchSize, double);
   ///@}
 
   ///@{
-  /// Texture resolution on the surface, in texels per mm. Default 24, range [1e-6, 1e6].
-  vtkSetClampMacro(TexelsPerMm, double, 1e-6, 1e6);
+  /// Texture resolution on the surface, in texels per mm. Default 24, range [1e-3, 1e4].
+  vtkSetClampMacro(
+    TexelsPerMm, double, lumen::texture::MinimumTexelsPerMm, lumen::texture::MaximumTexelsPerMm);
   vtkGetMacro(TexelsPerMm, double);
   ///@}
 
   ///@{
   /// Size of the texture image in texels (for the scale). Default 512 x 512, range [1, 65536].
-  vtkSetClampMacro(TextureWidth, int, 1, 65536);
+  vtkSetClampMacro(
+    TextureWidth, int, lumen::texture::MinimumTextureSize, lumen::texture::MaximumTextureSize);
   vtkGetMacro(TextureWidth, int);
-  vtkSetClampMacro(TextureHeight, int, 1, 65536);
+  vtkSetClampMacro(
+    TextureHeight, int, lumen::texture::MinimumTextureSize, lumen::texture::MaximumTextureSize);
   vtkGetMacro(TextureHeight, int);
   ///@}
 
   ///@{
   /// Largest stretch (singular value of the surface-to-plane map, or its inverse) a patch may
   /// reach before it stops growing. Default 1.5, range [1, 100].
-  vtkSetClampMacro(MaxStretch, double, 1.0, 100.0);
+  vtkSetClampMacro(
+    MaxStretch, double, lumen::texture::MinimumMaxStretch, lumen::texture::MaximumMaxStretch);
   vtkGetMacro(MaxStretch, double);
   ///@}
 
@@ -106,24 +116,46 @@ public:
   /// The parameters as the free function takes them.
   lumen::texture::LappedTextureParameters GetParameters() const;
 
+  /// Also stops a running execution, from any thread: every loop of the filter and of the
+  /// mapping looks at the flag (the mapping within a patch or a pass over the mesh), and the
+  /// output is left empty with success returned, as VTK's convention for an aborted filter.
+  void SetAbortExecute(vtkTypeBool abort) override;
+
 protected:
   vtkLumenLappedTexture();
   ~vtkLumenLappedTexture() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double PatchSize = 16.0;
-  double TexelsPerMm = 24.0;
-  int TextureWidth = 512;
-  int TextureHeight = 512;
-  double MaxStretch = 1.5;
-  bool CheckOverlap = true;
-  bool RandomRotation = true;
-  unsigned int Seed = 1;
+  // The steps of RequestData. Each returns false (or null, or -1 for MapTriangles) when the
+  // execution was aborted; MapTriangles returns 0 after an error.
+  bool CheckAlphaMask();
+  vtkSmartPointer<vtkPolyData> PrepareTriangles(vtkPolyData* input);
+  vtkSmartPointer<vtkPolyData> AddPointNormals(vtkPolyData* mesh);
+  void RunInnerFilter(vtkAlgorithm* inner, double begin, double end);
+  int MapTriangles(
+    vtkPolyData* mesh, const double* coordinates, lumen::texture::SplotchLayers& layers);
+  bool FillPoints(
+    vtkPolyData* mesh, const lumen::texture::SplotchLayers& layers, vtkPolyData* output);
+  bool FillCells(
+    vtkPolyData* mesh, const lumen::texture::SplotchLayers& layers, vtkPolyData* output);
+  bool IsAborted() const;
+
+  // The defaults are those of LappedTextureParameters.
+  double PatchSize = lumen::texture::LappedTextureParameters().PatchSize;
+  double TexelsPerMm = lumen::texture::LappedTextureParameters().TexelsPerMm;
+  int TextureWidth = lumen::texture::LappedTextureParameters().TextureWidth;
+  int TextureHeight = lumen::texture::LappedTextureParameters().TextureHeight;
+  double MaxStretch = lumen::texture::LappedTextureParameters().MaxStretch;
+  bool CheckOverlap = lumen::texture::LappedTextureParameters().CheckOverlap;
+  bool RandomRotation = lumen::texture::LappedTextureParameters().RandomRotation;
+  unsigned int Seed = lumen::texture::LappedTextureParameters().Seed;
 
   lumen::texture::LappedTextureResult Result;
   vtkSmartPointer<vtkImageData> AlphaMask;
   vtkIdType NumberOfOverlayCells = 0;
+  // AbortExecute as the mapping's threads read it (the cancel flag of its lumen::Progress).
+  std::shared_ptr<std::atomic<bool>> Cancel;
 
 private:
   vtkLumenLappedTexture(const vtkLumenLappedTexture&) = delete;

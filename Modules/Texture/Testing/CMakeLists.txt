@@ -1,7 +1,8 @@
 lumen_add_gtest(lumenTextureTests
   SOURCES
-    TestDualGraph.cxx
     TestLappedTexture.cxx
+    TestLappedTextureDigest.cxx
+    TestLappedTextureFilterProgress.cxx
     TestMucosaTexture.cxx
   LIBRARIES
     Lumen::Texture

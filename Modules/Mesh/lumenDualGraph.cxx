@@ -3,19 +3,12 @@
 #include "lumenError.h"
 #include "lumenTwoHalves.h"
 
-#include <vtkCellArray.h>
-#include <vtkIdList.h>
-#include <vtkNew.h>
-#include <vtkPolyData.h>
-#include <vtkSMPTools.h>
-#include <vtkTypeInt64Array.h>
-
 #include <algorithm>
 #include <string>
 
 namespace lumen
 {
-namespace texture
+namespace mesh
 {
 namespace
 {
@@ -25,19 +18,8 @@ bool IsDegenerate(const vtkIdType* c)
   return c[0] == c[1] || c[1] == c[2] || c[2] == c[0];
 }
 
-void CheckIds(const TriangleMesh& mesh)
-{
-  const vtkIdType n = 3 * mesh.NumberOfTriangles;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const vtkIdType id = mesh.Connectivity[i];
-    if (id < 0 || id >= mesh.NumberOfPoints)
-    {
-      throw lumen::Error("dual graph: triangle " + std::to_string(i / 3) + " uses vertex id " +
-        std::to_string(id) + ", outside [0, " + std::to_string(mesh.NumberOfPoints) + ")");
-    }
-  }
-}
+// Loops shorter than this run both halves on the calling thread.
+constexpr vtkIdType TwoHalvesMinimum = 16384;
 
 // 32-bit ids (half the memory traffic of 64-bit ones): every half-edge and vertex id must fit.
 void CheckSize(const TriangleMesh& mesh)
@@ -53,10 +35,10 @@ void CheckSize(const TriangleMesh& mesh)
 
 } // namespace
 
-DualGraph BuildDualGraph(const TriangleMesh& mesh)
+DualGraph BuildDualGraph(const TriangleMesh& mesh, const Progress& progress)
 {
   DualGraphBuilder builder;
-  builder.Build(mesh);
+  builder.Build(mesh, progress);
   return builder.TakeGraph();
 }
 
@@ -88,33 +70,48 @@ size_t DualGraphBuilder::GetMemorySize() const
   return n;
 }
 
-const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
+const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh, const Progress& progress)
 {
   const vtkIdType nt = mesh.NumberOfTriangles;
   const vtkIdType np = mesh.NumberOfPoints;
-  const vtkIdType* conn = mesh.Connectivity;
   if (nt < 0 || np < 0)
   {
     throw lumen::Error("dual graph: negative number of triangles or points");
   }
   CheckSize(mesh);
+  progress.Report(0.0);
   DualGraph& graph = this->Graph;
   // Every half-edge is written once below; no fill needed.
-  graph.EdgeNeighbor.resize(3 * nt);
+  detail::ResizeInSteps(graph.EdgeNeighbor, 3 * nt, progress, 0.0);
   graph.BoundaryEdges.clear();
   graph.NonManifoldEdges.clear();
   graph.NonManifoldTriangles.clear();
   graph.DegenerateTriangles.clear();
-  std::int32_t* const neighbor = graph.EdgeNeighbor.data();
+  this->CountHalfEdges(mesh, progress);
+  progress.Report(0.3);
+  this->ScatterHalfEdges(mesh, progress);
+  progress.Report(0.6);
+  this->LinkBuckets(np, progress);
+  progress.CheckCancelled();
+  this->JoinReports();
+  progress.Report(1.0);
+  return graph;
+}
 
+void DualGraphBuilder::CountHalfEdges(const TriangleMesh& mesh, const Progress& progress)
+{
+  detail::HalvesProgress steps(progress, mesh.NumberOfTriangles, 0.0, 0.3);
+  const vtkIdType nt = mesh.NumberOfTriangles;
+  const vtkIdType np = mesh.NumberOfPoints;
+  const vtkIdType* conn = mesh.Connectivity;
+  std::int32_t* const neighbor = this->Graph.EdgeNeighbor.data();
   // Counting sort of the half-edges (3 t + k) by their smaller vertex, the triangles in two
   // halves (one per core): each half counts its own half-edges per vertex, so that bucket v
   // holds half 0's entries of v, then half 1's. The ids are checked on the way.
   this->Next[0].assign(np, 0);
   this->Next[1].assign(np, 0);
   vtkIdType bad[2] = { -1, -1 };
-  const vtkIdType minimum = 16384;
-  detail::TwoHalves(nt, minimum,
+  detail::TwoHalves(nt, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       std::uint32_t* const count = this->Next[half].data();
@@ -123,6 +120,10 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
       const auto n = static_cast<std::uint64_t>(np);
       for (vtkIdType t = begin; t < end; ++t)
       {
+        if (!steps.Step(t))
+        {
+          return;
+        }
         const vtkIdType* c = conn + 3 * t;
         if (static_cast<std::uint64_t>(c[0]) >= n || static_cast<std::uint64_t>(c[1]) >= n ||
           static_cast<std::uint64_t>(c[2]) >= n)
@@ -153,6 +154,7 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
         std::to_string(id) + ", outside [0, " + std::to_string(np) + ")");
     }
   }
+  progress.CheckCancelled();
   // Prefix sum: Next[0][v] becomes where half 0 writes v's entries, Next[1][v] where half 1
   // does. After the scatter Next[1][v] is the end of bucket v (the start of bucket v + 1).
   std::uint32_t* const next0 = this->Next[0].data();
@@ -165,16 +167,29 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
     next1[v] = running + c0;
     running += c0 + c1;
   }
-  this->Bucket.resize(running);
+  detail::ResizeInSteps(this->Bucket, running, progress, 0.3);
+}
+
+void DualGraphBuilder::ScatterHalfEdges(const TriangleMesh& mesh, const Progress& progress)
+{
+  detail::HalvesProgress steps(progress, mesh.NumberOfTriangles, 0.3, 0.6);
+  const vtkIdType nt = mesh.NumberOfTriangles;
+  const vtkIdType* conn = mesh.Connectivity;
+  std::uint32_t* const next0 = this->Next[0].data();
+  std::uint32_t* const next1 = this->Next[1].data();
   std::uint64_t* const entries = this->Bucket.data();
   // Each entry keeps the larger vertex with the half-edge, so the pass below reads the buckets
   // only.
-  detail::TwoHalves(nt, minimum,
+  detail::TwoHalves(nt, TwoHalvesMinimum,
     [&](vtkIdType begin, vtkIdType end, int half)
     {
       std::uint32_t* const next = half == 0 ? next0 : next1;
       for (vtkIdType t = begin; t < end; ++t)
       {
+        if (!steps.Step(t))
+        {
+          return;
+        }
         const vtkIdType* c = conn + 3 * t;
         if (IsDegenerate(c))
         {
@@ -189,12 +204,20 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
         }
       }
     });
+  progress.CheckCancelled();
+}
 
+void DualGraphBuilder::LinkBuckets(vtkIdType np, const Progress& progress)
+{
+  detail::HalvesProgress steps(progress, np, 0.6, 1.0);
+  std::int32_t* const neighbor = this->Graph.EdgeNeighbor.data();
+  const std::uint32_t* const next1 = this->Next[1].data();
+  std::uint64_t* const entries = this->Bucket.data();
   // One pass over each bucket (a vertex's edges to larger vertices, a handful): sort by the
   // larger vertex, then runs of equal keys are the triangles on one edge. The vertex range is
   // split in two halves; each half writes its own half-edges and its own reports, joined in
   // vertex order.
-  detail::TwoHalves(np, minimum,
+  detail::TwoHalves(np, TwoHalvesMinimum,
     [&, entries](vtkIdType vBegin, vtkIdType vEnd, int half)
     {
       std::vector<MeshEdge>& boundary = this->Boundary[half];
@@ -205,6 +228,10 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
       around.clear();
       for (vtkIdType v = vBegin; v < vEnd; ++v)
       {
+        if (!steps.Step(v))
+        {
+          return;
+        }
         std::uint64_t* const first = entries + (v == 0 ? 0 : next1[v - 1]);
         std::uint64_t* const last = entries + next1[v];
         if (last - first == 2)
@@ -266,6 +293,11 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
         }
       }
     });
+}
+
+void DualGraphBuilder::JoinReports()
+{
+  DualGraph& graph = this->Graph;
   for (int half = 0; half < 2; ++half)
   {
     graph.DegenerateTriangles.insert(graph.DegenerateTriangles.end(),
@@ -279,254 +311,7 @@ const DualGraph& DualGraphBuilder::Build(const TriangleMesh& mesh)
       graph.NonManifoldTriangles.push_back(std::move(triangles));
     }
   }
-  return graph;
 }
 
-DualGraphEdgeList BuildDualGraphFaithful(const TriangleMesh& mesh)
-{
-  CheckIds(mesh);
-  const vtkIdType nt = mesh.NumberOfTriangles;
-  DualGraphEdgeList graph;
-  graph.NumberOfTriangles = nt;
-  // 1: a triplet <u, v, t> for each edge (u, v) of each triangle t (u < v, so both sides of an
-  // edge give the same pair).
-  std::vector<std::array<vtkIdType, 3>> triplets;
-  triplets.reserve(3 * nt);
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    const vtkIdType* c = mesh.Connectivity + 3 * t;
-    if (IsDegenerate(c))
-    {
-      graph.DegenerateTriangles.push_back(t);
-      continue;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType a = c[k];
-      const vtkIdType b = c[(k + 1) % 3];
-      triplets.push_back({ std::min(a, b), std::max(a, b), t });
-    }
-  }
-  // 2: sort in increasing order of u, v and t.
-  std::sort(triplets.begin(), triplets.end());
-  // 3-4: link every pair of triplets with equal (u, v).
-  for (size_t i = 0; i < triplets.size();)
-  {
-    size_t j = i + 1;
-    while (
-      j < triplets.size() && triplets[j][0] == triplets[i][0] && triplets[j][1] == triplets[i][1])
-    {
-      ++j;
-    }
-    const vtkIdType count = static_cast<vtkIdType>(j - i);
-    if (count == 1)
-    {
-      graph.BoundaryEdges.push_back({ triplets[i][0], triplets[i][1], 1 });
-    }
-    else if (count >= 3)
-    {
-      graph.NonManifoldEdges.push_back({ triplets[i][0], triplets[i][1], count });
-    }
-    for (size_t a = i; a < j; ++a)
-    {
-      for (size_t b = a + 1; b < j; ++b)
-      {
-        graph.Edges.push_back({ triplets[a][2], triplets[b][2] });
-      }
-    }
-    i = j;
-  }
-  return graph;
-}
-
-DualGraph BuildDualGraphVtk(vtkPolyData* triangles)
-{
-  std::vector<vtkIdType> storage;
-  const TriangleMesh mesh = ViewTriangles(triangles, storage);
-  CheckIds(mesh);
-  CheckSize(mesh);
-  const vtkIdType nt = mesh.NumberOfTriangles;
-  DualGraph graph;
-  graph.EdgeNeighbor.assign(3 * nt, BoundaryEdge);
-  // Degenerate triangles are left out of the graph: a copy without them keeps VTK's links from
-  // reporting them as neighbours.
-  vtkNew<vtkPolyData> work;
-  work->SetPoints(triangles->GetPoints());
-  vtkNew<vtkCellArray> polys;
-  std::vector<vtkIdType> cellToTriangle;
-  cellToTriangle.reserve(nt);
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    const vtkIdType* c = mesh.Connectivity + 3 * t;
-    if (IsDegenerate(c))
-    {
-      graph.DegenerateTriangles.push_back(t);
-      continue;
-    }
-    polys->InsertNextCell(3, c);
-    cellToTriangle.push_back(t);
-  }
-  work->SetPolys(polys);
-  work->BuildLinks();
-  vtkNew<vtkIdList> neighbors;
-  const vtkIdType nc = static_cast<vtkIdType>(cellToTriangle.size());
-  for (vtkIdType cell = 0; cell < nc; ++cell)
-  {
-    const vtkIdType t = cellToTriangle[cell];
-    const vtkIdType* c = mesh.Connectivity + 3 * t;
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType a = c[k];
-      const vtkIdType b = c[(k + 1) % 3];
-      work->GetCellEdgeNeighbors(cell, a, b, neighbors);
-      const vtkIdType n = neighbors->GetNumberOfIds();
-      if (n == 0)
-      {
-        graph.BoundaryEdges.push_back({ std::min(a, b), std::max(a, b), 1 });
-      }
-      else if (n == 1)
-      {
-        graph.EdgeNeighbor[3 * t + k] =
-          static_cast<std::int32_t>(cellToTriangle[neighbors->GetId(0)]);
-      }
-      else
-      {
-        graph.EdgeNeighbor[3 * t + k] = NonManifoldEdge;
-        // Every triangle around the edge sees it: the smallest one reports it.
-        std::vector<vtkIdType> around{ t };
-        for (vtkIdType i = 0; i < n; ++i)
-        {
-          around.push_back(cellToTriangle[neighbors->GetId(i)]);
-        }
-        std::sort(around.begin(), around.end());
-        if (around.front() == t)
-        {
-          graph.NonManifoldEdges.push_back({ std::min(a, b), std::max(a, b), n + 1 });
-          graph.NonManifoldTriangles.push_back(std::move(around));
-        }
-      }
-    }
-  }
-  // Report each edge once, sorted like the others.
-  std::sort(graph.BoundaryEdges.begin(), graph.BoundaryEdges.end());
-  std::vector<size_t> order(graph.NonManifoldEdges.size());
-  for (size_t i = 0; i < order.size(); ++i)
-  {
-    order[i] = i;
-  }
-  std::sort(order.begin(), order.end(),
-    [&](size_t x, size_t y) { return graph.NonManifoldEdges[x] < graph.NonManifoldEdges[y]; });
-  std::vector<MeshEdge> edges;
-  std::vector<std::vector<vtkIdType>> around;
-  for (size_t i : order)
-  {
-    edges.push_back(graph.NonManifoldEdges[i]);
-    around.push_back(std::move(graph.NonManifoldTriangles[i]));
-  }
-  graph.NonManifoldEdges = std::move(edges);
-  graph.NonManifoldTriangles = std::move(around);
-  return graph;
-}
-
-NeighborSets ToNeighborSets(const DualGraph& graph)
-{
-  const vtkIdType nt = static_cast<vtkIdType>(graph.EdgeNeighbor.size() / 3);
-  std::vector<std::vector<vtkIdType>> sets(nt);
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType n = graph.EdgeNeighbor[3 * t + k];
-      if (n >= 0)
-      {
-        sets[t].push_back(n);
-      }
-    }
-  }
-  for (const auto& around : graph.NonManifoldTriangles)
-  {
-    for (size_t a = 0; a < around.size(); ++a)
-    {
-      for (size_t b = a + 1; b < around.size(); ++b)
-      {
-        sets[around[a]].push_back(around[b]);
-        sets[around[b]].push_back(around[a]);
-      }
-    }
-  }
-  NeighborSets result;
-  result.Offsets.push_back(0);
-  for (auto& s : sets)
-  {
-    std::sort(s.begin(), s.end());
-    result.Ids.insert(result.Ids.end(), s.begin(), s.end());
-    result.Offsets.push_back(static_cast<vtkIdType>(result.Ids.size()));
-  }
-  return result;
-}
-
-NeighborSets ToNeighborSets(const DualGraphEdgeList& graph)
-{
-  std::vector<std::vector<vtkIdType>> sets(graph.NumberOfTriangles);
-  for (const auto& e : graph.Edges)
-  {
-    sets[e[0]].push_back(e[1]);
-    sets[e[1]].push_back(e[0]);
-  }
-  NeighborSets result;
-  result.Offsets.push_back(0);
-  for (auto& s : sets)
-  {
-    std::sort(s.begin(), s.end());
-    result.Ids.insert(result.Ids.end(), s.begin(), s.end());
-    result.Offsets.push_back(static_cast<vtkIdType>(result.Ids.size()));
-  }
-  return result;
-}
-
-TriangleMesh ViewTriangles(vtkPolyData* mesh, std::vector<vtkIdType>& storage)
-{
-  TriangleMesh view;
-  if (!mesh)
-  {
-    return view;
-  }
-  view.NumberOfPoints = mesh->GetNumberOfPoints();
-  vtkCellArray* polys = mesh->GetPolys();
-  if (!polys || polys->GetNumberOfCells() == 0)
-  {
-    return view;
-  }
-  const vtkIdType nc = polys->GetNumberOfCells();
-  if (polys->GetNumberOfConnectivityIds() != 3 * nc)
-  {
-    throw lumen::Error("mesh has polygons that are not triangles (triangulate it first)");
-  }
-  for (vtkIdType c = 0; c < nc; ++c)
-  {
-    if (polys->GetCellSize(c) != 3)
-    {
-      throw lumen::Error(
-        "mesh polygon " + std::to_string(c) + " is not a triangle (triangulate it first)");
-    }
-  }
-  view.NumberOfTriangles = nc;
-  if (polys->IsStorage64Bit() && sizeof(vtkIdType) == 8)
-  {
-    view.Connectivity =
-      reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
-  }
-  else
-  {
-    storage.resize(3 * nc);
-    for (vtkIdType i = 0; i < 3 * nc; ++i)
-    {
-      storage[i] = polys->GetConnectivityArray()->GetComponent(i, 0);
-    }
-    view.Connectivity = storage.data();
-  }
-  return view;
-}
-
-} // namespace texture
+} // namespace mesh
 } // namespace lumen

@@ -1,12 +1,23 @@
-// The fast dual graph must equal the report's Algorithm 1 (and VTK's edge neighbours) exactly:
+// The dual graph must equal the report's Algorithm 1 (and VTK's edge neighbours) exactly:
 // the same neighbour set per triangle and the same boundary, non-manifold and degenerate reports.
 #include "lumenDualGraph.h"
+#include "lumenDualGraphPeers.h"
 #include "lumenError.h"
-#include "lumenTextureTestMeshes.h"
+#include "lumenTestMeshes.h"
 
 #include <gtest/gtest.h>
 
-using namespace lumen::texture;
+#include <algorithm>
+#include <atomic>
+#include <memory>
+#include <string>
+
+using namespace lumen::mesh;
+using lumen::test::BuildDualGraphFaithful;
+using lumen::test::BuildDualGraphVtk;
+using lumen::test::DualGraphEdgeList;
+using lumen::test::NeighborSets;
+using lumen::test::ToNeighborSets;
 
 namespace
 {
@@ -135,4 +146,25 @@ TEST(DualGraph, MeshTooLargeForThirtyTwoBitIdsIsAnError)
   const TriangleMesh points{ conn.data(), 1, MaxDualGraphIndex + 1 };
   EXPECT_THROW(BuildDualGraph(points), lumen::Error);
   EXPECT_NO_THROW(BuildDualGraph(TriangleMesh{ conn.data(), 1, 3 }));
+}
+
+TEST(DualGraph, ReportsProgressAndStopsWhenCancelled)
+{
+  auto tube = lumen::test::MakeTube(100, 400);
+  std::vector<vtkIdType> storage;
+  const TriangleMesh view = ViewTriangles(tube, storage);
+  std::vector<double> reported;
+  const lumen::Progress progress(
+    [&reported](double fraction, const std::string&) { reported.push_back(fraction); });
+  const DualGraph graph = BuildDualGraph(view, progress);
+  EXPECT_TRUE(graph.EdgeNeighbor == BuildDualGraph(view).EdgeNeighbor);
+  ASSERT_GE(reported.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_EQ(reported.back(), 1.0);
+
+  // Cancelled from the first report on: no graph.
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  const lumen::Progress cancelling(
+    [cancel](double, const std::string&) { cancel->store(true); }, cancel);
+  EXPECT_THROW(BuildDualGraph(view, cancelling), lumen::CancelledError);
 }
