@@ -92,11 +92,11 @@ void PathParameters::Validate() const
     throw lumen::ParameterError(
       "planes", "must be 'adaptive' or 'axis', got '" + this->Planes + "'");
   }
-  if (!(this->PlaneSpacing > 0.0 && this->PlaneSpacing <= MaximumPlaneSpacing))
+  if (!(this->PlaneSpacing >= MinimumPlaneSpacing && this->PlaneSpacing <= MaximumPlaneSpacing))
   {
-    throw lumen::ParameterError("plane_spacing", "must be in (0, 1000] mm");
+    throw lumen::ParameterError("plane_spacing", "must be in [0.01, 1000] mm");
   }
-  if (this->Degree < 1 || this->Degree > MaximumDegree)
+  if (this->Degree < MinimumDegree || this->Degree > MaximumDegree)
   {
     throw lumen::ParameterError("degree", "must be 1..7, got " + std::to_string(this->Degree));
   }
@@ -109,15 +109,16 @@ void PathParameters::Validate() const
         ") and at most " + std::to_string(MaximumControlPoints) + ", got " +
         std::to_string(this->NumberOfControlPoints));
   }
-  if (!(this->Step > 0.0 && this->Step <= 1000.0))
+  if (!(this->Step >= MinimumStep && this->Step <= MaximumStep))
   {
-    throw lumen::ParameterError("step", "must be in (0, 1000] mm");
+    throw lumen::ParameterError("step", "must be in [0.001, 1000] mm");
   }
-  if (!(this->MinimumClearanceRatio >= 0.0 && this->MinimumClearanceRatio <= 1.0))
+  if (!(this->MinimumClearanceRatio >= path::MinimumClearanceRatio &&
+        this->MinimumClearanceRatio <= path::MaximumClearanceRatio))
   {
     throw lumen::ParameterError("clearance", "must be in [0, 1]");
   }
-  if (this->MaximumRefinements < 0 || this->MaximumRefinements > 1000)
+  if (this->MaximumRefinements < 0 || this->MaximumRefinements > path::MaximumRefinements)
   {
     throw lumen::ParameterError("refinements", "must be 0..1000");
   }

@@ -5,6 +5,7 @@
 #define lumenPath_h
 
 #include "lumenJson.h"
+#include "lumenPathRanges.h"
 #include "lumenProgress.h"
 
 #include <vtkSmartPointer.h>
@@ -21,19 +22,12 @@ namespace lumen
 namespace path
 {
 
-///@{
-/// Valid ranges that the path stage and its VTK filters share.
-constexpr double MaximumPlaneSpacing = 1000.0; ///< mm
-constexpr int MaximumDegree = 7;
-constexpr int MaximumControlPoints = 100000;
-///@}
-
 /// Everything a user sets for the path; read from and written to JSON (the `path` section of
 /// run.json, keys in snake case of the member names: plane_spacing, control_points, ...).
 struct PathParameters
 {
   std::string Planes = "adaptive";    ///< adaptive or axis
-  double PlaneSpacing = 5.0;          ///< mm between planes, (0, 1000]; the march is fragile
+  double PlaneSpacing = 5.0;          ///< mm between planes, [0.01, 1000]; the march is fragile
                                       ///< at spacings near the mesh's triangle size
   int Degree = 3;                     ///< B-spline degree, 1..7
   int NumberOfControlPoints = 0;      ///< 0: one per three centroids

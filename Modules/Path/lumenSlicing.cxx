@@ -533,20 +533,25 @@ PlaneCut MeshSliceIndex::Cut(const Eigen::Vector3d& origin, const Eigen::Vector3
   return result;
 }
 
-void MeshSliceIndex::BuildAdjacency()
+void MeshSliceIndex::BuildAdjacency(const Progress& progress)
 {
   // Lumen::Mesh's dual graph takes 64-bit vertex ids.
   std::vector<vtkIdType> connectivity;
   connectivity.reserve(3 * this->Triangles.size());
-  for (const auto& t : this->Triangles)
+  for (size_t i = 0; i < this->Triangles.size(); ++i)
   {
+    if (i % (1 << 18) == 0)
+    {
+      progress.Sub(0.0, 0.2).Report(static_cast<double>(i) / this->Triangles.size());
+    }
+    const auto& t = this->Triangles[i];
     connectivity.insert(connectivity.end(), t.begin(), t.end());
   }
   lumen::mesh::TriangleMesh mesh;
   mesh.Connectivity = connectivity.data();
   mesh.NumberOfTriangles = static_cast<vtkIdType>(this->Triangles.size());
   mesh.NumberOfPoints = static_cast<vtkIdType>(this->Points.size() / 3);
-  this->EdgeNeighbor = lumen::mesh::BuildDualGraph(mesh).EdgeNeighbor;
+  this->EdgeNeighbor = lumen::mesh::BuildDualGraph(mesh, progress.Sub(0.2, 1.0)).EdgeNeighbor;
 }
 
 std::vector<int> MeshSliceIndex::SeedsNear(const Eigen::Vector3d& point) const

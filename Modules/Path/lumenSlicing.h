@@ -72,7 +72,7 @@ public:
     bool hierarchy = true, const Progress& progress = {});
 
   /// Builds the triangles' edge neighbours (the dual graph of Lumen::Mesh), which Trace walks.
-  void BuildAdjacency();
+  void BuildAdjacency(const Progress& progress = {});
   bool HasAdjacency() const { return !this->EdgeNeighbor.empty(); }
   bool HasHierarchy() const { return !this->Nodes.empty(); }
 

@@ -24,6 +24,8 @@
 #ifndef vtkLumenBSplinePath_h
 #define vtkLumenBSplinePath_h
 
+#include "lumenPathRanges.h"
+
 #include <vtkPolyDataAlgorithm.h>
 
 #include <string>
@@ -41,32 +43,33 @@ public:
 
   ///@{
   /// Degree p of the B-spline. Default 3 (cubic), range [1, 7].
-  vtkSetClampMacro(Degree, int, 1, 7);
+  vtkSetClampMacro(Degree, int, lumen::path::MinimumDegree, lumen::path::MaximumDegree);
   vtkGetMacro(Degree, int);
   ///@}
 
   ///@{
   /// Number of control points h+1 (0, the default: one per three centroids, at least p+1).
   /// Range [0, 100000]; more than the number of centroids is an error.
-  vtkSetClampMacro(NumberOfControlPoints, int, 0, 100000);
+  vtkSetClampMacro(NumberOfControlPoints, int, 0, lumen::path::MaximumControlPoints);
   vtkGetMacro(NumberOfControlPoints, int);
   ///@}
 
   ///@{
   /// Arc-length step of the output samples in mm. Default 1.0, range [0.001, 1000].
-  vtkSetClampMacro(Step, double, 0.001, 1000.0);
+  vtkSetClampMacro(Step, double, lumen::path::MinimumStep, lumen::path::MaximumStep);
   vtkGetMacro(Step, double);
   ///@}
 
   ///@{
   /// Required clearance as a fraction of the local lumen radius. Default 0.3, range [0, 1].
-  vtkSetClampMacro(MinimumClearanceRatio, double, 0.0, 1.0);
+  vtkSetClampMacro(MinimumClearanceRatio, double, lumen::path::MinimumClearanceRatio,
+    lumen::path::MaximumClearanceRatio);
   vtkGetMacro(MinimumClearanceRatio, double);
   ///@}
 
   ///@{
   /// Refinement rounds before giving up. Default 20, range [0, 1000].
-  vtkSetClampMacro(MaximumNumberOfRefinements, int, 0, 1000);
+  vtkSetClampMacro(MaximumNumberOfRefinements, int, 0, lumen::path::MaximumRefinements);
   vtkGetMacro(MaximumNumberOfRefinements, int);
   ///@}
 

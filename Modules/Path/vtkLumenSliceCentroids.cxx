@@ -201,14 +201,12 @@ int vtkLumenSliceCentroids::Centroids(
   // for the start, the inside tests and the planes a trace cannot follow, and the edge
   // neighbours, through which each adaptive plane's contour is traced from the one before
   // (MeshSliceIndex::Trace; on 4M triangles about 5 times faster than cutting every plane).
-  // The edge neighbours are Lumen::Texture's dual graph, one call that reports nothing: the
-  // abort is checked before and after it.
+  // The edge neighbours are Lumen::Mesh's dual graph.
   lumen::path::MeshSliceIndex index(
     std::move(points), std::move(triangles), true, progress.Sub(0.03, 0.05));
   if (this->Mode == ADAPTIVE)
   {
-    progress.Report(0.05);
-    index.BuildAdjacency();
+    index.BuildAdjacency(progress.Sub(0.05, 0.06));
   }
   progress.Report(0.06);
   for (const auto& [given, name] :

@@ -13,6 +13,8 @@
 
 #include "lumenProgress.h"
 
+#include "lumenPathRanges.h"
+
 #include <vtkPolyDataAlgorithm.h>
 
 #include <string>
@@ -41,7 +43,8 @@ public:
 
   ///@{
   /// Distance between consecutive planes in mm. Default 2.0, range [0.01, 1000].
-  vtkSetClampMacro(PlaneSpacing, double, 0.01, 1000.0);
+  vtkSetClampMacro(
+    PlaneSpacing, double, lumen::path::MinimumPlaneSpacing, lumen::path::MaximumPlaneSpacing);
   vtkGetMacro(PlaneSpacing, double);
   ///@}
 

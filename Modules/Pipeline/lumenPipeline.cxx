@@ -7,7 +7,12 @@
 #include "lumenTextureIO.h"
 #include "lumenVolumeIO.h"
 
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkMath.h>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace fs = std::filesystem;
@@ -68,6 +73,42 @@ void AdaptToPhantom(RunParameters& parameters, const phantom::Phantom& truth)
   }
 }
 
+/// The mean length of the triangles' sides (each interior edge counted from both sides, which
+/// for a closed mesh is the mean edge length), with progress and cancel.
+double MeanSideLength(vtkPolyData* surface, const Progress& progress)
+{
+  vtkCellArray* polys = surface ? surface->GetPolys() : nullptr;
+  if (!polys || polys->GetNumberOfCells() == 0)
+  {
+    return 0.0;
+  }
+  double sum = 0.0;
+  long long sides = 0;
+  auto it = vtk::TakeSmartPointer(polys->NewIterator());
+  vtkIdType cell = 0;
+  const vtkIdType cells = polys->GetNumberOfCells();
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    if (cell % (1 << 17) == 0)
+    {
+      progress.Report(static_cast<double>(cell) / cells);
+    }
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      double a[3], b[3];
+      surface->GetPoint(ids[k], a);
+      surface->GetPoint(ids[(k + 1) % size], b);
+      sum += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      ++sides;
+    }
+  }
+  progress.Report(1.0);
+  return sides > 0 ? sum / sides : 0.0;
+}
+
 /// The plane spacings the path tries, in order.
 std::vector<double> SpacingsToTry(double configured, double meanEdgeLength)
 {
@@ -112,7 +153,7 @@ path::PathResult ComputePathWithRetry(vtkPolyData* surface, path::PathParameters
   parameters.Validate();
   if (meanEdgeLength <= 0.0)
   {
-    meanEdgeLength = surface::AnalyzeSurface(surface).MeanEdgeLength;
+    meanEdgeLength = MeanSideLength(surface, progress.Sub(0.0, 0.02, "mesh resolution"));
   }
   const double configured = parameters.PlaneSpacing;
   const std::vector<double> spacings = SpacingsToTry(configured, meanEdgeLength);
@@ -121,11 +162,12 @@ path::PathResult ComputePathWithRetry(vtkPolyData* surface, path::PathParameters
   {
     path::PathParameters tried = parameters;
     tried.PlaneSpacing = spacings[attempt];
-    const double begin = static_cast<double>(attempt) / spacings.size();
+    const double share = 0.98 / spacings.size();
+    const double begin = 0.02 + share * attempt;
     try
     {
       path::PathResult result =
-        path::ComputePath(surface, tried, progress.Sub(begin, begin + 1.0 / spacings.size()));
+        path::ComputePath(surface, tried, progress.Sub(begin, begin + share));
       parameters = tried;
       if (attempt > 0)
       {
@@ -203,8 +245,8 @@ void RunTextureStage(const RunParameters& parameters, RunResult& result, const P
 
 void RunPathStage(RunParameters& parameters, RunResult& result, const Progress& progress)
 {
-  result.Path = ComputePathWithRetry(
-    result.Surface.Mesh, parameters.Path, result.Surface.Quality.MeanEdgeLength, progress);
+  // The resolution measured as `lumen path` measures it, so both try the same spacings.
+  result.Path = ComputePathWithRetry(result.Surface.Mesh, parameters.Path, 0.0, progress);
 }
 
 void RunEvaluationStage(

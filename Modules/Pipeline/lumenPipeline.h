@@ -55,7 +55,8 @@ struct RunResult
 /// mesh's own resolution (a staircase of voxel-sized facets swings the running direction), so it
 /// tries the configured spacing, then coarser ones (from twice the mean edge length up to three
 /// times that), and keeps the first path that passes the clearance check. `parameters` gets the
-/// spacing that was used. `meanEdgeLength` <= 0: measured on `surface`.
+/// spacing that was used. `meanEdgeLength` <= 0: the mean length of the triangles' sides of
+/// `surface` (as a run and `lumen path` both measure it).
 path::PathResult ComputePathWithRetry(vtkPolyData* surface, path::PathParameters& parameters,
   double meanEdgeLength = 0.0, const Progress& progress = {});
 

@@ -20,18 +20,11 @@ namespace texture
 
 void TextureStageParameters::Validate() const
 {
-  auto check = [](double value, double low, double high, const char* key)
-  {
-    if (!std::isfinite(value) || value < low || value > high)
-    {
-      throw ParameterError(key,
-        std::to_string(value) + " is outside [" + std::to_string(low) + ", " +
-          std::to_string(high) + "]");
-    }
-  };
-  check(this->PatchSize, 1e-3, 1e5, "patch_size");
-  check(this->TexelsPerMm, 1e-3, 1e4, "texels_per_mm");
-  check(this->MaxStretch, 1.0, 100.0, "max_stretch");
+  LappedTextureParameters mapping;
+  mapping.PatchSize = this->PatchSize;
+  mapping.TexelsPerMm = this->TexelsPerMm;
+  mapping.MaxStretch = this->MaxStretch;
+  mapping.Validate();
   if (this->TextureSize < MinimumMucosaTextureSize || this->TextureSize > MaximumMucosaTextureSize)
   {
     throw ParameterError("texture_size",

@@ -189,11 +189,11 @@ TEST(CliPath, BadInputIsOneLineAndWritesNothing)
   EXPECT_LUMEN_ERROR(RunLumen({ "path", tube, "--out", out, "--degree", "9" }), 2, "--degree");
   // A parameter is named by the flag that set it, or by its key (and file) when --config did.
   EXPECT_LUMEN_ERROR(RunLumen({ "path", tube, "--out", out, "--spacing", "-1" }), 2,
-    "--spacing: must be in (0, 1000] mm");
+    "--spacing: must be in [0.01, 1000] mm");
   const std::string config = (scratch / "run.json").string();
   lumen::test::WriteBytes(config, R"({"source": "phantom", "path": {"plane_spacing": -1}})");
   const auto fromFile = RunLumen({ "path", tube, "--out", out, "--config", config });
-  EXPECT_LUMEN_ERROR(fromFile, 2, "run.json: path: plane_spacing: must be in (0, 1000] mm");
+  EXPECT_LUMEN_ERROR(fromFile, 2, "run.json: path: plane_spacing: must be in [0.01, 1000] mm");
   EXPECT_EQ(fromFile.Err.find("--spacing"), std::string::npos) << fromFile.Err;
   EXPECT_LUMEN_ERROR(
     RunLumen({ "path", tube, "--out", (scratch / "path.stl").string() }), 2, "--out");

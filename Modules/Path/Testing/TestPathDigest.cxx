@@ -79,7 +79,7 @@ TEST(PathDigest, RefinedCornerOfAnLTube)
   lumen::path::PathParameters parameters;
   parameters.Start = { 0, 0, 85 };
   parameters.End = { 85, 0, 0 };
-  parameters.Controls = 5;
+  parameters.NumberOfControlPoints = 5;
   ExpectPathDigest(LTube(), parameters, 0xe8967e5a39a6b577ULL, 0x7caa4567dce00a30ULL);
 }
 
@@ -88,7 +88,7 @@ TEST(PathDigest, UnrefinedCornerOfAnLTubeWrittenOutside)
   lumen::path::PathParameters parameters;
   parameters.Start = { 0, 0, 85 };
   parameters.End = { 85, 0, 0 };
-  parameters.Controls = 5;
+  parameters.NumberOfControlPoints = 5;
   parameters.MaximumRefinements = 0;
   parameters.AllowOutside = true;
   ExpectPathDigest(LTube(), parameters, 0xe8967e5a39a6b577ULL, 0xa7beb92f533bfea3ULL);
