@@ -13,3 +13,13 @@ lumen_add_module(Rendering
 if(LUMEN_BUILD_TESTING)
   add_subdirectory(Testing)
 endif()
+
+# The endoscope: wall collision, the free-flight interactor style and the walk-through.
+target_sources(lumenRendering PRIVATE
+  lumenCollision.cxx
+  lumenWalkThrough.cxx
+  lumenWallLocator.cxx
+  vtkLumenEndoscopeStyle.cxx)
+target_link_libraries(lumenRendering
+  PUBLIC VTK::CommonDataModel VTK::RenderingCore
+  PRIVATE VTK::CommonCore VTK::FiltersCore)

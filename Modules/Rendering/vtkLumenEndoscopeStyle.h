@@ -1,0 +1,148 @@
+// vtkLumenEndoscopeStyle: free flight through the lumen like a flexible endoscope (report,
+// section "interactive navigation"). Every event moves or turns the camera by a fixed step, so
+// the same events always give the same camera (and tests can inject them):
+//
+//   W / S          forward / back by StepLength along the view direction
+//   A / D          left / right by StepLength
+//   Left / Right   yaw by StepAngle about the view-up (turn left / right)
+//   Up / Down      pitch by StepAngle about the camera's right axis (look up / down)
+//   Q / E          roll by StepAngle about the view direction (counter-clockwise / clockwise
+//                  as the viewer sees the camera turn)
+//   left drag      look around: yaw and pitch by LookAnglePerPixel per pixel moved
+//   wheel          forward / backward multiplies / divides StepLength by SpeedFactor
+//
+// The keys act on KeyPressEvent (their key symbols, either case); the letters are swallowed on
+// CharEvent so VTK's default keys (e: exit, q: quit, s: surface, w: wireframe) do not fire.
+// Every translation goes through lumen::rendering::WallCollision when a surface is set: the
+// camera keeps its clearance and slides along the wall. When the wall stopped or deflected a
+// move the style invokes CollisionEvent with the lumen::rendering::MoveResult as call data,
+// the hook for a visual cue or force feedback. The focal point moves with the camera (the
+// distance between them is kept).
+//
+// The style sets a wide field of view on the camera and drives a headlight: a positional spot
+// light at the camera, pointing along the view direction, with a cone of half the field of view
+// plus ConeMargin degrees (at most 89) and distance attenuation (constant, linear, quadratic)
+// = (1, 0.02 / mm, 0.0004 / mm^2): 81 % at 10 mm, 33 % at 50 mm, 14 % at 100 mm, so the near
+// wall is bright and the far lumen fades, as in an endoscope.
+#ifndef vtkLumenEndoscopeStyle_h
+#define vtkLumenEndoscopeStyle_h
+
+#include "lumenCollision.h"
+
+#include <vtkCommand.h>
+#include <vtkInteractorStyle.h>
+#include <vtkLight.h>
+#include <vtkNew.h>
+
+#include <memory>
+
+class vtkCamera;
+
+class vtkLumenEndoscopeStyle : public vtkInteractorStyle
+{
+public:
+  static vtkLumenEndoscopeStyle* New();
+  vtkTypeMacro(vtkLumenEndoscopeStyle, vtkInteractorStyle);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Invoked after a move the wall stopped or deflected; call data: a const
+  /// lumen::rendering::MoveResult*.
+  static constexpr unsigned long CollisionEvent = vtkCommand::UserEvent + 1;
+
+  ///@{
+  /// Distance moved per key press, mm. Default 1, range [0.001, 100].
+  vtkSetClampMacro(StepLength, double, 0.001, 100.0);
+  vtkGetMacro(StepLength, double);
+  ///@}
+
+  ///@{
+  /// Angle turned per key press, degrees. Default 2, range [0.01, 90].
+  vtkSetClampMacro(StepAngle, double, 0.01, 90.0);
+  vtkGetMacro(StepAngle, double);
+  ///@}
+
+  ///@{
+  /// Angle turned per pixel of a left-button drag, degrees. Default 0.2, range [0.001, 10].
+  vtkSetClampMacro(LookAnglePerPixel, double, 0.001, 10.0);
+  vtkGetMacro(LookAnglePerPixel, double);
+  ///@}
+
+  ///@{
+  /// Factor on StepLength per wheel notch. Default 1.25, range [1, 10].
+  vtkSetClampMacro(SpeedFactor, double, 1.0, 10.0);
+  vtkGetMacro(SpeedFactor, double);
+  ///@}
+
+  ///@{
+  /// Vertical field of view, degrees. Default 110 (an endoscope's wide angle), range [30, 170].
+  /// Applied to the camera at every event and by ApplyView().
+  vtkSetClampMacro(FieldOfView, double, 30.0, 170.0);
+  vtkGetMacro(FieldOfView, double);
+  ///@}
+
+  ///@{
+  /// Headlight cone angle beyond half the field of view, degrees. Default 10, range [0, 45].
+  vtkSetClampMacro(ConeMargin, double, 0.0, 45.0);
+  vtkGetMacro(ConeMargin, double);
+  ///@}
+
+  /// The lumen surface to collide with (and optionally the path for the local radius); builds
+  /// the wall locator once. nullptr: no collision. Throws lumen::Error as WallCollision does.
+  void SetSurface(vtkPolyData* surface, vtkPolyData* path = nullptr,
+    const lumen::rendering::CollisionParameters& parameters = {});
+  const lumen::rendering::WallCollision* GetCollision() const { return this->Collision.get(); }
+
+  /// The headlight (added to the renderer the style drives at the first event or ApplyView).
+  vtkLight* GetHeadlight() { return this->Headlight; }
+
+  /// Applies the field of view and the headlight to `renderer`'s active camera now (without
+  /// waiting for an event) and makes it the renderer the style drives.
+  void ApplyView(vtkRenderer* renderer);
+
+  ///@{
+  /// The moves and turns the keys make, for programs that drive the camera directly.
+  void MoveForward(double distance);
+  void MoveRight(double distance);
+  void Yaw(double degrees);
+  void Pitch(double degrees);
+  void Roll(double degrees);
+  ///@}
+
+  void OnKeyPress() override;
+  void OnChar() override;
+  void OnLeftButtonDown() override;
+  void OnLeftButtonUp() override;
+  void OnMouseMove() override;
+  void OnMouseWheelForward() override;
+  void OnMouseWheelBackward() override;
+
+protected:
+  vtkLumenEndoscopeStyle();
+  ~vtkLumenEndoscopeStyle() override;
+
+  /// The camera of the renderer under the event position (nullptr when there is none).
+  vtkCamera* EventCamera();
+  /// Moves the camera by `delta` (through the collision) and keeps the focal distance.
+  void Translate(const Eigen::Vector3d& delta);
+  /// Rotates the view direction and view-up by `angle` degrees about `axis` (unit).
+  void Rotate(const Eigen::Vector3d& axis, double degrees);
+  void Finish();
+
+  double StepLength = 1.0;
+  double StepAngle = 2.0;
+  double LookAnglePerPixel = 0.2;
+  double SpeedFactor = 1.25;
+  double FieldOfView = 110.0;
+  double ConeMargin = 10.0;
+
+  std::unique_ptr<lumen::rendering::WallCollision> Collision;
+  vtkNew<vtkLight> Headlight;
+  bool Looking = false;
+  int LastPosition[2] = { 0, 0 };
+
+private:
+  vtkLumenEndoscopeStyle(const vtkLumenEndoscopeStyle&) = delete;
+  void operator=(const vtkLumenEndoscopeStyle&) = delete;
+};
+
+#endif
