@@ -22,3 +22,21 @@ vtk_module_autoinit(TARGETS lumenRenderingTests MODULES VTK::RenderingOpenGL2)
 # The regression images live in the source tree (see TestTextureImage.cxx to regenerate them).
 target_compile_definitions(lumenRenderingTests
   PRIVATE LUMEN_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+
+# The endoscope's collision, walk-through and keyframes: no window needed.
+lumen_add_gtest(lumenEndoscopeTests
+  SOURCES
+    TestCollision.cxx
+    TestWalkThrough.cxx
+  LIBRARIES
+    Lumen::Rendering
+    Lumen::Path
+    VTK::CommonDataModel
+    VTK::FiltersSources)
+target_include_directories(lumenEndoscopeTests PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
+# The endoscope style by injected events (a window, so with the other rendering tests).
+target_sources(lumenRenderingTests PRIVATE TestEndoscopeStyle.cxx)
+target_include_directories(lumenRenderingTests PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
+# The interactor's default style comes from InteractionStyle (else a warning at each interactor;
+# TestEndoscopeStyle.cxx registers the module).
+target_link_libraries(lumenRenderingTests PRIVATE VTK::InteractionStyle)
