@@ -37,3 +37,10 @@ target_include_directories(BenchmarkSegmentation PRIVATE ${ITK_INCLUDE_DIRS})
 target_compile_definitions(BenchmarkSegmentation PRIVATE LUMEN_SHARED_DATA_DIR="${LUMEN_SHARED_DATA_DIR}")
 lumen_set_warnings(BenchmarkSegmentation)
 add_dependencies(benchmarks BenchmarkSegmentation)
+
+# The endoscope's collision query beside vtkImplicitPolyDataDistance and vtkStaticCellLocator.
+add_executable(BenchmarkEndoscope BenchmarkEndoscope.cxx lumenBenchmarkMemory.cxx)
+target_link_libraries(BenchmarkEndoscope PRIVATE Lumen::Rendering VTK::FiltersCore benchmark::benchmark)
+target_include_directories(BenchmarkEndoscope PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
+lumen_set_warnings(BenchmarkEndoscope)
+add_dependencies(benchmarks BenchmarkEndoscope)
