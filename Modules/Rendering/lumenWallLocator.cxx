@@ -28,6 +28,9 @@ namespace
 // bigger leaves measured faster on the 4M tube (4: 38 us, 16: 30 us, 32: 27 us, 64: 26 us
 // at 4 mm from the wall) and take less memory.
 constexpr std::uint32_t LeafSize = 32;
+// Inner nodes up to this many triangles get boxes fitted to their vertices, not to their
+// children's boxes.
+constexpr std::uint32_t ExactFitMaximum = 4096;
 constexpr int StackSize = 128; // the tree is a median split, so at most about log2(n) deep
 
 Eigen::Vector3d ClosestOnSegment(
@@ -179,6 +182,7 @@ WallLocator::WallLocator(vtkPolyData* input)
   }
   this->Nodes.reserve(2 * (count / LeafSize + 1));
   this->Build(0, count, centroids);
+  this->Scratch = {};
   std::vector<std::array<std::uint32_t, 3>> ordered(count);
   for (std::uint32_t i = 0; i < count; ++i)
   {
@@ -246,14 +250,36 @@ WallLocator::Moments WallLocator::Build(
     moments.Count = first.Count + other.Count;
     moments.Sum = first.Sum + other.Sum;
     moments.Outer = first.Outer + other.Outer;
-    // The children's corners enclose their triangles, so a box around them encloses the node's.
-    Corners(this->Nodes[index + 1], &points[0]);
-    Corners(this->Nodes[second], &points[8]);
-    count = 16;
     node.Offset = second;
     node.Count = 0;
   }
-  FitBox(node, moments, points.data(), count);
+  if (node.Count == 0 && end - begin <= ExactFitMaximum)
+  {
+    // Low in the tree, the box is fitted to the vertices themselves: boxes around the children's
+    // corners grow looser with every level, and these levels decide how much wall a query opens.
+    std::vector<Eigen::Vector3d>& vertices = this->Scratch;
+    vertices.clear();
+    for (std::uint32_t i = begin; i < end; ++i)
+    {
+      for (const std::uint32_t v : this->Triangles[this->TriangleIds[i]])
+      {
+        vertices.push_back(this->Points[v]);
+      }
+    }
+    FitBox(node, moments, vertices.data(), static_cast<int>(vertices.size()));
+  }
+  else
+  {
+    if (node.Count == 0)
+    {
+      // The children's corners enclose their triangles, so a box around them encloses the
+      // node's.
+      Corners(this->Nodes[index + 1], &points[0]);
+      Corners(this->Nodes[node.Offset], &points[8]);
+      count = 16;
+    }
+    FitBox(node, moments, points.data(), count);
+  }
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = -lo;
   if (node.Count > 0)

@@ -95,6 +95,7 @@ private:
   std::vector<std::array<std::uint32_t, 3>> Triangles; ///< in hierarchy order
   std::vector<std::uint32_t> TriangleIds;              ///< hierarchy order -> surface order
   std::vector<Node> Nodes;
+  std::vector<Eigen::Vector3d> Scratch; ///< vertices of the node being fitted (build only)
 };
 
 } // namespace rendering
