@@ -71,19 +71,21 @@ WallCollision::~WallCollision() = default;
 
 double WallCollision::LocalRadius(const Eigen::Vector3d& x) const
 {
+  return this->LocalRadius(x, this->PathLocator ? WallPoint() : this->Query(x));
+}
+
+double WallCollision::LocalRadius(const Eigen::Vector3d& x, const WallPoint& wall) const
+{
   if (this->PathLocator)
   {
     const vtkIdType nearest = this->PathLocator->FindClosestPoint(x.data());
     return this->PathRadius->GetComponent(nearest, 0);
   }
-  const WallPoint wall = this->Query(x);
   const Eigen::Vector3d away = AwayFromWall(x, wall);
   // The opposite wall: the first hit from x along the away direction. A surface that is open
   // that way gives no hit; then x is taken to be on the lumen's axis.
-  const Eigen::Vector3d origin = x;
   double t = 0.0;
-  const double reach = 1e6;
-  if (this->Locator.IntersectSegment(origin, away, reach, t))
+  if (this->Locator.IntersectSegment(x, away, 1e6, t))
   {
     return 0.5 * (wall.Distance + t);
   }
@@ -96,15 +98,16 @@ double WallCollision::RequiredClearance(const Eigen::Vector3d& x) const
     this->Parameters.MaximumClearance, this->Parameters.ClearanceRatio * this->LocalRadius(x));
 }
 
-bool WallCollision::PushOut(Eigen::Vector3d& x, double clearance, Eigen::Vector3d& remaining) const
+bool WallCollision::PushOut(
+  Eigen::Vector3d& x, double clearance, Eigen::Vector3d& remaining, WallPoint& wall) const
 {
   bool pushed = false;
   for (int i = 0; i < this->Parameters.MaximumIterations; ++i)
   {
-    const WallPoint wall = this->Query(x);
+    wall = this->Query(x);
     if (wall.Distance >= clearance - Tolerance)
     {
-      break;
+      return pushed;
     }
     pushed = true;
     const Eigen::Vector3d away = AwayFromWall(x, wall);
@@ -116,13 +119,17 @@ bool WallCollision::PushOut(Eigen::Vector3d& x, double clearance, Eigen::Vector3
       remaining -= into * away;
     }
   }
+  wall = this->Query(x); // x moved after the last query
   return pushed;
 }
 
 MoveResult WallCollision::Move(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const
 {
   MoveResult result;
-  result.Clearance = this->RequiredClearance(from);
+  // `wall` is always the wall point of the current x: each query serves the next step too.
+  WallPoint wall = this->Query(from);
+  result.Clearance = std::min(this->Parameters.MaximumClearance,
+    this->Parameters.ClearanceRatio * this->LocalRadius(from, wall));
   const double clearance = result.Clearance;
   Eigen::Vector3d x = from;
   Eigen::Vector3d remaining = to - from;
@@ -133,7 +140,6 @@ MoveResult WallCollision::Move(const Eigen::Vector3d& from, const Eigen::Vector3
     {
       break;
     }
-    const WallPoint wall = this->Query(x);
     // The open ball of radius wall.Distance around x holds no wall, so a sub-step shorter than
     // it cannot cross the wall; 0.4 of it leaves room to push back out to the clearance.
     const double reach = std::max(wall.Distance - clearance, 0.4 * wall.Distance);
@@ -146,10 +152,10 @@ MoveResult WallCollision::Move(const Eigen::Vector3d& from, const Eigen::Vector3
     const Eigen::Vector3d delta = remaining * (s / length);
     x += delta;
     remaining -= delta;
-    result.Collided = this->PushOut(x, clearance, remaining) || result.Collided;
+    result.Collided = this->PushOut(x, clearance, remaining, wall) || result.Collided;
   }
   result.Position = x;
-  result.Wall = this->Query(x);
+  result.Wall = wall;
   return result;
 }
 

@@ -75,8 +75,11 @@ public:
   const WallLocator& GetLocator() const { return this->Locator; }
 
 private:
-  /// Pushes x out to `clearance` from the wall; returns whether it had to.
-  bool PushOut(Eigen::Vector3d& x, double clearance, Eigen::Vector3d& remaining) const;
+  double LocalRadius(const Eigen::Vector3d& x, const WallPoint& wall) const;
+  /// Pushes x out to `clearance` from the wall, removing the into-wall part of `remaining`;
+  /// returns whether it had to. `wall` is left as the wall point of the final x.
+  bool PushOut(
+    Eigen::Vector3d& x, double clearance, Eigen::Vector3d& remaining, WallPoint& wall) const;
 
   CollisionParameters Parameters;
   WallLocator Locator;
