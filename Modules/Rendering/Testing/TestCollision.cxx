@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkCubeSource.h>
 #include <vtkDoubleArray.h>
 #include <vtkGenericCell.h>
 #include <vtkPointData.h>
@@ -63,15 +64,22 @@ double FacetDistance()
 
 } // namespace
 
-TEST(WallLocator, MatchesVtkStaticCellLocator)
+TEST(WallLocator, MatchesVtkStaticCellLocatorOnTrianglesAndQuads)
 {
   vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0, 0, 50);
   sphere->SetRadius(7.0);
   sphere->SetThetaResolution(40);
   sphere->SetPhiResolution(30);
   sphere->Update();
+  vtkNew<vtkCubeSource> cube; // quads: triangulated by the locator
+  cube->SetCenter(0, 0, 50);
+  cube->SetXLength(20);
+  cube->SetYLength(12);
+  cube->SetZLength(30);
+  cube->Update();
   const vtkSmartPointer<vtkPolyData> tube = StraightTube();
-  for (vtkPolyData* surface : { tube.GetPointer(), sphere->GetOutput() })
+  for (vtkPolyData* surface : { tube.GetPointer(), sphere->GetOutput(), cube->GetOutput() })
   {
     WallLocator locator(surface);
     vtkNew<vtkStaticCellLocator> reference;
