@@ -1,11 +1,13 @@
-// The lumen wall as a bounding-volume hierarchy (axis-aligned boxes, median split) over its
-// triangles, for the endoscope's collision: the closest wall point, its distance and the wall
-// normal, and the first wall hit along a ray. VTK's cell locators answer the same question, but
-// evaluate every candidate through GetCell/EvaluatePosition; on a 4-million-triangle tube they
-// take 0.3-15 ms per query (BenchmarkEndoscope has the numbers), too slow for one query per
-// camera step. Here each candidate is a direct point-triangle test (Ericson, Real-Time Collision
-// Detection, 2005, section 5.1.5) and whole boxes are skipped once they are farther than the best
-// point found so far, so the answer is exact.
+// The lumen wall as a bounding-volume hierarchy (median split; every node bounded by an
+// axis-aligned and an oriented box) over its triangles, for the endoscope's collision: the
+// closest wall point, its distance and the wall normal, and the first wall hit along a segment.
+// VTK's cell locators answer the same question, but evaluate every candidate through
+// GetCell/EvaluatePosition; on a 4-million-triangle tube they take 0.3-15 ms per query, too slow
+// for one query per camera step. Here each candidate is a direct point-triangle test (Ericson,
+// Real-Time Collision Detection, 2005, section 5.1.5) and whole nodes are skipped once their
+// bound is beyond the best point found so far, so the answer is exact: about 25 us per query
+// inside that tube, 0.7 ms on its axis, where the whole ring of wall is equally far
+// (BenchmarkEndoscope).
 #ifndef lumenWallLocator_h
 #define lumenWallLocator_h
 
