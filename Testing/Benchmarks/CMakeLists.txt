@@ -48,3 +48,10 @@ target_include_directories(BenchmarkViews PRIVATE ${PROJECT_SOURCE_DIR}/Testing/
 vtk_module_autoinit(TARGETS BenchmarkViews MODULES VTK::RenderingOpenGL2)
 lumen_set_warnings(BenchmarkViews)
 add_dependencies(benchmarks BenchmarkViews)
+
+# The endoscope's collision query beside vtkImplicitPolyDataDistance and vtkStaticCellLocator.
+add_executable(BenchmarkEndoscope BenchmarkEndoscope.cxx lumenBenchmarkMemory.cxx)
+target_link_libraries(BenchmarkEndoscope PRIVATE Lumen::Rendering VTK::FiltersCore benchmark::benchmark)
+target_include_directories(BenchmarkEndoscope PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
+lumen_set_warnings(BenchmarkEndoscope)
+add_dependencies(benchmarks BenchmarkEndoscope)
