@@ -13,7 +13,10 @@
 #include "lumenTextureIO.h"
 #include "lumenVolumeIO.h"
 
+#include <vtkCleanPolyData.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <filesystem>
@@ -41,6 +44,7 @@ struct RenderOptions
   bool Translucent = false;
   std::string Out;
   std::string Video;
+  std::string Keyframes;
   lumen::rendering::VideoParameters VideoParameters;
 };
 
@@ -146,7 +150,18 @@ lumen::rendering::SceneData ReadScene(const SceneFiles& files)
 /// from inside the lumen, a warning for those from outside.
 void CheckClosed(vtkPolyData* surface, const fs::path& file, View view, bool video)
 {
-  const auto quality = lumen::surface::AnalyzeSurface(surface);
+  // A textured mesh repeats the points at patch borders: its geometry is what must be closed.
+  vtkSmartPointer<vtkPolyData> geometry = surface;
+  if (surface->GetPointData()->GetTCoords())
+  {
+    vtkNew<vtkCleanPolyData> merge;
+    merge->SetInputData(surface);
+    merge->PointMergingOn();
+    merge->SetTolerance(0.0);
+    merge->Update();
+    geometry = merge->GetOutput();
+  }
+  const auto quality = lumen::surface::AnalyzeSurface(geometry);
   if (quality.BoundaryEdges == 0)
   {
     return;
@@ -223,6 +238,19 @@ void RunRender(const RenderOptions& o)
   const lumen::rendering::Scene scene(data, sceneOptions);
   if (!o.Video.empty())
   {
+    // The keyframes given, or those saved beside the path.
+    fs::path keyframes = o.Keyframes;
+    if (keyframes.empty() && !files.Path.empty() &&
+      fs::exists(lumen::rendering::KeyframesFileFor(files.Path)))
+    {
+      keyframes = lumen::rendering::KeyframesFileFor(files.Path);
+    }
+    if (!keyframes.empty())
+    {
+      lumen::rendering::WalkThrough walk(scene.GetPath());
+      walk.LoadKeyframes(keyframes);
+      video.Keyframes = walk.GetKeyframes();
+    }
     lumen::cli::ProgressPrinter printer("video");
     lumen::rendering::WriteWalkThroughVideo(scene, video, out, printer.GetProgress());
     printer.Finish();
@@ -277,6 +305,9 @@ lumen::cli::Command lumen::cli::AddRenderCommand(CLI::App& parent)
     ->capture_default_str();
   app->add_flag(
     "--reverse", options->VideoParameters.Reverse, "Video: fly from the path's end to its start");
+  app->add_option("--keyframes", options->Keyframes,
+    "Video: camera keyframes (JSON; default: path-keyframes.json beside the path when there is "
+    "one)");
   SetExample(app,
     "lumen render --run lumen-out --view internal --at-fraction 0.1 --out inside.png\n"
     "  lumen render --run lumen-out --video walk.ogv --frames 300 --size 640x480");

@@ -235,6 +235,7 @@ Scene::Scene(SceneData data, const SceneOptions& options)
     PathArray(this->Data.Path, "Tangent", 3);
     PathArray(this->Data.Path, "Normals", 3);
     CheckPathInside(this->Data.Path, this->Data.Surface);
+    this->Walk = std::make_unique<WalkThrough>(this->Data.Path);
   }
   this->Bones = ExtractBones(this->Data.Volume, options.BoneThreshold, options.BoneTriangles);
   this->BuildActors();
@@ -335,7 +336,7 @@ double Scene::GetPathLength() const
 
 CameraPose Scene::PathPose(double arcLength) const
 {
-  if (!this->Data.Path)
+  if (!this->Walk)
   {
     throw ParameterError("path", "this view needs a walk-through path");
   }
@@ -346,47 +347,13 @@ CameraPose Scene::PathPose(double arcLength) const
       std::to_string(arcLength) + " mm is outside the path (0 .. " + std::to_string(length) +
         " mm)");
   }
-  vtkPolyData* path = this->Data.Path;
-  vtkDataArray* arc = PathArray(path, "ArcLength", 1);
-  vtkDataArray* tangent = PathArray(path, "Tangent", 3);
-  vtkDataArray* normal = PathArray(path, "Normals", 3);
-  const vtkIdType n = path->GetNumberOfPoints();
-  vtkIdType i = 0;
-  while (i + 2 < n && arc->GetComponent(i + 1, 0) < arcLength)
-  {
-    ++i;
-  }
-  const double a0 = arc->GetComponent(i, 0);
-  const double a1 = arc->GetComponent(i + 1, 0);
-  const double w = a1 > a0 ? std::clamp((arcLength - a0) / (a1 - a0), 0.0, 1.0) : 0.0;
-  const auto point = [&](vtkDataArray* array, vtkIdType k)
-  {
-    double x[3];
-    if (array)
-    {
-      array->GetTuple(k, x);
-    }
-    else
-    {
-      path->GetPoint(k, x);
-    }
-    return Eigen::Vector3d(x[0], x[1], x[2]);
-  };
-  CameraPose pose;
-  pose.Position = (1.0 - w) * point(nullptr, i) + w * point(nullptr, i + 1);
-  pose.Direction = ((1.0 - w) * point(tangent, i) + w * point(tangent, i + 1)).normalized();
-  const Eigen::Vector3d up = (1.0 - w) * point(normal, i) + w * point(normal, i + 1);
-  pose.Up = (up - up.dot(pose.Direction) * pose.Direction).normalized();
-  return pose;
+  return this->Walk->GetFramePose(arcLength);
 }
 
 void Scene::PlaceEndoscope(vtkRenderer* renderer, const CameraPose& pose) const
 {
   vtkCamera* camera = renderer->GetActiveCamera();
-  const Eigen::Vector3d focal = pose.Position + 10.0 * pose.Direction;
-  camera->SetPosition(pose.Position.data());
-  camera->SetFocalPoint(focal.data());
-  camera->SetViewUp(pose.Up.data());
+  ApplyPose(pose, camera, 10.0);
   camera->SetViewAngle(this->Options.FieldOfView);
   camera->SetClippingRange(0.2, 1000.0);
 }

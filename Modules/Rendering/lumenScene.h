@@ -20,7 +20,11 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include "lumenWalkThrough.h"
+
 #include <Eigen/Core>
+
+#include <memory>
 
 #include <string>
 #include <vector>
@@ -65,14 +69,6 @@ struct SceneOptions
   int TrianglesPerChunk = 20000; ///< the inside views' actors: spatial chunks of this size
 };
 
-/// A camera pose: position, unit view direction, unit view-up (orthogonal to the direction).
-struct CameraPose
-{
-  Eigen::Vector3d Position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d Direction = Eigen::Vector3d::UnitY();
-  Eigen::Vector3d Up = Eigen::Vector3d::UnitZ();
-};
-
 class Scene
 {
 public:
@@ -88,9 +84,11 @@ public:
   bool HasBones() const { return this->Bones != nullptr; }
   /// The path's length (mm); 0 without a path.
   double GetPathLength() const;
-  /// The pose on the path's frame at `arcLength` (mm, in [0, length]), interpolated between the
-  /// two samples around it. Throws lumen::ParameterError("at", ...) outside the path.
+  /// The pose on the path's rotation-minimising frame at `arcLength` (mm, in [0, length]), as
+  /// the walk-through has it. Throws lumen::ParameterError("at", ...) outside the path.
   CameraPose PathPose(double arcLength) const;
+  /// The path (null without one).
+  vtkPolyData* GetPath() const { return this->Data.Path; }
 
   /// Sets `renderer` up for `view` (its actors, lights and camera); internal and walk views
   /// put the camera at `arcLength` on the path. Throws lumen::ParameterError when the view needs
@@ -116,6 +114,7 @@ private:
   vtkSmartPointer<vtkActor> BonesActor;
   vtkSmartPointer<vtkActor> PathActor;
   std::vector<vtkSmartPointer<vtkActor>> InsideActors;
+  std::unique_ptr<WalkThrough> Walk;
 };
 
 /// The bones of a CT volume as context: the iso-surface at `threshold` HU on a grid of at most

@@ -69,6 +69,10 @@ void WriteWalkThroughVideo(const Scene& scene, const VideoParameters& parameters
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
   scene.Show(View::Walk, renderer, parameters.Reverse ? length : 0.0);
+  // The walk-through's own camera: reversed it looks back along the path; keyframes turn it.
+  WalkThrough walk(scene.GetPath());
+  walk.SetReverse(parameters.Reverse);
+  walk.SetKeyframes(parameters.Keyframes);
 
   OutputTransaction transaction(path.has_parent_path() ? path.parent_path() : ".");
   vtkNew<vtkWindowToImageFilter> capture;
@@ -86,12 +90,7 @@ void WriteWalkThroughVideo(const Scene& scene, const VideoParameters& parameters
     progress.Report(static_cast<double>(frame) / parameters.Frames);
     const double u = static_cast<double>(frame) / (parameters.Frames - 1);
     const double s = (parameters.Reverse ? 1.0 - u : u) * length;
-    CameraPose pose = scene.PathPose(s);
-    if (parameters.Reverse)
-    {
-      pose.Direction = -pose.Direction;
-    }
-    scene.PlaceEndoscope(renderer, pose);
+    scene.PlaceEndoscope(renderer, walk.GetPose(s));
     window->Render();
     capture->Modified();
     writer->Write();

@@ -24,17 +24,18 @@ void WriteScreenshot(const Scene& scene, View view, double arcLength, int width,
 
 struct VideoParameters
 {
-  int Frames = 300;     ///< frames over the whole path, >= 2
-  int Rate = 25;        ///< frames per second, [1, 120]
-  int Width = 640;      ///< pixels, even
-  int Height = 480;     ///< pixels, even
-  bool Reverse = false; ///< fly from the path's end to its start
+  int Frames = 300;                ///< frames over the whole path, >= 2
+  int Rate = 25;                   ///< frames per second, [1, 120]
+  int Width = 640;                 ///< pixels, even
+  int Height = 480;                ///< pixels, even
+  bool Reverse = false;            ///< fly from the path's end to its start
+  std::vector<Keyframe> Keyframes; ///< camera turns along the way (WalkThrough's)
   void Validate() const;
 };
 
 /// The walk-through flown from one end of the path to the other, `Frames` evenly spaced in arc
-/// length, as an Ogg Theora video at `path` (.ogv). Reports progress per frame and stops at a
-/// cancel request, leaving no file.
+/// length, the camera on the path's frames turned by the keyframes, as an Ogg Theora video at
+/// `path` (.ogv). Reports progress per frame and stops at a cancel request, leaving no file.
 void WriteWalkThroughVideo(const Scene& scene, const VideoParameters& parameters,
   const std::filesystem::path& path, const Progress& progress = {});
 

@@ -110,8 +110,8 @@ TEST(Scene, EveryViewMatchesItsBaseline)
   window->AddRenderer(renderer);
   noBones.Show(View::External, renderer);
   window->Render();
-  EXPECT_EQ(Compare(window, std::string(LUMEN_BASELINE_DIR) + "/Scene-external.png"),
-    vtkTesting::FAILED);
+  EXPECT_EQ(
+    Compare(window, std::string(LUMEN_BASELINE_DIR) + "/Scene-external.png"), vtkTesting::FAILED);
 }
 
 TEST(Scene, TheEndoscopeSitsOnThePathsFrames)
@@ -131,8 +131,8 @@ TEST(Scene, TheEndoscopeSitsOnThePathsFrames)
     for (int k = 0; k < 3; ++k)
     {
       EXPECT_NEAR(pose.Position[k], x[k], 1e-9);
-      EXPECT_NEAR(pose.Direction[k], t[k], 1e-6);
-      EXPECT_NEAR(pose.Up[k], n[k], 1e-6);
+      EXPECT_NEAR(pose.Direction()[k], t[k], 1e-6);
+      EXPECT_NEAR(pose.Up()[k], n[k], 1e-6);
     }
   }
   vtkNew<vtkRenderer> renderer;
