@@ -49,13 +49,8 @@ std::array<double, 3> SeedPoint(const lumen::Json& seeds, const char* key, const
 /// --config (a run.json or the path's own parameters), then the flags given.
 PathParameters EffectiveParameters(const PathOptions& options)
 {
-  PathParameters parameters;
-  if (!options.Config.empty())
-  {
-    parameters = PathParameters::FromJson(
-      lumen::pipeline::StageSection(lumen::ReadJsonFile(options.Config), "path"),
-      options.Config + ": path");
-  }
+  PathParameters parameters =
+    lumen::pipeline::ReadStageParameters<PathParameters>(options.Config, "path");
   options.Flags.Apply(parameters);
   if (!options.Seeds.empty())
   {

@@ -75,12 +75,8 @@ void RunSegment(const SegmentOptions& o)
     }
   }
 
-  SegmentationParameters p;
-  if (!o.Config.empty())
-  {
-    p = SegmentationParameters::FromJson(
-      lumen::pipeline::StageSection(lumen::ReadJsonFile(o.Config), "segmentation"), o.Config);
-  }
+  SegmentationParameters p =
+    lumen::pipeline::ReadStageParameters<SegmentationParameters>(o.Config, "segmentation");
   if (!o.Preset.empty())
   {
     p.ApplyPreset(o.Preset, "--preset");

@@ -40,13 +40,8 @@ struct SurfaceOptions
 /// --config (a run.json or the surface's own parameters), then the flags given.
 SurfaceParameters EffectiveParameters(const SurfaceOptions& options, const CLI::Option* iso)
 {
-  SurfaceParameters parameters;
-  if (!options.Config.empty())
-  {
-    parameters = SurfaceParameters::FromJson(
-      lumen::pipeline::StageSection(lumen::ReadJsonFile(options.Config), "surface"),
-      options.Config + ": surface");
-  }
+  SurfaceParameters parameters =
+    lumen::pipeline::ReadStageParameters<SurfaceParameters>(options.Config, "surface");
   options.Flags.Apply(parameters);
   if (options.LevelSet)
   {

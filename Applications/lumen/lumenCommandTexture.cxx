@@ -47,13 +47,8 @@ struct TextureOptions
 /// --config (a run.json or the texture's own parameters), then the flags given.
 TextureStageParameters EffectiveParameters(const TextureOptions& options)
 {
-  TextureStageParameters parameters;
-  if (!options.Config.empty())
-  {
-    parameters = TextureStageParameters::FromJson(
-      lumen::pipeline::StageSection(lumen::ReadJsonFile(options.Config), "texture"),
-      options.Config + ": texture");
-  }
+  TextureStageParameters parameters =
+    lumen::pipeline::ReadStageParameters<TextureStageParameters>(options.Config, "texture");
   options.Flags.Apply(parameters);
   parameters.Validate();
   return parameters;

@@ -12,6 +12,7 @@
 #include "lumenTextureStage.h"
 
 #include <array>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -54,6 +55,18 @@ struct RunParameters
 /// has a "source" key), else `json` itself (a file of that stage's parameters alone). This is
 /// how every single-stage command reads `--config run.json`.
 const Json& StageSection(const Json& json, const char* section);
+
+/// A stage's parameters from a `--config` file (its section of a run.json, or a file of its
+/// own), or the defaults when `config` is empty. Errors name the file and section.
+template <class P>
+P ReadStageParameters(const std::filesystem::path& config, const char* section)
+{
+  if (config.empty())
+  {
+    return P();
+  }
+  return P::FromJson(StageSection(ReadJsonFile(config), section), config.string() + ": " + section);
+}
 
 } // namespace pipeline
 } // namespace lumen

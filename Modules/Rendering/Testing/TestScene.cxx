@@ -4,6 +4,7 @@
 #include "lumenError.h"
 #include "lumenOffscreenWindow.h"
 #include "lumenPipeline.h"
+#include "lumenRegressionImage.h"
 #include "lumenRenderWindow.h"
 #include "lumenRunViews.h"
 #include "lumenScene.h"
@@ -50,28 +51,6 @@ const rendering::Scene& SmallScene()
   return scene;
 }
 
-int Compare(vtkRenderWindow* window, const std::string& baseline)
-{
-  const auto temp = std::filesystem::temp_directory_path() / "lumen-rendering-test";
-  std::filesystem::create_directories(temp);
-  vtkNew<vtkTesting> testing;
-  testing->AddArgument("-V");
-  testing->AddArgument(baseline.c_str());
-  testing->AddArgument("-T");
-  testing->AddArgument(temp.string().c_str());
-  testing->SetRenderWindow(window);
-  testing->FrontBufferOff();
-  return testing->RegressionTest(10.0);
-}
-
-void WritePng(vtkRenderWindow* window, const std::string& path)
-{
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(rendering::CaptureWindow(window));
-  writer->SetFileName(path.c_str());
-  writer->Write();
-}
-
 vtkSmartPointer<vtkRenderWindow> Render(View view, double fraction)
 {
   auto window = test::NewOffscreenWindow(320, 240);
@@ -94,12 +73,13 @@ TEST(Scene, EveryViewMatchesItsBaseline)
     auto window = Render(view, rendering::RunViewFraction);
     if (std::getenv("LUMEN_REGENERATE_BASELINES"))
     {
-      WritePng(window, baseline);
+      lumen::test::WriteWindowPng(window, baseline);
       std::cout << "wrote baseline " << baseline << "\n";
     }
     ASSERT_TRUE(std::filesystem::exists(baseline))
       << baseline << " is missing: regenerate it with LUMEN_REGENERATE_BASELINES=1";
-    EXPECT_EQ(Compare(window, baseline), vtkTesting::PASSED) << rendering::ViewName(view);
+    EXPECT_EQ(lumen::test::CompareWithBaseline(window, baseline), vtkTesting::PASSED)
+      << rendering::ViewName(view);
   }
   // The comparison can fail: the external view without its bones is not the baseline's.
   rendering::SceneData data = rendering::SceneFromRun(SmallRun());
@@ -110,8 +90,9 @@ TEST(Scene, EveryViewMatchesItsBaseline)
   window->AddRenderer(renderer);
   noBones.Show(View::External, renderer);
   window->Render();
-  EXPECT_EQ(
-    Compare(window, std::string(LUMEN_BASELINE_DIR) + "/Scene-external.png"), vtkTesting::FAILED);
+  EXPECT_EQ(lumen::test::CompareWithBaseline(
+              window, std::string(LUMEN_BASELINE_DIR) + "/Scene-external.png"),
+    vtkTesting::FAILED);
 }
 
 TEST(Scene, TheEndoscopeSitsOnThePathsFrames)

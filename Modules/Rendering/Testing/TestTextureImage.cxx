@@ -12,6 +12,7 @@
 #include "lumenMucosaShader.h"
 #include "lumenMucosaTexture.h"
 #include "lumenOffscreenWindow.h"
+#include "lumenRegressionImage.h"
 #include "vtkLumenLappedTexture.h"
 
 #include <vtkActor.h>
@@ -161,32 +162,6 @@ vtkSmartPointer<vtkRenderWindow> RenderScene(
   return window;
 }
 
-void WritePng(vtkRenderWindow* window, const std::string& path)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(path.c_str());
-  writer->Write();
-}
-
-int Compare(vtkRenderWindow* window, const std::string& baseline)
-{
-  const auto temp = std::filesystem::temp_directory_path() / "lumen-rendering-test";
-  std::filesystem::create_directories(temp);
-  vtkNew<vtkTesting> testing;
-  testing->AddArgument("-V");
-  testing->AddArgument(baseline.c_str());
-  testing->AddArgument("-T");
-  testing->AddArgument(temp.string().c_str());
-  testing->SetRenderWindow(window);
-  testing->FrontBufferOff();
-  return testing->RegressionTest(10.0);
-}
-
 } // namespace
 
 TEST(TextureImage, LappedWithSplotchesAndShaderMatchTheBaseline)
@@ -194,18 +169,18 @@ TEST(TextureImage, LappedWithSplotchesAndShaderMatchTheBaseline)
   const std::string baseline = std::string(LUMEN_BASELINE_DIR) + "/TextureLappedVsShader.png";
   if (const char* readme = std::getenv("LUMEN_TEXTURE_README_IMAGE"))
   {
-    WritePng(RenderScene(1200, 560), readme);
+    lumen::test::WriteWindowPng(RenderScene(1200, 560), readme);
   }
   auto window = RenderScene(480, 240);
   if (std::getenv("LUMEN_REGENERATE_BASELINES"))
   {
-    WritePng(window, baseline);
+    lumen::test::WriteWindowPng(window, baseline);
     std::cout << "wrote baseline " << baseline << "\n";
   }
   ASSERT_TRUE(std::filesystem::exists(baseline))
     << baseline << " is missing: regenerate it with LUMEN_REGENERATE_BASELINES=1";
-  EXPECT_EQ(Compare(window, baseline), vtkTesting::PASSED);
+  EXPECT_EQ(lumen::test::CompareWithBaseline(window, baseline), vtkTesting::PASSED);
   // The comparison can fail: the same scene with a plain white tube on the right.
   auto plain = RenderScene(480, 240, true, false);
-  EXPECT_EQ(Compare(plain, baseline), vtkTesting::FAILED);
+  EXPECT_EQ(lumen::test::CompareWithBaseline(plain, baseline), vtkTesting::FAILED);
 }
