@@ -137,20 +137,7 @@ TEST(BSplinePath, HelixTubeGivesTheHelix)
 TEST(BSplinePath, RefinementFixesACutCornerAndReportsIt)
 {
   // An L-shaped tube with a tight bend: 5 control points cut the corner through the wall.
-  const auto l = [](double t)
-  {
-    if (t < 1.0)
-    {
-      return Eigen::Vector3d(0, 0, 80 * (1 - t) + 8);
-    }
-    if (t < 2.0)
-    {
-      const double a = 0.5 * M_PI * (t - 1.0);
-      return Eigen::Vector3d(8 - 8 * std::cos(a), 0, 8 - 8 * std::sin(a));
-    }
-    return Eigen::Vector3d(8 + 80 * (t - 2.0), 0, 0);
-  };
-  auto tube = MakeTube(l, 0.0, 3.0, 700, 40, 5.0);
+  auto tube = MakeTube(lumen::test::LBend(), 0.0, 3.0, 700, 40, 5.0);
   lumen::path::PathParameters parameters;
   parameters.Start = { 0, 0, 85 };
   parameters.End = { 85, 0, 0 };
@@ -274,20 +261,7 @@ TEST(BSplinePath, ParametersRoundTripThroughJsonAndRejectUnknownKeys)
 TEST(BSplinePath, AnAbortDuringTheRefinementGivesAnEmptyOutputAndNoError)
 {
   // The L-shaped tube of RefinementFixesACutCornerAndReportsIt, whose five-control fit is refined.
-  const auto l = [](double t)
-  {
-    if (t < 1.0)
-    {
-      return Eigen::Vector3d(0, 0, 80 * (1 - t) + 8);
-    }
-    if (t < 2.0)
-    {
-      const double a = 0.5 * M_PI * (t - 1.0);
-      return Eigen::Vector3d(8 - 8 * std::cos(a), 0, 8 - 8 * std::sin(a));
-    }
-    return Eigen::Vector3d(8 + 80 * (t - 2.0), 0, 0);
-  };
-  auto tube = MakeTube(l, 0.0, 3.0, 700, 40, 5.0);
+  auto tube = MakeTube(lumen::test::LBend(), 0.0, 3.0, 700, 40, 5.0);
   vtkNew<vtkLumenSliceCentroids> centroids;
   centroids->SetInputData(tube);
   centroids->SetPlaneSpacing(5.0);

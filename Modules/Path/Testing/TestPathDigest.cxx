@@ -36,20 +36,7 @@ void ExpectPathDigest(vtkPolyData* surface, const lumen::path::PathParameters& p
 /// The L-shaped tube with a tight bend of RefinementFixesACutCornerAndReportsIt.
 vtkSmartPointer<vtkPolyData> LTube()
 {
-  const auto l = [](double t)
-  {
-    if (t < 1.0)
-    {
-      return Eigen::Vector3d(0, 0, 80 * (1 - t) + 8);
-    }
-    if (t < 2.0)
-    {
-      const double a = 0.5 * M_PI * (t - 1.0);
-      return Eigen::Vector3d(8 - 8 * std::cos(a), 0, 8 - 8 * std::sin(a));
-    }
-    return Eigen::Vector3d(8 + 80 * (t - 2.0), 0, 0);
-  };
-  return MakeTube(l, 0.0, 3.0, 700, 40, 5.0);
+  return MakeTube(lumen::test::LBend(), 0.0, 3.0, 700, 40, 5.0);
 }
 } // namespace
 

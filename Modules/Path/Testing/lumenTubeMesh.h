@@ -90,6 +90,26 @@ inline Curve Helix(double a, double b)
   return [a, b](double t) { return Eigen::Vector3d(a * std::cos(t), a * std::sin(t), b * t); };
 }
 
+/// An L-shaped centreline with a tight bend (radius 8 mm) on t in [0, 3]: down the z axis from
+/// z = 88 to 8, a quarter circle, then along x to 88. A tube of radius 5 mm around it is where a
+/// few control points cut the corner through the wall.
+inline Curve LBend()
+{
+  return [](double t)
+  {
+    if (t < 1.0)
+    {
+      return Eigen::Vector3d(0, 0, 80 * (1 - t) + 8);
+    }
+    if (t < 2.0)
+    {
+      const double a = 0.5 * M_PI * (t - 1.0);
+      return Eigen::Vector3d(8 - 8 * std::cos(a), 0, 8 - 8 * std::sin(a));
+    }
+    return Eigen::Vector3d(8 + 80 * (t - 2.0), 0, 0);
+  };
+}
+
 inline Curve StraightLine(const Eigen::Vector3d& from, const Eigen::Vector3d& to)
 {
   return [from, to](double t) { return Eigen::Vector3d(from + t * (to - from)); };
