@@ -4,9 +4,13 @@ lumen_add_module(Rendering
   SOURCES
     lumenLappedTextureActors.cxx
     lumenMucosaShader.cxx
+    lumenCoverage.cxx
+    lumenCoveragePatches.cxx
+    lumenRayCaster.cxx
   PUBLIC_DEPENDS
     Lumen::Core
     VTK::RenderingCore
+    VTK::CommonDataModel
   PRIVATE_DEPENDS
     VTK::RenderingOpenGL2)
 

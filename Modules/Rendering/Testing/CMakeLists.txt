@@ -7,6 +7,7 @@ lumen_add_gtest(lumenRenderingTests
   SOURCES
     TestMucosaShader.cxx
     TestTextureImage.cxx
+    TestCoverage.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx
   LIBRARIES
     X11::X11
@@ -15,6 +16,7 @@ lumen_add_gtest(lumenRenderingTests
     VTK::IOImage
     VTK::TestingRendering
     VTK::FiltersSources
+    VTK::FiltersCore
     VTK::RenderingOpenGL2
   LABELS rendering
   RESOURCE_LOCK display)
