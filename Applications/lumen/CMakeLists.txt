@@ -12,10 +12,12 @@ add_executable(lumen
   lumenCommandRun.cxx
   lumenCommandSurface.cxx
   lumenCommandPath.cxx
-  lumenCommandEvaluate.cxx)
+  lumenCommandEvaluate.cxx
+  lumenCommandCoverage.cxx)
 target_link_libraries(lumen PRIVATE Lumen::Core Lumen::IO Lumen::Phantom CLI11::CLI11)
 target_link_libraries(lumen PRIVATE Lumen::Texture VTK::IOImage)
 target_link_libraries(lumen PRIVATE Lumen::Surface Lumen::Path)
 target_link_libraries(lumen PRIVATE Lumen::Segmentation Lumen::Pipeline)
+target_link_libraries(lumen PRIVATE Lumen::Rendering)
 target_compile_definitions(lumen PRIVATE LUMEN_VERSION="${PROJECT_VERSION}")
 lumen_set_warnings(lumen)

@@ -51,6 +51,7 @@ int main(int argc, char** argv)
   commands.push_back(lumen::cli::AddPathCommand(app));
   commands.push_back(lumen::cli::AddTextureCommand(app));
   commands.push_back(lumen::cli::AddEvaluateCommand(app));
+  commands.push_back(lumen::cli::AddCoverageCommand(app));
   commands.push_back(lumen::cli::AddSweepCommand(app));
 
   if (argc > 1 && argv[1][0] != '-')

@@ -36,6 +36,7 @@ Command AddTextureCommand(CLI::App& parent);
 Command AddSurfaceCommand(CLI::App& parent);
 Command AddPathCommand(CLI::App& parent);
 Command AddEvaluateCommand(CLI::App& parent);
+Command AddCoverageCommand(CLI::App& parent);
 
 /// Draws progress for a long step: a bar redrawn in place on a terminal, plain
 /// "lumen: <label>: 40%" lines every 10 % otherwise (logs, CI). Silent with --quiet.

@@ -7,11 +7,13 @@ lumen_add_module(Rendering
     lumenCoverage.cxx
     lumenCoveragePatches.cxx
     lumenRayCaster.cxx
+    lumenCoverageStudy.cxx
   PUBLIC_DEPENDS
     Lumen::Core
     VTK::RenderingCore
     VTK::CommonDataModel
   PRIVATE_DEPENDS
+    VTK::FiltersModeling
     VTK::RenderingOpenGL2)
 
 if(LUMEN_BUILD_TESTING)

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 #include <utility>
 
 namespace lumen
@@ -30,17 +31,28 @@ namespace lumen
 namespace rendering
 {
 
+namespace
+{
+/// A value as the user wrote it (20, not 20.000000).
+std::string Format(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+} // namespace
+
 void CoverageParameters::Validate() const
 {
   if (!(this->FieldOfView >= 30.0 && this->FieldOfView <= 170.0))
   {
-    throw ParameterError("fov",
-      "the field of view must be in [30, 170] degrees, got " + std::to_string(this->FieldOfView));
+    throw ParameterError(
+      "fov", "the field of view must be in [30, 170] degrees, got " + Format(this->FieldOfView));
   }
   if (!(this->ViewingDistance > 0.0) || !std::isfinite(this->ViewingDistance))
   {
-    throw ParameterError("distance",
-      "the viewing distance must be > 0 mm, got " + std::to_string(this->ViewingDistance));
+    throw ParameterError(
+      "distance", "the viewing distance must be > 0 mm, got " + Format(this->ViewingDistance));
   }
   if (this->ImageSize < 64 || this->ImageSize > 4096)
   {
@@ -93,8 +105,9 @@ struct Coverage::Internals
 
   // Depth-buffer method.
   vtkSmartPointer<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkActor> Actor;
+  // Made when a window is set: the ray cast needs no rendering classes.
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkActor> Actor;
   std::vector<float> Depth; // the depth buffer read back, [0, 1]
   bool DepthActorBuilt = false;
 
@@ -261,6 +274,8 @@ void Coverage::Internals::BuildDepthActor()
   mapper->SetInputData(mesh);
   mapper->ScalarVisibilityOff();
   mapper->StaticOn();
+  this->Actor = vtkSmartPointer<vtkActor>::New();
+  this->Renderer = vtkSmartPointer<vtkRenderer>::New();
   this->Actor->SetMapper(mapper);
   this->Actor->GetProperty()->LightingOff();
   this->Actor->GetProperty()->BackfaceCullingOff();

@@ -10,5 +10,6 @@ lumen_add_gtest(lumenCliTests
     TestCliSegment.cxx
     TestCliPhantom.cxx
     TestCliSweep.cxx
+    TestCliCoverage.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)
