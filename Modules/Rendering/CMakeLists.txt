@@ -8,6 +8,7 @@ lumen_add_module(Rendering
     lumenCoveragePatches.cxx
     lumenRayCaster.cxx
     lumenCoverageStudy.cxx
+    lumenUnfoldedView.cxx
   PUBLIC_DEPENDS
     Lumen::Core
     VTK::RenderingCore

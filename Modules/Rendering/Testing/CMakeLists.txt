@@ -8,6 +8,7 @@ lumen_add_gtest(lumenRenderingTests
     TestMucosaShader.cxx
     TestTextureImage.cxx
     TestCoverage.cxx
+    TestUnfoldedView.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx
   LIBRARIES
     X11::X11
