@@ -24,6 +24,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <unordered_map>
 #include <utility>
 
 namespace lumen
@@ -107,12 +108,19 @@ struct Coverage::Internals
   vtkSmartPointer<vtkRenderWindow> Window;
   // Made when a window is set: the ray cast needs no rendering classes.
   vtkSmartPointer<vtkRenderer> Renderer;
-  vtkSmartPointer<vtkActor> Actor;
+  struct DepthBin
+  {
+    vtkSmartPointer<vtkActor> Actor;
+    std::array<double, 6> Bounds{};
+  };
+  std::vector<DepthBin> Bins;
   std::vector<float> Depth; // the depth buffer read back, [0, 1]
-  bool DepthActorBuilt = false;
+  bool DepthBinsBuilt = false;
 
   void ComputeGeometry();
-  void BuildDepthActor();
+  void BuildDepthBins();
+  /// Shows the bins within the viewing distance of `position`, hides the others.
+  void ShowBinsNear(const Vec3& position);
   /// The triangles that pass the distance, field-of-view and facing tests (unsorted).
   std::vector<vtkIdType> Candidates(const CameraPose& pose, bool skipSeen) const;
   bool Passes(vtkIdType cell, const Vec3& position, const Vec3& view, double cosHalf) const;
@@ -254,35 +262,100 @@ std::vector<vtkIdType> Coverage::Internals::RayCastVisible(
   return result;
 }
 
-void Coverage::Internals::BuildDepthActor()
+void Coverage::Internals::BuildDepthBins()
 {
-  // The triangles only, unlit: only the depth they leave behind is read.
-  vtkNew<vtkPolyData> mesh;
-  mesh->SetPoints(this->Surface->GetPoints());
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkIdList> ids;
+  // The triangles in cubes of half the viewing distance, one unlit actor each (only the depth
+  // they leave behind is read): a frame draws only the cubes within the viewing distance, a
+  // small part of a whole colon, and VTK's frustum culling drops those behind the camera.
+  double bounds[6];
+  this->Surface->GetBounds(bounds);
+  const double side = 0.5 * this->Parameters.ViewingDistance;
+  int bins[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    bins[k] = std::max(1, static_cast<int>(std::ceil((bounds[2 * k + 1] - bounds[2 * k]) / side)));
+  }
+  std::vector<std::vector<vtkIdType>> members(static_cast<size_t>(bins[0]) * bins[1] * bins[2]);
   for (vtkIdType c = 0; c < this->Surface->GetNumberOfCells(); ++c)
   {
-    if (this->Areas[c] > 0.0)
+    if (this->Areas[c] <= 0.0)
     {
-      this->Surface->GetCellPoints(c, ids);
-      polys->InsertNextCell(ids);
+      continue;
     }
+    int ijk[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      ijk[k] = std::min(
+        bins[k] - 1, std::max(0, static_cast<int>((this->Centroids[c][k] - bounds[2 * k]) / side)));
+    }
+    members[(static_cast<size_t>(ijk[2]) * bins[1] + ijk[1]) * bins[0] + ijk[0]].push_back(c);
   }
-  mesh->SetPolys(polys);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(mesh);
-  mapper->ScalarVisibilityOff();
-  mapper->StaticOn();
-  this->Actor = vtkSmartPointer<vtkActor>::New();
   this->Renderer = vtkSmartPointer<vtkRenderer>::New();
-  this->Actor->SetMapper(mapper);
-  this->Actor->GetProperty()->LightingOff();
-  this->Actor->GetProperty()->BackfaceCullingOff();
-  this->Renderer->AddActor(this->Actor);
   this->Renderer->SetBackground(0.0, 0.0, 0.0);
   this->Renderer->UseFXAAOff();
   this->Renderer->AutomaticLightCreationOff();
+  vtkPoints* points = this->Surface->GetPoints();
+  vtkNew<vtkIdList> ids;
+  for (const std::vector<vtkIdType>& cells : members)
+  {
+    if (cells.empty())
+    {
+      continue;
+    }
+    // The bin's own points only: each mapper uploads all the points of its input.
+    std::unordered_map<vtkIdType, vtkIdType> local;
+    vtkNew<vtkPoints> binPoints;
+    vtkNew<vtkCellArray> polys;
+    for (vtkIdType c : cells)
+    {
+      this->Surface->GetCellPoints(c, ids);
+      vtkIdType triangle[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto inserted = local.emplace(ids->GetId(k), binPoints->GetNumberOfPoints());
+        if (inserted.second)
+        {
+          binPoints->InsertNextPoint(points->GetPoint(ids->GetId(k)));
+        }
+        triangle[k] = inserted.first->second;
+      }
+      polys->InsertNextCell(3, triangle);
+    }
+    vtkNew<vtkPolyData> mesh;
+    mesh->SetPoints(binPoints);
+    mesh->SetPolys(polys);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(mesh);
+    mapper->ScalarVisibilityOff();
+    mapper->StaticOn();
+    DepthBin bin;
+    bin.Actor = vtkSmartPointer<vtkActor>::New();
+    bin.Actor->SetMapper(mapper);
+    bin.Actor->GetProperty()->LightingOff();
+    bin.Actor->GetProperty()->BackfaceCullingOff();
+    mesh->GetBounds(bin.Bounds.data());
+    this->Renderer->AddActor(bin.Actor);
+    this->Bins.push_back(bin);
+  }
+}
+
+void Coverage::Internals::ShowBinsNear(const Vec3& position)
+{
+  const double reach2 = this->Parameters.ViewingDistance * this->Parameters.ViewingDistance;
+  for (DepthBin& bin : this->Bins)
+  {
+    // Distance from the camera to the bin's box: a bin farther than the viewing distance holds
+    // no triangle that is seen or that hides one that is.
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double below = bin.Bounds[2 * k] - position[k];
+      const double above = position[k] - bin.Bounds[2 * k + 1];
+      const double outside = std::max(0.0, std::max(below, above));
+      d2 += outside * outside;
+    }
+    bin.Actor->SetVisibility(d2 <= reach2);
+  }
 }
 
 std::vector<vtkIdType> Coverage::Internals::DepthBufferVisible(
@@ -319,6 +392,7 @@ std::vector<vtkIdType> Coverage::Internals::DepthBufferVisible(
   const double nearPlane = 1e-3 * this->Parameters.ViewingDistance;
   const double farPlane = 1.5 * this->Parameters.ViewingDistance;
   camera->SetClippingRange(nearPlane, farPlane);
+  this->ShowBinsNear(pose.Position);
   this->Window->Render();
   const int size = this->Parameters.ImageSize;
   this->Depth.resize(static_cast<size_t>(size) * size);
@@ -406,10 +480,10 @@ void Coverage::SetRenderWindow(vtkRenderWindow* window)
   {
     return;
   }
-  if (!this->I->DepthActorBuilt)
+  if (!this->I->DepthBinsBuilt)
   {
-    this->I->BuildDepthActor();
-    this->I->DepthActorBuilt = true;
+    this->I->BuildDepthBins();
+    this->I->DepthBinsBuilt = true;
   }
   window->SetSize(this->I->Parameters.ImageSize, this->I->Parameters.ImageSize);
   window->AddRenderer(this->I->Renderer);

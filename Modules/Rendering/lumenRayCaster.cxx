@@ -6,6 +6,7 @@
 #include <vtkSMPThreadLocal.h>
 #include <vtkStaticCellLocator.h>
 
+#include <algorithm>
 #include <mutex>
 
 namespace lumen
@@ -47,6 +48,11 @@ vtkIdType RayCaster::Cast(const std::array<double, 3>& from, const std::array<do
     std::lock_guard<std::mutex> lock(this->I->BuildMutex);
     vtkNew<vtkStaticCellLocator> locator;
     locator->SetDataSet(this->I->Surface);
+    // Small bins: a ray's cost is the bins it walks through until it meets a wall, and the
+    // default (10 cells a bin, at most 5,000 bins) makes them large on a whole colon. About two
+    // cells a bin measured twice as fast on the medium phantom.
+    locator->SetNumberOfCellsPerNode(2);
+    locator->SetMaxNumberOfBuckets(std::max<vtkIdType>(5000, this->I->Surface->GetNumberOfCells()));
     locator->BuildLocator();
     local.Locator = locator;
     local.Cell = vtkSmartPointer<vtkGenericCell>::New();

@@ -44,6 +44,7 @@ struct Frames
 {
   std::vector<Vec3> Origins, Tangents, Normals, Binormals;
   std::vector<double> ArcLengths;
+  std::vector<double> Radii; // the path's local lumen radius (0 without a Radius array)
   double LargestRadius = 0.0;
 };
 
@@ -123,10 +124,8 @@ Frames ReadFrames(vtkPolyData* path)
     f.Normals.push_back(n);
     f.Binormals.push_back(b);
     f.ArcLengths.push_back(arcs ? arcs->GetComponent(id, 0) : arc);
-    if (radii)
-    {
-      f.LargestRadius = std::max(f.LargestRadius, radii->GetComponent(id, 0));
-    }
+    f.Radii.push_back(radii ? std::max(0.0, radii->GetComponent(id, 0)) : 0.0);
+    f.LargestRadius = std::max(f.LargestRadius, f.Radii.back());
   }
   return f;
 }
@@ -228,10 +227,24 @@ UnfoldedView ComputeUnfoldedView(const RayCaster& caster, vtkPolyData* surface, 
           const double angle = 2.0 * vtkMath::Pi() * column / columns;
           const double c = std::cos(angle), s = std::sin(angle);
           const Vec3 d{ c * n[0] + s * b[0], c * n[1] + s * b[1], c * n[2] + s * b[2] };
-          const Vec3 to{ o[0] + reach * d[0], o[1] + reach * d[1], o[2] + reach * d[2] };
+          // Most rays meet the wall near the local radius: a short cast first crosses fewer of
+          // the locator's bins; the full reach only when it meets nothing.
+          const double shortReach = std::min(reach, 2.0 * frames.Radii[row]);
+          double length = shortReach;
           Vec3 x;
           double t = 0.0;
-          const vtkIdType cell = caster.Cast(o, to, &x, &t);
+          vtkIdType cell = -1;
+          if (shortReach > 0.0)
+          {
+            const Vec3 near{ o[0] + length * d[0], o[1] + length * d[1], o[2] + length * d[2] };
+            cell = caster.Cast(o, near, &x, &t);
+          }
+          if (cell < 0 && shortReach < reach)
+          {
+            length = reach;
+            const Vec3 to{ o[0] + reach * d[0], o[1] + reach * d[1], o[2] + reach * d[2] };
+            cell = caster.Cast(o, to, &x, &t);
+          }
           cellIds->SetValue(texel, cell);
           if (cell < 0 || mesh->GetCellType(cell) != VTK_TRIANGLE)
           {
@@ -242,7 +255,7 @@ UnfoldedView ComputeUnfoldedView(const RayCaster& caster, vtkPolyData* surface, 
             continue;
           }
           hits->SetTuple(texel, x.data());
-          distances->SetValue(texel, t * reach);
+          distances->SetValue(texel, t * length);
           mesh->GetCellPoints(cell, ids);
           double p[3][3];
           for (int k = 0; k < 3; ++k)

@@ -37,3 +37,12 @@ target_include_directories(BenchmarkSegmentation PRIVATE ${ITK_INCLUDE_DIRS})
 target_compile_definitions(BenchmarkSegmentation PRIVATE LUMEN_SHARED_DATA_DIR="${LUMEN_SHARED_DATA_DIR}")
 lumen_set_warnings(BenchmarkSegmentation)
 add_dependencies(benchmarks BenchmarkSegmentation)
+
+# Coverage per frame (ray cast vs depth buffer) and the unfolded view: run under `xvfb-run -a`.
+add_executable(BenchmarkCoverage BenchmarkCoverage.cxx lumenBenchmarkMemory.cxx
+  ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx)
+target_link_libraries(BenchmarkCoverage PRIVATE Lumen::Rendering Lumen::Pipeline Lumen::IO VTK::FiltersModeling VTK::RenderingOpenGL2 X11::X11 benchmark::benchmark)
+target_include_directories(BenchmarkCoverage PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
+vtk_module_autoinit(TARGETS BenchmarkCoverage MODULES VTK::RenderingOpenGL2)
+lumen_set_warnings(BenchmarkCoverage)
+add_dependencies(benchmarks BenchmarkCoverage)
