@@ -1,12 +1,17 @@
 #include "lumenRayCaster.h"
 
 #include <vtkGenericCell.h>
+#include <vtkIdList.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPThreadLocal.h>
 #include <vtkStaticCellLocator.h>
+#include <vtkStaticPointLocator.h>
 
 #include <algorithm>
+#include <cmath>
 #include <mutex>
 
 namespace lumen
@@ -25,6 +30,9 @@ struct RayCaster::Internals
   // Mutable: a thread's locator is built lazily inside the const Cast.
   mutable vtkSMPThreadLocal<Local> Locals;
   mutable std::mutex BuildMutex;
+  vtkNew<vtkPolyData> Centroids;
+  vtkNew<vtkStaticPointLocator> CentroidLocator;
+  double LargestReach = 0.0; // largest distance from a cell's centroid to one of its points
 };
 
 RayCaster::RayCaster(vtkPolyData* surface)
@@ -34,6 +42,44 @@ RayCaster::RayCaster(vtkPolyData* surface)
   this->I->Surface->ShallowCopy(surface);
   // Built once here so that GetCell from the threads only reads.
   this->I->Surface->BuildCells();
+  vtkPolyData* mesh = this->I->Surface;
+  vtkNew<vtkPoints> centroids;
+  centroids->SetDataTypeToDouble();
+  centroids->SetNumberOfPoints(mesh->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    double centre[3] = { 0.0, 0.0, 0.0 };
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double p[3];
+      mesh->GetPoint(ids->GetId(k), p);
+      vtkMath::Add(centre, p, centre);
+    }
+    if (ids->GetNumberOfIds() > 0)
+    {
+      vtkMath::MultiplyScalar(centre, 1.0 / ids->GetNumberOfIds());
+    }
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double p[3];
+      mesh->GetPoint(ids->GetId(k), p);
+      this->I->LargestReach =
+        std::max(this->I->LargestReach, std::sqrt(vtkMath::Distance2BetweenPoints(p, centre)));
+    }
+    centroids->SetPoint(c, centre);
+  }
+  this->I->Centroids->SetPoints(centroids);
+  this->I->CentroidLocator->SetDataSet(this->I->Centroids);
+  this->I->CentroidLocator->BuildLocator();
+}
+
+void RayCaster::CellsNear(
+  const std::array<double, 3>& centre, double radius, vtkIdList* cells) const
+{
+  this->I->CentroidLocator->FindPointsWithinRadius(
+    radius + this->I->LargestReach, centre.data(), cells);
 }
 
 RayCaster::~RayCaster() = default;
@@ -76,6 +122,27 @@ vtkIdType RayCaster::Cast(const std::array<double, 3>& from, const std::array<do
     *t = parameter;
   }
   return cell;
+}
+
+void RayCaster::CellsNearPlane(const std::array<double, 3>& centre,
+  const std::array<double, 3>& normal, double radius, vtkIdList* cells) const
+{
+  this->CellsNear(centre, radius, cells);
+  const double* c = static_cast<const double*>(this->I->Centroids->GetPoints()->GetVoidPointer(0));
+  const double reach = this->I->LargestReach;
+  vtkIdType kept = 0;
+  for (vtkIdType i = 0; i < cells->GetNumberOfIds(); ++i)
+  {
+    const vtkIdType cell = cells->GetId(i);
+    const double* p = c + 3 * cell;
+    const double side = (p[0] - centre[0]) * normal[0] + (p[1] - centre[1]) * normal[1] +
+      (p[2] - centre[2]) * normal[2];
+    if (std::abs(side) <= reach)
+    {
+      cells->SetId(kept++, cell);
+    }
+  }
+  cells->SetNumberOfIds(kept);
 }
 
 } // namespace rendering

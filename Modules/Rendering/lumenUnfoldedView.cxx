@@ -146,6 +146,148 @@ void SampleTexture(vtkImageData* texture, double u, double v, double rgb[3])
     rgb[k] = p[components >= 3 ? k : 0];
   }
 }
+/// The colour of a texel from the wall it meets: Lambert against the ray (the absolute value,
+/// so either winding shades alike), the texture at the hit when there is one, red where unseen.
+struct TexelShading
+{
+  vtkPolyData* Mesh = nullptr;
+  vtkDataArray* TCoords = nullptr;
+  vtkImageData* Texture = nullptr;
+  const std::vector<unsigned char>* Seen = nullptr;
+
+  void Shade(
+    vtkIdType cell, const Vec3& x, const Vec3& d, vtkIdList* ids, unsigned char out[3]) const
+  {
+    this->Mesh->GetCellPoints(cell, ids);
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Mesh->GetPoint(ids->GetId(k), p[k]);
+    }
+    double normal[3];
+    vtkTriangle::ComputeNormal(p[0], p[1], p[2], normal);
+    const double shade = 0.15 + 0.85 * std::abs(vtkMath::Dot(normal, d.data()));
+    double rgb[3] = { 230.0, 160.0, 150.0 }; // mucosa pink without a texture
+    if (this->Texture)
+    {
+      double bary[3];
+      double hit[3] = { x[0], x[1], x[2] };
+      vtkTriangle::BarycentricCoords(hit, p[0], p[1], p[2], bary);
+      double uv[2] = { 0.0, 0.0 };
+      for (int k = 0; k < 3; ++k)
+      {
+        uv[0] += bary[k] * this->TCoords->GetComponent(ids->GetId(k), 0);
+        uv[1] += bary[k] * this->TCoords->GetComponent(ids->GetId(k), 1);
+      }
+      SampleTexture(this->Texture, uv[0], uv[1], rgb);
+    }
+    if (this->Seen && !(*this->Seen)[cell])
+    {
+      rgb[0] = 0.5 * rgb[0] + 0.5 * 255.0;
+      rgb[1] *= 0.5;
+      rgb[2] *= 0.5;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = static_cast<unsigned char>(std::min(255.0, std::round(shade * rgb[k])));
+    }
+  }
+};
+} // namespace
+
+namespace
+{
+/// The unit direction of column `column` of row `row`: from the Normal towards the Binormal.
+Vec3 RayDirection(const Frames& frames, vtkIdType row, int column, int columns)
+{
+  const double angle = 2.0 * vtkMath::Pi() * column / columns;
+  const double c = std::cos(angle), s = std::sin(angle);
+  const Vec3& n = frames.Normals[row];
+  const Vec3& b = frames.Binormals[row];
+  return { c * n[0] + s * b[0], c * n[1] + s * b[1], c * n[2] + s * b[2] };
+}
+
+/// The nearest wall along every column's ray of `row` within `reach`: each nearby triangle that
+/// the row's plane cuts leaves a segment in the plane, and a ray meets the triangle exactly
+/// where it meets that segment, so only the columns whose angles the segment spans are tested
+/// (the same first hits as one ray cast per column, at a fraction of the cost).
+void CutRow(vtkPolyData* mesh, const Frames& frames, vtkIdType row, double reach, vtkIdList* near,
+  vtkIdList* ids, std::vector<double>& best, std::vector<vtkIdType>& bestCell)
+{
+  const Vec3& o = frames.Origins[row];
+  const Vec3& t = frames.Tangents[row];
+  const Vec3& n = frames.Normals[row];
+  const Vec3& b = frames.Binormals[row];
+  const int columns = static_cast<int>(best.size());
+  const double step = 2.0 * vtkMath::Pi() / columns;
+  for (vtkIdType i = 0; i < near->GetNumberOfIds(); ++i)
+  {
+    const vtkIdType cell = near->GetId(i);
+    if (mesh->GetCellType(cell) != VTK_TRIANGLE)
+    {
+      continue;
+    }
+    mesh->GetCellPoints(cell, ids);
+    double p[3][3];
+    double side[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh->GetPoint(ids->GetId(k), p[k]);
+      side[k] = (p[k][0] - o[0]) * t[0] + (p[k][1] - o[1]) * t[1] + (p[k][2] - o[2]) * t[2];
+    }
+    // The two edges that change side (a vertex on the plane counts as in front) give the
+    // segment's ends, in the plane's (Normal, Binormal) coordinates.
+    double cut[2][2];
+    int ends = 0;
+    for (int k = 0; k < 3 && ends < 2; ++k)
+    {
+      const int l = (k + 1) % 3;
+      if ((side[k] >= 0.0) == (side[l] >= 0.0))
+      {
+        continue;
+      }
+      const double f = side[k] / (side[k] - side[l]);
+      double q[3];
+      for (int m = 0; m < 3; ++m)
+      {
+        q[m] = p[k][m] + f * (p[l][m] - p[k][m]) - o[m];
+      }
+      cut[ends][0] = vtkMath::Dot(q, n.data());
+      cut[ends][1] = vtkMath::Dot(q, b.data());
+      ++ends;
+    }
+    if (ends < 2)
+    {
+      continue;
+    }
+    const double* P = cut[0];
+    const double E[2] = { cut[1][0] - P[0], cut[1][1] - P[1] };
+    const double span =
+      std::atan2(P[0] * cut[1][1] - P[1] * cut[1][0], P[0] * cut[1][0] + P[1] * cut[1][1]);
+    const double start = std::atan2(P[1], P[0]) + std::min(0.0, span);
+    const int first = static_cast<int>(std::ceil((start - 1e-9) / step));
+    const int last = static_cast<int>(std::floor((start + std::abs(span) + 1e-9) / step));
+    for (int j = first; j <= last; ++j)
+    {
+      const int column = ((j % columns) + columns) % columns;
+      const double angle = step * column;
+      const double d[2] = { std::cos(angle), std::sin(angle) };
+      const double denominator = d[0] * E[1] - d[1] * E[0];
+      if (std::abs(denominator) < 1e-300)
+      {
+        continue;
+      }
+      const double distance = (P[0] * E[1] - P[1] * E[0]) / denominator;
+      const double along = (P[0] * d[1] - P[1] * d[0]) / denominator;
+      if (distance > 0.0 && distance <= reach && along >= -1e-9 && along <= 1.0 + 1e-9 &&
+        distance < best[column])
+      {
+        best[column] = distance;
+        bestCell[column] = cell;
+      }
+    }
+  }
+}
 } // namespace
 
 void UnfoldedViewParameters::Validate() const
@@ -210,40 +352,44 @@ UnfoldedView ComputeUnfoldedView(const RayCaster& caster, vtkPolyData* surface, 
   vtkNew<vtkPolyData> mesh;
   mesh->ShallowCopy(surface);
   mesh->BuildCells();
+  const TexelShading shading{ mesh, tcoords, texture, colouring.Seen };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const int columns = view.Columns;
   vtkSMPTools::For(0, view.Rows,
     [&](vtkIdType rowBegin, vtkIdType rowEnd)
     {
       vtkNew<vtkIdList> ids;
+      vtkNew<vtkIdList> near;
+      std::vector<double> best(columns);
+      std::vector<vtkIdType> bestCell(columns);
       for (vtkIdType row = rowBegin; row < rowEnd; ++row)
       {
         const Vec3& o = frames.Origins[row];
-        const Vec3& n = frames.Normals[row];
-        const Vec3& b = frames.Binormals[row];
+        const double rowReach =
+          frames.Radii[row] > 0.0 ? std::min(reach, 2.0 * frames.Radii[row]) : reach;
+        std::fill(best.begin(), best.end(), std::numeric_limits<double>::infinity());
+        std::fill(bestCell.begin(), bestCell.end(), -1);
+        caster.CellsNearPlane(o, frames.Tangents[row], rowReach, near);
+        CutRow(mesh, frames, row, rowReach, near, ids, best, bestCell);
         for (int column = 0; column < columns; ++column)
         {
           const vtkIdType texel = row * columns + column;
-          const double angle = 2.0 * vtkMath::Pi() * column / columns;
-          const double c = std::cos(angle), s = std::sin(angle);
-          const Vec3 d{ c * n[0] + s * b[0], c * n[1] + s * b[1], c * n[2] + s * b[2] };
-          // Most rays meet the wall near the local radius: a short cast first crosses fewer of
-          // the locator's bins; the full reach only when it meets nothing.
-          const double shortReach = std::min(reach, 2.0 * frames.Radii[row]);
-          double length = shortReach;
+          const Vec3 d = RayDirection(frames, row, column, columns);
           Vec3 x;
-          double t = 0.0;
-          vtkIdType cell = -1;
-          if (shortReach > 0.0)
+          double distance = best[column];
+          vtkIdType cell = bestCell[column];
+          if (cell >= 0)
           {
-            const Vec3 near{ o[0] + length * d[0], o[1] + length * d[1], o[2] + length * d[2] };
-            cell = caster.Cast(o, near, &x, &t);
+            x = { o[0] + distance * d[0], o[1] + distance * d[1], o[2] + distance * d[2] };
           }
-          if (cell < 0 && shortReach < reach)
+          else if (rowReach < reach)
           {
-            length = reach;
+            // No wall within twice the local radius (a side branch, a sample off-centre): the
+            // whole reach by a ray cast.
             const Vec3 to{ o[0] + reach * d[0], o[1] + reach * d[1], o[2] + reach * d[2] };
+            double t = 0.0;
             cell = caster.Cast(o, to, &x, &t);
+            distance = t * reach;
           }
           cellIds->SetValue(texel, cell);
           if (cell < 0 || mesh->GetCellType(cell) != VTK_TRIANGLE)
@@ -255,41 +401,9 @@ UnfoldedView ComputeUnfoldedView(const RayCaster& caster, vtkPolyData* surface, 
             continue;
           }
           hits->SetTuple(texel, x.data());
-          distances->SetValue(texel, t * length);
-          mesh->GetCellPoints(cell, ids);
-          double p[3][3];
-          for (int k = 0; k < 3; ++k)
-          {
-            mesh->GetPoint(ids->GetId(k), p[k]);
-          }
-          double normal[3];
-          vtkTriangle::ComputeNormal(p[0], p[1], p[2], normal);
-          // Lambert against the ray; the absolute value so that either winding shades alike.
-          const double shade = 0.15 + 0.85 * std::abs(vtkMath::Dot(normal, d.data()));
-          double rgb[3] = { 230.0, 160.0, 150.0 }; // mucosa pink without a texture
-          if (texture)
-          {
-            double bary[3];
-            vtkTriangle::BarycentricCoords(x.data(), p[0], p[1], p[2], bary);
-            double uv[2] = { 0.0, 0.0 };
-            for (int k = 0; k < 3; ++k)
-            {
-              uv[0] += bary[k] * tcoords->GetComponent(ids->GetId(k), 0);
-              uv[1] += bary[k] * tcoords->GetComponent(ids->GetId(k), 1);
-            }
-            SampleTexture(texture, uv[0], uv[1], rgb);
-          }
-          if (colouring.Seen && !(*colouring.Seen)[cell])
-          {
-            rgb[0] = 0.5 * rgb[0] + 0.5 * 255.0;
-            rgb[1] *= 0.5;
-            rgb[2] *= 0.5;
-          }
+          distances->SetValue(texel, distance);
           unsigned char out[3];
-          for (int k = 0; k < 3; ++k)
-          {
-            out[k] = static_cast<unsigned char>(std::min(255.0, std::round(shade * rgb[k])));
-          }
+          shading.Shade(cell, x, d, ids, out);
           colour->SetTypedTuple(texel, out);
         }
       }

@@ -4,6 +4,7 @@
 #include "lumenCoverage.h"
 #include "lumenCoverageTestMeshes.h"
 #include "lumenError.h"
+#include "lumenRayCaster.h"
 #include "lumenUnfoldedView.h"
 
 #include <vtkDataArray.h>
@@ -182,4 +183,34 @@ TEST(UnfoldedView, TexelPoseLooksAtItsWallPoint)
   vtkNew<vtkPolyData> noTangent;
   noTangent->SetPoints(path->GetPoints());
   EXPECT_THROW(lumen::rendering::ComputeUnfoldedView(tube, noTangent), lumen::Error);
+}
+
+TEST(UnfoldedView, PlaneCutsGiveTheSameFirstHitsAsOneRayPerTexel)
+{
+  // The pocket's neck takes some rays beyond twice the radius: those are cast over the whole
+  // reach, the others found by cutting the wall with the row's plane.
+  vtkSmartPointer<vtkPolyData> surface = lumen::test::MakePocketTube();
+  vtkSmartPointer<vtkPolyData> path = lumen::test::MakeAxisPath(50.0, 70.0, 0.5, 10.0);
+  const lumen::rendering::RayCaster caster(surface);
+  const UnfoldedView view = lumen::rendering::ComputeUnfoldedView(caster, surface, path);
+  vtkDataArray* distance = view.Image->GetPointData()->GetArray("Distance");
+  int far = 0, agree = 0;
+  for (int row = 0; row < view.Rows; ++row)
+  {
+    for (int column = 0; column < view.Columns; ++column)
+    {
+      const double angle = 2 * vtkMath::Pi() * column / view.Columns;
+      const std::array<double, 3> o = view.Origins[row];
+      const std::array<double, 3> to{ o[0], o[1] + 80.0 * std::cos(angle),
+        o[2] + 80.0 * std::sin(angle) };
+      double t = 0.0;
+      ASSERT_GE(caster.Cast(o, to, nullptr, &t), 0);
+      const double expected = 80.0 * t;
+      const double got = distance->GetComponent(vtkIdType(row) * view.Columns + column, 0);
+      far += expected > 20.0;
+      agree += std::abs(got - expected) < 1e-6;
+    }
+  }
+  EXPECT_GT(far, 10); // the neck's rays, beyond twice the radius
+  EXPECT_EQ(agree, view.Rows * view.Columns);
 }

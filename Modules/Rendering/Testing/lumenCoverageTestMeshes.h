@@ -66,8 +66,9 @@ inline vtkSmartPointer<vtkPolyData> MakeTube(double length, double r, int rings,
 
 /// A walk-through along +x at y = z = 0 from `from` to `to` in steps of `step`, with the arrays
 /// `lumen path` writes that the coverage and unfolded view read (Tangent +x, Normal +y,
-/// Binormal +z, ArcLength).
-inline vtkSmartPointer<vtkPolyData> MakeAxisPath(double from, double to, double step)
+/// Binormal +z, ArcLength) and, when `radius` > 0, Radius.
+inline vtkSmartPointer<vtkPolyData> MakeAxisPath(
+  double from, double to, double step, double radius = 0.0)
 {
   vtkNew<vtkPoints> points;
   vtkNew<vtkDoubleArray> tangent, normal, binormal, arc;
@@ -100,6 +101,14 @@ inline vtkSmartPointer<vtkPolyData> MakeAxisPath(double from, double to, double 
     path->GetPointData()->AddArray(a);
   }
   path->GetPointData()->AddArray(arc);
+  if (radius > 0.0)
+  {
+    vtkNew<vtkDoubleArray> radii;
+    radii->SetName("Radius");
+    radii->SetNumberOfTuples(count);
+    radii->Fill(radius);
+    path->GetPointData()->AddArray(radii);
+  }
   return path;
 }
 
