@@ -99,8 +99,18 @@ struct Coverage::Internals
   std::vector<unsigned char> Seen;
   vtkIdType Triangles = 0;
   double TotalArea = 0.0;
-  vtkNew<vtkStaticPointLocator> CentroidLocator;
-  vtkNew<vtkPolyData> CentroidCloud;
+  // The triangles in cubes, each with the sphere around its centroids and how many of them are
+  // unseen: a pose tests only the cubes in reach and in view, and Update only those with a
+  // triangle left to see (along a fly-through most cubes in view have been seen whole).
+  struct Block
+  {
+    std::vector<vtkIdType> Cells;
+    Vec3 Centre{ 0.0, 0.0, 0.0 };
+    double Radius = 0.0;
+    vtkIdType Unseen = 0;
+  };
+  std::vector<Block> Blocks;
+  std::vector<int> BlockOf; // per cell, -1 for a cell that is not a triangle
   std::unique_ptr<RayCaster> Caster;
   std::vector<std::vector<vtkIdType>> Neighbours;
 
@@ -119,6 +129,10 @@ struct Coverage::Internals
 
   void ComputeGeometry();
   void BuildDepthBins();
+  void BuildBlocks();
+  /// Recounts each block's unseen triangles (after Reset or SetSeen).
+  void CountUnseen();
+  void MarkSeen(vtkIdType cell);
   /// Shows the bins within the viewing distance of `position`, hides the others.
   void ShowBinsNear(const Vec3& position);
   /// The triangles that pass the distance, field-of-view and facing tests (unsorted).
@@ -177,16 +191,87 @@ void Coverage::Internals::ComputeGeometry()
       normal = { -normal[0], -normal[1], -normal[2] };
     }
   }
-  vtkNew<vtkPoints> centroids;
-  centroids->SetDataTypeToDouble();
-  centroids->SetNumberOfPoints(n);
+  this->BuildBlocks();
+}
+
+void Coverage::Internals::BuildBlocks()
+{
+  const vtkIdType n = static_cast<vtkIdType>(this->Areas.size());
+  double bounds[6];
+  this->Surface->GetBounds(bounds);
+  // A tenth of the viewing distance: small enough for the cone test to discard most of a
+  // sphere of that radius, large enough that there are few cubes to test.
+  const double side = 0.1 * this->Parameters.ViewingDistance;
+  int bins[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    bins[k] = std::max(
+      1, std::min(1024, static_cast<int>(std::ceil((bounds[2 * k + 1] - bounds[2 * k]) / side))));
+  }
+  std::unordered_map<size_t, int> index;
+  this->BlockOf.assign(n, -1);
   for (vtkIdType c = 0; c < n; ++c)
   {
-    centroids->SetPoint(c, this->Centroids[c].data());
+    if (this->Areas[c] <= 0.0)
+    {
+      continue;
+    }
+    size_t key = 0;
+    for (int k = 2; k >= 0; --k)
+    {
+      const int i = std::min(
+        bins[k] - 1, std::max(0, static_cast<int>((this->Centroids[c][k] - bounds[2 * k]) / side)));
+      key = key * static_cast<size_t>(bins[k]) + static_cast<size_t>(i);
+    }
+    const auto found = index.emplace(key, static_cast<int>(this->Blocks.size()));
+    if (found.second)
+    {
+      this->Blocks.emplace_back();
+    }
+    this->BlockOf[c] = found.first->second;
+    this->Blocks[found.first->second].Cells.push_back(c);
   }
-  this->CentroidCloud->SetPoints(centroids);
-  this->CentroidLocator->SetDataSet(this->CentroidCloud);
-  this->CentroidLocator->BuildLocator();
+  for (Block& block : this->Blocks)
+  {
+    double box[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN,
+      VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
+    for (vtkIdType c : block.Cells)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        box[2 * k] = std::min(box[2 * k], this->Centroids[c][k]);
+        box[2 * k + 1] = std::max(box[2 * k + 1], this->Centroids[c][k]);
+      }
+    }
+    block.Centre = { 0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3]), 0.5 * (box[4] + box[5]) };
+    for (vtkIdType c : block.Cells)
+    {
+      const Vec3 d = Sub(this->Centroids[c], block.Centre);
+      block.Radius = std::max(block.Radius, std::sqrt(Dot(d, d)));
+    }
+    block.Unseen = static_cast<vtkIdType>(block.Cells.size());
+  }
+}
+
+void Coverage::Internals::CountUnseen()
+{
+  for (Block& block : this->Blocks)
+  {
+    block.Unseen = 0;
+    for (vtkIdType c : block.Cells)
+    {
+      block.Unseen += this->Seen[c] == 0;
+    }
+  }
+}
+
+void Coverage::Internals::MarkSeen(vtkIdType cell)
+{
+  if (!this->Seen[cell])
+  {
+    this->Seen[cell] = 1;
+    --this->Blocks[this->BlockOf[cell]].Unseen;
+  }
 }
 
 bool Coverage::Internals::Passes(
@@ -209,18 +294,36 @@ bool Coverage::Internals::Passes(
 std::vector<vtkIdType> Coverage::Internals::Candidates(const CameraPose& pose, bool skipSeen) const
 {
   const Vec3 view = ViewDirection(pose);
-  const double cosHalf = std::cos(vtkMath::RadiansFromDegrees(0.5 * this->Parameters.FieldOfView));
-  vtkNew<vtkIdList> near;
-  this->CentroidLocator->FindPointsWithinRadius(
-    this->Parameters.ViewingDistance, pose.Position.data(), near);
+  const double half = vtkMath::RadiansFromDegrees(0.5 * this->Parameters.FieldOfView);
+  const double cosHalf = std::cos(half);
   std::vector<vtkIdType> result;
-  result.reserve(near->GetNumberOfIds());
-  for (vtkIdType i = 0; i < near->GetNumberOfIds(); ++i)
+  for (const Block& block : this->Blocks)
   {
-    const vtkIdType cell = near->GetId(i);
-    if (!(skipSeen && this->Seen[cell]) && this->Passes(cell, pose.Position, view, cosHalf))
+    if (skipSeen && block.Unseen == 0)
     {
-      result.push_back(cell);
+      continue;
+    }
+    // The block's sphere beyond the distance, or wholly outside the cone, holds no candidate.
+    const Vec3 d = Sub(block.Centre, pose.Position);
+    const double distance = std::sqrt(Dot(d, d));
+    if (distance - block.Radius > this->Parameters.ViewingDistance)
+    {
+      continue;
+    }
+    if (distance > block.Radius)
+    {
+      const double angle = std::acos(std::max(-1.0, std::min(1.0, Dot(d, view) / distance)));
+      if (angle - std::asin(block.Radius / distance) > half)
+      {
+        continue;
+      }
+    }
+    for (vtkIdType cell : block.Cells)
+    {
+      if (!(skipSeen && this->Seen[cell]) && this->Passes(cell, pose.Position, view, cosHalf))
+      {
+        result.push_back(cell);
+      }
     }
   }
   return result;
@@ -508,7 +611,7 @@ vtkIdType Coverage::Update(const CameraPose& pose)
   for (vtkIdType cell : this->VisibleUnseen(pose))
   {
     added += this->I->Seen[cell] == 0;
-    this->I->Seen[cell] = 1;
+    this->I->MarkSeen(cell);
   }
   return added;
 }
@@ -525,6 +628,7 @@ void Coverage::Update(const std::vector<CameraPose>& poses, const Progress& prog
 void Coverage::Reset()
 {
   std::fill(this->I->Seen.begin(), this->I->Seen.end(), 0);
+  this->I->CountUnseen();
 }
 
 const std::vector<unsigned char>& Coverage::GetSeen() const
@@ -543,6 +647,7 @@ void Coverage::SetSeen(const std::vector<unsigned char>& seen)
   {
     this->I->Seen[c] = seen[c] && this->I->Areas[c] > 0.0;
   }
+  this->I->CountUnseen();
 }
 
 CoverageFigures Coverage::GetFigures() const

@@ -10,13 +10,16 @@
 // looks at the inside of the wall) and no nearer wall hides it. Two ways decide the last part:
 //  - RayCast: a ray from the camera to each candidate centroid through a vtkStaticCellLocator;
 //    the triangle is seen when the first wall the ray meets is that triangle. Exact per triangle,
-//    needs no display; used by `lumen coverage` and as the reference in the tests.
+//    needs no display; used by `lumen coverage` and as the reference in the tests. Update casts
+//    no ray to a triangle already seen, so along a fly-through it costs about as much as the
+//    depth buffer (BenchmarkCoverage); a single pose's whole visible set costs a ray each.
 //  - DepthBuffer: the surface rendered offscreen (unlit) and its depth buffer read back, as a
 //    shadow map: a candidate is seen when its centroid is no deeper than the wall drawn around
-//    its pixel. The per-frame method for the viewer (one render and one read-back, no ray per
-//    triangle), needs an OpenGL window; it can differ from the ray cast at silhouettes (a pixel's
-//    worth of wall behind a fold's edge). Colouring triangles by id instead would miss every
-//    triangle smaller than a pixel, which at grazing angles is most of the far wall.
+//    its pixel. The per-frame method for the viewer (one render of the wall within the viewing
+//    distance and one read-back, no ray per triangle), needs an OpenGL window; it can differ from
+//    the ray cast at silhouettes (a pixel's worth of wall behind a fold's edge). Colouring
+//    triangles by id instead would miss every triangle smaller than a pixel, which at grazing
+//    angles is most of the far wall.
 #ifndef lumenCoverage_h
 #define lumenCoverage_h
 

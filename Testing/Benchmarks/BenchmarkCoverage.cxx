@@ -73,9 +73,11 @@ vtkPolyData* SurfaceOf(int mesh)
   return mesh == Medium ? GetScene().Surface.Get() : GetScene().Subdivided.Get();
 }
 
-/// One frame of the fly-through: Update(pose) along the walk-through one way, starting again
-/// (with nothing seen) when it reaches the end. The ray cast casts only to triangles not seen
-/// yet, the depth buffer renders and reads back the whole frame every time.
+/// The fly-through one way along the walk-through, Update(pose) at every sample from nothing
+/// seen: one iteration is the whole walk, the counter "frame" the time per pose (s). The ray
+/// cast casts only to triangles not seen yet, the depth buffer renders and reads back every frame.
+/// (Timing single frames instead would weigh the first views, where everything is new, by how
+/// many iterations the library chose.)
 void BM_CoverageWalkFrame(benchmark::State& state)
 {
   const auto method = static_cast<lumen::rendering::VisibilityMethod>(state.range(0));
@@ -91,20 +93,20 @@ void BM_CoverageWalkFrame(benchmark::State& state)
   const auto poses =
     lumen::rendering::PathPoses(GetScene().Path, lumen::rendering::PathDirection::Forward);
   coverage.Update(poses.front()); // builds the locators, uploads the buffers
-  coverage.Reset();
-  size_t next = 0;
   for (auto _ : state)
   {
-    if (next == poses.size())
+    state.PauseTiming();
+    coverage.Reset();
+    state.ResumeTiming();
+    for (const auto& pose : poses)
     {
-      state.PauseTiming();
-      coverage.Reset();
-      next = 0;
-      state.ResumeTiming();
+      benchmark::DoNotOptimize(coverage.Update(pose));
     }
-    benchmark::DoNotOptimize(coverage.Update(poses[next++]));
   }
   state.counters["triangles"] = static_cast<double>(surface->GetNumberOfPolys());
+  state.counters["frame"] = benchmark::Counter(static_cast<double>(poses.size()),
+    benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["seen"] = coverage.GetFigures().AreaFraction();
 }
 
 /// One pose's whole visible set (Visible: every candidate tested, nothing skipped).
