@@ -1,16 +1,27 @@
 # Lumen::Rendering — what the renderer draws beyond plain VTK: the scene of a run and its views
-# (lumenScene.h), offscreen windows on a shared X display, the solid procedural mucosa texture in
-# the fragment shader (no texture coordinates needed). No Qt here.
+# (lumenScene.h), offscreen windows on a shared X display, screenshots and video, the endoscope
+# (collision, interactor style, walk-through with keyframes), the external trackball, surface
+# coverage and the unfolded view, the solid procedural mucosa texture in the fragment shader.
+# No Qt here.
 find_package(X11 REQUIRED)
 lumen_add_module(Rendering
   SOURCES
     lumenChunkedActors.cxx
+    lumenCollision.cxx
+    lumenCoverage.cxx
+    lumenCoveragePatches.cxx
+    lumenCoverageStudy.cxx
     lumenLappedTextureActors.cxx
     lumenMucosaShader.cxx
+    lumenRayCaster.cxx
     lumenRenderWindow.cxx
     lumenRunViews.cxx
     lumenScene.cxx
     lumenSceneExport.cxx
+    lumenUnfoldedView.cxx
+    lumenWalkThrough.cxx
+    lumenWallLocator.cxx
+    vtkLumenEndoscopeStyle.cxx
     vtkLumenTrackballStyle.cxx
   PUBLIC_DEPENDS
     Lumen::Core
@@ -19,9 +30,11 @@ lumen_add_module(Rendering
     Lumen::Pipeline
     VTK::RenderingCore
     VTK::InteractionStyle
+    VTK::CommonDataModel
   PRIVATE_DEPENDS
     VTK::FiltersCore
     VTK::FiltersGeneral
+    VTK::FiltersModeling
     VTK::ImagingCore
     VTK::IOOggTheora
     VTK::RenderingOpenGL2
@@ -30,13 +43,3 @@ lumen_add_module(Rendering
 if(LUMEN_BUILD_TESTING)
   add_subdirectory(Testing)
 endif()
-
-# The endoscope: wall collision, the free-flight interactor style and the walk-through.
-target_sources(lumenRendering PRIVATE
-  lumenCollision.cxx
-  lumenWalkThrough.cxx
-  lumenWallLocator.cxx
-  vtkLumenEndoscopeStyle.cxx)
-target_link_libraries(lumenRendering
-  PUBLIC VTK::CommonDataModel VTK::RenderingCore
-  PRIVATE VTK::CommonCore VTK::FiltersCore)

@@ -55,3 +55,12 @@ target_link_libraries(BenchmarkEndoscope PRIVATE Lumen::Rendering VTK::FiltersCo
 target_include_directories(BenchmarkEndoscope PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
 lumen_set_warnings(BenchmarkEndoscope)
 add_dependencies(benchmarks BenchmarkEndoscope)
+
+# Coverage per frame (ray cast vs depth buffer) and the unfolded view: run under `xvfb-run -a`.
+add_executable(BenchmarkCoverage BenchmarkCoverage.cxx lumenBenchmarkMemory.cxx
+  ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx)
+target_link_libraries(BenchmarkCoverage PRIVATE Lumen::Rendering Lumen::Pipeline Lumen::IO VTK::FiltersModeling VTK::RenderingOpenGL2 X11::X11 benchmark::benchmark)
+target_include_directories(BenchmarkCoverage PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
+vtk_module_autoinit(TARGETS BenchmarkCoverage MODULES VTK::RenderingOpenGL2)
+lumen_set_warnings(BenchmarkCoverage)
+add_dependencies(benchmarks BenchmarkCoverage)

@@ -10,6 +10,7 @@ lumen_add_gtest(lumenCliTests
     TestCliSegment.cxx
     TestCliPhantom.cxx
     TestCliSweep.cxx
+    TestCliCoverage.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)
 

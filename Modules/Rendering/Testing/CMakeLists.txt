@@ -10,6 +10,8 @@ lumen_add_gtest(lumenRenderingTests
     TestScene.cxx
     TestTrackball.cxx
     TestChunkedActors.cxx
+    TestCoverage.cxx
+    TestUnfoldedView.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx
   LIBRARIES
     X11::X11
@@ -18,6 +20,7 @@ lumen_add_gtest(lumenRenderingTests
     VTK::IOImage
     VTK::TestingRendering
     VTK::FiltersSources
+    VTK::FiltersCore
     VTK::RenderingOpenGL2
   LABELS rendering
   RESOURCE_LOCK display)
