@@ -2,6 +2,7 @@
 // same calls the viewer makes): the model, external, internal (endoscope) and walk-through views
 // as PNG, or the walk-through flown into an Ogg Theora video. Needs an X display (xvfb-run -a).
 #include "lumenCli.h"
+#include "lumenCoverageStudy.h"
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenMeshIO.h"
@@ -11,6 +12,7 @@
 #include "lumenSceneExport.h"
 #include "lumenSurface.h"
 #include "lumenTextureIO.h"
+#include "lumenUnfoldedView.h"
 #include "lumenVolumeIO.h"
 
 #include <vtkCleanPolyData.h>
@@ -175,8 +177,46 @@ void CheckClosed(vtkPolyData* surface, const fs::path& file, View view, bool vid
   lumen::log::Warning(problem);
 }
 
+/// The unfolded view: an image computed on the CPU (no display needed), one row per path sample
+/// and one column per degree around the path.
+void RenderUnfolded(const RenderOptions& o)
+{
+  if (!o.Video.empty() || o.Out.empty())
+  {
+    throw lumen::ParameterError("--view unfolded writes a picture: give --out unfolded.png");
+  }
+  const fs::path out = o.Out;
+  if (out.extension() != ".png")
+  {
+    throw lumen::ParameterError("--out '" + o.Out + "': a picture is written as .png");
+  }
+  const SceneFiles files = FindFiles(o);
+  if (files.Path.empty())
+  {
+    throw lumen::ParameterError("--path: the unfolded view needs a walk-through path");
+  }
+  lumen::CheckOutputNotInput(out, { files.Surface, files.Textured, files.Texture, files.Path });
+  const lumen::rendering::SceneData data = ReadScene(files);
+  lumen::rendering::UnfoldedViewColouring colouring;
+  colouring.Texture = data.Textured ? data.Texture.Get() : nullptr;
+  vtkPolyData* wall = data.Textured ? data.Textured.Get() : data.Surface.Get();
+  lumen::rendering::CheckPathInside(data.Surface, data.Path);
+  const auto unfolded = lumen::rendering::ComputeUnfoldedView(wall, data.Path, {}, colouring);
+  lumen::OutputTransaction transaction(out.has_parent_path() ? out.parent_path() : ".");
+  lumen::io::WriteTexture(unfolded.Image, transaction.Stage(out.filename().string()));
+  transaction.Commit();
+  lumen::log::Info("wrote " + out.string() + " (unfolded view, " +
+    std::to_string(unfolded.Columns) + " angles x " + std::to_string(unfolded.Rows) +
+    " path samples)");
+}
+
 void RunRender(const RenderOptions& o)
 {
+  if (o.View == "unfolded")
+  {
+    RenderUnfolded(o);
+    return;
+  }
   const View view = lumen::rendering::ParseView(o.View, "--view");
   if (o.Out.empty() == o.Video.empty())
   {
@@ -284,7 +324,9 @@ lumen::cli::Command lumen::cli::AddRenderCommand(CLI::App& parent)
   app->add_option("--texture", options->Texture,
     "Texture image for SURFACE's texture coordinates (internal and walk views)");
   app->add_option("--volume", options->Volume, "The CT, for the bones in the external view");
-  app->add_option("--view", options->View, "model, external, internal or walk")
+  app
+    ->add_option("--view", options->View,
+      "model, external, internal, walk or unfolded (the wall laid flat along the path)")
     ->capture_default_str();
   RecordFlag(app, "at",
     app->add_option("--at", options->At, "Endoscope position: arc length along the path (mm)"));

@@ -221,7 +221,8 @@ void Run(const RunFlags& flags)
   {
     CheckOutputNotInput(out / name, inputs);
   }
-  for (const char* name : { "view-model.png", "view-external.png", "view-internal.png" })
+  for (const char* name : { "coverage.json", "view-unfolded.png", "view-model.png",
+         "view-external.png", "view-internal.png" })
   {
     CheckOutputNotInput(out / name, inputs);
   }
@@ -261,6 +262,11 @@ void Run(const RunFlags& flags)
   }
   pipeline::WriteRunParameters(parameters, out);
   summary.Add({ { "run.json", "this run's parameters (lumen run --config run.json)" } });
+  {
+    ProgressPrinter printer("coverage");
+    summary.Add(rendering::WriteRunCoverage(result, out, printer.GetProgress()));
+    printer.Finish();
+  }
   WriteViews(result, out, summary);
   summary.Print(out);
 }

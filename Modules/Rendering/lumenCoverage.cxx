@@ -77,7 +77,7 @@ double Dot(const Vec3& a, const Vec3& b)
 }
 
 /// The pose's unit view direction; throws when position and focal point coincide.
-Vec3 ViewDirection(const CameraPose& pose)
+Vec3 ViewDirection(const ViewPose& pose)
 {
   Vec3 d = Sub(pose.FocalPoint, pose.Position);
   if (vtkMath::Normalize(d.data()) <= 0.0)
@@ -136,11 +136,11 @@ struct Coverage::Internals
   /// Shows the bins within the viewing distance of `position`, hides the others.
   void ShowBinsNear(const Vec3& position);
   /// The triangles that pass the distance, field-of-view and facing tests (unsorted).
-  std::vector<vtkIdType> Candidates(const CameraPose& pose, bool skipSeen) const;
+  std::vector<vtkIdType> Candidates(const ViewPose& pose, bool skipSeen) const;
   bool Passes(vtkIdType cell, const Vec3& position, const Vec3& view, double cosHalf) const;
   /// With `skipSeen`, triangles seen before are not cast again (and not listed).
-  std::vector<vtkIdType> RayCastVisible(const CameraPose& pose, bool skipSeen) const;
-  std::vector<vtkIdType> DepthBufferVisible(const CameraPose& pose, bool skipSeen);
+  std::vector<vtkIdType> RayCastVisible(const ViewPose& pose, bool skipSeen) const;
+  std::vector<vtkIdType> DepthBufferVisible(const ViewPose& pose, bool skipSeen);
 };
 
 void Coverage::Internals::ComputeGeometry()
@@ -291,7 +291,7 @@ bool Coverage::Internals::Passes(
   return Dot(d, view) >= cosHalf * distance && Dot(d, this->Normals[cell]) > 0.0;
 }
 
-std::vector<vtkIdType> Coverage::Internals::Candidates(const CameraPose& pose, bool skipSeen) const
+std::vector<vtkIdType> Coverage::Internals::Candidates(const ViewPose& pose, bool skipSeen) const
 {
   const Vec3 view = ViewDirection(pose);
   const double half = vtkMath::RadiansFromDegrees(0.5 * this->Parameters.FieldOfView);
@@ -330,7 +330,7 @@ std::vector<vtkIdType> Coverage::Internals::Candidates(const CameraPose& pose, b
 }
 
 std::vector<vtkIdType> Coverage::Internals::RayCastVisible(
-  const CameraPose& pose, bool skipSeen) const
+  const ViewPose& pose, bool skipSeen) const
 {
   const std::vector<vtkIdType> candidates = this->Candidates(pose, skipSeen);
   std::vector<unsigned char> visible(candidates.size(), 0);
@@ -462,7 +462,7 @@ void Coverage::Internals::ShowBinsNear(const Vec3& position)
 }
 
 std::vector<vtkIdType> Coverage::Internals::DepthBufferVisible(
-  const CameraPose& pose, bool skipSeen)
+  const ViewPose& pose, bool skipSeen)
 {
   if (!this->Window)
   {
@@ -592,20 +592,20 @@ void Coverage::SetRenderWindow(vtkRenderWindow* window)
   window->AddRenderer(this->I->Renderer);
 }
 
-std::vector<vtkIdType> Coverage::Visible(const CameraPose& pose)
+std::vector<vtkIdType> Coverage::Visible(const ViewPose& pose)
 {
   return this->I->Method == VisibilityMethod::RayCast ? this->I->RayCastVisible(pose, false)
                                                       : this->I->DepthBufferVisible(pose, false);
 }
 
-std::vector<vtkIdType> Coverage::VisibleUnseen(const CameraPose& pose)
+std::vector<vtkIdType> Coverage::VisibleUnseen(const ViewPose& pose)
 {
   // A ray per triangle is the cost of the ray cast: triangles seen already need none.
   return this->I->Method == VisibilityMethod::RayCast ? this->I->RayCastVisible(pose, true)
                                                       : this->I->DepthBufferVisible(pose, true);
 }
 
-vtkIdType Coverage::Update(const CameraPose& pose)
+vtkIdType Coverage::Update(const ViewPose& pose)
 {
   vtkIdType added = 0;
   for (vtkIdType cell : this->VisibleUnseen(pose))
@@ -616,7 +616,7 @@ vtkIdType Coverage::Update(const CameraPose& pose)
   return added;
 }
 
-void Coverage::Update(const std::vector<CameraPose>& poses, const Progress& progress)
+void Coverage::Update(const std::vector<ViewPose>& poses, const Progress& progress)
 {
   for (size_t i = 0; i < poses.size(); ++i)
   {

@@ -24,6 +24,7 @@
 #define lumenCoverage_h
 
 #include "lumenProgress.h"
+#include "lumenWalkThrough.h"
 
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
@@ -41,13 +42,23 @@ namespace lumen
 namespace rendering
 {
 
-/// Where a camera is and where it looks (mm, world coordinates).
-struct CameraPose
+/// Where a camera is and where it looks (mm, world coordinates), as vtkCamera has it. The
+/// walk-through's CameraPose (position and orientation) converts to and from it.
+struct ViewPose
 {
   std::array<double, 3> Position{ 0.0, 0.0, 0.0 };
   std::array<double, 3> FocalPoint{ 1.0, 0.0, 0.0 };
   std::array<double, 3> ViewUp{ 0.0, 0.0, 1.0 };
 };
+
+/// The walk-through's pose as a view pose looking `focalDistance` mm ahead.
+inline ViewPose ToViewPose(const CameraPose& pose, double focalDistance = 10.0)
+{
+  const Eigen::Vector3d focal = pose.Position + focalDistance * pose.Direction();
+  const Eigen::Vector3d up = pose.Up();
+  return { { pose.Position.x(), pose.Position.y(), pose.Position.z() },
+    { focal.x(), focal.y(), focal.z() }, { up.x(), up.y(), up.z() } };
+}
 
 struct CoverageParameters
 {
@@ -106,17 +117,17 @@ public:
   void SetRenderWindow(vtkRenderWindow* window);
 
   /// The triangles visible from `pose` (sorted ids), without changing what has been seen.
-  std::vector<vtkIdType> Visible(const CameraPose& pose);
+  std::vector<vtkIdType> Visible(const ViewPose& pose);
 
   /// The triangles visible from `pose` that have not been seen yet (sorted ids): cheaper than
   /// Visible for the ray cast, which casts no ray to a triangle seen before.
-  std::vector<vtkIdType> VisibleUnseen(const CameraPose& pose);
+  std::vector<vtkIdType> VisibleUnseen(const ViewPose& pose);
 
   /// Marks the triangles visible from `pose` as seen; returns how many were not seen before.
-  vtkIdType Update(const CameraPose& pose);
+  vtkIdType Update(const ViewPose& pose);
 
   /// Update for every pose in turn; `progress` reports the fraction of poses done.
-  void Update(const std::vector<CameraPose>& poses, const Progress& progress = {});
+  void Update(const std::vector<ViewPose>& poses, const Progress& progress = {});
 
   /// Forgets everything seen.
   void Reset();
@@ -163,7 +174,7 @@ enum class PathDirection
 /// `lumen path`), looking along its "Tangent" point array (reversed for Backward) with its
 /// rotation-minimising frame normal ("Normal" or "Normals", else the point normals) as view-up.
 /// Throws lumen::Error naming the array when Tangent is missing, or when the path has no points.
-std::vector<CameraPose> PathPoses(vtkPolyData* path, PathDirection direction);
+std::vector<ViewPose> PathPoses(vtkPolyData* path, PathDirection direction);
 
 /// A connected set of unseen triangles (over shared edges).
 struct UnseenPatch
@@ -185,7 +196,7 @@ std::vector<UnseenPatch> FindUnseenPatches(
 /// clear line of sight; the one that sees most of the patch's area wins. False when none sees
 /// any of it.
 bool PoseForPatch(
-  Coverage& coverage, const UnseenPatch& patch, vtkPolyData* path, CameraPose& pose);
+  Coverage& coverage, const UnseenPatch& patch, vtkPolyData* path, ViewPose& pose);
 
 struct VisitParameters
 {
@@ -202,7 +213,7 @@ struct VisitParameters
 
 struct VisitResult
 {
-  std::vector<CameraPose> Poses; // in the order they were visited
+  std::vector<ViewPose> Poses; // in the order they were visited
   int PatchesVisited = 0;        // patches a pose was added for
   int PatchesUnreachable = 0;    // patches no candidate pose could show
 };

@@ -69,9 +69,9 @@ Vec3 Orthogonal(const Vec3& view, const Vec3& up)
   return result;
 }
 
-CameraPose LookAt(const Vec3& position, const Vec3& target, const Vec3& up)
+ViewPose LookAt(const Vec3& position, const Vec3& target, const Vec3& up)
 {
-  CameraPose pose;
+  ViewPose pose;
   pose.Position = position;
   pose.FocalPoint = target;
   Vec3 view{ target[0] - position[0], target[1] - position[1], target[2] - position[2] };
@@ -81,7 +81,7 @@ CameraPose LookAt(const Vec3& position, const Vec3& target, const Vec3& up)
 }
 } // namespace
 
-std::vector<CameraPose> PathPoses(vtkPolyData* path, PathDirection direction)
+std::vector<ViewPose> PathPoses(vtkPolyData* path, PathDirection direction)
 {
   if (!path || path->GetNumberOfPoints() == 0)
   {
@@ -109,7 +109,7 @@ std::vector<CameraPose> PathPoses(vtkPolyData* path, PathDirection direction)
   const std::vector<vtkIdType> order = PathOrder(path);
   auto poses = [&](bool backward)
   {
-    std::vector<CameraPose> result;
+    std::vector<ViewPose> result;
     for (size_t i = 0; i < order.size(); ++i)
     {
       const vtkIdType id = order[backward ? order.size() - 1 - i : i];
@@ -132,14 +132,14 @@ std::vector<CameraPose> PathPoses(vtkPolyData* path, PathDirection direction)
     }
     return result;
   };
-  std::vector<CameraPose> result;
+  std::vector<ViewPose> result;
   if (direction != PathDirection::Backward)
   {
     result = poses(false);
   }
   if (direction != PathDirection::Forward)
   {
-    const std::vector<CameraPose> back = poses(true);
+    const std::vector<ViewPose> back = poses(true);
     result.insert(result.end(), back.begin(), back.end());
   }
   return result;
@@ -206,7 +206,7 @@ std::vector<UnseenPatch> FindUnseenPatches(
 namespace
 {
 /// The candidate poses of PoseForPatch (see lumenCoverage.h).
-std::vector<CameraPose> PatchCandidates(
+std::vector<ViewPose> PatchCandidates(
   Coverage& coverage, const UnseenPatch& patch, vtkPolyData* path)
 {
   const auto& centroids = coverage.GetCentroids();
@@ -222,7 +222,7 @@ std::vector<CameraPose> PatchCandidates(
   }
   const Vec3& a = centroids[anchor];
   const Vec3& n = normals[anchor];
-  std::vector<CameraPose> candidates;
+  std::vector<ViewPose> candidates;
   // Inward from the anchor, half-way to the wall opposite (within the viewing distance).
   const double start = 1e-3 * distance;
   const Vec3 from{ a[0] - start * n[0], a[1] - start * n[1], a[2] - start * n[2] };
@@ -267,7 +267,7 @@ std::vector<CameraPose> PatchCandidates(
 }
 } // namespace
 
-bool PoseForPatch(Coverage& coverage, const UnseenPatch& patch, vtkPolyData* path, CameraPose& pose)
+bool PoseForPatch(Coverage& coverage, const UnseenPatch& patch, vtkPolyData* path, ViewPose& pose)
 {
   if (patch.Cells.empty())
   {
@@ -280,7 +280,7 @@ bool PoseForPatch(Coverage& coverage, const UnseenPatch& patch, vtkPolyData* pat
     inPatch[c] = 1;
   }
   double best = 0.0;
-  for (const CameraPose& candidate : PatchCandidates(coverage, patch, path))
+  for (const ViewPose& candidate : PatchCandidates(coverage, patch, path))
   {
     double area = 0.0;
     for (vtkIdType c : coverage.VisibleUnseen(candidate))
@@ -335,7 +335,7 @@ VisitResult VisitUnseenPatches(Coverage& coverage, vtkPolyData* path,
     {
       break;
     }
-    CameraPose pose;
+    ViewPose pose;
     if (!PoseForPatch(coverage, patches.front(), path, pose))
     {
       ++result.PatchesUnreachable;

@@ -68,8 +68,8 @@ CoverageStudy RunCoverageStudy(vtkPolyData* surface, vtkPolyData* path,
   visitParameters.Validate();
   Coverage coverage(surface, coverageParameters);
   CoverageStudy study;
-  const std::vector<CameraPose> forward = PathPoses(path, PathDirection::Forward);
-  const std::vector<CameraPose> back = PathPoses(path, PathDirection::Backward);
+  const std::vector<ViewPose> forward = PathPoses(path, PathDirection::Forward);
+  const std::vector<ViewPose> back = PathPoses(path, PathDirection::Backward);
   study.PathSamples = static_cast<vtkIdType>(forward.size());
   coverage.Update(forward, progress.Sub(0.0, 0.3, "one way"));
   study.OneWay = coverage.GetFigures();

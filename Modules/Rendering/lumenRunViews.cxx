@@ -1,6 +1,15 @@
 #include "lumenRunViews.h"
 
+#include "lumenCoverageStudy.h"
+#include "lumenOutput.h"
 #include "lumenSceneExport.h"
+
+#include "lumenTextureIO.h"
+#include "lumenUnfoldedView.h"
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+
+#include <cstdio>
 
 namespace lumen
 {
@@ -20,6 +29,43 @@ SceneData SceneFromRun(const pipeline::RunResult& result)
   data.Path = result.Path.Path;
   data.Volume = result.Volume;
   return data;
+}
+
+std::vector<std::pair<std::string, std::string>> WriteRunCoverage(
+  const pipeline::RunResult& result, const std::filesystem::path& folder, const Progress& progress)
+{
+  const CoverageStudy study = RunCoverageStudy(
+    result.Surface.Mesh, result.Path.Path, {}, {}, progress.Sub(0.0, 0.8, "coverage"));
+  // The unfolded wall in the lapped texture's colours where there is one, unseen wall in red.
+  const bool textured = result.Texture && result.TextureImage;
+  vtkPolyData* wall = textured ? result.Texture->Mesh.Get() : result.Surface.Mesh.Get();
+  std::vector<unsigned char> seen;
+  vtkDataArray* flags = study.SeenSurface->GetCellData()->GetArray("Seen");
+  for (vtkIdType i = 0; flags && i < flags->GetNumberOfTuples(); ++i)
+  {
+    seen.push_back(flags->GetComponent(i, 0) != 0.0);
+  }
+  UnfoldedViewColouring colouring;
+  colouring.Texture = textured ? result.TextureImage.Get() : nullptr;
+  colouring.Seen = textured && result.Texture->OverlayCells > 0 ? nullptr : &seen;
+  progress.Report(0.8);
+  const UnfoldedView unfolded = ComputeUnfoldedView(wall, result.Path.Path, {}, colouring);
+  progress.CheckCancelled();
+  OutputTransaction transaction(folder);
+  WriteJsonFile(transaction.Stage("coverage.json"), study.ToJson());
+  io::WriteTexture(unfolded.Image, transaction.Stage("view-unfolded.png"));
+  transaction.Commit();
+  progress.Report(1.0);
+  char line[160];
+  std::snprintf(line, sizeof(line),
+    "surface seen by the walk-through: %.1f %% one way, %.1f %% both ways, %.1f %% after %d "
+    "unseen patches",
+    100.0 * study.OneWay.AreaFraction(), 100.0 * study.BothWays.AreaFraction(),
+    100.0 * study.AfterVisits.AreaFraction(), study.Visits.PatchesVisited);
+  return { { "coverage.json", line },
+    { "view-unfolded.png",
+      "the wall cut open along the path and laid flat (" + std::to_string(unfolded.Columns) +
+        " angles x " + std::to_string(unfolded.Rows) + " path samples), unseen wall in red" } };
 }
 
 std::vector<std::pair<std::string, std::string>> WriteRunViews(

@@ -24,6 +24,14 @@ SceneData SceneFromRun(const pipeline::RunResult& result);
 /// esophagus on the phantom).
 constexpr double RunViewFraction = 0.1;
 
+/// The run's surface coverage (coverage.json: one way, back, both ways, after visiting the unseen
+/// patches; ray cast, no display needed) and its unfolded view (view-unfolded.png: the wall
+/// laid flat along the path, one row per path sample, one column per degree around it, unseen
+/// wall tinted red), written into `folder`, with a line saying what each is.
+std::vector<std::pair<std::string, std::string>> WriteRunCoverage(
+  const pipeline::RunResult& result, const std::filesystem::path& folder,
+  const Progress& progress = {});
+
 /// Writes view-model.png, view-external.png and view-internal.png (width x height) into
 /// `folder`, with a line saying what each is. Throws lumen::Error when there is no X display.
 std::vector<std::pair<std::string, std::string>> WriteRunViews(const pipeline::RunResult& result,

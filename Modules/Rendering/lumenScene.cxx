@@ -1,7 +1,7 @@
 #include "lumenScene.h"
 
 #include "lumenChunkedActors.h"
-#include "lumenClearance.h"
+#include "lumenCoverageStudy.h"
 #include "lumenError.h"
 #include "lumenLappedTextureActors.h"
 #include "lumenMucosaShader.h"
@@ -79,26 +79,6 @@ vtkDataArray* PathArray(vtkPolyData* path, const char* name, int components)
   return array;
 }
 
-/// Every path sample must lie inside the surface: a camera outside it shows the lumen's
-/// outside, which is not a view of the organ.
-void CheckPathInside(vtkPolyData* path, vtkPolyData* surface)
-{
-  const path::LumenClearance clearance(surface);
-  vtkDataArray* arc = PathArray(path, "ArcLength", 1);
-  for (vtkIdType i = 0; i < path->GetNumberOfPoints(); ++i)
-  {
-    double x[3];
-    path->GetPoint(i, x);
-    if (clearance.SignedDistance(Eigen::Vector3d(x[0], x[1], x[2])) > 0.0)
-    {
-      throw Error("path: sample " + std::to_string(i) + " (arc length " +
-        std::to_string(arc->GetComponent(i, 0)) +
-        " mm) lies outside the surface: the path does "
-        "not belong to this mesh");
-    }
-  }
-}
-
 void AddLamp(vtkRenderer* renderer, double fieldOfView)
 {
   // The endoscope's own lamp at the tip: a spotlight along the view whose light falls off with
@@ -144,7 +124,8 @@ View ParseView(const std::string& name, const std::string& key)
       return view;
     }
   }
-  throw ParameterError(key, "unknown view '" + name + "' (views: model, external, internal, walk)");
+  throw ParameterError(
+    key, "unknown view '" + name + "' (views: model, external, internal, walk, unfolded)");
 }
 
 vtkSmartPointer<vtkPolyData> ExtractBones(vtkImageData* volume, double threshold, int triangles)
@@ -234,7 +215,8 @@ Scene::Scene(SceneData data, const SceneOptions& options)
     }
     PathArray(this->Data.Path, "Tangent", 3);
     PathArray(this->Data.Path, "Normals", 3);
-    CheckPathInside(this->Data.Path, this->Data.Surface);
+    // A camera outside the surface shows the lumen's outside, not a view of the organ.
+    CheckPathInside(this->Data.Surface, this->Data.Path);
     this->Walk = std::make_unique<WalkThrough>(this->Data.Path);
   }
   this->Bones = ExtractBones(this->Data.Volume, options.BoneThreshold, options.BoneTriangles);

@@ -428,7 +428,7 @@ UnfoldedView ComputeUnfoldedView(vtkPolyData* surface, vtkPolyData* path,
   return ComputeUnfoldedView(caster, surface, path, parameters, colouring);
 }
 
-bool TexelPose(const UnfoldedView& view, int column, int row, CameraPose& pose)
+bool TexelPose(const UnfoldedView& view, int column, int row, ViewPose& pose)
 {
   if (column < 0 || column >= view.Columns || row < 0 || row >= view.Rows)
   {

@@ -78,7 +78,7 @@ UnfoldedView ComputeUnfoldedView(vtkPolyData* surface, vtkPolyData* path,
 /// The endoscope pose that looks at the wall point of texel (column, row): from the row's path
 /// sample towards the hit point, view-up along the path's tangent (the image's up). False when
 /// the texel's ray met no wall; throws lumen::ParameterError ("texel") for indices outside.
-bool TexelPose(const UnfoldedView& view, int column, int row, CameraPose& pose);
+bool TexelPose(const UnfoldedView& view, int column, int row, ViewPose& pose);
 
 } // namespace rendering
 } // namespace lumen

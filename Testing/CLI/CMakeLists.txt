@@ -19,7 +19,7 @@ add_dependencies(lumenCliTests lumen)
 lumen_add_gtest(lumenCliRenderTests
   SOURCES
     TestCliRender.cxx
-  LIBRARIES Lumen::Core
+  LIBRARIES Lumen::Core nlohmann_json::nlohmann_json
   LABELS rendering
   RESOURCE_LOCK display)
 add_dependencies(lumenCliRenderTests lumen)

@@ -3,6 +3,7 @@
 #include "lumenTestSupport.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -68,16 +69,26 @@ std::string OpenTube()
 
 TEST(CliRender, RunWritesItsViewPictures)
 {
-  for (const char* name : { "view-model.png", "view-external.png", "view-internal.png" })
+  for (const char* name :
+    { "view-model.png", "view-external.png", "view-internal.png", "view-unfolded.png" })
   {
     EXPECT_TRUE(IsPng(RunFolder() / name)) << name;
   }
+  const auto coverage =
+    nlohmann::json::parse(lumen::test::ReadFileText(RunFolder() / "coverage.json"));
+  const double oneWay = coverage["one_way"]["area_fraction"].get<double>();
+  const double both = coverage["both_ways"]["area_fraction"].get<double>();
+  const double after = coverage["after_visits"]["area_fraction"].get<double>();
+  EXPECT_GT(oneWay, 0.5);
+  EXPECT_LE(oneWay, both);
+  EXPECT_LE(both, after);
+  EXPECT_GE(after, 0.99);
 }
 
 TEST(CliRender, EveryViewOfARunAsAPicture)
 {
   ScratchFolder scratch;
-  for (const char* view : { "model", "external", "internal", "walk" })
+  for (const char* view : { "model", "external", "internal", "walk", "unfolded" })
   {
     const fs::path out = scratch / (std::string(view) + ".png");
     const auto r = RunLumen({ "-q", "render", "--run", RunFolder().string(), "--view", view,

@@ -18,7 +18,7 @@
 #include <iostream>
 #include <set>
 
-using lumen::rendering::CameraPose;
+using lumen::rendering::ViewPose;
 using lumen::rendering::Coverage;
 using lumen::rendering::CoverageParameters;
 using lumen::rendering::PathDirection;
@@ -52,9 +52,9 @@ double FarthestSeen(double distance)
   return std::sqrt(distance * distance - Radius * Radius);
 }
 
-CameraPose AxisPose(double x, double direction)
+ViewPose AxisPose(double x, double direction)
 {
-  CameraPose pose;
+  ViewPose pose;
   pose.Position = { x, 0, 0 };
   pose.FocalPoint = { x + direction, 0, 0 };
   pose.ViewUp = { 0, 0, 1 };
@@ -218,17 +218,17 @@ TEST(Coverage, DepthBufferAgreesWithRayCast)
   Coverage coverage(surface);
   vtkSmartPointer<vtkRenderWindow> window = lumen::test::NewOffscreenWindow(64, 64);
   coverage.SetRenderWindow(window);
-  std::vector<CameraPose> poses{ AxisPose(20.0, 1.0), AxisPose(100.0, -1.0) };
+  std::vector<ViewPose> poses{ AxisPose(20.0, 1.0), AxisPose(100.0, -1.0) };
   // Looking across the tube into the pocket's neck, and from inside the pocket.
-  CameraPose across;
+  ViewPose across;
   across.Position = { 60, -5, 0 };
   across.FocalPoint = { 60, 10, 0 };
   poses.push_back(across);
-  CameraPose inside;
+  ViewPose inside;
   inside.Position = { 60, 23, 0 };
   inside.FocalPoint = { 64, 26, 0 };
   poses.push_back(inside);
-  for (const CameraPose& pose : poses)
+  for (const ViewPose& pose : poses)
   {
     coverage.SetMethod(VisibilityMethod::RayCast);
     const std::vector<vtkIdType> rays = coverage.Visible(pose);

@@ -149,7 +149,7 @@ TEST(Scene, InputThatCannotBeDrawnIsAnError)
   }
   catch (const Error& e)
   {
-    EXPECT_NE(std::string(e.what()).find("outside the surface"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not inside the surface"), std::string::npos) << e.what();
   }
   data = rendering::SceneFromRun(run);
   data.Texture = nullptr;

@@ -19,7 +19,7 @@
 #include <algorithm>
 #include <cmath>
 
-using lumen::rendering::CameraPose;
+using lumen::rendering::ViewPose;
 using lumen::rendering::UnfoldedView;
 using lumen::rendering::UnfoldedViewParameters;
 
@@ -159,7 +159,7 @@ TEST(UnfoldedView, TexelPoseLooksAtItsWallPoint)
   vtkDataArray* hits = view.Image->GetPointData()->GetArray("HitPoint");
   for (const auto& [column, row] : { std::pair{ 0, 0 }, std::pair{ 17, 40 }, std::pair{ 71, 90 } })
   {
-    CameraPose pose;
+    ViewPose pose;
     ASSERT_TRUE(lumen::rendering::TexelPose(view, column, row, pose));
     const vtkIdType texel = vtkIdType(row) * view.Columns + column;
     double hit[3];
@@ -174,7 +174,7 @@ TEST(UnfoldedView, TexelPoseLooksAtItsWallPoint)
     EXPECT_TRUE(std::binary_search(
       visible.begin(), visible.end(), static_cast<vtkIdType>(cells->GetComponent(texel, 0))));
   }
-  CameraPose pose;
+  ViewPose pose;
   EXPECT_THROW(lumen::rendering::TexelPose(view, 72, 0, pose), lumen::ParameterError);
   EXPECT_THROW(lumen::rendering::TexelPose(view, 0, -1, pose), lumen::ParameterError);
   parameters.AngleSamples = 4;
