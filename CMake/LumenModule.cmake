@@ -17,10 +17,12 @@ function(lumen_add_module stage)
   lumen_set_warnings(${target})
 endfunction()
 
-# lumen_add_gtest(<name> SOURCES ... LIBRARIES ... [LABELS ...] [TIMEOUT s] [RESOURCE_LOCK name])
-# One executable per module's tests; each TEST() becomes one ctest case.
+# lumen_add_gtest(<name> SOURCES ... LIBRARIES ... [LABELS ...] [TIMEOUT s] [RESOURCE_LOCK name]
+#                 [RUN_SERIAL])
+# One executable per module's tests; each TEST() becomes one ctest case. RUN_SERIAL: the cases
+# run with nothing else beside them (tests that time progress or a cancel).
 function(lumen_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT;RESOURCE_LOCK" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT;RESOURCE_LOCK" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -37,6 +39,9 @@ function(lumen_add_gtest name)
     set(ARG_LABELS unit)
   endif()
   set(properties LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+  if(ARG_RUN_SERIAL)
+    list(APPEND properties RUN_SERIAL TRUE)
+  endif()
   if(ARG_RESOURCE_LOCK)
     # Tests holding the same lock never run at the same time (ctest --parallel).
     list(APPEND properties RESOURCE_LOCK ${ARG_RESOURCE_LOCK})
