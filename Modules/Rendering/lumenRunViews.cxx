@@ -76,8 +76,7 @@ std::vector<std::pair<std::string, std::string>> WriteRunViews(
   WriteScreenshot(scene, View::Model, at, width, height, folder / "view-model.png");
   WriteScreenshot(scene, View::External, at, width, height, folder / "view-external.png");
   WriteScreenshot(scene, View::Internal, at, width, height, folder / "view-internal.png");
-  return { { "view-model.png",
-             "the model view: the decimated surface and the path, from the front" },
+  return { { "view-model.png", "the model view: the decimated surface from the front" },
     { "view-external.png",
       std::string("the external view: the surface") + (scene.HasBones() ? " and the bones" : "") +
         " from the front" },

@@ -228,8 +228,10 @@ Scene::~Scene() = default;
 void Scene::BuildActors()
 {
   // A mucosa pink for the lumen, ivory for bone, green for the path.
+  // The model view looks at the closed surface from outside: the faces turned away are hidden
+  // behind the near ones, so culling them halves the work at no cost to the picture.
   this->ModelActor = MeshActor(this->Data.Model, 0.85, 0.55, 0.5);
-  this->ModelActor->GetProperty()->SetOpacity(0.5); // the path shows through
+  this->ModelActor->GetProperty()->BackfaceCullingOn();
   this->SurfaceActor = MeshActor(this->Data.Surface, 0.85, 0.55, 0.5);
   if (this->Options.TranslucentLumen)
   {
@@ -366,10 +368,6 @@ void Scene::Show(View view, vtkRenderer* renderer, double arcLength) const
   {
     case View::Model:
       renderer->AddActor(this->ModelActor);
-      if (this->PathActor)
-      {
-        renderer->AddActor(this->PathActor);
-      }
       renderer->SetBackground(0.12, 0.12, 0.16);
       renderer->AutomaticLightCreationOn();
       this->ShowFromFront(renderer, this->ModelActor);

@@ -4,7 +4,7 @@
 // sets a renderer up for one of the views. The viewer shows these renderers, `lumen render`
 // writes them to images: neither holds rendering logic of its own.
 //
-// - model: the decimated copy (the report's 28,547 triangles) from the front, with the path;
+// - model: the decimated copy (the report's 28,547 triangles) from the front;
 // - external: the full surface (opaque or translucent) with the bones (a +250 HU iso-surface of
 //   the CT, decimated; none for a colour or mask volume) and the path, from the front;
 // - internal: the endoscope's view from the path at an arc length, looking along the tangent,
