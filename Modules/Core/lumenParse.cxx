@@ -1,5 +1,7 @@
 #include "lumenParse.h"
 
+#include <sstream>
+
 #include "lumenError.h"
 
 #include <cerrno>
@@ -50,7 +52,8 @@ std::array<double, 3> ParseTriple(const std::string& text, const std::string& pa
   return { v[0], v[1], v[2] };
 }
 
-std::array<double, 3> ParsePoint(const std::string& text, const std::string& parameter, double* fourth)
+std::array<double, 3> ParsePoint(
+  const std::string& text, const std::string& parameter, double* fourth)
 {
   const std::vector<double> v = ParseNumberList(text, parameter);
   if (v.size() == 3 || (v.size() == 4 && fourth))
@@ -61,8 +64,15 @@ std::array<double, 3> ParsePoint(const std::string& text, const std::string& par
     }
     return { v[0], v[1], v[2] };
   }
-  throw ParameterError(parameter + ": expected " + std::string(fourth ? "'x,y,z' or 'x,y,z,r'" : "'x,y,z'") +
-    ", got '" + text + "'");
+  throw ParameterError(parameter + ": expected " +
+    std::string(fourth ? "'x,y,z' or 'x,y,z,r'" : "'x,y,z'") + ", got '" + text + "'");
+}
+
+std::string FormatNumber(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
 }
 
 } // namespace lumen

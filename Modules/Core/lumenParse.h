@@ -20,6 +20,9 @@ std::array<double, 3> ParseTriple(const std::string& text, const std::string& pa
 std::array<double, 3> ParsePoint(
   const std::string& text, const std::string& parameter, double* fourth = nullptr);
 
+/// A number as a user would write it in a message (20, not 20.000000; 0.35; 1e+06).
+std::string FormatNumber(double value);
+
 } // namespace lumen
 
 #endif

@@ -1,6 +1,7 @@
 #include "lumenCoverage.h"
 
 #include "lumenError.h"
+#include "lumenParse.h"
 #include "lumenRayCaster.h"
 
 #include <vtkActor.h>
@@ -32,28 +33,17 @@ namespace lumen
 namespace rendering
 {
 
-namespace
-{
-/// A value as the user wrote it (20, not 20.000000).
-std::string Format(double value)
-{
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
-} // namespace
-
 void CoverageParameters::Validate() const
 {
   if (!(this->FieldOfView >= 30.0 && this->FieldOfView <= 170.0))
   {
-    throw ParameterError(
-      "fov", "the field of view must be in [30, 170] degrees, got " + Format(this->FieldOfView));
+    throw ParameterError("fov",
+      "the field of view must be in [30, 170] degrees, got " + FormatNumber(this->FieldOfView));
   }
   if (!(this->ViewingDistance > 0.0) || !std::isfinite(this->ViewingDistance))
   {
-    throw ParameterError(
-      "distance", "the viewing distance must be > 0 mm, got " + Format(this->ViewingDistance));
+    throw ParameterError("distance",
+      "the viewing distance must be > 0 mm, got " + FormatNumber(this->ViewingDistance));
   }
   if (this->ImageSize < 64 || this->ImageSize > 4096)
   {
@@ -461,8 +451,7 @@ void Coverage::Internals::ShowBinsNear(const Vec3& position)
   }
 }
 
-std::vector<vtkIdType> Coverage::Internals::DepthBufferVisible(
-  const ViewPose& pose, bool skipSeen)
+std::vector<vtkIdType> Coverage::Internals::DepthBufferVisible(const ViewPose& pose, bool skipSeen)
 {
   if (!this->Window)
   {

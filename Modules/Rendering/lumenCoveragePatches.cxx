@@ -2,6 +2,7 @@
 #include "lumenCoverage.h"
 
 #include "lumenError.h"
+#include "lumenParse.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -296,23 +297,12 @@ bool PoseForPatch(Coverage& coverage, const UnseenPatch& patch, vtkPolyData* pat
   return best > 0.0;
 }
 
-namespace
-{
-/// A value as the user wrote it (20, not 20.000000).
-std::string Format(double value)
-{
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
-} // namespace
-
 void VisitParameters::Validate() const
 {
   if (!(this->MinimumPatchArea >= 0.0) || !std::isfinite(this->MinimumPatchArea))
   {
     throw ParameterError(
-      "minimum_patch_area", "must be >= 0 mm², got " + Format(this->MinimumPatchArea));
+      "minimum_patch_area", "must be >= 0 mm², got " + FormatNumber(this->MinimumPatchArea));
   }
   if (this->MaximumPoses < 0 || this->MaximumPoses > 100000)
   {

@@ -1,6 +1,7 @@
 #include "lumenUnfoldedView.h"
 
 #include "lumenError.h"
+#include "lumenParse.h"
 #include "lumenRayCaster.h"
 
 #include <vtkCellArray.h>
@@ -31,13 +32,6 @@ namespace rendering
 namespace
 {
 using Vec3 = std::array<double, 3>;
-
-std::string Format(double value)
-{
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
 
 /// The path's frame per sample, in walking order (its first polyline, else point order).
 struct Frames
@@ -300,7 +294,7 @@ void UnfoldedViewParameters::Validate() const
   if (!(this->MaximumDistance >= 0.0) || !std::isfinite(this->MaximumDistance))
   {
     throw ParameterError("maximum_distance",
-      "must be > 0 mm (or 0 for automatic), got " + Format(this->MaximumDistance));
+      "must be > 0 mm (or 0 for automatic), got " + FormatNumber(this->MaximumDistance));
   }
 }
 

@@ -73,6 +73,21 @@ vtkPolyData* SurfaceOf(int mesh)
   return mesh == Medium ? GetScene().Surface.Get() : GetScene().Subdivided.Get();
 }
 
+/// Sets `coverage` to `method`, with the small offscreen window the depth buffer renders into
+/// (returned, to be kept for as long as the coverage is used).
+vtkSmartPointer<vtkRenderWindow> UseMethod(
+  lumen::rendering::Coverage& coverage, lumen::rendering::VisibilityMethod method)
+{
+  vtkSmartPointer<vtkRenderWindow> window;
+  if (method == lumen::rendering::VisibilityMethod::DepthBuffer)
+  {
+    window = lumen::test::NewOffscreenWindow(64, 64);
+    coverage.SetRenderWindow(window);
+  }
+  coverage.SetMethod(method);
+  return window;
+}
+
 /// The fly-through one way along the walk-through, Update(pose) at every sample from nothing
 /// seen: one iteration is the whole walk, the counter "frame" the time per pose (s). The ray
 /// cast casts only to triangles not seen yet, the depth buffer renders and reads back every frame.
@@ -83,13 +98,7 @@ void BM_CoverageWalkFrame(benchmark::State& state)
   const auto method = static_cast<lumen::rendering::VisibilityMethod>(state.range(0));
   vtkPolyData* surface = SurfaceOf(static_cast<int>(state.range(1)));
   lumen::rendering::Coverage coverage(surface);
-  vtkSmartPointer<vtkRenderWindow> window;
-  if (method == lumen::rendering::VisibilityMethod::DepthBuffer)
-  {
-    window = lumen::test::NewOffscreenWindow(64, 64);
-    coverage.SetRenderWindow(window);
-  }
-  coverage.SetMethod(method);
+  const vtkSmartPointer<vtkRenderWindow> window = UseMethod(coverage, method);
   const auto poses =
     lumen::rendering::PathPoses(GetScene().Path, lumen::rendering::PathDirection::Forward);
   coverage.Update(poses.front()); // builds the locators, uploads the buffers
@@ -115,13 +124,7 @@ void BM_CoverageVisible(benchmark::State& state)
   const auto method = static_cast<lumen::rendering::VisibilityMethod>(state.range(0));
   vtkPolyData* surface = SurfaceOf(static_cast<int>(state.range(1)));
   lumen::rendering::Coverage coverage(surface);
-  vtkSmartPointer<vtkRenderWindow> window;
-  if (method == lumen::rendering::VisibilityMethod::DepthBuffer)
-  {
-    window = lumen::test::NewOffscreenWindow(64, 64);
-    coverage.SetRenderWindow(window);
-  }
-  coverage.SetMethod(method);
+  const vtkSmartPointer<vtkRenderWindow> window = UseMethod(coverage, method);
   const auto poses =
     lumen::rendering::PathPoses(GetScene().Path, lumen::rendering::PathDirection::Forward);
   coverage.Visible(poses.front());
