@@ -32,6 +32,8 @@ set(LUMEN_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
+# Qt before VTK: VTK's Qt widget (GUISupportQt, for the viewer) links Qt5::OpenGL.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Test)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources FiltersTexture
@@ -39,7 +41,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   ImagingCore ImagingGeneral ImagingMath
   IOCore IOGeometry IOImage IOImport IOLegacy IOOggTheora IOPLY IOXML
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
-  TestingRendering)
+  TestingRendering GUISupportQt)
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIOGDCM ITKGDCM ITKIONRRD ITKIOMeta ITKIONIFTI ITKIOPNG
   ITKIOJPEG ITKIOBMP ITKIOTIFF ITKImageIntensity ITKImageGrid ITKVTK ITKImageStatistics)

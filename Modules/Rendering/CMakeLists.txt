@@ -8,6 +8,7 @@ lumen_add_module(Rendering
   SOURCES
     lumenChunkedActors.cxx
     lumenCollision.cxx
+    lumenCollisionInside.cxx
     lumenCoverage.cxx
     lumenCoveragePatches.cxx
     lumenCoverageStudy.cxx
@@ -18,6 +19,7 @@ lumen_add_module(Rendering
     lumenRunViews.cxx
     lumenScene.cxx
     lumenSceneExport.cxx
+    lumenUnfoldedDisplay.cxx
     lumenUnfoldedView.cxx
     lumenWalkThrough.cxx
     lumenWallLocator.cxx

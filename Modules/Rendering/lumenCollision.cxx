@@ -56,6 +56,7 @@ WallCollision::WallCollision(
   vtkPolyData* surface, vtkPolyData* path, const CollisionParameters& parameters)
   : Parameters((parameters.Validate(), parameters))
   , Locator(surface)
+  , Surface(surface)
 {
   if (path && path->GetNumberOfPoints() > 0 && path->GetPointData()->GetArray("Radius"))
   {

@@ -55,6 +55,10 @@ public:
 
   /// Distance to the wall, closest point and wall normal.
   WallPoint Query(const Eigen::Vector3d& x) const { return this->Locator.FindClosestPoint(x); }
+  /// True when x is inside the lumen: on the inner side of the nearest wall and at least
+  /// `clearance` mm from it. The inner side comes from the surface's orientation, found once
+  /// from the sign of its enclosed volume, so inward- and outward-wound surfaces both work.
+  bool IsInside(const Eigen::Vector3d& x, double clearance = 0.0) const;
 
   /// The local lumen radius at x (mm): the path's Radius at the nearest path sample when the
   /// path has one, else half the chord through x along the direction away from the nearest wall.
@@ -83,6 +87,8 @@ private:
 
   CollisionParameters Parameters;
   WallLocator Locator;
+  vtkSmartPointer<vtkPolyData> Surface;
+  mutable int Winding = 0; ///< +1 outward normals, -1 inward, 0 not known yet
   vtkSmartPointer<vtkPolyData> Path;
   vtkSmartPointer<vtkStaticPointLocator> PathLocator;
   vtkDataArray* PathRadius = nullptr;

@@ -10,6 +10,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
@@ -25,6 +26,7 @@
 #include <vtkQuadricClustering.h>
 #include <vtkRenderer.h>
 #include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -219,7 +221,9 @@ Scene::Scene(SceneData data, const SceneOptions& options)
     CheckPathInside(this->Data.Surface, this->Data.Path);
     this->Walk = std::make_unique<WalkThrough>(this->Data.Path);
   }
-  this->Bones = ExtractBones(this->Data.Volume, options.BoneThreshold, options.BoneTriangles);
+  this->Bones = this->Data.Bones
+    ? this->Data.Bones
+    : ExtractBones(this->Data.Volume, options.BoneThreshold, options.BoneTriangles);
   this->BuildActors();
 }
 
@@ -277,6 +281,42 @@ void Scene::BuildActors()
     }
   }
   this->InsideActors = chunks;
+}
+
+void Scene::ShowSeen(const std::vector<unsigned char>* seen)
+{
+  vtkPolyDataMapper* mapper = vtkPolyDataMapper::SafeDownCast(this->SurfaceActor->GetMapper());
+  if (!seen)
+  {
+    mapper->SetInputData(this->Data.Surface);
+    mapper->ScalarVisibilityOff();
+    return;
+  }
+  const vtkIdType cells = this->Data.Surface->GetNumberOfCells();
+  if (static_cast<vtkIdType>(seen->size()) != cells)
+  {
+    throw Error("coverage: " + std::to_string(seen->size()) + " seen flags for a surface of " +
+      std::to_string(cells) + " cells");
+  }
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetName("SeenColour");
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(cells);
+  unsigned char* rgb = colours->GetPointer(0);
+  for (vtkIdType i = 0; i < cells; ++i)
+  {
+    const bool s = (*seen)[static_cast<size_t>(i)] != 0;
+    rgb[3 * i + 0] = s ? 217 : 60;
+    rgb[3 * i + 1] = s ? 140 : 110;
+    rgb[3 * i + 2] = s ? 128 : 230;
+  }
+  auto coloured = vtkSmartPointer<vtkPolyData>::New();
+  coloured->ShallowCopy(this->Data.Surface);
+  coloured->GetCellData()->SetScalars(colours);
+  mapper->SetInputData(coloured);
+  mapper->SetScalarModeToUseCellData();
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
 }
 
 vtkSmartPointer<vtkActor> Scene::PathAhead(double arcLength) const
@@ -342,6 +382,19 @@ void Scene::PlaceEndoscope(vtkRenderer* renderer, const CameraPose& pose) const
   camera->SetClippingRange(0.2, 1000.0);
 }
 
+void Scene::ShowInside(vtkRenderer* renderer, const CameraPose& pose) const
+{
+  renderer->RemoveAllViewProps();
+  renderer->RemoveAllLights();
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  for (const auto& actor : this->InsideActors)
+  {
+    renderer->AddActor(actor);
+  }
+  AddLamp(renderer, this->Options.FieldOfView);
+  this->PlaceEndoscope(renderer, pose);
+}
+
 void Scene::ShowFromFront(vtkRenderer* renderer, vtkActor* main) const
 {
   // Seen from the front (anterior, -Y in LPS), head up (+Z).
@@ -388,16 +441,11 @@ void Scene::Show(View view, vtkRenderer* renderer, double arcLength) const
       return;
     case View::Internal:
     case View::Walk:
-      for (const auto& actor : this->InsideActors)
-      {
-        renderer->AddActor(actor);
-      }
-      if (view == View::Walk && this->Data.Path)
+      this->ShowInside(renderer, this->PathPose(arcLength));
+      if (view == View::Walk)
       {
         renderer->AddActor(this->PathAhead(arcLength));
       }
-      AddLamp(renderer, this->Options.FieldOfView);
-      this->PlaceEndoscope(renderer, this->PathPose(arcLength));
       return;
   }
 }

@@ -58,6 +58,8 @@ struct SceneData
   vtkSmartPointer<vtkImageData> Texture; ///< the image the coordinates map into
   vtkSmartPointer<vtkPolyData> Path;     ///< the walk-through, with its frame arrays
   vtkSmartPointer<vtkImageData> Volume;  ///< the CT, for the bones
+  vtkSmartPointer<vtkPolyData> Bones;    ///< the bones made before (ExtractBones); null: made
+                                         ///< from Volume
 };
 
 struct SceneOptions
@@ -95,11 +97,20 @@ public:
   /// a path and there is none.
   void Show(View view, vtkRenderer* renderer, double arcLength = 0.0) const;
 
+  /// Sets `renderer` up for the view from inside the lumen at `pose` (the fly-through's camera,
+  /// which needs no path): the inside actors, the lamp at the tip and the endoscope's camera.
+  void ShowInside(vtkRenderer* renderer, const CameraPose& pose) const;
+
   /// Puts `pose` on the renderer's camera with the endoscope's field of view and near/far
   /// planes for a view from inside the lumen.
   void PlaceEndoscope(vtkRenderer* renderer, const CameraPose& pose) const;
 
   vtkPolyData* GetBones() const { return this->Bones; }
+
+  /// Colours the external view's surface by coverage: seen wall in the mucosa's pink, unseen
+  /// wall in blue (one flag per surface cell, Coverage::GetSeen); nullptr: the plain surface.
+  /// Throws lumen::Error when `seen` does not have one flag per cell.
+  void ShowSeen(const std::vector<unsigned char>* seen);
 
 private:
   void BuildActors();

@@ -36,6 +36,25 @@ void WriteScreenshot(const Scene& scene, View view, double arcLength, int width,
   transaction.Commit();
 }
 
+vtkSmartPointer<vtkImageData> RenderInside(
+  const Scene& scene, const CameraPose& pose, int width, int height)
+{
+  vtkSmartPointer<vtkRenderWindow> window = NewOffscreenRenderWindow(width, height);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  scene.ShowInside(renderer, pose);
+  return CaptureWindow(window);
+}
+
+void WriteInsideScreenshot(const Scene& scene, const CameraPose& pose, int width, int height,
+  const std::filesystem::path& path)
+{
+  vtkSmartPointer<vtkImageData> image = RenderInside(scene, pose, width, height);
+  OutputTransaction transaction(path.has_parent_path() ? path.parent_path() : ".");
+  io::WriteTexture(image, transaction.Stage(path.filename().string()));
+  transaction.Commit();
+}
+
 void VideoParameters::Validate() const
 {
   if (this->Frames < 2 || this->Frames > 100000)

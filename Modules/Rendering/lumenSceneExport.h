@@ -22,6 +22,14 @@ vtkSmartPointer<vtkImageData> RenderView(
 void WriteScreenshot(const Scene& scene, View view, double arcLength, int width, int height,
   const std::filesystem::path& path);
 
+///@{
+/// The view from inside the lumen at `pose` (the fly-through's camera, anywhere in the lumen).
+vtkSmartPointer<vtkImageData> RenderInside(
+  const Scene& scene, const CameraPose& pose, int width, int height);
+void WriteInsideScreenshot(const Scene& scene, const CameraPose& pose, int width, int height,
+  const std::filesystem::path& path);
+///@}
+
 struct VideoParameters
 {
   int Frames = 300;                ///< frames over the whole path, >= 2

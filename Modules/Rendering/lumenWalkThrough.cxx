@@ -140,6 +140,24 @@ void ApplyPose(const CameraPose& pose, vtkCamera* camera, double focalDistance)
   camera->SetViewUp(up.data());
 }
 
+CameraPose PoseFromCamera(vtkCamera* camera)
+{
+  Eigen::Vector3d position, focal, up;
+  camera->GetPosition(position.data());
+  camera->GetFocalPoint(focal.data());
+  camera->GetViewUp(up.data());
+  const Eigen::Vector3d forward = (focal - position).normalized();
+  const Eigen::Vector3d trueUp = (up - up.dot(forward) * forward).normalized();
+  Eigen::Matrix3d axes;
+  axes.col(0) = forward;
+  axes.col(1) = trueUp;
+  axes.col(2) = forward.cross(trueUp);
+  CameraPose pose;
+  pose.Position = position;
+  pose.Orientation = Eigen::Quaterniond(axes).normalized();
+  return pose;
+}
+
 std::filesystem::path KeyframesFileFor(const std::filesystem::path& pathFile)
 {
   return pathFile.parent_path() / "path-keyframes.json";

@@ -47,6 +47,9 @@ struct CameraPose
 
 /// Sets the camera's position, focal point (focalDistance mm ahead) and view-up from the pose.
 void ApplyPose(const CameraPose& pose, vtkCamera* camera, double focalDistance = 10.0);
+/// The pose of a camera: at its position, looking at its focal point, its view-up made
+/// orthogonal to the view direction.
+CameraPose PoseFromCamera(vtkCamera* camera);
 
 struct Keyframe
 {

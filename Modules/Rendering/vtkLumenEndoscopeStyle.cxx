@@ -82,7 +82,7 @@ void vtkLumenEndoscopeStyle::SetSurface(
   vtkPolyData* surface, vtkPolyData* path, const lumen::rendering::CollisionParameters& parameters)
 {
   this->Collision = surface
-    ? std::make_unique<lumen::rendering::WallCollision>(surface, path, parameters)
+    ? std::make_shared<lumen::rendering::WallCollision>(surface, path, parameters)
     : nullptr;
   this->Modified();
 }

@@ -90,6 +90,11 @@ public:
   /// the wall locator once. nullptr: no collision. Throws lumen::Error as WallCollision does.
   void SetSurface(vtkPolyData* surface, vtkPolyData* path = nullptr,
     const lumen::rendering::CollisionParameters& parameters = {});
+  /// A wall collision built elsewhere (off the UI thread, shared with other users); nullptr: none.
+  void SetCollision(std::shared_ptr<const lumen::rendering::WallCollision> collision)
+  {
+    this->Collision = std::move(collision);
+  }
   const lumen::rendering::WallCollision* GetCollision() const { return this->Collision.get(); }
 
   /// The headlight (added to the renderer the style drives at the first event or ApplyView).
@@ -135,7 +140,7 @@ protected:
   double FieldOfView = 110.0;
   double ConeMargin = 10.0;
 
-  std::unique_ptr<lumen::rendering::WallCollision> Collision;
+  std::shared_ptr<const lumen::rendering::WallCollision> Collision;
   vtkNew<vtkLight> Headlight;
   bool Looking = false;
   int LastPosition[2] = { 0, 0 };
