@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace lumen
@@ -284,6 +285,26 @@ CameraPose WalkThrough::GetPose(double s) const
 void WalkThrough::ApplyTo(vtkCamera* camera, double focalDistance) const
 {
   ApplyPose(this->GetPose(), camera, focalDistance);
+}
+
+double WalkThrough::NearestArcLength(const Eigen::Vector3d& x) const
+{
+  double nearest = std::numeric_limits<double>::infinity();
+  double arcLength = this->ArcLengths.front();
+  for (size_t i = 0; i + 1 < this->Positions.size(); ++i)
+  {
+    const Eigen::Vector3d& a = this->Positions[i];
+    const Eigen::Vector3d ab = this->Positions[i + 1] - a;
+    const double squared = ab.squaredNorm();
+    const double t = squared > 0.0 ? std::clamp((x - a).dot(ab) / squared, 0.0, 1.0) : 0.0;
+    const double distance = (a + t * ab - x).squaredNorm();
+    if (distance < nearest)
+    {
+      nearest = distance;
+      arcLength = this->ArcLengths[i] + t * (this->ArcLengths[i + 1] - this->ArcLengths[i]);
+    }
+  }
+  return arcLength;
 }
 
 void WalkThrough::SetKeyframes(const std::vector<Keyframe>& keyframes)

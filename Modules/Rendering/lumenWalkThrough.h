@@ -104,6 +104,10 @@ public:
   CameraPose GetPose() const { return this->GetPose(this->ArcLength); }
   void ApplyTo(vtkCamera* camera, double focalDistance = 10.0) const;
 
+  /// The arc length (mm) of the point on the path (the polyline through the samples) nearest
+  /// to `x`: where a camera that left the path, or a point picked on a slice, is along it.
+  double NearestArcLength(const Eigen::Vector3d& x) const;
+
   ///@{
   /// Keyframes, in increasing arc length. Throws lumen::ParameterError naming
   /// "keyframes[i].<key>" for one out of range or out of order.

@@ -162,6 +162,26 @@ TEST(WalkThrough, AdvanceReverseAndScrub)
   EXPECT_LT((up - pose.Up()).norm(), 1e-12);
 }
 
+TEST(WalkThrough, NearestArcLengthIsWhereAPointIsAlongThePath)
+{
+  WalkThrough walk(HelixPath());
+  const double length = walk.GetLength();
+  for (double s : { 3.0, 47.3, 0.5 * length, length - 2.0 })
+  {
+    const CameraPose pose = walk.GetFramePose(s);
+    EXPECT_NEAR(walk.NearestArcLength(pose.Position), s, 1e-9);
+    // 2 mm across the path (its radius of curvature is about 26 mm): the same place along it.
+    // Between samples the slerped up is not quite across the chord: 0.1 mm of slack.
+    EXPECT_NEAR(walk.NearestArcLength(pose.Position + 2.0 * pose.Up()), s, 0.1) << s;
+    EXPECT_NEAR(walk.NearestArcLength(pose.Position - 2.0 * pose.Up()), s, 0.1) << s;
+  }
+  // Beyond the ends: the ends.
+  const CameraPose first = walk.GetFramePose(0.0);
+  const CameraPose last = walk.GetFramePose(length);
+  EXPECT_DOUBLE_EQ(walk.NearestArcLength(first.Position - 10.0 * first.Direction()), 0.0);
+  EXPECT_DOUBLE_EQ(walk.NearestArcLength(last.Position + 10.0 * last.Direction()), length);
+}
+
 TEST(WalkThrough, KeyframesAreExactAtTheKeyframeAndSlerpedBetween)
 {
   WalkThrough walk(HelixPath());
