@@ -6,6 +6,8 @@
 find_package(X11 REQUIRED)
 lumen_add_module(Rendering
   SOURCES
+    lumenBookmarks.cxx
+    lumenCameraReadout.cxx
     lumenChunkedActors.cxx
     lumenCollision.cxx
     lumenCoverage.cxx

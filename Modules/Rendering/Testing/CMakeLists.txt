@@ -30,9 +30,12 @@ target_include_directories(lumenRenderingTests PRIVATE ${PROJECT_SOURCE_DIR}/Mod
 target_compile_definitions(lumenRenderingTests
   PRIVATE LUMEN_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
 
-# The endoscope's collision, walk-through and keyframes: no window needed.
+# The endoscope's collision, walk-through and keyframes, its readout and bookmarks: no window
+# needed.
 lumen_add_gtest(lumenEndoscopeTests
   SOURCES
+    TestBookmarks.cxx
+    TestCameraReadout.cxx
     TestCollision.cxx
     TestWalkThrough.cxx
   LIBRARIES
