@@ -7,6 +7,7 @@ find_package(X11 REQUIRED)
 lumen_add_module(Rendering
   SOURCES
     lumenBookmarks.cxx
+    lumenCameraMarker.cxx
     lumenCameraReadout.cxx
     lumenChunkedActors.cxx
     lumenCollision.cxx
@@ -20,6 +21,7 @@ lumen_add_module(Rendering
     lumenRunViews.cxx
     lumenScene.cxx
     lumenSceneExport.cxx
+    lumenSliceView.cxx
     lumenUnfoldedView.cxx
     lumenWalkThrough.cxx
     lumenWallLocator.cxx

@@ -100,6 +100,8 @@ public:
   void PlaceEndoscope(vtkRenderer* renderer, const CameraPose& pose) const;
 
   vtkPolyData* GetBones() const { return this->Bones; }
+  /// The decimated model-view copy (the surface when there is none).
+  vtkPolyData* GetModel() const { return this->Data.Model; }
 
 private:
   void BuildActors();

@@ -1,0 +1,52 @@
+// Where the endoscope is, seen from outside: a small frustum with its apex at the camera,
+// opening along the view direction, and a tab on its upper edge showing the camera's up (so a
+// roll shows), for the external view and the mini-map. The mini-map is a light copy of the
+// external view for a corner viewport: the decimated model (translucent, so the marker inside
+// shows through) and the path, no bones.
+#ifndef lumenCameraMarker_h
+#define lumenCameraMarker_h
+
+#include "lumenWalkThrough.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkActor;
+class vtkRenderer;
+
+namespace lumen
+{
+namespace rendering
+{
+
+class Scene;
+
+class CameraMarker
+{
+public:
+  /// `size`: the frustum's length along the view (mm), > 0, else lumen::ParameterError("size").
+  /// Its far end is 1.2 x size wide (about a 60 degree view); yellow, the up tab red.
+  explicit CameraMarker(double size = 5.0);
+  ~CameraMarker();
+  CameraMarker(const CameraMarker&) = delete;
+  CameraMarker& operator=(const CameraMarker&) = delete;
+
+  /// The actor to add to a renderer (one marker can be in several renderers of one window).
+  vtkActor* GetActor() const;
+  /// Puts the apex at the pose's position, the axis along its direction and the tab on its up.
+  void SetPose(const CameraPose& pose);
+  double GetSize() const { return this->Size; }
+
+private:
+  double Size;
+  vtkSmartPointer<vtkActor> Actor;
+};
+
+/// Sets `renderer` up as the mini-map of `scene`: its model at 35 % opacity (front faces only)
+/// and its path, seen from the front (anterior) with the head up, like the external view, on a
+/// dark background. Add a CameraMarker's actor to it to show the endoscope.
+void ShowMiniMap(const Scene& scene, vtkRenderer* renderer);
+
+} // namespace rendering
+} // namespace lumen
+
+#endif
