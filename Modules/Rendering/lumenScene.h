@@ -106,6 +106,8 @@ public:
   void PlaceEndoscope(vtkRenderer* renderer, const CameraPose& pose) const;
 
   vtkPolyData* GetBones() const { return this->Bones; }
+  /// The decimated model-view copy (the surface when there is none).
+  vtkPolyData* GetModel() const { return this->Data.Model; }
 
   /// Colours the external view's surface by coverage: seen wall in the mucosa's pink, unseen
   /// wall in blue (one flag per surface cell, Coverage::GetSeen); nullptr: the plain surface.

@@ -13,6 +13,8 @@ lumen_add_gtest(lumenRenderingTests
     TestCoverage.cxx
     TestUnfoldedView.cxx
     TestViewHelpers.cxx
+    TestSliceView.cxx
+    TestCameraMarker.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx
   LIBRARIES
     X11::X11
