@@ -4,16 +4,26 @@
 // the full lapped-textured surface (the scene's spatially chunked actors, which frustum culling
 // thins, against the same textured mesh as one actor), the camera cycling through poses along
 // the path. Run under `xvfb-run -a` (llvmpipe without a GPU).
+//
+// The slice views follow the endoscope along the same path, one frame per pose, on a 512 x 512 x
+// 400 volume at 0.45 x 0.45 x 1.0 mm (the large phantom's grid) with the medium run's surface
+// outlined: the whole frame (SetCameraPose, resampling, outline and drawing a 512 x 512 window)
+// and, as the counter pose_ms, SetCameraPose with the resampling and the outline brought up to
+// date but nothing drawn. The outline's cut of the triangles near the plane is timed beside a
+// plain vtkCutter of the whole surface at the same slices.
 #include "lumenOffscreenWindow.h"
 #include "lumenPipeline.h"
 #include "lumenRunViews.h"
 #include "lumenScene.h"
+#include "lumenSliceView.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCutter.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkPlane.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
@@ -22,6 +32,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 
 namespace
@@ -128,6 +139,91 @@ void BM_FlyThrough(benchmark::State& state)
     });
 }
 
+/// 512 x 512 x 400 short voxels at 0.45 x 0.45 x 1.0 mm over the phantom's field of view, with
+/// a pattern (not a constant, which would make the texture upload unrealistically cheap).
+vtkImageData* LargeVolume()
+{
+  static const vtkSmartPointer<vtkImageData> volume = []
+  {
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->SetDimensions(512, 512, 400);
+    image->SetSpacing(0.45, 0.45, 1.0);
+    image->SetOrigin(10.0 - 115.2 + 0.225, -20.0 - 115.2 + 0.225, -150.0 - 200.0 + 0.5);
+    image->AllocateScalars(VTK_SHORT, 1);
+    auto* values = static_cast<short*>(image->GetScalarPointer());
+    const size_t count = size_t(512) * 512 * 400;
+    for (size_t n = 0; n < count; ++n)
+    {
+      values[n] = static_cast<short>(int((n * 2654435761u) >> 20) % 2000 - 1000);
+    }
+    return image;
+  }();
+  return volume;
+}
+
+lumen::rendering::CameraPose PathPoseOfFrame(int frame)
+{
+  const auto& scene = MediumScene();
+  const double at = scene.GetPathLength() * (0.05 + 0.9 * ((frame * 37) % 100) / 100.0);
+  return scene.PathPose(at);
+}
+
+void BM_SliceView(benchmark::State& state)
+{
+  const auto orientation = static_cast<lumen::rendering::SliceOrientation>(state.range(0));
+  lumen::rendering::SliceView view(LargeVolume(), orientation);
+  view.SetSurface(MediumRun().Surface.Mesh);
+  auto window = lumen::test::NewOffscreenWindow(512, 512);
+  window->AddRenderer(view.GetRenderer());
+  view.ResetCamera();
+  double poseSeconds = 0.0;
+  int poses = 0;
+  Frames(state, window,
+    [&](int frame)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      view.SetCameraPose(PathPoseOfFrame(frame));
+      view.GetSliceImage();
+      view.GetSurfaceOutline();
+      poseSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ++poses;
+    });
+  state.SetLabel(lumen::rendering::SliceOrientationName(orientation));
+  state.counters["pose_ms"] = 1000.0 * poseSeconds / std::max(poses, 1);
+}
+
+void BM_SliceOutline(benchmark::State& state)
+{
+  const bool lumen = state.range(0) == 1;
+  vtkPolyData* surface = MediumRun().Surface.Mesh;
+  lumen::rendering::SliceView view(LargeVolume(), lumen::rendering::SliceOrientation::Axial);
+  view.SetSurface(surface);
+  vtkNew<vtkPlane> plane;
+  plane->SetNormal(0.0, 0.0, 1.0);
+  vtkNew<vtkCutter> whole;
+  whole->SetInputData(surface);
+  whole->SetCutFunction(plane);
+  whole->GenerateTrianglesOff();
+  int frame = 0;
+  for (auto _ : state)
+  {
+    const double z = PathPoseOfFrame(frame++).Position.z();
+    if (lumen)
+    {
+      view.SetSlicePosition(z);
+      benchmark::DoNotOptimize(view.GetSurfaceOutline());
+    }
+    else
+    {
+      plane->SetOrigin(0.0, 0.0, z);
+      whole->Update();
+      benchmark::DoNotOptimize(whole->GetOutput());
+    }
+  }
+  state.counters["triangles"] = static_cast<double>(surface->GetNumberOfPolys());
+}
+
 } // namespace
 
 BENCHMARK(BM_ModelView)
@@ -137,6 +233,20 @@ BENCHMARK(BM_ModelView)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 BENCHMARK(BM_FlyThrough)
+  ->ArgName("lumen")
+  ->Arg(1)
+  ->Arg(0)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+BENCHMARK(BM_SliceView)
+  ->ArgName("orientation")
+  ->Arg(0)
+  ->Arg(1)
+  ->Arg(2)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK(BM_SliceOutline)
   ->ArgName("lumen")
   ->Arg(1)
   ->Arg(0)
