@@ -9,8 +9,9 @@
 // 400 volume at 0.45 x 0.45 x 1.0 mm (the large phantom's grid) with the medium run's surface
 // outlined: the whole frame (SetCameraPose, resampling, outline and drawing a 512 x 512 window)
 // and, as the counter pose_ms, SetCameraPose with the resampling and the outline brought up to
-// date but nothing drawn. The outline's cut of the triangles near the plane is timed beside a
-// plain vtkCutter of the whole surface at the same slices.
+// date but nothing drawn (resample_ms and outline_ms: those two parts). The outline's cut of the
+// triangles near the plane is timed beside a plain vtkCutter of the whole surface at the same
+// slices.
 #include "lumenOffscreenWindow.h"
 #include "lumenPipeline.h"
 #include "lumenRunViews.h"
@@ -176,21 +177,29 @@ void BM_SliceView(benchmark::State& state)
   auto window = lumen::test::NewOffscreenWindow(512, 512);
   window->AddRenderer(view.GetRenderer());
   view.ResetCamera();
-  double poseSeconds = 0.0;
+  double seconds[3] = { 0.0, 0.0, 0.0 }; // the pose, the resampling, the outline
   int poses = 0;
   Frames(state, window,
     [&](int frame)
     {
-      const auto start = std::chrono::steady_clock::now();
+      using Clock = std::chrono::steady_clock;
+      const auto start = Clock::now();
       view.SetCameraPose(PathPoseOfFrame(frame));
+      const auto posed = Clock::now();
       view.GetSliceImage();
+      const auto resampled = Clock::now();
       view.GetSurfaceOutline();
-      poseSeconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const auto outlined = Clock::now();
+      seconds[0] += std::chrono::duration<double>(posed - start).count();
+      seconds[1] += std::chrono::duration<double>(resampled - posed).count();
+      seconds[2] += std::chrono::duration<double>(outlined - resampled).count();
       ++poses;
     });
   state.SetLabel(lumen::rendering::SliceOrientationName(orientation));
-  state.counters["pose_ms"] = 1000.0 * poseSeconds / std::max(poses, 1);
+  const double perPose = 1000.0 / std::max(poses, 1);
+  state.counters["pose_ms"] = perPose * (seconds[0] + seconds[1] + seconds[2]);
+  state.counters["resample_ms"] = perPose * seconds[1];
+  state.counters["outline_ms"] = perPose * seconds[2];
 }
 
 void BM_SliceOutline(benchmark::State& state)
