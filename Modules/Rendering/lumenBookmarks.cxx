@@ -145,6 +145,11 @@ std::vector<Bookmark> BookmarksFromJson(const Json& json, const std::string& con
   return bookmarks;
 }
 
+std::filesystem::path BookmarksFileFor(const std::filesystem::path& pathFile)
+{
+  return pathFile.parent_path() / BookmarksFileName;
+}
+
 void SaveBookmarks(const std::vector<Bookmark>& bookmarks, const std::filesystem::path& file)
 {
   WriteJsonFile(file, BookmarksToJson(bookmarks));

@@ -31,6 +31,10 @@ struct Bookmark
 
 constexpr const char* BookmarksFileName = "bookmarks.json";
 
+/// The file the bookmarks of `pathFile`'s run are kept in: bookmarks.json in its folder, beside
+/// path-keyframes.json (KeyframesFileFor).
+std::filesystem::path BookmarksFileFor(const std::filesystem::path& pathFile);
+
 Json BookmarksToJson(const std::vector<Bookmark>& bookmarks);
 
 /// Strict, see the file's comment. `context` (a file name, or empty) is added to the messages.

@@ -76,7 +76,10 @@ TEST(Bookmarks, JsonAndFileRoundTrip)
   const auto folder = std::filesystem::temp_directory_path() / "lumen-bookmarks-test";
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
-  const auto file = folder / lumen::rendering::BookmarksFileName;
+  const auto file = lumen::rendering::BookmarksFileFor(folder / "path.vtp");
+  EXPECT_EQ(file, folder / "bookmarks.json");
+  EXPECT_EQ(
+    file.parent_path(), lumen::rendering::KeyframesFileFor(folder / "path.vtp").parent_path());
   lumen::rendering::SaveBookmarks(bookmarks, file);
   ExpectSame(lumen::rendering::LoadBookmarks(file), bookmarks);
   // Nothing but the file is left in the folder (the write was staged and renamed).

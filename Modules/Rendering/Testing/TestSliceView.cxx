@@ -210,6 +210,21 @@ TEST(SliceView, PickGivesBackTheWorldPointOnTheRadiologicalSides)
       EXPECT_FALSE(view.Pick(299, 199).has_value());
     }
   }
+  // Known pixels: the window's centre is the slice's centre, and a pixel is 48 mm (the taller
+  // side: 24 voxels of 2 mm) over 200 rows. Axial, so right is +L and up is -P.
+  {
+    SliceView view(FieldVolume(Identity), SliceOrientation::Axial);
+    auto window = WindowFor(view, 300, 200);
+    const double z = view.GetSlicePosition();
+    const Eigen::Vector3d centre(-12.0 + 0.5 * 29 * 1.5, 7.0 + 0.5 * 23 * 2.0, z);
+    const auto middle = view.Pick(150, 100);
+    const auto right = view.Pick(170, 100);
+    const auto up = view.Pick(150, 110);
+    ASSERT_TRUE(middle && right && up);
+    EXPECT_LT((*middle - centre).norm(), 1e-9);
+    EXPECT_LT((*right - (centre + Eigen::Vector3d(20 * 0.24, 0.0, 0.0))).norm(), 1e-9);
+    EXPECT_LT((*up - (centre - Eigen::Vector3d(0.0, 10 * 0.24, 0.0))).norm(), 1e-9);
+  }
   // No window: nothing to pick in.
   SliceView alone(FieldVolume(Identity), SliceOrientation::Axial);
   EXPECT_FALSE(alone.Pick(10, 10).has_value());
