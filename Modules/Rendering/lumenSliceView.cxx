@@ -809,6 +809,16 @@ vtkImageData* SliceView::GetSliceImage() const
   return this->Image->Reslice->GetOutput();
 }
 
+vtkImageData* SliceView::GetOverlayImage() const
+{
+  if (!this->Overlay)
+  {
+    return nullptr;
+  }
+  this->Overlay->Reslice->Update();
+  return this->Overlay->Reslice->GetOutput();
+}
+
 void SliceView::SetMarkerSize(double mm)
 {
   if (!(mm > 0.0) || !std::isfinite(mm))

@@ -158,6 +158,8 @@ public:
   /// resampled slice (in the plane's own coordinates: x along GetRight(), y along GetUp()), the
   /// crosshair, the camera line, the seed circles, the point markers and the surface outline.
   vtkImageData* GetSliceImage() const;
+  /// The overlay resampled on the slice image's grid (null without an overlay).
+  vtkImageData* GetOverlayImage() const;
   vtkPolyData* GetCrosshair() const { return this->Crosshair; }
   vtkPolyData* GetCameraLine() const { return this->CameraLine; }
   vtkPolyData* GetSeedOutlines() const { return this->SeedOutlines; }

@@ -47,22 +47,25 @@ double Field(const Eigen::Vector3d& x)
   return 1.0 * x.x() + 10.0 * x.y() + 100.0 * x.z();
 }
 
-/// A float volume of 30 x 24 x 18 voxels with `direction` (row-major, columns the index axes'
-/// directions), whose voxels hold Field at their centres.
-vtkSmartPointer<vtkImageData> FieldVolume(const std::array<double, 9>& direction)
+/// A float volume of 30 x 24 x 18 voxels (by default) with `direction` (row-major, columns the
+/// index axes' directions), whose voxels hold Field at their centres.
+vtkSmartPointer<vtkImageData> FieldVolume(const std::array<double, 9>& direction,
+  const std::array<int, 3>& dims = { 30, 24, 18 },
+  const std::array<double, 3>& spacing = { 1.5, 2.0, 2.5 },
+  const std::array<double, 3>& origin = { -12.0, 7.0, -30.0 })
 {
   auto volume = vtkSmartPointer<vtkImageData>::New();
-  volume->SetDimensions(30, 24, 18);
-  volume->SetSpacing(1.5, 2.0, 2.5);
-  volume->SetOrigin(-12.0, 7.0, -30.0);
+  volume->SetDimensions(dims.data());
+  volume->SetSpacing(spacing.data());
+  volume->SetOrigin(origin.data());
   volume->SetDirectionMatrix(direction.data());
   volume->AllocateScalars(VTK_FLOAT, 1);
   auto* values = static_cast<float*>(volume->GetScalarPointer());
-  for (int k = 0, n = 0; k < 18; ++k)
+  for (int k = 0, n = 0; k < dims[2]; ++k)
   {
-    for (int j = 0; j < 24; ++j)
+    for (int j = 0; j < dims[1]; ++j)
     {
-      for (int i = 0; i < 30; ++i, ++n)
+      for (int i = 0; i < dims[0]; ++i, ++n)
       {
         double x[3];
         volume->TransformIndexToPhysicalPoint(i, j, k, x);
@@ -149,6 +152,41 @@ TEST(SliceView, TheSliceHoldsTheVolumeOnThePlaneThroughThePose)
   EXPECT_EQ(dims[0], 30);
   EXPECT_EQ(dims[1], 24);
   EXPECT_DOUBLE_EQ(axial.GetSliceSpacing(), 2.5);
+}
+
+TEST(SliceView, TheOverlayIsResampledOnTheSlicesGrid)
+{
+  // An overlay on its own grid (coarser, shifted, flipped as NIfTI) holds Field too: resampled
+  // on the slice's grid, it agrees with the world point of every sample inside its box.
+  SliceView view(FieldVolume(Identity), SliceOrientation::Coronal);
+  vtkSmartPointer<vtkImageData> overlay =
+    FieldVolume(Flipped, { 12, 10, 9 }, { 2.0, 2.5, 3.0 }, { 8.0, 12.0, -20.0 });
+  const lumen::ImageGeometry box = lumen::io::GetGeometry(overlay);
+  view.SetOverlay(overlay, 0.5);
+  view.SetCameraPose(
+    PoseAt(box.IndexToPhysical(Eigen::Vector3d(5.5, 4.3, 4.0)), Eigen::Vector3d::UnitX()));
+  vtkImageData* image = view.GetOverlayImage();
+  ASSERT_NE(image, nullptr);
+  int dims[3];
+  image->GetDimensions(dims);
+  int inside = 0;
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      const Eigen::Vector3d x = SampleWorld(view, i, j);
+      const Eigen::Vector3d index = box.PhysicalToIndex(x);
+      if ((index.array() >= 0.0).all() && (index.array() <= Eigen::Array3d(11, 9, 8)).all())
+      {
+        ++inside;
+        EXPECT_NEAR(image->GetScalarComponentAsDouble(i, j, 0, 0), Field(x), 1e-2)
+          << i << ", " << j;
+      }
+    }
+  }
+  EXPECT_GT(inside, 50);
+  view.SetOverlay(nullptr);
+  EXPECT_EQ(view.GetOverlayImage(), nullptr);
 }
 
 TEST(SliceView, PickGivesBackTheWorldPointOnTheRadiologicalSides)
