@@ -47,22 +47,25 @@ double Field(const Eigen::Vector3d& x)
   return 1.0 * x.x() + 10.0 * x.y() + 100.0 * x.z();
 }
 
-/// A float volume of 30 x 24 x 18 voxels with `direction` (row-major, columns the index axes'
-/// directions), whose voxels hold Field at their centres.
-vtkSmartPointer<vtkImageData> FieldVolume(const std::array<double, 9>& direction)
+/// A float volume of 30 x 24 x 18 voxels (by default) with `direction` (row-major, columns the
+/// index axes' directions), whose voxels hold Field at their centres.
+vtkSmartPointer<vtkImageData> FieldVolume(const std::array<double, 9>& direction,
+  const std::array<int, 3>& dims = { 30, 24, 18 },
+  const std::array<double, 3>& spacing = { 1.5, 2.0, 2.5 },
+  const std::array<double, 3>& origin = { -12.0, 7.0, -30.0 })
 {
   auto volume = vtkSmartPointer<vtkImageData>::New();
-  volume->SetDimensions(30, 24, 18);
-  volume->SetSpacing(1.5, 2.0, 2.5);
-  volume->SetOrigin(-12.0, 7.0, -30.0);
+  volume->SetDimensions(dims.data());
+  volume->SetSpacing(spacing.data());
+  volume->SetOrigin(origin.data());
   volume->SetDirectionMatrix(direction.data());
   volume->AllocateScalars(VTK_FLOAT, 1);
   auto* values = static_cast<float*>(volume->GetScalarPointer());
-  for (int k = 0, n = 0; k < 18; ++k)
+  for (int k = 0, n = 0; k < dims[2]; ++k)
   {
-    for (int j = 0; j < 24; ++j)
+    for (int j = 0; j < dims[1]; ++j)
     {
-      for (int i = 0; i < 30; ++i, ++n)
+      for (int i = 0; i < dims[0]; ++i, ++n)
       {
         double x[3];
         volume->TransformIndexToPhysicalPoint(i, j, k, x);
@@ -151,6 +154,41 @@ TEST(SliceView, TheSliceHoldsTheVolumeOnThePlaneThroughThePose)
   EXPECT_DOUBLE_EQ(axial.GetSliceSpacing(), 2.5);
 }
 
+TEST(SliceView, TheOverlayIsResampledOnTheSlicesGrid)
+{
+  // An overlay on its own grid (coarser, shifted, flipped as NIfTI) holds Field too: resampled
+  // on the slice's grid, it agrees with the world point of every sample inside its box.
+  SliceView view(FieldVolume(Identity), SliceOrientation::Coronal);
+  vtkSmartPointer<vtkImageData> overlay =
+    FieldVolume(Flipped, { 12, 10, 9 }, { 2.0, 2.5, 3.0 }, { 8.0, 12.0, -20.0 });
+  const lumen::ImageGeometry box = lumen::io::GetGeometry(overlay);
+  view.SetOverlay(overlay, 0.5);
+  view.SetCameraPose(
+    PoseAt(box.IndexToPhysical(Eigen::Vector3d(5.5, 4.3, 4.0)), Eigen::Vector3d::UnitX()));
+  vtkImageData* image = view.GetOverlayImage();
+  ASSERT_NE(image, nullptr);
+  int dims[3];
+  image->GetDimensions(dims);
+  int inside = 0;
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      const Eigen::Vector3d x = SampleWorld(view, i, j);
+      const Eigen::Vector3d index = box.PhysicalToIndex(x);
+      if ((index.array() >= 0.0).all() && (index.array() <= Eigen::Array3d(11, 9, 8)).all())
+      {
+        ++inside;
+        EXPECT_NEAR(image->GetScalarComponentAsDouble(i, j, 0, 0), Field(x), 1e-2)
+          << i << ", " << j;
+      }
+    }
+  }
+  EXPECT_GT(inside, 50);
+  view.SetOverlay(nullptr);
+  EXPECT_EQ(view.GetOverlayImage(), nullptr);
+}
+
 TEST(SliceView, PickGivesBackTheWorldPointOnTheRadiologicalSides)
 {
   for (const auto& direction : { Identity, Flipped })
@@ -209,6 +247,21 @@ TEST(SliceView, PickGivesBackTheWorldPointOnTheRadiologicalSides)
       EXPECT_FALSE(view.Pick(0, 0).has_value());
       EXPECT_FALSE(view.Pick(299, 199).has_value());
     }
+  }
+  // Known pixels: the window's centre is the slice's centre, and a pixel is 48 mm (the taller
+  // side: 24 voxels of 2 mm) over 200 rows. Axial, so right is +L and up is -P.
+  {
+    SliceView view(FieldVolume(Identity), SliceOrientation::Axial);
+    auto window = WindowFor(view, 300, 200);
+    const double z = view.GetSlicePosition();
+    const Eigen::Vector3d centre(-12.0 + 0.5 * 29 * 1.5, 7.0 + 0.5 * 23 * 2.0, z);
+    const auto middle = view.Pick(150, 100);
+    const auto right = view.Pick(170, 100);
+    const auto up = view.Pick(150, 110);
+    ASSERT_TRUE(middle && right && up);
+    EXPECT_LT((*middle - centre).norm(), 1e-9);
+    EXPECT_LT((*right - (centre + Eigen::Vector3d(20 * 0.24, 0.0, 0.0))).norm(), 1e-9);
+    EXPECT_LT((*up - (centre - Eigen::Vector3d(0.0, 10 * 0.24, 0.0))).norm(), 1e-9);
   }
   // No window: nothing to pick in.
   SliceView alone(FieldVolume(Identity), SliceOrientation::Axial);
