@@ -3,6 +3,7 @@
 #include "lumenError.h"
 #include "lumenParse.h"
 #include "lumenRayCaster.h"
+#include "lumenWallLocator.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -102,6 +103,7 @@ struct Coverage::Internals
   std::vector<Block> Blocks;
   std::vector<int> BlockOf; // per cell, -1 for a cell that is not a triangle
   std::unique_ptr<RayCaster> Caster;
+  std::unique_ptr<WallLocator> Wall; // the ray cast's line-of-sight tests
   std::vector<std::vector<vtkIdType>> Neighbours;
 
   // Depth-buffer method.
@@ -324,23 +326,18 @@ std::vector<vtkIdType> Coverage::Internals::RayCastVisible(
 {
   const std::vector<vtkIdType> candidates = this->Candidates(pose, skipSeen);
   std::vector<unsigned char> visible(candidates.size(), 0);
-  const Vec3 p = pose.Position;
+  const Eigen::Vector3d p(pose.Position[0], pose.Position[1], pose.Position[2]);
   vtkSMPTools::For(0, static_cast<vtkIdType>(candidates.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
       {
-        const vtkIdType cell = candidates[i];
-        const Vec3& c = this->Centroids[cell];
-        const Vec3 d = Sub(c, p);
-        // A little past the centroid so that the ray surely meets the triangle's own plane.
-        const Vec3 to{ p[0] + 1.001 * d[0], p[1] + 1.001 * d[1], p[2] + 1.001 * d[2] };
-        Vec3 hit = c;
-        const vtkIdType first = this->Caster->Cast(p, to, &hit);
-        const Vec3 miss = Sub(hit, c);
-        // Seen when the first wall met is the triangle itself (or a neighbour exactly at its
-        // centroid, which only a degenerate triangle allows).
-        visible[i] = first == cell || (first >= 0 && Dot(miss, miss) <= 1e-8 * Dot(d, d));
+        const Vec3& c = this->Centroids[candidates[i]];
+        const Eigen::Vector3d d = Eigen::Vector3d(c[0], c[1], c[2]) - p;
+        // Seen when no wall crosses the line of sight before the centroid: the segment stops
+        // 1e-4 of its length short of it, where the triangle's own plane is (a neighbour met
+        // that close to the centroid does not hide it).
+        visible[i] = !this->Wall->HitsSegment(p, d, 1.0 - 1e-4);
       }
     });
   std::vector<vtkIdType> result;
@@ -541,6 +538,7 @@ Coverage::Coverage(vtkPolyData* surface, const CoverageParameters& parameters)
     throw Error("coverage: the surface has no triangles (of non-zero area)");
   }
   this->I->Caster = std::make_unique<RayCaster>(this->I->Surface);
+  this->I->Wall = std::make_unique<WallLocator>(this->I->Surface);
 }
 
 Coverage::~Coverage()

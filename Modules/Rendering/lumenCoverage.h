@@ -8,11 +8,13 @@
 // the circular field of view (the cone of half the field-of-view angle around the view
 // direction), the triangle faces the camera (its outward normal points away from it: the camera
 // looks at the inside of the wall) and no nearer wall hides it. Two ways decide the last part:
-//  - RayCast: a ray from the camera to each candidate centroid through a vtkStaticCellLocator;
-//    the triangle is seen when the first wall the ray meets is that triangle. Exact per triangle,
-//    needs no display; used by `lumen coverage` and as the reference in the tests. Update casts
-//    no ray to a triangle already seen, so along a fly-through it costs about as much as the
-//    depth buffer (BenchmarkCoverage); a single pose's whole visible set costs a ray each.
+//  - RayCast: a line of sight from the camera to each candidate centroid, tested against the
+//    wall's bounding-volume hierarchy (lumenWallLocator.h); the triangle is seen when no wall
+//    crosses it before the centroid (the same decision as "the first wall a
+//    vtkStaticCellLocator ray meets is that triangle", which the tests check, at a fraction of
+//    the cost: the search stops at the first wall found). Exact per triangle, needs no display;
+//    used by `lumen coverage` and as the reference in the tests. Update casts no ray to a
+//    triangle already seen; a single pose's whole visible set costs a ray each.
 //  - DepthBuffer: the surface rendered offscreen (unlit) and its depth buffer read back, as a
 //    shadow map: a candidate is seen when its centroid is no deeper than the wall drawn around
 //    its pixel. The per-frame method for the viewer (one render of the wall within the viewing
@@ -195,8 +197,7 @@ std::vector<UnseenPatch> FindUnseenPatches(
 /// opposite wall, at most the viewing distance) and from the path samples nearest to it with a
 /// clear line of sight; the one that sees most of the patch's area wins. False when none sees
 /// any of it.
-bool PoseForPatch(
-  Coverage& coverage, const UnseenPatch& patch, vtkPolyData* path, ViewPose& pose);
+bool PoseForPatch(Coverage& coverage, const UnseenPatch& patch, vtkPolyData* path, ViewPose& pose);
 
 struct VisitParameters
 {
@@ -214,8 +215,8 @@ struct VisitParameters
 struct VisitResult
 {
   std::vector<ViewPose> Poses; // in the order they were visited
-  int PatchesVisited = 0;        // patches a pose was added for
-  int PatchesUnreachable = 0;    // patches no candidate pose could show
+  int PatchesVisited = 0;      // patches a pose was added for
+  int PatchesUnreachable = 0;  // patches no candidate pose could show
 };
 
 /// Visits the unseen patches in order: the largest one above the minimum area gets a pose

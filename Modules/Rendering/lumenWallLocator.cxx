@@ -488,8 +488,59 @@ bool WallLocator::SegmentHitsBox(
 bool WallLocator::IntersectSegment(
   const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double length, double& t) const
 {
+  return this->Intersect(origin, direction, length, false, t);
+}
+
+bool WallLocator::HitsSegment(
+  const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double length) const
+{
+  double t = 0.0;
+  return this->Intersect(origin, direction, length, true, t);
+}
+
+bool WallLocator::Intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+  double length, bool anyHit, double& t) const
+{
   double best = length;
   bool hit = false;
+  // The axis-aligned box first: a cheap slab test that rejects most nodes before the oriented
+  // box's.
+  Eigen::Vector3d inverse;
+  for (int k = 0; k < 3; ++k)
+  {
+    inverse[k] = direction[k] != 0.0 ? 1.0 / direction[k] : 0.0;
+  }
+  const auto hitsBounds = [&](const Node& node)
+  {
+    double t0 = 0.0;
+    double t1 = best;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (direction[k] == 0.0)
+      {
+        if (origin[k] < node.Lower[k] || origin[k] > node.Upper[k])
+        {
+          return false;
+        }
+        continue;
+      }
+      double a = (node.Lower[k] - origin[k]) * inverse[k];
+      double b = (node.Upper[k] - origin[k]) * inverse[k];
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      // A relative margin for the rounding of the slab distances.
+      const double margin = 1e-9 * (std::abs(a) + std::abs(b)) + 1e-12;
+      t0 = std::max(t0, a - margin);
+      t1 = std::min(t1, b + margin);
+      if (t0 > t1)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
   std::uint32_t stack[StackSize];
   int top = 0;
   stack[top++] = 0;
@@ -497,7 +548,7 @@ bool WallLocator::IntersectSegment(
   {
     const Node& node = this->Nodes[stack[--top]];
     const std::uint32_t index = static_cast<std::uint32_t>(&node - this->Nodes.data());
-    if (!SegmentHitsBox(node, origin, direction, best))
+    if (!hitsBounds(node) || !SegmentHitsBox(node, origin, direction, best))
     {
       continue;
     }
@@ -505,8 +556,19 @@ bool WallLocator::IntersectSegment(
     {
       if (top + 2 <= StackSize)
       {
-        stack[top++] = node.Offset;
-        stack[top++] = index + 1;
+        // The child nearer the origin along the segment is visited first: it holds the first
+        // hit more often, which shortens the segment (or ends an any-hit search) sooner.
+        const Node& first = this->Nodes[index + 1];
+        const Node& second = this->Nodes[node.Offset];
+        double along = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          along += direction[k] *
+            ((second.Lower[k] + second.Upper[k]) - (first.Lower[k] + first.Upper[k]));
+        }
+        const bool firstNearer = along >= 0.0;
+        stack[top++] = firstNearer ? node.Offset : index + 1;
+        stack[top++] = firstNearer ? index + 1 : node.Offset;
       }
       continue;
     }
@@ -540,6 +602,11 @@ bool WallLocator::IntersectSegment(
       {
         best = hitT;
         hit = true;
+        if (anyHit)
+        {
+          t = best;
+          return true;
+        }
       }
     }
   }

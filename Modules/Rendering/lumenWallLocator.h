@@ -52,6 +52,11 @@ public:
   bool IntersectSegment(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
     double length, double& t) const;
 
+  /// Whether the segment origin + t * direction, 0 < t <= length, meets any triangle: stops at
+  /// the first one found, so it is cheaper than IntersectSegment for a line-of-sight test.
+  bool HitsSegment(
+    const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double length) const;
+
   vtkIdType GetNumberOfTriangles() const { return static_cast<vtkIdType>(this->Triangles.size()); }
   /// Bytes held by the hierarchy, the triangles and the copied points.
   size_t GetMemorySize() const;
@@ -92,6 +97,9 @@ private:
   static double LowerBound2(const Node& node, const Eigen::Vector3d& x);
   static bool SegmentHitsBox(
     const Node& node, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double tMax);
+  /// The first hit on the segment, or any hit at all when `anyHit`.
+  bool Intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double length,
+    bool anyHit, double& t) const;
 
   std::vector<Eigen::Vector3d> Points;
   std::vector<std::array<std::uint32_t, 3>> Triangles; ///< in hierarchy order

@@ -1,7 +1,8 @@
 // Coverage against known answers: a straight tube seen from its axis (the seen band of wall
 // follows from the field of view and the viewing distance), a blind side pocket that stays unseen
 // from the axis until the unseen patches are visited, and the ray-cast and depth-buffer methods
-// against each other (the latter renders: run under xvfb-run -a).
+// against each other (the latter renders: run under xvfb-run -a), and the ray cast's line-of-sight
+// test against the first hit of a vtkStaticCellLocator ray.
 #include "lumenCoverage.h"
 #include "lumenCoverageTestMeshes.h"
 #include "lumenError.h"
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <set>
@@ -248,4 +250,67 @@ TEST(Coverage, DepthBufferAgreesWithRayCast)
   const double band = FarthestSeen(60.0) - NearestSeen(110.0);
   EXPECT_NEAR(tube.GetFigures().AreaFraction(), 2 * M_PI * Radius * band / TotalTubeArea(),
     2 * M_PI * Radius * 1.0 / TotalTubeArea());
+}
+
+TEST(Coverage, RayCastDecidesAsTheCellLocatorsFirstHit)
+{
+  // The reference: a vtkStaticCellLocator ray (Coverage::CastRay) from the camera a little past
+  // each candidate's centroid; seen when the first wall it meets is the triangle itself, or is
+  // met within 1e-4 of the distance from its centroid.
+  vtkSmartPointer<vtkPolyData> surface = lumen::test::MakePocketTube();
+  Coverage coverage(surface);
+  const CoverageParameters& parameters = coverage.GetParameters();
+  const double cosHalf = std::cos(vtkMath::RadiansFromDegrees(0.5 * parameters.FieldOfView));
+  std::vector<ViewPose> poses{ AxisPose(20.0, 1.0), AxisPose(100.0, -1.0) };
+  ViewPose across;
+  across.Position = { 60, -5, 0 };
+  across.FocalPoint = { 60, 10, 0 };
+  poses.push_back(across);
+  ViewPose inside;
+  inside.Position = { 60, 23, 0 };
+  inside.FocalPoint = { 64, 26, 0 };
+  poses.push_back(inside);
+  for (const ViewPose& pose : poses)
+  {
+    std::array<double, 3> view;
+    for (int k = 0; k < 3; ++k)
+    {
+      view[k] = pose.FocalPoint[k] - pose.Position[k];
+    }
+    vtkMath::Normalize(view.data());
+    std::vector<vtkIdType> expected;
+    size_t hidden = 0;
+    for (size_t c = 0; c < coverage.GetAreas().size(); ++c)
+    {
+      const auto& centroid = coverage.GetCentroids()[c];
+      std::array<double, 3> d, to;
+      for (int k = 0; k < 3; ++k)
+      {
+        d[k] = centroid[k] - pose.Position[k];
+        to[k] = pose.Position[k] + 1.001 * d[k];
+      }
+      const double distance = std::sqrt(vtkMath::Dot(d.data(), d.data()));
+      if (coverage.GetAreas()[c] <= 0.0 || distance > parameters.ViewingDistance ||
+        vtkMath::Dot(d.data(), view.data()) < cosHalf * distance ||
+        vtkMath::Dot(d.data(), coverage.GetNormals()[c].data()) <= 0.0)
+      {
+        continue;
+      }
+      std::array<double, 3> hit = centroid;
+      const vtkIdType first = coverage.CastRay(pose.Position, to, &hit);
+      const double miss2 = vtkMath::Distance2BetweenPoints(hit.data(), centroid.data());
+      if (first == static_cast<vtkIdType>(c) || (first >= 0 && miss2 <= 1e-8 * distance * distance))
+      {
+        expected.push_back(static_cast<vtkIdType>(c));
+      }
+      else
+      {
+        ++hidden;
+      }
+    }
+    const std::vector<vtkIdType> visible = coverage.Visible(pose);
+    std::cout << visible.size() << " seen, " << hidden << " hidden candidates\n";
+    EXPECT_GT(visible.size(), 100u);
+    EXPECT_EQ(visible, expected) << "pose at " << pose.Position[0] << ", " << pose.Position[1];
+  }
 }
