@@ -22,6 +22,8 @@ lumen_add_module(Rendering
     lumenWalkThrough.cxx
     lumenWallLocator.cxx
     vtkLumenEndoscopeStyle.cxx
+    vtkLumenPathCuller.cxx
+    vtkLumenReducedResolutionPass.cxx
     vtkLumenTrackballStyle.cxx
   PUBLIC_DEPENDS
     Lumen::Core

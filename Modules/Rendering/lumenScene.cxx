@@ -6,10 +6,15 @@
 #include "lumenLappedTextureActors.h"
 #include "lumenMucosaShader.h"
 #include "lumenVolumeIO.h"
+#include "vtkLumenPathCuller.h"
+#include "vtkLumenReducedResolutionPass.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkCullerCollection.h>
 #include <vtkDataArray.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
@@ -28,6 +33,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace lumen
 {
@@ -77,6 +83,67 @@ vtkDataArray* PathArray(vtkPolyData* path, const char* name, int components)
       "Normals)");
   }
   return array;
+}
+
+/// True when every edge of `surface`'s polygons is shared by exactly two of them.
+bool IsClosed(vtkPolyData* surface)
+{
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * static_cast<size_t>(surface->GetNumberOfPolys()));
+  auto it = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      const auto a = static_cast<std::uint64_t>(ids[k]);
+      const auto b = static_cast<std::uint64_t>(ids[(k + 1) % size]);
+      edges.push_back(std::min(a, b) << 32 | std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (size_t i = 0; i < edges.size(); i += 2)
+  {
+    if (i + 1 >= edges.size() || edges[i] != edges[i + 1] ||
+      (i + 2 < edges.size() && edges[i + 2] == edges[i]))
+    {
+      return false;
+    }
+  }
+  return !edges.empty();
+}
+
+/// Six times the volume the triangles of `mesh` enclose, positive when they wind
+/// counter-clockwise seen from outside. A lapped texture's overlay cells (Layer 1, copies of
+/// base cells) are left out.
+double SignedVolume6(vtkPolyData* mesh)
+{
+  double volume = 0.0;
+  vtkDataArray* layer = mesh->GetCellData()->GetArray("Layer");
+  const vtkIdType firstPoly = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  vtkIdType cell = firstPoly;
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    if (layer && cell < layer->GetNumberOfTuples() && layer->GetComponent(cell, 0) != 0.0)
+    {
+      continue;
+    }
+    Eigen::Vector3d p[3];
+    mesh->GetPoint(ids[0], p[0].data());
+    for (vtkIdType k = 1; k + 1 < size; ++k)
+    {
+      mesh->GetPoint(ids[k], p[1].data());
+      mesh->GetPoint(ids[k + 1], p[2].data());
+      volume += p[0].dot(p[1].cross(p[2]));
+    }
+  }
+  return volume;
 }
 
 void AddLamp(vtkRenderer* renderer, double fieldOfView)
@@ -193,6 +260,11 @@ Scene::Scene(SceneData data, const SceneOptions& options)
     throw ParameterError(
       "fov", std::to_string(options.FieldOfView) + " is outside [30, 170] degrees");
   }
+  if (options.MovingResolutionFactor < 1 || options.MovingResolutionFactor > 8)
+  {
+    throw ParameterError("moving_resolution_factor",
+      std::to_string(options.MovingResolutionFactor) + " is outside [1, 8]");
+  }
   if (!this->Data.Surface || this->Data.Surface->GetNumberOfPolys() == 0)
   {
     throw Error("surface: no triangles to draw");
@@ -264,19 +336,34 @@ void Scene::BuildActors()
     ApplyMucosaShader(actor);
     this->InsideActors = { actor };
   }
+  // From inside a closed surface every line of sight first meets the wall from inside, on a
+  // face turned away from the camera: the faces turned towards it (the outside of the wall
+  // beyond a bend, or across a fold) are all hidden, so culling them leaves the picture as it
+  // is and halves what the rasteriser fills.
+  const bool closed = IsClosed(this->Data.Surface);
+  // Inside actors: one mesh (the textured one, or the surface for the shader).
+  vtkPolyData* inside = this->Data.Textured ? this->Data.Textured : this->Data.Surface;
+  const double volume = closed ? SignedVolume6(inside) : 0.0;
   // Inside the lumen the endoscope sees a small part of the wall: chunks let the renderer
   // cull the rest.
   std::vector<vtkSmartPointer<vtkActor>> chunks;
   for (auto& actor : this->InsideActors)
   {
     actor->GetProperty()->SetAmbient(0.1);
-    actor->GetProperty()->BackfaceCullingOff();
+    // Counter-clockwise seen from outside (VTK's front faces) is the outside of the wall.
+    actor->GetProperty()->SetFrontfaceCulling(volume > 0.0);
+    actor->GetProperty()->SetBackfaceCulling(volume < 0.0);
     for (auto& chunk : ChunkActor(actor, this->Options.TrianglesPerChunk))
     {
       chunks.push_back(chunk);
     }
   }
   this->InsideActors = chunks;
+  if (this->Data.Path)
+  {
+    this->Culler = vtkSmartPointer<vtkLumenPathCuller>::New();
+    this->Culler->SetInput(this->Data.Surface, this->Data.Path, this->InsideActors);
+  }
 }
 
 vtkSmartPointer<vtkActor> Scene::PathAhead(double arcLength) const
@@ -342,6 +429,15 @@ void Scene::PlaceEndoscope(vtkRenderer* renderer, const CameraPose& pose) const
   camera->SetClippingRange(0.2, 1000.0);
 }
 
+void Scene::SetMoving(vtkRenderer* renderer, bool moving) const
+{
+  if (!renderer)
+  {
+    return;
+  }
+  lumen::rendering::SetMoving(renderer, moving, this->Options.MovingResolutionFactor);
+}
+
 void Scene::ShowFromFront(vtkRenderer* renderer, vtkActor* main) const
 {
   // Seen from the front (anterior, -Y in LPS), head up (+Z).
@@ -363,6 +459,11 @@ void Scene::Show(View view, vtkRenderer* renderer, double arcLength) const
 {
   renderer->RemoveAllViewProps();
   renderer->RemoveAllLights();
+  this->SetMoving(renderer, false);
+  if (this->Culler)
+  {
+    renderer->RemoveCuller(this->Culler);
+  }
   renderer->SetBackground(0.0, 0.0, 0.0);
   switch (view)
   {
@@ -395,6 +496,10 @@ void Scene::Show(View view, vtkRenderer* renderer, double arcLength) const
       if (view == View::Walk && this->Data.Path)
       {
         renderer->AddActor(this->PathAhead(arcLength));
+      }
+      if (this->Culler)
+      {
+        renderer->AddCuller(this->Culler);
       }
       AddLamp(renderer, this->Options.FieldOfView);
       this->PlaceEndoscope(renderer, this->PathPose(arcLength));

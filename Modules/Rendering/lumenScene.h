@@ -21,6 +21,7 @@
 #include <vtkSmartPointer.h>
 
 #include "lumenWalkThrough.h"
+#include "vtkLumenPathCuller.h"
 
 #include <Eigen/Core>
 
@@ -67,6 +68,9 @@ struct SceneOptions
   double FieldOfView = 110.0;    ///< degrees, [30, 170], the endoscope's
   bool TranslucentLumen = false; ///< external view: the surface at 35 % opacity
   int TrianglesPerChunk = 20000; ///< the inside views' actors: spatial chunks of this size
+  /// While the camera moves (SetMoving), the inside views draw at 1/this of the width and
+  /// height, [1, 8].
+  int MovingResolutionFactor = 2;
 };
 
 class Scene
@@ -99,6 +103,15 @@ public:
   /// planes for a view from inside the lumen.
   void PlaceEndoscope(vtkRenderer* renderer, const CameraPose& pose) const;
 
+  /// Call with true while the camera moves (each frame of a flight, a key held down, a drag) and
+  /// with false when it stops, then render once more: moving frames are drawn at
+  /// 1/MovingResolutionFactor of the resolution and scaled up (vtkLumenReducedResolutionPass),
+  /// without the wall beyond the bends in sight along the path (vtkLumenPathCuller, which the
+  /// inside views add to the renderer and which measures the path's visibility at the first
+  /// moving frame), the still frame in full detail. Show leaves the renderer still.
+  /// vtkLumenEndoscopeStyle does this by itself (FastWhileMoving).
+  void SetMoving(vtkRenderer* renderer, bool moving) const;
+
   vtkPolyData* GetBones() const { return this->Bones; }
 
 private:
@@ -114,6 +127,7 @@ private:
   vtkSmartPointer<vtkActor> BonesActor;
   vtkSmartPointer<vtkActor> PathActor;
   std::vector<vtkSmartPointer<vtkActor>> InsideActors;
+  vtkSmartPointer<vtkLumenPathCuller> Culler; ///< inside views, while moving; with a path
   std::unique_ptr<WalkThrough> Walk;
 };
 

@@ -1,7 +1,10 @@
 #include "vtkLumenEndoscopeStyle.h"
 
+#include "vtkLumenReducedResolutionPass.h"
+
 #include <Eigen/Geometry>
 
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkLightCollection.h>
 #include <vtkObjectFactory.h>
@@ -59,7 +62,17 @@ vtkLumenEndoscopeStyle::vtkLumenEndoscopeStyle()
   this->Headlight->SetIntensity(1.0);
 }
 
-vtkLumenEndoscopeStyle::~vtkLumenEndoscopeStyle() = default;
+vtkLumenEndoscopeStyle::~vtkLumenEndoscopeStyle()
+{
+  if (this->TimerInteractor)
+  {
+    if (this->StillTimer)
+    {
+      this->TimerInteractor->DestroyTimer(this->StillTimer);
+    }
+    this->TimerInteractor->RemoveObserver(this->TimerObserver);
+  }
+}
 
 void vtkLumenEndoscopeStyle::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -70,6 +83,10 @@ void vtkLumenEndoscopeStyle::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SpeedFactor: " << this->SpeedFactor << "\n";
   os << indent << "FieldOfView: " << this->FieldOfView << "\n";
   os << indent << "ConeMargin: " << this->ConeMargin << "\n";
+  os << indent << "FastWhileMoving: " << this->FastWhileMoving << "\n";
+  os << indent << "StillDelay: " << this->StillDelay << "\n";
+  os << indent << "MovingResolutionFactor: " << this->MovingResolutionFactor << "\n";
+  os << indent << "StillTimer: " << this->StillTimer << "\n";
   os << indent << "Collision: " << (this->Collision ? "on" : "off") << "\n";
   os << indent << "Looking: " << this->Looking << "\n";
   os << indent << "LastPosition: " << this->LastPosition[0] << ", " << this->LastPosition[1]
@@ -211,7 +228,60 @@ void vtkLumenEndoscopeStyle::Finish()
   renderer->ResetCameraClippingRange();
   if (this->Interactor)
   {
+    lumen::rendering::SetMoving(
+      renderer, this->FastWhileMoving && this->ArmStillTimer(), this->MovingResolutionFactor);
     this->Interactor->Render();
+  }
+}
+
+bool vtkLumenEndoscopeStyle::ArmStillTimer()
+{
+  vtkRenderWindowInteractor* interactor = this->Interactor;
+  if (this->TimerInteractor != interactor)
+  {
+    if (this->TimerInteractor)
+    {
+      this->TimerInteractor->RemoveObserver(this->TimerObserver);
+    }
+    vtkNew<vtkCallbackCommand> callback;
+    callback->SetCallback(&vtkLumenEndoscopeStyle::OnStillTimer);
+    callback->SetClientData(this);
+    this->TimerObserver = interactor->AddObserver(vtkCommand::TimerEvent, callback);
+    this->TimerInteractor = interactor;
+    this->StillTimer = 0;
+  }
+  if (this->StillTimer)
+  {
+    interactor->DestroyTimer(this->StillTimer);
+  }
+  this->StillTimer = interactor->CreateOneShotTimer(static_cast<unsigned long>(this->StillDelay));
+  return this->StillTimer != 0;
+}
+
+void vtkLumenEndoscopeStyle::OnStillTimer(vtkObject*, unsigned long, void* client, void* data)
+{
+  auto* self = static_cast<vtkLumenEndoscopeStyle*>(client);
+  if (data && self->StillTimer != 0 && *static_cast<int*>(data) == self->StillTimer)
+  {
+    self->StillTimer = 0; // a one-shot timer is gone once it fired
+    self->RenderStill();
+  }
+}
+
+void vtkLumenEndoscopeStyle::RenderStill()
+{
+  if (this->StillTimer && this->TimerInteractor)
+  {
+    this->TimerInteractor->DestroyTimer(this->StillTimer);
+    this->StillTimer = 0;
+  }
+  if (this->CurrentRenderer && lumen::rendering::IsMoving(this->CurrentRenderer))
+  {
+    lumen::rendering::SetMoving(this->CurrentRenderer, false);
+    if (this->Interactor)
+    {
+      this->Interactor->Render();
+    }
   }
 }
 

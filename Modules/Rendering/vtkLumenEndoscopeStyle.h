@@ -24,6 +24,11 @@
 // plus ConeMargin degrees (at most 89) and distance attenuation (constant, linear, quadratic)
 // = (1, 0.02 / mm, 0.0004 / mm^2): 81 % at 10 mm, 33 % at 50 mm, 14 % at 100 mm, so the near
 // wall is bright and the far lumen fades, as in an endoscope.
+//
+// While the camera moves the renderer draws fast frames (lumen::rendering::SetMoving: reduced
+// resolution, and a scene's wall beyond the bends culled); StillDelay milliseconds after the last
+// move a one-shot timer of the interactor draws the full-detail picture (RenderStill). Without
+// timers (an interactor that cannot create them) every frame is drawn in full detail.
 #ifndef vtkLumenEndoscopeStyle_h
 #define vtkLumenEndoscopeStyle_h
 
@@ -37,6 +42,7 @@
 #include <memory>
 
 class vtkCamera;
+class vtkRenderWindowInteractor;
 
 class vtkLumenEndoscopeStyle : public vtkInteractorStyle
 {
@@ -86,6 +92,29 @@ public:
   vtkGetMacro(ConeMargin, double);
   ///@}
 
+  ///@{
+  /// Fast frames while moving and the full-detail picture when the camera stops. Default on.
+  vtkSetMacro(FastWhileMoving, bool);
+  vtkGetMacro(FastWhileMoving, bool);
+  vtkBooleanMacro(FastWhileMoving, bool);
+  ///@}
+
+  ///@{
+  /// Milliseconds without a move after which the still picture is drawn. Default 200, range
+  /// [1, 10000].
+  vtkSetClampMacro(StillDelay, int, 1, 10000);
+  vtkGetMacro(StillDelay, int);
+  ///@}
+
+  ///@{
+  /// Divisor of the width and height of the moving frames. Default 2, range [1, 8].
+  vtkSetClampMacro(MovingResolutionFactor, int, 1, 8);
+  vtkGetMacro(MovingResolutionFactor, int);
+  ///@}
+
+  /// Draws the full-detail picture now (what the still timer does) and cancels the timer.
+  void RenderStill();
+
   /// The lumen surface to collide with (and optionally the path for the local radius); builds
   /// the wall locator once. nullptr: no collision. Throws lumen::Error as WallCollision does.
   void SetSurface(vtkPolyData* surface, vtkPolyData* path = nullptr,
@@ -127,6 +156,9 @@ protected:
   /// Rotates the view direction and view-up by `angle` degrees about `axis` (unit).
   void Rotate(const Eigen::Vector3d& axis, double degrees);
   void Finish();
+  /// (Re)starts the one-shot still timer; false when the interactor cannot make one.
+  bool ArmStillTimer();
+  static void OnStillTimer(vtkObject* caller, unsigned long event, void* client, void* data);
 
   double StepLength = 1.0;
   double StepAngle = 2.0;
@@ -134,6 +166,12 @@ protected:
   double SpeedFactor = 1.25;
   double FieldOfView = 110.0;
   double ConeMargin = 10.0;
+  bool FastWhileMoving = true;
+  int StillDelay = 200;
+  int MovingResolutionFactor = 2;
+  int StillTimer = 0; ///< the interactor's id of the armed timer, 0: none
+  vtkRenderWindowInteractor* TimerInteractor = nullptr; ///< where the timer observer sits
+  unsigned long TimerObserver = 0;
 
   std::unique_ptr<lumen::rendering::WallCollision> Collision;
   vtkNew<vtkLight> Headlight;

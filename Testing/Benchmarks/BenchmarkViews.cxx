@@ -3,17 +3,27 @@
 // through the pipeline library): the model view of the decimated copy, and the fly-through inside
 // the full lapped-textured surface (the scene's spatially chunked actors, which frustum culling
 // thins, against the same textured mesh as one actor), the camera cycling through poses along
-// the path. Run under `xvfb-run -a` (llvmpipe without a GPU).
+// the path; and the fly-through inside a 667,900-triangle lapped-textured tube (the report's
+// size) against the same mesh as one plain actor, the scene's frames while the camera moves and
+// its still frames. Run under `xvfb-run -a` (llvmpipe without a GPU).
+#include "lumenMucosaTexture.h"
 #include "lumenOffscreenWindow.h"
 #include "lumenPipeline.h"
 #include "lumenRunViews.h"
 #include "lumenScene.h"
+#include "lumenTubeMesh.h"
+#include "vtkLumenBSplinePath.h"
+#include "vtkLumenLappedTexture.h"
+#include "vtkLumenPathCuller.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCullerCollection.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
@@ -44,6 +54,53 @@ const lumen::pipeline::RunResult& MediumRun()
 const lumen::rendering::Scene& MediumScene()
 {
   static const lumen::rendering::Scene scene(lumen::rendering::SceneFromRun(MediumRun()));
+  return scene;
+}
+
+/// The report's 667,900 triangles as a lumen: a closed tube of radius 10 mm (50 vertices around,
+/// 6,679 rings 0.1 mm apart, capped) around a helix of radius 40 mm and pitch 2 pi 30 mm, the
+/// 4M-triangle benchmark tube's shape (lumenTubeMesh.h), about 2.1 turns long, so that the view
+/// along it ends at a bend as in a colon. Lapped-textured like a run's surface, with the
+/// walk-through path fitted to its centreline.
+lumen::rendering::SceneData TubeSceneData()
+{
+  const auto helix = lumen::test::Helix(40.0, 30.0);
+  const double turns = 13.36; // radians of the helix: 668 mm of centreline
+  lumen::rendering::SceneData data;
+  data.Surface = lumen::test::MakeTube(helix, 0.0, turns, 6679, 50, 10.0);
+  vtkNew<vtkLumenLappedTexture> lapped;
+  lapped->SetInputData(data.Surface);
+  lapped->Update();
+  data.Textured = lapped->GetOutput();
+  data.Texture = lumen::texture::GenerateMucosaTexture({});
+  vtkNew<vtkPoints> centres;
+  vtkNew<vtkCellArray> line;
+  const int samples = 400;
+  line->InsertNextCell(samples);
+  for (int i = 0; i < samples; ++i)
+  {
+    const double t = 0.2 + (turns - 0.4) * i / (samples - 1);
+    line->InsertCellPoint(centres->InsertNextPoint(helix(t).data()));
+  }
+  vtkNew<vtkPolyData> centroids;
+  centroids->SetPoints(centres);
+  centroids->SetLines(line);
+  vtkNew<vtkLumenBSplinePath> path;
+  path->SetInputData(centroids);
+  path->Update();
+  data.Path = path->GetOutput();
+  return data;
+}
+
+const lumen::rendering::SceneData& TubeData()
+{
+  static const lumen::rendering::SceneData data = TubeSceneData();
+  return data;
+}
+
+const lumen::rendering::Scene& TubeScene()
+{
+  static const lumen::rendering::Scene scene(TubeData());
   return scene;
 }
 
@@ -128,6 +185,43 @@ void BM_FlyThrough(benchmark::State& state)
     });
 }
 
+/// The fly-through inside the 667,900-triangle tube: mode 0 the same textured mesh as one plain
+/// actor, 1 the scene's inside view while the camera moves (Scene::SetMoving), 2 its still
+/// (full-detail) frames. The same poses in each, along the path.
+void BM_FlyThroughTube(benchmark::State& state)
+{
+  const int mode = static_cast<int>(state.range(0));
+  const auto& scene = TubeScene();
+  auto window = lumen::test::NewOffscreenWindow(Width, Height);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  scene.Show(lumen::rendering::View::Internal, renderer, 0.0);
+  if (mode == 0)
+  {
+    renderer->RemoveAllViewProps();
+    renderer->AddActor(PlainActor(TubeData().Textured, TubeData().Texture));
+  }
+  scene.SetMoving(renderer, mode == 1);
+  state.counters["triangles"] = static_cast<double>(TubeData().Textured->GetNumberOfPolys());
+  const double length = scene.GetPathLength();
+  int culled = 0;
+  vtkLumenPathCuller* culler = nullptr;
+  renderer->GetCullers()->InitTraversal();
+  while (vtkCuller* c = renderer->GetCullers()->GetNextItem())
+  {
+    culler = culler ? culler : vtkLumenPathCuller::SafeDownCast(c);
+  }
+  Frames(state, window,
+    [&](int frame)
+    {
+      culled += culler ? culler->GetNumberOfCulled() : 0;
+      const double at = length * (0.05 + 0.9 * ((frame * 37) % 100) / 100.0);
+      scene.PlaceEndoscope(renderer, scene.PathPose(at));
+    });
+  // Chunks beyond the bends in sight that the moving frames left out.
+  state.counters["culled"] = benchmark::Counter(culled, benchmark::Counter::kAvgIterations);
+}
+
 } // namespace
 
 BENCHMARK(BM_ModelView)
@@ -140,6 +234,14 @@ BENCHMARK(BM_FlyThrough)
   ->ArgName("lumen")
   ->Arg(1)
   ->Arg(0)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+BENCHMARK(BM_FlyThroughTube)
+  ->ArgName("mode")
+  ->Arg(0)
+  ->Arg(1)
+  ->Arg(2)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 

@@ -43,8 +43,9 @@ add_dependencies(benchmarks BenchmarkSegmentation)
 # Frame times of the rendering library's views against a plain actor: run under `xvfb-run -a`.
 add_executable(BenchmarkViews BenchmarkViews.cxx lumenBenchmarkMemory.cxx
   ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx)
-target_link_libraries(BenchmarkViews PRIVATE Lumen::Rendering Lumen::Pipeline VTK::RenderingOpenGL2 benchmark::benchmark)
-target_include_directories(BenchmarkViews PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
+target_link_libraries(BenchmarkViews PRIVATE Lumen::Rendering Lumen::Pipeline Lumen::Texture Lumen::Path VTK::RenderingOpenGL2 benchmark::benchmark)
+target_include_directories(BenchmarkViews PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support
+  ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
 vtk_module_autoinit(TARGETS BenchmarkViews MODULES VTK::RenderingOpenGL2)
 lumen_set_warnings(BenchmarkViews)
 add_dependencies(benchmarks BenchmarkViews)

@@ -12,6 +12,7 @@ lumen_add_gtest(lumenRenderingTests
     TestChunkedActors.cxx
     TestCoverage.cxx
     TestUnfoldedView.cxx
+    TestMovingView.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx
   LIBRARIES
     X11::X11
