@@ -104,6 +104,38 @@ TEST(WallLocator, MatchesVtkStaticCellLocatorOnTrianglesAndQuads)
   }
 }
 
+TEST(WallLocator, ExactOnTheTubesAxisWhereTheWholeRingIsEquallyNear)
+{
+  // On the axis every facet of a ring is nearly equally far (the worst case of the search): the
+  // distance is still the exact minimum over all triangles.
+  const double pi = 3.14159265358979323846;
+  const auto helix = lumen::test::Helix(40, 30);
+  const vtkSmartPointer<vtkPolyData> tubes[] = { StraightTube(),
+    lumen::test::MakeTube(helix, 0, pi, 300, 200, 10.0) };
+  for (vtkPolyData* surface : tubes)
+  {
+    WallLocator locator(surface);
+    vtkNew<vtkStaticCellLocator> reference;
+    reference->SetDataSet(surface);
+    reference->BuildLocator();
+    for (int i = 0; i < 50; ++i)
+    {
+      const double u = 0.1 + 0.8 * i / 49.0;
+      const Eigen::Vector3d x =
+        surface == tubes[0] ? Eigen::Vector3d(0, 0, 100 * u) : Eigen::Vector3d(helix(pi * u));
+      Eigen::Vector3d closest;
+      vtkNew<vtkGenericCell> cell;
+      vtkIdType cellId = -1;
+      int subId = 0;
+      double distance2 = 0.0;
+      reference->FindClosestPoint(x.data(), closest.data(), cell, cellId, subId, distance2);
+      const auto wall = locator.FindClosestPoint(x);
+      ASSERT_NEAR(wall.Distance, std::sqrt(distance2), 1e-9) << "point " << i;
+      EXPECT_NEAR((wall.Point - x).norm(), wall.Distance, 1e-9);
+    }
+  }
+}
+
 TEST(WallLocator, NormalIsTheTrianglesAndSegmentHitsTheWall)
 {
   auto tube = StraightTube();
