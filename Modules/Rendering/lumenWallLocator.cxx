@@ -408,19 +408,8 @@ WallPoint WallLocator::FindClosestPoint(const Eigen::Vector3d& x) const
       for (std::uint32_t i = node.Offset; i < node.Offset + node.Count; ++i)
       {
         const auto& t = this->Triangles[i];
-        const Eigen::Vector3d& a = this->Points[t[0]];
-        const Eigen::Vector3d& b = this->Points[t[1]];
-        const Eigen::Vector3d& c = this->Points[t[2]];
-        // The distance to the triangle's plane bounds the distance to the triangle from below
-        // at a third of the cost: a triangle whose plane is no nearer than the best point so far
-        // cannot hold a nearer one (the margin covers the rounding of the plane distance).
-        const Eigen::Vector3d n = (b - a).cross(c - a);
-        const double h = n.dot(x - a);
-        if (h * h >= best2 * n.squaredNorm() * (1.0 + 1e-9))
-        {
-          continue;
-        }
-        const Eigen::Vector3d p = ClosestOnTriangle(x, a, b, c);
+        const Eigen::Vector3d p =
+          ClosestOnTriangle(x, this->Points[t[0]], this->Points[t[1]], this->Points[t[2]]);
         const double d2 = (p - x).squaredNorm();
         if (d2 < best2)
         {
