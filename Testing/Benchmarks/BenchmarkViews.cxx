@@ -15,6 +15,7 @@
 #include "vtkLumenBSplinePath.h"
 #include "vtkLumenLappedTexture.h"
 #include "vtkLumenPathCuller.h"
+#include "vtkLumenReducedResolutionPass.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -186,8 +187,9 @@ void BM_FlyThrough(benchmark::State& state)
 }
 
 /// The fly-through inside the 667,900-triangle tube: mode 0 the same textured mesh as one plain
-/// actor, 1 the scene's inside view while the camera moves (Scene::SetMoving), 2 its still
-/// (full-detail) frames. The same poses in each, along the path.
+/// actor, 1 the scene's inside view while the camera moves (Scene::SetMoving, half the width and
+/// height), 2 its still (full-detail) frames, 3 moving frames at a third of the width and
+/// height. The same poses in each, along the path.
 void BM_FlyThroughTube(benchmark::State& state)
 {
   const int mode = static_cast<int>(state.range(0));
@@ -201,7 +203,11 @@ void BM_FlyThroughTube(benchmark::State& state)
     renderer->RemoveAllViewProps();
     renderer->AddActor(PlainActor(TubeData().Textured, TubeData().Texture));
   }
-  scene.SetMoving(renderer, mode == 1);
+  scene.SetMoving(renderer, mode == 1 || mode == 3);
+  if (mode == 3)
+  {
+    lumen::rendering::SetMoving(renderer, true, 3);
+  }
   state.counters["triangles"] = static_cast<double>(TubeData().Textured->GetNumberOfPolys());
   const double length = scene.GetPathLength();
   int culled = 0;
@@ -242,6 +248,7 @@ BENCHMARK(BM_FlyThroughTube)
   ->Arg(0)
   ->Arg(1)
   ->Arg(2)
+  ->Arg(3)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 
