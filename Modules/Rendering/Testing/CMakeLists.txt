@@ -15,6 +15,7 @@ lumen_add_gtest(lumenRenderingTests
     TestViewHelpers.cxx
     TestSliceView.cxx
     TestCameraMarker.cxx
+    TestMovingView.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx
   LIBRARIES
     X11::X11
