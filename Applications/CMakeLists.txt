@@ -1,1 +1,2 @@
 add_subdirectory(lumen)
+add_subdirectory(LumenViewer)

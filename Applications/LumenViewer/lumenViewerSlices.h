@@ -1,0 +1,86 @@
+// The linked slice views: axial, coronal and sagittal slices of the volume (the rendering
+// library's SliceView) beside the 3D view, each through the endoscope's position with a
+// crosshair there and its view direction drawn, redrawn at most ten times a second while the
+// camera flies so they never eat the 3D view's frame rate. A click reports the point (mm) under
+// the mouse; seeds and the path's ends are drawn where they are.
+#ifndef lumenViewerSlices_h
+#define lumenViewerSlices_h
+
+#include "lumenSliceView.h"
+#include "lumenViewerRunner.h"
+
+#include <QTimer>
+#include <QWidget>
+
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <memory>
+#include <optional>
+
+class QComboBox;
+class QVTKOpenGLNativeWidget;
+class vtkGenericOpenGLRenderWindow;
+class vtkImageData;
+class vtkPolyData;
+
+namespace lumen
+{
+namespace viewer
+{
+
+class SlicePanel : public QWidget
+{
+  Q_OBJECT
+public:
+  explicit SlicePanel(QWidget* parent = nullptr);
+  ~SlicePanel() override;
+
+  /// The slices to show (built by the runner; null: none). The window and level, the seeds,
+  /// the points, the overlay and the camera carry over; a new volume starts at its centre.
+  void SetSlices(std::shared_ptr<SliceSet> slices);
+  bool HasVolume() const { return this->Set && !this->Set->Views.empty(); }
+  vtkImageData* GetVolume() const { return this->Set ? this->Set->Volume.Get() : nullptr; }
+  /// The speed image over the slices (null: none).
+  void SetOverlay(vtkImageData* image);
+  void SetSeeds(const std::vector<std::pair<Eigen::Vector3d, double>>& seeds);
+  void SetPoints(const std::vector<Eigen::Vector3d>& points);
+  /// Moves the slices to the camera (drawn on the next tick).
+  void SetCameraPose(const rendering::CameraPose& pose);
+  void SetWindowLevel(const std::string& preset);
+
+  rendering::SliceView* GetSliceView(rendering::SliceOrientation orientation) const;
+  QVTKOpenGLNativeWidget* GetWidget(rendering::SliceOrientation orientation) const;
+  /// Draws every slice now.
+  void Render();
+
+signals:
+  /// A left click at `point` (mm) in one of the slices.
+  void PointClicked(double x, double y, double z);
+
+protected:
+  void showEvent(QShowEvent* event) override;
+
+private:
+  void Click(int index);
+  /// Draws a tiny volume once, so the slices' shaders are compiled when the window opens and
+  /// the first real volume appears without a pause.
+  void WarmUp();
+
+  std::array<QVTKOpenGLNativeWidget*, 3> Widgets{};
+  std::array<vtkSmartPointer<vtkGenericOpenGLRenderWindow>, 3> Windows;
+  std::shared_ptr<SliceSet> Set;
+  std::vector<std::pair<Eigen::Vector3d, double>> Seeds;
+  std::vector<Eigen::Vector3d> Points;
+  vtkSmartPointer<vtkImageData> Overlay;
+  std::optional<rendering::CameraPose> Pose;
+  QComboBox* WindowLevel;
+  QTimer RedrawTimer;
+  bool Dirty = false;
+  bool WarmedUp = false;
+};
+
+} // namespace viewer
+} // namespace lumen
+
+#endif
