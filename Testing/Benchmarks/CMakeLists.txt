@@ -65,3 +65,15 @@ target_include_directories(BenchmarkCoverage PRIVATE ${PROJECT_SOURCE_DIR}/Testi
 vtk_module_autoinit(TARGETS BenchmarkCoverage MODULES VTK::RenderingOpenGL2)
 lumen_set_warnings(BenchmarkCoverage)
 add_dependencies(benchmarks BenchmarkCoverage)
+
+# The viewer's fly-through against the offscreen frames: run under `xvfb-run -a`.
+add_executable(BenchmarkViewer BenchmarkViewer.cxx lumenBenchmarkMemory.cxx
+  ${PROJECT_SOURCE_DIR}/Testing/Support/lumenOffscreenWindow.cxx)
+target_link_libraries(BenchmarkViewer PRIVATE lumenViewer Lumen::Texture Lumen::Path
+  VTK::RenderingOpenGL2 benchmark::benchmark)
+target_include_directories(BenchmarkViewer PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support
+  ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
+vtk_module_autoinit(TARGETS BenchmarkViewer MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::GUISupportQt)
+lumen_set_warnings(BenchmarkViewer)
+add_dependencies(benchmarks BenchmarkViewer)

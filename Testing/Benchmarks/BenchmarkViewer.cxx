@@ -1,0 +1,157 @@
+// The viewer's fly-through against the rendering library's offscreen frames, in the same run:
+// the report's 667,900-triangle lapped-textured tube (lumenTubeScene.h), a 1024 x 768 view,
+// full-detail frames at the same poses along the path. The window draws its 3D view with the
+// mini-map in the corner, moves its three slice views with the camera (they redraw ten times a
+// second) and keeps the coverage, as a trainee's flight does; the offscreen window draws the
+// scene alone. Run under `xvfb-run -a -s "-screen 0 1920x1200x24"` (llvmpipe without a GPU).
+#include "lumenOffscreenWindow.h"
+#include "lumenTubeScene.h"
+#include "lumenViewerRunner.h"
+#include "lumenViewerSlices.h"
+#include "lumenViewerView3D.h"
+#include "lumenViewerWindow.h"
+
+#include <QApplication>
+#include <QSurfaceFormat>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPointData.h>
+#include <vtkRenderer.h>
+
+#include <benchmark/benchmark.h>
+
+namespace
+{
+
+constexpr int Width = 1024;
+constexpr int Height = 768;
+
+const lumen::rendering::SceneData& TubeData()
+{
+  static const lumen::rendering::SceneData data = lumen::test::TubeSceneData();
+  return data;
+}
+
+const lumen::rendering::Scene& TubeScene()
+{
+  static const lumen::rendering::Scene scene(TubeData());
+  return scene;
+}
+
+lumen::rendering::CameraPose PoseOfFrame(int frame)
+{
+  const auto& scene = TubeScene();
+  return scene.PathPose(scene.GetPathLength() * (0.05 + 0.9 * ((frame * 37) % 100) / 100.0));
+}
+
+/// A CT-like volume over the tube's bounds (1 mm voxels), for the slice views.
+vtkSmartPointer<vtkImageData> TubeVolume()
+{
+  double bounds[6];
+  TubeData().Surface->GetBounds(bounds);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  int dims[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    dims[a] = static_cast<int>(bounds[2 * a + 1] - bounds[2 * a]) + 11;
+  }
+  image->SetDimensions(dims);
+  image->SetOrigin(bounds[0] - 5.0, bounds[2] - 5.0, bounds[4] - 5.0);
+  image->AllocateScalars(VTK_SHORT, 1);
+  auto* values = static_cast<short*>(image->GetScalarPointer());
+  for (vtkIdType n = 0; n < image->GetNumberOfPoints(); ++n)
+  {
+    values[n] = static_cast<short>(int((n * 2654435761u) >> 20) % 400 - 100);
+  }
+  return image;
+}
+
+/// The viewer's main window showing the tube, made once.
+lumen::viewer::MainWindow& TubeWindow()
+{
+  static lumen::viewer::MainWindow* window = []
+  {
+    auto* w = new lumen::viewer::MainWindow;
+    w->resize(1900, 1100);
+    w->GetView3D()->GetWidget()->setFixedSize(Width, Height);
+    w->show();
+    QApplication::processEvents();
+    lumen::pipeline::RunResult result;
+    result.Surface.Mesh = TubeData().Surface;
+    result.Surface.Quality = lumen::surface::AnalyzeSurface(TubeData().Surface);
+    lumen::texture::TextureStageResult texture;
+    texture.Mesh = TubeData().Textured;
+    result.Texture = texture;
+    result.TextureImage = TubeData().Texture;
+    result.Path.Path = TubeData().Path;
+    w->GetView3D()->SetViews(
+      std::make_shared<lumen::viewer::ViewBundle>(lumen::viewer::BuildViews(result, nullptr, {})));
+    w->GetSlices()->SetSlices(lumen::viewer::BuildSlices(TubeVolume(), TubeData().Surface));
+    w->GetView3D()->FlyTo(PoseOfFrame(0));
+    for (int i = 0; i < 20; ++i)
+    {
+      QApplication::processEvents();
+    }
+    return w;
+  }();
+  return *window;
+}
+
+void Finish(vtkRenderWindow* window)
+{
+  if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window))
+  {
+    gl->WaitForCompletion();
+  }
+}
+
+void BM_FlyThroughOffscreen(benchmark::State& state)
+{
+  const auto& scene = TubeScene();
+  auto window = lumen::test::NewOffscreenWindow(Width, Height);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  scene.ShowInside(renderer, PoseOfFrame(0));
+  window->Render();
+  int frame = 0;
+  for (auto _ : state)
+  {
+    scene.PlaceEndoscope(renderer, PoseOfFrame(++frame));
+    window->Render();
+    Finish(window);
+  }
+  state.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_FlyThroughWindow(benchmark::State& state)
+{
+  lumen::viewer::MainWindow& window = TubeWindow();
+  lumen::viewer::View3D* view = window.GetView3D();
+  int frame = 0;
+  for (auto _ : state)
+  {
+    view->FlyTo(PoseOfFrame(++frame)); // draws the frame (the mini-map with it)
+    Finish(view->GetRenderWindow());
+    QApplication::processEvents(); // the slices, the coverage and the status bar
+  }
+  state.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["coverage_percent"] = 100.0 * view->GetCoverage();
+}
+
+} // namespace
+
+BENCHMARK(BM_FlyThroughOffscreen)->Unit(benchmark::kMillisecond)->MinTime(3.0)->Repetitions(5);
+BENCHMARK(BM_FlyThroughWindow)->Unit(benchmark::kMillisecond)->MinTime(3.0)->Repetitions(5);
+
+int main(int argc, char** argv)
+{
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication application(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
