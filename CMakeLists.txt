@@ -14,6 +14,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 option(LUMEN_BUILD_TESTING "Build Lumen's tests" ON)
 option(LUMEN_BUILD_BENCHMARKS "Build Lumen's Google Benchmark programs" ON)
+option(LUMEN_WRAP_PYTHON "Build Lumen's VTK classes as VTK modules wrapped for VTK's Python" ON)
 option(LUMEN_USE_CCACHE "Compile through ccache when it is installed" ON)
 
 if(LUMEN_USE_CCACHE)
@@ -46,6 +47,18 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
 
 include(CMake/LumenModule.cmake)
 
+if(LUMEN_WRAP_PYTHON)
+  if(NOT VTK_WRAP_PYTHON)
+    message(FATAL_ERROR "LUMEN_WRAP_PYTHON needs VTK's Python wrapping (python3-vtk9); "
+      "configure with -DLUMEN_WRAP_PYTHON=OFF to build without it")
+  endif()
+  # The Python that python3-vtk9 is built for, not whichever python3 comes first on PATH.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python 3 with python3-vtk9")
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+endif()
+
 if(LUMEN_BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -54,6 +67,9 @@ endif()
 
 add_subdirectory(Modules)
 add_subdirectory(Applications)
+if(LUMEN_WRAP_PYTHON)
+  add_subdirectory(Wrapping)
+endif()
 if(LUMEN_BUILD_TESTING)
   add_subdirectory(Testing)
 endif()

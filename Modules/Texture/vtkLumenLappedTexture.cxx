@@ -1,6 +1,7 @@
 #include "vtkLumenLappedTexture.h"
 
 #include "lumenError.h"
+#include "lumenTextureStage.h"
 #include "lumenTwoHalves.h"
 
 #include <vtkCallbackCommand.h>
@@ -44,6 +45,54 @@ void vtkLumenLappedTexture::SetAlphaMask(vtkImageData* mask)
     this->AlphaMask = mask;
     this->Modified();
   }
+}
+
+vtkImageData* vtkLumenLappedTexture::GetAlphaMask() const
+{
+  return this->AlphaMask;
+}
+
+bool vtkLumenLappedTexture::SetParametersJSON(const char* text)
+{
+  lumen::texture::TextureStageParameters p;
+  try
+  {
+    lumen::Json json = text ? lumen::Json::parse(text) : lumen::Json();
+    // A whole run.json (it has a "source"): its section, as the single-stage commands read it.
+    if (json.is_object() && json.contains("source") && json.contains("texture"))
+    {
+      json = json["texture"];
+    }
+    p = lumen::texture::TextureStageParameters::FromJson(json, "texture");
+  }
+  catch (const lumen::Json::exception& e)
+  {
+    vtkErrorMacro(<< "texture parameters: not valid JSON (" << e.what() << ")");
+    return false;
+  }
+  catch (const lumen::Error& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+  this->SetPatchSize(p.PatchSize);
+  this->SetTexelsPerMm(p.TexelsPerMm);
+  this->SetMaxStretch(p.MaxStretch);
+  this->SetSeed(p.Seed);
+  this->SetTextureWidth(p.TextureSize);
+  this->SetTextureHeight(p.TextureSize);
+  return true;
+}
+
+std::string vtkLumenLappedTexture::GetParametersJSON()
+{
+  lumen::texture::TextureStageParameters p;
+  p.PatchSize = this->PatchSize;
+  p.TexelsPerMm = this->TexelsPerMm;
+  p.MaxStretch = this->MaxStretch;
+  p.Seed = this->Seed;
+  p.TextureSize = std::max(this->TextureWidth, this->TextureHeight);
+  return p.ToJson().dump(2);
 }
 
 namespace

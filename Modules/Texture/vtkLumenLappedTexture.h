@@ -37,6 +37,7 @@
 
 #include <atomic>
 #include <memory>
+#include <string>
 
 class vtkImageData;
 
@@ -104,7 +105,7 @@ public:
   /// component is the alpha (1 component: grey; 2: grey + alpha; 4: RGBA). Default none (no
   /// overlays).
   void SetAlphaMask(vtkImageData* mask);
-  vtkImageData* GetAlphaMask() const { return this->AlphaMask; }
+  vtkImageData* GetAlphaMask() const;
   ///@}
 
   /// Number of overlay cells (Layer 1) in the last output.
@@ -112,6 +113,31 @@ public:
 
   /// Patches, coverage, flipped triangles and distortion of the last run.
   const lumen::texture::LappedTextureResult& GetResult() const { return this->Result; }
+
+  ///@{
+  /// The last run's figures as the texture stage reports them (evaluation.json's "texture"):
+  /// fraction of the input's triangles with valid coordinates, patches, triangles whose texture
+  /// is mirrored, and the mean and 95th percentile of the area and angle distortion.
+  double GetCoverage() const { return this->Result.Coverage(); }
+  vtkIdType GetNumberOfPatches() const
+  {
+    return static_cast<vtkIdType>(this->Result.Patches.size());
+  }
+  vtkIdType GetNumberOfFlippedTriangles() const { return this->Result.FlippedTriangles; }
+  double GetAreaDistortionMean() const { return this->Result.Distortion.AreaMean; }
+  double GetAreaDistortionP95() const { return this->Result.Distortion.AreaP95; }
+  double GetAngleDistortionMean() const { return this->Result.Distortion.AngleMean; }
+  double GetAngleDistortionP95() const { return this->Result.Distortion.AngleP95; }
+  ///@}
+
+  ///@{
+  /// The parameters as the "texture" section of run.json (patch_size, texels_per_mm,
+  /// max_stretch, seed, texture_size: the texture's width and height). SetParametersJSON takes a
+  /// whole run.json or the section alone, is strict, and returns false (an error naming the key,
+  /// nothing changed) on a bad one. "enabled" is `lumen run`'s and does not change the filter.
+  bool SetParametersJSON(const char* json);
+  std::string GetParametersJSON();
+  ///@}
 
   /// The parameters as the free function takes them.
   lumen::texture::LappedTextureParameters GetParameters() const;
