@@ -57,6 +57,9 @@ if(LUMEN_WRAP_PYTHON)
     set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python 3 with python3-vtk9")
   endif()
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  # Where the package `lumen` is in the build tree: PYTHONPATH for `import lumen`.
+  set(LUMEN_PYTHON_DESTINATION lib/python3/dist-packages)
+  set(LUMEN_PYTHON_PATH ${PROJECT_BINARY_DIR}/${LUMEN_PYTHON_DESTINATION})
 endif()
 
 if(LUMEN_BUILD_TESTING)

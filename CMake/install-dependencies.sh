@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri libx11-dev
   parallel # the CLI tests run an emitted `lumen sweep --emit parallel` file with it
+  python3-vtk9 python3-dev python3-pytest # the Python package `lumen` and its tests
 )
 
 missing=()

@@ -1,10 +1,7 @@
 # The Python package `lumen`: one extension module per VTK module (lumen.vtkLumenFilters,
 # lumen.vtkLumenRendering) and lumen/__init__.py, which imports both. In the build tree it is
-# build/lib/python3/dist-packages/lumen, so PYTHONPATH=build/lib/python3/dist-packages is all
+# ${LUMEN_PYTHON_PATH}/lumen, so PYTHONPATH=${LUMEN_PYTHON_PATH} is all
 # `import lumen` needs (the extensions find their libraries through their RPATH).
-set(LUMEN_PYTHON_DESTINATION lib/python3/dist-packages)
-set(LUMEN_PYTHON_PATH ${PROJECT_BINARY_DIR}/${LUMEN_PYTHON_DESTINATION} PARENT_SCOPE)
-
 vtk_module_wrap_python(
   MODULES ${lumen_vtk_modules}
   TARGET Lumen::vtkLumenPythonModules

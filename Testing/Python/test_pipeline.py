@@ -1,0 +1,148 @@
+"""The whole pipeline driven from Python gives what `lumen run` gives for the same parameters."""
+
+import json
+import time
+
+import pytest
+
+import lumen
+from conftest import Messages
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+TOLERANCE = 1e-9
+
+
+def read_polydata(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def assert_close(actual, expected, what):
+    assert abs(actual - expected) <= TOLERANCE, f"{what}: {actual!r} vs the CLI's {expected!r}"
+
+
+def test_filters_take_vtk_python_objects(cli_run):
+    out, _ = cli_run
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(str(out / "surface.vtp"))
+    centroids = lumen.vtkLumenSliceCentroids()
+    centroids.SetInputConnection(reader.GetOutputPort())
+    centroids.Update()
+    assert centroids.GetOutput().GetNumberOfPoints() > 10
+    assert centroids.GetOutput().GetPointData().GetArray("EquivalentRadius") is not None
+
+
+def test_python_pipeline_matches_the_cli(cli_run, python_pipeline):
+    out, _ = cli_run
+    evaluation = json.loads((out / "evaluation.json").read_text())
+    p = python_pipeline
+    phantom = p["phantom"]
+    assessor = lumen.vtkLumenEvaluation()
+    masks = json.loads(assessor.CompareMasks(p["segmentation"].GetOutput(),
+                                             phantom.GetTruthMaskOutput()))
+    for key in ("dice", "jaccard", "volume_ml", "mean_surface_distance_mm", "hausdorff95_mm"):
+        assert_close(masks[key], evaluation["segmentation"][key], "segmentation " + key)
+    assert 0.98 < masks["dice"] < 1.0
+
+    surface = p["surface"].GetOutput()
+    path = p["spline"].GetOutput()
+    error = json.loads(assessor.EvaluatePath(path, phantom.GetCenterlineOutput(), surface))
+    for key in ("mean_distance", "p95_distance", "max_distance", "coverage", "inside_fraction",
+                "minimum_clearance", "path_length"):
+        assert_close(error[key], evaluation["path"][key], "path " + key)
+    assert error["samples"] == evaluation["path"]["samples"]
+
+    texture = p["texture"]
+    t = evaluation["texture"]
+    assert_close(texture.GetCoverage(), t["coverage"], "texture coverage")
+    assert texture.GetNumberOfPatches() == t["patches"]
+    assert texture.GetNumberOfFlippedTriangles() == t["flipped_triangles"]
+    assert_close(texture.GetAreaDistortionMean(), t["area_distortion_mean"], "area distortion")
+    assert_close(texture.GetAngleDistortionP95(), t["angle_distortion_p95"], "angle distortion")
+
+    # The path itself, sample by sample, against the CLI's path.vtp.
+    cli_path = read_polydata(out / "path.vtp")
+    assert path.GetNumberOfPoints() == cli_path.GetNumberOfPoints()
+    for i in range(0, path.GetNumberOfPoints(), 7):
+        for a, b in zip(path.GetPoint(i), cli_path.GetPoint(i)):
+            assert_close(a, b, f"path point {i}")
+
+
+def test_parameters_round_trip_as_run_json(cli_run, python_pipeline):
+    _, run_json = cli_run
+    saved = json.loads(run_json)
+    for name in ("phantom", "segmentation", "surface", "texture"):
+        assert json.loads(python_pipeline[name].GetParametersJSON()) == saved[name], name
+
+
+def test_segmentation_reports_progress(python_pipeline):
+    progress = python_pipeline["progress"]
+    assert len(progress) >= 10
+    assert progress == sorted(progress)
+    assert progress[-1] == 1.0
+
+
+def test_whole_run_matches_the_cli(cli_run):
+    out, run_json = cli_run
+    run = lumen.vtkLumenRun()
+    assert run.SetParametersJSON(run_json)
+    stages = []
+    run.AddObserver(vtkCommand.ProgressEvent,
+                    lambda caller, event: stages.append(caller.GetProgressText()))
+    run.Update()
+    evaluation = json.loads((out / "evaluation.json").read_text())
+    ours = json.loads(run.GetEvaluationJSON())
+    for section in ("segmentation", "path", "texture"):
+        for key, value in evaluation[section].items():
+            assert_close(ours[section][key], value, section + " " + key)
+    assert json.loads(run.GetParametersJSON()) == json.loads(run_json)
+    assert run.GetPolyDataOutput(run.PATH).GetNumberOfPoints() == evaluation["path"]["samples"]
+    assert run.GetOutput(run.MASK).GetDimensions() == (96, 96, 128)
+    assert {"source", "segment", "surface", "texture", "path"} <= set(stages)
+
+
+def test_abort_from_a_progress_observer_stops_the_segmentation(python_pipeline):
+    segmentation = lumen.vtkLumenSegmentation()
+    segmentation.SetParametersJSON(python_pipeline["segmentation"].GetParametersJSON())
+    segmentation.SetInputData(python_pipeline["phantom"].GetOutput())
+    calls = []
+
+    def abort(caller, event):
+        calls.append(caller.GetProgress())
+        caller.SetAbortExecute(1)
+
+    segmentation.AddObserver(vtkCommand.ProgressEvent, abort)
+    start = time.monotonic()
+    segmentation.Update()
+    elapsed = time.monotonic() - start
+    assert calls, "no progress was reported"
+    assert segmentation.GetOutput().GetNumberOfPoints() == 0
+    assert segmentation.GetLevelSetOutput().GetNumberOfPoints() == 0
+    assert elapsed < 0.5 + 0.5  # the stage stops within 0.5 s; the rest is the speed image's set-up
+
+
+@pytest.mark.parametrize("json_text, key", [
+    ('{"iterations": "many"}', "iterations"),
+    ('{"curvature": 0.2, "balloon": 1}', "balloon"),
+    ('{"propagation": 1.0', "not valid JSON"),
+])
+def test_bad_segmentation_parameters_are_an_error_naming_them(json_text, key):
+    segmentation = lumen.vtkLumenSegmentation()
+    before = segmentation.GetParametersJSON()
+    messages = Messages(segmentation)
+    assert not segmentation.SetParametersJSON(json_text)
+    assert len(messages.errors) == 1 and key in messages.errors[0], messages.errors
+    assert segmentation.GetParametersJSON() == before
+
+
+def test_a_seed_outside_the_volume_fails_the_update(python_pipeline):
+    segmentation = lumen.vtkLumenSegmentation()
+    segmentation.SetInputData(python_pipeline["phantom"].GetOutput())
+    segmentation.AddSeed(1e4, 0.0, 0.0, 3.0)
+    messages = Messages(segmentation)
+    segmentation.Update()
+    assert any("seed" in m for m in messages.errors), messages.errors
+    assert segmentation.GetOutput().GetNumberOfPoints() == 0
