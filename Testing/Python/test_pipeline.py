@@ -146,3 +146,57 @@ def test_a_seed_outside_the_volume_fails_the_update(python_pipeline):
     segmentation.Update()
     assert any("seed" in m for m in messages.errors), messages.errors
     assert segmentation.GetOutput().GetNumberOfPoints() == 0
+
+
+def test_seeds_json_sets_the_phantoms_seeds(cli_run, python_pipeline):
+    _, run_json = cli_run
+    segmentation = lumen.vtkLumenSegmentation()
+    assert segmentation.SetSeedsJSON(python_pipeline["phantom"].GetSeedsJSON())
+    saved = json.loads(run_json)["segmentation"]["seeds"]
+    assert json.loads(segmentation.GetParametersJSON())["seeds"] == saved
+    messages = Messages(segmentation)
+    assert not segmentation.SetSeedsJSON('{"seeds": [{"radius": 3}]}')
+    assert len(messages.errors) == 1 and "seeds[0]" in messages.errors[0], messages.errors
+    assert segmentation.GetNumberOfSeeds() == len(saved)
+
+
+def edge_neighbors(polydata):
+    array = polydata.GetCellData().GetArray("EdgeNeighbors")
+    return [[int(array.GetComponent(t, k)) for k in range(3)]
+            for t in range(array.GetNumberOfTuples())]
+
+
+def test_dual_graph_of_the_closed_surface(python_pipeline):
+    graph = lumen.vtkLumenDualGraph()
+    graph.SetInputConnection(python_pipeline["surface"].GetOutputPort())
+    graph.Update()
+    mesh = graph.GetOutput()
+    neighbors = edge_neighbors(mesh)
+    assert len(neighbors) == mesh.GetNumberOfPolys() > 1000
+    assert graph.GetNumberOfBoundaryEdges() == graph.GetNumberOfNonManifoldEdges() == 0
+    polys = mesh.GetPolys().GetData()
+    corners = [tuple(int(polys.GetValue(4 * t + 1 + k)) for k in range(3))
+               for t in range(len(neighbors))]
+    for t, across in enumerate(neighbors):
+        for k, u in enumerate(across):
+            # Edge k of t (corners k, k + 1) is an edge of u, and t is u's neighbour across it.
+            edge = {corners[t][k], corners[t][(k + 1) % 3]}
+            assert edge <= set(corners[u]), (t, k, u)
+            assert neighbors[u].count(t) == 1, (t, u)
+
+
+def test_dual_graph_of_an_open_surface_marks_its_boundary(python_pipeline):
+    from vtkmodules.vtkCommonDataModel import vtkPlane
+    from vtkmodules.vtkFiltersCore import vtkClipPolyData
+    plane = vtkPlane()
+    plane.SetOrigin(python_pipeline["surface"].GetOutput().GetCenter())
+    plane.SetNormal(0.0, 0.0, 1.0)
+    clip = vtkClipPolyData()
+    clip.SetClipFunction(plane)
+    clip.SetInputConnection(python_pipeline["surface"].GetOutputPort())
+    graph = lumen.vtkLumenDualGraph()
+    graph.SetInputConnection(clip.GetOutputPort())
+    graph.Update()
+    marks = sum(row.count(-1) for row in edge_neighbors(graph.GetOutput()))
+    assert graph.GetNumberOfBoundaryEdges() > 10
+    assert marks == graph.GetNumberOfBoundaryEdges()

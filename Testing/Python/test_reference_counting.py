@@ -10,7 +10,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 CYCLES = 1000
 CLASSES = ["vtkLumenPhantomSource", "vtkLumenSegmentation", "vtkLumenSurface",
            "vtkLumenLappedTexture", "vtkLumenSliceCentroids", "vtkLumenBSplinePath",
-           "vtkLumenRun", "vtkLumenEvaluation", "vtkLumenWalkThroughCamera",
+           "vtkLumenDualGraph", "vtkLumenRun", "vtkLumenEvaluation", "vtkLumenWalkThroughCamera",
            "vtkLumenEndoscopeStyle", "vtkLumenTrackballStyle"]
 
 

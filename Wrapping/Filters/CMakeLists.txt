@@ -1,8 +1,9 @@
 # Lumen::vtkLumenFilters — the VTK filters of Lumen::Path and Lumen::Texture (their headers are
 # listed for the wrappers, their code comes from the stage libraries) and VTK algorithms around
 # the stages that are not VTK filters: the phantom, the segmentation, the surface, the whole run,
-# and the evaluation against the phantom's ground truth.
+# the evaluation against the phantom's ground truth, and the dual graph of Lumen::Mesh.
 set(classes
+  vtkLumenDualGraph
   vtkLumenEvaluation
   vtkLumenPhantomSource
   vtkLumenRun
@@ -24,5 +25,6 @@ vtk_module_link(Lumen::vtkLumenFilters
     Lumen::Path
     Lumen::Texture
   PRIVATE
+    Lumen::Mesh
     Lumen::Pipeline)
 lumen_set_warnings(vtkLumenFilters)

@@ -112,6 +112,22 @@ int vtkLumenSegmentation::GetNumberOfSeeds()
   return static_cast<int>(this->Internal->Parameters.Seeds.size());
 }
 
+bool vtkLumenSegmentation::SetSeedsJSON(const char* json)
+{
+  try
+  {
+    this->Internal->Parameters.Seeds = lumen::segmentation::SegmentationParameters::SeedsFromJson(
+      lumen::vtkwrap::StageJson(json, "seeds", "seeds"), "seeds");
+  }
+  catch (const lumen::Error& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+  this->Modified();
+  return true;
+}
+
 bool vtkLumenSegmentation::SetParametersJSON(const char* json)
 {
   try

@@ -104,6 +104,11 @@ public:
   int GetNumberOfSeeds();
   ///@}
 
+  /// Replaces the seeds with those of a seeds.json (`lumen phantom`'s, or
+  /// vtkLumenPhantomSource::GetSeedsJSON): its "seeds" list of {"point", "radius"}. False (an
+  /// error naming the entry, the seeds unchanged) on a bad one.
+  bool SetSeedsJSON(const char* json);
+
   ///@{
   /// Threads of the ITK filters inside (0, the default: ITK's choice). The result does not
   /// depend on it.
