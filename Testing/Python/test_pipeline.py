@@ -200,3 +200,30 @@ def test_dual_graph_of_an_open_surface_marks_its_boundary(python_pipeline):
     marks = sum(row.count(-1) for row in edge_neighbors(graph.GetOutput()))
     assert graph.GetNumberOfBoundaryEdges() > 10
     assert marks == graph.GetNumberOfBoundaryEdges()
+
+
+def compare_json(actual, expected, where):
+    """Numbers within TOLERANCE, everything else equal, key by key."""
+    if isinstance(expected, dict):
+        assert set(actual) == set(expected), where
+        for key in expected:
+            compare_json(actual[key], expected[key], where + "." + key)
+    elif isinstance(expected, (int, float)) and not isinstance(expected, bool):
+        assert_close(actual, expected, where)
+    else:
+        assert actual == expected, where
+
+
+def test_coverage_matches_the_cli(cli_run, python_pipeline):
+    out, _ = cli_run
+    coverage = lumen.vtkLumenCoverage()
+    coverage.SetInputConnection(python_pipeline["surface"].GetOutputPort())
+    coverage.SetPathConnection(python_pipeline["spline"].GetOutputPort())
+    coverage.Update()
+    compare_json(json.loads(coverage.GetStudyJSON()),
+                 json.loads((out / "coverage.json").read_text()), "coverage")
+    seen = coverage.GetOutput().GetCellData().GetArray("Seen")
+    assert seen.GetNumberOfTuples() == coverage.GetOutput().GetNumberOfCells()
+    study = json.loads(coverage.GetStudyJSON())
+    assert sum(seen.GetValue(i) for i in range(seen.GetNumberOfTuples())) == \
+        study["after_visits"]["seen_triangles"]

@@ -11,7 +11,7 @@ CYCLES = 1000
 CLASSES = ["vtkLumenPhantomSource", "vtkLumenSegmentation", "vtkLumenSurface",
            "vtkLumenLappedTexture", "vtkLumenSliceCentroids", "vtkLumenBSplinePath",
            "vtkLumenDualGraph", "vtkLumenRun", "vtkLumenEvaluation", "vtkLumenWalkThroughCamera",
-           "vtkLumenEndoscopeStyle", "vtkLumenTrackballStyle"]
+           "vtkLumenCoverage", "vtkLumenEndoscopeStyle", "vtkLumenTrackballStyle"]
 
 
 def test_every_class_is_destroyed_when_dropped():

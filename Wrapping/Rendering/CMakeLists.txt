@@ -1,8 +1,9 @@
 # Lumen::vtkLumenRendering — the interactor styles of Lumen::Rendering (the endoscope and the
 # external trackball; their headers are listed for the wrappers, their code comes from the stage
-# library) and the walk-through camera.
+# library), the walk-through camera and the coverage study.
 vtk_module_add_module(Lumen::vtkLumenRendering
   CLASSES
+    vtkLumenCoverage
     vtkLumenWalkThroughCamera
   HEADERS
     ${PROJECT_SOURCE_DIR}/Modules/Rendering/vtkLumenEndoscopeStyle.h
