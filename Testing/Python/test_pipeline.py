@@ -122,6 +122,11 @@ def test_abort_from_a_progress_observer_stops_the_segmentation(python_pipeline):
     assert segmentation.GetOutput().GetNumberOfPoints() == 0
     assert segmentation.GetLevelSetOutput().GetNumberOfPoints() == 0
     assert elapsed < 0.5 + 0.5  # the stage stops within 0.5 s; the rest is the speed image's set-up
+    # The next update starts afresh (the executive clears the flag) and completes.
+    segmentation.RemoveAllObservers()
+    segmentation.Modified()
+    segmentation.Update()
+    assert segmentation.GetOutput().GetNumberOfPoints() == 96 * 96 * 128
 
 
 @pytest.mark.parametrize("json_text, key", [

@@ -1,5 +1,5 @@
-"""No leak: every Lumen algorithm, connected as in a pipeline and updated or not, is destroyed
-(its C++ DeleteEvent fires) once Python drops it, 1,000 times over."""
+"""No leak: every Lumen class, alone or connected as in a pipeline, updated or not, is destroyed
+(its C++ DeleteEvent fires) once Python drops it, in 1,000 create/drop cycles each."""
 
 import gc
 
@@ -16,15 +16,14 @@ CLASSES = ["vtkLumenPhantomSource", "vtkLumenSegmentation", "vtkLumenSurface",
 
 def test_every_class_is_destroyed_when_dropped():
     deleted = []
-    for cycle in range(CYCLES):
-        name = CLASSES[cycle % len(CLASSES)]
-        obj = getattr(lumen, name)()
-        obj.AddObserver(vtkCommand.DeleteEvent, lambda caller, event, n=name: deleted.append(n))
-        del obj
-    gc.collect()
-    assert len(deleted) == CYCLES
     for name in CLASSES:
-        assert deleted.count(name) >= CYCLES // len(CLASSES), name
+        for cycle in range(CYCLES):
+            obj = getattr(lumen, name)()
+            obj.AddObserver(vtkCommand.DeleteEvent, lambda caller, event, n=name: deleted.append(n))
+            del obj
+    gc.collect()
+    for name in CLASSES:
+        assert deleted.count(name) == CYCLES, name
 
 
 def test_connected_pipelines_and_their_outputs_are_destroyed(cli_run):
