@@ -104,6 +104,29 @@ def test_whole_run_matches_the_cli(cli_run):
     assert {"source", "segment", "surface", "texture", "path"} <= set(stages)
 
 
+def test_whole_run_on_a_volume_file_feeds_image_filters(cli_run, python_pipeline):
+    # A user's volume is read when the pipeline asks for information, so an image filter
+    # downstream gets the whole grid.
+    from vtkmodules.vtkImagingCore import vtkImageCast
+    out, run_json = cli_run
+    parameters = json.loads(run_json)
+    parameters["source"] = str(out / "volume.nrrd")
+    del parameters["phantom"]
+    parameters["texture"]["enabled"] = False
+    run = lumen.vtkLumenRun()
+    assert run.SetParametersJSON(json.dumps(parameters))
+    cast = vtkImageCast()
+    cast.SetInputConnection(run.GetOutputPort(run.MASK))
+    cast.SetOutputScalarTypeToFloat()
+    cast.Update()
+    assert cast.GetOutput().GetDimensions() == (96, 96, 128)
+    masks = json.loads(lumen.vtkLumenEvaluation().CompareMasks(
+        run.GetOutput(run.MASK), python_pipeline["segmentation"].GetOutput()))
+    assert masks["dice"] == 1.0
+    assert run.GetEvaluationJSON() == "null"
+    assert run.GetPolyDataOutput(run.TEXTURED_SURFACE).GetNumberOfPoints() == 0
+
+
 def test_abort_from_a_progress_observer_stops_the_segmentation(python_pipeline):
     segmentation = lumen.vtkLumenSegmentation()
     segmentation.SetParametersJSON(python_pipeline["segmentation"].GetParametersJSON())

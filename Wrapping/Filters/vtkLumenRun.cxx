@@ -4,6 +4,7 @@
 
 #include "lumenError.h"
 #include "lumenPipeline.h"
+#include "lumenVolumeIO.h"
 
 #include <vtkImageData.h>
 #include <vtkInformation.h>
@@ -13,6 +14,7 @@
 #include <vtkStreamingDemandDrivenPipeline.h>
 
 #include <map>
+#include <optional>
 
 vtkStandardNewMacro(vtkLumenRun);
 
@@ -25,6 +27,11 @@ struct vtkLumenRun::Internals
   lumen::Json Evaluation;
   vtkSmartPointer<vtkImageData> TextureImage;
   bool Ran = false; ///< Effective and Evaluation are those of Parameters
+  /// A user's volume, read by RequestInformation (its grid is the images' extent) for
+  /// RequestData, with the parameters LoadSource completed; kept until the next update.
+  std::optional<lumen::pipeline::RunResult> Source;
+  lumen::pipeline::RunParameters SourceParameters;
+  bool SourceCancelled = false; ///< the read was aborted: the update ends there
   std::shared_ptr<std::atomic<bool>> Cancel = std::make_shared<std::atomic<bool>>(false);
 };
 
@@ -107,13 +114,40 @@ int vtkLumenRun::FillOutputPortInformation(int port, vtkInformation* info)
 int vtkLumenRun::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  // The phantom's grid is known before it is generated; a user's volume's only once it is read.
-  const lumen::pipeline::RunParameters& p = this->Internal->Parameters;
-  if (!p.IsPhantom())
+  // The phantom's grid is known before it is generated; a user's volume is read here, as VTK's
+  // readers read a header, so that image filters downstream see its extent.
+  this->Internal->Source.reset();
+  this->Internal->SourceCancelled = false;
+  lumen::ImageGeometry grid;
+  try
   {
+    if (this->Internal->Parameters.IsPhantom())
+    {
+      grid = lumen::phantom::GetGrid(this->Internal->Parameters.Phantom);
+    }
+    else
+    {
+      this->Internal->SourceParameters = this->Internal->Parameters;
+      this->SetProgressText(lumen::pipeline::StageName(Stage::Source));
+      const auto& share = StageShares().at(Stage::Source);
+      this->Internal->Source = lumen::pipeline::LoadSource(this->Internal->SourceParameters,
+        lumen::vtkwrap::AlgorithmProgress(this, this->Internal->Cancel, share.first, share.second));
+      this->SetProgressText(nullptr);
+      grid = lumen::io::GetGeometry(this->Internal->Source->Volume);
+    }
+  }
+  catch (const lumen::CancelledError&)
+  {
+    this->SetProgressText(nullptr);
+    this->Internal->SourceCancelled = true;
     return 1;
   }
-  const lumen::ImageGeometry grid = lumen::phantom::GetGrid(p.Phantom);
+  catch (const std::exception& e)
+  {
+    this->SetProgressText(nullptr);
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
   const int extent[6] = { 0, grid.Size[0] - 1, 0, grid.Size[1] - 1, 0, grid.Size[2] - 1 };
   for (int port = VOLUME; port <= MASK; ++port)
   {
@@ -135,6 +169,11 @@ int vtkLumenRun::RequestData(
   this->Internal->Evaluation = lumen::Json();
   this->Internal->TextureImage = nullptr;
   this->Internal->Ran = false;
+  if (this->Internal->SourceCancelled)
+  {
+    this->Internal->SourceCancelled = false;
+    return 1;
+  }
   lumen::pipeline::RunParameters parameters = this->Internal->Parameters;
   lumen::pipeline::RunCallbacks callbacks;
   callbacks.Begin = [this](Stage stage)
@@ -147,7 +186,17 @@ int vtkLumenRun::RequestData(
   lumen::pipeline::RunResult result;
   try
   {
-    result = lumen::pipeline::ExecuteRun(parameters, callbacks);
+    if (this->Internal->Source)
+    {
+      result = std::move(*this->Internal->Source);
+      parameters = this->Internal->SourceParameters;
+      this->Internal->Source.reset();
+      lumen::pipeline::RunStages(parameters, result, callbacks);
+    }
+    else
+    {
+      result = lumen::pipeline::ExecuteRun(parameters, callbacks);
+    }
   }
   catch (const lumen::CancelledError&)
   {

@@ -2,8 +2,10 @@
 // segmentation, surface, texture, path and, on the phantom, the evaluation against its ground
 // truth) as a VTK source, parameters as run.json. Outputs: 0 the volume, 1 the mask (images),
 // 2 the surface, 3 the lapped-textured surface (empty when the texture is disabled), 4 the slice
-// centroids, 5 the path (poly data). Files are not written; `lumen run --config` on
-// GetParametersJSON's text reproduces the run.
+// centroids, 5 the path (poly data). A user's volume is read when the pipeline asks for the
+// outputs' information (UpdateInformation, as a reader reads its header), so image filters
+// downstream see its grid. Files are not written; `lumen run --config` on GetParametersJSON's
+// text reproduces the run.
 //
 // Error policy: bad parameters or a failing stage: vtkErrorMacro with the stage's message (a
 // parameter named by its run.json key), the request fails and the outputs are empty. Progress
