@@ -131,20 +131,20 @@ def test_abort_from_a_progress_observer_stops_the_segmentation(python_pipeline):
     segmentation = lumen.vtkLumenSegmentation()
     segmentation.SetParametersJSON(python_pipeline["segmentation"].GetParametersJSON())
     segmentation.SetInputData(python_pipeline["phantom"].GetOutput())
-    calls = []
+    aborted = []
 
     def abort(caller, event):
-        calls.append(caller.GetProgress())
-        caller.SetAbortExecute(1)
+        if caller.GetProgress() > 0.2 and not aborted:
+            aborted.append(time.monotonic())
+            caller.SetAbortExecute(1)
 
     segmentation.AddObserver(vtkCommand.ProgressEvent, abort)
-    start = time.monotonic()
     segmentation.Update()
-    elapsed = time.monotonic() - start
-    assert calls, "no progress was reported"
+    returned = time.monotonic()
+    assert aborted, "no progress past 0.2 was reported"
     assert segmentation.GetOutput().GetNumberOfPoints() == 0
     assert segmentation.GetLevelSetOutput().GetNumberOfPoints() == 0
-    assert elapsed < 0.5 + 0.5  # the stage stops within 0.5 s; the rest is the speed image's set-up
+    assert returned - aborted[0] < 0.5  # the pipeline layer's promise: stopped within 0.5 s
     # The next update starts afresh (the executive clears the flag) and completes.
     segmentation.RemoveAllObservers()
     segmentation.Modified()
