@@ -17,6 +17,7 @@
 #include <vtkAppendPolyData.h>
 #include <vtkAutoInit.h>
 #include <vtkCellArray.h>
+#include <vtkCleanPolyData.h>
 #include <vtkMapper.h>
 #include <vtkMatrix4x4.h>
 #include <vtkOBJReader.h>
@@ -26,6 +27,7 @@
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkPolyDataReader.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkRenderWindow.h>
@@ -39,6 +41,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
@@ -485,6 +488,66 @@ vtkSmartPointer<vtkPolyData> TrianglesForWriting(
   return result;
 }
 
+namespace
+{
+/// True when no point is a corner of two polygons: every triangle stores its corners on its own,
+/// as STL does and as some OBJ/PLY/VTK exporters do.
+bool IsTriangleSoup(vtkPolyData* mesh)
+{
+  if (mesh->GetNumberOfPolys() < 2)
+  {
+    return false;
+  }
+  std::vector<unsigned char> used(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (used[ids[i]])
+      {
+        return false;
+      }
+      used[ids[i]] = 1;
+    }
+  }
+  return true;
+}
+
+/// The mesh with its coincident points merged (within 1e-6 of its bounding box's diagonal: a
+/// float32 STL's rounding, far below any voxel) and its polygons wound consistently, with
+/// point normals. Without this an STL surface is one hole per triangle edge and the
+/// path finds no closed section. The winding follows the first triangle's (as written), so a
+/// mesh read from STL gives the same path as from the VTP it was written from. Says how many
+/// points were merged. vtkCleanPolyData, not its threaded static peer: with a tolerance the
+/// latter's merge depends on the threads' order (a run in ten left a few PLY points unmerged).
+vtkSmartPointer<vtkPolyData> MergeCoincidentPoints(vtkPolyData* mesh, const fs::path& path)
+{
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputData(mesh);
+  clean->ToleranceIsAbsoluteOff();
+  clean->SetTolerance(1e-6);
+  clean->ConvertLinesToPointsOff();
+  clean->ConvertPolysToLinesOff();
+  clean->ConvertStripsToPolysOff();
+  clean->Update();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(clean->GetOutputPort());
+  normals->ConsistencyOn();
+  normals->SplittingOff();
+  normals->ComputePointNormalsOn();
+  normals->ComputeCellNormalsOff();
+  normals->Update();
+  vtkSmartPointer<vtkPolyData> merged = normals->GetOutput();
+  const vtkIdType removed = mesh->GetNumberOfPoints() - merged->GetNumberOfPoints();
+  log::Info("read " + path.filename().string() + ": merged " + std::to_string(removed) +
+    " coincident points (" + std::to_string(merged->GetNumberOfPoints()) + " left)");
+  return merged;
+}
+} // namespace
+
 bool IsMeshPath(const fs::path& path)
 {
   const std::string ext = Extension(path);
@@ -542,7 +605,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const fs::path& path)
     CheckBinarySTLLength(path);
     vtkNew<vtkSTLReader> reader;
     reader->SetFileName(name.c_str());
-    reader->MergingOff();
+    reader->MergingOff(); // merged below, with a tolerance, like any triangle soup
     mesh = RunReader(reader, path, ext, capture);
   }
   else if (ext == ".obj")
@@ -572,6 +635,12 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const fs::path& path)
       std::to_string(mesh->GetNumberOfPoints()) + " points, " +
       std::to_string(mesh->GetNumberOfCells()) + " cells; damaged, truncated or empty " +
       FormatName(ext) + " file)");
+  }
+  // A textured soup keeps its corners apart: its texture seams live there.
+  if (ext == ".stl" ||
+    (ext != ".3ds" && mesh->GetPointData()->GetTCoords() == nullptr && IsTriangleSoup(mesh)))
+  {
+    mesh = MergeCoincidentPoints(mesh, path);
   }
   return mesh;
 }

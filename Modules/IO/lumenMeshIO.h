@@ -17,7 +17,10 @@ namespace lumen
 namespace io
 {
 
-/// Reads a mesh by extension (.vtp, .vtk, .stl, .obj, .ply, .3ds, .objbin/.bin). Throws
+/// Reads a mesh by extension (.vtp, .vtk, .stl, .obj, .ply, .3ds, .objbin/.bin). An STL mesh, and
+/// an untextured triangle soup in another format (no point shared by two polygons), has its
+/// coincident points merged (within 1e-6 of its size) and its winding made consistent, with a
+/// message saying how many points were merged: STL stores three corners per triangle. Throws
 /// lumen::Error naming the file for a missing, truncated, garbage or unknown-extension file.
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::filesystem::path& path);
 

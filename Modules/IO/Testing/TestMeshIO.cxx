@@ -2,19 +2,23 @@
 // clear lumen::Error (no VTK text on stderr) for garbage, truncated and unknown files.
 #include "lumenError.h"
 #include "lumenMeshIO.h"
+#include "lumenTestMeshes.h"
 #include "lumenTestSupport.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
+#include <vtkFeatureEdges.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSTLReader.h>
 #include <vtkSphereSource.h>
 #include <vtkTextureMapToSphere.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -63,6 +67,61 @@ void WriteBytes(const std::filesystem::path& path, const std::string& bytes)
 {
   std::ofstream stream(path, std::ios::binary);
   stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+/// A closed tube along z (radius 8, length 60, 24 sides, 31 rings) with a fan cap at each end,
+/// every third triangle wound the wrong way round, as a careless exporter writes it (the first
+/// triangle faces out).
+vtkSmartPointer<vtkPolyData> ClosedTubeMixedWinding()
+{
+  const int sides = 24, rings = 31;
+  std::vector<double> xyz;
+  for (int i = 0; i < rings; ++i)
+  {
+    for (int k = 0; k < sides; ++k)
+    {
+      const double a = 2.0 * M_PI * k / sides;
+      xyz.insert(xyz.end(), { 8.0 * std::cos(a), 8.0 * std::sin(a), 60.0 * i / (rings - 1) });
+    }
+  }
+  xyz.insert(xyz.end(), { 0.0, 0.0, 0.0, 0.0, 0.0, 60.0 });
+  std::vector<vtkIdType> tri;
+  auto add = [&tri](vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    if ((tri.size() / 3) % 3 == 2)
+    {
+      std::swap(b, c);
+    }
+    tri.insert(tri.end(), { a, b, c });
+  };
+  for (int i = 0; i + 1 < rings; ++i)
+  {
+    for (int k = 0; k < sides; ++k)
+    {
+      const vtkIdType a = i * sides + k, b = i * sides + (k + 1) % sides;
+      add(a, b, b + sides);
+      add(a, b + sides, a + sides);
+    }
+  }
+  const vtkIdType bottom = rings * sides, top = bottom + 1;
+  for (int k = 0; k < sides; ++k)
+  {
+    add(bottom, (k + 1) % sides, k);
+    add(top, (rings - 1) * sides + k, (rings - 1) * sides + (k + 1) % sides);
+  }
+  return lumen::test::MakePolyData(xyz, tri);
+}
+
+vtkIdType BoundaryEdges(vtkPolyData* mesh)
+{
+  vtkNew<vtkFeatureEdges> edges;
+  edges->SetInputData(mesh);
+  edges->BoundaryEdgesOn();
+  edges->FeatureEdgesOff();
+  edges->ManifoldEdgesOff();
+  edges->NonManifoldEdgesOff();
+  edges->Update();
+  return edges->GetOutput()->GetNumberOfLines();
 }
 
 class MeshRoundTrip : public ::testing::TestWithParam<const char*>
@@ -286,4 +345,88 @@ TEST(MeshIO, Garbage3DSIsRefused)
     EXPECT_THROW(lumen::io::ReadMesh(scratch / name), lumen::Error) << name;
     EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << name;
   }
+}
+
+TEST(MeshIO, StlCornersAreMergedIntoAClosedSurfaceWithConsistentNormals)
+{
+  ScratchFolder scratch;
+  auto tube = ClosedTubeMixedWinding();
+  ASSERT_EQ(BoundaryEdges(tube), 0);
+  const auto path = scratch / "tube.stl";
+  lumen::io::WriteMesh(tube, path);
+  // As stored: three corners of its own per triangle, so every edge bounds a hole.
+  vtkNew<vtkSTLReader> raw;
+  raw->SetFileName(path.string().c_str());
+  raw->MergingOff();
+  raw->Update();
+  ASSERT_EQ(raw->GetOutput()->GetNumberOfPoints(), 3 * tube->GetNumberOfPolys());
+  EXPECT_EQ(BoundaryEdges(raw->GetOutput()), 3 * tube->GetNumberOfPolys());
+
+  auto mesh = lumen::io::ReadMesh(path);
+  EXPECT_EQ(mesh->GetNumberOfPoints(), tube->GetNumberOfPoints());
+  EXPECT_EQ(mesh->GetNumberOfPolys(), tube->GetNumberOfPolys());
+  EXPECT_EQ(BoundaryEdges(mesh), 0);
+  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+  ASSERT_NE(normals, nullptr);
+  int inward = 0;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3], n[3];
+    mesh->GetPoint(i, p);
+    normals->GetTuple(i, n);
+    // Outward: away from the axis on the side, along -z / +z at the caps' centres.
+    const bool centre = std::hypot(p[0], p[1]) < 1e-6;
+    const double out = centre ? (p[2] < 30.0 ? -n[2] : n[2]) : p[0] * n[0] + p[1] * n[1];
+    inward += out > 0.0 ? 0 : 1;
+  }
+  EXPECT_EQ(inward, 0) << "normals not consistent and outward";
+}
+
+TEST(MeshIO, TriangleSoupInOtherFormatsIsMergedButSharedPointsAreKept)
+{
+  ScratchFolder scratch;
+  auto tube = ClosedTubeMixedWinding();
+  // The same tube as a soup: each triangle with corners of its own.
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (tube->GetPolys()->InitTraversal(); tube->GetPolys()->GetNextCell(n, ids);)
+  {
+    vtkIdType corners[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      corners[c] = points->InsertNextPoint(tube->GetPoint(ids[c]));
+    }
+    polys->InsertNextCell(3, corners);
+  }
+  vtkNew<vtkPolyData> soup;
+  soup->SetPoints(points);
+  soup->SetPolys(polys);
+  for (const char* ext : { ".vtk", ".ply", ".obj" })
+  {
+    const auto path = scratch / (std::string("soup") + ext);
+    lumen::io::WriteMesh(soup, path);
+    auto mesh = lumen::io::ReadMesh(path);
+    EXPECT_EQ(mesh->GetNumberOfPoints(), tube->GetNumberOfPoints()) << ext;
+    EXPECT_EQ(BoundaryEdges(mesh), 0) << ext;
+  }
+  // A mesh that shares its points is read as it is (no merging, the winding as written).
+  lumen::io::WriteMesh(tube, scratch / "shared.vtp");
+  auto shared = lumen::io::ReadMesh(scratch / "shared.vtp");
+  EXPECT_EQ(shared->GetNumberOfPoints(), tube->GetNumberOfPoints());
+  EXPECT_EQ(shared->GetPointData()->GetNormals(), nullptr);
+}
+
+TEST(MeshIO, AortaSurfaceAsStlIsClosedLikeItsVtp)
+{
+  LUMEN_REQUIRE_SHARED_DATA("vmtk-aorta/aorta-surface.vtp");
+  ScratchFolder scratch;
+  auto vtp = lumen::io::ReadMesh(lumen::test::SharedDataDir() / "vmtk-aorta/aorta-surface.vtp");
+  ASSERT_EQ(BoundaryEdges(vtp), 0);
+  lumen::io::WriteMesh(vtp, scratch / "aorta.stl");
+  auto stl = lumen::io::ReadMesh(scratch / "aorta.stl");
+  EXPECT_EQ(stl->GetNumberOfPoints(), vtp->GetNumberOfPoints());
+  EXPECT_EQ(stl->GetNumberOfPolys(), vtp->GetNumberOfPolys());
+  EXPECT_EQ(BoundaryEdges(stl), 0);
 }

@@ -5,7 +5,11 @@
 #include "lumenPath.h"
 #include "lumenTestSupport.h"
 
+#include <vtkMath.h>
 #include <vtkPolyData.h>
+
+#include <cmath>
+#include <iostream>
 
 TEST(PathRealData, AortaInletDownOneIliacStaysInsideAndNearVmtk)
 {
@@ -23,4 +27,27 @@ TEST(PathRealData, AortaInletDownOneIliacStaysInsideAndNearVmtk)
   EXPECT_GT(e.Coverage, 0.95);
   EXPECT_LE(e.MeanDistance, 1.0);
   EXPECT_LT(e.MaxDistance, 4.0);
+}
+
+TEST(PathRealData, AortaSurfaceWrittenAsStlGivesTheSamePath)
+{
+  LUMEN_REQUIRE_SHARED_DATA("vmtk-aorta/aorta-surface.vtp");
+  lumen::test::ScratchFolder scratch;
+  auto surface = lumen::io::ReadMesh(lumen::test::SharedDataDir() / "vmtk-aorta/aorta-surface.vtp");
+  lumen::io::WriteMesh(surface, scratch / "aorta.stl");
+  auto stl = lumen::io::ReadMesh(scratch / "aorta.stl");
+  lumen::path::PathParameters parameters;
+  const auto a = lumen::path::ComputePath(surface, parameters);
+  const auto b = lumen::path::ComputePath(stl, parameters);
+  ASSERT_EQ(a.Path->GetNumberOfPoints(), b.Path->GetNumberOfPoints());
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < a.Path->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a.Path->GetPoint(i, p);
+    b.Path->GetPoint(i, q);
+    worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  std::cout << "aorta STL vs VTP path: largest difference " << worst << " mm" << std::endl;
+  EXPECT_LE(worst, 1e-6);
 }
