@@ -34,6 +34,7 @@ struct SurfaceOptions
   std::string Seed;
   double Iso = 0.0;
   bool LevelSet = false;
+  bool Mask = false;
   lumen::cli::ParameterFlags<SurfaceParameters> Flags;
 };
 
@@ -43,9 +44,17 @@ SurfaceParameters EffectiveParameters(const SurfaceOptions& options, const CLI::
   SurfaceParameters parameters =
     lumen::pipeline::ReadStageParameters<SurfaceParameters>(options.Config, "surface");
   options.Flags.Apply(parameters);
+  if (options.LevelSet && options.Mask)
+  {
+    throw lumen::ParameterError("--mask: give --mask or --levelset, not both");
+  }
   if (options.LevelSet)
   {
     parameters.Input = "levelset";
+  }
+  if (options.Mask)
+  {
+    parameters.Input = "mask";
   }
   if (iso->count() > 0)
   {
@@ -78,7 +87,11 @@ lumen::cli::Command lumen::cli::AddSurfaceCommand(CLI::App& parent)
     "Parameters JSON: a run.json (its 'surface' section) or a surface's own parameters; flags "
     "win");
   RecordFlag(app, "input",
-    app->add_flag("--levelset", options->LevelSet, "The volume is a level set (zero crossing)"));
+    app->add_flag("--levelset", options->LevelSet,
+      "The volume is a level set (zero crossing, lumen < 0); found by itself for a float volume "
+      "that is mostly > 0 with values < 0"));
+  app->add_flag("--mask", options->Mask,
+    "The volume is a mask (lumen > 0) even when it looks like a level set");
   CLI::Option* iso =
     app->add_option("--iso", options->Iso, "Iso-value (default 0.5 for a mask, 0 for a level set)");
   RecordFlag(app, "iso", iso);
@@ -117,11 +130,26 @@ lumen::cli::Command lumen::cli::AddSurfaceCommand(CLI::App& parent)
     ProgressPrinter printer("surface");
     vtkSmartPointer<vtkImageData> image =
       lumen::io::ReadVolume(volume, {}, printer.GetProgress().Sub(0.0, 0.3, "reading"));
+    // A level set read as a mask gives the box around the organ: a plainly wrong surface.
+    SurfaceParameters effective = parameters;
+    if (effective.Input == "mask" && !options->Mask)
+    {
+      if (const auto why = lumen::surface::DescribeLevelSet(image))
+      {
+        lumen::log::Warning("surface: " + options->Volume + " is " + *why +
+          ": extracting its zero crossing as with --levelset (--mask reads it as a mask)");
+        effective.Input = "levelset";
+        if (iso->count() == 0)
+        {
+          effective.IsoValue.reset();
+        }
+      }
+    }
     lumen::surface::SurfaceResult result;
     try
     {
       result = lumen::surface::ExtractSurface(
-        image, parameters, printer.GetProgress().Sub(0.3, 1.0, "extracting"));
+        image, effective, printer.GetProgress().Sub(0.3, 1.0, "extracting"));
     }
     catch (const lumen::ParameterError& e)
     {
@@ -141,7 +169,7 @@ lumen::cli::Command lumen::cli::AddSurfaceCommand(CLI::App& parent)
       lumen::log::Warning("surface: " + p);
     }
     lumen::Json report{ { "volume", volume.filename().string() },
-      { "parameters", parameters.ToJson() }, { "surface", result.Quality.ToJson() } };
+      { "parameters", effective.ToJson() }, { "surface", result.Quality.ToJson() } };
     lumen::OutputTransaction transaction(folder, inputs);
     lumen::io::WriteMesh(result.Mesh, transaction.Stage(out.filename().string()));
     if (result.Decimated)

@@ -24,8 +24,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <numeric>
+#include <sstream>
 
 namespace lumen
 {
@@ -281,6 +283,34 @@ SurfaceQuality AnalyzeSurface(vtkPolyData* mesh)
     q.Genus = static_cast<int>((2 * q.Components - q.EulerCharacteristic) / 2);
   }
   return q;
+}
+
+std::optional<std::string> DescribeLevelSet(vtkImageData* image)
+{
+  vtkDataArray* scalars =
+    image && image->GetPointData() ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || scalars->GetNumberOfComponents() != 1 ||
+    (scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE))
+  {
+    return std::nullopt;
+  }
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  vtkIdType positive = 0, negative = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = scalars->GetComponent(i, 0);
+    positive += v > 0.0 ? 1 : 0;
+    negative += v < 0.0 ? 1 : 0;
+  }
+  if (negative == 0 || 2 * positive <= n)
+  {
+    return std::nullopt;
+  }
+  std::ostringstream s;
+  s << "a floating-point image with " << std::fixed << std::setprecision(1) << 100.0 * negative / n
+    << " % of its voxels < 0 and " << 100.0 * positive / n
+    << " % > 0, which looks like a level set (negative inside)";
+  return s.str();
 }
 
 SurfaceResult ExtractSurface(

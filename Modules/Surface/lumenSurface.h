@@ -75,6 +75,12 @@ struct SurfaceResult
   std::vector<std::string> Warnings;
 };
 
+/// Why `image` looks like a level set (lumen < 0) rather than a mask (lumen > 0), or nothing:
+/// a floating-point image with values of both signs whose positive part is most of its voxels.
+/// A mask's > 0 part is the organ, a small share of its volume; a level set's > 0 part is all
+/// the rest (VMTK writes them so), and read as a mask it gives the box around the organ.
+std::optional<std::string> DescribeLevelSet(vtkImageData* image);
+
 /// Extracts the lumen surface of a mask or level-set image. Throws lumen::ParameterError for
 /// bad parameters and lumen::Error when the image has no lumen (nothing at the iso-value).
 SurfaceResult ExtractSurface(

@@ -58,6 +58,34 @@ void WriteTube(const std::filesystem::path& file, double length, double r)
   WriteTubeTriangles(s, rings, sides);
 }
 
+/// A float NRRD of 40^3 voxels (1 mm, origin 0) holding f(x, y, z) at each voxel centre.
+template <class F>
+void WriteFloatVolume(const std::filesystem::path& file, F f)
+{
+  std::string text = "NRRD0004\ntype: float\ndimension: 3\nspace: left-posterior-superior\n"
+                     "sizes: 40 40 40\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n"
+                     "endian: little\nencoding: raw\nspace origin: (0,0,0)\n\n";
+  for (int k = 0; k < 40; ++k)
+  {
+    for (int j = 0; j < 40; ++j)
+    {
+      for (int i = 0; i < 40; ++i)
+      {
+        lumen::test::PutF32(text, static_cast<float>(f(i, j, k)));
+      }
+    }
+  }
+  lumen::test::WriteBytes(file, text);
+}
+
+/// Signed distance to a sphere of radius 10 mm at (20, 20, 20): negative inside, as VMTK writes
+/// a level set.
+double SphereLevelSet(int i, int j, int k)
+{
+  return std::sqrt((i - 20.0) * (i - 20.0) + (j - 20.0) * (j - 20.0) + (k - 20.0) * (k - 20.0)) -
+    10.0;
+}
+
 /// The centre line of WriteUTube's tube at arc length `a`: point (x, y, 0), tangent (tx, ty, 0).
 void UTubeCentre(double length, double bend, double a, double& x, double& y, double& tx, double& ty)
 {
@@ -170,6 +198,76 @@ TEST(CliPath, PathThroughATubeFollowsItsAxisAndEvaluateSaysSo)
   EXPECT_EQ(j["inside_fraction"].get<double>(), 1.0);
   EXPECT_GT(j["minimum_clearance"].get<double>(), 0.3 * 8.0);
   EXPECT_GT(j["coverage"].get<double>(), 0.85);
+}
+
+TEST(CliPath, PathThroughAnStlTubeWorksAsThroughItsVtk)
+{
+  // STL stores three corners per triangle; read as they are, the tube is all holes and no plane
+  // cuts a closed section.
+  ScratchFolder scratch;
+  WriteTube(scratch / "tube.vtk", 100.0, 8.0);
+  const std::string stl = (scratch / "tube.stl").string();
+  ASSERT_EQ(RunLumen({ "-q", "convert", (scratch / "tube.vtk").string(), stl }).ExitCode, 0);
+  const auto info = RunLumen({ "info", "--json", stl });
+  ASSERT_EQ(info.ExitCode, 0) << info.Err;
+  EXPECT_EQ(lumen::Json::parse(info.Out)["points"].get<int>(), 81 * 32 + 2);
+  EXPECT_NE(info.Err.find("merged"), std::string::npos) << info.Err;
+  const auto r = RunLumen({ "-q", "path", stl, "--out", (scratch / "stl.vtp").string(), "--start",
+    "6,0.5,0", "--end", "94,0,-0.5", "--spacing", "2" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  const auto report = lumen::ReadJsonFile(scratch / "stl-path.json");
+  EXPECT_GT(report["centroids"].get<int>(), 30);
+  WriteAxis(scratch / "axis.vtk", 100.0);
+  const auto e = RunLumen({ "evaluate", "--path", (scratch / "stl.vtp").string(),
+    "--truth-centerline", (scratch / "axis.vtk").string(), "--mesh", stl });
+  ASSERT_EQ(e.ExitCode, 0) << e.Err;
+  const auto j = lumen::Json::parse(e.Out);
+  EXPECT_LT(j["mean_distance"].get<double>(), 0.2);
+  EXPECT_EQ(j["inside_fraction"].get<double>(), 1.0);
+}
+
+TEST(CliPath, SurfaceOfALevelSetReadAsAMaskIsTheZeroCrossingWithAWarning)
+{
+  ScratchFolder scratch;
+  const std::string levelSet = (scratch / "levelset.nrrd").string();
+  WriteFloatVolume(levelSet, SphereLevelSet);
+  const double sphereArea = 4.0 * M_PI * 100.0;
+
+  // No flag: found to be a level set, said so naming --levelset, and the sphere comes out.
+  const auto found = RunLumen({ "surface", levelSet, "--out", (scratch / "found.vtp").string() });
+  ASSERT_EQ(found.ExitCode, 0) << found.Err;
+  EXPECT_NE(found.Err.find("looks like a level set"), std::string::npos) << found.Err;
+  EXPECT_NE(found.Err.find("--levelset"), std::string::npos) << found.Err;
+  const auto report = lumen::ReadJsonFile(scratch / "found-quality.json");
+  EXPECT_EQ(report["parameters"]["input"], "levelset");
+  EXPECT_NEAR(report["surface"]["area"].get<double>(), sphereArea, 0.05 * sphereArea);
+
+  // --levelset: the same surface, no warning.
+  const auto given =
+    RunLumen({ "surface", levelSet, "--levelset", "--out", (scratch / "given.vtp").string() });
+  ASSERT_EQ(given.ExitCode, 0) << given.Err;
+  EXPECT_EQ(given.Err.find("looks like a level set"), std::string::npos) << given.Err;
+  EXPECT_NEAR(lumen::ReadJsonFile(scratch / "given-quality.json")["surface"]["area"].get<double>(),
+    report["surface"]["area"].get<double>(), 1e-6);
+
+  // --mask forces a mask: the > 0 part, the box around the sphere (and its inside wall).
+  const auto forced =
+    RunLumen({ "surface", levelSet, "--mask", "--out", (scratch / "forced.vtp").string() });
+  ASSERT_EQ(forced.ExitCode, 0) << forced.Err;
+  EXPECT_GT(lumen::ReadJsonFile(scratch / "forced-quality.json")["surface"]["area"].get<double>(),
+    4.0 * sphereArea);
+  EXPECT_LUMEN_ERROR(RunLumen({ "surface", levelSet, "--mask", "--levelset", "--out",
+                       (scratch / "x.vtp").string() }),
+    2, "--mask");
+
+  // A float mask (1 inside, 0 outside) and a float image mostly < 0 are masks: no warning.
+  const std::string mask = (scratch / "mask.nrrd").string();
+  WriteFloatVolume(
+    mask, [](int i, int j, int k) { return SphereLevelSet(i, j, k) < 0 ? 1.0 : 0.0; });
+  const auto asMask = RunLumen({ "surface", mask, "--out", (scratch / "mask.vtp").string() });
+  ASSERT_EQ(asMask.ExitCode, 0) << asMask.Err;
+  EXPECT_EQ(asMask.Err.find("level set"), std::string::npos) << asMask.Err;
+  EXPECT_EQ(lumen::ReadJsonFile(scratch / "mask-quality.json")["parameters"]["input"], "mask");
 }
 
 TEST(CliPath, BadInputIsOneLineAndWritesNothing)
