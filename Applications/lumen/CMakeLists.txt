@@ -12,7 +12,8 @@ add_executable(lumen
   lumenCommandPath.cxx
   lumenCommandEvaluate.cxx
   lumenCommandRender.cxx
-  lumenCommandCoverage.cxx)
+  lumenCommandCoverage.cxx
+  lumenSegmentationFlags.cxx)
 target_link_libraries(lumen PRIVATE Lumen::Core Lumen::IO Lumen::Phantom CLI11::CLI11)
 target_link_libraries(lumen PRIVATE Lumen::Texture VTK::IOImage)
 target_link_libraries(lumen PRIVATE Lumen::Surface Lumen::Path)

@@ -14,6 +14,7 @@
 #include "lumenPipeline.h"
 #include "lumenRenderWindow.h"
 #include "lumenRunViews.h"
+#include "lumenSegmentationFlags.h"
 #include "lumenVolumeIO.h"
 
 #include <vtkImageData.h>
@@ -46,8 +47,6 @@ struct RunOptions
   std::string Series;
   std::vector<std::string> Seeds;
   bool Index = false;
-  std::string Preset;
-  std::string Mode;
   std::string Start;
   std::string End;
   bool NoTexture = false;
@@ -57,10 +56,12 @@ struct RunFlags
 {
   RunFlags(CLI::App* app)
     : Phantom(app, "phantom")
+    , Segmentation(app, "segmentation")
   {
   }
   RunOptions Options;
   ParameterFlags<phantom::PhantomParameters> Phantom;
+  SegmentationFlags Segmentation;
 };
 
 /// The run's outputs, printed at the end as a table of file -> what it is.
@@ -123,13 +124,9 @@ RunParameters EffectiveParameters(const RunFlags& flags)
   {
     parameters.SeriesUid = options.Series;
   }
-  if (!options.Preset.empty())
+  flags.Segmentation.Apply(parameters.Segmentation);
+  if (flags.Segmentation.ModeChosen())
   {
-    parameters.Segmentation.ApplyPreset(options.Preset, "--preset");
-  }
-  if (!options.Mode.empty())
-  {
-    parameters.Segmentation.Mode = options.Mode;
     parameters.SegmentationModeChosen = true;
   }
   if (!options.Start.empty())
@@ -307,10 +304,6 @@ Command AddRunCommand(CLI::App& parent)
       "Segmentation seed x,y,z[,r] inside the organ (mm; voxel index with --index); "
       "repeatable. The phantom's own seeds are used when none is given"));
   app->add_flag("--index", options.Index, "--seed values are voxel indices, not mm");
-  app->add_option(
-    "--preset", options.Preset, "Segmentation weights: report, itksnap-edge or itksnap-region");
-  RecordFlag(app, "segmentation.mode",
-    app->add_option("--mode", options.Mode, "Segmentation speed: edge, threshold or cluster"));
   app->add_flag("--no-texture", options.NoTexture,
     "Skip the lapped texture stage (surface-textured.vtp, surface-texture.png)");
   RecordFlag(app, "path.start",

@@ -10,6 +10,7 @@
 #include "lumenParse.h"
 #include "lumenPipeline.h"
 #include "lumenSegmentation.h"
+#include "lumenSegmentationFlags.h"
 #include "lumenVolumeIO.h"
 
 #include <vtkImageData.h>
@@ -25,7 +26,7 @@ using lumen::segmentation::SegmentationParameters;
 struct SegmentOptions
 {
   SegmentOptions(CLI::App* app)
-    : Flags(app)
+    : Flags(app, "")
   {
   }
   std::string Input;
@@ -33,12 +34,9 @@ struct SegmentOptions
   bool Index = false;
   std::string SeedsFile;
   std::string Config;
-  std::string Preset;
-  std::string Roi;
-  std::vector<std::string> Bands;
   std::string Output;
   std::string LevelSet;
-  lumen::cli::ParameterFlags<SegmentationParameters> Flags;
+  lumen::cli::SegmentationFlags Flags;
 };
 
 /// "mask.nrrd" -> "mask", "mask.nii.gz" -> "mask".
@@ -77,39 +75,7 @@ void RunSegment(const SegmentOptions& o)
 
   SegmentationParameters p =
     lumen::pipeline::ReadStageParameters<SegmentationParameters>(o.Config, "segmentation");
-  if (!o.Preset.empty())
-  {
-    p.ApplyPreset(o.Preset, "--preset");
-  }
   o.Flags.Apply(p);
-  if (!o.Bands.empty())
-  {
-    p.ThresholdBands.clear();
-    for (const std::string& text : o.Bands)
-    {
-      const std::vector<double> v = lumen::ParseNumberList(text, "--band");
-      if (v.size() != 2 || !(v[0] < v[1]))
-      {
-        throw lumen::ParameterError(
-          "--band '" + text + "': expected lower,upper with the lower below the upper");
-      }
-      p.ThresholdBands.push_back({ v[0], v[1] });
-    }
-  }
-  if (!o.Roi.empty())
-  {
-    const std::vector<double> v = lumen::ParseNumberList(o.Roi, "--roi");
-    if (v.size() != 6)
-    {
-      throw lumen::ParameterError("--roi '" + o.Roi + "': expected i0,j0,k0,i1,j1,k1 (voxels)");
-    }
-    std::array<int, 6> roi{};
-    for (int i = 0; i < 6; ++i)
-    {
-      roi[i] = static_cast<int>(std::lround(v[i]));
-    }
-    p.Roi = roi;
-  }
   // Validate what can be checked before the (slow) read.
   if (!o.SeedsFile.empty())
   {
@@ -218,43 +184,6 @@ lumen::cli::Command lumen::cli::AddSegmentCommand(CLI::App& parent)
     "--seeds", options->SeedsFile, "A seeds.json (e.g. a phantom's) with a \"seeds\" list");
   app->add_option("--config", options->Config,
     "Parameters JSON (as written beside a mask, or a run.json: its 'segmentation' section)");
-  app->add_option("--preset", options->Preset,
-    "report (1, 0.2, 5), itksnap-edge (1, 0.2, 2) or itksnap-region (1, 0.2, 0)");
-  using P = SegmentationParameters;
-  auto& flags = options->Flags;
-  flags.Add("--mode", &P::Mode, "mode", "Speed image: edge, threshold or cluster");
-  flags.Add("--propagation", &P::Propagation, "propagation", "Balloon weight");
-  flags.Add("--curvature", &P::Curvature, "curvature", "Curvature weight");
-  flags.Add("--advection", &P::Advection, "advection", "Advection weight (edge mode)");
-  flags.Add("--iterations", &P::Iterations, "iterations", "Iteration limit (>= 1)");
-  flags.Add("--rms", &P::RmsThreshold, "rms_threshold", "RMS-change convergence threshold");
-  flags.Add(
-    "--lower", &P::ThresholdLower, "threshold_lower", "Threshold mode: lower intensity bound");
-  flags.Add(
-    "--upper", &P::ThresholdUpper, "threshold_upper", "Threshold mode: upper intensity bound");
-  RecordFlag(app, "threshold_bands",
-    app->add_option("--band", options->Bands,
-      "Threshold mode: one more band lower,upper that counts as inside (e.g. fluid besides gas); "
-      "repeatable"));
-  flags.Add("--smoothness", &P::ThresholdSmoothness, "threshold_smoothness",
-    "Threshold mode: width of the ramp at each bound");
-  flags.Add("--interface-width", &P::ThresholdInterfaceWidth, "threshold_interface_width",
-    "Threshold mode: runs of voxels between two bands at most this long (mm, 0: off) with one "
-    "band on each side (a gas-fluid level) count as inside");
-  flags.Add("--region-sigma", &P::RegionSigma, "region_sigma",
-    "Threshold/cluster mode: Gaussian pre-smoothing (mm, 0: none)");
-  flags.Add(
-    "--clusters", &P::ClusterCount, "cluster_count", "Cluster mode: number of classes (2..10)");
-  flags.Add("--cluster", &P::Cluster, "cluster",
-    "Cluster mode: class index by brightness (-1: the seeds')");
-  RecordFlag(app, "roi",
-    app->add_option("--roi", options->Roi, "Working box i0,j0,k0,i1,j1,k1 (voxels, inclusive)"));
-  flags.Add("--roi-margin", &P::RoiMargin, "roi_margin",
-    "Margin (mm) of the automatic working box around the seeds' bubbles");
-  flags.AddSwitch("--no-roi-grow", &P::RoiGrow, false, "roi_grow", "Keep the working box fixed");
-  flags.Add("--resample", &P::ResampleMm, "resample_mm",
-    "Segment on an isotropic grid of this spacing (mm, 0.1..20) and bring the result back onto "
-    "the input's grid (0: the input's own grid)");
   app->add_option("--out", options->Output, "Output mask (uint8 volume)")->required();
   app->add_option("--levelset", options->LevelSet, "Also write the level set (float volume)");
   SetExample(app,

@@ -46,9 +46,15 @@ void RunParameters::Validate() const
       }
     }
   }
-  if (!this->Segmentation.Seeds.empty())
   {
-    ValidateSection(this->Segmentation, "segmentation");
+    // The seeds may come later (from the phantom or typed on the command line): every other
+    // value is checked now, before a volume is read or a phantom built.
+    segmentation::SegmentationParameters check = this->Segmentation;
+    if (check.Seeds.empty())
+    {
+      check.Seeds.emplace_back();
+    }
+    ValidateSection(check, "segmentation");
   }
   ValidateSection(this->Surface, "surface");
   ValidateSection(this->Texture, "texture");

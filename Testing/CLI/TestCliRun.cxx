@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <regex>
+#include <set>
+
 using lumen::test::ReadFileText;
 using lumen::test::RunLumen;
 
@@ -127,5 +130,74 @@ TEST(CliRun, BadInputsAreOneLineAndWriteNothing)
   EXPECT_LUMEN_ERROR(
     RunLumen({ "run", "--config", (configs / "texturekey.json").string(), "--out", out.string() }),
     2, "texels");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+namespace
+{
+/// The long flags ("--name") listed in a command's --help.
+std::set<std::string> HelpFlags(const std::string& command)
+{
+  const auto r = RunLumen({ command, "--help" });
+  EXPECT_EQ(r.ExitCode, 0) << r.Err;
+  std::set<std::string> flags;
+  const std::regex flag("(^|[ ,])(--[a-z][a-z-]*)");
+  for (auto it = std::sregex_iterator(r.Out.begin(), r.Out.end(), flag);
+       it != std::sregex_iterator(); ++it)
+  {
+    flags.insert((*it)[2]);
+  }
+  return flags;
+}
+} // namespace
+
+TEST(CliRun, EverySegmentationFlagOfSegmentIsOnRun)
+{
+  const std::set<std::string> segment = HelpFlags("segment");
+  const std::set<std::string> run = HelpFlags("run");
+  ASSERT_GT(segment.size(), 20u);
+  // The files of `lumen segment` alone: its input seeds file, outputs and --config.
+  const std::set<std::string> own{ "--seeds", "--out", "--levelset", "--config", "--help" };
+  for (const std::string& flag : segment)
+  {
+    if (own.count(flag) == 0)
+    {
+      EXPECT_EQ(run.count(flag), 1u) << flag << " is on `lumen segment` but not on `lumen run`";
+    }
+  }
+}
+
+TEST(CliRun, SegmentationFlagsReachTheRunsParameters)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto a = scratch / "out";
+  const auto r = RunLumen({ "-q", "run", "phantom", "--size", "small", "--no-texture", "--out",
+    a.string(), "--mode", "edge", "--preset", "itksnap-edge", "--lower", "-1100", "--upper", "-400",
+    "--band", "-15,25", "--smoothness", "8", "--region-sigma", "1.5", "--roi-margin", "20",
+    "--iterations", "600", "--curvature", "0.3" });
+  // The threshold values are saved though edge speed does not use them: the run is reproducible
+  // from run.json whatever mode a later run picks.
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  const auto run = nlohmann::json::parse(ReadFileText(a / "run.json"))["segmentation"];
+  EXPECT_EQ(run["mode"], "edge");
+  EXPECT_EQ(run["advection"].get<double>(), 2.0);
+  EXPECT_EQ(run["threshold_lower"].get<double>(), -1100.0);
+  EXPECT_EQ(run["threshold_upper"].get<double>(), -400.0);
+  ASSERT_EQ(run["threshold_bands"].size(), 1u);
+  EXPECT_EQ(run["threshold_bands"][0][0].get<double>(), -15.0);
+  EXPECT_EQ(run["threshold_bands"][0][1].get<double>(), 25.0);
+  EXPECT_EQ(run["threshold_smoothness"].get<double>(), 8.0);
+  EXPECT_EQ(run["region_sigma"].get<double>(), 1.5);
+  EXPECT_EQ(run["roi_margin"].get<double>(), 20.0);
+  EXPECT_EQ(run["iterations"].get<int>(), 600);
+  EXPECT_EQ(run["curvature"].get<double>(), 0.3);
+  const auto evaluation = nlohmann::json::parse(ReadFileText(a / "evaluation.json"));
+  EXPECT_GE(evaluation["segmentation"]["dice"].get<double>(), 0.95) << evaluation.dump(2);
+
+  const auto out = (scratch / "bad").string();
+  EXPECT_LUMEN_ERROR(RunLumen({ "run", "phantom", "--band", "25,-15", "--out", out }), 2, "--band");
+  EXPECT_LUMEN_ERROR(
+    RunLumen({ "run", "phantom", "--smoothness", "-1", "--out", out }), 2, "--smoothness");
+  EXPECT_LUMEN_ERROR(RunLumen({ "run", "phantom", "--roi", "1,2,3", "--out", out }), 2, "--roi");
   EXPECT_FALSE(std::filesystem::exists(out));
 }

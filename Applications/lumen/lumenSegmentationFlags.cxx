@@ -1,0 +1,99 @@
+#include "lumenSegmentationFlags.h"
+
+#include "lumenError.h"
+#include "lumenParse.h"
+
+#include <cmath>
+
+namespace lumen
+{
+namespace cli
+{
+
+SegmentationFlags::SegmentationFlags(CLI::App* app, const std::string& section)
+  : Flags(app, section)
+{
+  const std::string prefix = section.empty() ? "" : section + ".";
+  using P = segmentation::SegmentationParameters;
+  app->add_option("--preset", this->Preset,
+    "Weights: report (1, 0.2, 5), itksnap-edge (1, 0.2, 2) or itksnap-region (1, 0.2, 0)");
+  auto& flags = this->Flags;
+  this->Mode = flags.Add("--mode", &P::Mode, "mode", "Speed image: edge, threshold or cluster");
+  flags.Add("--propagation", &P::Propagation, "propagation", "Balloon weight");
+  flags.Add("--curvature", &P::Curvature, "curvature", "Curvature weight");
+  flags.Add("--advection", &P::Advection, "advection", "Advection weight (edge mode)");
+  flags.Add("--iterations", &P::Iterations, "iterations", "Iteration limit (>= 1)");
+  flags.Add("--rms", &P::RmsThreshold, "rms_threshold", "RMS-change convergence threshold");
+  flags.Add(
+    "--lower", &P::ThresholdLower, "threshold_lower", "Threshold mode: lower intensity bound");
+  flags.Add(
+    "--upper", &P::ThresholdUpper, "threshold_upper", "Threshold mode: upper intensity bound");
+  RecordFlag(app, prefix + "threshold_bands",
+    app->add_option("--band", this->Bands,
+      "Threshold mode: one more band lower,upper that counts as inside (e.g. fluid besides gas); "
+      "repeatable"));
+  flags.Add("--smoothness", &P::ThresholdSmoothness, "threshold_smoothness",
+    "Threshold mode: width of the ramp at each bound");
+  flags.Add("--interface-width", &P::ThresholdInterfaceWidth, "threshold_interface_width",
+    "Threshold mode: runs of voxels between two bands at most this long (mm, 0: off) with one "
+    "band on each side (a gas-fluid level) count as inside");
+  flags.Add("--region-sigma", &P::RegionSigma, "region_sigma",
+    "Threshold/cluster mode: Gaussian pre-smoothing (mm, 0: none)");
+  flags.Add(
+    "--clusters", &P::ClusterCount, "cluster_count", "Cluster mode: number of classes (2..10)");
+  flags.Add("--cluster", &P::Cluster, "cluster",
+    "Cluster mode: class index by brightness (-1: the seeds')");
+  RecordFlag(app, prefix + "roi",
+    app->add_option("--roi", this->Roi, "Working box i0,j0,k0,i1,j1,k1 (voxels, inclusive)"));
+  flags.Add("--roi-margin", &P::RoiMargin, "roi_margin",
+    "Margin (mm) of the automatic working box around the seeds' bubbles");
+  flags.AddSwitch("--no-roi-grow", &P::RoiGrow, false, "roi_grow", "Keep the working box fixed");
+  flags.Add("--resample", &P::ResampleMm, "resample_mm",
+    "Segment on an isotropic grid of this spacing (mm, 0.1..20) and bring the result back onto "
+    "the input's grid (0: the input's own grid)");
+}
+
+void SegmentationFlags::Apply(segmentation::SegmentationParameters& p) const
+{
+  if (!this->Preset.empty())
+  {
+    p.ApplyPreset(this->Preset, "--preset");
+  }
+  this->Flags.Apply(p);
+  if (!this->Bands.empty())
+  {
+    p.ThresholdBands.clear();
+    for (const std::string& text : this->Bands)
+    {
+      const std::vector<double> v = ParseNumberList(text, "--band");
+      if (v.size() != 2 || !(v[0] < v[1]))
+      {
+        throw ParameterError(
+          "--band '" + text + "': expected lower,upper with the lower below the upper");
+      }
+      p.ThresholdBands.push_back({ v[0], v[1] });
+    }
+  }
+  if (!this->Roi.empty())
+  {
+    const std::vector<double> v = ParseNumberList(this->Roi, "--roi");
+    if (v.size() != 6)
+    {
+      throw ParameterError("--roi '" + this->Roi + "': expected i0,j0,k0,i1,j1,k1 (voxels)");
+    }
+    std::array<int, 6> roi{};
+    for (int i = 0; i < 6; ++i)
+    {
+      roi[i] = static_cast<int>(std::lround(v[i]));
+    }
+    p.Roi = roi;
+  }
+}
+
+bool SegmentationFlags::ModeChosen() const
+{
+  return this->Mode->count() > 0;
+}
+
+} // namespace cli
+} // namespace lumen
