@@ -124,6 +124,11 @@ RunParameters EffectiveParameters(const RunFlags& flags)
   {
     parameters.SeriesUid = options.Series;
   }
+  // The organ's path parameters; its segmentation parameters come with the flags below.
+  if (!flags.Segmentation.Organ().empty())
+  {
+    pipeline::ApplyOrgan(parameters, flags.Segmentation.Organ(), "--organ");
+  }
   flags.Segmentation.Apply(parameters.Segmentation);
   if (flags.Segmentation.ModeChosen())
   {

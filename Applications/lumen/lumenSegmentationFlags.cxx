@@ -15,6 +15,16 @@ SegmentationFlags::SegmentationFlags(CLI::App* app, const std::string& section)
 {
   const std::string prefix = section.empty() ? "" : section + ".";
   using P = segmentation::SegmentationParameters;
+  std::string organs;
+  for (const std::string& name : P::OrganNames())
+  {
+    organs += (organs.empty() ? "" : ", ") + name;
+  }
+  app->add_option("--organ", this->OrganName,
+    "Parameters for an organ (" + organs +
+      "): speed, bands, weights, iterations and box margin, and on run the path's plane "
+      "spacing and clearance (README: Organ presets); "
+      "other flags override it");
   app->add_option("--preset", this->Preset,
     "Weights: report (1, 0.2, 5), itksnap-edge (1, 0.2, 2) or itksnap-region (1, 0.2, 0)");
   auto& flags = this->Flags;
@@ -55,6 +65,10 @@ SegmentationFlags::SegmentationFlags(CLI::App* app, const std::string& section)
 
 void SegmentationFlags::Apply(segmentation::SegmentationParameters& p) const
 {
+  if (!this->OrganName.empty())
+  {
+    p.ApplyOrgan(this->OrganName, "--organ");
+  }
   if (!this->Preset.empty())
   {
     p.ApplyPreset(this->Preset, "--preset");
@@ -92,7 +106,7 @@ void SegmentationFlags::Apply(segmentation::SegmentationParameters& p) const
 
 bool SegmentationFlags::ModeChosen() const
 {
-  return this->Mode->count() > 0;
+  return !this->OrganName.empty() || this->Mode->count() > 0;
 }
 
 } // namespace cli

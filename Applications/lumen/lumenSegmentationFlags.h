@@ -1,6 +1,6 @@
 // The segmentation's flags, one set for `lumen segment` and `lumen run`: each bound to a member
 // of SegmentationParameters through ParameterFlags (so the two commands cannot drift apart), plus
-// the ones that need parsing (--band, --roi) and the weights' preset (--preset).
+// the ones that need parsing (--band, --roi) and the named sets (--organ, --preset).
 #ifndef lumenSegmentationFlags_h
 #define lumenSegmentationFlags_h
 
@@ -22,17 +22,20 @@ public:
   /// `lumen run`, whose run.json holds the parameters under it).
   SegmentationFlags(CLI::App* app, const std::string& section);
 
-  /// On `parameters` (from --config or the defaults): the weights' preset, then every flag
-  /// given, so a flag overrides the preset. Throws
+  /// On `parameters` (from --config or the defaults): the organ's set, then the weights'
+  /// preset, then every flag given, so a flag overrides the organ and the preset. Throws
   /// lumen::ParameterError naming the flag.
   void Apply(segmentation::SegmentationParameters& parameters) const;
 
-  /// True when --mode was given (the phantom's own choice of speed is then not used).
+  /// True when --organ or --mode was given (the phantom's own choice of speed is then not used).
   bool ModeChosen() const;
+  /// The --organ given, or empty.
+  const std::string& Organ() const { return this->OrganName; }
 
 private:
   ParameterFlags<segmentation::SegmentationParameters> Flags;
   CLI::Option* Mode = nullptr;
+  std::string OrganName;
   std::string Preset;
   std::string Roi;
   std::vector<std::string> Bands;

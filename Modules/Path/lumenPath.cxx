@@ -85,6 +85,32 @@ double Length(const std::vector<Eigen::Vector3d>& line)
 }
 } // namespace
 
+void PathParameters::ApplyOrgan(const std::string& organ, const std::string& name)
+{
+  if (organ == "airway" || organ == "duodenum")
+  {
+    // Bronchi of a few mm and the duodenal C-loop: planes closer than the default 5 mm.
+    this->PlaneSpacing = 3.0;
+    this->MinimumClearanceRatio = 0.2;
+  }
+  else if (organ == "esophagus" || organ == "stomach")
+  {
+    this->PlaneSpacing = 5.0;
+    this->MinimumClearanceRatio = 0.3;
+  }
+  else if (organ == "colon")
+  {
+    // Haustral folds narrow the lumen locally: a path at 0.1 of the radius is still inside.
+    this->PlaneSpacing = 5.0;
+    this->MinimumClearanceRatio = 0.1;
+  }
+  else
+  {
+    throw lumen::ParameterError(name + ": unknown organ '" + organ +
+      "' (organs: esophagus, stomach, duodenum, airway, colon)");
+  }
+}
+
 void PathParameters::Validate() const
 {
   if (this->Planes != "adaptive" && this->Planes != "axis")

@@ -38,6 +38,10 @@ struct PathParameters
   std::optional<std::array<double, 3>> Start; ///< mm; default: found automatically
   std::optional<std::array<double, 3>> End;   ///< mm; default: where the lumen ends
 
+  /// Sets the plane spacing and the clearance for a lumen of that organ (one of
+  /// segmentation::SegmentationParameters::OrganNames()): finer planes in narrow or winding
+  /// lumens, less clearance in irregular ones. Throws lumen::ParameterError naming `name`.
+  void ApplyOrgan(const std::string& organ, const std::string& name = "organ");
   /// Throws lumen::ParameterError naming the parameter by its JSON key.
   void Validate() const;
   Json ToJson() const;

@@ -26,6 +26,18 @@ void ValidateSection(const P& parameters, const char* section)
 }
 } // namespace
 
+std::vector<std::string> OrganNames()
+{
+  return segmentation::SegmentationParameters::OrganNames();
+}
+
+void ApplyOrgan(RunParameters& parameters, const std::string& organ, const std::string& name)
+{
+  parameters.Segmentation.ApplyOrgan(organ, name);
+  parameters.Path.ApplyOrgan(organ, name);
+  parameters.SegmentationModeChosen = true;
+}
+
 void RunParameters::Validate() const
 {
   if (this->Source.empty())

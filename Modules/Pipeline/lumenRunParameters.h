@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace lumen
 {
@@ -50,6 +51,14 @@ struct RunParameters
   /// Strict: an unknown key or a wrong type is a ParameterError naming `context` and the key.
   static RunParameters FromJson(const Json& json, const std::string& context);
 };
+
+/// The organs a run (and the viewer's organ list) can be set up for.
+std::vector<std::string> OrganNames();
+/// Sets the segmentation's and the path's parameters for `organ` (SegmentationParameters::
+/// ApplyOrgan, PathParameters::ApplyOrgan) and marks the segmentation mode as chosen, so a
+/// phantom's own choice does not replace it. Throws lumen::ParameterError naming `name`.
+void ApplyOrgan(
+  RunParameters& parameters, const std::string& organ, const std::string& name = "organ");
 
 /// A stage's section of a parameters file: `json[section]` when `json` is a whole run.json (it
 /// has a "source" key), else `json` itself (a file of that stage's parameters alone). This is

@@ -108,6 +108,13 @@ struct SegmentationParameters
   /// Throws lumen::ParameterError naming `name` and the presets for an unknown one.
   void ApplyPreset(const std::string& preset, const std::string& name = "preset");
   static std::vector<std::string> PresetNames();
+  /// The organs ApplyOrgan knows: esophagus, stomach, duodenum, airway, colon.
+  static std::vector<std::string> OrganNames();
+  /// Sets the speed (mode, bands, ramp, smoothing), the weights, the iteration limit and the
+  /// working box's margin for a CT lumen of that organ (HU; README, "Organ presets", gives the
+  /// values and their sources); leaves the seeds and every other member as they are. Throws
+  /// lumen::ParameterError naming `name` and the organs for an unknown one.
+  void ApplyOrgan(const std::string& organ, const std::string& name = "organ");
   /// Threshold mode for a CT lumen holding gas and fluid (HU): gas [-1100, -400] and fluid
   /// [-15, 25] as two bands, so the fat between them (-100) stays outside, with ITK-SNAP's region
   /// weights, a narrow ramp (8 HU) and 1.5 mm smoothing. The fluid needs a bubble of its own.

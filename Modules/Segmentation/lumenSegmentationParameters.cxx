@@ -55,6 +55,69 @@ void SegmentationParameters::ApplyPreset(const std::string& preset, const std::s
   }
 }
 
+std::vector<std::string> SegmentationParameters::OrganNames()
+{
+  return { "esophagus", "stomach", "duodenum", "airway", "colon" };
+}
+
+void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::string& name)
+{
+  // Every organ is a CT lumen found by its intensity (threshold speed, ITK-SNAP's region
+  // weights): the gas in it, and for the stomach and duodenum their fluid contents too.
+  const auto gas = [this](double upper, double smoothness, double sigma)
+  {
+    this->Mode = "threshold";
+    this->ApplyPreset("itksnap-region");
+    this->ThresholdLower = -1100.0;
+    this->ThresholdUpper = upper;
+    this->ThresholdBands.clear();
+    this->ThresholdSmoothness = smoothness;
+    this->RegionSigma = sigma;
+  };
+  if (organ == "airway")
+  {
+    // Lumen air is about -1000 .. -940 HU and lung parenchyma -900 .. -500: the bound's ramp
+    // (-950 .. -910) stays below the parenchyma; a stiffer front and a little smoothing keep it
+    // out of the partial volume at the bronchi's tips. Converges after about 900 iterations on
+    // the shared chest CT.
+    gas(-930.0, 20.0, 0.7);
+    this->Curvature = 0.5;
+    this->Iterations = 2000;
+    this->RoiMargin = 30.0;
+  }
+  else if (organ == "esophagus")
+  {
+    // Mostly collapsed: the little gas in it, against wall and mediastinal fat (-100 HU).
+    gas(-400.0, 30.0, 1.0);
+    this->Curvature = 0.4;
+    this->Iterations = 1500;
+    this->RoiMargin = 20.0;
+  }
+  else if (organ == "stomach" || organ == "duodenum")
+  {
+    // Gas and the fluid contents as two bands, so the fat between them stays outside; a stiffer
+    // front squeezes less through contacts with organs of the contents' intensity.
+    this->ApplyGasAndFluidBands();
+    this->ThresholdBands = { { -15.0, 40.0 } };
+    this->Curvature = organ == "stomach" ? 1.0 : 0.5;
+    this->Iterations = 1500;
+    this->RoiMargin = organ == "stomach" ? 30.0 : 20.0;
+  }
+  else if (organ == "colon")
+  {
+    // Distended for CT colonography (room air or CO2): gas well below -700 HU against the wall.
+    gas(-700.0, 30.0, 1.0);
+    this->Curvature = 0.3;
+    this->Iterations = 2000;
+    this->RoiMargin = 40.0;
+  }
+  else
+  {
+    throw ParameterError(name + ": unknown organ '" + organ +
+      "' (organs: esophagus, stomach, duodenum, airway, colon)");
+  }
+}
+
 void SegmentationParameters::ApplyGasAndFluidBands()
 {
   this->Mode = "threshold";
@@ -189,14 +252,20 @@ SegmentationParameters SegmentationParameters::FromJson(
   const Json& json, const std::string& context)
 {
   CheckKnownKeys(json,
-    { "preset", "mode", "propagation", "curvature", "advection", "iterations", "rms_threshold",
-      "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent", "threshold_lower",
-      "threshold_upper", "threshold_smoothness", "threshold_bands", "threshold_interface_width",
-      "cluster_count", "cluster", "cluster_samples", "region_sigma", "roi_margin", "roi",
-      "roi_grow", "resample_mm", "seeds" },
+    { "organ", "preset", "mode", "propagation", "curvature", "advection", "iterations",
+      "rms_threshold", "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent",
+      "threshold_lower", "threshold_upper", "threshold_smoothness", "threshold_bands",
+      "threshold_interface_width", "cluster_count", "cluster", "cluster_samples", "region_sigma",
+      "roi_margin", "roi", "roi_grow", "resample_mm", "seeds" },
     context);
   SegmentationParameters p;
-  // A preset first, so explicit weights in the same file override it.
+  // An organ, then a preset, so explicit values in the same file override them.
+  if (json.contains("organ"))
+  {
+    std::string organ;
+    ReadIfPresent(json, "organ", organ, context);
+    p.ApplyOrgan(organ, context + ": key 'organ'");
+  }
   if (json.contains("preset"))
   {
     std::string preset;

@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 using lumen::test::CountFiles;
 using lumen::test::ReadFileText;
 using lumen::test::RunLumen;
@@ -19,6 +22,31 @@ std::filesystem::path MakePhantom(
   EXPECT_EQ(r.ExitCode, 0) << r.Err;
   return folder;
 }
+/// A small CT (48^3 voxels of 1 mm, soft tissue at +40 HU) holding an air-filled capsule along z
+/// (radius 6 mm, from z = 8 to 40 mm, centred on x = y = 24 mm), like a short airway.
+void WriteAirCapsule(const std::filesystem::path& file)
+{
+  std::string text = "NRRD0004\ntype: short\ndimension: 3\nspace: left-posterior-superior\n"
+                     "sizes: 48 48 48\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n"
+                     "endian: little\nencoding: raw\nspace origin: (0,0,0)\n\n";
+  for (int k = 0; k < 48; ++k)
+  {
+    for (int j = 0; j < 48; ++j)
+    {
+      for (int i = 0; i < 48; ++i)
+      {
+        const double z = std::clamp(static_cast<double>(k), 8.0, 40.0);
+        const double d =
+          std::sqrt((i - 24.0) * (i - 24.0) + (j - 24.0) * (j - 24.0) + (k - z) * (k - z));
+        const auto v = static_cast<std::uint16_t>(static_cast<std::int16_t>(d < 6.0 ? -1000 : 40));
+        text.push_back(static_cast<char>(v & 0xff));
+        text.push_back(static_cast<char>(v >> 8));
+      }
+    }
+  }
+  lumen::test::WriteBytes(file, text);
+}
+
 /// Runs `lumen -q ...`: progress lines would otherwise precede the one error line.
 lumen::test::RunResult Quiet(std::vector<std::string> arguments)
 {
@@ -209,4 +237,44 @@ TEST(CliSegment, FluidLevelPhantomWithGasAndFluidBandsAndAFluidBubble)
   ASSERT_EQ(e.ExitCode, 0) << e.Err;
   const auto metrics = nlohmann::json::parse(e.Out);
   EXPECT_GE(metrics["dice"].get<double>(), 0.95) << e.Out;
+}
+
+TEST(CliSegment, OrganPresetOnSegmentAndRunWithFlagsOverridingIt)
+{
+  lumen::test::ScratchFolder scratch;
+  const std::string volume = (scratch / "capsule.nrrd").string();
+  WriteAirCapsule(volume);
+  // segment: the airway's bands with the upper bound given on the command line.
+  const auto s = Quiet({ "segment", volume, "--seed", "24,24,24,3", "--organ", "airway", "--upper",
+    "-950", "--out", (scratch / "seg" / "mask.nrrd").string() });
+  ASSERT_EQ(s.ExitCode, 0) << s.Err;
+  const auto params = nlohmann::json::parse(ReadFileText(scratch / "seg" / "mask.params.json"));
+  EXPECT_EQ(params["mode"], "threshold");
+  EXPECT_EQ(params["threshold_lower"].get<double>(), -1100.0);
+  EXPECT_EQ(params["threshold_upper"].get<double>(), -950.0);
+  EXPECT_EQ(params["curvature"].get<double>(), 0.5);
+  EXPECT_EQ(params["iterations"].get<int>(), 2000);
+  const auto stats = nlohmann::json::parse(ReadFileText(scratch / "seg" / "mask.stats.json"));
+  // Inside the capsule's air (4,383 voxels, 4.38 mL), none of the tissue around it.
+  EXPECT_GT(stats["volume_ml"].get<double>(), 1.0);
+  EXPECT_LE(stats["volume_ml"].get<double>(), 4.39);
+
+  // run: the organ sets the path's parameters too; --curvature overrides the organ's.
+  const auto out = scratch / "run";
+  const auto r = Quiet({ "run", volume, "--seed", "24,24,24,3", "--organ", "airway", "--curvature",
+    "0.7", "--no-texture", "--out", out.string() });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  const auto run = nlohmann::json::parse(ReadFileText(out / "run.json"));
+  EXPECT_EQ(run["segmentation"]["mode"], "threshold");
+  EXPECT_EQ(run["segmentation"]["threshold_upper"].get<double>(), -930.0);
+  EXPECT_EQ(run["segmentation"]["curvature"].get<double>(), 0.7);
+  EXPECT_EQ(run["path"]["clearance"].get<double>(), 0.2);
+  EXPECT_TRUE(std::filesystem::exists(out / "path.vtp"));
+
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seed", "24,24,24", "--organ", "lung", "--out",
+                       (scratch / "bad.nrrd").string() }),
+    2, "--organ");
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "run", volume, "--organ", "lung", "--out", (scratch / "bad").string() }), 2, "--organ");
+  EXPECT_FALSE(std::filesystem::exists(scratch / "bad"));
 }

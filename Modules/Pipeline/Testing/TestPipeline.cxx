@@ -138,7 +138,8 @@ TEST(Pipeline, MediumPhantomRunMatchesSavedDigestsAndReportsProgressOften)
   // The digests were taken from the outputs of `lumen run phantom --size medium` before the
   // pipeline layer existed (run.json is left out: its keys were renamed since). After a
   // deliberate change of the results, regenerate them with
-  //   (cd OUT && sha256sum $(ls | grep -v 'run.json\|view-')) > Testing/Data/run-phantom-medium.sha256
+  //   (cd OUT && sha256sum $(ls | grep -v 'run.json\|view-')) >
+  //   Testing/Data/run-phantom-medium.sha256
   const std::string command = "cd '" + scratch.path().string() + "' && sha256sum --quiet -c '" +
     std::string(LUMEN_RUN_DIGESTS) + "' 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
@@ -190,4 +191,28 @@ TEST(Pipeline, StageSectionReadsARunJsonOrAStageFile)
   EXPECT_EQ(pipeline::StageSection(stage, "path")["plane_spacing"].get<double>(), 3.0);
   const auto parameters = path::PathParameters::FromJson(pipeline::StageSection(run, "path"), "x");
   EXPECT_EQ(parameters.PlaneSpacing, 4.0);
+}
+
+TEST(Pipeline, OrganSetsTheSegmentationAndThePathForAViewer)
+{
+  EXPECT_EQ(
+    lumen::pipeline::OrganNames(), lumen::segmentation::SegmentationParameters::OrganNames());
+  for (const std::string& organ : lumen::pipeline::OrganNames())
+  {
+    lumen::pipeline::RunParameters p;
+    lumen::pipeline::ApplyOrgan(p, organ);
+    EXPECT_TRUE(p.SegmentationModeChosen) << organ;
+    EXPECT_EQ(p.Segmentation.Mode, "threshold") << organ;
+    EXPECT_NO_THROW(p.Validate()) << organ;
+    lumen::path::PathParameters path;
+    path.ApplyOrgan(organ);
+    EXPECT_EQ(p.Path.ToJson(), path.ToJson()) << organ;
+  }
+  lumen::pipeline::RunParameters colon;
+  lumen::pipeline::ApplyOrgan(colon, "colon");
+  EXPECT_DOUBLE_EQ(colon.Path.MinimumClearanceRatio, 0.1);
+  lumen::pipeline::RunParameters airway;
+  lumen::pipeline::ApplyOrgan(airway, "airway");
+  EXPECT_LT(airway.Path.PlaneSpacing, lumen::path::PathParameters().PlaneSpacing);
+  EXPECT_THROW(lumen::pipeline::ApplyOrgan(airway, "kidney"), lumen::ParameterError);
 }

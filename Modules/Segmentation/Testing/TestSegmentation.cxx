@@ -40,6 +40,19 @@ vtkSmartPointer<vtkImageData> Ball(const std::array<int, 3>& size, const Eigen::
       }
   return image;
 }
+
+std::string ErrorOfOrgan(SegmentationParameters& p, const std::string& organ)
+{
+  try
+  {
+    p.ApplyOrgan(organ, "--organ");
+  }
+  catch (const ParameterError& e)
+  {
+    return e.what();
+  }
+  return {};
+}
 } // namespace
 
 TEST(SegmentationParameters, JsonRoundTripAndStrictKeys)
@@ -421,4 +434,46 @@ TEST(SpeedImage, PartialVolumeVoxelsBetweenGasAndFluidAreInside)
   EXPECT_LT(gas[2], 0.0f);
   p.ThresholdInterfaceWidth = -1.0;
   EXPECT_THROW(p.Validate(), ParameterError);
+}
+
+TEST(SegmentationParameters, OrgansAreValidThresholdSetsThatExplicitValuesOverride)
+{
+  const std::vector<std::string> organs = SegmentationParameters::OrganNames();
+  EXPECT_EQ(
+    organs, (std::vector<std::string>{ "esophagus", "stomach", "duodenum", "airway", "colon" }));
+  for (const std::string& organ : organs)
+  {
+    SegmentationParameters p;
+    p.Seeds = { Seed{ { 1.0, 2.0, 3.0 }, 4.0 } };
+    p.ApplyOrgan(organ);
+    EXPECT_NO_THROW(p.Validate()) << organ;
+    EXPECT_EQ(p.Mode, "threshold") << organ;
+    EXPECT_DOUBLE_EQ(p.Advection, 0.0) << organ;
+    EXPECT_LE(p.ThresholdUpper, -400.0) << organ << ": the gas band must stay below fat and wall";
+    EXPECT_EQ(p.Seeds.size(), 1u) << organ << ": the seeds are the user's";
+    EXPECT_EQ(SegmentationParameters::FromJson(p.ToJson(), organ).ToJson(), p.ToJson());
+    // In a file, the organ first and the file's own values over it.
+    const Json file = { { "organ", organ }, { "curvature", 0.75 } };
+    const SegmentationParameters q = SegmentationParameters::FromJson(file, "f");
+    EXPECT_EQ(q.Mode, "threshold");
+    EXPECT_DOUBLE_EQ(q.ThresholdUpper, p.ThresholdUpper);
+    EXPECT_DOUBLE_EQ(q.Curvature, 0.75);
+  }
+  // Airway: lumen air only, below the lung parenchyma (-900 .. -500 HU) with its ramp.
+  SegmentationParameters airway;
+  airway.ApplyOrgan("airway");
+  EXPECT_LE(airway.ThresholdUpper + airway.ThresholdSmoothness, -900.0);
+  EXPECT_TRUE(airway.ThresholdBands.empty());
+  // Stomach and duodenum: the fluid contents as a second band, above fat (-100 HU).
+  for (const char* organ : { "stomach", "duodenum" })
+  {
+    SegmentationParameters p;
+    p.ApplyOrgan(organ);
+    ASSERT_EQ(p.ThresholdBands.size(), 1u) << organ;
+    EXPECT_GT(p.ThresholdBands[0][0] - p.ThresholdSmoothness, -100.0) << organ;
+  }
+  SegmentationParameters p;
+  EXPECT_NE(ErrorOfOrgan(p, "lung").find("--organ: unknown organ 'lung' (organs: esophagus"),
+    std::string::npos);
+  EXPECT_THROW(SegmentationParameters::FromJson(Json{ { "organ", "liver" } }, "f"), ParameterError);
 }

@@ -29,22 +29,17 @@ namespace
 constexpr double MinimumSection = 15.0;
 } // namespace
 
-TEST(SegmentationRealData, ChestAirwayReachesBothMainBronchiWithoutLeakingIntoTheLungs)
+TEST(SegmentationRealData, ChestAirwayPresetReachesBothMainBronchiWithoutLeakingIntoTheLungs)
 {
   LUMEN_REQUIRE_SHARED_DATA("chest-ct-dicom");
   auto volume = io::ReadVolume(test::SharedDataDir() / "chest-ct-dicom");
   SegmentationParameters p;
-  p.Mode = "threshold";
-  p.ApplyPreset("itksnap-region");
-  p.ThresholdLower = -1100.0;
-  // Lumen is about -1000 .. -940 HU, parenchyma -880 .. -770: the bound's ramp (-950 .. -910)
-  // stays below the parenchyma, and a little curvature and smoothing keep the front out of the
-  // partial volume at the tips of the bronchi (-880 leaks there, -700 into the lungs).
-  p.ThresholdUpper = -930.0;
-  p.ThresholdSmoothness = 20.0;
-  p.Curvature = 0.5;
-  p.RegionSigma = 0.7;
-  p.Iterations = 2000; // converges after about 900 (24.8 mL, as at 800)
+  // The airway preset: threshold speed on lumen air (-1100 .. -930 HU, ramp 20 HU), curvature
+  // 0.5, smoothing 0.7 mm, 2000 iterations. Lumen is about -1000 .. -940 HU, parenchyma
+  // -880 .. -770: the bound's ramp (-950 .. -910) stays below the parenchyma, and a little
+  // curvature and smoothing keep the front out of the partial volume at the tips of the bronchi
+  // (-880 leaks there, -700 into the lungs). Converges after about 900 iterations.
+  p.ApplyOrgan("airway");
   p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } }; // trachea, about 4 cm above the carina
   const SegmentationResult r = Segment(volume, p);
   const ImageGeometry g = io::GetGeometry(volume);
