@@ -159,8 +159,10 @@ void RunSegment(const SegmentOptions& o)
   std::ostringstream s;
   s << "wrote " << output.string() << ": " << result.Statistics.VolumeMl << " mL, "
     << result.Statistics.Iterations << " iterations"
-    << (result.Statistics.Converged ? " (converged)" : " (iteration limit)") << ", "
-    << result.Statistics.SecondsTotal << " s; parameters in "
+    << (result.Statistics.LeakFound      ? " (the front before a leak)"
+           : result.Statistics.Converged ? " (converged)"
+                                         : " (iteration limit)")
+    << ", " << result.Statistics.SecondsTotal << " s; parameters in "
     << (folder / (stem + ".params.json")).string();
   std::cout << s.str() << std::endl;
 }

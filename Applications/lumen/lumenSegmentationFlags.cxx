@@ -61,6 +61,13 @@ SegmentationFlags::SegmentationFlags(CLI::App* app, const std::string& section)
   flags.Add("--resample", &P::ResampleMm, "resample_mm",
     "Segment on an isotropic grid of this spacing (mm, 0.1..20) and bring the result back onto "
     "the input's grid (0: the input's own grid)");
+  flags.Add("--leak-growth", &P::LeakGrowth, "leak_growth",
+    "Leak: the volume added per 10 iterations growing to more than this factor times the least "
+    "added over the 100 before (0: off)");
+  flags.Add("--max-volume", &P::MaximumVolumeMl, "maximum_volume_ml",
+    "Leak: the front's volume above this (mL, 0: no bound)");
+  flags.Add("--on-leak", &P::OnLeak, "on_leak",
+    "What a leak does: keep (the front before it, with a warning) or fail");
 }
 
 void SegmentationFlags::Apply(segmentation::SegmentationParameters& p) const

@@ -11,6 +11,7 @@
 #include "lumenITKProgress.h"
 #include "lumenITKVTKBridge.h"
 #include "lumenLevelSetConvergence.h"
+#include "lumenLevelSetLeak.h"
 #include "lumenSegmentationInternal.h"
 #include "lumenVolumeIO.h"
 
@@ -212,6 +213,14 @@ private:
     }
   }
 };
+
+///@{
+/// The growth rule of the leak watch starts once the front holds this many voxels and this many
+/// times its initial voxels: before that it is the seeds' bubbles and the lumen right around
+/// them, which may well double in ten iterations.
+constexpr long long LeakMinimumVoxels = 2000;
+constexpr long long LeakMinimumGrowth = 8;
+///@}
 
 /// The voxel loops report progress every this many voxels (a few milliseconds of work), so a
 /// cancel is seen within that.
@@ -440,6 +449,16 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
   filter->SetMaximumRMSError(p.RmsThreshold);
   filter->SetUseImageSpacing(true);
   detail::FrontConvergence<TFilter> convergence(filter, p.VolumeTolerance);
+  const auto spacing = initial->GetSpacing();
+  const double voxelMl = spacing[0] * spacing[1] * spacing[2] / 1000.0;
+  long long initialVoxels = 0;
+  for (size_t i = 0, n = initial->GetBufferedRegion().GetNumberOfPixels(); i < n; ++i)
+  {
+    initialVoxels += initial->GetBufferPointer()[i] <= 0.0f ? 1 : 0;
+  }
+  detail::FrontLeakWatch<TFilter> leak(filter, p.LeakGrowth,
+    std::max<long long>(LeakMinimumVoxels, LeakMinimumGrowth * initialVoxels),
+    p.MaximumVolumeMl > 0.0 ? static_cast<long long>(std::ceil(p.MaximumVolumeMl / voxelMl)) : 0);
   // Two layers each side of the zero level are what the curvature term's second derivatives
   // need; ITK's default (three) costs a third more per iteration for the same front.
   filter->SetNumberOfLayers(2);
@@ -489,6 +508,14 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
   out.LevelSet = io::ITKToVTK<float>(filter->GetOutput());
   out.Iterations = static_cast<int>(filter->GetElapsedIterations());
   out.RmsChange = filter->GetRMSChange();
+  out.Leak = leak.GetLeak();
+  // The last front before the leak, in place of the leaked one.
+  if (out.Leak &&
+    leak.RestoreFrontBeforeLeak(static_cast<float*>(out.LevelSet->GetScalarPointer()),
+      static_cast<size_t>(out.LevelSet->GetNumberOfPoints())))
+  {
+    out.Iterations = out.Leak->Iteration;
+  }
   detail::AddPhaseSeconds(phases, "output", t0);
   return out;
 }

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iomanip>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -700,7 +701,8 @@ detail::EvolutionOutput BoxedSegmentation::Run()
       step.Sub(0.2, 1.0, "level-set evolution"), this->Options, &this->Stats.PhaseSeconds);
     this->Stats.SecondsEvolution += Seconds(t0);
     Box grown;
-    if (this->Stats.RoiGrowths >= MaxGrowths ||
+    // A leaked front is not followed into a larger box: it would only leak further.
+    if (evolution.Leak || this->Stats.RoiGrowths >= MaxGrowths ||
       !GrowBox(static_cast<const float*>(evolution.LevelSet->GetScalarPointer()), box, this->G,
         this->Parameters, grown))
     {
@@ -765,6 +767,66 @@ long long PasteIntoGrid(const float* phi, const Box& box, const ImageGeometry& g
   return inside;
 }
 
+/// What to change when the front leaked, by the rule that saw it and the speed's mode.
+std::string LeakAdvice(const SegmentationParameters& p, bool overBound)
+{
+  std::string advice;
+  if (p.Mode == "threshold")
+  {
+    advice = "narrow the intensity band (threshold_upper, --upper; threshold_bands, --band)";
+  }
+  else if (p.Mode == "edge")
+  {
+    advice = "lower the edge contrast (edge_contrast) or the propagation (propagation)";
+  }
+  else
+  {
+    advice = "choose another class (cluster, --cluster) or more classes (cluster_count)";
+  }
+  advice += " or raise the curvature (curvature, --curvature)";
+  return advice +
+    (overBound ? "; raise maximum_volume_ml (--max-volume) if the organ is "
+                 "really that large"
+               : "; raise leak_growth (--leak-growth, 0: off) if the growth is "
+                 "the organ's own");
+}
+
+/// The leak of `evolution` in `stats`, then a warning (the last front before it is the result)
+/// or, with on_leak "fail" or no front before it, an error naming what to change.
+void ReportLeak(const detail::EvolutionOutput& evolution, const SegmentationParameters& p,
+  const ImageGeometry& g, SegmentationStatistics& stats)
+{
+  const detail::LeakEvent& leak = *evolution.Leak;
+  const double voxelMl = g.Spacing[0] * g.Spacing[1] * g.Spacing[2] / 1000.0;
+  SegmentationStatistics::Leak found;
+  found.Iteration = leak.Iteration;
+  found.VolumeBeforeMl = leak.VoxelsBefore * voxelMl;
+  found.VolumeAfterMl = leak.VoxelsAfter * voxelMl;
+  found.DetectedIteration = leak.DetectedIteration;
+  found.Rule = leak.OverBound ? "maximum_volume" : "growth";
+  stats.LeakFound = found;
+  stats.Converged = false;
+  std::ostringstream s;
+  s << std::setprecision(4) << "segmentation: the front leaked after iteration " << leak.Iteration
+    << " (" << found.VolumeBeforeMl << " mL, then " << found.VolumeAfterMl << " mL at iteration "
+    << leak.DetectedIteration << ", ";
+  if (leak.OverBound)
+  {
+    s << "more than maximum_volume_ml " << p.MaximumVolumeMl << " mL";
+  }
+  else
+  {
+    s << "growing more than leak_growth " << p.LeakGrowth << " times faster";
+  }
+  s << ")";
+  if (p.OnLeak == "fail" || leak.Iteration == 0)
+  {
+    throw Error(s.str() + "; " + LeakAdvice(p, leak.OverBound));
+  }
+  log::Warning(
+    s.str() + ": the result is the front before the leak; " + LeakAdvice(p, leak.OverBound));
+}
+
 /// Inside voxels on the volume's own faces: the front may have leaked out of the organ. Warns
 /// and returns true when there are any.
 bool WarnAtVolumeBorder(const float* phi, const Box& box, const ImageGeometry& g)
@@ -820,6 +882,10 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   stats.RmsChange = evolution.RmsChange;
   stats.Converged = evolution.Iterations < parameters.Iterations;
   stats.Roi = box;
+  if (evolution.Leak)
+  {
+    ReportLeak(evolution, parameters, g, stats);
+  }
   if (inside == 0)
   {
     throw Error("segmentation: the result is empty (the front collapsed after " +

@@ -100,6 +100,18 @@ struct SegmentationParameters
   /// and the level set back onto the input's grid after (linear), where the mask is its negative
   /// part. Thin slices or fine pixels cost fewer voxels and iterations this way.
   double ResampleMm = 0.0;
+  ///@{
+  /// Leak detection (lumenLevelSetLeak.h). LeakGrowth: a front has leaked when the volume it
+  /// adds in ten iterations grows to more than this factor times the least it added in ten
+  /// iterations over the hundred before (and to 2 % of its volume), once it is well past the
+  /// seeds' bubbles (0: off, else in (1, 1000]; default 3). MaximumVolumeMl: a front holding more
+  /// than this has leaked (mL, >= 0; 0: no bound; the organ presets set one). OnLeak: "keep" (the
+  /// last front before the leak is the result, with a warning and the leak in the statistics) or
+  /// "fail" (an error naming the parameter to change).
+  double LeakGrowth = 3.0;
+  double MaximumVolumeMl = 0.0;
+  std::string OnLeak = "keep";
+  ///@}
   std::vector<Seed> Seeds;
 
   /// Throws lumen::ParameterError naming the parameter (JSON key).
@@ -144,6 +156,18 @@ struct SegmentationStatistics
   /// field's layers and the advection field, up to the first iteration), "iterations",
   /// "output" (the level set and mask on the input's grid).
   std::map<std::string, double> PhaseSeconds;
+  /// The leak the evolution stopped at, if any: the iteration of the front kept (the last
+  /// before the leak), the iteration the leak was seen at, and the volumes (mL) at those two.
+  struct Leak
+  {
+    int DetectedIteration = 0;
+    int Iteration = 0;
+    double VolumeBeforeMl = 0.0;
+    double VolumeAfterMl = 0.0;
+    std::string Rule; ///< "growth" or "maximum_volume"
+  };
+  std::optional<Leak> LeakFound;
+  /// "leak": {iteration, detected_iteration, volume_before, volume_after (mL), rule} or null.
   Json ToJson() const;
 };
 

@@ -32,11 +32,24 @@ vtkSmartPointer<vtkImageData> ComputeSpeed(vtkImageData* region, vtkImageData* s
   const SegmentationParameters& parameters, double intensityRange, const Progress& progress,
   const RunOptions& options);
 
+/// A leak as the evolution saw it (lumenLevelSetLeak.h): the iteration of the last front before
+/// it (0: the leak was there at the first check, so no front before it was kept), the iteration
+/// it was seen at, and the inside volumes (voxels) at those two checks.
+struct LeakEvent
+{
+  int Iteration = 0;
+  int DetectedIteration = 0;
+  long long VoxelsBefore = 0;
+  long long VoxelsAfter = 0;
+  bool OverBound = false; ///< the volume passed the organ's bound (else: it grew explosively)
+};
+
 struct EvolutionOutput
 {
-  vtkSmartPointer<vtkImageData> LevelSet;
+  vtkSmartPointer<vtkImageData> LevelSet; ///< with a leak: the last front before it
   int Iterations = 0;
   double RmsChange = 0.0;
+  std::optional<LeakEvent> Leak;
 };
 
 /// True when the initial front is flooded through the lumen (an inflating edge front).

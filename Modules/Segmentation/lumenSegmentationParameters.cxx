@@ -84,6 +84,8 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
     this->Curvature = 0.5;
     this->Iterations = 2000;
     this->RoiMargin = 30.0;
+    // All the conducting airways hold about 150 mL (the anatomical dead space).
+    this->MaximumVolumeMl = 150.0;
   }
   else if (organ == "esophagus")
   {
@@ -92,6 +94,8 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
     this->Curvature = 0.4;
     this->Iterations = 1500;
     this->RoiMargin = 20.0;
+    // About 25 cm at most 2 cm wide when distended: some 80 mL.
+    this->MaximumVolumeMl = 150.0;
   }
   else if (organ == "stomach" || organ == "duodenum")
   {
@@ -102,6 +106,8 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
     this->Curvature = organ == "stomach" ? 1.0 : 0.5;
     this->Iterations = 1500;
     this->RoiMargin = organ == "stomach" ? 30.0 : 20.0;
+    // A stomach holds 1 to 1.5 L, at most about 4 L; the duodenum (25 cm, 3 cm wide) 200 mL.
+    this->MaximumVolumeMl = organ == "stomach" ? 4000.0 : 400.0;
   }
   else if (organ == "colon")
   {
@@ -110,6 +116,8 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
     this->Curvature = 0.3;
     this->Iterations = 2000;
     this->RoiMargin = 40.0;
+    // A colon distended for CT colonography holds 1.5 to 3 L of gas.
+    this->MaximumVolumeMl = 4000.0;
   }
   else
   {
@@ -138,6 +146,15 @@ void SegmentationParameters::Validate() const
   }
   CheckRange(this->Propagation, -100.0, 100.0, "propagation");
   CheckRange(this->Curvature, 0.0, 100.0, "curvature");
+  if (this->LeakGrowth != 0.0)
+  {
+    CheckRange(this->LeakGrowth, 1.0 + 1e-9, 1000.0, "leak_growth");
+  }
+  CheckRange(this->MaximumVolumeMl, 0.0, 1e7, "maximum_volume_ml");
+  if (this->OnLeak != "keep" && this->OnLeak != "fail")
+  {
+    throw ParameterError("on_leak", "must be 'keep' or 'fail', got '" + this->OnLeak + "'");
+  }
   CheckRange(this->Advection, 0.0, 100.0, "advection");
   if (this->Iterations < 1 || this->Iterations > 100000)
   {
@@ -243,7 +260,9 @@ Json SegmentationParameters::ToJson() const
     { "cluster_count", this->ClusterCount }, { "cluster", this->Cluster },
     { "cluster_samples", this->ClusterSamples }, { "region_sigma", this->RegionSigma },
     { "roi_margin", this->RoiMargin }, { "roi_grow", this->RoiGrow },
-    { "resample_mm", this->ResampleMm }, { "seeds", seeds } };
+    { "resample_mm", this->ResampleMm }, { "leak_growth", this->LeakGrowth },
+    { "maximum_volume_ml", this->MaximumVolumeMl }, { "on_leak", this->OnLeak },
+    { "seeds", seeds } };
   json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
   return json;
 }
@@ -256,7 +275,8 @@ SegmentationParameters SegmentationParameters::FromJson(
       "rms_threshold", "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent",
       "threshold_lower", "threshold_upper", "threshold_smoothness", "threshold_bands",
       "threshold_interface_width", "cluster_count", "cluster", "cluster_samples", "region_sigma",
-      "roi_margin", "roi", "roi_grow", "resample_mm", "seeds" },
+      "roi_margin", "roi", "roi_grow", "resample_mm", "leak_growth", "maximum_volume_ml", "on_leak",
+      "seeds" },
     context);
   SegmentationParameters p;
   // An organ, then a preset, so explicit values in the same file override them.
@@ -302,6 +322,9 @@ SegmentationParameters SegmentationParameters::FromJson(
   ReadIfPresent(json, "region_sigma", p.RegionSigma, context);
   ReadIfPresent(json, "roi_margin", p.RoiMargin, context);
   ReadIfPresent(json, "resample_mm", p.ResampleMm, context);
+  ReadIfPresent(json, "leak_growth", p.LeakGrowth, context);
+  ReadIfPresent(json, "maximum_volume_ml", p.MaximumVolumeMl, context);
+  ReadIfPresent(json, "on_leak", p.OnLeak, context);
   ReadIfPresent(json, "roi_grow", p.RoiGrow, context);
   if (json.contains("roi") && !json["roi"].is_null())
   {
@@ -368,7 +391,14 @@ Json SegmentationStatistics::ToJson() const
     { "converged", this->Converged }, { "roi", this->Roi }, { "roi_growths", this->RoiGrowths },
     { "touches_volume_border", this->TouchesVolumeBorder }, { "seconds_speed", this->SecondsSpeed },
     { "seconds_evolution", this->SecondsEvolution }, { "seconds_total", this->SecondsTotal },
-    { "seconds_per_phase", this->PhaseSeconds } };
+    { "seconds_per_phase", this->PhaseSeconds },
+    { "leak",
+      this->LeakFound
+        ? Json{ { "iteration", this->LeakFound->Iteration },
+            { "detected_iteration", this->LeakFound->DetectedIteration },
+            { "volume_before", this->LeakFound->VolumeBeforeMl },
+            { "volume_after", this->LeakFound->VolumeAfterMl }, { "rule", this->LeakFound->Rule } }
+        : Json(nullptr) } };
 }
 
 } // namespace segmentation

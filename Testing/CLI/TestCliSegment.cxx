@@ -276,5 +276,14 @@ TEST(CliSegment, OrganPresetOnSegmentAndRunWithFlagsOverridingIt)
     2, "--organ");
   EXPECT_LUMEN_ERROR(
     Quiet({ "run", volume, "--organ", "lung", "--out", (scratch / "bad").string() }), 2, "--organ");
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seed", "24,24,24", "--on-leak", "ignore",
+                       "--out", (scratch / "bad.nrrd").string() }),
+    2, "--on-leak");
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "run", volume, "--leak-growth", "0.5", "--out", (scratch / "bad").string() }), 2,
+    "--leak-growth");
+  // The statistics say there was no leak.
+  EXPECT_TRUE(stats.contains("leak"));
+  EXPECT_TRUE(stats["leak"].is_null());
   EXPECT_FALSE(std::filesystem::exists(scratch / "bad"));
 }

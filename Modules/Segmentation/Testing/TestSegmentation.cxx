@@ -477,3 +477,106 @@ TEST(SegmentationParameters, OrgansAreValidThresholdSetsThatExplicitValuesOverri
     std::string::npos);
   EXPECT_THROW(SegmentationParameters::FromJson(Json{ { "organ", "liver" } }, "f"), ParameterError);
 }
+
+namespace
+{
+/// A CT (100 x 48 x 48 voxels of 1 mm, soft tissue +40 HU) with an air tube along x (radius 5 mm,
+/// x 4 .. 60) that ends at a 2 mm wall; beyond it a chamber of lung-like -800 HU (x 62 .. 96,
+/// y and z 4 .. 44). With `pinhole`, a hole of radius 2 mm joins the tube to the chamber.
+vtkSmartPointer<vtkImageData> TubeAndChamber(bool pinhole)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(100, 48, 48);
+  image->AllocateScalars(VTK_SHORT, 1);
+  auto* v = static_cast<short*>(image->GetScalarPointer());
+  for (int k = 0; k < 48; ++k)
+    for (int j = 0; j < 48; ++j)
+      for (int i = 0; i < 100; ++i)
+      {
+        const double r = std::hypot(j - 24.0, k - 24.0);
+        short value = 40;
+        if (i >= 4 && i < 60 && r <= 5.0)
+        {
+          value = -1000;
+        }
+        else if (pinhole && i >= 60 && i < 62 && r <= 2.0)
+        {
+          value = -1000;
+        }
+        else if (i >= 62 && i <= 96 && j >= 4 && j <= 44 && k >= 4 && k <= 44)
+        {
+          value = -800;
+        }
+        *v++ = value;
+      }
+  return image;
+}
+
+SegmentationParameters TubeSeedInAirBand()
+{
+  SegmentationParameters p; // the default air band, -1200 .. -400 HU
+  p.Mode = "threshold";
+  p.ApplyPreset("itksnap-region");
+  p.Seeds = { Seed{ { 10.0, 24.0, 24.0 }, 2.5 } };
+  p.Iterations = 1500;
+  return p;
+}
+} // namespace
+
+TEST(SegmentationLeak, FrontThroughAPinholeIntoAChamberIsALeakAndTheTubeIsKept)
+{
+  const auto volume = TubeAndChamber(true);
+  SegmentationParameters p = TubeSeedInAirBand();
+  const SegmentationResult r = Segment(volume, p);
+  ASSERT_TRUE(r.Statistics.LeakFound) << r.Statistics.ToJson().dump();
+  const auto& leak = *r.Statistics.LeakFound;
+  EXPECT_EQ(leak.Rule, "growth");
+  const Json stats = r.Statistics.ToJson();
+  EXPECT_EQ(stats["leak"]["iteration"].get<int>(), leak.Iteration);
+  EXPECT_DOUBLE_EQ(stats["leak"]["volume_before"].get<double>(), leak.VolumeBeforeMl);
+  EXPECT_DOUBLE_EQ(stats["leak"]["volume_after"].get<double>(), leak.VolumeAfterMl);
+  // The tube holds pi 5^2 56 = 4.4 mL (4,400 voxels); the chamber 58 mL.
+  EXPECT_LE(r.Statistics.VolumeMl, 5.0);
+  EXPECT_GE(r.Statistics.VolumeMl, 2.0);
+  long long inChamber = 0;
+  const auto* m = static_cast<const unsigned char*>(r.Mask->GetScalarPointer());
+  for (int k = 0; k < 48; ++k)
+    for (int j = 0; j < 48; ++j)
+      for (int i = 62; i < 100; ++i)
+      {
+        inChamber += m[i + 100 * (j + 48 * k)];
+      }
+  EXPECT_LE(inChamber, 200) << "the kept front is already in the chamber";
+
+  // Without leak detection the front fills the chamber.
+  p.LeakGrowth = 0.0;
+  const SegmentationResult unchecked = Segment(volume, p);
+  EXPECT_FALSE(unchecked.Statistics.LeakFound);
+  EXPECT_GE(unchecked.Statistics.VolumeMl, 20.0);
+  // A bound on the volume catches it too, at the last check under the bound.
+  p.MaximumVolumeMl = 10.0;
+  const SegmentationResult bounded = Segment(volume, p);
+  ASSERT_TRUE(bounded.Statistics.LeakFound);
+  EXPECT_EQ(bounded.Statistics.LeakFound->Rule, "maximum_volume");
+  EXPECT_LE(bounded.Statistics.VolumeMl, 10.0);
+  EXPECT_GT(bounded.Statistics.LeakFound->VolumeAfterMl, 10.0);
+  // on_leak "fail": an error naming what to change.
+  p.OnLeak = "fail";
+  EXPECT_NE(ErrorOf([&] { Segment(volume, p); }).find("maximum_volume_ml"), std::string::npos);
+}
+
+TEST(SegmentationLeak, ClosedTubeIsNoLeakAndTheWatchDoesNotChangeTheResult)
+{
+  const auto volume = TubeAndChamber(false);
+  SegmentationParameters p = TubeSeedInAirBand();
+  const SegmentationResult r = Segment(volume, p);
+  EXPECT_FALSE(r.Statistics.LeakFound) << r.Statistics.ToJson().dump();
+  EXPECT_TRUE(r.Statistics.ToJson()["leak"].is_null());
+  EXPECT_NEAR(r.Statistics.VolumeMl, 4.4, 0.5);
+  p.LeakGrowth = 0.0;
+  const SegmentationResult unchecked = Segment(volume, p);
+  EXPECT_EQ(unchecked.Statistics.Iterations, r.Statistics.Iterations);
+  const auto* a = static_cast<const float*>(r.LevelSet->GetScalarPointer());
+  const auto* b = static_cast<const float*>(unchecked.LevelSet->GetScalarPointer());
+  EXPECT_TRUE(std::equal(a, a + r.LevelSet->GetNumberOfPoints(), b)) << "the level sets differ";
+}

@@ -9,6 +9,7 @@
 //
 // Abdomen: the stomach from seeds at the deepest points of the reference mask (a model's), gas and
 // gastric contents as two threshold bands; Dice against that mask.
+#include "lumenError.h"
 #include "lumenSegmentation.h"
 #include "lumenSegmentationTestHelpers.h"
 #include "lumenTestSupport.h"
@@ -108,6 +109,7 @@ TEST(SegmentationRealData, ChestAirwayPresetReachesBothMainBronchiWithoutLeaking
 
   // Measured: 24.8 mL, carina at z -2.5 mm, 26 mm of slices with both main bronchi, none leaking.
   EXPECT_TRUE(r.Statistics.Converged) << "the front still moves: it may leak with more iterations";
+  EXPECT_FALSE(r.Statistics.LeakFound) << "the airway preset's front was taken for a leak";
   ASSERT_GE(carina, 0) << "the airway never splits: no main bronchi";
   EXPECT_GE(bothSides * g.Spacing[2], 16.0) << "both main bronchi below the carina";
   EXPECT_EQ(leaking, 0);
@@ -163,4 +165,49 @@ TEST(SegmentationRealData, AbdomenStomachFromSeedsAtTheReferenceMasksDeepestPoin
   EXPECT_LE(r.Statistics.VolumeMl, 400.0);
   // The deepest seeds lie in the fundus, the body and the antrum: every part is found.
   EXPECT_GE(test::Coverage(r.Mask, test::Flags(reference)), 0.7);
+}
+
+TEST(SegmentationRealData, ChestDefaultAirBandLeaksIntoTheLungsAndTheFrontBeforeItIsKept)
+{
+  LUMEN_REQUIRE_SHARED_DATA("chest-ct-dicom");
+  auto volume = io::ReadVolume(test::SharedDataDir() / "chest-ct-dicom");
+  const ImageGeometry g = io::GetGeometry(volume);
+  // The default air band (-1200 .. -400 HU) takes in the lung parenchyma: without leak detection
+  // the front grows from the trachea into both lungs (131 mL at the iteration limit, growing).
+  SegmentationParameters p;
+  p.Mode = "threshold";
+  p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } };
+  const SegmentationResult r = Segment(volume, p);
+  std::cout << "chest, default air band: " << r.Statistics.ToJson().dump() << std::endl;
+  ASSERT_TRUE(r.Statistics.LeakFound) << "the leak into the lungs was not seen";
+  const auto& leak = *r.Statistics.LeakFound;
+  EXPECT_EQ(leak.Rule, "growth");
+  EXPECT_LT(leak.Iteration, leak.DetectedIteration);
+  EXPECT_LT(leak.VolumeBeforeMl, leak.VolumeAfterMl);
+  EXPECT_FALSE(r.Statistics.Converged);
+  // The result is the front kept before the leak, far below a lung's litres.
+  EXPECT_EQ(r.Statistics.Iterations, leak.Iteration);
+  EXPECT_NEAR(r.Statistics.VolumeMl, leak.VolumeBeforeMl, 0.01);
+  EXPECT_LE(r.Statistics.VolumeMl, 120.0);
+  const std::vector<unsigned char> mask = test::Flags(r.Mask);
+  const long long leaking = test::VoxelsMostlyInRange(volume, mask, g, 5.0, -900.0, -400.0);
+  std::cout << "chest, default air band: " << r.Statistics.VolumeMl << " mL kept (iteration "
+            << leak.Iteration << "), leak seen at iteration " << leak.DetectedIteration << " with "
+            << leak.VolumeAfterMl << " mL; " << leaking << " mask voxels in parenchyma"
+            << std::endl;
+
+  // on_leak "fail": one line naming the parameter to change.
+  p.OnLeak = "fail";
+  try
+  {
+    Segment(volume, p);
+    ADD_FAILURE() << "a leak with on_leak 'fail' was a success";
+  }
+  catch (const Error& e)
+  {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("leaked"), std::string::npos) << message;
+    EXPECT_NE(message.find("threshold_upper"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
 }
