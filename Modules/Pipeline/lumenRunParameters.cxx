@@ -26,6 +26,18 @@ void ValidateSection(const P& parameters, const char* section)
 }
 } // namespace
 
+std::vector<std::string> OrganNames()
+{
+  return segmentation::SegmentationParameters::OrganNames();
+}
+
+void ApplyOrgan(RunParameters& parameters, const std::string& organ, const std::string& name)
+{
+  parameters.Segmentation.ApplyOrgan(organ, name);
+  parameters.Path.ApplyOrgan(organ, name);
+  parameters.SegmentationModeChosen = true;
+}
+
 void RunParameters::Validate() const
 {
   if (this->Source.empty())
@@ -46,9 +58,15 @@ void RunParameters::Validate() const
       }
     }
   }
-  if (!this->Segmentation.Seeds.empty())
   {
-    ValidateSection(this->Segmentation, "segmentation");
+    // The seeds may come later (from the phantom or typed on the command line): every other
+    // value is checked now, before a volume is read or a phantom built.
+    segmentation::SegmentationParameters check = this->Segmentation;
+    if (check.Seeds.empty())
+    {
+      check.Seeds.emplace_back();
+    }
+    ValidateSection(check, "segmentation");
   }
   ValidateSection(this->Surface, "surface");
   ValidateSection(this->Texture, "texture");

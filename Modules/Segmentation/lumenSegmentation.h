@@ -100,6 +100,18 @@ struct SegmentationParameters
   /// and the level set back onto the input's grid after (linear), where the mask is its negative
   /// part. Thin slices or fine pixels cost fewer voxels and iterations this way.
   double ResampleMm = 0.0;
+  ///@{
+  /// Leak detection (lumenLevelSetLeak.h). LeakGrowth: a front has leaked when the volume it
+  /// adds in ten iterations grows to more than this factor times the least it added in ten
+  /// iterations over the hundred before (and to 2 % of its volume), once it is well past the
+  /// seeds' bubbles (0: off, else in (1, 1000]; default 3). MaximumVolumeMl: a front holding more
+  /// than this has leaked (mL, >= 0; 0: no bound; the organ presets set one). OnLeak: "keep" (the
+  /// last front before the leak is the result, with a warning and the leak in the statistics) or
+  /// "fail" (an error naming the parameter to change).
+  double LeakGrowth = 3.0;
+  double MaximumVolumeMl = 0.0;
+  std::string OnLeak = "keep";
+  ///@}
   std::vector<Seed> Seeds;
 
   /// Throws lumen::ParameterError naming the parameter (JSON key).
@@ -108,6 +120,13 @@ struct SegmentationParameters
   /// Throws lumen::ParameterError naming `name` and the presets for an unknown one.
   void ApplyPreset(const std::string& preset, const std::string& name = "preset");
   static std::vector<std::string> PresetNames();
+  /// The organs ApplyOrgan knows: esophagus, stomach, duodenum, airway, colon.
+  static std::vector<std::string> OrganNames();
+  /// Sets the speed (mode, bands, ramp, smoothing), the weights, the iteration limit and the
+  /// working box's margin for a CT lumen of that organ (HU; README, "Organ presets", gives the
+  /// values and their sources); leaves the seeds and every other member as they are. Throws
+  /// lumen::ParameterError naming `name` and the organs for an unknown one.
+  void ApplyOrgan(const std::string& organ, const std::string& name = "organ");
   /// Threshold mode for a CT lumen holding gas and fluid (HU): gas [-1100, -400] and fluid
   /// [-15, 25] as two bands, so the fat between them (-100) stays outside, with ITK-SNAP's region
   /// weights, a narrow ramp (8 HU) and 1.5 mm smoothing. The fluid needs a bubble of its own.
@@ -137,6 +156,18 @@ struct SegmentationStatistics
   /// field's layers and the advection field, up to the first iteration), "iterations",
   /// "output" (the level set and mask on the input's grid).
   std::map<std::string, double> PhaseSeconds;
+  /// The leak the evolution stopped at, if any: the iteration of the front kept (the last
+  /// before the leak), the iteration the leak was seen at, and the volumes (mL) at those two.
+  struct Leak
+  {
+    int DetectedIteration = 0;
+    int Iteration = 0;
+    double VolumeBeforeMl = 0.0;
+    double VolumeAfterMl = 0.0;
+    std::string Rule; ///< "growth" or "maximum_volume"
+  };
+  std::optional<Leak> LeakFound;
+  /// "leak": {iteration, detected_iteration, volume_before, volume_after (mL), rule} or null.
   Json ToJson() const;
 };
 

@@ -55,6 +55,77 @@ void SegmentationParameters::ApplyPreset(const std::string& preset, const std::s
   }
 }
 
+std::vector<std::string> SegmentationParameters::OrganNames()
+{
+  return { "esophagus", "stomach", "duodenum", "airway", "colon" };
+}
+
+void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::string& name)
+{
+  // Every organ is a CT lumen found by its intensity (threshold speed, ITK-SNAP's region
+  // weights): the gas in it, and for the stomach and duodenum their fluid contents too.
+  const auto gas = [this](double upper, double smoothness, double sigma)
+  {
+    this->Mode = "threshold";
+    this->ApplyPreset("itksnap-region");
+    this->ThresholdLower = -1100.0;
+    this->ThresholdUpper = upper;
+    this->ThresholdBands.clear();
+    this->ThresholdSmoothness = smoothness;
+    this->RegionSigma = sigma;
+  };
+  if (organ == "airway")
+  {
+    // Lumen air is about -1000 .. -940 HU and lung parenchyma -900 .. -500: the bound's ramp
+    // (-950 .. -910) stays below the parenchyma; a stiffer front and a little smoothing keep it
+    // out of the partial volume at the bronchi's tips. Converges after about 900 iterations on
+    // the shared chest CT.
+    gas(-930.0, 20.0, 0.7);
+    this->Curvature = 0.5;
+    this->Iterations = 2000;
+    this->RoiMargin = 30.0;
+    // All the conducting airways hold about 150 mL (the anatomical dead space).
+    this->MaximumVolumeMl = 150.0;
+  }
+  else if (organ == "esophagus")
+  {
+    // Mostly collapsed: the little gas in it, against wall and mediastinal fat (-100 HU).
+    gas(-400.0, 30.0, 1.0);
+    this->Curvature = 0.4;
+    this->Iterations = 1500;
+    this->RoiMargin = 20.0;
+    // About 25 cm at most 2 cm wide when distended: some 80 mL.
+    this->MaximumVolumeMl = 150.0;
+  }
+  else if (organ == "stomach" || organ == "duodenum")
+  {
+    // Gas and the fluid contents as two bands, so the fat between them stays outside; a stiffer
+    // front squeezes less through contacts with organs of the contents' intensity.
+    this->ApplyGasAndFluidBands();
+    this->ThresholdBands = { { -15.0, 40.0 } };
+    this->Curvature = organ == "stomach" ? 1.0 : 0.5;
+    this->Iterations = 1500;
+    this->RoiMargin = organ == "stomach" ? 30.0 : 20.0;
+    // A stomach holds 1 to 1.5 L, at most about 4 L; the duodenum (25 cm, 3 cm wide) 200 mL.
+    this->MaximumVolumeMl = organ == "stomach" ? 4000.0 : 400.0;
+  }
+  else if (organ == "colon")
+  {
+    // Distended for CT colonography (room air or CO2): gas well below -700 HU against the wall.
+    gas(-700.0, 30.0, 1.0);
+    this->Curvature = 0.3;
+    this->Iterations = 2000;
+    this->RoiMargin = 40.0;
+    // A colon distended for CT colonography holds 1.5 to 3 L of gas.
+    this->MaximumVolumeMl = 4000.0;
+  }
+  else
+  {
+    throw ParameterError(name + ": unknown organ '" + organ +
+      "' (organs: esophagus, stomach, duodenum, airway, colon)");
+  }
+}
+
 void SegmentationParameters::ApplyGasAndFluidBands()
 {
   this->Mode = "threshold";
@@ -75,6 +146,15 @@ void SegmentationParameters::Validate() const
   }
   CheckRange(this->Propagation, -100.0, 100.0, "propagation");
   CheckRange(this->Curvature, 0.0, 100.0, "curvature");
+  if (this->LeakGrowth != 0.0)
+  {
+    CheckRange(this->LeakGrowth, 1.0 + 1e-9, 1000.0, "leak_growth");
+  }
+  CheckRange(this->MaximumVolumeMl, 0.0, 1e7, "maximum_volume_ml");
+  if (this->OnLeak != "keep" && this->OnLeak != "fail")
+  {
+    throw ParameterError("on_leak", "must be 'keep' or 'fail', got '" + this->OnLeak + "'");
+  }
   CheckRange(this->Advection, 0.0, 100.0, "advection");
   if (this->Iterations < 1 || this->Iterations > 100000)
   {
@@ -180,7 +260,9 @@ Json SegmentationParameters::ToJson() const
     { "cluster_count", this->ClusterCount }, { "cluster", this->Cluster },
     { "cluster_samples", this->ClusterSamples }, { "region_sigma", this->RegionSigma },
     { "roi_margin", this->RoiMargin }, { "roi_grow", this->RoiGrow },
-    { "resample_mm", this->ResampleMm }, { "seeds", seeds } };
+    { "resample_mm", this->ResampleMm }, { "leak_growth", this->LeakGrowth },
+    { "maximum_volume_ml", this->MaximumVolumeMl }, { "on_leak", this->OnLeak },
+    { "seeds", seeds } };
   json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
   return json;
 }
@@ -189,14 +271,21 @@ SegmentationParameters SegmentationParameters::FromJson(
   const Json& json, const std::string& context)
 {
   CheckKnownKeys(json,
-    { "preset", "mode", "propagation", "curvature", "advection", "iterations", "rms_threshold",
-      "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent", "threshold_lower",
-      "threshold_upper", "threshold_smoothness", "threshold_bands", "threshold_interface_width",
-      "cluster_count", "cluster", "cluster_samples", "region_sigma", "roi_margin", "roi",
-      "roi_grow", "resample_mm", "seeds" },
+    { "organ", "preset", "mode", "propagation", "curvature", "advection", "iterations",
+      "rms_threshold", "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent",
+      "threshold_lower", "threshold_upper", "threshold_smoothness", "threshold_bands",
+      "threshold_interface_width", "cluster_count", "cluster", "cluster_samples", "region_sigma",
+      "roi_margin", "roi", "roi_grow", "resample_mm", "leak_growth", "maximum_volume_ml", "on_leak",
+      "seeds" },
     context);
   SegmentationParameters p;
-  // A preset first, so explicit weights in the same file override it.
+  // An organ, then a preset, so explicit values in the same file override them.
+  if (json.contains("organ"))
+  {
+    std::string organ;
+    ReadIfPresent(json, "organ", organ, context);
+    p.ApplyOrgan(organ, context + ": key 'organ'");
+  }
   if (json.contains("preset"))
   {
     std::string preset;
@@ -233,6 +322,9 @@ SegmentationParameters SegmentationParameters::FromJson(
   ReadIfPresent(json, "region_sigma", p.RegionSigma, context);
   ReadIfPresent(json, "roi_margin", p.RoiMargin, context);
   ReadIfPresent(json, "resample_mm", p.ResampleMm, context);
+  ReadIfPresent(json, "leak_growth", p.LeakGrowth, context);
+  ReadIfPresent(json, "maximum_volume_ml", p.MaximumVolumeMl, context);
+  ReadIfPresent(json, "on_leak", p.OnLeak, context);
   ReadIfPresent(json, "roi_grow", p.RoiGrow, context);
   if (json.contains("roi") && !json["roi"].is_null())
   {
@@ -299,7 +391,14 @@ Json SegmentationStatistics::ToJson() const
     { "converged", this->Converged }, { "roi", this->Roi }, { "roi_growths", this->RoiGrowths },
     { "touches_volume_border", this->TouchesVolumeBorder }, { "seconds_speed", this->SecondsSpeed },
     { "seconds_evolution", this->SecondsEvolution }, { "seconds_total", this->SecondsTotal },
-    { "seconds_per_phase", this->PhaseSeconds } };
+    { "seconds_per_phase", this->PhaseSeconds },
+    { "leak",
+      this->LeakFound
+        ? Json{ { "iteration", this->LeakFound->Iteration },
+            { "detected_iteration", this->LeakFound->DetectedIteration },
+            { "volume_before", this->LeakFound->VolumeBeforeMl },
+            { "volume_after", this->LeakFound->VolumeAfterMl }, { "rule", this->LeakFound->Rule } }
+        : Json(nullptr) } };
 }
 
 } // namespace segmentation

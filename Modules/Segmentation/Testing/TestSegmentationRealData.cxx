@@ -9,6 +9,7 @@
 //
 // Abdomen: the stomach from seeds at the deepest points of the reference mask (a model's), gas and
 // gastric contents as two threshold bands; Dice against that mask.
+#include "lumenError.h"
 #include "lumenSegmentation.h"
 #include "lumenSegmentationTestHelpers.h"
 #include "lumenTestSupport.h"
@@ -29,22 +30,17 @@ namespace
 constexpr double MinimumSection = 15.0;
 } // namespace
 
-TEST(SegmentationRealData, ChestAirwayReachesBothMainBronchiWithoutLeakingIntoTheLungs)
+TEST(SegmentationRealData, ChestAirwayPresetReachesBothMainBronchiWithoutLeakingIntoTheLungs)
 {
   LUMEN_REQUIRE_SHARED_DATA("chest-ct-dicom");
   auto volume = io::ReadVolume(test::SharedDataDir() / "chest-ct-dicom");
   SegmentationParameters p;
-  p.Mode = "threshold";
-  p.ApplyPreset("itksnap-region");
-  p.ThresholdLower = -1100.0;
-  // Lumen is about -1000 .. -940 HU, parenchyma -880 .. -770: the bound's ramp (-950 .. -910)
-  // stays below the parenchyma, and a little curvature and smoothing keep the front out of the
-  // partial volume at the tips of the bronchi (-880 leaks there, -700 into the lungs).
-  p.ThresholdUpper = -930.0;
-  p.ThresholdSmoothness = 20.0;
-  p.Curvature = 0.5;
-  p.RegionSigma = 0.7;
-  p.Iterations = 2000; // converges after about 900 (24.8 mL, as at 800)
+  // The airway preset: threshold speed on lumen air (-1100 .. -930 HU, ramp 20 HU), curvature
+  // 0.5, smoothing 0.7 mm, 2000 iterations. Lumen is about -1000 .. -940 HU, parenchyma
+  // -880 .. -770: the bound's ramp (-950 .. -910) stays below the parenchyma, and a little
+  // curvature and smoothing keep the front out of the partial volume at the tips of the bronchi
+  // (-880 leaks there, -700 into the lungs). Converges after about 900 iterations.
+  p.ApplyOrgan("airway");
   p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } }; // trachea, about 4 cm above the carina
   const SegmentationResult r = Segment(volume, p);
   const ImageGeometry g = io::GetGeometry(volume);
@@ -113,6 +109,7 @@ TEST(SegmentationRealData, ChestAirwayReachesBothMainBronchiWithoutLeakingIntoTh
 
   // Measured: 24.8 mL, carina at z -2.5 mm, 26 mm of slices with both main bronchi, none leaking.
   EXPECT_TRUE(r.Statistics.Converged) << "the front still moves: it may leak with more iterations";
+  EXPECT_FALSE(r.Statistics.LeakFound) << "the airway preset's front was taken for a leak";
   ASSERT_GE(carina, 0) << "the airway never splits: no main bronchi";
   EXPECT_GE(bothSides * g.Spacing[2], 16.0) << "both main bronchi below the carina";
   EXPECT_EQ(leaking, 0);
@@ -168,4 +165,49 @@ TEST(SegmentationRealData, AbdomenStomachFromSeedsAtTheReferenceMasksDeepestPoin
   EXPECT_LE(r.Statistics.VolumeMl, 400.0);
   // The deepest seeds lie in the fundus, the body and the antrum: every part is found.
   EXPECT_GE(test::Coverage(r.Mask, test::Flags(reference)), 0.7);
+}
+
+TEST(SegmentationRealData, ChestDefaultAirBandLeaksIntoTheLungsAndTheFrontBeforeItIsKept)
+{
+  LUMEN_REQUIRE_SHARED_DATA("chest-ct-dicom");
+  auto volume = io::ReadVolume(test::SharedDataDir() / "chest-ct-dicom");
+  const ImageGeometry g = io::GetGeometry(volume);
+  // The default air band (-1200 .. -400 HU) takes in the lung parenchyma: without leak detection
+  // the front grows from the trachea into both lungs (131 mL at the iteration limit, growing).
+  SegmentationParameters p;
+  p.Mode = "threshold";
+  p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } };
+  const SegmentationResult r = Segment(volume, p);
+  std::cout << "chest, default air band: " << r.Statistics.ToJson().dump() << std::endl;
+  ASSERT_TRUE(r.Statistics.LeakFound) << "the leak into the lungs was not seen";
+  const auto& leak = *r.Statistics.LeakFound;
+  EXPECT_EQ(leak.Rule, "growth");
+  EXPECT_LT(leak.Iteration, leak.DetectedIteration);
+  EXPECT_LT(leak.VolumeBeforeMl, leak.VolumeAfterMl);
+  EXPECT_FALSE(r.Statistics.Converged);
+  // The result is the front kept before the leak, far below a lung's litres.
+  EXPECT_EQ(r.Statistics.Iterations, leak.Iteration);
+  EXPECT_NEAR(r.Statistics.VolumeMl, leak.VolumeBeforeMl, 0.01);
+  EXPECT_LE(r.Statistics.VolumeMl, 120.0);
+  const std::vector<unsigned char> mask = test::Flags(r.Mask);
+  const long long leaking = test::VoxelsMostlyInRange(volume, mask, g, 5.0, -900.0, -400.0);
+  std::cout << "chest, default air band: " << r.Statistics.VolumeMl << " mL kept (iteration "
+            << leak.Iteration << "), leak seen at iteration " << leak.DetectedIteration << " with "
+            << leak.VolumeAfterMl << " mL; " << leaking << " mask voxels in parenchyma"
+            << std::endl;
+
+  // on_leak "fail": one line naming the parameter to change.
+  p.OnLeak = "fail";
+  try
+  {
+    Segment(volume, p);
+    ADD_FAILURE() << "a leak with on_leak 'fail' was a success";
+  }
+  catch (const Error& e)
+  {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("leaked"), std::string::npos) << message;
+    EXPECT_NE(message.find("threshold_upper"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
 }
