@@ -100,6 +100,27 @@ QWidget* PipelinePanel::BuildSegmentation()
   this->Mode->addItems({ "edge", "threshold", "cluster" });
   this->Mode->setToolTip("Speed image: edges (geodesic active contour), an HU band, or k-means");
   form->addRow("Speed", this->Mode);
+  this->Organ = new QComboBox;
+  this->Organ->setObjectName("organ");
+  this->Organ->addItem("(none)");
+  for (const std::string& name : pipeline::OrganNames())
+  {
+    this->Organ->addItem(QString::fromStdString(name));
+  }
+  this->Organ->setToolTip("The organ's parameter set: speed mode, HU bands, curvature, "
+                          "iterations, ROI margin, leak bound, plane spacing, clearance");
+  form->addRow("Organ", this->Organ);
+  connect(this->Organ, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    [this](int index)
+    {
+      if (this->Updating || index <= 0)
+      {
+        return;
+      }
+      pipeline::ApplyOrgan(this->Parameters, this->Organ->currentText().toStdString());
+      this->SetParameters(this->Parameters);
+      emit this->ParametersChanged();
+    });
   this->Preset = new QComboBox;
   this->Preset->setObjectName("preset");
   this->Preset->addItem("(custom)");
@@ -258,6 +279,7 @@ void PipelinePanel::SetParameters(const pipeline::RunParameters& parameters)
   const auto& s = parameters.Segmentation;
   this->Mode->setCurrentText(QString::fromStdString(s.Mode));
   this->Preset->setCurrentIndex(0);
+  this->Organ->setCurrentIndex(0);
   this->Propagation->setValue(s.Propagation);
   this->Curvature->setValue(s.Curvature);
   this->Advection->setValue(s.Advection);

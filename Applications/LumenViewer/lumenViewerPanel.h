@@ -71,6 +71,7 @@ private:
   bool Updating = false;
 
   QComboBox* Mode;
+  QComboBox* Organ;
   QComboBox* Preset;
   QDoubleSpinBox* Propagation;
   QDoubleSpinBox* Curvature;

@@ -83,12 +83,29 @@ SlicePanel::SlicePanel(QWidget* parent)
     layout->addWidget(widget, 1);
   }
   this->RedrawTimer.setInterval(100);
+  // One slice per tick, in turn: while the camera flies each slice follows it three times a
+  // second, and the 3D view keeps the frames (a redraw of a GL widget recomposes the window).
   connect(&this->RedrawTimer, &QTimer::timeout, this,
     [this]
     {
       if (this->Dirty)
       {
-        this->Render();
+        this->Stale = { true, true, true };
+        this->Dirty = false;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const int i = (this->Next + k) % 3;
+        if (this->Stale[i])
+        {
+          this->Stale[i] = false;
+          this->Next = (i + 1) % 3;
+          if (this->Widgets[i]->isVisible())
+          {
+            this->Windows[i]->Render();
+          }
+          return;
+        }
       }
     });
   this->RedrawTimer.start();
@@ -261,6 +278,7 @@ QVTKOpenGLNativeWidget* SlicePanel::GetWidget(SliceOrientation orientation) cons
 void SlicePanel::Render()
 {
   this->Dirty = false;
+  this->Stale = { false, false, false };
   for (int i = 0; i < 3; ++i)
   {
     if (this->Widgets[i]->isVisible())

@@ -77,6 +77,8 @@ private:
   QComboBox* WindowLevel;
   QTimer RedrawTimer;
   bool Dirty = false;
+  std::array<bool, 3> Stale{ false, false, false }; ///< to redraw, one per tick
+  int Next = 0;
   bool WarmedUp = false;
 };
 

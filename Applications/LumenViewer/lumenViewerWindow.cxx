@@ -185,6 +185,8 @@ void MainWindow::BuildDocks()
   bottom->setObjectName("log-dock");
   bottom->setWidget(this->LogView);
   this->addDockWidget(Qt::BottomDockWidgetArea, bottom);
+  this->resizeDocks({ bottom }, { 110 }, Qt::Vertical);
+  this->resizeDocks({ left, right }, { 330, 300 }, Qt::Horizontal);
 }
 
 void MainWindow::BuildActions()
@@ -457,11 +459,12 @@ void MainWindow::UpdateReadout()
     this->ReadoutLabel->setText(this->Doc.Result.Volume ? "no surface yet: run the pipeline" : "");
     return;
   }
+  const double fps = this->View->GetFramesPerSecond();
   const rendering::CameraReadout readout = rendering::ComputeReadout(
     this->View->GetEndoscopePose(), this->View->GetCollision(), this->View->GetWalkThrough());
   this->ReadoutLabel->setText(
     QString::fromStdString(std::string(ViewModeName(this->View->GetMode())) + " · " +
-      rendering::FormatReadout(readout, this->View->GetFramesPerSecond())));
+      rendering::FormatReadout(readout, fps > 0.0 ? fps : -1.0)));
 }
 
 void MainWindow::UpdateWalkControls()

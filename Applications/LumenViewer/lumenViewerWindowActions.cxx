@@ -181,6 +181,20 @@ void MainWindow::ShowStageOutput(const StageOutput& output)
       line += QString(": %1 mL, %2 iterations")
                 .arg(r.Segmentation.Statistics.VolumeMl, 0, 'f', 1)
                 .arg(r.Segmentation.Statistics.Iterations);
+      if (const auto& leak = r.Segmentation.Statistics.LeakFound)
+      {
+        // A front that leaked is kept at its last good state, never shown as a plain success.
+        this->Message("Segmentation",
+          QString(
+            "the front leaked (seen at iteration %1, %3 mL); the front of iteration %4 (%2 mL) "
+            "is kept. Narrow the HU band (Upper), pick an organ preset or lower the "
+            "balloon force.")
+            .arg(leak->DetectedIteration)
+            .arg(leak->VolumeBeforeMl, 0, 'f', 1)
+            .arg(leak->VolumeAfterMl, 0, 'f', 1)
+            .arg(leak->Iteration),
+          false);
+      }
       break;
     case Stage::Surface:
       line += QString(": %1 triangles").arg(r.Surface.Quality.Triangles);

@@ -4,6 +4,8 @@
 // mini-map in the corner, moves its three slice views with the camera (they redraw ten times a
 // second) and keeps the coverage, as a trainee's flight does; the offscreen window draws the
 // scene alone. Run under `xvfb-run -a -s "-screen 0 1920x1200x24"` (llvmpipe without a GPU).
+// To see what the window's parts cost, LUMEN_BENCHMARK_HIDE_SLICES, LUMEN_BENCHMARK_NO_MINIMAP
+// and LUMEN_BENCHMARK_NO_COVERAGE (any value) leave the slices, the mini-map or the coverage out.
 #include "lumenOffscreenWindow.h"
 #include "lumenTubeScene.h"
 #include "lumenViewerRunner.h"
@@ -19,7 +21,10 @@
 #include <vtkImageData.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPointData.h>
+#include <vtkQuadricDecimation.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 
 #include <benchmark/benchmark.h>
 
@@ -77,20 +82,40 @@ lumen::viewer::MainWindow& TubeWindow()
     auto* w = new lumen::viewer::MainWindow;
     w->resize(1900, 1100);
     w->GetView3D()->GetWidget()->setFixedSize(Width, Height);
+    if (std::getenv("LUMEN_BENCHMARK_HIDE_SLICES"))
+    {
+      w->GetSlices()->hide();
+    }
     w->show();
     QApplication::processEvents();
     lumen::pipeline::RunResult result;
     result.Surface.Mesh = TubeData().Surface;
     result.Surface.Quality = lumen::surface::AnalyzeSurface(TubeData().Surface);
+    // The model-view copy a run makes (about 28,500 triangles), which the mini-map draws.
+    vtkNew<vtkQuadricDecimation> decimate;
+    decimate->SetInputData(TubeData().Surface);
+    decimate->SetTargetReduction(1.0 - 28547.0 / TubeData().Surface->GetNumberOfPolys());
+    decimate->Update();
+    result.Surface.Decimated = decimate->GetOutput();
     lumen::texture::TextureStageResult texture;
     texture.Mesh = TubeData().Textured;
     result.Texture = texture;
     result.TextureImage = TubeData().Texture;
     result.Path.Path = TubeData().Path;
-    w->GetView3D()->SetViews(
-      std::make_shared<lumen::viewer::ViewBundle>(lumen::viewer::BuildViews(result, nullptr, {})));
+    auto views =
+      std::make_shared<lumen::viewer::ViewBundle>(lumen::viewer::BuildViews(result, nullptr, {}));
+    if (std::getenv("LUMEN_BENCHMARK_NO_COVERAGE"))
+    {
+      views->Coverage = nullptr;
+    }
+    w->GetView3D()->SetViews(views);
     w->GetSlices()->SetSlices(lumen::viewer::BuildSlices(TubeVolume(), TubeData().Surface));
     w->GetView3D()->FlyTo(PoseOfFrame(0));
+    if (std::getenv("LUMEN_BENCHMARK_NO_MINIMAP"))
+    {
+      auto* renderers = w->GetView3D()->GetRenderWindow()->GetRenderers();
+      renderers->RemoveItem(renderers->GetItemAsObject(1));
+    }
     for (int i = 0; i < 20; ++i)
     {
       QApplication::processEvents();
