@@ -1,6 +1,8 @@
 """The whole pipeline driven from Python gives what `lumen run` gives for the same parameters."""
 
 import json
+import os
+import subprocess
 import time
 
 import pytest
@@ -8,6 +10,9 @@ import pytest
 import lumen
 from conftest import Messages
 from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 TOLERANCE = 1e-9
@@ -255,3 +260,46 @@ def test_coverage_matches_the_cli(cli_run, python_pipeline):
     study = json.loads(coverage.GetStudyJSON())
     assert sum(seen.GetValue(i) for i in range(seen.GetNumberOfTuples())) == \
         study["after_visits"]["seen_triangles"]
+
+
+def test_unfolded_view_matches_the_cli(cli_run, python_pipeline, tmp_path):
+    """The unfolded view from the Python pipeline's path, on the run's textured surface, is the
+    picture `lumen render --view unfolded` writes, texel for texel."""
+    out, _ = cli_run
+    picture = tmp_path / "unfolded.png"
+    subprocess.run([os.environ["LUMEN_EXECUTABLE"], "render", "--run", str(out), "--view",
+                    "unfolded", "--out", str(picture)], check=True, stdout=subprocess.DEVNULL)
+    texture = vtkPNGReader()
+    texture.SetFileName(str(out / "surface-texture.png"))
+    unfolded = lumen.vtkLumenUnfoldedView()
+    unfolded.SetInputData(read_polydata(out / "surface-textured.vtp"))
+    unfolded.SetPathConnection(python_pipeline["spline"].GetOutputPort())
+    unfolded.SetTextureConnection(texture.GetOutputPort())
+    unfolded.Update()
+    image = unfolded.GetOutput()
+    samples = python_pipeline["spline"].GetOutput().GetNumberOfPoints()
+    assert image.GetDimensions() == (360, samples, 1)
+    assert image.GetPointData().GetArray("CellId") is not None
+    reader = vtkPNGReader()
+    reader.SetFileName(str(picture))
+    reader.Update()
+    assert reader.GetOutput().GetDimensions() == image.GetDimensions()
+    mine, theirs = image.GetPointData().GetScalars(), reader.GetOutput().GetPointData().GetScalars()
+    differing = sum(1 for i in range(mine.GetNumberOfTuples())
+                    if mine.GetTuple3(i) != theirs.GetTuple3(i))
+    assert differing == 0, f"{differing} texels differ from the CLI's picture"
+
+
+def test_unfolded_view_of_a_path_outside_is_an_error(python_pipeline):
+    far = vtkTransform()
+    far.Translate(500.0, 0.0, 0.0)
+    moved = vtkTransformPolyDataFilter()
+    moved.SetTransform(far)
+    moved.SetInputConnection(python_pipeline["spline"].GetOutputPort())
+    unfolded = lumen.vtkLumenUnfoldedView()
+    unfolded.SetInputConnection(python_pipeline["surface"].GetOutputPort())
+    unfolded.SetPathConnection(moved.GetOutputPort())
+    messages = Messages(unfolded)
+    unfolded.Update()
+    assert len(messages.errors) == 1 and "not inside the surface" in messages.errors[0], \
+        messages.errors

@@ -11,7 +11,8 @@ CYCLES = 1000
 CLASSES = ["vtkLumenPhantomSource", "vtkLumenSegmentation", "vtkLumenSurface",
            "vtkLumenLappedTexture", "vtkLumenSliceCentroids", "vtkLumenBSplinePath",
            "vtkLumenDualGraph", "vtkLumenRun", "vtkLumenEvaluation", "vtkLumenWalkThroughCamera",
-           "vtkLumenCoverage", "vtkLumenEndoscopeStyle", "vtkLumenTrackballStyle"]
+           "vtkLumenCoverage", "vtkLumenUnfoldedView", "vtkLumenEndoscopeStyle",
+           "vtkLumenTrackballStyle"]
 
 
 def test_every_class_is_destroyed_when_dropped():
