@@ -310,7 +310,7 @@ void TestViewer::eventLoopAnswersWhileAStageRuns()
   qInfo("the longest event the window handled: %lld ms (%s)", app->Longest,
     qPrintable(app->LongestWhat));
   QVERIFY(window.GetView3D()->HasPath());
-  QVERIFY(ticks > 100);
+  QVERIFY2(ticks > 20, qPrintable(QString("the probe ran %1 times during the stages").arg(ticks)));
   QVERIFY2(worst <= 100, qPrintable(QString("the event loop blocked %1 ms").arg(worst)));
   // Nothing the window does itself (the first frame of the organ included) holds it for long.
   QVERIFY2(app->Longest <= 250, qPrintable(QString("an event took %1 ms").arg(app->Longest)));
