@@ -74,14 +74,8 @@ vtkLumenPhantomSource::~vtkLumenPhantomSource() = default;
 
 bool vtkLumenPhantomSource::SetParametersJSON(const char* json)
 {
-  try
+  if (!lumen::vtkwrap::ReadStageJson(this, json, "phantom", this->Internal->Parameters))
   {
-    this->Internal->Parameters = lumen::phantom::PhantomParameters::FromJson(
-      lumen::vtkwrap::StageJson(json, "phantom", "phantom parameters"), "phantom");
-  }
-  catch (const lumen::Error& e)
-  {
-    vtkErrorMacro(<< e.what());
     return false;
   }
   this->Modified();

@@ -130,14 +130,8 @@ bool vtkLumenSegmentation::SetSeedsJSON(const char* json)
 
 bool vtkLumenSegmentation::SetParametersJSON(const char* json)
 {
-  try
+  if (!lumen::vtkwrap::ReadStageJson(this, json, "segmentation", this->Internal->Parameters))
   {
-    this->Internal->Parameters = lumen::segmentation::SegmentationParameters::FromJson(
-      lumen::vtkwrap::StageJson(json, "segmentation", "segmentation parameters"), "segmentation");
-  }
-  catch (const lumen::Error& e)
-  {
-    vtkErrorMacro(<< e.what());
     return false;
   }
   this->Modified();

@@ -40,6 +40,11 @@ Progress AlgorithmProgress(
     std::move(cancel));
 }
 
+void ReportError(vtkAlgorithm* algorithm, const std::string& message)
+{
+  vtkErrorWithObjectMacro(algorithm, << message);
+}
+
 std::string JsonText(const Json& value)
 {
   return value.dump(2);

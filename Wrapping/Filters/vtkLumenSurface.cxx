@@ -143,14 +143,8 @@ bool vtkLumenSurface::HasSeed()
 
 bool vtkLumenSurface::SetParametersJSON(const char* json)
 {
-  try
+  if (!lumen::vtkwrap::ReadStageJson(this, json, "surface", this->Internal->Parameters))
   {
-    this->Internal->Parameters = lumen::surface::SurfaceParameters::FromJson(
-      lumen::vtkwrap::StageJson(json, "surface", "surface parameters"), "surface");
-  }
-  catch (const lumen::Error& e)
-  {
-    vtkErrorMacro(<< e.what());
     return false;
   }
   this->Modified();

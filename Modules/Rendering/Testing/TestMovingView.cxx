@@ -8,8 +8,7 @@
 #include "lumenRegressionImage.h"
 #include "lumenRenderWindow.h"
 #include "lumenScene.h"
-#include "lumenTubeMesh.h"
-#include "vtkLumenBSplinePath.h"
+#include "lumenTubeScene.h"
 #include "vtkLumenEndoscopeStyle.h"
 #include "vtkLumenPathCuller.h"
 #include "vtkLumenReducedResolutionPass.h"
@@ -46,22 +45,7 @@ const lumen::rendering::Scene& HelixScene()
     const double turns = 12.0;
     lumen::rendering::SceneData data;
     data.Surface = lumen::test::MakeTube(helix, 0.0, turns, 600, 64, 5.0);
-    vtkNew<vtkPoints> centres;
-    vtkNew<vtkCellArray> line;
-    const int samples = 200;
-    line->InsertNextCell(samples);
-    for (int i = 0; i < samples; ++i)
-    {
-      const double t = 0.3 + (turns - 0.6) * i / (samples - 1);
-      line->InsertCellPoint(centres->InsertNextPoint(helix(t).data()));
-    }
-    vtkNew<vtkPolyData> centroids;
-    centroids->SetPoints(centres);
-    centroids->SetLines(line);
-    vtkNew<vtkLumenBSplinePath> path;
-    path->SetInputData(centroids);
-    path->Update();
-    data.Path = path->GetOutput();
+    data.Path = lumen::test::HelixPath(helix, 0.3, turns - 0.3, 200);
     lumen::rendering::SceneOptions options;
     options.TrianglesPerChunk = 4000;
     return lumen::rendering::Scene(data, options);
