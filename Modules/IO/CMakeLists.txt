@@ -3,6 +3,7 @@
 # every stage runs a VTK filter through (lumenVTKFilter.h: progress, cancel, errors).
 lumen_add_module(IO
   SOURCES
+    lumen3DSCheck.cxx
     lumenMeshIO.cxx
     lumenObjBin.cxx
     lumenTextureIO.cxx

@@ -4,6 +4,7 @@
 // file, and VTK's own text never reaches the console.
 #include "lumenMeshIO.h"
 
+#include "lumen3DSCheck.h"
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenObjBin.h"
@@ -162,6 +163,7 @@ vtkSmartPointer<vtkPolyData> RunReader(vtkAlgorithm* reader, const fs::path& pat
 vtkSmartPointer<vtkPolyData> Read3DS(
   const fs::path& path, const std::string& ext, detail::VTKErrorCapture& capture)
 {
+  detail::Check3DS(path);
   vtkNew<vtk3DSImporter> importer;
   capture.Watch(importer);
   importer->SetFileName(path.string().c_str());

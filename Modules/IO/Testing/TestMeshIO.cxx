@@ -347,6 +347,91 @@ TEST(MeshIO, Garbage3DSIsRefused)
   }
 }
 
+namespace
+{
+/// A one-object 3DS file with a vertex chunk, a face chunk (optionally followed by a material
+/// group) and the chunk lengths as given (0: the true length).
+std::string Custom3DS(std::uint32_t rootLength, std::uint32_t objectLength,
+  std::uint16_t vertexCount, std::uint16_t lastIndex, const std::string& name,
+  const std::string& faceTail = "")
+{
+  std::string vertices;
+  PutU16(vertices, vertexCount);
+  for (float c : { 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f })
+  {
+    PutF32(vertices, c);
+  }
+  std::string faces;
+  PutU16(faces, 1);
+  for (std::uint16_t c : { std::uint16_t(0), std::uint16_t(1), lastIndex, std::uint16_t(7) })
+  {
+    PutU16(faces, c);
+  }
+  const std::string mesh = MakeChunk(0x4110, vertices) + MakeChunk(0x4120, faces + faceTail);
+  std::string object = MakeChunk(0x4000, name + std::string(1, '\0') + MakeChunk(0x4100, mesh));
+  if (objectLength != 0)
+  {
+    object.replace(2, 4, std::string(reinterpret_cast<const char*>(&objectLength), 4));
+  }
+  std::string file = MakeChunk(0x4D4D, MakeChunk(0x3D3D, object));
+  if (rootLength != 0)
+  {
+    file.replace(2, 4, std::string(reinterpret_cast<const char*>(&rootLength), 4));
+  }
+  return file;
+}
+} // namespace
+
+// vtk3DSImporter trusts the file: these crashed (face index, unterminated name, material
+// group), hung (root length 0xFFFFFFFF) or loaded bytes of other chunks as vertices.
+TEST(MeshIO, ThreeDSWithBogusLengthsCountsOrIndicesIsRefused)
+{
+  ScratchFolder scratch;
+  std::string group = "mat";
+  group.push_back('\0');
+  PutU16(group, 1);
+  PutU16(group, 5);
+  std::string firstFace = "mat";
+  firstFace.push_back('\0');
+  PutU16(firstFace, 1);
+  PutU16(firstFace, 0);
+  const struct
+  {
+    const char* File;
+    std::string Bytes;
+    const char* Expected;
+  } cases[] = {
+    { "root-length.3ds", Custom3DS(0xFFFFFFFFu, 0, 3, 2, "tri"), "0x4D4D at byte 0 claims" },
+    { "zero-length.3ds", Custom3DS(0, 0, 3, 2, "tri").replace(8, 4, std::string(4, '\0')),
+      "0x3D3D at byte 6 claims 0 bytes" },
+    { "object-length.3ds", Custom3DS(0, 0x7FFFFFF0u, 3, 2, "tri"), "0x4000 at byte 12 claims" },
+    { "vertex-count.3ds", Custom3DS(0, 0, 60000, 2, "tri"), "announces 60000 vertices" },
+    { "face-index.3ds", Custom3DS(0, 0, 3, 999, "tri"), "uses vertex 999" },
+    { "long-name.3ds", Custom3DS(0, 0, 3, 2, std::string(100, 'n')), "no terminating zero" },
+    { "material-face.3ds", Custom3DS(0, 0, 3, 2, "tri", MakeChunk(0x4130, group)), "names face 5" },
+  };
+  for (const auto& c : cases)
+  {
+    WriteBytes(scratch / c.File, c.Bytes);
+    ::testing::internal::CaptureStderr();
+    try
+    {
+      lumen::io::ReadMesh(scratch / c.File);
+      ADD_FAILURE() << c.File << " was read";
+    }
+    catch (const lumen::Error& e)
+    {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(c.File), std::string::npos) << what;
+      EXPECT_NE(what.find(c.Expected), std::string::npos) << what;
+    }
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << c.File;
+  }
+  // The same file with honest lengths reads.
+  WriteBytes(scratch / "good.3ds", Custom3DS(0, 0, 3, 2, "tri"));
+  EXPECT_EQ(lumen::io::ReadMesh(scratch / "good.3ds")->GetNumberOfPolys(), 1);
+}
+
 TEST(MeshIO, StlCornersAreMergedIntoAClosedSurfaceWithConsistentNormals)
 {
   ScratchFolder scratch;
