@@ -26,6 +26,21 @@ std::string UniqueSuffix()
 }
 } // namespace
 
+namespace
+{
+const char* const StagingPrefix = ".lumen-staging-";
+}
+
+fs::path DisplayPath(const fs::path& path)
+{
+  fs::path folder = path.parent_path();
+  while (folder.filename().string().rfind(StagingPrefix, 0) == 0)
+  {
+    folder = folder.parent_path();
+  }
+  return folder / path.filename();
+}
+
 bool SameFile(const fs::path& a, const fs::path& b)
 {
   std::error_code ec;
@@ -70,7 +85,7 @@ OutputTransaction::OutputTransaction(const fs::path& folder, std::vector<fs::pat
     }
     this->CreatedFolder = true;
   }
-  this->StagingFolder = this->Folder / (".lumen-staging-" + UniqueSuffix());
+  this->StagingFolder = this->Folder / (StagingPrefix + UniqueSuffix());
   fs::create_directory(this->StagingFolder, ec);
   if (ec)
   {
@@ -147,7 +162,8 @@ void WriteTextFile(const fs::path& path, const std::string& text)
     stream.close();
     if (!stream)
     {
-      throw Error("cannot write '" + path.string() + "'");
+      throw Error("cannot write '" + DisplayPath(path).string() +
+        "' (is the folder writable and the disk not full?)");
     }
   }
   output.Commit();

@@ -52,6 +52,10 @@ void CheckOutputNotInput(const std::filesystem::path& output,
 /// True when the two paths name the same file (or would, once created).
 bool SameFile(const std::filesystem::path& a, const std::filesystem::path& b);
 
+/// The path a user knows a file by: a path inside a staging folder (however deeply nested)
+/// becomes the path it will have once committed. Writers name files this way in their errors.
+std::filesystem::path DisplayPath(const std::filesystem::path& path);
+
 /// Writes a whole text file atomically (staging + rename).
 void WriteTextFile(const std::filesystem::path& path, const std::string& text);
 

@@ -548,6 +548,38 @@ vtkSmartPointer<vtkPolyData> MergeCoincidentPoints(vtkPolyData* mesh, const fs::
     " coincident points (" + std::to_string(merged->GetNumberOfPoints()) + " left)");
   return merged;
 }
+/// VTK's OBJ and PLY writers ignore a failed write (a full disk, a file size limit) and
+/// report success, so what they wrote is read back: a whole PLY file walks to its end, a whole
+/// OBJ file holds every point and polygon.
+bool WrittenWhole(vtkPolyData* mesh, const std::string& staged, const std::string& ext)
+{
+  if (ext == ".ply")
+  {
+    try
+    {
+      CheckPLY(staged);
+    }
+    catch (const Error&)
+    {
+      return false;
+    }
+    return true;
+  }
+  if (ext != ".obj")
+  {
+    return true;
+  }
+  detail::VTKErrorCapture capture;
+  vtkNew<vtkOBJReader> reader;
+  capture.Watch(reader);
+  reader->SetFileName(staged.c_str());
+  reader->Update();
+  vtkPolyData* back = reader->GetOutput();
+  return !capture.HasError() && back->GetNumberOfPoints() == mesh->GetNumberOfPoints() &&
+    back->GetNumberOfPolys() + back->GetNumberOfStrips() >=
+    mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips();
+}
+
 } // namespace
 
 bool IsMeshPath(const fs::path& path)
@@ -716,11 +748,10 @@ void WriteMesh(vtkPolyData* mesh, const fs::path& path)
     writer->SetTextureCoordinatesNameToUV();
     ok = writer->Write();
   }
-  if (!ok || capture.HasError())
+  if (!ok || capture.HasError() || !WrittenWhole(mesh, staged, ext))
   {
-    throw Error("cannot write " + Quoted(path) +
-      " (is the folder writable and the disk not "
-      "full?)");
+    throw Error("cannot write " + Quoted(DisplayPath(path)) +
+      " (is the folder writable and the disk not full?)");
   }
   output.Commit();
 }

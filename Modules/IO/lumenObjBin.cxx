@@ -289,7 +289,8 @@ void WriteObjBin(vtkPolyData* mesh, const fs::path& path)
     stream.close();
     if (!stream)
     {
-      throw Error("cannot write " + Quoted(path.string()));
+      throw Error("cannot write " + Quoted(DisplayPath(path).string()) +
+        " (is the folder writable and the disk not full?)");
     }
   }
   output.Commit();

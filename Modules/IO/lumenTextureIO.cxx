@@ -1,6 +1,7 @@
 #include "lumenTextureIO.h"
 
 #include "lumenError.h"
+#include "lumenOutput.h"
 #include "lumenVTKErrorCapture.h"
 
 #include <vtkBMPReader.h>
@@ -146,7 +147,8 @@ void WriteTexture(vtkImageData* image, const fs::path& path)
   writer->Write();
   if (writer->GetErrorCode() != 0 || errors.HasError() || !fs::exists(path))
   {
-    throw Error("cannot write '" + path.string() + "'");
+    throw Error("cannot write '" + DisplayPath(path).string() +
+      "' (is the folder writable and the disk not full?)");
   }
 }
 

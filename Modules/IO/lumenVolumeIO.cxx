@@ -55,6 +55,22 @@ std::string Quoted(const fs::path& path)
 std::string Reason(const itk::ExceptionObject& e)
 {
   std::string text = e.GetDescription();
+  // teem (NRRD) chains one "[nrrd] function: ..." message per call level; the last says why.
+  const size_t teem = text.rfind("[nrrd] ");
+  if (teem != std::string::npos)
+  {
+    text = text.substr(teem + 7);
+    const size_t colon = text.find(": ");
+    if (colon != std::string::npos && text[0] == '_')
+    {
+      text = text.substr(colon + 2);
+    }
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    {
+      text.pop_back();
+    }
+    return text;
+  }
   if (text.rfind("ITK ERROR: ", 0) == 0)
   {
     const size_t end = text.find("): ");
@@ -752,6 +768,48 @@ vtkSmartPointer<vtkImageData> ReadFolder(
   return ReadDicomFolder(folder, options, progress);
 }
 
+/// MetaImage's and NIfTI's writers ignore a failed write (a full disk, a file size limit), so
+/// the written file is checked: uncompressed voxel data must all be there, a .nii.gz's gzip
+/// trailer must give the voxels' length.
+void CheckWrittenVolume(
+  const fs::path& staged, const fs::path& path, const std::string& ext, std::uint64_t dataBytes)
+{
+  const std::string full = " (is the folder writable and the disk not full?)";
+  std::error_code ec;
+  std::uint64_t written = 0;
+  if (ext == ".nii" || ext == ".nii.gz")
+  {
+    try
+    {
+      CheckNiftiLength(staged, ext, dataBytes);
+    }
+    catch (const Error&)
+    {
+      throw Error("cannot write " + Quoted(DisplayPath(path)) + ": the file is incomplete" + full);
+    }
+    return;
+  }
+  if (ext == ".nrrd" || ext == ".nhdr")
+  {
+    return; // teem reports a short write itself
+  }
+  if (ext == ".mhd")
+  {
+    fs::path raw = staged;
+    written = fs::file_size(raw.replace_extension(".raw"), ec);
+  }
+  else
+  {
+    written = fs::file_size(staged, ec);
+  }
+  if (ec || written < dataBytes)
+  {
+    throw Error("cannot write " + Quoted(DisplayPath(path)) + ": only " +
+      std::to_string(ec ? 0 : written) + " of " + std::to_string(dataBytes) +
+      " bytes of voxels were written" + full);
+  }
+}
+
 } // namespace
 
 vtkSmartPointer<vtkImageData> ReadVolume(
@@ -851,8 +909,11 @@ void WriteVolume(vtkImageData* image, const fs::path& path)
   }
   catch (const itk::ExceptionObject& e)
   {
-    throw Error("cannot write " + Quoted(path) + ": " + Reason(e));
+    throw Error("cannot write " + Quoted(DisplayPath(path)) + ": " + Reason(e));
   }
+  CheckWrittenVolume(staged, path, ext,
+    static_cast<std::uint64_t>(scalars->GetNumberOfValues()) *
+      static_cast<std::uint64_t>(scalars->GetDataTypeSize()));
   output.Commit();
 }
 
