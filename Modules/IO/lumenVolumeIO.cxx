@@ -15,6 +15,7 @@
 #include <itkGDCMSeriesFileNames.h>
 #include <itkImageSeriesReader.h>
 #include <itkJPEGImageIO.h>
+#include <itkMetaDataObject.h>
 #include <itkMetaImageIO.h>
 #include <itkNiftiImageIO.h>
 #include <itkNrrdImageIO.h>
@@ -30,11 +31,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -348,6 +352,35 @@ private:
   std::streambuf* Previous;
 };
 
+/// Refuses a spacing or direction no image can have (zero, negative, NaN, a singular
+/// direction): every later stage divides by the spacing or inverts the direction.
+void CheckGeometry(
+  const fs::path& path, const double spacing[3], const double origin[3], const double direction[9])
+{
+  std::ostringstream s;
+  s << spacing[0] << " x " << spacing[1] << " x " << spacing[2];
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!std::isfinite(spacing[i]) || !(spacing[i] > 0.0))
+    {
+      throw Error("cannot read " + Quoted(path) + ": its voxel spacing is " + s.str() +
+        " mm; every spacing must be a positive number (is the header damaged?)");
+    }
+    if (!std::isfinite(origin[i]))
+    {
+      throw Error("cannot read " + Quoted(path) + ": its origin is not a finite point");
+    }
+  }
+  const double* d = direction;
+  const double det = d[0] * (d[4] * d[8] - d[5] * d[7]) - d[1] * (d[3] * d[8] - d[5] * d[6]) +
+    d[2] * (d[3] * d[7] - d[4] * d[6]);
+  if (!std::isfinite(det) || std::abs(det) < 1e-6)
+  {
+    throw Error("cannot read " + Quoted(path) +
+      ": its axis directions are not finite or not independent (is the header damaged?)");
+  }
+}
+
 /// Reads one image file (2D or 3D) through its ImageIO into a vtkImageData.
 vtkSmartPointer<vtkImageData> ReadImageFile(const fs::path& path, const std::string& ext)
 {
@@ -400,6 +433,7 @@ vtkSmartPointer<vtkImageData> ReadImageFile(const fs::path& path, const std::str
     {
       throw Error("cannot read " + Quoted(path) + ": the header gives an empty image");
     }
+    CheckGeometry(path, spacing, origin, direction);
     auto image = vtkSmartPointer<vtkImageData>::New();
     image->SetDimensions(size);
     image->SetSpacing(spacing);
@@ -616,9 +650,80 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
   return image;
 }
 
+/// ITK's series reader takes the spacing of the first two slices for the whole series and
+/// only warns (a warning Lumen keeps off the console) when a slice is missing or the spacing
+/// changes; the volume would then be silently distorted. The slices' positions along the
+/// normal must step evenly; the message names the first gap.
+void CheckSliceSpacing(const fs::path& folder, const std::vector<std::string>& files,
+  const std::vector<itk::MetaDataDictionary*>& dictionaries, const double normal[3])
+{
+  std::vector<double> position;
+  for (size_t k = 0; k < files.size() && k < dictionaries.size(); ++k)
+  {
+    std::string text;
+    double x[3];
+    if (!dictionaries[k] || !itk::ExposeMetaData<std::string>(*dictionaries[k], "0020|0032", text))
+    {
+      return; // no Image Position (Patient): nothing to compare
+    }
+    std::replace(text.begin(), text.end(), '\\', ' ');
+    std::istringstream words(text);
+    if (!(words >> x[0] >> x[1] >> x[2]))
+    {
+      return;
+    }
+    position.push_back(x[0] * normal[0] + x[1] * normal[1] + x[2] * normal[2]);
+  }
+  if (position.size() < 3)
+  {
+    return;
+  }
+  std::vector<size_t> order(position.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::sort(
+    order.begin(), order.end(), [&](size_t a, size_t b) { return position[a] < position[b]; });
+  for (size_t k = 1; k < order.size(); ++k)
+  {
+    if (std::abs(position[order[k]] - position[order[k - 1]]) < 1e-3)
+    {
+      throw Error("cannot read the DICOM series in " + Quoted(folder) + ": " +
+        fs::path(files[order[k - 1]]).filename().string() + " and " +
+        fs::path(files[order[k]]).filename().string() +
+        " are slices at the same position (a duplicate slice, or two series with one UID)");
+    }
+  }
+  const double first = std::abs(position[1] - position[0]);
+  for (size_t k = 1; k < position.size(); ++k)
+  {
+    const double step = std::abs(position[k] - position[k - 1]);
+    if (std::abs(step - first) <= std::max(0.01, 0.01 * first))
+    {
+      continue;
+    }
+    std::ostringstream s;
+    s << std::setprecision(3);
+    const std::string between = std::to_string(k) + " and " + std::to_string(k + 1) + " (" +
+      fs::path(files[k - 1]).filename().string() + ", " + fs::path(files[k]).filename().string() +
+      ")";
+    if (first < 1e-6 || step < 1e-6)
+    {
+      s << "slices " << (first < 1e-6 ? std::string("1 and 2") : between)
+        << " are at the same position";
+    }
+    else
+    {
+      s << "slice spacing jumps from " << first << " to " << step << " mm between slice "
+        << between;
+    }
+    throw Error("cannot read the DICOM series in " + Quoted(folder) + ": " + s.str() +
+      "; a slice is missing or the series is not evenly spaced, and Lumen reads evenly spaced "
+      "series only");
+  }
+}
+
 template <class TPixel>
-vtkSmartPointer<vtkImageData> ReadSeries(
-  itk::GDCMImageIO* dicomIO, const std::vector<std::string>& files, const Progress& progress)
+vtkSmartPointer<vtkImageData> ReadSeries(const fs::path& folder, itk::GDCMImageIO* dicomIO,
+  const std::vector<std::string>& files, const Progress& progress)
 {
   using ReaderType = itk::ImageSeriesReader<itk::Image<TPixel, 3>>;
   auto reader = ReaderType::New();
@@ -648,7 +753,13 @@ vtkSmartPointer<vtkImageData> ReadSeries(
   {
     throw CancelledError();
   }
-  return ITKToVTK<TPixel>(reader->GetOutput());
+  const auto& direction = reader->GetOutput()->GetDirection();
+  const double normal[3] = { direction[0][2], direction[1][2], direction[2][2] };
+  CheckSliceSpacing(folder, files, *reader->GetMetaDataDictionaryArray(), normal);
+  vtkSmartPointer<vtkImageData> image = ITKToVTK<TPixel>(reader->GetOutput());
+  CheckGeometry(
+    folder, image->GetSpacing(), image->GetOrigin(), image->GetDirectionMatrix()->GetData());
+  return image;
 }
 
 vtkSmartPointer<vtkImageData> ReadDicomFolder(
@@ -676,7 +787,8 @@ vtkSmartPointer<vtkImageData> ReadDicomFolder(
         std::string list;
         for (const std::string& u : uids)
         {
-          list += (list.empty() ? "" : ", ") + u;
+          list += (list.empty() ? "" : ", ") + u + " with " +
+            std::to_string(names->GetFileNames(u).size()) + " slices";
         }
         throw Error("folder " + Quoted(folder) + " holds " + std::to_string(uids.size()) +
           " DICOM series (" + list + "); choose one with --series UID");
@@ -705,7 +817,7 @@ vtkSmartPointer<vtkImageData> ReadDicomFolder(
     dicomIO->ReadImageInformation();
     if (dicomIO->GetNumberOfComponents() == 3)
     {
-      return ReadSeries<itk::RGBPixel<unsigned char>>(dicomIO, files, progress);
+      return ReadSeries<itk::RGBPixel<unsigned char>>(folder, dicomIO, files, progress);
     }
     if (dicomIO->GetNumberOfComponents() != 1)
     {
@@ -717,14 +829,14 @@ vtkSmartPointer<vtkImageData> ReadDicomFolder(
     {
       case itk::IOComponentEnum::FLOAT:
       case itk::IOComponentEnum::DOUBLE:
-        return ReadSeries<float>(dicomIO, files, progress);
+        return ReadSeries<float>(folder, dicomIO, files, progress);
       case itk::IOComponentEnum::UCHAR:
       case itk::IOComponentEnum::CHAR:
       case itk::IOComponentEnum::SHORT:
         // Signed, so CT comes out in HU (air near -1000).
-        return ReadSeries<short>(dicomIO, files, progress);
+        return ReadSeries<short>(folder, dicomIO, files, progress);
       default:
-        return ReadSeries<int>(dicomIO, files, progress);
+        return ReadSeries<int>(folder, dicomIO, files, progress);
     }
   }
   catch (const itk::ExceptionObject& e)

@@ -11,6 +11,7 @@ lumen_add_gtest(lumenCliTests
     TestCliPhantom.cxx
     TestCliSweep.cxx
     TestCliCoverage.cxx
+    TestCliHostile.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)
 
