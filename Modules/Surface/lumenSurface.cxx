@@ -327,6 +327,19 @@ SurfaceResult ExtractSurface(
                                 "set), it has " +
       std::to_string(image->GetNumberOfScalarComponents()));
   }
+  // Flying edges interpolates across a NaN voxel and writes NaN points.
+  vtkDataArray* values = image->GetPointData()->GetScalars();
+  vtkIdType nonFinite = 0;
+  const bool floating = values->GetDataType() == VTK_FLOAT || values->GetDataType() == VTK_DOUBLE;
+  for (vtkIdType i = 0; floating && i < values->GetNumberOfTuples(); ++i)
+  {
+    nonFinite += std::isfinite(values->GetComponent(i, 0)) ? 0 : 1;
+  }
+  if (nonFinite > 0)
+  {
+    throw lumen::Error("surface: the image has " + std::to_string(nonFinite) +
+      " NaN/infinite voxels; a surface through them would have NaN points");
+  }
   const bool levelSet = parameters.Input == "levelset";
   const double iso = parameters.IsoValue.value_or(levelSet ? 0.0 : 0.5);
   double range[2];

@@ -4,6 +4,7 @@
 // the limit fail with EFBIG, SIGXFSZ ignored), which needs no root rights and no mount.
 #include "lumenTestSupport.h"
 
+#include <cmath>
 #include <csignal>
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -202,4 +203,25 @@ TEST(CliHostile, ThreeDSWithABogusChunkLengthIsRefused)
     std::string::npos)
     << r.Err;
   EXPECT_EQ(CountFiles(scratch.path()), 1u);
+}
+
+TEST(CliHostile, SurfaceOfAVolumeWithNaNVoxelsIsRefused)
+{
+  ScratchFolder scratch;
+  std::string text = "NRRD0004\ntype: float\ndimension: 3\nsizes: 8 8 8\n"
+                     "spacings: 1 1 1\nendian: little\nencoding: raw\n\n";
+  for (int i = 0; i < 512; ++i)
+  {
+    const int x = i % 8;
+    const int y = (i / 8) % 8;
+    float v = (x - 4) * (x - 4) + (y - 4) * (y - 4) < 5 ? 1.0f : 0.0f;
+    v = (i % 37 == 0) ? std::nanf("") : v;
+    text.append(reinterpret_cast<const char*>(&v), 4);
+  }
+  WriteBytes(scratch / "nan.nrrd", text);
+  const auto r =
+    RunLumen({ "surface", (scratch / "nan.nrrd").string(), "--out", (scratch / "s.vtp").string() });
+  EXPECT_EQ(r.ExitCode, 1) << r.Err;
+  EXPECT_NE(LastLine(r.Err).find("NaN/infinite voxels"), std::string::npos) << r.Err;
+  EXPECT_FALSE(std::filesystem::exists(scratch / "s.vtp"));
 }
