@@ -39,7 +39,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources FiltersTexture
   FiltersExtraction FiltersHybrid
-  ImagingCore ImagingGeneral ImagingMath
+  ImagingCore ImagingGeneral ImagingMath ImagingStencil
   IOCore IOGeometry IOImage IOImport IOLegacy IOOggTheora IOPLY IOXML
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
   TestingRendering GUISupportQt)

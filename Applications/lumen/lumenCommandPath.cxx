@@ -31,6 +31,7 @@ struct PathOptions
   std::string Config;
   std::string Start;
   std::string End;
+  std::string Target;
   std::string Seeds;
   lumen::cli::ParameterFlags<PathParameters> Flags;
 };
@@ -65,6 +66,10 @@ PathParameters EffectiveParameters(const PathOptions& options)
   if (!options.End.empty())
   {
     parameters.End = lumen::ParsePoint(options.End, "--end");
+  }
+  if (!options.Target.empty())
+  {
+    parameters.Target = lumen::ParsePoint(options.Target, "--target");
   }
   parameters.Validate();
   return parameters;
@@ -105,6 +110,14 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
     app->add_option("--start", options->Start, "First point x,y,z (mm, inside the lumen)"));
   RecordFlag(
     app, "end", app->add_option("--end", options->End, "Last point x,y,z (mm, inside the lumen)"));
+  RecordFlag(app, "target",
+    app->add_option("--target", options->Target,
+      "Route to the branch whose wall comes nearest x,y,z (mm, outside the lumen: a nodule) "
+      "and end there; the distance is reported"));
+  flags.AddSwitch("--all-branches", &PathParameters::AllBranches, true, "all_branches",
+    "Branching lumen: one path per branch tip, one polyline each with a BranchId cell array");
+  flags.AddSwitch("--strict", &PathParameters::Strict, true, "strict",
+    "A path inside the lumen that misses --clearance is an error (default: a warning)");
   app->add_option("--seeds", options->Seeds,
     "seeds.json with 'start' and 'end' points (as `lumen phantom` writes)");
   flags.AddSwitch("--allow-outside", &PathParameters::AllowOutside, true, "allow_outside",
@@ -160,7 +173,16 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
     lumen::Json report{ { "mesh", mesh.filename().string() }, { "parameters", parameters.ToJson() },
       { "centroids", result.Centroids->GetNumberOfPoints() },
       { "samples", result.Path->GetNumberOfPoints() }, { "planes_cut", result.PlanesCut },
-      { "fit", result.Report }, { "warnings", result.Warnings } };
+      { "fit", result.Report }, { "warnings", result.Warnings }, { "method", result.Method },
+      { "branch_tips", result.BranchTips }, { "paths", result.Paths } };
+    if (parameters.Target)
+    {
+      report["target_wall_distance"] = result.TargetWallDistance;
+      report["target_end_distance"] = result.TargetEndDistance;
+      lumen::log::Info("path: the branch's wall comes " +
+        std::to_string(result.TargetWallDistance) + " mm from the target; the path ends " +
+        std::to_string(result.TargetEndDistance) + " mm from it");
+    }
     lumen::OutputTransaction transaction(folder, inputs);
     lumen::io::WriteMesh(result.Path, transaction.Stage(out.filename().string()));
     lumen::io::WriteMesh(result.Centroids, transaction.Stage(stem + "-centroids.vtp"));

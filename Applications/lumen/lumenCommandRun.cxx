@@ -49,6 +49,7 @@ struct RunOptions
   bool Index = false;
   std::string Start;
   std::string End;
+  std::string Target;
   bool NoTexture = false;
 };
 
@@ -57,11 +58,13 @@ struct RunFlags
   RunFlags(CLI::App* app)
     : Phantom(app, "phantom")
     , Segmentation(app, "segmentation")
+    , Path(app, "path")
   {
   }
   RunOptions Options;
   ParameterFlags<phantom::PhantomParameters> Phantom;
   SegmentationFlags Segmentation;
+  ParameterFlags<path::PathParameters> Path;
 };
 
 /// The run's outputs, printed at the end as a table of file -> what it is.
@@ -142,6 +145,11 @@ RunParameters EffectiveParameters(const RunFlags& flags)
   {
     parameters.Path.End = ParseTriple(options.End, "--end");
   }
+  if (!options.Target.empty())
+  {
+    parameters.Path.Target = ParseTriple(options.Target, "--target");
+  }
+  flags.Path.Apply(parameters.Path);
   if (options.NoTexture)
   {
     parameters.Texture.Enabled = false;
@@ -315,6 +323,13 @@ Command AddRunCommand(CLI::App& parent)
     app->add_option("--start", options.Start, "Path start x,y,z (mm, inside the lumen)"));
   RecordFlag(app, "path.end",
     app->add_option("--end", options.End, "Path end x,y,z (mm, inside the lumen)"));
+  RecordFlag(app, "path.target",
+    app->add_option("--target", options.Target,
+      "Path to the branch whose wall comes nearest x,y,z (mm, outside the lumen: a nodule)"));
+  flags->Path.AddSwitch("--all-branches", &path::PathParameters::AllBranches, true, "all_branches",
+    "Branching lumen: one path per branch tip (a BranchId cell array)");
+  flags->Path.AddSwitch("--strict", &path::PathParameters::Strict, true, "strict",
+    "A path inside the lumen that misses the clearance is an error, not a warning");
   SetExample(app, "lumen run phantom --out lumen-out --size medium");
   command.App = app;
   command.Run = [flags] { Run(*flags); };

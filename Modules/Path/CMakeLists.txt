@@ -2,12 +2,14 @@
 # least-squares B-spline through them that never leaves the lumen, and its evaluation.
 lumen_add_module(Path
   SOURCES
+    lumenBranchPath.cxx
     lumenBSpline.cxx
     lumenCentroids.cxx
     lumenClearance.cxx
     lumenPath.cxx
     lumenPathMesh.cxx
     lumenPathRefinement.cxx
+    lumenRoute.cxx
     lumenSlicing.cxx
     vtkLumenBSplinePath.cxx
     vtkLumenSliceCentroids.cxx
@@ -20,7 +22,9 @@ lumen_add_module(Path
   PRIVATE_DEPENDS
     # The edge neighbours (dual graph) the march traces each plane's contour through.
     Lumen::Mesh
-    VTK::FiltersCore)
+    VTK::FiltersCore
+    # The surface rasterised for the route's distance map.
+    VTK::ImagingStencil)
 
 if(LUMEN_BUILD_TESTING)
   add_subdirectory(Testing)

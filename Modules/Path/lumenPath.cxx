@@ -1,14 +1,20 @@
 #include "lumenPath.h"
 
+#include "lumenBranchPath.h"
 #include "lumenClearance.h"
 #include "lumenError.h"
 #include "lumenLog.h"
+#include "lumenPathMesh.h"
+#include "lumenRoute.h"
 #include "lumenVTKFilter.h"
 #include "vtkLumenBSplinePath.h"
 #include "vtkLumenSliceCentroids.h"
 
+#include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
 #include <vtkPolyData.h>
 
 #include <Eigen/Core>
@@ -148,8 +154,8 @@ void PathParameters::Validate() const
   {
     throw lumen::ParameterError("refinements", "must be 0..1000");
   }
-  for (const auto& [key, point] :
-    { std::make_pair("start", this->Start), std::make_pair("end", this->End) })
+  for (const auto& [key, point] : { std::make_pair("start", this->Start),
+         std::make_pair("end", this->End), std::make_pair("target", this->Target) })
   {
     if (point &&
       !std::all_of(point->begin(), point->end(), [](double v) { return std::isfinite(v); }))
@@ -164,7 +170,8 @@ Json PathParameters::ToJson() const
   Json j{ { "planes", this->Planes }, { "plane_spacing", this->PlaneSpacing },
     { "degree", this->Degree }, { "control_points", this->NumberOfControlPoints },
     { "step", this->Step }, { "clearance", this->MinimumClearanceRatio },
-    { "refinements", this->MaximumRefinements }, { "allow_outside", this->AllowOutside } };
+    { "refinements", this->MaximumRefinements }, { "allow_outside", this->AllowOutside },
+    { "all_branches", this->AllBranches }, { "strict", this->Strict } };
   if (this->Start)
   {
     j["start"] = *this->Start;
@@ -173,6 +180,10 @@ Json PathParameters::ToJson() const
   {
     j["end"] = *this->End;
   }
+  if (this->Target)
+  {
+    j["target"] = *this->Target;
+  }
   return j;
 }
 
@@ -180,7 +191,7 @@ PathParameters PathParameters::FromJson(const Json& json, const std::string& con
 {
   CheckKnownKeys(json,
     { "planes", "plane_spacing", "degree", "control_points", "step", "clearance", "refinements",
-      "allow_outside", "start", "end" },
+      "allow_outside", "start", "end", "target", "all_branches", "strict" },
     context);
   PathParameters p;
   ReadIfPresent(json, "planes", p.Planes, context);
@@ -191,6 +202,8 @@ PathParameters PathParameters::FromJson(const Json& json, const std::string& con
   ReadIfPresent(json, "clearance", p.MinimumClearanceRatio, context);
   ReadIfPresent(json, "refinements", p.MaximumRefinements, context);
   ReadIfPresent(json, "allow_outside", p.AllowOutside, context);
+  ReadIfPresent(json, "all_branches", p.AllBranches, context);
+  ReadIfPresent(json, "strict", p.Strict, context);
   std::array<double, 3> point{};
   if (json.contains("start"))
   {
@@ -202,19 +215,210 @@ PathParameters PathParameters::FromJson(const Json& json, const std::string& con
     ReadIfPresent(json, "end", point, context);
     p.End = point;
   }
+  if (json.contains("target"))
+  {
+    ReadIfPresent(json, "target", point, context);
+    p.Target = point;
+  }
   ValidateFromFile(p, context);
   return p;
 }
 
-PathResult ComputePath(
-  vtkPolyData* surface, const PathParameters& parameters, const Progress& progress)
+namespace
 {
-  parameters.Validate();
-  if (!surface || surface->GetNumberOfPolys() == 0)
+/// The B-spline through `centroids` with the clearance check (vtkLumenBSplinePath); adds its
+/// warnings to `result` and sets its report. Throws lumen::Error with the filter's message.
+vtkSmartPointer<vtkPolyData> FitPath(vtkPolyData* centroids, vtkPolyData* surface,
+  const PathParameters& parameters, const Progress& progress, PathResult& result)
+{
+  vtkNew<vtkLumenBSplinePath> spline;
+  spline->SetInputData(centroids);
+  spline->SetSurfaceData(surface);
+  spline->SetDegree(parameters.Degree);
+  spline->SetNumberOfControlPoints(parameters.NumberOfControlPoints);
+  spline->SetStep(parameters.Step);
+  spline->SetMinimumClearanceRatio(parameters.MinimumClearanceRatio);
+  spline->SetMaximumNumberOfRefinements(parameters.MaximumRefinements);
+  spline->SetAllowOutside(parameters.AllowOutside);
+  spline->SetStrict(parameters.Strict);
+  const io::VTKFilterMessages messages = io::RunVTKFilter(spline, progress, "path");
+  result.Warnings.insert(result.Warnings.end(), messages.Warnings.begin(), messages.Warnings.end());
+  result.Report = spline->GetRefinementReport();
+  auto path = vtkSmartPointer<vtkPolyData>::New();
+  path->DeepCopy(spline->GetOutput());
+  return path;
+}
+
+void CheckCentroidCount(vtkPolyData* centroids, int degree, const std::string& detail)
+{
+  if (centroids->GetNumberOfPoints() < degree + 1)
   {
-    throw lumen::Error("path: the lumen surface has no triangles");
+    throw lumen::Error("path: only " + std::to_string(centroids->GetNumberOfPoints()) +
+      " slice centroids were found, a degree " + std::to_string(degree) + " B-spline needs " +
+      std::to_string(degree + 1) + (detail.empty() ? std::string() : " (" + detail + ")"));
   }
-  PathResult result;
+}
+
+/// Polylines appended in order, each line's cell data "BranchId" its branch.
+vtkSmartPointer<vtkPolyData> AppendBranches(
+  const std::vector<vtkSmartPointer<vtkPolyData>>& parts, const std::vector<int>& branches)
+{
+  vtkNew<vtkAppendPolyData> append;
+  for (const auto& part : parts)
+  {
+    append->AddInputData(part);
+  }
+  append->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(append->GetOutput());
+  vtkNew<vtkIntArray> ids;
+  ids->SetName("BranchId");
+  for (size_t i = 0; i < parts.size(); ++i)
+  {
+    for (vtkIdType c = 0; c < parts[i]->GetNumberOfLines(); ++c)
+    {
+      ids->InsertNextValue(branches[i]);
+    }
+  }
+  out->GetCellData()->AddArray(ids);
+  return out;
+}
+
+/// The routes the parameters ask for on a branching lumen, each with its branch id (the tip's
+/// index in graph.GetTips(), -1 for a route to a given end or target's branch).
+std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> Routes(const LumenRouteGraph& graph,
+  const PathParameters& parameters, vtkPolyData* surface, PathResult& result)
+{
+  std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> routes;
+  const auto& tips = graph.GetTips();
+  const bool trimStart = !parameters.Start;
+  if (parameters.Target)
+  {
+    const Eigen::Vector3d target(parameters.Target->data());
+    LumenClearance clearance(surface);
+    if (clearance.SignedDistance(target) <= 0.0)
+    {
+      throw lumen::ParameterError("target", "the point is inside the lumen");
+    }
+    double wall = 0.0;
+    const int facing = graph.VoxelFacing(target, wall);
+    routes.emplace_back(graph.RouteToVoxel(facing, trimStart), -1);
+    result.TargetWallDistance = std::max(0.0, wall);
+  }
+  else if (parameters.AllBranches)
+  {
+    for (size_t t = 0; t < tips.size(); ++t)
+    {
+      routes.emplace_back(graph.RouteToVoxel(tips[t].Voxel, trimStart), static_cast<int>(t));
+    }
+  }
+  else if (parameters.End)
+  {
+    auto route = graph.RouteTo(Eigen::Vector3d(parameters.End->data()), trimStart);
+    route.emplace_back(parameters.End->data());
+    routes.emplace_back(std::move(route), -1);
+  }
+  else
+  {
+    routes.emplace_back(graph.RouteToVoxel(tips.front().Voxel, trimStart), 0);
+  }
+  if (parameters.Start)
+  {
+    for (auto& route : routes)
+    {
+      route.first.insert(route.first.begin(), Eigen::Vector3d(parameters.Start->data()));
+    }
+  }
+  return routes;
+}
+
+/// The path along the route on a branching lumen (lumenBranchPath.h). Returns false, leaving
+/// `result` alone, when the lumen is one tube and neither a target nor all branches are asked
+/// for: then the adaptive march is used as before.
+bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Progress& progress,
+  PathResult& result)
+{
+  LumenRouteGraph graph(surface, RouteOptions(), progress.Sub(0.0, 0.1, "route"));
+  if (parameters.Start)
+  {
+    graph.SetRoot(Eigen::Vector3d(parameters.Start->data()), progress.Sub(0.1, 0.2, "route"));
+  }
+  else
+  {
+    graph.SetRootAtWidestTip(progress.Sub(0.1, 0.2, "route"));
+  }
+  const auto& tips = graph.GetTips();
+  if ((tips.size() < 2 && !parameters.Target && !parameters.AllBranches) || tips.empty())
+  {
+    return false;
+  }
+  result.Method = "route";
+  result.BranchTips = static_cast<int>(tips.size());
+  const auto routes = Routes(graph, parameters, surface, result);
+  std::vector<double> points;
+  std::vector<std::array<int, 3>> triangles;
+  size_t degenerate = 0;
+  size_t nonTriangles = 0;
+  ExtractTriangles(surface, points, triangles, degenerate, nonTriangles);
+  const MeshSliceIndex index(std::move(points), std::move(triangles));
+  std::vector<vtkSmartPointer<vtkPolyData>> paths;
+  std::vector<vtkSmartPointer<vtkPolyData>> centroids;
+  std::vector<int> branches;
+  for (size_t r = 0; r < routes.size(); ++r)
+  {
+    const double begin = 0.2 + 0.8 * r / routes.size();
+    const Progress part = progress.Sub(begin, begin + 0.8 / routes.size(), "route planes");
+    CentroidReport report;
+    auto data = vtkSmartPointer<vtkPolyData>::New();
+    WriteCentroids(RouteCentroids(index, graph, routes[r].first, parameters.PlaneSpacing, report,
+                     part.Sub(0.0, 0.5)),
+      data);
+    result.PlanesCut += report.Planes;
+    try
+    {
+      CheckCentroidCount(data, parameters.Degree, "");
+      paths.push_back(FitPath(data, surface, parameters, part.Sub(0.5, 1.0), result));
+      centroids.push_back(data);
+      branches.push_back(routes[r].second);
+    }
+    catch (const lumen::Error& e)
+    {
+      if (!parameters.AllBranches)
+      {
+        throw;
+      }
+      result.Warnings.push_back("branch " + std::to_string(routes[r].second) + ": " + e.what());
+    }
+  }
+  if (paths.empty())
+  {
+    throw lumen::Error("path: no branch gave a path that stays inside the lumen");
+  }
+  result.Paths = static_cast<int>(paths.size());
+  result.Path = AppendBranches(paths, branches);
+  result.Centroids = AppendBranches(centroids, branches);
+  if (parameters.Target)
+  {
+    double last[3];
+    result.Path->GetPoint(result.Path->GetNumberOfPoints() - 1, last);
+    result.TargetEndDistance =
+      (Eigen::Vector3d(last) - Eigen::Vector3d(parameters.Target->data())).norm();
+  }
+  if (parameters.AllBranches || routes.size() > 1)
+  {
+    result.Report = std::to_string(result.Paths) + " of " + std::to_string(routes.size()) +
+      " branch paths; last: " + result.Report;
+  }
+  return true;
+}
+} // namespace
+
+namespace
+{
+/// One tube: the adaptive march (or the axis planes) from end to end, then the B-spline.
+void MarchPath(vtkPolyData* surface, const PathParameters& parameters, const Progress& progress,
+  PathResult& result)
+{
   vtkNew<vtkLumenSliceCentroids> centroids;
   centroids->SetInputData(surface);
   centroids->SetMode(
@@ -236,31 +440,33 @@ PathResult ComputePath(
   result.Warnings = centroidMessages.Warnings;
   result.Centroids = vtkSmartPointer<vtkPolyData>::New();
   result.Centroids->DeepCopy(centroids->GetOutput());
-  if (result.Centroids->GetNumberOfPoints() < parameters.Degree + 1)
-  {
-    throw lumen::Error("path: only " + std::to_string(result.Centroids->GetNumberOfPoints()) +
-      " slice centroids were found, a degree " + std::to_string(parameters.Degree) +
-      " B-spline needs " + std::to_string(parameters.Degree + 1) +
-      (centroidMessages.Warnings.empty() ? std::string()
-                                         : " (" + centroidMessages.Warnings.front() + ")"));
-  }
+  CheckCentroidCount(result.Centroids, parameters.Degree,
+    centroidMessages.Warnings.empty() ? std::string() : centroidMessages.Warnings.front());
+  result.Path =
+    FitPath(result.Centroids, surface, parameters, progress.Sub(0.7, 1.0, "B-spline"), result);
+}
+} // namespace
 
-  vtkNew<vtkLumenBSplinePath> spline;
-  spline->SetInputData(result.Centroids);
-  spline->SetSurfaceData(surface);
-  spline->SetDegree(parameters.Degree);
-  spline->SetNumberOfControlPoints(parameters.NumberOfControlPoints);
-  spline->SetStep(parameters.Step);
-  spline->SetMinimumClearanceRatio(parameters.MinimumClearanceRatio);
-  spline->SetMaximumNumberOfRefinements(parameters.MaximumRefinements);
-  spline->SetAllowOutside(parameters.AllowOutside);
-  const io::VTKFilterMessages splineMessages =
-    io::RunVTKFilter(spline, progress.Sub(0.7, 1.0, "B-spline"), "path");
-  result.Warnings.insert(
-    result.Warnings.end(), splineMessages.Warnings.begin(), splineMessages.Warnings.end());
-  result.Report = spline->GetRefinementReport();
-  result.Path = vtkSmartPointer<vtkPolyData>::New();
-  result.Path->DeepCopy(spline->GetOutput());
+PathResult ComputePath(
+  vtkPolyData* surface, const PathParameters& parameters, const Progress& progress)
+{
+  parameters.Validate();
+  if (!surface || surface->GetNumberOfPolys() == 0)
+  {
+    throw lumen::Error("path: the lumen surface has no triangles");
+  }
+  PathResult result;
+  const bool routed = parameters.Planes == "adaptive" &&
+    RoutePath(surface, parameters, progress.Sub(0.0, 0.95), result);
+  if (!routed)
+  {
+    if (parameters.Target || parameters.AllBranches)
+    {
+      throw lumen::ParameterError(
+        parameters.Target ? "target" : "all_branches", "needs adaptive planes");
+    }
+    MarchPath(surface, parameters, progress, result);
+  }
   for (const std::string& w : result.Warnings)
   {
     lumen::log::Warning("path: " + w);

@@ -37,6 +37,11 @@ struct PathParameters
   bool AllowOutside = false;          ///< write a path that leaves the lumen (with a warning)
   std::optional<std::array<double, 3>> Start; ///< mm; default: found automatically
   std::optional<std::array<double, 3>> End;   ///< mm; default: where the lumen ends
+  /// mm, a point outside the lumen (a nodule): the path goes to the branch whose wall comes
+  /// nearest it and ends in that branch's middle there.
+  std::optional<std::array<double, 3>> Target;
+  bool AllBranches = false; ///< on a branching lumen: one path per branch tip (BranchId)
+  bool Strict = false;      ///< a path that stays inside but misses the clearance is an error
 
   /// Sets the plane spacing and the clearance for a lumen of that organ (one of
   /// segmentation::SegmentationParameters::OrganNames()): finer planes in narrow or winding
@@ -55,9 +60,22 @@ struct PathResult
   std::string Report;                ///< what the spline filter did (refinements, clearance)
   std::vector<std::string> Warnings; ///< also sent to lumen::log::Warning
   int PlanesCut = 0;
+  /// "march" (one tube: the adaptive march from end to end) or "route" (a branching lumen, a
+  /// target or all branches: the planes along the route through the distance map).
+  std::string Method = "march";
+  int BranchTips = 0; ///< route: branch tips found (the start's end excluded)
+  int Paths = 1;      ///< polylines in Path (all branches: one per tip that gave a path)
+  /// With a target: the distance (mm) from the target to the chosen branch's wall, and from the
+  /// path's last point to the target.
+  double TargetWallDistance = -1.0;
+  double TargetEndDistance = -1.0;
 };
 
-/// Centroids and path on a lumen surface (mm). Throws lumen::Error with the filters' message
+/// Centroids and path on a lumen surface (mm). On a branching lumen (two or more branch tips
+/// besides the start's end), with a target or with AllBranches, the planes are placed along the
+/// route (lumenRoute.h, lumenBranchPath.h); with no start given the route starts at the tip of
+/// the widest branch and, with no end, goes to the farthest tip. Otherwise the adaptive march
+/// (lumenCentroids.h). Throws lumen::Error with the filters' message
 /// when a step fails (a start outside the lumen, too few centroids, a path that leaves it).
 PathResult ComputePath(
   vtkPolyData* surface, const PathParameters& parameters, const Progress& progress = {});

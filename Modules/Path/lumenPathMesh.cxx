@@ -2,6 +2,8 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkDoubleArray.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
@@ -155,6 +157,41 @@ void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vert
       i = j;
     }
   }
+}
+
+void WriteCentroids(const std::vector<SliceCentroid>& centroids, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normal");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> areas;
+  areas->SetName("Area");
+  vtkNew<vtkDoubleArray> perimeters;
+  perimeters->SetName("Perimeter");
+  vtkNew<vtkDoubleArray> radii;
+  radii->SetName("EquivalentRadius");
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(centroids.size()));
+  for (const auto& c : centroids)
+  {
+    const vtkIdType id = outPoints->InsertNextPoint(c.Point.data());
+    normals->InsertNextTuple(c.Normal.data());
+    areas->InsertNextValue(c.Area);
+    perimeters->InsertNextValue(c.Perimeter);
+    radii->InsertNextValue(c.EquivalentRadius);
+    lines->InsertCellPoint(id);
+  }
+  output->SetPoints(outPoints);
+  if (!centroids.empty())
+  {
+    output->SetLines(lines);
+  }
+  output->GetPointData()->AddArray(normals);
+  output->GetPointData()->AddArray(areas);
+  output->GetPointData()->AddArray(perimeters);
+  output->GetPointData()->AddArray(radii);
 }
 
 } // namespace path

@@ -2,6 +2,7 @@
 #ifndef lumenPathMesh_h
 #define lumenPathMesh_h
 
+#include "lumenCentroids.h"
 #include "lumenProgress.h"
 
 #include <array>
@@ -28,6 +29,10 @@ void ExtractTriangles(vtkPolyData* mesh, std::vector<double>& points,
 /// by their lower vertex id). Reports progress every 2^18 triangles and vertices.
 void CountEdgeUses(const std::vector<std::array<int, 3>>& triangles, size_t vertices,
   size_t& boundary, size_t& nonManifold, const Progress& progress = {});
+
+/// The centroids as points joined by one polyline, with point data "Normal", "Area",
+/// "Perimeter" and "EquivalentRadius" (the output of vtkLumenSliceCentroids).
+void WriteCentroids(const std::vector<SliceCentroid>& centroids, vtkPolyData* output);
 
 } // namespace path
 } // namespace lumen

@@ -153,6 +153,7 @@ void vtkLumenBSplinePath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumClearanceRatio: " << this->MinimumClearanceRatio << "\n";
   os << indent << "MaximumNumberOfRefinements: " << this->MaximumNumberOfRefinements << "\n";
   os << indent << "AllowOutside: " << this->AllowOutside << "\n";
+  os << indent << "Strict: " << this->Strict << "\n";
   os << indent << "Refinements: " << this->Refinements << "\n";
   os << indent << "ControlPointsUsed: " << this->ControlPointsUsed << "\n";
   os << indent << "MinimumRatio: " << this->MinimumRatio << "\n";
@@ -271,13 +272,27 @@ int vtkLumenBSplinePath::RequestData(
               << refined.Samples.WorstArc << " mm (clearance " << this->MinimumRatio
               << " x radius, " << this->SamplesOutside << " of " << refined.Samples.U.size()
               << " samples outside) after " << this->Refinements << " refinement rounds";
-      if (!this->AllowOutside)
+      const bool inside = this->SamplesOutside == 0;
+      if (inside && !this->Strict)
+      {
+        std::ostringstream warning;
+        warning.precision(3);
+        warning << "the clearance " << this->MinimumClearanceRatio
+                << " x the local radius is not met at arc length " << refined.Samples.WorstArc
+                << " mm: clearance reached " << this->MinimumRatio
+                << " x radius there, every sample inside (--strict makes it an error)";
+        vtkWarningMacro(<< warning.str());
+      }
+      else if (!this->AllowOutside)
       {
         output->Initialize();
         vtkErrorMacro(<< message.str());
         return 0;
       }
-      vtkWarningMacro(<< message.str());
+      else
+      {
+        vtkWarningMacro(<< message.str());
+      }
     }
   }
   catch (const lumen::CancelledError&)

@@ -11,7 +11,8 @@
 // in that span (more control points there) while the span holds data, else the nearby
 // centroids weigh more (the curve is pulled to them) - and refits, up to
 // MaximumNumberOfRefinements times. A path that still leaves the lumen is an error unless
-// AllowOutside is on (then a warning; "Inside" marks each sample). Point data "Clearance" (mm)
+// AllowOutside is on (then a warning; "Inside" marks each sample); a path inside that misses
+// the clearance is a warning, or an error when Strict is on. Point data "Clearance" (mm)
 // and "Inside" are added; GetRefinementReport() says what was done.
 //
 // The fit and the refinement are lumen::path::FitWithClearance (lumenPathRefinement.h); progress
@@ -81,6 +82,15 @@ public:
   vtkBooleanMacro(AllowOutside, bool);
   ///@}
 
+  ///@{
+  /// A path with every sample inside but some closer to the wall than MinimumClearanceRatio is
+  /// an error when Strict is on; off (the default) it is written with a warning naming the arc
+  /// length and the clearance reached.
+  vtkSetMacro(Strict, bool);
+  vtkGetMacro(Strict, bool);
+  vtkBooleanMacro(Strict, bool);
+  ///@}
+
   /// After an update: refinement rounds done, control points used, the smallest ratio of
   /// clearance to local radius (negative when a sample is outside), samples outside.
   int GetNumberOfRefinements() const { return this->Refinements; }
@@ -103,6 +113,7 @@ protected:
   double MinimumClearanceRatio = 0.3;
   int MaximumNumberOfRefinements = 20;
   bool AllowOutside = false;
+  bool Strict = false;
 
   int Refinements = 0;
   int ControlPointsUsed = 0;

@@ -68,42 +68,6 @@ void AutomaticStart(const lumen::path::MeshSliceIndex& index, double spacing,
   direction = (mean - start).norm() > 0.0 ? Eigen::Vector3d((mean - start).normalized()) : axis;
 }
 
-/// The centroids as points joined by one polyline, with "Normal", "Area", "Perimeter" and
-/// "EquivalentRadius".
-void WriteCentroids(const std::vector<lumen::path::SliceCentroid>& centroids, vtkPolyData* output)
-{
-  vtkNew<vtkPoints> outPoints;
-  outPoints->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> normals;
-  normals->SetName("Normal");
-  normals->SetNumberOfComponents(3);
-  vtkNew<vtkDoubleArray> areas;
-  areas->SetName("Area");
-  vtkNew<vtkDoubleArray> perimeters;
-  perimeters->SetName("Perimeter");
-  vtkNew<vtkDoubleArray> radii;
-  radii->SetName("EquivalentRadius");
-  vtkNew<vtkCellArray> lines;
-  lines->InsertNextCell(static_cast<vtkIdType>(centroids.size()));
-  for (const auto& c : centroids)
-  {
-    const vtkIdType id = outPoints->InsertNextPoint(c.Point.data());
-    normals->InsertNextTuple(c.Normal.data());
-    areas->InsertNextValue(c.Area);
-    perimeters->InsertNextValue(c.Perimeter);
-    radii->InsertNextValue(c.EquivalentRadius);
-    lines->InsertCellPoint(id);
-  }
-  output->SetPoints(outPoints);
-  if (!centroids.empty())
-  {
-    output->SetLines(lines);
-  }
-  output->GetPointData()->AddArray(normals);
-  output->GetPointData()->AddArray(areas);
-  output->GetPointData()->AddArray(perimeters);
-  output->GetPointData()->AddArray(radii);
-}
 } // namespace
 
 int vtkLumenSliceCentroids::RequestData(
@@ -261,7 +225,7 @@ int vtkLumenSliceCentroids::Centroids(
   {
     warn(w);
   }
-  WriteCentroids(centroids, output);
+  lumen::path::WriteCentroids(centroids, output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,6 +1,7 @@
 lumen_add_gtest(lumenPathTests
   SOURCES
     TestBSpline.cxx
+    TestBranchPath.cxx
     TestSliceCentroids.cxx
     TestBSplinePath.cxx
     TestPathDigest.cxx
