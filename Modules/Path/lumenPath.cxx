@@ -338,19 +338,35 @@ std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> Routes(const LumenRout
 bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Progress& progress,
   PathResult& result)
 {
+  {
+    LumenClearance clearance(surface);
+    for (const auto& [given, name] :
+      { std::make_pair(parameters.Start, "start"), std::make_pair(parameters.End, "end") })
+    {
+      if (given && clearance.SignedDistance(Eigen::Vector3d(given->data())) >= 0.0)
+      {
+        throw lumen::Error("path: the " + std::string(name) + " point (" +
+          std::to_string((*given)[0]) + ", " + std::to_string((*given)[1]) + ", " +
+          std::to_string((*given)[2]) + ") is outside the lumen surface");
+      }
+    }
+  }
+  // Rooted at an end of the lumen, a tube has one tip and a tree two or more.
   LumenRouteGraph graph(surface, RouteOptions(), progress.Sub(0.0, 0.1, "route"));
-  if (parameters.Start)
-  {
-    graph.SetRoot(Eigen::Vector3d(parameters.Start->data()), progress.Sub(0.1, 0.2, "route"));
-  }
-  else
-  {
-    graph.SetRootAtWidestTip(progress.Sub(0.1, 0.2, "route"));
-  }
-  const auto& tips = graph.GetTips();
-  if ((tips.size() < 2 && !parameters.Target && !parameters.AllBranches) || tips.empty())
+  graph.SetRootAtWidestTip(progress.Sub(0.1, 0.2, "route"));
+  const size_t ends = graph.GetTips().size();
+  if ((ends < 2 && !parameters.Target && !parameters.AllBranches) || ends == 0)
   {
     return false;
+  }
+  if (parameters.Start)
+  {
+    graph.SetRoot(Eigen::Vector3d(parameters.Start->data()), progress.Sub(0.2, 0.25, "route"));
+  }
+  const auto& tips = graph.GetTips();
+  if (tips.empty())
+  {
+    throw lumen::Error("path: no branch tip is reached from the start");
   }
   result.Method = "route";
   result.BranchTips = static_cast<int>(tips.size());

@@ -104,31 +104,38 @@ LumenRouteGraph::LumenRouteGraph(
     this->Dimensions[a] = static_cast<int>(std::ceil(extent[a] / this->Spacing)) + 5;
   }
   progress.Report(0.0);
+  const std::int64_t count =
+    std::int64_t(this->Dimensions[0]) * this->Dimensions[1] * this->Dimensions[2];
+  const std::int64_t slice = std::int64_t(this->Dimensions[0]) * this->Dimensions[1];
+  this->IdOf.assign(static_cast<size_t>(count), -1);
+  std::vector<float> squared(static_cast<size_t>(count), 0.0f);
+  // Rasterised a slab of slices at a time, so progress (and a cancel) is seen between slabs.
   vtkNew<vtkPolyDataToImageStencil> stencil;
   stencil->SetInputData(surface);
   stencil->SetOutputOrigin(this->Origin.data());
   stencil->SetOutputSpacing(this->Spacing, this->Spacing, this->Spacing);
-  stencil->SetOutputWholeExtent(
-    0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1, 0, this->Dimensions[2] - 1);
   vtkNew<vtkImageStencilToImage> image;
   image->SetInputConnection(stencil->GetOutputPort());
   image->SetInsideValue(1);
   image->SetOutsideValue(0);
   image->SetOutputScalarTypeToUnsignedChar();
-  image->Update();
-  progress.Report(0.5);
-  const auto* inside = static_cast<const unsigned char*>(image->GetOutput()->GetScalarPointer());
-  const std::int64_t count =
-    std::int64_t(this->Dimensions[0]) * this->Dimensions[1] * this->Dimensions[2];
-  this->IdOf.assign(static_cast<size_t>(count), -1);
-  std::vector<float> squared(static_cast<size_t>(count), 0.0f);
-  for (std::int64_t g = 0; g < count; ++g)
+  constexpr int Slab = 4;
+  for (int k0 = 0; k0 < this->Dimensions[2]; k0 += Slab)
   {
-    if (inside[g])
+    progress.Report(0.5 * k0 / this->Dimensions[2]);
+    const int k1 = std::min(this->Dimensions[2] - 1, k0 + Slab - 1);
+    stencil->SetOutputWholeExtent(0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1, k0, k1);
+    image->Update();
+    const auto* inside = static_cast<const unsigned char*>(image->GetOutput()->GetScalarPointer());
+    for (std::int64_t local = 0; local < slice * (k1 - k0 + 1); ++local)
     {
-      this->IdOf[static_cast<size_t>(g)] = static_cast<std::int32_t>(this->Voxels.size());
-      this->Voxels.push_back(g);
-      squared[static_cast<size_t>(g)] = Infinity;
+      const std::int64_t g = k0 * slice + local;
+      if (inside[local])
+      {
+        this->IdOf[static_cast<size_t>(g)] = static_cast<std::int32_t>(this->Voxels.size());
+        this->Voxels.push_back(g);
+        squared[static_cast<size_t>(g)] = Infinity;
+      }
     }
   }
   if (this->Voxels.empty())
@@ -155,6 +162,7 @@ LumenRouteGraph::LumenRouteGraph(
     const int a2 = (axis + 2) % 3;
     for (int i = 0; i < this->Dimensions[a1]; ++i)
     {
+      progress.Report(0.5 + 0.15 * (axis + static_cast<double>(i) / this->Dimensions[a1]));
       for (int j = 0; j < this->Dimensions[a2]; ++j)
       {
         const std::int64_t base = i * stride[a1] + j * stride[a2];
@@ -379,8 +387,13 @@ void LumenRouteGraph::FindTips(const Progress& progress)
     const bool keep =
       added > 2.0 * this->Distance[static_cast<size_t>(junction)] + 2.0 * this->Spacing;
     std::vector<double> radii;
-    for (const std::int32_t b : branch)
+    for (size_t m = 0; m < branch.size(); ++m)
     {
+      const std::int32_t b = branch[m];
+      if (m % 32 == 0)
+      {
+        progress.Report(static_cast<double>(next) / order.size());
+      }
       this->MarkNear(b, 1.5 * this->Distance[static_cast<size_t>(b)] + this->Spacing, near);
       if (keep)
       {

@@ -28,3 +28,10 @@ lumen_add_gtest(lumenPathPhantomHeavyTests
     TestPathPhantomHeavy.cxx
   LIBRARIES Lumen::Path Lumen::Phantom Lumen::Surface
   LABELS heavy)
+
+# Branch-aware paths on the shared airway tree and VMTK's aorta (about a minute in all).
+lumen_add_gtest(lumenBranchPathRealDataTests
+  SOURCES
+    TestBranchPathRealData.cxx
+  LIBRARIES Lumen::Path Lumen::IO Lumen::Surface
+  LABELS heavy)
