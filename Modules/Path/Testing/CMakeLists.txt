@@ -1,6 +1,7 @@
 lumen_add_gtest(lumenPathTests
   SOURCES
     TestBSpline.cxx
+    TestBranchPath.cxx
     TestSliceCentroids.cxx
     TestBSplinePath.cxx
     TestPathDigest.cxx
@@ -26,4 +27,11 @@ lumen_add_gtest(lumenPathPhantomHeavyTests
   SOURCES
     TestPathPhantomHeavy.cxx
   LIBRARIES Lumen::Path Lumen::Phantom Lumen::Surface
+  LABELS heavy)
+
+# Branch-aware paths on the shared airway tree and VMTK's aorta (about a minute in all).
+lumen_add_gtest(lumenBranchPathRealDataTests
+  SOURCES
+    TestBranchPathRealData.cxx
+  LIBRARIES Lumen::Path Lumen::IO Lumen::Surface
   LABELS heavy)
