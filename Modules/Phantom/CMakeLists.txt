@@ -3,6 +3,11 @@ lumen_add_module(Phantom
   SOURCES
     lumenPhantom.cxx
     lumenPhantomAnatomy.cxx
+    lumenPhantomInternal.cxx
+    lumenPhantomTubes.cxx
+    lumenPhantomAirway.cxx
+    lumenPhantomColon.cxx
+    lumenPhantomOrgans.cxx
   PUBLIC_DEPENDS
     Lumen::Core
     Lumen::IO

@@ -11,6 +11,8 @@
 #include "lumenMeshIO.h"
 #include "lumenOutput.h"
 #include "lumenPhantomAnatomy.h"
+#include "lumenPhantomInternal.h"
+#include "lumenPhantomTubes.h"
 #include "lumenVolumeIO.h"
 
 #include <vtkCellArray.h>
@@ -28,6 +30,7 @@
 #include <cstdint>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -36,10 +39,10 @@ namespace lumen
 {
 namespace phantom
 {
+using namespace detail;
+
 namespace
 {
-
-constexpr double Pi = 3.14159265358979323846;
 
 std::string Number(double value)
 {
@@ -49,12 +52,6 @@ std::string Number(double value)
 }
 
 // ---- tissues -------------------------------------------------------------------------------
-
-/// A tissue's value: HU in [0] for CT, R, G, B for the cryosection colours.
-struct Value
-{
-  float C[3];
-};
 
 struct Palette
 {
@@ -97,26 +94,6 @@ Palette RGBPalette()
   return p;
 }
 
-void Blend(Value& v, const Value& tissue, double fraction)
-{
-  if (fraction <= 0.0)
-  {
-    return;
-  }
-  const float f = static_cast<float>(std::min(fraction, 1.0));
-  for (int c = 0; c < 3; ++c)
-  {
-    v.C[c] += (tissue.C[c] - v.C[c]) * f;
-  }
-}
-
-/// Fraction of a voxel of width `width` (along the boundary normal) on the inside of a boundary
-/// at signed distance `d` (negative inside).
-double Inside(double d, double width)
-{
-  return std::clamp(0.5 - d / width, 0.0, 1.0);
-}
-
 /// Distance to an ellipse (first order: (g - 1) / |grad g|) and its outward normal.
 double EllipseDistance(double x, double y, double a, double b, double& nx, double& ny)
 {
@@ -133,26 +110,6 @@ double EllipseDistance(double x, double y, double a, double b, double& nx, doubl
   nx = gx / grad;
   ny = gy / grad;
   return (g - 1.0) * g / grad;
-}
-
-// ---- noise ---------------------------------------------------------------------------------
-
-std::uint64_t SplitMix(std::uint64_t x)
-{
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-/// A standard normal deviate that depends only on the seed and the sample's number.
-double Gaussian(std::uint64_t seedKey, std::uint64_t n)
-{
-  const std::uint64_t h1 = SplitMix(seedKey ^ (2 * n));
-  const std::uint64_t h2 = SplitMix(seedKey ^ (2 * n + 1));
-  const double u1 = (static_cast<double>(h1 >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  const double u2 = static_cast<double>(h2 >> 11) * (1.0 / 9007199254740992.0);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * Pi * u2);
 }
 
 // ---- rasterising -----------------------------------------------------------------------------
@@ -319,32 +276,35 @@ struct SliceRasteriser
   }
 };
 
-vtkSmartPointer<vtkImageData> NewImage(const ImageGeometry& grid, int type, int components)
+/// What only one organ has: rgb and the fluid level are the upper GI's, collapsed the colon's.
+void CheckOrganOptions(const PhantomParameters& p, const std::string& context)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(grid.Size[0], grid.Size[1], grid.Size[2]);
-  image->SetSpacing(grid.Spacing.data());
-  image->SetOrigin(grid.Origin.data());
-  image->AllocateScalars(type, components);
-  return image;
-}
-
-Json PointJson(const std::string& name, const Eigen::Vector3d& point, double radius, double s,
-  const ImageGeometry& grid)
-{
-  const Eigen::Vector3d index = grid.PhysicalToIndex(point);
-  Json j;
-  j["name"] = name;
-  j["point"] = { point.x(), point.y(), point.z() };
-  j["index"] = { std::lround(index.x()), std::lround(index.y()), std::lround(index.z()) };
-  j["radius"] = radius;
-  j["arc_length"] = s;
-  return j;
+  if (p.Organ != "upper-gi" && p.Modality != "ct")
+  {
+    throw ParameterError(context + ": the " + p.Organ + " phantom is CT only (modality ct)");
+  }
+  if (p.Organ != "upper-gi" && p.FluidLevel)
+  {
+    throw ParameterError(context + ": the fluid level is the upper-GI phantom's (organ upper-gi)");
+  }
+  if (p.Organ != "colon" && p.Collapsed)
+  {
+    throw ParameterError(context + ": collapsed segments are the colon phantom's (organ colon)");
+  }
 }
 
 } // namespace
 
 // ---- parameters ------------------------------------------------------------------------------
+
+void PhantomParameters::CheckOrgan(const std::string& organ, const std::string& name)
+{
+  if (organ != "upper-gi" && organ != "airway" && organ != "colon")
+  {
+    throw ParameterError(
+      name + ": '" + organ + "' is not a phantom organ (upper-gi, airway, colon)");
+  }
+}
 
 void PhantomParameters::CheckSize(const std::string& size, const std::string& name)
 {
@@ -371,8 +331,10 @@ void PhantomParameters::CheckNoise(double noise, const std::string& name)
   }
 }
 
-void PhantomParameters::CheckSpacing(const std::array<double, 3>& spacing, const std::string& name)
+void PhantomParameters::CheckSpacing(
+  const std::array<double, 3>& spacing, const std::string& name, const std::string& organ)
 {
+  const std::array<double, 3> fieldOfView = FieldOfViewOf(organ);
   double voxels = 1.0;
   for (int a = 0; a < 3; ++a)
   {
@@ -381,45 +343,59 @@ void PhantomParameters::CheckSpacing(const std::array<double, 3>& spacing, const
       throw ParameterError(name + ": each spacing must be in [0.1, 10] mm, got " +
         Number(spacing[0]) + "," + Number(spacing[1]) + "," + Number(spacing[2]));
     }
-    voxels *= std::max(1.0, std::round(FieldOfView[a] / spacing[a]));
+    voxels *= std::max(1.0, std::round(fieldOfView[a] / spacing[a]));
   }
   if (voxels > MaxVoxels)
   {
     std::ostringstream s;
     s << name << ": a spacing of " << spacing[0] << "," << spacing[1] << "," << spacing[2]
-      << " mm gives " << voxels << " voxels over the phantom's field of view (at most " << MaxVoxels
-      << ")";
+      << " mm gives " << voxels << " voxels over the " << organ
+      << " phantom's field of view (at most " << MaxVoxels << ")";
     throw ParameterError(s.str());
   }
 }
 
 void PhantomParameters::Validate() const
 {
+  CheckOrgan(this->Organ, "phantom organ");
   CheckSize(this->Size, "phantom size");
   CheckModality(this->Modality, "phantom modality");
   CheckNoise(this->NoiseHU, "phantom noise");
   if (this->Spacing)
   {
-    CheckSpacing(*this->Spacing, "phantom spacing");
+    CheckSpacing(*this->Spacing, "phantom spacing", this->Organ);
   }
+  CheckOrganOptions(*this, "phantom");
 }
 
 Json PhantomParameters::ToJson() const
 {
   Json j;
+  // The upper-GI phantom's file is as it was before the other organs (its digests hold).
+  if (this->Organ != "upper-gi")
+  {
+    j["organ"] = this->Organ;
+  }
   j["size"] = this->Size;
   j["modality"] = this->Modality;
   j["seed"] = this->Seed;
   j["noise"] = this->NoiseHU;
   j["spacing"] = this->Spacing ? Json(*this->Spacing) : Json(nullptr);
   j["fluid_level"] = this->FluidLevel;
+  if (this->Organ == "colon")
+  {
+    j["collapsed"] = this->Collapsed;
+  }
   return j;
 }
 
 PhantomParameters PhantomParameters::FromJson(const Json& json, const std::string& context)
 {
-  CheckKnownKeys(json, { "size", "modality", "seed", "noise", "spacing", "fluid_level" }, context);
+  CheckKnownKeys(json,
+    { "organ", "size", "modality", "seed", "noise", "spacing", "fluid_level", "collapsed" },
+    context);
   PhantomParameters p;
+  ReadIfPresent(json, "organ", p.Organ, context);
   ReadIfPresent(json, "size", p.Size, context);
   ReadIfPresent(json, "modality", p.Modality, context);
   if (json.contains("seed"))
@@ -453,28 +429,52 @@ PhantomParameters PhantomParameters::FromJson(const Json& json, const std::strin
     p.Spacing = spacing.get<std::array<double, 3>>();
   }
   ReadIfPresent(json, "fluid_level", p.FluidLevel, context);
+  ReadIfPresent(json, "collapsed", p.Collapsed, context);
   try
   {
+    CheckOrgan(p.Organ, "'organ'");
     CheckSize(p.Size, "'size'");
     CheckModality(p.Modality, "'modality'");
     CheckNoise(p.NoiseHU, "'noise'");
     if (p.Spacing)
     {
-      CheckSpacing(*p.Spacing, "'spacing'");
+      CheckSpacing(*p.Spacing, "'spacing'", p.Organ);
     }
   }
   catch (const ParameterError& e)
   {
     throw ParameterError(context + ": key " + e.what());
   }
+  CheckOrganOptions(p, context);
   return p;
 }
 
 // ---- grid ------------------------------------------------------------------------------------
 
-std::array<double, 3> DefaultSpacing(const std::string& size)
+std::array<double, 3> FieldOfViewOf(const std::string& organ)
+{
+  PhantomParameters::CheckOrgan(organ, "phantom organ");
+  if (organ == "upper-gi")
+  {
+    return FieldOfView;
+  }
+  const Eigen::Vector3d extent = OrganTree(organ).Extent;
+  return { extent.x() + 2.0 * OrganMargin, extent.y() + 2.0 * OrganMargin,
+    extent.z() + 2.0 * OrganMargin };
+}
+
+std::array<double, 3> DefaultSpacing(const std::string& size, const std::string& organ)
 {
   PhantomParameters::CheckSize(size, "phantom size");
+  PhantomParameters::CheckOrgan(organ, "phantom organ");
+  if (organ != "upper-gi")
+  {
+    const bool airway = organ == "airway";
+    const double s = size == "small"
+      ? (airway ? 1.0 : 2.5)
+      : (size == "medium" ? (airway ? 0.6 : 1.25) : (airway ? 0.4 : 0.8));
+    return { s, s, s };
+  }
   if (size == "small")
   {
     return { 2.4, 2.4, 3.125 };
@@ -489,11 +489,12 @@ std::array<double, 3> DefaultSpacing(const std::string& size)
 ImageGeometry GetGrid(const PhantomParameters& parameters)
 {
   const std::array<double, 3> spacing =
-    parameters.Spacing ? *parameters.Spacing : DefaultSpacing(parameters.Size);
+    parameters.Spacing ? *parameters.Spacing : DefaultSpacing(parameters.Size, parameters.Organ);
+  const std::array<double, 3> fieldOfView = FieldOfViewOf(parameters.Organ);
   ImageGeometry grid;
   for (int a = 0; a < 3; ++a)
   {
-    grid.Size[a] = static_cast<int>(std::max(1.0, std::round(FieldOfView[a] / spacing[a])));
+    grid.Size[a] = static_cast<int>(std::max(1.0, std::round(fieldOfView[a] / spacing[a])));
     grid.Spacing[a] = spacing[a];
     grid.Origin[a] = FieldOfViewCentre[a] - (grid.Size[a] - 1) * spacing[a] / 2.0;
   }
@@ -504,65 +505,6 @@ ImageGeometry GetGrid(const PhantomParameters& parameters)
 
 namespace
 {
-
-/// Fills the volume and mask slice by slice on all cores (each slice's noise depends only on the
-/// seed and the voxel, so the bytes do not depend on the thread count).
-void Rasterise(
-  const SliceRasteriser& rasteriser, const ImageGeometry& grid, const Progress& progress)
-{
-  const Progress rasterising = progress.Sub(0.0, 0.98, "voxels");
-  const int slices = grid.Size[2];
-  std::atomic<int> next{ 0 };
-  std::atomic<int> done{ 0 };
-  std::atomic<bool> stop{ false };
-  std::exception_ptr failure;
-  std::atomic<bool> failed{ false };
-  const auto work = [&](bool reporter)
-  {
-    const size_t pixels = static_cast<size_t>(grid.Size[0]) * grid.Size[1];
-    std::vector<float> distance(pixels), arc(pixels), width(pixels);
-    try
-    {
-      for (int k = next++; k < slices && !stop; k = next++)
-      {
-        rasteriser.Fill(k, distance, arc, width);
-        ++done;
-        if (reporter)
-        {
-          rasterising.Report(static_cast<double>(done) / slices);
-        }
-        else if (progress.IsCancelled())
-        {
-          break;
-        }
-      }
-    }
-    catch (...)
-    {
-      if (!failed.exchange(true))
-      {
-        failure = std::current_exception();
-      }
-      stop = true;
-    }
-  };
-  const unsigned int threads = std::clamp(std::thread::hardware_concurrency(), 1u, 16u);
-  std::vector<std::thread> helpers;
-  for (unsigned int t = 1; t < threads; ++t)
-  {
-    helpers.emplace_back(work, false);
-  }
-  work(true);
-  for (std::thread& helper : helpers)
-  {
-    helper.join();
-  }
-  if (failure)
-  {
-    std::rethrow_exception(failure);
-  }
-  progress.CheckCancelled();
-}
 
 /// The analytic centreline, every 0.5 mm, in the volume's physical frame, with its inscribed
 /// radius and arc length as point data.
@@ -641,6 +583,10 @@ Json FluidSeed(const Anatomy& shape, const Eigen::Vector3d& centre, const ImageG
 Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
 {
   parameters.Validate();
+  if (parameters.Organ != "upper-gi")
+  {
+    return GenerateTubePhantom(parameters, progress);
+  }
   const Anatomy& shape = Anatomy::Get();
   const ImageGeometry grid = GetGrid(parameters);
   const bool colour = parameters.Modality == "rgb";
@@ -669,7 +615,20 @@ Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
     rasteriser.CT = static_cast<short*>(result.Volume->GetScalarPointer());
   }
 
-  Rasterise(rasteriser, grid, progress);
+  const size_t pixels = static_cast<size_t>(grid.Size[0]) * grid.Size[1];
+  detail::ForEachSlice(
+    grid.Size[2],
+    [&]
+    {
+      auto scratch = std::make_shared<std::array<std::vector<float>, 3>>();
+      for (auto& v : *scratch)
+      {
+        v.resize(pixels);
+      }
+      return [&rasteriser, scratch](int k)
+      { rasteriser.Fill(k, (*scratch)[0], (*scratch)[1], (*scratch)[2]); };
+    },
+    progress);
 
   const Eigen::Vector3d centre(FieldOfViewCentre[0], FieldOfViewCentre[1], FieldOfViewCentre[2]);
   const double length = shape.GetLength();
