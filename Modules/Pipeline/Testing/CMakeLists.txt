@@ -12,3 +12,17 @@ target_include_directories(lumenPipelineTests PRIVATE ${PROJECT_SOURCE_DIR}/Modu
 target_compile_definitions(lumenPipelineTests PRIVATE
   LUMEN_RUN_DIGESTS="${PROJECT_SOURCE_DIR}/Testing/Data/run-phantom-medium.sha256")
 add_dependencies(lumenPipelineTests lumen)
+
+# The airway and colon phantoms through the surface and path stages.
+lumen_add_gtest(lumenOrganPhantomTests
+  SOURCES
+    TestOrganPhantoms.cxx
+  LIBRARIES Lumen::Pipeline)
+
+# The bronchial tree segmented with the airway preset (minutes).
+lumen_add_gtest(lumenOrganPhantomHeavyTests
+  SOURCES
+    TestOrganPhantomsHeavy.cxx
+  LIBRARIES Lumen::Pipeline
+  LABELS heavy
+  TIMEOUT 1200)
