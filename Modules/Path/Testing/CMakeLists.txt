@@ -14,13 +14,13 @@ lumen_add_gtest(lumenPathPhantomTests
   LIBRARIES Lumen::Path Lumen::Phantom Lumen::Surface)
 
 # Cancel latency and progress gaps on a 4M-triangle tube (about 15 s): timed, so heavy and alone on
-# the machine's cores. The abort's logic is tested in lumenPathTests without timing.
+# the machine (RUN_SERIAL). The abort's logic is tested in lumenPathTests without timing.
 lumen_add_gtest(lumenPathCancelTests
   SOURCES
     TestPathCancel.cxx
   LIBRARIES Lumen::Path
   LABELS heavy
-  RESOURCE_LOCK cores)
+  RUN_SERIAL)
 
 lumen_add_gtest(lumenPathPhantomHeavyTests
   SOURCES

@@ -18,7 +18,7 @@ lumen_add_gtest(lumenSegmentationHeavyTests
   LABELS heavy
   TIMEOUT 900)
 # Cancel latency and progress gaps of Segment() on the medium phantom (about 30 s): timed, so
-# heavy and alone on the machine's cores.
+# heavy and alone on the machine (RUN_SERIAL).
 lumen_add_gtest(lumenSegmentationCancelTests
   SOURCES
     TestSegmentationCancel.cxx
@@ -26,4 +26,4 @@ lumen_add_gtest(lumenSegmentationCancelTests
     Lumen::Segmentation
     Lumen::Phantom
   LABELS heavy
-  RESOURCE_LOCK cores)
+  RUN_SERIAL)
