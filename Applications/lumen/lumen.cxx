@@ -1,8 +1,10 @@
 // lumen: the command-line front end of Lumen. Every subcommand calls the same library functions
-// the viewer does. Exit codes: 0 success, 2 usage error, 1 processing error; an error is one
-// "lumen: error: ..." line on stderr naming the file or parameter.
+// the viewer does. Exit codes: 0 success, 2 usage error, 1 processing error, 128 + the signal for
+// a run stopped by SIGINT or SIGTERM; an error is one "lumen: error: ..." line on stderr naming
+// the file or parameter.
 #include "lumenCli.h"
 #include "lumenError.h"
+#include "lumenInterrupt.h"
 #include "lumenLog.h"
 #include "lumenMemory.h"
 
@@ -98,6 +100,11 @@ int main(int argc, char** argv)
     {
       command.Run();
       return 0;
+    }
+    catch (const lumen::cli::Interrupted& e)
+    {
+      std::cerr << "lumen: " << e.what() << std::endl;
+      return e.GetExitCode();
     }
     catch (const lumen::ParameterError& e)
     {

@@ -53,8 +53,9 @@ std::string DescribeParameterError(CLI::App* app, const ParameterError& error)
   return name + ": " + error.GetReason();
 }
 
-ProgressPrinter::ProgressPrinter(std::string label)
+ProgressPrinter::ProgressPrinter(std::string label, std::shared_ptr<std::atomic<bool>> cancel)
   : Label(std::move(label))
+  , Cancel(std::move(cancel))
   , Terminal(::isatty(STDERR_FILENO) != 0)
   , Enabled(lumen::log::GetLevel() <= lumen::log::Level::Info)
   , Start(std::chrono::steady_clock::now())
@@ -71,8 +72,9 @@ ProgressPrinter::~ProgressPrinter()
 
 lumen::Progress ProgressPrinter::GetProgress()
 {
-  return lumen::Progress(
-    [this](double fraction, const std::string& stage) { this->Print(fraction, stage); });
+  return lumen::Progress([this](double fraction, const std::string& stage)
+    { this->Print(fraction, stage); },
+    this->Cancel);
 }
 
 void ProgressPrinter::Print(double fraction, const std::string& stage)

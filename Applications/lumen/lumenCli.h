@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -44,7 +45,8 @@ Command AddCoverageCommand(CLI::App& parent);
 class ProgressPrinter
 {
 public:
-  explicit ProgressPrinter(std::string label);
+  /// `cancel`: the flag a Ctrl-C sets (InterruptGuard), carried by every Progress it hands out.
+  explicit ProgressPrinter(std::string label, std::shared_ptr<std::atomic<bool>> cancel = nullptr);
   ~ProgressPrinter();
   ProgressPrinter(const ProgressPrinter&) = delete;
   ProgressPrinter& operator=(const ProgressPrinter&) = delete;
@@ -58,6 +60,7 @@ private:
   void Print(double fraction, const std::string& stage);
 
   std::string Label;
+  std::shared_ptr<std::atomic<bool>> Cancel;
   bool Terminal = false;
   bool Enabled = true;
   bool Finished = false;

@@ -4,9 +4,11 @@
 // stage's results are written atomically as soon as they exist, so a later failure leaves the
 // earlier results whole. The effective parameters of every stage are saved in run.json, and
 // `lumen run --config DIR/run.json` reproduces the run. On the phantom, the results are also
-// compared with its exact ground truth (evaluation.json).
+// compared with its exact ground truth (evaluation.json). Ctrl-C or SIGTERM stops the run at the
+// next cancel point with the completed stages' files whole (lumenInterrupt.h).
 #include "lumenCli.h"
 #include "lumenError.h"
+#include "lumenInterrupt.h"
 #include "lumenJson.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
@@ -199,7 +201,16 @@ void WriteViews(const pipeline::RunResult& result, const fs::path& out, Summary&
   printer.Finish();
 }
 
-void Run(const RunFlags& flags)
+/// The end of an interrupted run's message.
+std::string KeptIn(const fs::path& out)
+{
+  return "; the files of the completed stages are in " + out.string() + "/";
+}
+
+/// The run itself. Every Progress carries `cancel` (set by a signal); `running` names the step
+/// under way, for the message of an interrupted run.
+void RunInto(
+  const RunFlags& flags, const std::shared_ptr<std::atomic<bool>>& cancel, std::string& running)
 {
   const RunOptions& options = flags.Options;
   RunParameters parameters = EffectiveParameters(flags);
@@ -232,10 +243,12 @@ void Run(const RunFlags& flags)
   Summary summary;
   pipeline::RunResult result;
   {
-    ProgressPrinter printer(parameters.IsPhantom() ? "phantom" : "read");
+    running = parameters.IsPhantom() ? "phantom" : "read";
+    ProgressPrinter printer(running, cancel);
     result = pipeline::LoadSource(parameters, printer.GetProgress());
     printer.Finish();
   }
+  InterruptGuard::Check("while reading the source; nothing was written");
   if (!options.Seeds.empty())
   {
     parameters.Segmentation.Seeds = SeedsFromOptions(options, result.Volume);
@@ -247,15 +260,18 @@ void Run(const RunFlags& flags)
 
   std::unique_ptr<ProgressPrinter> printer;
   pipeline::RunCallbacks callbacks;
-  callbacks.Begin = [&printer](Stage stage)
+  callbacks.Begin = [&](Stage stage)
   {
-    printer = std::make_unique<ProgressPrinter>(pipeline::StageName(stage));
+    running = pipeline::StageName(stage);
+    printer = std::make_unique<ProgressPrinter>(running, cancel);
     return printer->GetProgress();
   };
   callbacks.End = [&](Stage stage, const RunParameters& p, const pipeline::RunResult& r)
   {
     printer->Finish();
     summary.Add(pipeline::WriteStageOutputs(stage, p, r, out, inputs));
+    // A signal during the writing: the stage's files are whole, stop before the next one.
+    InterruptGuard::Check("after the " + running + " stage" + KeptIn(out));
   };
   pipeline::RunStages(parameters, result, callbacks);
   if (!result.Evaluation.is_null())
@@ -265,12 +281,33 @@ void Run(const RunFlags& flags)
   pipeline::WriteRunParameters(parameters, out);
   summary.Add({ { "run.json", "this run's parameters (lumen run --config run.json)" } });
   {
-    ProgressPrinter printer("coverage");
+    running = "coverage";
+    ProgressPrinter printer(running, cancel);
     summary.Add(rendering::WriteRunCoverage(result, out, printer.GetProgress()));
     printer.Finish();
   }
+  running = "views";
   WriteViews(result, out, summary);
   summary.Print(out);
+}
+
+void Run(const RunFlags& flags)
+{
+  const InterruptGuard interrupt;
+  std::string running = "setup";
+  try
+  {
+    RunInto(flags, interrupt.GetCancelFlag(), running);
+  }
+  catch (const CancelledError&)
+  {
+    if (InterruptGuard::Received() == 0)
+    {
+      throw;
+    }
+    // The stage under way wrote nothing: its staging folder went as the stack unwound.
+    throw InterruptGuard::Make("in the " + running + " stage" + KeptIn(flags.Options.Out));
+  }
 }
 
 } // namespace

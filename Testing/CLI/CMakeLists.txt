@@ -6,13 +6,21 @@ lumen_add_gtest(lumenCliTests
     TestCliPath.cxx
     TestCliIO.cxx
     TestCliTexture.cxx
-    TestCliRun.cxx
     TestCliSegment.cxx
     TestCliPhantom.cxx
     TestCliSweep.cxx
     TestCliCoverage.cxx
   LIBRARIES Lumen::Core)
 add_dependencies(lumenCliTests lumen)
+
+# `lumen run` whole and interrupted: its files are read back (IO) and its path checked against
+# the phantom's analytic lumen (Phantom).
+lumen_add_gtest(lumenCliRunTests
+  SOURCES
+    TestCliRun.cxx
+    TestCliInterrupt.cxx
+  LIBRARIES Lumen::Core Lumen::IO Lumen::Phantom)
+add_dependencies(lumenCliRunTests lumen)
 
 # `lumen render` and `lumen run`'s pictures open an offscreen window: one at a time on the shared
 # X display, like the rendering tests.
