@@ -19,6 +19,25 @@ namespace segmentation
 namespace detail
 {
 
+/// Reports `filter`'s progress to `progress`, or, once a cancel was asked for, asks the filter to
+/// abort (it throws itk::ProcessAborted at its next check); never throws.
+inline void ReportFilterProgress(itk::ProcessObject* filter, const Progress& progress)
+{
+  if (progress.IsCancelled())
+  {
+    filter->AbortGenerateDataOn();
+    return;
+  }
+  try
+  {
+    progress.Report(filter->GetProgress());
+  }
+  catch (...)
+  {
+    filter->AbortGenerateDataOn();
+  }
+}
+
 /// Runs `filter->Update()` with progress and cancellation; ITK errors become lumen::Error naming
 /// `what`, an abort becomes lumen::CancelledError.
 inline void RunITKFilter(itk::ProcessObject* filter, const Progress& progress,
@@ -39,19 +58,7 @@ inline void RunITKFilter(itk::ProcessObject* filter, const Progress& progress,
     [](itk::Object*, const itk::EventObject&, void* data)
     {
       auto* c = static_cast<Context*>(data);
-      if (c->Reporter->IsCancelled())
-      {
-        c->Filter->AbortGenerateDataOn();
-        return;
-      }
-      try
-      {
-        c->Reporter->Report(c->Filter->GetProgress());
-      }
-      catch (...)
-      {
-        c->Filter->AbortGenerateDataOn();
-      }
+      ReportFilterProgress(c->Filter, *c->Reporter);
     });
   const unsigned long progressTag = filter->AddObserver(itk::ProgressEvent(), command);
   const unsigned long iterationTag = filter->AddObserver(itk::IterationEvent(), command);

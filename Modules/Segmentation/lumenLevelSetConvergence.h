@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -53,6 +54,12 @@ public:
   FrontConvergence(const FrontConvergence&) = delete;
   FrontConvergence& operator=(const FrontConvergence&) = delete;
 
+  /// Voxels between two calls of the tick in a check's pass over the front.
+  static constexpr size_t TickVoxels = size_t(1) << 20;
+  /// Called every TickVoxels voxels while a check counts the front, so progress is reported and
+  /// a cancel seen during the count too, not only once per iteration.
+  void SetTick(std::function<void()> tick) { this->Tick = std::move(tick); }
+
   /// True when this rule (not the iteration limit or the RMS threshold) ended the run.
   bool Converged() const { return this->Stopped; }
 
@@ -80,6 +87,7 @@ private:
     long long inside = 0;
     for (size_t i = 0; i < n; ++i)
     {
+      this->MaybeTick(i);
       if (v[i] <= 0.0f)
       {
         ++inside;
@@ -120,6 +128,7 @@ private:
       {
         for (size_t x = 0; x < nx; ++x, ++i)
         {
+          this->MaybeTick(i);
           if (this->First[i] == Never || this->First[i] <= start)
           {
             continue;
@@ -136,7 +145,16 @@ private:
     return count;
   }
 
+  void MaybeTick(size_t voxel) const
+  {
+    if ((voxel & (TickVoxels - 1)) == 0 && voxel > 0 && this->Tick)
+    {
+      this->Tick();
+    }
+  }
+
   TFilter* Filter;
+  std::function<void()> Tick;
   double Tolerance;
   unsigned long Tag = 0;
   bool Stopped = false;

@@ -459,6 +459,10 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
   detail::FrontLeakWatch<TFilter> leak(filter, p.LeakGrowth,
     std::max<long long>(LeakMinimumVoxels, LeakMinimumGrowth * initialVoxels),
     p.MaximumVolumeMl > 0.0 ? static_cast<long long>(std::ceil(p.MaximumVolumeMl / voxelMl)) : 0);
+  // The checks count the whole box every ten iterations: progress and cancel within the counts.
+  const auto tick = [filter, &progress] { detail::ReportFilterProgress(filter, progress); };
+  convergence.SetTick(tick);
+  leak.SetTick(tick);
   // Two layers each side of the zero level are what the curvature term's second derivatives
   // need; ITK's default (three) costs a third more per iteration for the same front.
   filter->SetNumberOfLayers(2);

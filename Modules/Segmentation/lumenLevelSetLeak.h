@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +79,12 @@ public:
   FrontLeakWatch(const FrontLeakWatch&) = delete;
   FrontLeakWatch& operator=(const FrontLeakWatch&) = delete;
 
+  /// Voxels between two calls of the tick in a check's pass over the front.
+  static constexpr size_t TickVoxels = size_t(1) << 20;
+  /// Called every TickVoxels voxels while a check counts the front, so progress is reported and
+  /// a cancel seen during the count too, not only once per iteration.
+  void SetTick(std::function<void()> tick) { this->Tick = std::move(tick); }
+
   const std::optional<LeakEvent>& GetLeak() const { return this->Leak; }
 
   /// Writes the front kept at the leak into `phi` (the filter's output buffer, `n` voxels);
@@ -122,6 +129,7 @@ private:
     front.Outside = *std::max_element(v, v + n);
     for (size_t i = 0; i < n; ++i)
     {
+      this->MaybeTick(i);
       if (v[i] < front.Outside)
       {
         front.Voxels.push_back(i);
@@ -193,7 +201,16 @@ private:
     this->Filter->SetNumberOfIterations(static_cast<unsigned int>(now.Iteration));
   }
 
+  void MaybeTick(size_t voxel) const
+  {
+    if ((voxel & (TickVoxels - 1)) == 0 && voxel > 0 && this->Tick)
+    {
+      this->Tick();
+    }
+  }
+
   TFilter* Filter;
+  std::function<void()> Tick;
   double Growth;
   long long MinimumVoxels;
   long long MaximumVoxels;
