@@ -1,6 +1,11 @@
 // `lumen run`: the main job on the phantom, every stage's results written and compared with the
 // ground truth, reproducible from run.json; bad inputs refused before any work.
+#include "lumenMeshIO.h"
+#include "lumenPhantom.h"
+#include "lumenPhantomAnatomy.h"
 #include "lumenTestSupport.h"
+
+#include <vtkPolyData.h>
 
 #include <nlohmann/json.hpp>
 
@@ -30,10 +35,31 @@ TEST(CliRun, PhantomRunsEveryStageAndReproducesFromRunJson)
   EXPECT_EQ(run["phantom"]["size"], "small");
   EXPECT_FALSE(run["segmentation"]["seeds"].empty());
 
-  // The run's own comparison with the phantom's exact ground truth.
+  // The run's own comparison with the phantom's exact ground truth. README: Dice 0.989; the path
+  // on the segmented surface mean 0.41 mm, max 5.3 mm (at the pylorus) from the true centreline,
+  // 100 % inside (LumenClearance on surface.vtp, what the spline refinement enforces), 98.9 % of
+  // its length. Bounds: Dice the claim less 0.01, distances the claim x 1.25.
   const auto evaluation = nlohmann::json::parse(ReadFileText(a / "evaluation.json"));
-  EXPECT_GE(evaluation["segmentation"]["dice"].get<double>(), 0.95) << evaluation.dump(2);
-  EXPECT_DOUBLE_EQ(evaluation["path"]["inside_fraction"].get<double>(), 1.0) << evaluation.dump(2);
+  const auto& path = evaluation["path"];
+  EXPECT_GE(evaluation["segmentation"]["dice"].get<double>(), 0.979) << evaluation.dump(2);
+  EXPECT_DOUBLE_EQ(path["inside_fraction"].get<double>(), 1.0) << evaluation.dump(2);
+  EXPECT_LE(path["mean_distance"].get<double>(), 0.41 * 1.25) << evaluation.dump(2);
+  EXPECT_LE(path["max_distance"].get<double>(), 5.3 * 1.25) << evaluation.dump(2);
+  EXPECT_GE(path["coverage"].get<double>(), 0.989 - 0.01) << evaluation.dump(2);
+  // Inside the phantom's exact analytic lumen too, every point of path.vtp.
+  const auto written = lumen::io::ReadMesh(a / "path.vtp");
+  ASSERT_GT(written->GetNumberOfPoints(), 100);
+  const auto& anatomy = lumen::phantom::Anatomy::Get();
+  const auto& centre = lumen::phantom::FieldOfViewCentre;
+  vtkIdType outside = 0;
+  for (vtkIdType i = 0; i < written->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    written->GetPoint(i, x);
+    const Eigen::Vector3d relative(x[0] - centre[0], x[1] - centre[1], x[2] - centre[2]);
+    outside += anatomy.Evaluate(relative).Distance < 0.0 ? 0 : 1;
+  }
+  EXPECT_EQ(outside, 0) << "of " << written->GetNumberOfPoints() << " path points";
   // The lapped texture covers every triangle of the surface, none mirrored.
   EXPECT_DOUBLE_EQ(evaluation["texture"]["coverage"].get<double>(), 1.0) << evaluation.dump(2);
   EXPECT_EQ(evaluation["texture"]["flipped_triangles"].get<long long>(), 0) << evaluation.dump(2);

@@ -23,6 +23,7 @@ TEST(PathPhantom, SmallAdaptivePathStaysInsideAndFollowsTheTruth)
 {
   const auto e = lumen::test::MeasurePhantomPath(Small(), "adaptive", 5.0);
   EXPECT_EQ(e.InsideFraction, 1.0);
+  EXPECT_EQ(e.AnalyticInsideFraction, 1.0); // the phantom's exact lumen
   EXPECT_LT(e.MeanDistance, 1.0);
   EXPECT_LE(e.MaxDistance, 4.0);
   EXPECT_GT(e.Coverage, 0.95);
@@ -34,6 +35,7 @@ TEST(PathPhantom, SmallAdaptivePathAtTwoMillimetrePlanesDoesNotDrift)
   // where a plane tilted by the lagging direction grazed the wall.
   const auto e = lumen::test::MeasurePhantomPath(Small(), "adaptive", 2.0);
   EXPECT_EQ(e.InsideFraction, 1.0);
+  EXPECT_EQ(e.AnalyticInsideFraction, 1.0); // the phantom's exact lumen
   EXPECT_LT(e.MeanDistance, 1.0);
   EXPECT_LE(e.MaxDistance, 4.0);
   EXPECT_GT(e.Coverage, 0.95);
@@ -43,6 +45,7 @@ TEST(PathPhantom, SmallAxisPlanesLeaveTheLumenInTheStomach)
 {
   const auto e = lumen::test::MeasurePhantomPath(Small(), "axis", 5.0, true);
   EXPECT_LT(e.InsideFraction, 0.9);
+  EXPECT_LT(e.AnalyticInsideFraction, 0.9);
   EXPECT_GT(e.MeanDistance, 5.0);
   // The spline through them, refined as far as it helps, is the report's path: written (with
   // AllowOutside) and outside in the stomach too.

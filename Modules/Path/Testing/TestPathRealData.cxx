@@ -1,6 +1,7 @@
 // The path on real data: VMTK's aorta surface against VMTK's own centrelines (skips when the
-// shared data is absent). The target: a mean distance <= 1.0 mm over the common span with
-// every sample inside (the adaptive centroids reach about 0.82 mm).
+// shared data is absent, fails in CI). The README's figures: mean 0.65 mm, max 1.7 mm over the
+// common span, every sample inside (LumenClearance, what the spline refinement enforces), held
+// within a quarter.
 #include "lumenMeshIO.h"
 #include "lumenPath.h"
 #include "lumenTestSupport.h"
@@ -25,8 +26,8 @@ TEST(PathRealData, AortaInletDownOneIliacStaysInsideAndNearVmtk)
   EXPECT_EQ(e.InsideFraction, 1.0);
   EXPECT_GT(e.MinimumClearance, 0.0);
   EXPECT_GT(e.Coverage, 0.95);
-  EXPECT_LE(e.MeanDistance, 1.0);
-  EXPECT_LT(e.MaxDistance, 4.0);
+  EXPECT_LE(e.MeanDistance, 0.65 * 1.25);
+  EXPECT_LE(e.MaxDistance, 1.7 * 1.25);
 }
 
 TEST(PathRealData, AortaSurfaceWrittenAsStlGivesTheSamePath)

@@ -72,8 +72,9 @@ TEST(SegmentationFluidLevel, GasAndFluidBandsWithAFluidSeedHoldTheWholeLumen)
             << fluidCoveredWithoutSeed << ", Dice " << CompareMasks(dry.Mask, ph.Mask).Dice << ")"
             << std::endl;
   // Measured: Dice 0.973, volume +4.2 %, 0.95 of the fluid voxels (0.95 without the fluid seed:
-  // the gas front crosses the level; 0.17 before the interface rule).
-  EXPECT_GE(c.Dice, 0.95);
+  // the gas front crosses the level; 0.17 before the interface rule). README: Dice 0.973; the
+  // bound is the claim less 0.01.
+  EXPECT_GE(c.Dice, 0.963);
   EXPECT_LE(std::abs(c.VolumeDifferencePercent), 8.0);
   EXPECT_GE(fluidCovered, 0.8);
   EXPECT_FALSE(wet.Statistics.TouchesVolumeBorder);
@@ -112,5 +113,6 @@ TEST(SegmentationFluidLevel, GasAndFluidBandsWithAFluidSeedHoldTheWholeLumen)
   const SegmentationResult leak = Segment(ph.Volume, oneBand);
   const MaskComparison l = CompareMasks(leak.Mask, ph.Mask);
   std::cout << "one band [-1100, 25]: " << l.ToJson().dump() << std::endl;
-  EXPECT_LT(l.Dice, 0.8); // measured 0.60 within 120 iterations
+  // README: 0.60 (measured 0.595 within 120 iterations): a leak, far below the two bands' Dice.
+  EXPECT_LT(l.Dice, 0.7);
 }

@@ -54,7 +54,8 @@ TEST(Segmentation, SmallPhantomEdgeReportPresetDice)
   const MaskComparison c = CompareMasks(r.Mask, ph.Mask);
   std::cout << "small CT edge/report: " << c.ToJson().dump() << " " << r.Statistics.ToJson().dump()
             << std::endl;
-  EXPECT_GE(c.Dice, 0.95);
+  // README: Dice 0.989 (measured 0.9892); the bound is the claim less 0.01.
+  EXPECT_GE(c.Dice, 0.979);
   EXPECT_EQ(io::GetGeometry(r.Mask).Size, io::GetGeometry(ph.Volume).Size);
   EXPECT_NEAR(r.Statistics.VolumeMl, c.VolumeMl, 1e-9);
 }
@@ -82,7 +83,8 @@ TEST(Segmentation, SmallRgbPhantomClusterDice)
   const MaskComparison c = CompareMasks(r.Mask, ph.Mask);
   std::cout << "small RGB cluster: " << c.ToJson().dump() << " " << r.Statistics.ToJson().dump()
             << std::endl;
-  EXPECT_GE(c.Dice, 0.93);
+  // README: Dice 0.969 (measured 0.9691); the bound is the claim less 0.01.
+  EXPECT_GE(c.Dice, 0.959);
 }
 
 TEST(Segmentation, MediumPhantomEdgeReportPresetDice)
@@ -95,10 +97,28 @@ TEST(Segmentation, MediumPhantomEdgeReportPresetDice)
   const MaskComparison c = CompareMasks(r.Mask, ph.Mask);
   std::cout << "medium CT edge/report: " << c.ToJson().dump() << " " << r.Statistics.ToJson().dump()
             << std::endl;
-  // Measured: Dice 0.993 after 30 iterations from the flooded front.
-  EXPECT_GE(c.Dice, 0.95);
+  // README: Dice 0.993 after 30 iterations from the flooded front (measured 0.9930); the bound is
+  // the claim less 0.01.
+  EXPECT_GE(c.Dice, 0.983);
   EXPECT_TRUE(r.Statistics.Converged);
   EXPECT_FALSE(r.Statistics.TouchesVolumeBorder);
+}
+
+TEST(Segmentation, MediumPhantomEvolvedOnA1Point5MillimetreGridDice)
+{
+  phantom::PhantomParameters pp;
+  pp.Size = "medium";
+  const phantom::Phantom ph = phantom::Generate(pp);
+  SegmentationParameters p = PhantomParameters(ph);
+  p.ResampleMm = 1.5;
+  const SegmentationResult r = Segment(ph.Volume, p);
+  const MaskComparison c = CompareMasks(r.Mask, ph.Mask);
+  std::cout << "medium CT edge/report on 1.5 mm: " << c.ToJson().dump() << " "
+            << r.Statistics.ToJson().dump() << std::endl;
+  // README (benchmark table, `resample_mm` 1.5, the result on the input's grid): Dice 0.989; the
+  // bound is the claim less 0.01.
+  EXPECT_GE(c.Dice, 0.979);
+  EXPECT_EQ(io::GetGeometry(r.Mask).Size, io::GetGeometry(ph.Volume).Size);
 }
 
 // A ball of gas (radius 25 mm) with a tube (radius 2 mm, 100 mm long) out of it, in tissue. From a

@@ -157,11 +157,13 @@ TEST(SegmentationRealData, AbdomenStomachFromSeedsAtTheReferenceMasksDeepestPoin
   const MaskComparison c = CompareMasks(r.Mask, reference);
   std::cout << "abdomen stomach: " << c.ToJson().dump() << " " << r.Statistics.ToJson().dump()
             << std::endl;
-  // Measured 0.487 (307 mL against the reference's 134 mL; 0.475 with curvature 0.2): inside
-  // the box the front still takes in the soft tissue that touches the stomach, which no intensity
-  // band separates; a contents band from the bubbles' histogram (median 36 +- 2 x 22 HU) and an
-  // edge stop did not help. The aim of 0.80 is not reached; this bound keeps what is.
-  EXPECT_GE(c.Dice, 0.45);
+  // A known limitation, guarded against regression: this does not meet the aim of 0.80. Measured
+  // 0.487, the README's figure (307 mL against the reference's 134 mL; 0.475 with curvature 0.2):
+  // inside the box the front still takes in the soft tissue that touches the stomach, which no
+  // intensity band separates; a contents band from the bubbles' histogram (median 36 +- 2 x 22 HU)
+  // and an edge stop did not help. The bound is the figure less 0.01, so that what is reached is
+  // not lost unnoticed.
+  EXPECT_GE(c.Dice, 0.477);
   EXPECT_LE(r.Statistics.VolumeMl, 400.0);
   // The deepest seeds lie in the fundus, the body and the antrum: every part is found.
   EXPECT_GE(test::Coverage(r.Mask, test::Flags(reference)), 0.7);
