@@ -9,6 +9,9 @@
 #define lumenMemory_h
 
 #include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
 
 namespace lumen
 {
@@ -20,6 +23,15 @@ bool RetainFreedMemory();
 /// Bytes the C library holds in separate mappings (blocks above the mmap threshold), or -1 where
 /// it cannot tell: 0 after RetainFreedMemory() for any block below 1 GiB.
 long long MappedHeapBytes();
+
+/// The product of `factors`, or nothing when it does not fit in 64 bits. Every buffer sized from
+/// counts a file announces (a volume's dimensions, components and bytes per value) is sized
+/// through this, so no count is truncated to a narrower type on the way.
+std::optional<std::uint64_t> CheckedProduct(std::initializer_list<std::uint64_t> factors);
+
+/// Bytes of memory the system can still give this process without swapping (Linux: MemAvailable
+/// of /proc/meminfo; elsewhere the physical memory), or 0 when it cannot tell.
+std::uint64_t AvailableMemoryBytes();
 
 } // namespace lumen
 
