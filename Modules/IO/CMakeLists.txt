@@ -7,6 +7,7 @@ lumen_add_module(IO
     lumenObjBin.cxx
     lumenTextureIO.cxx
     lumenVolumeIO.cxx
+    lumenVolumeSize.cxx
     lumenVTKFilter.cxx
   PUBLIC_DEPENDS
     Lumen::Core

@@ -9,6 +9,7 @@
 #include "lumenITKVTKBridge.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
+#include "lumenVolumeSize.h"
 
 #include <itkBMPImageIO.h>
 #include <itkGDCMImageIO.h>
@@ -51,19 +52,37 @@ std::string Quoted(const fs::path& path)
   return "'" + path.string() + "'";
 }
 
-/// An ITK exception's description without its "ITK ERROR: Class(0x...): " prefix.
+/// An ITK exception's description without its "ITK ERROR: Class(0x...): " prefix, on one line:
+/// the NRRD reader appends its whole trail of messages, one per line, of which the first and
+/// the last say what went wrong.
 std::string Reason(const itk::ExceptionObject& e)
 {
   std::string text = e.GetDescription();
-  if (text.rfind("ITK ERROR: ", 0) == 0)
+  for (const char* prefix : { "ITK ERROR: ", "itk::ERROR: " })
   {
-    const size_t end = text.find("): ");
-    if (end != std::string::npos)
+    if (text.rfind(prefix, 0) == 0)
     {
-      text = text.substr(end + 3);
+      const size_t end = text.find("): ");
+      if (end != std::string::npos)
+      {
+        text = text.substr(end + 3);
+      }
     }
   }
-  return text;
+  std::vector<std::string> lines;
+  std::istringstream stream(text);
+  for (std::string line; std::getline(stream, line);)
+  {
+    if (line.find_first_not_of(" \t\r") != std::string::npos)
+    {
+      lines.push_back(line.substr(0, line.find_last_not_of(" \t\r") + 1));
+    }
+  }
+  if (lines.size() < 2)
+  {
+    return lines.empty() ? text : lines.front();
+  }
+  return lines.front() + " " + lines.back();
 }
 
 /// Lower-case extension, with ".nii.gz" kept whole.
@@ -245,23 +264,26 @@ itk::IOComponentEnum ToITKType(int vtkType)
   }
 }
 
-/// Allocates the scalars of `image` with malloc, so an absurd size from a damaged header fails
-/// cleanly (no VTK error text, no exception from deep inside VTK); names `path` when it fails.
-void* AllocateVoxels(vtkImageData* image, int vtkType, int components, const fs::path& path)
+/// Sets the image's dimensions to `size` and allocates its scalars, sized by CheckVolumeSize,
+/// with malloc, so a failure is one lumen::Error naming `path`, not an exception from deep
+/// inside VTK.
+void* AllocateVolume(vtkImageData* image, const std::array<std::uint64_t, 3>& size, int vtkType,
+  std::uint64_t components, const fs::path& path, std::uint64_t limit)
 {
-  const vtkIdType values = image->GetNumberOfPoints() * components;
-  const double bytes = static_cast<double>(values) * vtkDataArray::GetDataTypeSize(vtkType);
-  void* pointer = bytes < 9.0e18 ? std::malloc(static_cast<size_t>(bytes)) : nullptr;
+  const auto valueBytes = static_cast<std::uint64_t>(vtkDataArray::GetDataTypeSize(vtkType));
+  const std::uint64_t values = CheckVolumeSize(size, components, valueBytes, path, limit);
+  void* pointer = std::malloc(static_cast<size_t>(values * valueBytes));
   if (!pointer)
   {
-    std::ostringstream s;
-    s << "cannot read " << Quoted(path) << ": not enough memory for " << bytes / 1e9
-      << " GB of voxels (is the header's size right?)";
-    throw Error(s.str());
+    throw Error("cannot read " + Quoted(path) + ": not enough memory for its " +
+      std::to_string(values * valueBytes) + " bytes of voxels");
   }
+  image->SetDimensions(
+    static_cast<int>(size[0]), static_cast<int>(size[1]), static_cast<int>(size[2]));
   auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkType));
-  array->SetNumberOfComponents(components);
-  array->SetVoidArray(pointer, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  array->SetNumberOfComponents(static_cast<int>(components));
+  array->SetVoidArray(
+    pointer, static_cast<vtkIdType>(values), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   array->SetName("ImageScalars");
   image->GetPointData()->SetScalars(array);
   return pointer;
@@ -333,7 +355,8 @@ private:
 };
 
 /// Reads one image file (2D or 3D) through its ImageIO into a vtkImageData.
-vtkSmartPointer<vtkImageData> ReadImageFile(const fs::path& path, const std::string& ext)
+vtkSmartPointer<vtkImageData> ReadImageFile(
+  const fs::path& path, const std::string& ext, std::uint64_t memoryLimit)
 {
   itk::ImageIOBase::Pointer io = CreateImageIO(ext);
   const std::string name = path.string();
@@ -345,6 +368,11 @@ vtkSmartPointer<vtkImageData> ReadImageFile(const fs::path& path, const std::str
     {
       throw Error("cannot read " + Quoted(path) + ": not a readable " + FormatName(ext) +
         " file (damaged, truncated or another format)");
+    }
+    std::uint64_t announced = 0;
+    if (ext == ".nrrd" || ext == ".nhdr")
+    {
+      announced = CheckNrrdSizes(path);
     }
     io->SetFileName(name);
     io->ReadImageInformation();
@@ -363,15 +391,14 @@ vtkSmartPointer<vtkImageData> ReadImageFile(const fs::path& path, const std::str
       throw Error("cannot read " + Quoted(path) + ": unsupported pixel component type " +
         itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()));
     }
-    const int components = static_cast<int>(io->GetNumberOfComponents());
-    int size[3] = { 1, 1, 1 };
+    std::array<std::uint64_t, 3> size{ 1, 1, 1 };
     double spacing[3] = { 1, 1, 1 };
     double origin[3] = { 0, 0, 0 };
     double direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
     const unsigned int used = std::min(dimensions, 3u);
     for (unsigned int i = 0; i < used; ++i)
     {
-      size[i] = static_cast<int>(io->GetDimensions(i));
+      size[i] = io->GetDimensions(i);
       spacing[i] = io->GetSpacing(i);
       origin[i] = io->GetOrigin(i);
       const std::vector<double> axis = io->GetDirection(i);
@@ -380,17 +407,20 @@ vtkSmartPointer<vtkImageData> ReadImageFile(const fs::path& path, const std::str
         direction[3 * r + i] = axis[r];
       }
     }
-    if (size[0] < 1 || size[1] < 1 || size[2] < 1)
-    {
-      throw Error("cannot read " + Quoted(path) + ": the header gives an empty image");
-    }
     auto image = vtkSmartPointer<vtkImageData>::New();
-    image->SetDimensions(size);
+    void* buffer =
+      AllocateVolume(image, size, vtkType, io->GetNumberOfComponents(), path, memoryLimit);
     image->SetSpacing(spacing);
     image->SetOrigin(origin);
     image->SetDirectionMatrix(direction);
-    void* buffer = AllocateVoxels(image, vtkType, components, path);
 
+    if (announced > 0 &&
+      announced !=
+        static_cast<std::uint64_t>(image->GetPointData()->GetScalars()->GetNumberOfValues()))
+    {
+      throw Error("cannot read " + Quoted(path) + ": its sizes (" + std::to_string(announced) +
+        " values) are not what ITK's NRRD reader makes of them (is the header's size right?)");
+    }
     itk::ImageIORegion region(dimensions);
     for (unsigned int i = 0; i < dimensions; ++i)
     {
@@ -465,8 +495,8 @@ bool NaturalLess(const std::string& a, const std::string& b)
 
 struct SliceInfo
 {
-  int Width = 0;
-  int Height = 0;
+  std::uint64_t Width = 0;
+  std::uint64_t Height = 0;
   itk::IOComponentEnum Component = itk::IOComponentEnum::UNKNOWNCOMPONENTTYPE;
   int Components = 0;
 
@@ -535,8 +565,8 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
       {
         throw Error("slice " + Quoted(file) + " is not a 2D image");
       }
-      info.Width = static_cast<int>(io->GetDimensions(0));
-      info.Height = io->GetNumberOfDimensions() > 1 ? static_cast<int>(io->GetDimensions(1)) : 1;
+      info.Width = io->GetDimensions(0);
+      info.Height = io->GetNumberOfDimensions() > 1 ? io->GetDimensions(1) : 1;
       info.Component = io->GetComponentType();
       info.Components = static_cast<int>(io->GetNumberOfComponents());
       if (k == 0)
@@ -551,10 +581,11 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
         outComponents = info.Components >= 3 ? 3 : 1;
         componentSize = static_cast<size_t>(vtkDataArray::GetDataTypeSize(vtkType));
         image = vtkSmartPointer<vtkImageData>::New();
-        image->SetDimensions(info.Width, info.Height, slices);
+        target = static_cast<char*>(
+          AllocateVolume(image, { info.Width, info.Height, static_cast<std::uint64_t>(slices) },
+            vtkType, static_cast<std::uint64_t>(outComponents), folder, options.MemoryLimit));
         image->SetSpacing(spacing.data());
         image->SetOrigin(options.StackOrigin.data());
-        target = static_cast<char*>(AllocateVoxels(image, vtkType, outComponents, folder));
       }
       else if (info != first)
       {
@@ -687,6 +718,10 @@ vtkSmartPointer<vtkImageData> ReadDicomFolder(
     auto dicomIO = itk::GDCMImageIO::New();
     dicomIO->SetFileName(files.front());
     dicomIO->ReadImageInformation();
+    const auto extent = [&](unsigned int i) -> std::uint64_t
+    { return i < dicomIO->GetNumberOfDimensions() ? dicomIO->GetDimensions(i) : 1; };
+    CheckVolumeSize({ extent(0), extent(1), extent(2) * files.size() },
+      dicomIO->GetNumberOfComponents(), dicomIO->GetComponentSize(), folder, options.MemoryLimit);
     if (dicomIO->GetNumberOfComponents() == 3)
     {
       return ReadSeries<itk::RGBPixel<unsigned char>>(dicomIO, files, progress);
@@ -776,7 +811,7 @@ vtkSmartPointer<vtkImageData> ReadVolume(
         "' (volumes: a DICOM or slice folder, .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz, .png, "
         ".jpg, .bmp, .tif)");
     }
-    image = ReadImageFile(path, ext);
+    image = ReadImageFile(path, ext, options.MemoryLimit);
   }
   progress.Report(1.0);
   return image;

@@ -13,6 +13,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -34,6 +35,9 @@ struct VolumeReadOptions
   std::array<double, 3> StackOrigin{ 0.0, 0.0, 0.0 };
   /// DICOM folder with several series: the SeriesInstanceUID to read (empty: there must be one).
   std::string SeriesUid;
+  /// Most bytes the voxels may take (0: the memory the system has available). A header that
+  /// announces more is refused before anything is allocated.
+  std::uint64_t MemoryLimit = 0;
 };
 
 /// Reads a volume from a file or a folder (DICOM series, or a folder of 2D slice images).

@@ -5,6 +5,7 @@ lumen_add_gtest(lumenIOTests
     TestMeshIO.cxx
     TestTextureIO.cxx
     TestVolumeIO.cxx
+    TestVolumeSize.cxx
   LIBRARIES
     Lumen::IO
     VTK::FiltersSources
