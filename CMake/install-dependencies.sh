@@ -10,6 +10,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri libx11-dev
   parallel # the CLI tests run an emitted `lumen sweep --emit parallel` file with it
   python3-vtk9 python3-dev python3-pytest # the Python package `lumen` and its tests
+  clang-14 libclang-rt-14-dev # the readers' libFuzzer targets (the fuzz preset)
 )
 
 missing=()

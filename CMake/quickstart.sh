@@ -2,6 +2,7 @@
 # The README's two Quick start commands.
 #   bash CMake/quickstart.sh run    install what is missing, build, run `lumen run phantom`
 #   bash CMake/quickstart.sh test   install what is missing, build, run the whole test suite
+#                                   (with CI=true also the sanitizer and fuzz tests)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -28,4 +29,14 @@ if [ "$mode" = run ]; then
   with_display ./build/bin/lumen run phantom --out lumen-out
 else
   with_display ctest --preset default --parallel 2
+  # In CI also the sanitizer build of the `sanitize` tests and the readers' fuzz targets
+  # (README, "Sanitizers and fuzzing"); LUMEN_SANITIZE=1 runs them locally too.
+  if [ "${CI:-}" = true ] || [ "${LUMEN_SANITIZE:-}" = 1 ]; then
+    cmake --preset asan
+    cmake --build --preset asan-sanitize
+    with_display ctest --preset asan --parallel 2
+    cmake --preset fuzz
+    cmake --build --preset fuzz
+    ctest --preset fuzz --parallel 2
+  fi
 fi
