@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -335,6 +336,34 @@ void CheckNiftiLength(const fs::path& path, const std::string& ext, std::uint64_
   }
 }
 
+/// ITK's NIfTI reader takes the direction from the header's qform or sform through an SVD that
+/// aborts the process (vnl's assert_finite) on a NaN or infinite entry, so such a header is
+/// refused before ITK reads it.
+void CheckNiftiFinite(const fs::path& path)
+{
+  nifti_set_debug_level(0);
+  nifti_image* header = nifti_image_read(path.string().c_str(), 0);
+  if (!header)
+  {
+    throw Error("cannot read " + Quoted(path) + ": not a readable NIfTI file");
+  }
+  bool finite = std::isfinite(header->dx) && std::isfinite(header->dy) && std::isfinite(header->dz);
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      finite =
+        finite && std::isfinite(header->qto_xyz.m[r][c]) && std::isfinite(header->sto_xyz.m[r][c]);
+    }
+  }
+  nifti_image_free(header);
+  if (!finite)
+  {
+    throw Error("cannot read " + Quoted(path) +
+      ": its voxel size or orientation (qform, sform) holds a NaN or infinite value");
+  }
+}
+
 /// MetaImage reports data it could not read on std::cerr and carries on; this keeps that text
 /// off the console and lets the caller ask whether it happened.
 class CerrCapture
@@ -373,6 +402,10 @@ vtkSmartPointer<vtkImageData> ReadImageFile(
     if (ext == ".nrrd" || ext == ".nhdr")
     {
       announced = CheckNrrdSizes(path);
+    }
+    if (ext == ".nii" || ext == ".nii.gz")
+    {
+      CheckNiftiFinite(path);
     }
     io->SetFileName(name);
     io->ReadImageInformation();

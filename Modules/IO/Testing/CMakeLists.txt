@@ -6,6 +6,7 @@ lumen_add_gtest(lumenIOTests
     TestTextureIO.cxx
     TestVolumeIO.cxx
     TestVolumeSize.cxx
+    TestFuzzRegressions.cxx
   LIBRARIES
     Lumen::IO
     VTK::FiltersSources
