@@ -51,7 +51,7 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
 include(CMake/LumenModule.cmake)
 
 # The test programs CI builds and runs under AddressSanitizer and UndefinedBehaviorSanitizer
-# (ctest label `sanitize`, target lumenSanitizeTests; README, "Sanitizers and fuzzing"): the
+# (ctest label `unit-sanitize`, target lumenSanitizeTests; README, "Sanitizers and fuzzing"): the
 # readers, where bytes from users' files arrive, and the core types under them.
 set(LUMEN_SANITIZE_TESTS lumenCoreTests lumenIOTests)
 

@@ -35,11 +35,13 @@ function(lumen_add_gtest name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
-  if(NOT ARG_LABELS)
+  # The unit tests CI also runs under the sanitizers (LUMEN_SANITIZE_TESTS) are labelled
+  # unit-sanitize instead of unit: one label, as gtest_discover_tests cannot pass a list, and
+  # `ctest -L unit` still selects them.
+  if(NOT ARG_LABELS AND name IN_LIST LUMEN_SANITIZE_TESTS)
+    set(ARG_LABELS unit-sanitize)
+  elseif(NOT ARG_LABELS)
     set(ARG_LABELS unit)
-  endif()
-  if(name IN_LIST LUMEN_SANITIZE_TESTS)
-    list(APPEND ARG_LABELS sanitize)
   endif()
   set(properties LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
   if(ARG_RUN_SERIAL)
