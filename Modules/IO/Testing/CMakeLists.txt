@@ -5,6 +5,8 @@ lumen_add_gtest(lumenIOTests
     TestMeshIO.cxx
     TestTextureIO.cxx
     TestVolumeIO.cxx
+    TestVolumeSize.cxx
+    TestFuzzRegressions.cxx
   LIBRARIES
     Lumen::IO
     VTK::FiltersSources
