@@ -4,6 +4,7 @@
 #include "lumenError.h"
 #include "lumenJson.h"
 #include "lumenLog.h"
+#include "lumenMeshCheck.h"
 #include "lumenMeshIO.h"
 #include "lumenOutput.h"
 #include "lumenParse.h"
@@ -149,7 +150,9 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
     {
       lumen::CheckOutputNotInput(folder / name, inputs);
     }
-    vtkSmartPointer<vtkPolyData> surface = lumen::io::ReadMesh(mesh);
+    lumen::mesh::MeshCheckReport check;
+    vtkSmartPointer<vtkPolyData> surface =
+      lumen::mesh::CheckSurfaceMesh(lumen::io::ReadMesh(mesh), options->Mesh, &check);
     ProgressPrinter printer("path");
     lumen::path::PathResult result;
     try
@@ -167,9 +170,10 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
     }
     catch (const lumen::Error& e)
     {
-      throw lumen::Error(options->Mesh + ": " + e.what());
+      throw lumen::Error(options->Mesh + ": " + lumen::mesh::NonManifoldNote(check) + e.what());
     }
     printer.Finish();
+    result.Warnings.insert(result.Warnings.begin(), check.Warnings.begin(), check.Warnings.end());
     lumen::Json report{ { "mesh", mesh.filename().string() }, { "parameters", parameters.ToJson() },
       { "centroids", result.Centroids->GetNumberOfPoints() },
       { "samples", result.Path->GetNumberOfPoints() }, { "planes_cut", result.PlanesCut },

@@ -5,6 +5,7 @@
 #include "lumenCli.h"
 #include "lumenError.h"
 #include "lumenLog.h"
+#include "lumenMeshCheck.h"
 #include "lumenMeshIO.h"
 #include "lumenMucosaTexture.h"
 #include "lumenOutput.h"
@@ -177,7 +178,8 @@ void RunTexture(const TextureOptions& options)
   int dims[3];
   texture->GetDimensions(dims);
 
-  auto mesh = lumen::io::ReadMesh(input);
+  lumen::mesh::MeshCheckReport check;
+  auto mesh = lumen::mesh::CheckSurfaceMesh(lumen::io::ReadMesh(input), input.string(), &check);
   if (mesh->GetNumberOfPolys() == 0)
   {
     throw lumen::Error("'" + input.string() + "' has no triangles to texture");
@@ -191,9 +193,29 @@ void RunTexture(const TextureOptions& options)
       " texture: it repeats the texture inside the patch");
   }
   lumen::cli::ProgressPrinter printer("texturing " + input.filename().string());
-  const lumen::texture::TextureStageResult r = lumen::texture::ApplyLappedTexture(mesh, dims[0],
-    dims[1], options.Alpha.empty() ? nullptr : texture.Get(), parameters, printer.GetProgress(),
-    "'" + input.string() + "'");
+  lumen::texture::TextureStageResult r;
+  try
+  {
+    r = lumen::texture::ApplyLappedTexture(mesh, dims[0], dims[1],
+      options.Alpha.empty() ? nullptr : texture.Get(), parameters, printer.GetProgress(),
+      "'" + input.string() + "'");
+  }
+  catch (const lumen::ParameterError&)
+  {
+    throw;
+  }
+  catch (const lumen::CancelledError&)
+  {
+    throw;
+  }
+  catch (const lumen::Error& e)
+  {
+    if (check.NonManifoldEdges == 0)
+    {
+      throw;
+    }
+    throw lumen::Error(input.string() + ": " + lumen::mesh::NonManifoldNote(check) + e.what());
+  }
   printer.Finish();
 
   lumen::OutputTransaction transaction(

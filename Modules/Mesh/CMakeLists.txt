@@ -3,6 +3,7 @@
 lumen_add_module(Mesh
   SOURCES
     lumenDualGraph.cxx
+    lumenMeshCheck.cxx
     lumenTriangleMesh.cxx
   PUBLIC_DEPENDS
     Lumen::Core

@@ -12,7 +12,8 @@ lumen_add_gtest(lumenCliTests
     TestCliSweep.cxx
     TestCliCoverage.cxx
     TestCliHostile.cxx
-  LIBRARIES Lumen::Core)
+    TestCliHostileMesh.cxx
+  LIBRARIES Lumen::Core VTK::CommonDataModel VTK::IOXML)
 add_dependencies(lumenCliTests lumen)
 
 # `lumen render` and `lumen run`'s pictures open an offscreen window: one at a time on the shared

@@ -1,6 +1,7 @@
 lumen_add_gtest(lumenMeshTests
   SOURCES
     TestDualGraph.cxx
+    TestMeshCheck.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenDualGraphPeers.cxx
   LIBRARIES
     Lumen::Mesh
