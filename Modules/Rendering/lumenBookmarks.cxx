@@ -38,8 +38,8 @@ Eigen::Vector3d VectorAt(
     !std::all_of(value.begin(), value.end(),
       [](const Json& v) { return v.is_number() && std::isfinite(v.get<double>()); }))
   {
-    Fail(
-      KeyOf(index, key), "must be an array of three finite numbers, got " + value.dump(), context);
+    Fail(KeyOf(index, key), "must be an array of three finite numbers, got " + DescribeJson(value),
+      context);
   }
   return { value[0].get<double>(), value[1].get<double>(), value[2].get<double>() };
 }
@@ -48,7 +48,7 @@ Bookmark BookmarkFromJson(const Json& object, size_t index, const std::string& c
 {
   if (!object.is_object())
   {
-    Fail(KeyOf(index, ""), "must be a JSON object, got " + object.dump(), context);
+    Fail(KeyOf(index, ""), "must be a JSON object, got " + DescribeJson(object), context);
   }
   static const char* const known[] = { "note", "position", "direction", "up", "arc_length" };
   for (auto it = object.begin(); it != object.end(); ++it)
@@ -64,7 +64,8 @@ Bookmark BookmarkFromJson(const Json& object, size_t index, const std::string& c
   {
     if (!object.at("note").is_string())
     {
-      Fail(KeyOf(index, "note"), "must be a string, got " + object.at("note").dump(), context);
+      Fail(
+        KeyOf(index, "note"), "must be a string, got " + DescribeJson(object.at("note")), context);
     }
     bookmark.Note = object.at("note").get<std::string>();
   }
@@ -91,7 +92,8 @@ Bookmark BookmarkFromJson(const Json& object, size_t index, const std::string& c
     const Json& value = object.at("arc_length");
     if (!value.is_number() || !(value.get<double>() >= 0.0) || !std::isfinite(value.get<double>()))
     {
-      Fail(KeyOf(index, "arc_length"), "must be a number >= 0 (mm), got " + value.dump(), context);
+      Fail(KeyOf(index, "arc_length"), "must be a number >= 0 (mm), got " + DescribeJson(value),
+        context);
     }
     bookmark.ArcLength = value.get<double>();
   }

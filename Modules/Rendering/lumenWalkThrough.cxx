@@ -74,14 +74,14 @@ double NumberAt(const Json& object, const char* key, size_t index, double low, d
   const Json& value = object.at(key);
   if (!value.is_number())
   {
-    throw ParameterError(KeyOf(index, key), "must be a number, got " + value.dump());
+    throw ParameterError(KeyOf(index, key), "must be a number, got " + DescribeJson(value));
   }
   const double number = value.get<double>();
   if (!(number >= low && number <= high))
   {
     throw ParameterError(KeyOf(index, key),
       "must be in [" + std::to_string(low) + ", " + std::to_string(high) + "], got " +
-        value.dump());
+        DescribeJson(value));
   }
   return number;
 }
@@ -118,7 +118,7 @@ Keyframe KeyframeFromJson(const Json& object, size_t index)
       !std::all_of(value.begin(), value.end(), [](const Json& v) { return v.is_number(); }))
     {
       throw ParameterError(
-        KeyOf(index, "look_at"), "must be an array of three numbers, got " + value.dump());
+        KeyOf(index, "look_at"), "must be an array of three numbers, got " + DescribeJson(value));
     }
     if (object.contains("yaw") || object.contains("pitch") || object.contains("roll"))
     {

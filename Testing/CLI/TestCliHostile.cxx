@@ -225,3 +225,44 @@ TEST(CliHostile, SurfaceOfAVolumeWithNaNVoxelsIsRefused)
   EXPECT_NE(LastLine(r.Err).find("NaN/infinite voxels"), std::string::npos) << r.Err;
   EXPECT_FALSE(std::filesystem::exists(scratch / "s.vtp"));
 }
+
+TEST(CliHostile, ParameterFilesWithFractionsHugeNumbersWrongTypesOrNoiseAreNamed)
+{
+  ScratchFolder scratch;
+  const std::string config = (scratch / "path.json").string();
+  const std::string mesh = (scratch / "m.vtp").string();
+  const auto run = [&](const std::string& text)
+  {
+    WriteBytes(config, text);
+    return RunLumen({ "path", mesh, "--out", (scratch / "p.vtp").string(), "--config", config });
+  };
+  auto r = run(R"({"degree": 3.5})");
+  EXPECT_LUMEN_ERROR(r, 2, "key 'degree': expected an integer, got 3.5");
+  r = run(R"({"refinements": 1e30})");
+  EXPECT_LUMEN_ERROR(r, 2,
+    "key 'refinements': 1e+30 is outside the range of an integer (-2147483648 ... 2147483647)");
+  r = run(R"({"planes": 7})");
+  EXPECT_LUMEN_ERROR(r, 2, "key 'planes': expected a string, got 7");
+  EXPECT_EQ(r.Err.find("json.exception"), std::string::npos) << r.Err;
+  r = run(R"({"step": "fast"})");
+  EXPECT_LUMEN_ERROR(r, 2, "key 'step': expected a number, got a string");
+  EXPECT_EQ(r.Err.find("fast"), std::string::npos) << r.Err;
+  std::string noise = "{\"degree\": ";
+  std::uint32_t state = 99;
+  for (int i = 0; i < 4096; ++i)
+  {
+    state = state * 1664525u + 1013904223u;
+    noise += static_cast<char>(state >> 24);
+  }
+  r = run(noise);
+  EXPECT_EQ(r.ExitCode, 1) << r.Err;
+  EXPECT_EQ(lumen::test::CountLines(r.Err), 1) << r.Err;
+  EXPECT_NE(r.Err.find("path.json' is not valid JSON: syntax error at line 1"), std::string::npos)
+    << r.Err;
+  EXPECT_LT(r.Err.size(), config.size() + 160) << r.Err;
+  for (const char c : r.Err)
+  {
+    EXPECT_TRUE(c == '\n' || (c >= 0x20 && c < 0x7f)) << int(static_cast<unsigned char>(c));
+  }
+  EXPECT_EQ(CountFiles(scratch.path()), 1u);
+}
