@@ -115,6 +115,7 @@ void RunSegment(const SegmentOptions& o)
   lumen::cli::ProgressPrinter reading("reading " + input.filename().string());
   auto volume = lumen::io::ReadVolume(input, {}, reading.GetProgress());
   reading.Finish();
+  lumen::segmentation::CheckSegmentableSize(volume, input.string());
   const lumen::ImageGeometry g = lumen::io::GetGeometry(volume);
   for (const auto& [point, radius] : given)
   {

@@ -219,6 +219,8 @@ RunResult LoadSource(RunParameters& parameters, const Progress& progress)
 void RunSegmentationStage(
   const RunParameters& parameters, RunResult& result, const Progress& progress)
 {
+  segmentation::CheckSegmentableSize(
+    result.Volume, parameters.IsPhantom() ? std::string("the phantom") : parameters.Source);
   parameters.CheckSeeds();
   result.Segmentation = segmentation::Segment(result.Volume, parameters.Segmentation, progress);
 }

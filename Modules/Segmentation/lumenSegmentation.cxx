@@ -121,8 +121,8 @@ std::array<double, 2> CheckedRange(vtkDataArray* scalars, const Progress& progre
   if (bad > 0)
   {
     throw Error("segmentation: the volume has " + std::to_string(bad) +
-      " NaN/infinite voxels, so its speed image is undefined (replace them first, e.g. with "
-      "'lumen convert')");
+      " NaN/infinite voxels, so its speed image is undefined (replace them with a value first; "
+      "'lumen info' counts them)");
   }
   if (range[0] > range[1])
   {
@@ -852,6 +852,19 @@ bool WarnAtVolumeBorder(const float* phi, const Box& box, const ImageGeometry& g
   return true;
 }
 } // namespace
+
+void CheckSegmentableSize(vtkImageData* volume, const std::string& name)
+{
+  int dims[3];
+  volume->GetDimensions(dims);
+  if (std::min({ dims[0], dims[1], dims[2] }) < MinimumSegmentationSize)
+  {
+    throw Error(name + ": the volume is " + std::to_string(dims[0]) + " x " +
+      std::to_string(dims[1]) + " x " + std::to_string(dims[2]) +
+      " voxels; segmentation needs at least " + std::to_string(MinimumSegmentationSize) +
+      " along each axis");
+  }
+}
 
 SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& parameters,
   const Progress& progress, const RunOptions& options)

@@ -193,6 +193,14 @@ struct RunOptions
 SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& parameters,
   const Progress& progress = {}, const RunOptions& options = {});
 
+/// Fewest voxels along each axis a volume needs to be segmented: the sparse-field level set keeps
+/// its layers (two on each side of the front) inside the image.
+constexpr int MinimumSegmentationSize = 4;
+
+/// Throws lumen::Error "<name>: the volume is 1 x 1 x 1 voxels; segmentation needs at least 4
+/// along each axis" when an axis of `volume` has fewer than MinimumSegmentationSize voxels.
+void CheckSegmentableSize(vtkImageData* volume, const std::string& name);
+
 /// The speed image of `volume` over its whole grid (float, same frame). Used by Segment on its
 /// working box and by the benchmark's whole-volume peer.
 vtkSmartPointer<vtkImageData> ComputeSpeedImage(vtkImageData* volume,

@@ -226,6 +226,25 @@ TEST(CliHostile, SurfaceOfAVolumeWithNaNVoxelsIsRefused)
   EXPECT_FALSE(std::filesystem::exists(scratch / "s.vtp"));
 }
 
+TEST(CliHostile, AOneVoxelVolumeIsRefusedBySegmentAndRunNamingTheMinimumSize)
+{
+  ScratchFolder scratch;
+  WriteBytes(scratch / "tiny.nrrd", Nrrd("(1,0,0) (0,1,0) (0,0,1)", 1));
+  const std::string needle = "tiny.nrrd: the volume is 1 x 1 x 1 voxels; segmentation needs at "
+                             "least 4 along each axis";
+  auto r = RunLumen({ "segment", (scratch / "tiny.nrrd").string(), "--seed", "0,0,0,1", "--out",
+    (scratch / "mask.nrrd").string() });
+  EXPECT_EQ(r.ExitCode, 1) << r.Err;
+  EXPECT_NE(LastLine(r.Err).find(needle), std::string::npos) << r.Err;
+  EXPECT_EQ(r.Err.find("ITK"), std::string::npos) << r.Err;
+  r = RunLumen({ "run", (scratch / "tiny.nrrd").string(), "--seed", "0,0,0,1", "--out",
+    (scratch / "out").string() });
+  EXPECT_EQ(r.ExitCode, 1) << r.Err;
+  EXPECT_NE(LastLine(r.Err).find(needle), std::string::npos) << r.Err;
+  EXPECT_FALSE(std::filesystem::exists(scratch / "mask.nrrd"));
+  EXPECT_EQ(CountFiles(scratch.path()), 1u);
+}
+
 TEST(CliHostile, ParameterFilesWithFractionsHugeNumbersWrongTypesOrNoiseAreNamed)
 {
   ScratchFolder scratch;
