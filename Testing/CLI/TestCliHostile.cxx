@@ -2,11 +2,13 @@
 // each gets one "lumen: error:" line naming the file, a non-zero exit, no output file and an
 // unchanged input. A full disk is simulated with RLIMIT_FSIZE in the child process (writes past
 // the limit fail with EFBIG, SIGXFSZ ignored), which needs no root rights and no mount.
+#include "lumenJson.h"
 #include "lumenTestSupport.h"
 
 #include <cmath>
 #include <csignal>
 #include <fcntl.h>
+#include <functional>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -19,9 +21,9 @@ using lumen::test::WriteBytes;
 
 namespace
 {
-/// Runs `lumen` with the size of every file it writes limited to `bytes`.
-RunResult RunLumenWithFileSizeLimit(
-  const std::vector<std::string>& arguments, rlim_t bytes, const ScratchFolder& scratch)
+/// Runs `lumen` in a child process that calls `setup` first (after its output is redirected).
+RunResult RunLumenInChild(const std::vector<std::string>& arguments, const ScratchFolder& scratch,
+  const std::function<void()>& setup)
 {
   const std::string out = (scratch / "stdout.txt").string();
   const std::string err = (scratch / "stderr.txt").string();
@@ -32,9 +34,7 @@ RunResult RunLumenWithFileSizeLimit(
     const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(o, 1);
     ::dup2(e, 2);
-    std::signal(SIGXFSZ, SIG_IGN);
-    const rlimit limit{ bytes, bytes };
-    ::setrlimit(RLIMIT_FSIZE, &limit);
+    setup();
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(LUMEN_EXECUTABLE));
     for (const std::string& a : arguments)
@@ -54,6 +54,19 @@ RunResult RunLumenWithFileSizeLimit(
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return result;
+}
+
+/// Runs `lumen` with the size of every file it writes limited to `bytes`.
+RunResult RunLumenWithFileSizeLimit(
+  const std::vector<std::string>& arguments, rlim_t bytes, const ScratchFolder& scratch)
+{
+  return RunLumenInChild(arguments, scratch,
+    [bytes]
+    {
+      std::signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{ bytes, bytes };
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+    });
 }
 
 /// The last line of stderr (progress lines come before it).
@@ -224,6 +237,61 @@ TEST(CliHostile, SurfaceOfAVolumeWithNaNVoxelsIsRefused)
   EXPECT_EQ(r.ExitCode, 1) << r.Err;
   EXPECT_NE(LastLine(r.Err).find("NaN/infinite voxels"), std::string::npos) << r.Err;
   EXPECT_FALSE(std::filesystem::exists(scratch / "s.vtp"));
+}
+
+TEST(CliHostile, AnOutputFolderThatCannotBeWrittenIsOneLineAndNothingIsWritten)
+{
+  ScratchFolder scratch;
+  WriteBytes(scratch / "in.nrrd", Nrrd("(1,0,0) (0,1,0) (0,0,1)", 8));
+  // A folder whose path goes through a regular file: refused for root too.
+  WriteBytes(scratch / "file.txt", "not a folder");
+  auto r = RunLumen({ "convert", (scratch / "in.nrrd").string(),
+    (scratch / "file.txt" / "sub" / "out.nrrd").string() });
+  EXPECT_EQ(r.ExitCode, 1) << r.Err;
+  EXPECT_EQ(lumen::test::CountLines(r.Err), 1) << r.Err;
+  EXPECT_NE(r.Err.find("cannot create output folder '" + (scratch / "file.txt" / "sub").string() +
+              "': Not a directory"),
+    std::string::npos)
+    << r.Err;
+  EXPECT_EQ(ReadFileText(scratch / "file.txt"), "not a folder");
+
+  // A read-only folder. Root writes into it regardless, so as root the command runs in a child
+  // that has given up its rights for those of 'nobody' (uid and gid 65534).
+  const std::filesystem::path folder = scratch / "read-only";
+  std::filesystem::create_directories(folder);
+  namespace fs = std::filesystem;
+  fs::permissions(scratch.path(),
+    fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+      fs::perms::others_exec);
+  fs::permissions(scratch / "in.nrrd",
+    fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+      fs::perms::others_read);
+  fs::permissions(folder,
+    fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+      fs::perms::others_read | fs::perms::others_exec);
+  const bool root = ::geteuid() == 0;
+  r = RunLumenInChild({ "convert", (scratch / "in.nrrd").string(), (folder / "out.nrrd").string() },
+    scratch,
+    [root]
+    {
+      if (root && (::setgid(65534) != 0 || ::setuid(65534) != 0))
+      {
+        ::_exit(126);
+      }
+    });
+  fs::permissions(folder, fs::perms::owner_all);
+  if (r.ExitCode == 126 || r.ExitCode == 127)
+  {
+    GTEST_SKIP() << "could not run lumen as 'nobody' (exit " << r.ExitCode
+                 << "): the build folder is not readable by it";
+  }
+  EXPECT_EQ(r.ExitCode, 1) << r.Err;
+  EXPECT_EQ(lumen::test::CountLines(r.Err), 1) << r.Err;
+  EXPECT_NE(
+    r.Err.find("lumen: error: cannot write into '" + folder.string() + "': Permission denied"),
+    std::string::npos)
+    << r.Err;
+  EXPECT_EQ(CountFiles(folder), 0u);
 }
 
 TEST(CliHostile, AOneVoxelVolumeIsRefusedBySegmentAndRunNamingTheMinimumSize)
