@@ -11,7 +11,8 @@ lumen_add_gtest(lumenCliTests
     TestCliSweep.cxx
     TestCliCoverage.cxx
     TestCliHostile.cxx
-  LIBRARIES Lumen::Core)
+    TestCliHostileMesh.cxx
+  LIBRARIES Lumen::Core VTK::CommonDataModel VTK::IOXML)
 add_dependencies(lumenCliTests lumen)
 
 # `lumen run` whole and interrupted: its files are read back (IO) and its path checked against
