@@ -107,7 +107,7 @@ void vtkLumenEndoscopeStyle::SetSurface(
 void vtkLumenEndoscopeStyle::ApplyView(vtkRenderer* renderer)
 {
   this->SetCurrentRenderer(renderer);
-  this->Finish();
+  this->ApplyCamera();
 }
 
 vtkCamera* vtkLumenEndoscopeStyle::EventCamera()
@@ -216,6 +216,22 @@ void vtkLumenEndoscopeStyle::Finish()
   {
     return;
   }
+  this->ApplyCamera();
+  if (this->Interactor)
+  {
+    lumen::rendering::SetMoving(
+      renderer, this->FastWhileMoving && this->ArmStillTimer(), this->MovingResolutionFactor);
+    this->Interactor->Render();
+  }
+}
+
+void vtkLumenEndoscopeStyle::ApplyCamera()
+{
+  vtkRenderer* renderer = this->CurrentRenderer;
+  if (!renderer)
+  {
+    return;
+  }
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetViewAngle(this->FieldOfView);
   this->Headlight->SetPosition(camera->GetPosition());
@@ -226,12 +242,6 @@ void vtkLumenEndoscopeStyle::Finish()
     renderer->AddLight(this->Headlight);
   }
   renderer->ResetCameraClippingRange();
-  if (this->Interactor)
-  {
-    lumen::rendering::SetMoving(
-      renderer, this->FastWhileMoving && this->ArmStillTimer(), this->MovingResolutionFactor);
-    this->Interactor->Render();
-  }
 }
 
 bool vtkLumenEndoscopeStyle::ArmStillTimer()

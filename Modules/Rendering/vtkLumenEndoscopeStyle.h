@@ -130,7 +130,9 @@ public:
   vtkLight* GetHeadlight() { return this->Headlight; }
 
   /// Applies the field of view and the headlight to `renderer`'s active camera now (without
-  /// waiting for an event) and makes it the renderer the style drives.
+  /// waiting for an event) and makes it the renderer the style drives. It does not draw: a
+  /// program that places the camera draws the frame it wants (a jump draws full detail), while
+  /// the style's own moves draw fast frames and the still picture after them.
   void ApplyView(vtkRenderer* renderer);
 
   ///@{
@@ -160,7 +162,11 @@ protected:
   void Translate(const Eigen::Vector3d& delta);
   /// Rotates the view direction and view-up by `angle` degrees about `axis` (unit).
   void Rotate(const Eigen::Vector3d& axis, double degrees);
+  /// After one of the style's own moves: applies the camera, draws a fast frame and (re)arms
+  /// the still timer.
   void Finish();
+  /// The field of view, the headlight and the clipping range on the current renderer's camera.
+  void ApplyCamera();
   /// (Re)starts the one-shot still timer; false when the interactor cannot make one.
   bool ArmStillTimer();
   static void OnStillTimer(vtkObject* caller, unsigned long event, void* client, void* data);

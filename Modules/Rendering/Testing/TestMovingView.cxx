@@ -178,7 +178,8 @@ TEST(MovingView, EndoscopeStyleIsFastWhileMovingAndStillAfterItsTimer)
   vtkNew<vtkLumenEndoscopeStyle> style;
   interactor->SetInteractorStyle(style);
   style->ApplyView(renderer);
-  EXPECT_TRUE(lumen::rendering::IsMoving(renderer)) << "ApplyView draws like a move";
+  EXPECT_FALSE(lumen::rendering::IsMoving(renderer)) << "ApplyView places, it does not move";
+  EXPECT_EQ(interactor->LastTimer, 0) << "ApplyView arms no still timer";
   interactor->SetEventInformation(Width / 2, Height / 2, 0, 0, 'w', 0, "w");
   interactor->InvokeEvent(vtkCommand::KeyPressEvent);
   EXPECT_TRUE(lumen::rendering::IsMoving(renderer));
