@@ -506,8 +506,10 @@ Json PathEvaluation::ToJson() const
   return j;
 }
 
-PathEvaluation EvaluatePath(
-  vtkPolyData* path, vtkPolyData* reference, vtkPolyData* mesh, double tolerance)
+namespace
+{
+PathEvaluation Evaluate(
+  vtkPolyData* path, vtkPolyData* reference, const LumenClearance* clearance, double tolerance)
 {
   const auto pathLines = Polylines(path);
   const auto referenceLines = Polylines(reference);
@@ -577,21 +579,39 @@ PathEvaluation EvaluatePath(
     }
   }
   e.Coverage = e.ReferenceLength > 0.0 ? covered / e.ReferenceLength : 0.0;
-  if (mesh)
+  if (clearance)
   {
-    LumenClearance clearance(mesh);
     e.HasMesh = true;
     int inside = 0;
     e.MinimumClearance = std::numeric_limits<double>::max();
     for (const auto& p : samples)
     {
-      const double c = -clearance.SignedDistance(p);
+      const double c = -clearance->SignedDistance(p);
       inside += c > 0.0;
       e.MinimumClearance = std::min(e.MinimumClearance, c);
     }
     e.InsideFraction = static_cast<double>(inside) / samples.size();
   }
   return e;
+}
+
+} // namespace
+
+PathEvaluation EvaluatePath(
+  vtkPolyData* path, vtkPolyData* reference, vtkPolyData* mesh, double tolerance)
+{
+  if (!mesh)
+  {
+    return Evaluate(path, reference, nullptr, tolerance);
+  }
+  const LumenClearance clearance(mesh);
+  return Evaluate(path, reference, &clearance, tolerance);
+}
+
+PathEvaluation EvaluatePath(
+  vtkPolyData* path, vtkPolyData* reference, const LumenClearance& clearance, double tolerance)
+{
+  return Evaluate(path, reference, &clearance, tolerance);
 }
 
 } // namespace path

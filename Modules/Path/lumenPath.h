@@ -21,6 +21,7 @@ namespace lumen
 {
 namespace path
 {
+class LumenClearance;
 
 /// Everything a user sets for the path; read from and written to JSON (the `path` section of
 /// run.json, keys in snake case of the member names: plane_spacing, control_points, ...).
@@ -102,6 +103,9 @@ struct PathEvaluation
 /// Throws lumen::Error for an empty path or reference.
 PathEvaluation EvaluatePath(
   vtkPolyData* path, vtkPolyData* reference, vtkPolyData* mesh = nullptr, double tolerance = 4.0);
+/// The same with the mesh's clearance built once by the caller (many paths on one mesh).
+PathEvaluation EvaluatePath(vtkPolyData* path, vtkPolyData* reference,
+  const LumenClearance& clearance, double tolerance = 4.0);
 
 } // namespace path
 } // namespace lumen

@@ -1,12 +1,15 @@
 // The airway and colon phantoms through the surface and path stages: the walk-through on the
-// colon follows its 1.2 m centreline, and on the bronchial tree the path from the top of the
-// trachea to the farthest tip follows that route of the truth centreline.
+// colon follows its 1.2 m centreline; on the bronchial tree the branch-aware path from the top of
+// the trachea to every branch tip follows that tip's route of the truth centreline, and a route
+// to a point outside one branch's wall ends in that branch, facing the point.
 #include "lumenOrganPhantomTesting.h"
 
 #include <gtest/gtest.h>
 
 #include <vtkImageData.h>
 #include <vtkPointData.h>
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <set>
@@ -50,11 +53,121 @@ TEST(OrganPhantomPath, AirwayRouteToTheFarthestTip)
   const auto e = lumen::test::MeasureRoute(p, "airway", lumen::test::SeedPoint(seeds["start"]),
     lumen::test::SeedPoint(seeds["end"]), route, "trachea to branch " + std::to_string(tip));
   EXPECT_LE(e.MeanDistance, 1.0);
-  // The path without routes blends the branches at each bifurcation (up to 5 mm off the route
-  // there); the 3 mm waits for the branch-aware path.
-  EXPECT_LE(e.MaxDistance, 6.0);
+  EXPECT_LE(e.MaxDistance, 3.0);
   EXPECT_DOUBLE_EQ(e.InsideFraction, 1.0);
   EXPECT_GE(e.Coverage, 0.95);
+}
+
+TEST(OrganPhantomPath, AirwayRoutesToEveryBranchTip)
+{
+  const auto& p = Cached("airway");
+  const auto& tree = lumen::phantom::OrganTree("airway");
+  lumen::path::PathParameters parameters;
+  parameters.ApplyOrgan("airway");
+  parameters.Start = lumen::test::SeedPoint(p.Phantom.Seeds["start"]);
+  parameters.AllBranches = true;
+  const auto result = lumen::path::ComputePath(p.Surface, parameters);
+  EXPECT_EQ(result.Method, "route");
+  const auto lines = lumen::test::Lines(result.Path);
+  const lumen::path::LumenClearance clearance(p.Surface);
+  const auto leaves = tree.Leaves();
+  ASSERT_EQ(leaves.size(), 16u);
+  for (const int leaf : leaves)
+  {
+    // The path whose end lies nearest the leaf's last node, which must be within its radius.
+    const auto& tip = tree.Branches[static_cast<size_t>(leaf)].Nodes.back();
+    double nearest = 1e9;
+    vtkPolyData* line = nullptr;
+    for (const auto& l : lines)
+    {
+      double end[3];
+      l->GetPoint(l->GetNumberOfPoints() - 1, end);
+      const double d = (lumen::test::TreePoint(end) - tip.Point).norm();
+      if (d < nearest)
+      {
+        nearest = d;
+        line = l;
+      }
+    }
+    ASSERT_NE(line, nullptr);
+    EXPECT_LE(nearest, tip.Radius) << "branch " << leaf;
+    const auto route = lumen::test::RouteCenterline(p.Phantom.Centerline, tree.Route(leaf));
+    const auto e = lumen::path::EvaluatePath(line, route, clearance);
+    std::cout << "airway trachea to branch " << leaf << ": end " << nearest << " mm from the tip, "
+              << e.ToJson().dump() << std::endl;
+    EXPECT_LE(e.MeanDistance, 1.0) << "branch " << leaf;
+    EXPECT_LE(e.MaxDistance, 3.0) << "branch " << leaf;
+    EXPECT_DOUBLE_EQ(e.InsideFraction, 1.0) << "branch " << leaf;
+    EXPECT_EQ(lumen::test::OutsideAnalyticLumen(line, tree), 0) << "branch " << leaf;
+  }
+}
+
+TEST(OrganPhantomPath, AirwayRouteToATargetEndsInItsBranchFacingIt)
+{
+  const auto& p = Cached("airway");
+  const auto& tree = lumen::phantom::OrganTree("airway");
+  // A point 5 mm outside the lumen beside the middle of a fourth-generation branch, on the side
+  // where every other branch is farthest.
+  const auto leaves = tree.Leaves();
+  const int branch = leaves[leaves.size() / 2];
+  const auto& nodes = tree.Branches[static_cast<size_t>(branch)].Nodes;
+  const auto& middle = nodes[nodes.size() / 2];
+  const Eigen::Vector3d axis = (nodes.back().Point - nodes.front().Point).normalized();
+  const Eigen::Vector3d u = axis.unitOrthogonal();
+  const Eigen::Vector3d v = axis.cross(u);
+  Eigen::Vector3d target = middle.Point;
+  double bestMargin = -1e9;
+  for (int k = 0; k < 16; ++k)
+  {
+    const double angle = 2.0 * M_PI * k / 16;
+    const Eigen::Vector3d x =
+      middle.Point + (middle.Radius + 5.0) * (std::cos(angle) * u + std::sin(angle) * v);
+    double others = 1e9;
+    for (size_t b = 0; b < tree.Branches.size(); ++b)
+    {
+      for (size_t n = 0; b != static_cast<size_t>(branch) && n + 1 < tree.Branches[b].Nodes.size();
+           ++n)
+      {
+        others =
+          std::min(others, tree.Evaluate(x, static_cast<int>(b), static_cast<int>(n)).Distance);
+      }
+    }
+    if (others - 5.0 > bestMargin)
+    {
+      bestMargin = others - 5.0;
+      target = x;
+    }
+  }
+  ASSERT_GT(bestMargin, 3.0);
+  const auto truth = tree.Evaluate(target);
+  ASSERT_EQ(truth.Branch, branch);
+  const Eigen::Vector3d centre(lumen::phantom::FieldOfViewCentre[0],
+    lumen::phantom::FieldOfViewCentre[1], lumen::phantom::FieldOfViewCentre[2]);
+  lumen::path::PathParameters parameters;
+  parameters.ApplyOrgan("airway");
+  parameters.Start = lumen::test::SeedPoint(p.Phantom.Seeds["start"]);
+  const Eigen::Vector3d inVolume = target + centre;
+  parameters.Target = std::array<double, 3>{ inVolume.x(), inVolume.y(), inVolume.z() };
+  const auto result = lumen::path::ComputePath(p.Surface, parameters);
+  double end[3];
+  result.Path->GetPoint(result.Path->GetNumberOfPoints() - 1, end);
+  const auto atEnd = tree.Evaluate(lumen::test::TreePoint(end));
+  std::cout << "airway target beside branch " << branch << " (" << truth.Distance
+            << " mm outside its wall): wall distance reported " << result.TargetWallDistance
+            << " mm, end distance " << result.TargetEndDistance << " mm; the end is in branch "
+            << atEnd.Branch << " at arc " << atEnd.S << " mm (the target's foot: " << truth.S
+            << " mm)" << std::endl;
+  EXPECT_EQ(atEnd.Branch, branch);
+  EXPECT_LT(atEnd.Distance, 0.0);
+  // Facing it: seen from the end the target lies across the branch, within 20 degrees of the
+  // perpendicular to its axis, and the end within a radius of the target's foot.
+  const Eigen::Vector3d toTarget = (target - lumen::test::TreePoint(end)).normalized();
+  EXPECT_LE(std::abs(toTarget.dot(axis)), std::sin(20.0 * M_PI / 180.0));
+  EXPECT_NEAR(atEnd.S, truth.S, middle.Radius);
+  EXPECT_NEAR(result.TargetWallDistance, truth.Distance, 1.0);
+  EXPECT_NEAR(result.TargetEndDistance, (lumen::test::TreePoint(end) - target).norm(), 1e-9);
+  EXPECT_NEAR(result.TargetEndDistance, truth.Distance + middle.Radius, 1.5);
+  EXPECT_EQ(lumen::test::OutsideAnalyticLumen(result.Path, tree), 0);
 }
 
 TEST(OrganPhantomTruth, AirwayCentrelineInsideItsMaskWithOneBranchIdPerBranch)

@@ -3,12 +3,14 @@
 #ifndef lumenOrganPhantomTesting_h
 #define lumenOrganPhantomTesting_h
 
+#include "lumenClearance.h"
 #include "lumenPath.h"
 #include "lumenPhantom.h"
 #include "lumenPhantomTubes.h"
 #include "lumenSurface.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkIdList.h>
@@ -16,6 +18,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyLine.h>
+
+#include <Eigen/Core>
 
 #include <array>
 #include <iostream>
@@ -82,6 +86,52 @@ inline vtkSmartPointer<vtkPolyData> RouteCenterline(
   result->SetPoints(points);
   result->SetLines(lines);
   return result;
+}
+
+/// Each polyline of `data` as its own polydata.
+inline std::vector<vtkSmartPointer<vtkPolyData>> Lines(vtkPolyData* data)
+{
+  std::vector<vtkSmartPointer<vtkPolyData>> lines;
+  auto it = vtk::TakeSmartPointer(data->GetLines()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    cells->InsertNextCell(size);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      cells->InsertCellPoint(points->InsertNextPoint(data->GetPoint(ids[k])));
+    }
+    auto line = vtkSmartPointer<vtkPolyData>::New();
+    line->SetPoints(points);
+    line->SetLines(cells);
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+/// A point of the phantom's volume (LPS mm) in the coordinates of its analytic tree.
+inline Eigen::Vector3d TreePoint(const double x[3])
+{
+  return Eigen::Vector3d(x[0], x[1], x[2]) -
+    Eigen::Vector3d(
+      phantom::FieldOfViewCentre[0], phantom::FieldOfViewCentre[1], phantom::FieldOfViewCentre[2]);
+}
+
+/// The points of `line` outside the organ's exact analytic lumen (the union of round cones).
+inline int OutsideAnalyticLumen(vtkPolyData* line, const phantom::TubeTree& tree)
+{
+  int outside = 0;
+  for (vtkIdType i = 0; i < line->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    line->GetPoint(i, x);
+    outside += tree.IsInside(TreePoint(x)) ? 0 : 1;
+  }
+  return outside;
 }
 
 /// The path from `start` to `end` with the organ's path parameters, evaluated against
