@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace lumen
 {
@@ -228,12 +229,15 @@ namespace
 {
 /// The B-spline through `centroids` with the clearance check (vtkLumenBSplinePath); adds its
 /// warnings to `result` and sets its report. Throws lumen::Error with the filter's message.
+/// `clearance`, when given, is the surface's, shared by the paths of several branches.
 vtkSmartPointer<vtkPolyData> FitPath(vtkPolyData* centroids, vtkPolyData* surface,
-  const PathParameters& parameters, const Progress& progress, PathResult& result)
+  const PathParameters& parameters, const Progress& progress, PathResult& result,
+  std::shared_ptr<const LumenClearance> clearance = nullptr)
 {
   vtkNew<vtkLumenBSplinePath> spline;
   spline->SetInputData(centroids);
   spline->SetSurfaceData(surface);
+  spline->SetClearance(std::move(clearance));
   spline->SetDegree(parameters.Degree);
   spline->SetNumberOfControlPoints(parameters.NumberOfControlPoints);
   spline->SetStep(parameters.Step);
@@ -287,7 +291,7 @@ vtkSmartPointer<vtkPolyData> AppendBranches(
 /// The routes the parameters ask for on a branching lumen, each with its branch id (the tip's
 /// index in graph.GetTips(), -1 for a route to a given end or target's branch).
 std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> Routes(const LumenRouteGraph& graph,
-  const PathParameters& parameters, vtkPolyData* surface, PathResult& result)
+  const PathParameters& parameters, const LumenClearance& clearance, PathResult& result)
 {
   std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> routes;
   const auto& tips = graph.GetTips();
@@ -295,7 +299,6 @@ std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> Routes(const LumenRout
   if (parameters.Target)
   {
     const Eigen::Vector3d target(parameters.Target->data());
-    LumenClearance clearance(surface);
     if (clearance.SignedDistance(target) <= 0.0)
     {
       throw lumen::ParameterError("target", "the point is inside the lumen");
@@ -338,17 +341,16 @@ std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> Routes(const LumenRout
 bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Progress& progress,
   PathResult& result)
 {
+  // One clearance for the ends' check, the target's and every branch's refinement.
+  const auto clearance = std::make_shared<const LumenClearance>(surface);
+  for (const auto& [given, name] :
+    { std::make_pair(parameters.Start, "start"), std::make_pair(parameters.End, "end") })
   {
-    LumenClearance clearance(surface);
-    for (const auto& [given, name] :
-      { std::make_pair(parameters.Start, "start"), std::make_pair(parameters.End, "end") })
+    if (given && clearance->SignedDistance(Eigen::Vector3d(given->data())) >= 0.0)
     {
-      if (given && clearance.SignedDistance(Eigen::Vector3d(given->data())) >= 0.0)
-      {
-        throw lumen::Error("path: the " + std::string(name) + " point (" +
-          std::to_string((*given)[0]) + ", " + std::to_string((*given)[1]) + ", " +
-          std::to_string((*given)[2]) + ") is outside the lumen surface");
-      }
+      throw lumen::Error("path: the " + std::string(name) + " point (" +
+        std::to_string((*given)[0]) + ", " + std::to_string((*given)[1]) + ", " +
+        std::to_string((*given)[2]) + ") is outside the lumen surface");
     }
   }
   // Rooted at an end of the lumen, a tube has one tip and a tree two or more.
@@ -370,7 +372,7 @@ bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Pro
   }
   result.Method = "route";
   result.BranchTips = static_cast<int>(tips.size());
-  const auto routes = Routes(graph, parameters, surface, result);
+  const auto routes = Routes(graph, parameters, *clearance, result);
   std::vector<double> points;
   std::vector<std::array<int, 3>> triangles;
   size_t degenerate = 0;
@@ -393,7 +395,7 @@ bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Pro
     try
     {
       CheckCentroidCount(data, parameters.Degree, "");
-      paths.push_back(FitPath(data, surface, parameters, part.Sub(0.5, 1.0), result));
+      paths.push_back(FitPath(data, surface, parameters, part.Sub(0.5, 1.0), result, clearance));
       centroids.push_back(data);
       branches.push_back(routes[r].second);
     }

@@ -159,6 +159,16 @@ void vtkLumenBSplinePath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumRatio: " << this->MinimumRatio << "\n";
   os << indent << "SamplesOutside: " << this->SamplesOutside << "\n";
   os << indent << "RefinementReport: " << this->RefinementReport << "\n";
+  os << indent << "Clearance: " << (this->Clearance ? "shared" : "(built per update)") << "\n";
+}
+
+void vtkLumenBSplinePath::SetClearance(std::shared_ptr<const lumen::path::LumenClearance> clearance)
+{
+  if (this->Clearance != clearance)
+  {
+    this->Clearance = std::move(clearance);
+    this->Modified();
+  }
 }
 
 int vtkLumenBSplinePath::FillInputPortInformation(int port, vtkInformation* info)
@@ -226,11 +236,12 @@ int vtkLumenBSplinePath::RequestData(
     }
     const std::vector<double> parameters = lumen::path::ChordLengthParameters(data);
 
-    std::unique_ptr<lumen::path::LumenClearance> clearance;
+    std::shared_ptr<const lumen::path::LumenClearance> clearance;
     lumen::path::ClearanceFunction clearanceOf;
     if (surface && surface->GetNumberOfPolys() > 0)
     {
-      clearance = std::make_unique<lumen::path::LumenClearance>(surface);
+      clearance =
+        this->Clearance ? this->Clearance : std::make_shared<lumen::path::LumenClearance>(surface);
       clearanceOf = [&clearance](const Eigen::Vector3d& x)
       { return -clearance->SignedDistance(x); };
     }

@@ -29,7 +29,16 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include <memory>
 #include <string>
+
+namespace lumen
+{
+namespace path
+{
+class LumenClearance;
+}
+}
 
 class vtkLumenBSplinePath : public vtkPolyDataAlgorithm
 {
@@ -99,6 +108,13 @@ public:
   int GetNumberOfSamplesOutside() const { return this->SamplesOutside; }
   const std::string& GetRefinementReport() const { return this->RefinementReport; }
 
+#ifndef __VTK_WRAP__
+  /// The clearance of the surface (input 1) built once by the caller, so that the paths of
+  /// many branches on one surface share it (else each update builds its own). It must be the
+  /// clearance of input 1; without input 1 it is not used.
+  void SetClearance(std::shared_ptr<const lumen::path::LumenClearance> clearance);
+#endif
+
 protected:
   vtkLumenBSplinePath();
   ~vtkLumenBSplinePath() override = default;
@@ -120,6 +136,7 @@ protected:
   double MinimumRatio = 0.0;
   int SamplesOutside = 0;
   std::string RefinementReport;
+  std::shared_ptr<const lumen::path::LumenClearance> Clearance;
 
 private:
   vtkLumenBSplinePath(const vtkLumenBSplinePath&) = delete;
