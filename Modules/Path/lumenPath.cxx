@@ -155,8 +155,9 @@ void PathParameters::Validate() const
   {
     throw lumen::ParameterError("refinements", "must be 0..1000");
   }
-  for (const auto& [key, point] : { std::make_pair("start", this->Start),
-         std::make_pair("end", this->End), std::make_pair("target", this->Target) })
+  for (const auto& [key, point] :
+    { std::make_pair("start", this->Start), std::make_pair("end", this->End),
+      std::make_pair("target", this->Target), std::make_pair("seed", this->Seed) })
   {
     if (point &&
       !std::all_of(point->begin(), point->end(), [](double v) { return std::isfinite(v); }))
@@ -185,6 +186,10 @@ Json PathParameters::ToJson() const
   {
     j["target"] = *this->Target;
   }
+  if (this->Seed)
+  {
+    j["seed"] = *this->Seed;
+  }
   return j;
 }
 
@@ -192,7 +197,7 @@ PathParameters PathParameters::FromJson(const Json& json, const std::string& con
 {
   CheckKnownKeys(json,
     { "planes", "plane_spacing", "degree", "control_points", "step", "clearance", "refinements",
-      "allow_outside", "start", "end", "target", "all_branches", "strict" },
+      "allow_outside", "start", "end", "target", "seed", "all_branches", "strict" },
     context);
   PathParameters p;
   ReadIfPresent(json, "planes", p.Planes, context);
@@ -220,6 +225,11 @@ PathParameters PathParameters::FromJson(const Json& json, const std::string& con
   {
     ReadIfPresent(json, "target", point, context);
     p.Target = point;
+  }
+  if (json.contains("seed"))
+  {
+    ReadIfPresent(json, "seed", point, context);
+    p.Seed = point;
   }
   ValidateFromFile(p, context);
   return p;
@@ -364,6 +374,12 @@ bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Pro
   if (parameters.Start)
   {
     graph.SetRoot(Eigen::Vector3d(parameters.Start->data()), progress.Sub(0.2, 0.25, "route"));
+  }
+  else if (parameters.Seed &&
+    clearance->SignedDistance(Eigen::Vector3d(parameters.Seed->data())) < 0.0)
+  {
+    graph.SetRootAtEndNearest(
+      Eigen::Vector3d(parameters.Seed->data()), progress.Sub(0.2, 0.25, "route"));
   }
   const auto& tips = graph.GetTips();
   if (tips.empty())

@@ -41,6 +41,9 @@ struct PathParameters
   /// mm, a point outside the lumen (a nodule): the path goes to the branch whose wall comes
   /// nearest it and ends in that branch's middle there.
   std::optional<std::array<double, 3>> Target;
+  /// mm, a point inside the lumen (`lumen run` sets the segmentation's first seed): with no
+  /// start on a branching lumen the path starts at the open end nearest it along the lumen.
+  std::optional<std::array<double, 3>> Seed;
   bool AllBranches = false; ///< on a branching lumen: one path per branch tip (BranchId)
   bool Strict = false;      ///< a path that stays inside but misses the clearance is an error
 
@@ -74,8 +77,9 @@ struct PathResult
 
 /// Centroids and path on a lumen surface (mm). On a branching lumen (two or more branch tips
 /// besides the start's end), with a target or with AllBranches, the planes are placed along the
-/// route (lumenRoute.h, lumenBranchPath.h); with no start given the route starts at the tip of
-/// the widest branch and, with no end, goes to the farthest tip. Otherwise the adaptive march
+/// route (lumenRoute.h, lumenBranchPath.h); with no start given the route starts at the open
+/// end nearest the seed, or without one at the tip of the widest branch, and with no end goes
+/// to the farthest tip. Otherwise the adaptive march
 /// (lumenCentroids.h). Throws lumen::Error with the filters' message
 /// when a step fails (a start outside the lumen, too few centroids, a path that leaves it).
 PathResult ComputePath(

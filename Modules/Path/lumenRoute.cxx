@@ -467,6 +467,33 @@ Eigen::Vector3d LumenRouteGraph::SetRootAtWidestTip(const Progress& progress)
   return at;
 }
 
+Eigen::Vector3d LumenRouteGraph::SetRootAtEndNearest(
+  const Eigen::Vector3d& point, const Progress& progress)
+{
+  std::vector<Eigen::Vector3d> ends{ this->VoxelCenter(this->Root) };
+  for (const BranchTip& tip : this->Tips)
+  {
+    ends.push_back(tip.Point);
+  }
+  // Routed from the point, the end with the shortest route is the nearest along the lumen (a
+  // straight-line distance would pick a tip of a neighbouring branch across the wall).
+  this->Root = this->NearestVoxel(point);
+  this->Route(progress.Sub(0.0, 0.4));
+  Eigen::Vector3d nearest = ends.front();
+  float shortest = Infinity;
+  for (const Eigen::Vector3d& end : ends)
+  {
+    const int voxel = this->NearestVoxel(end);
+    if (voxel >= 0 && this->Length[static_cast<size_t>(voxel)] < shortest)
+    {
+      shortest = this->Length[static_cast<size_t>(voxel)];
+      nearest = end;
+    }
+  }
+  this->SetRoot(nearest, progress.Sub(0.4, 1.0));
+  return nearest;
+}
+
 std::vector<Eigen::Vector3d> LumenRouteGraph::RouteToVoxel(int voxel, bool trimStart) const
 {
   std::vector<std::int32_t> chain;

@@ -57,6 +57,9 @@ public:
   /// Without a start: routes from the deepest voxel, then re-roots at the tip of the widest
   /// branch (the top of the trachea, the aorta's inlet), whose point is returned.
   Eigen::Vector3d SetRootAtWidestTip(const Progress& progress = {});
+  /// After SetRootAtWidestTip: re-roots at the open end of the lumen (the root's or a tip)
+  /// nearest `point` along the lumen (a segmentation seed), whose point is returned.
+  Eigen::Vector3d SetRootAtEndNearest(const Eigen::Vector3d& point, const Progress& progress = {});
 
   /// The tips found from the current root (the root's own end excluded), farthest first.
   const std::vector<BranchTip>& GetTips() const { return this->Tips; }

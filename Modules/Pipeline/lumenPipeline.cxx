@@ -245,6 +245,11 @@ void RunTextureStage(const RunParameters& parameters, RunResult& result, const P
 
 void RunPathStage(RunParameters& parameters, RunResult& result, const Progress& progress)
 {
+  // On a branching lumen with no start the path starts at the open end nearest the first seed.
+  if (!parameters.Path.Seed && !parameters.Segmentation.Seeds.empty())
+  {
+    parameters.Path.Seed = parameters.Segmentation.Seeds.front().Point;
+  }
   // The resolution measured as `lumen path` measures it, so both try the same spacings.
   result.Path = ComputePathWithRetry(result.Surface.Mesh, parameters.Path, 0.0, progress);
 }

@@ -3,6 +3,7 @@
 // the trachea to every branch tip follows that tip's route of the truth centreline, and a route
 // to a point outside one branch's wall ends in that branch, facing the point.
 #include "lumenOrganPhantomTesting.h"
+#include "lumenPipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -168,6 +169,44 @@ TEST(OrganPhantomPath, AirwayRouteToATargetEndsInItsBranchFacingIt)
   EXPECT_NEAR(result.TargetEndDistance, (lumen::test::TreePoint(end) - target).norm(), 1e-9);
   EXPECT_NEAR(result.TargetEndDistance, truth.Distance + middle.Radius, 1.5);
   EXPECT_EQ(lumen::test::OutsideAnalyticLumen(result.Path, tree), 0);
+}
+
+TEST(OrganPhantomPath, AirwayRunStartsAtTheOpenEndNearestTheFirstSeed)
+{
+  const auto& p = Cached("airway");
+  const auto& tree = lumen::phantom::OrganTree("airway");
+  const Eigen::Vector3d centre(lumen::phantom::FieldOfViewCentre[0],
+    lumen::phantom::FieldOfViewCentre[1], lumen::phantom::FieldOfViewCentre[2]);
+  // The first seed in the middle of a fourth-generation branch: the nearest open end along the
+  // lumen is that branch's tip.
+  const int branch = tree.Leaves()[3];
+  const auto& nodes = tree.Branches[static_cast<size_t>(branch)].Nodes;
+  const Eigen::Vector3d seed = nodes[nodes.size() / 2].Point + centre;
+  const auto firstPoint = [&](const std::vector<lumen::segmentation::Seed>& seeds)
+  {
+    lumen::pipeline::RunParameters parameters;
+    lumen::pipeline::ApplyOrgan(parameters, "airway");
+    parameters.Segmentation.Seeds = seeds;
+    lumen::pipeline::RunResult result;
+    result.Surface.Mesh = p.Surface;
+    lumen::pipeline::RunPathStage(parameters, result);
+    EXPECT_EQ(result.Path.Method, "route");
+    EXPECT_EQ(parameters.Path.Seed.has_value(), !seeds.empty());
+    double x[3];
+    result.Path.Path->GetPoint(0, x);
+    return lumen::test::TreePoint(x);
+  };
+  lumen::segmentation::Seed first;
+  first.Point = { seed.x(), seed.y(), seed.z() };
+  const Eigen::Vector3d fromSeed = firstPoint({ first });
+  const double toTip = (fromSeed - nodes.back().Point).norm();
+  std::cout << "airway run, first seed in branch " << branch << ": the path starts " << toTip
+            << " mm from that branch's tip" << std::endl;
+  EXPECT_LE(toTip, nodes.back().Radius);
+  // Without seeds: the top of the trachea, the tip of the widest branch.
+  const auto& trachea = tree.Branches.front().Nodes.front();
+  const Eigen::Vector3d fromTop = firstPoint({});
+  EXPECT_LE((fromTop - trachea.Point).norm(), trachea.Radius);
 }
 
 TEST(OrganPhantomTruth, AirwayCentrelineInsideItsMaskWithOneBranchIdPerBranch)
