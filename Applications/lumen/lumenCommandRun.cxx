@@ -131,6 +131,11 @@ RunParameters EffectiveParameters(const RunFlags& flags)
   if (!flags.Segmentation.Organ().empty())
   {
     pipeline::ApplyOrgan(parameters, flags.Segmentation.Organ(), "--organ");
+    // On the phantom, the organ's own phantom (the airway's bronchial tree, the colon).
+    if (parameters.IsPhantom())
+    {
+      parameters.Phantom.Organ = pipeline::PhantomOrgan(flags.Segmentation.Organ());
+    }
   }
   flags.Segmentation.Apply(parameters.Segmentation);
   if (flags.Segmentation.ModeChosen())
@@ -307,6 +312,9 @@ Command AddRunCommand(CLI::App& parent)
     app->add_option("--spacing", options.Spacing, "Phantom voxel spacing sx,sy,sz (mm)"));
   flags->Phantom.AddSwitch("--fluid-level", &PhantomParameters::FluidLevel, true, "fluid_level",
     "Phantom: gastric fluid below a level");
+  flags->Phantom.AddSwitch("--collapsed", &PhantomParameters::Collapsed, true, "collapsed",
+    "Colon phantom: a stretch of the sigmoid and of the descending colon collapsed to a 3 mm gas "
+    "channel");
   RecordFlag(app, "stack_spacing",
     app->add_option(
       "--stack-spacing", options.StackSpacing, "Spacing sx,sy,sz (mm) of a folder of 2D slices"));

@@ -31,6 +31,11 @@ std::vector<std::string> OrganNames()
   return segmentation::SegmentationParameters::OrganNames();
 }
 
+std::string PhantomOrgan(const std::string& organ)
+{
+  return organ == "airway" || organ == "colon" ? organ : "upper-gi";
+}
+
 void ApplyOrgan(RunParameters& parameters, const std::string& organ, const std::string& name)
 {
   parameters.Segmentation.ApplyOrgan(organ, name);

@@ -60,6 +60,10 @@ std::vector<std::string> OrganNames();
 void ApplyOrgan(
   RunParameters& parameters, const std::string& organ, const std::string& name = "organ");
 
+/// The phantom that has a lumen of `organ`: "airway", "colon", or "upper-gi" for the esophagus,
+/// the stomach and the duodenum (`lumen run phantom --organ ORGAN` generates it).
+std::string PhantomOrgan(const std::string& organ);
+
 /// A stage's section of a parameters file: `json[section]` when `json` is a whole run.json (it
 /// has a "source" key), else `json` itself (a file of that stage's parameters alone). This is
 /// how every single-stage command reads `--config run.json`.

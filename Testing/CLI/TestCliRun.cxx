@@ -201,3 +201,25 @@ TEST(CliRun, SegmentationFlagsReachTheRunsParameters)
   EXPECT_LUMEN_ERROR(RunLumen({ "run", "phantom", "--roi", "1,2,3", "--out", out }), 2, "--roi");
   EXPECT_FALSE(std::filesystem::exists(out));
 }
+
+TEST(CliRun, OrganFlagGeneratesThatOrgansPhantom)
+{
+  // The phantom is written before the stages run, so one iteration is enough to see which
+  // phantom `--organ` made (the run itself may then stop at a later stage).
+  lumen::test::ScratchFolder scratch;
+  const auto out = scratch / "colon";
+  RunLumen({ "-q", "run", "phantom", "--organ", "colon", "--collapsed", "--iterations", "1",
+    "--no-texture", "--out", out.string() });
+  const auto phantom = nlohmann::json::parse(ReadFileText(out / "phantom.json"));
+  EXPECT_EQ(phantom["organ"], "colon");
+  EXPECT_EQ(phantom["collapsed"], true);
+  const auto run = nlohmann::json::parse(ReadFileText(out / "run.json"));
+  EXPECT_EQ(run["phantom"]["organ"], "colon");
+  EXPECT_EQ(run["segmentation"]["threshold_upper"].get<double>(), -700.0);
+  const auto seeds = nlohmann::json::parse(ReadFileText(out / "seeds.json"));
+  EXPECT_GE(seeds["centerline_length"].get<double>(), 1200.0);
+  // An upper-GI organ keeps the upper-GI phantom, which has no collapsed segments.
+  EXPECT_LUMEN_ERROR(RunLumen({ "run", "phantom", "--organ", "stomach", "--collapsed", "--out",
+                       (scratch / "stomach").string() }),
+    2, "collapsed");
+}
