@@ -8,7 +8,7 @@ if(lumen_pytest_missing)
     "(Debian: python3-pytest; CMake/install-dependencies.sh installs it)")
 endif()
 
-foreach(name pipeline reference_counting walk_regression)
+foreach(name pipeline phantom_source reference_counting walk_regression)
   add_test(NAME Python.${name}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
       ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py

@@ -31,12 +31,24 @@ struct vtkLumenPhantomSource::Internals
     }                                                                                              \
   }
 
+LUMEN_PARAMETER(Organ, const std::string&, Organ)
+LUMEN_PARAMETER(Collapsed, bool, Collapsed)
 LUMEN_PARAMETER(Size, const std::string&, Size)
 LUMEN_PARAMETER(Modality, const std::string&, Modality)
 LUMEN_PARAMETER(Seed, unsigned int, Seed)
 LUMEN_PARAMETER(NoiseHU, double, NoiseHU)
 LUMEN_PARAMETER(FluidLevel, bool, FluidLevel)
 #undef LUMEN_PARAMETER
+
+std::string vtkLumenPhantomSource::GetOrgan()
+{
+  return this->Internal->Parameters.Organ;
+}
+
+bool vtkLumenPhantomSource::GetCollapsed()
+{
+  return this->Internal->Parameters.Collapsed;
+}
 
 std::string vtkLumenPhantomSource::GetSize()
 {

@@ -1,7 +1,9 @@
-// vtkLumenPhantomSource: the synthetic upper-GI phantom (lumen::phantom::Generate) as a VTK
-// source, with its exact ground truth. Output 0: the volume (CT in HU as short, or RGB
-// cryosection colours as unsigned char x3); output 1: the truth mask (unsigned char, 1 in the
-// lumen); output 2: the true centreline (one polyline with "Radius" and "ArcLength"). All in the
+// vtkLumenPhantomSource: the synthetic phantoms (lumen::phantom::Generate: the upper GI tract,
+// the airway's bronchial tree or the colon) as a VTK source, with their exact ground truth.
+// Output 0: the volume (CT in HU as short, or RGB cryosection colours as unsigned char x3);
+// output 1: the truth mask (unsigned char, 1 in the lumen); output 2: the true centreline (the
+// upper GI: one polyline with "Radius" and "ArcLength"; the airway and the colon: one polyline
+// per branch with the cell array "BranchId" as well). All in the
 // physical frame (LPS, mm). GetSeedsJSON gives the phantom's seeds.json (segmentation seeds,
 // the path's start and end).
 //
@@ -26,6 +28,19 @@ public:
   static vtkLumenPhantomSource* New();
   vtkTypeMacro(vtkLumenPhantomSource, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// "upper-gi" (default), "airway" or "colon".
+  void SetOrgan(const std::string& organ);
+  std::string GetOrgan();
+  ///@}
+
+  ///@{
+  /// The colon only: a stretch of the sigmoid and of the descending colon collapsed to a 3 mm
+  /// gas channel (default off).
+  void SetCollapsed(bool on);
+  bool GetCollapsed();
+  ///@}
 
   ///@{
   /// "small" (default, 96x96x128 at 2.4x2.4x3.125 mm), "medium" (256x256x200) or "large".
