@@ -49,6 +49,11 @@ SegmentationFlags::SegmentationFlags(CLI::App* app, const std::string& section)
     "band on each side (a gas-fluid level) count as inside");
   flags.Add("--region-sigma", &P::RegionSigma, "region_sigma",
     "Threshold/cluster mode: Gaussian pre-smoothing (mm, 0: none)");
+  flags.AddSwitch("--partial-volume", &P::PartialVolume, true, "partial_volume",
+    "Move the converged front within one voxel to the value half-way between the lumen and its "
+    "wall (the airway preset's default)");
+  flags.AddSwitch("--no-partial-volume", &P::PartialVolume, false, "partial_volume",
+    "Keep the converged front where the speed put it");
   flags.Add(
     "--clusters", &P::ClusterCount, "cluster_count", "Cluster mode: number of classes (2..10)");
   flags.Add("--cluster", &P::Cluster, "cluster",

@@ -7,6 +7,7 @@ lumen_add_module(Segmentation
   SOURCES
     lumenLevelSetEvolution.cxx
     lumenMaskComparison.cxx
+    lumenPartialVolume.cxx
     lumenSegmentation.cxx
     lumenSegmentationParameters.cxx
     lumenSegmentationResample.cxx

@@ -6,6 +6,7 @@
 // image covers a coarse guess of the flood, and the front evolves in the flood's box and a margin.
 #include "lumenError.h"
 #include "lumenLog.h"
+#include "lumenPartialVolume.h"
 #include "lumenSegmentationInternal.h"
 #include "lumenSegmentationResample.h"
 #include "lumenVolumeIO.h"
@@ -249,6 +250,24 @@ vtkSmartPointer<vtkImageData> ComputeSpeedImage(vtkImageData* volume,
 
 namespace
 {
+/// The partial-volume step (lumenPartialVolume.h) on a result on the volume's grid, `inside`
+/// voxels before it; returns the voxels inside after it.
+long long HalfWayEdge(vtkImageData* volume, SegmentationResult& result, long long inside)
+{
+  // A wall is a step of at least 100 HU above the lumen (air to soft tissue is about 1000). The
+  // band's bound with its ramp and the pre-smoothing leave the converged front up to about
+  // two voxels inside the half-way edge: two passes.
+  const detail::PartialVolumeChange change =
+    detail::MoveFrontToHalfWay(volume, result.Mask, result.LevelSet, 100.0, 2);
+  log::Info("segmentation: the front moved to the half-way value between the lumen (median " +
+    std::to_string(static_cast<int>(std::lround(change.LumenValue))) + ") and its wall: " +
+    std::to_string(change.Added) + " voxels added, " + std::to_string(change.Removed) + " removed");
+  return inside + change.Added - change.Removed;
+}
+} // namespace
+
+namespace
+{
 /// Segment() on the volume resampled to parameters.ResampleMm, the level set brought back onto
 /// the input's grid and the mask made from it there.
 SegmentationResult SegmentResampled(vtkImageData* volume, const SegmentationParameters& parameters,
@@ -257,6 +276,7 @@ SegmentationResult SegmentResampled(vtkImageData* volume, const SegmentationPara
   vtkSmartPointer<vtkImageData> resampled = ResampleIsotropic(volume, parameters.ResampleMm, true);
   SegmentationParameters coarse = parameters;
   coarse.ResampleMm = 0.0;
+  coarse.PartialVolume = false; // on the input's grid, below
   SegmentationResult result = Segment(resampled, coarse, progress.Sub(0.0, 0.95), options);
   double levelRange[2];
   result.LevelSet->GetPointData()->GetScalars()->GetRange(levelRange, 0);
@@ -295,6 +315,10 @@ SegmentationResult SegmentResampled(vtkImageData* volume, const SegmentationPara
   }
   result.LevelSet = levelSet;
   result.Mask = mask;
+  if (parameters.PartialVolume)
+  {
+    inside = HalfWayEdge(volume, result, inside);
+  }
   SegmentationStatistics& stats = result.Statistics;
   stats.Voxels = inside;
   stats.VolumeMl = inside * g.Spacing[0] * g.Spacing[1] * g.Spacing[2] / 1000.0;
@@ -874,7 +898,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
 
   const auto pasteStart = std::chrono::steady_clock::now();
   const float* phi = static_cast<const float*>(evolution.LevelSet->GetScalarPointer());
-  const long long inside = PasteIntoGrid(phi, box, g, result, progress.Sub(0.95, 1.0, "output"));
+  long long inside = PasteIntoGrid(phi, box, g, result, progress.Sub(0.95, 1.0, "output"));
   detail::AddPhaseSeconds(&stats.PhaseSeconds, "output", pasteStart);
   stats.Voxels = inside;
   stats.VolumeMl = inside * g.Spacing[0] * g.Spacing[1] * g.Spacing[2] / 1000.0;
@@ -885,6 +909,13 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   if (evolution.Leak)
   {
     ReportLeak(evolution, parameters, g, stats);
+  }
+  if (parameters.PartialVolume && inside > 0)
+  {
+    const auto pvStart = std::chrono::steady_clock::now();
+    stats.Voxels = inside = HalfWayEdge(volume, result, inside);
+    stats.VolumeMl = inside * g.Spacing[0] * g.Spacing[1] * g.Spacing[2] / 1000.0;
+    detail::AddPhaseSeconds(&stats.PhaseSeconds, "partial volume", pvStart);
   }
   if (inside == 0)
   {

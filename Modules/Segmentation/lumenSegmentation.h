@@ -89,6 +89,9 @@ struct SegmentationParameters
   ///@}
   /// Gaussian pre-smoothing (mm) of the volume for threshold and cluster speed (0: none).
   double RegionSigma = 0.0;
+  /// After convergence, move the front within one voxel to the half-way value between the
+  /// lumen and the wall next to it (lumenPartialVolume.h); the airway preset turns it on.
+  bool PartialVolume = false;
   /// Margin (mm) of the working box around the seeds' bubbles, > 0.
   double RoiMargin = 30.0;
   /// Explicit working box, voxel indices i0,j0,k0,i1,j1,k1 (inclusive); grows like the automatic

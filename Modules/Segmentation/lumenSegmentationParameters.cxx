@@ -81,6 +81,9 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
     // out of the partial volume at the bronchi's tips. Converges after about 900 iterations on
     // the shared chest CT.
     gas(-930.0, 20.0, 0.7);
+    // That bound lies inside the edge (a voxel half air, half wall is far above it): the
+    // converged front is moved to the half-way value between the air and the wall.
+    this->PartialVolume = true;
     this->Curvature = 0.5;
     this->Iterations = 2000;
     this->RoiMargin = 30.0;
@@ -259,10 +262,10 @@ Json SegmentationParameters::ToJson() const
     { "threshold_interface_width", this->ThresholdInterfaceWidth },
     { "cluster_count", this->ClusterCount }, { "cluster", this->Cluster },
     { "cluster_samples", this->ClusterSamples }, { "region_sigma", this->RegionSigma },
-    { "roi_margin", this->RoiMargin }, { "roi_grow", this->RoiGrow },
-    { "resample_mm", this->ResampleMm }, { "leak_growth", this->LeakGrowth },
-    { "maximum_volume_ml", this->MaximumVolumeMl }, { "on_leak", this->OnLeak },
-    { "seeds", seeds } };
+    { "partial_volume", this->PartialVolume }, { "roi_margin", this->RoiMargin },
+    { "roi_grow", this->RoiGrow }, { "resample_mm", this->ResampleMm },
+    { "leak_growth", this->LeakGrowth }, { "maximum_volume_ml", this->MaximumVolumeMl },
+    { "on_leak", this->OnLeak }, { "seeds", seeds } };
   json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
   return json;
 }
@@ -275,8 +278,8 @@ SegmentationParameters SegmentationParameters::FromJson(
       "rms_threshold", "volume_tolerance", "edge_sigma", "edge_contrast", "edge_exponent",
       "threshold_lower", "threshold_upper", "threshold_smoothness", "threshold_bands",
       "threshold_interface_width", "cluster_count", "cluster", "cluster_samples", "region_sigma",
-      "roi_margin", "roi", "roi_grow", "resample_mm", "leak_growth", "maximum_volume_ml", "on_leak",
-      "seeds" },
+      "partial_volume", "roi_margin", "roi", "roi_grow", "resample_mm", "leak_growth",
+      "maximum_volume_ml", "on_leak", "seeds" },
     context);
   SegmentationParameters p;
   // An organ, then a preset, so explicit values in the same file override them.
@@ -320,6 +323,7 @@ SegmentationParameters SegmentationParameters::FromJson(
   ReadIfPresent(json, "cluster", p.Cluster, context);
   ReadIfPresent(json, "cluster_samples", p.ClusterSamples, context);
   ReadIfPresent(json, "region_sigma", p.RegionSigma, context);
+  ReadIfPresent(json, "partial_volume", p.PartialVolume, context);
   ReadIfPresent(json, "roi_margin", p.RoiMargin, context);
   ReadIfPresent(json, "resample_mm", p.ResampleMm, context);
   ReadIfPresent(json, "leak_growth", p.LeakGrowth, context);

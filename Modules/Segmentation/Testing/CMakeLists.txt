@@ -1,6 +1,7 @@
 # Lumen::Segmentation tests: parameters, mask metrics, the phantom targets; real CT ones are heavy.
 lumen_add_gtest(lumenSegmentationTests
   SOURCES
+    TestPartialVolume.cxx
     TestSegmentation.cxx
     TestSegmentationDigest.cxx
     TestSegmentationResample.cxx

@@ -107,7 +107,8 @@ TEST(SegmentationRealData, ChestAirwayPresetReachesBothMainBronchiWithoutLeaking
             << (seedSlice - lowest) * g.Spacing[2] << " mm below the seed, " << leaking
             << " voxels in parenchyma, " << r.Statistics.SecondsTotal << " s" << std::endl;
 
-  // Measured: 24.8 mL, carina at z -2.5 mm, 26 mm of slices with both main bronchi, none leaking.
+  // Measured: 40.7 mL (24.8 mL before the partial-volume step), carina at z -6.5 mm, 26 mm of
+  // slices with both main bronchi, none leaking.
   EXPECT_TRUE(r.Statistics.Converged) << "the front still moves: it may leak with more iterations";
   EXPECT_FALSE(r.Statistics.LeakFound) << "the airway preset's front was taken for a leak";
   ASSERT_GE(carina, 0) << "the airway never splits: no main bronchi";
