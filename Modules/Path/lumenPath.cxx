@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace lumen
 {
@@ -154,8 +155,9 @@ void PathParameters::Validate() const
   {
     throw lumen::ParameterError("refinements", "must be 0..1000");
   }
-  for (const auto& [key, point] : { std::make_pair("start", this->Start),
-         std::make_pair("end", this->End), std::make_pair("target", this->Target) })
+  for (const auto& [key, point] :
+    { std::make_pair("start", this->Start), std::make_pair("end", this->End),
+      std::make_pair("target", this->Target), std::make_pair("seed", this->Seed) })
   {
     if (point &&
       !std::all_of(point->begin(), point->end(), [](double v) { return std::isfinite(v); }))
@@ -184,6 +186,10 @@ Json PathParameters::ToJson() const
   {
     j["target"] = *this->Target;
   }
+  if (this->Seed)
+  {
+    j["seed"] = *this->Seed;
+  }
   return j;
 }
 
@@ -191,7 +197,7 @@ PathParameters PathParameters::FromJson(const Json& json, const std::string& con
 {
   CheckKnownKeys(json,
     { "planes", "plane_spacing", "degree", "control_points", "step", "clearance", "refinements",
-      "allow_outside", "start", "end", "target", "all_branches", "strict" },
+      "allow_outside", "start", "end", "target", "seed", "all_branches", "strict" },
     context);
   PathParameters p;
   ReadIfPresent(json, "planes", p.Planes, context);
@@ -220,6 +226,11 @@ PathParameters PathParameters::FromJson(const Json& json, const std::string& con
     ReadIfPresent(json, "target", point, context);
     p.Target = point;
   }
+  if (json.contains("seed"))
+  {
+    ReadIfPresent(json, "seed", point, context);
+    p.Seed = point;
+  }
   ValidateFromFile(p, context);
   return p;
 }
@@ -228,12 +239,15 @@ namespace
 {
 /// The B-spline through `centroids` with the clearance check (vtkLumenBSplinePath); adds its
 /// warnings to `result` and sets its report. Throws lumen::Error with the filter's message.
+/// `clearance`, when given, is the surface's, shared by the paths of several branches.
 vtkSmartPointer<vtkPolyData> FitPath(vtkPolyData* centroids, vtkPolyData* surface,
-  const PathParameters& parameters, const Progress& progress, PathResult& result)
+  const PathParameters& parameters, const Progress& progress, PathResult& result,
+  std::shared_ptr<const LumenClearance> clearance = nullptr)
 {
   vtkNew<vtkLumenBSplinePath> spline;
   spline->SetInputData(centroids);
   spline->SetSurfaceData(surface);
+  spline->SetClearance(std::move(clearance));
   spline->SetDegree(parameters.Degree);
   spline->SetNumberOfControlPoints(parameters.NumberOfControlPoints);
   spline->SetStep(parameters.Step);
@@ -287,7 +301,7 @@ vtkSmartPointer<vtkPolyData> AppendBranches(
 /// The routes the parameters ask for on a branching lumen, each with its branch id (the tip's
 /// index in graph.GetTips(), -1 for a route to a given end or target's branch).
 std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> Routes(const LumenRouteGraph& graph,
-  const PathParameters& parameters, vtkPolyData* surface, PathResult& result)
+  const PathParameters& parameters, const LumenClearance& clearance, PathResult& result)
 {
   std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> routes;
   const auto& tips = graph.GetTips();
@@ -295,7 +309,6 @@ std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> Routes(const LumenRout
   if (parameters.Target)
   {
     const Eigen::Vector3d target(parameters.Target->data());
-    LumenClearance clearance(surface);
     if (clearance.SignedDistance(target) <= 0.0)
     {
       throw lumen::ParameterError("target", "the point is inside the lumen");
@@ -338,17 +351,16 @@ std::vector<std::pair<std::vector<Eigen::Vector3d>, int>> Routes(const LumenRout
 bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Progress& progress,
   PathResult& result)
 {
+  // One clearance for the ends' check, the target's and every branch's refinement.
+  const auto clearance = std::make_shared<const LumenClearance>(surface);
+  for (const auto& [given, name] :
+    { std::make_pair(parameters.Start, "start"), std::make_pair(parameters.End, "end") })
   {
-    LumenClearance clearance(surface);
-    for (const auto& [given, name] :
-      { std::make_pair(parameters.Start, "start"), std::make_pair(parameters.End, "end") })
+    if (given && clearance->SignedDistance(Eigen::Vector3d(given->data())) >= 0.0)
     {
-      if (given && clearance.SignedDistance(Eigen::Vector3d(given->data())) >= 0.0)
-      {
-        throw lumen::Error("path: the " + std::string(name) + " point (" +
-          std::to_string((*given)[0]) + ", " + std::to_string((*given)[1]) + ", " +
-          std::to_string((*given)[2]) + ") is outside the lumen surface");
-      }
+      throw lumen::Error("path: the " + std::string(name) + " point (" +
+        std::to_string((*given)[0]) + ", " + std::to_string((*given)[1]) + ", " +
+        std::to_string((*given)[2]) + ") is outside the lumen surface");
     }
   }
   // Rooted at an end of the lumen, a tube has one tip and a tree two or more.
@@ -363,6 +375,12 @@ bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Pro
   {
     graph.SetRoot(Eigen::Vector3d(parameters.Start->data()), progress.Sub(0.2, 0.25, "route"));
   }
+  else if (parameters.Seed &&
+    clearance->SignedDistance(Eigen::Vector3d(parameters.Seed->data())) < 0.0)
+  {
+    graph.SetRootAtEndNearest(
+      Eigen::Vector3d(parameters.Seed->data()), progress.Sub(0.2, 0.25, "route"));
+  }
   const auto& tips = graph.GetTips();
   if (tips.empty())
   {
@@ -370,7 +388,7 @@ bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Pro
   }
   result.Method = "route";
   result.BranchTips = static_cast<int>(tips.size());
-  const auto routes = Routes(graph, parameters, surface, result);
+  const auto routes = Routes(graph, parameters, *clearance, result);
   std::vector<double> points;
   std::vector<std::array<int, 3>> triangles;
   size_t degenerate = 0;
@@ -393,7 +411,7 @@ bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Pro
     try
     {
       CheckCentroidCount(data, parameters.Degree, "");
-      paths.push_back(FitPath(data, surface, parameters, part.Sub(0.5, 1.0), result));
+      paths.push_back(FitPath(data, surface, parameters, part.Sub(0.5, 1.0), result, clearance));
       centroids.push_back(data);
       branches.push_back(routes[r].second);
     }
@@ -506,8 +524,10 @@ Json PathEvaluation::ToJson() const
   return j;
 }
 
-PathEvaluation EvaluatePath(
-  vtkPolyData* path, vtkPolyData* reference, vtkPolyData* mesh, double tolerance)
+namespace
+{
+PathEvaluation Evaluate(
+  vtkPolyData* path, vtkPolyData* reference, const LumenClearance* clearance, double tolerance)
 {
   const auto pathLines = Polylines(path);
   const auto referenceLines = Polylines(reference);
@@ -577,21 +597,39 @@ PathEvaluation EvaluatePath(
     }
   }
   e.Coverage = e.ReferenceLength > 0.0 ? covered / e.ReferenceLength : 0.0;
-  if (mesh)
+  if (clearance)
   {
-    LumenClearance clearance(mesh);
     e.HasMesh = true;
     int inside = 0;
     e.MinimumClearance = std::numeric_limits<double>::max();
     for (const auto& p : samples)
     {
-      const double c = -clearance.SignedDistance(p);
+      const double c = -clearance->SignedDistance(p);
       inside += c > 0.0;
       e.MinimumClearance = std::min(e.MinimumClearance, c);
     }
     e.InsideFraction = static_cast<double>(inside) / samples.size();
   }
   return e;
+}
+
+} // namespace
+
+PathEvaluation EvaluatePath(
+  vtkPolyData* path, vtkPolyData* reference, vtkPolyData* mesh, double tolerance)
+{
+  if (!mesh)
+  {
+    return Evaluate(path, reference, nullptr, tolerance);
+  }
+  const LumenClearance clearance(mesh);
+  return Evaluate(path, reference, &clearance, tolerance);
+}
+
+PathEvaluation EvaluatePath(
+  vtkPolyData* path, vtkPolyData* reference, const LumenClearance& clearance, double tolerance)
+{
+  return Evaluate(path, reference, &clearance, tolerance);
 }
 
 } // namespace path
