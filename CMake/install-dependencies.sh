@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config ccache
   libvtk9-dev libvtk9-qt-dev libinsighttoolkit5-dev qtbase5-dev libeigen3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libmeshoptimizer-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri libx11-dev
   parallel # the CLI tests run an emitted `lumen sweep --emit parallel` file with it
   python3-vtk9 python3-dev python3-pytest # the Python package `lumen` and its tests

@@ -1,8 +1,16 @@
 // The texture stage against its peers, in the same run, on tube meshes of the report's Table 6.1
-// sizes (2,560, 667,900 and 4,007,400 triangles): the fast dual graph vs the report's
-// Algorithm 1 (sorted triplets) vs VTK's edge neighbours (BuildLinks + GetCellEdgeNeighbors), and
-// the lapped texture mapping (Algorithm 2). Counters: triangles, coverage, flipped triangles and
-// the working memory over the mesh's own.
+// sizes (2,560, 667,900 and 4,007,400 triangles):
+// - the dual graph: Lumen fresh (BuildDualGraph allocates, as a user's first call does) and
+//   reused (DualGraphBuilder keeps its buffers), each on one thread and on all cores (threads:0),
+//   vs the report's Algorithm 1 (sorted triplets), VTK's edge neighbours (BuildLinks +
+//   GetCellEdgeNeighbors) and meshoptimizer's meshopt_generateAdjacencyIndexBuffer, all three
+//   single-threaded as they are written;
+// - the lapped texture mapping (Algorithm 2), fresh and reused, on one and two threads, vs the same
+//   mapping with the overlap test at every step.
+// Every benchmark checks its result against the others' (the same neighbours for every edge, the
+// same texture coordinates for every point) and fails loudly if it differs (lumenBenchmarkCheck.h).
+// Counters: triangles, coverage, flipped triangles and the working memory over the mesh's own.
+#include "lumenBenchmarkCheck.h"
 #include "lumenDualGraph.h"
 #include "lumenDualGraphPeers.h"
 #include "lumenLappedTexture.h"
@@ -12,12 +20,15 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 
 #include <benchmark/benchmark.h>
+#include <meshoptimizer.h>
 
 #include <cmath>
 #include <map>
+#include <utility>
 
 namespace
 {
@@ -29,6 +40,9 @@ struct Tube
   std::vector<vtkIdType> Storage;
   lumen::mesh::TriangleMesh View;
   const double* Points = nullptr;
+  // For meshoptimizer: 32-bit indices and float positions (made once, not timed).
+  std::vector<unsigned int> Indices;
+  std::vector<float> FloatPoints;
 };
 
 const Tube& GetTube(int64_t triangles)
@@ -77,6 +91,9 @@ const Tube& GetTube(int64_t triangles)
   tube.Mesh->SetPolys(polys);
   tube.View = lumen::mesh::ViewTriangles(tube.Mesh, tube.Storage);
   tube.Points = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
+  tube.Indices.assign(
+    tube.View.Connectivity, tube.View.Connectivity + 3 * tube.View.NumberOfTriangles);
+  tube.FloatPoints.assign(tube.Points, tube.Points + 3 * tube.View.NumberOfPoints);
   return tube;
 }
 
@@ -106,28 +123,75 @@ double GraphBytes(const lumen::mesh::DualGraph& graph)
   return bytes;
 }
 
+/// Runs `body` with VTK's SMP pool (the two halves of the dual graph and of the mapping) limited
+/// to `threads`; 0 leaves every core.
+template <class Body>
+void WithThreads(int64_t threads, Body&& body)
+{
+  if (threads <= 0)
+  {
+    body();
+    return;
+  }
+  vtkSMPTools::LocalScope(vtkSMPTools::Config(static_cast<int>(threads)), body);
+}
+
+/// Algorithm 1's neighbour sets of the tube, the answer every dual graph is checked against.
+const lumen::test::NeighborSets& ReferenceNeighbors(const Tube& tube)
+{
+  static std::map<const Tube*, lumen::test::NeighborSets> cache;
+  auto found = cache.find(&tube);
+  if (found == cache.end())
+  {
+    found =
+      cache
+        .emplace(&tube, lumen::test::ToNeighborSets(lumen::test::BuildDualGraphFaithful(tube.View)))
+        .first;
+  }
+  return found->second;
+}
+
+void CheckGraph(
+  benchmark::State& state, const Tube& tube, const lumen::test::NeighborSets& sets, const char* who)
+{
+  lumen::bench::Require(state, sets == ReferenceNeighbors(tube),
+    std::string(who) + ": its dual graph differs from Algorithm 1's");
+}
+
+// Fresh: a new graph every time (allocated, first-touched), as a user's first call pays it.
 void BM_DualGraphFast(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
-  for (auto _ : state)
-  {
-    auto graph = lumen::mesh::BuildDualGraph(tube.View);
-    benchmark::DoNotOptimize(graph.EdgeNeighbor.data());
-  }
+  lumen::mesh::DualGraph graph;
+  WithThreads(state.range(1),
+    [&]
+    {
+      for (auto _ : state)
+      {
+        graph = lumen::mesh::BuildDualGraph(tube.View);
+        benchmark::DoNotOptimize(graph.EdgeNeighbor.data());
+      }
+    });
+  CheckGraph(state, tube, lumen::test::ToNeighborSets(graph), "Lumen (fresh)");
   SetCounters(state, tube);
 }
 
-// Warm: the builder keeps its buffers between iterations, as when the graph is rebuilt.
+// Reused: the builder keeps its buffers between iterations, as when the graph is rebuilt.
 void BM_DualGraphFastReused(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
   lumen::mesh::DualGraphBuilder builder;
   builder.Build(tube.View); // first touch of the buffers outside the timing
-  for (auto _ : state)
-  {
-    const auto& graph = builder.Build(tube.View);
-    benchmark::DoNotOptimize(graph.EdgeNeighbor.data());
-  }
+  WithThreads(state.range(1),
+    [&]
+    {
+      for (auto _ : state)
+      {
+        const auto& graph = builder.Build(tube.View);
+        benchmark::DoNotOptimize(graph.EdgeNeighbor.data());
+      }
+    });
+  CheckGraph(state, tube, lumen::test::ToNeighborSets(builder.GetGraph()), "Lumen (reused)");
   SetCounters(state, tube);
   // Everything the builder holds (graph and buffers) over the mesh's own memory.
   state.counters["extra_memory_ratio"] =
@@ -137,27 +201,115 @@ void BM_DualGraphFastReused(benchmark::State& state)
 void BM_DualGraphFaithful(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
+  lumen::test::DualGraphEdgeList graph;
   for (auto _ : state)
   {
-    auto graph = lumen::test::BuildDualGraphFaithful(tube.View);
+    graph = lumen::test::BuildDualGraphFaithful(tube.View);
     benchmark::DoNotOptimize(graph.Edges.data());
   }
+  // Checked against Lumen's graph (the reference is Algorithm 1's own).
+  lumen::bench::Require(state,
+    lumen::test::ToNeighborSets(graph) ==
+      lumen::test::ToNeighborSets(lumen::mesh::BuildDualGraph(tube.View)),
+    "Algorithm 1: its dual graph differs from Lumen's");
   SetCounters(state, tube);
 }
 
 void BM_DualGraphVtkEdgeNeighbors(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
+  lumen::mesh::DualGraph graph;
   for (auto _ : state)
   {
-    auto graph = lumen::test::BuildDualGraphVtk(tube.Mesh);
+    graph = lumen::test::BuildDualGraphVtk(tube.Mesh);
     benchmark::DoNotOptimize(graph.EdgeNeighbor.data());
   }
+  CheckGraph(state, tube, lumen::test::ToNeighborSets(graph), "VTK edge neighbours");
   SetCounters(state, tube);
 }
 
-// Warm: the mapper keeps its result and working buffers between iterations; the dual graph is
-// built once (it has its own benchmark above).
+/// meshoptimizer's answer read as edge neighbours: for edge k of triangle t it gives the vertex
+/// of the triangle across that edge that is not on it (or a vertex of t itself on a boundary).
+/// Compares, edge by edge, with the third corner of Lumen's neighbour across the same edge.
+bool SameAsMeshopt(const Tube& tube, const lumen::mesh::DualGraph& graph,
+  const std::vector<unsigned int>& adjacency, size_t& differing)
+{
+  differing = 0;
+  const vtkIdType* c = tube.View.Connectivity;
+  for (vtkIdType t = 0; t < tube.View.NumberOfTriangles; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t n = graph.EdgeNeighbor[3 * t + k];
+      const vtkIdType a = c[3 * t + k];
+      const vtkIdType b = c[3 * t + (k + 1) % 3];
+      vtkIdType expected = c[3 * t + (k + 2) % 3]; // meshoptimizer's mark of a boundary edge
+      if (n >= 0)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          const vtkIdType v = c[3 * n + j];
+          if (v != a && v != b)
+          {
+            expected = v;
+          }
+        }
+      }
+      differing += adjacency[6 * t + 2 * k + 1] != static_cast<unsigned int>(expected);
+    }
+  }
+  return differing == 0;
+}
+
+void BM_DualGraphMeshopt(benchmark::State& state)
+{
+  const Tube& tube = GetTube(state.range(0));
+  std::vector<unsigned int> adjacency(2 * tube.Indices.size());
+  for (auto _ : state)
+  {
+    meshopt_generateAdjacencyIndexBuffer(adjacency.data(), tube.Indices.data(), tube.Indices.size(),
+      tube.FloatPoints.data(), static_cast<size_t>(tube.View.NumberOfPoints), 3 * sizeof(float));
+    benchmark::DoNotOptimize(adjacency.data());
+  }
+  size_t differing = 0;
+  const bool same =
+    SameAsMeshopt(tube, lumen::mesh::BuildDualGraph(tube.View), adjacency, differing);
+  lumen::bench::Require(state, same,
+    "meshopt_generateAdjacencyIndexBuffer: " + std::to_string(differing) +
+      " edges with another neighbour than Lumen's");
+  SetCounters(state, tube);
+}
+
+/// The mapping with the default parameters, made once per tube: the answer every mapping of the
+/// same tube is checked against (the result does not depend on threads or buffer reuse).
+const lumen::texture::LappedTextureResult& ReferenceMapping(const Tube& tube)
+{
+  static std::map<const Tube*, lumen::texture::LappedTextureResult> cache;
+  auto found = cache.find(&tube);
+  if (found == cache.end())
+  {
+    const auto graph = lumen::mesh::BuildDualGraph(tube.View);
+    found = cache
+              .emplace(&tube,
+                lumen::texture::ComputeLappedTexture(
+                  tube.Points, tube.View, graph, lumen::texture::LappedTextureParameters()))
+              .first;
+  }
+  return found->second;
+}
+
+void CheckMapping(benchmark::State& state, const Tube& tube,
+  const lumen::texture::LappedTextureResult& result, const char* who)
+{
+  const auto& reference = ReferenceMapping(tube);
+  lumen::bench::Require(state,
+    result.PatchOfTriangle == reference.PatchOfTriangle &&
+      result.PointTCoords == reference.PointTCoords,
+    std::string(who) + ": its patches or texture coordinates differ from the reference mapping's");
+}
+
+// Reused: the mapper keeps its result and working buffers between iterations; the dual graph is
+// built once (it has its own benchmarks above).
 void BM_LappedTexture(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
@@ -166,12 +318,18 @@ void BM_LappedTexture(benchmark::State& state)
   const auto graph = lumen::mesh::BuildDualGraph(tube.View);
   lumen::texture::LappedTextureMapper mapper;
   mapper.Map(tube.Points, tube.View, graph, parameters);
-  for (auto _ : state)
-  {
-    const auto& result = mapper.Map(tube.Points, tube.View, graph, parameters);
-    benchmark::DoNotOptimize(result.PointTCoords.data());
-  }
+  WithThreads(state.range(2),
+    [&]
+    {
+      for (auto _ : state)
+      {
+        const auto& result = mapper.Map(tube.Points, tube.View, graph, parameters);
+        benchmark::DoNotOptimize(result.PointTCoords.data());
+      }
+    });
   const auto& result = mapper.GetResult();
+  CheckMapping(state, tube, result,
+    parameters.DeferOverlapTest ? "Lumen (reused)" : "the overlap test at every step");
   SetCounters(state, tube);
   state.counters["coverage"] = result.Coverage();
   state.counters["flipped"] = static_cast<double>(result.FlippedTriangles);
@@ -185,32 +343,42 @@ void BM_LappedTexture(benchmark::State& state)
     static_cast<double>(mapper.GetMemorySize() + GraphBytes(graph)) / MeshBytes(tube);
 }
 
-// Cold: a fresh result every time, as a one-off `lumen texture` run pays it.
+// Fresh: a new result every time, as a one-off `lumen texture` run pays it.
 void BM_LappedTextureCold(benchmark::State& state)
 {
   const Tube& tube = GetTube(state.range(0));
   const lumen::texture::LappedTextureParameters parameters;
   const auto graph = lumen::mesh::BuildDualGraph(tube.View);
-  for (auto _ : state)
-  {
-    auto result = lumen::texture::ComputeLappedTexture(tube.Points, tube.View, graph, parameters);
-    benchmark::DoNotOptimize(result.PointTCoords.data());
-  }
+  lumen::texture::LappedTextureResult result;
+  WithThreads(state.range(1),
+    [&]
+    {
+      for (auto _ : state)
+      {
+        result = lumen::texture::ComputeLappedTexture(tube.Points, tube.View, graph, parameters);
+        benchmark::DoNotOptimize(result.PointTCoords.data());
+      }
+    });
+  CheckMapping(state, tube, result, "Lumen (fresh)");
   SetCounters(state, tube);
+}
+
+/// Each size on one thread and on all cores (threads:0).
+void SizesAndThreads(benchmark::internal::Benchmark* b)
+{
+  b->ArgNames({ "", "threads" });
+  for (int64_t size : { 2560, 667900, 4007400 })
+  {
+    b->Args({ size, 1 });
+    b->Args({ size, 0 });
+  }
 }
 
 } // namespace
 
-BENCHMARK(BM_DualGraphFast)
-  ->Arg(2560)
-  ->Arg(667900)
-  ->Arg(4007400)
-  ->Unit(benchmark::kMillisecond)
-  ->UseRealTime();
+BENCHMARK(BM_DualGraphFast)->Apply(SizesAndThreads)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DualGraphFastReused)
-  ->Arg(2560)
-  ->Arg(667900)
-  ->Arg(4007400)
+  ->Apply(SizesAndThreads)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 BENCHMARK(BM_DualGraphFaithful)
@@ -225,25 +393,34 @@ BENCHMARK(BM_DualGraphVtkEdgeNeighbors)
   ->Arg(4007400)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
-// The mapping grows two halves of a large mesh at once: its CPU column is the whole process's
-// (both threads), not the calling thread's.
-// Second argument: the overlap test deferred to each finished patch (1, the default) or run at
-// every step (0, the same patches).
-BENCHMARK(BM_LappedTexture)
-  ->ArgNames({ "", "deferred" })
-  ->Args({ 2560, 1 })
-  ->Args({ 667900, 1 })
-  ->Args({ 4007400, 1 })
-  ->Args({ 4007400, 0 })
-  ->Unit(benchmark::kMillisecond)
-  ->MeasureProcessCPUTime()
-  ->UseRealTime();
-
-BENCHMARK(BM_LappedTextureCold)
+BENCHMARK(BM_DualGraphMeshopt)
   ->Arg(2560)
   ->Arg(667900)
   ->Arg(4007400)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
+// The mapping grows two halves of a large mesh at once: its CPU column is the whole process's
+// (both threads), not the calling thread's.
+// Second argument: the overlap test deferred to each finished patch (1, the default) or run at
+// every step (0, the same patches); third: the threads (0: all cores).
+BENCHMARK(BM_LappedTexture)
+  ->ArgNames({ "", "deferred", "threads" })
+  ->Args({ 2560, 1, 1 })
+  ->Args({ 667900, 1, 0 })
+  ->Args({ 4007400, 1, 1 })
+  ->Args({ 4007400, 1, 2 })
+  ->Args({ 4007400, 0, 2 })
+  ->Unit(benchmark::kMillisecond)
+  ->MeasureProcessCPUTime()
+  ->UseRealTime();
+BENCHMARK(BM_LappedTextureCold)
+  ->ArgNames({ "", "threads" })
+  ->Args({ 2560, 1 })
+  ->Args({ 667900, 0 })
+  ->Args({ 4007400, 1 })
+  ->Args({ 4007400, 2 })
+  ->Unit(benchmark::kMillisecond)
+  ->MeasureProcessCPUTime()
+  ->UseRealTime();
 
-BENCHMARK_MAIN();
+LUMEN_BENCHMARK_MAIN();
