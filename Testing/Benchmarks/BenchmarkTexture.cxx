@@ -229,7 +229,7 @@ void BM_DualGraphVtkEdgeNeighbors(benchmark::State& state)
 }
 
 /// meshoptimizer's answer read as edge neighbours: for edge k of triangle t it gives the vertex
-/// of the triangle across that edge that is not on it (or a vertex of t itself on a boundary).
+/// of the triangle across that edge that is not on it (or the edge's first vertex on a boundary).
 /// Compares, edge by edge, with the third corner of Lumen's neighbour across the same edge.
 bool SameAsMeshopt(const Tube& tube, const lumen::mesh::DualGraph& graph,
   const std::vector<unsigned int>& adjacency, size_t& differing)
@@ -243,7 +243,7 @@ bool SameAsMeshopt(const Tube& tube, const lumen::mesh::DualGraph& graph,
       const std::int32_t n = graph.EdgeNeighbor[3 * t + k];
       const vtkIdType a = c[3 * t + k];
       const vtkIdType b = c[3 * t + (k + 1) % 3];
-      vtkIdType expected = c[3 * t + (k + 2) % 3]; // meshoptimizer's mark of a boundary edge
+      vtkIdType expected = a; // meshoptimizer marks a boundary edge with its first vertex
       if (n >= 0)
       {
         for (int j = 0; j < 3; ++j)
