@@ -241,7 +241,7 @@ constexpr int PeerPlanes = 50;
 
 /// The peer's plane: one of PeerPlanes of Lumen's planes, evenly spread over the march after its
 /// first. The first plane is left out: its centroid is 1.9e-4 mm from vtkCutter's (every other
-/// plane's within 1e-9 mm), a difference not yet explained.
+/// plane's within 1e-12 mm), a difference not yet explained.
 const lumen::path::SliceCentroid& PeerPlane(const Fixture& f, int i)
 {
   return f.Centroids[1 + static_cast<size_t>(i) * (f.Centroids.size() - 2) / (PeerPlanes - 1)];
@@ -427,14 +427,7 @@ void Tubes(benchmark::internal::Benchmark* b)
 }
 // Fixed iterations: with the time per plane as manual time, a minimum time would take hundreds.
 BENCHMARK(BM_LumenAdaptive200Planes)->Apply(Tubes)->Iterations(10)->UseManualTime();
-// On the 1000-ring tube the cut-only march parts from the traced one (centroids hundreds of mm
-// apart): only the 4M-triangle tube is compared.
-BENCHMARK(BM_LumenCut200Planes)
-  ->ArgName("rings")
-  ->Arg(2000)
-  ->Unit(benchmark::kMillisecond)
-  ->Iterations(2)
-  ->UseManualTime();
+BENCHMARK(BM_LumenCut200Planes)->Apply(Tubes)->Iterations(2)->UseManualTime();
 BENCHMARK(BM_LumenIndexBuild)->Apply(Tubes)->Iterations(1);
 BENCHMARK(BM_LumenAdaptive200PlanesWithIndex)->Apply(Tubes)->Iterations(1);
 BENCHMARK(BM_VtkCutter50Of200Planes)->Apply(Tubes)->Iterations(1)->UseManualTime();
