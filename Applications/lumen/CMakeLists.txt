@@ -13,6 +13,7 @@ add_executable(lumen
   lumenCommandEvaluate.cxx
   lumenCommandRender.cxx
   lumenCommandCoverage.cxx
+  lumenCommandBench.cxx
   lumenSegmentationFlags.cxx)
 target_link_libraries(lumen PRIVATE Lumen::Core Lumen::IO Lumen::Phantom CLI11::CLI11)
 target_link_libraries(lumen PRIVATE Lumen::Texture VTK::IOImage)

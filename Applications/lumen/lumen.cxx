@@ -56,6 +56,7 @@ int main(int argc, char** argv)
   commands.push_back(lumen::cli::AddRenderCommand(app));
   commands.push_back(lumen::cli::AddCoverageCommand(app));
   commands.push_back(lumen::cli::AddSweepCommand(app));
+  commands.push_back(lumen::cli::AddBenchCommand(app));
 
   if (argc > 1 && argv[1][0] != '-')
   {

@@ -38,6 +38,7 @@ Command AddPathCommand(CLI::App& parent);
 Command AddEvaluateCommand(CLI::App& parent);
 Command AddRenderCommand(CLI::App& parent);
 Command AddCoverageCommand(CLI::App& parent);
+Command AddBenchCommand(CLI::App& parent);
 
 /// Draws progress for a long step: a bar redrawn in place on a terminal, plain
 /// "lumen: <label>: 40%" lines every 10 % otherwise (logs, CI). Silent with --quiet.

@@ -11,8 +11,16 @@ lumen_add_gtest(lumenCliTests
     TestCliPhantom.cxx
     TestCliSweep.cxx
     TestCliCoverage.cxx
+    TestCliBench.cxx
   LIBRARIES Lumen::Core)
-add_dependencies(lumenCliTests lumen)
+add_dependencies(lumenCliTests lumen BenchmarkTexture)
+
+# The speed-regression guard: `lumen bench --quick --guard` on the guarded rows, ratios to a peer
+# measured in the same process (dual graph >= 5x VTK's edge neighbours, traced slice centroids
+# >= 50x vtkCutter), never absolute times.
+add_test(NAME Bench.SpeedGuard
+  COMMAND lumen bench --quick --guard --filter "guard")
+set_tests_properties(Bench.SpeedGuard PROPERTIES LABELS unit TIMEOUT 600 RUN_SERIAL TRUE)
 
 # `lumen render` and `lumen run`'s pictures open an offscreen window: one at a time on the shared
 # X display, like the rendering tests.
