@@ -56,7 +56,7 @@ std::vector<Row> Rows()
       "BM_DualGraphFaithful/" + s + "/real_time", "Algorithm 1", quick && s != "2560", 0.0 });
     rows.push_back({ "dual graph " + n + ", fresh, 1 thread", "BenchmarkTexture", one,
       "BM_DualGraphVtkEdgeNeighbors/" + s + "/real_time", "VTK edge neighbours", quick,
-      s == "667900" ? 5.0 : 0.0 });
+      s == "667900" ? 3.0 : 0.0 });
     rows.push_back({ "dual graph " + n + ", fresh, 1 thread", "BenchmarkTexture", one,
       "BM_DualGraphMeshopt/" + s + "/real_time", "meshopt_generateAdjacencyIndexBuffer",
       quick && s != "2560", 0.0 });

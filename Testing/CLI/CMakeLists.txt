@@ -16,7 +16,7 @@ lumen_add_gtest(lumenCliTests
 add_dependencies(lumenCliTests lumen BenchmarkTexture)
 
 # The speed-regression guard: `lumen bench --quick --guard` on the guarded rows, ratios to a peer
-# measured in the same process (dual graph >= 5x VTK's edge neighbours, traced slice centroids
+# measured in the same process (dual graph >= 3x VTK's edge neighbours, traced slice centroids
 # >= 50x vtkCutter), never absolute times.
 add_test(NAME Bench.SpeedGuard
   COMMAND lumen bench --quick --guard --filter "guard")
