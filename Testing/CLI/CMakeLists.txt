@@ -13,7 +13,8 @@ lumen_add_gtest(lumenCliTests
     TestCliCoverage.cxx
     TestCliBench.cxx
   LIBRARIES Lumen::Core)
-add_dependencies(lumenCliTests lumen BenchmarkTexture)
+# CliBench runs BenchmarkTexture; Bench.SpeedGuard (below) BenchmarkTexture and BenchmarkPath.
+add_dependencies(lumenCliTests lumen BenchmarkTexture BenchmarkPath)
 
 # The speed-regression guard: `lumen bench --quick --guard` on the guarded rows, ratios to a peer
 # measured in the same process (dual graph >= 3x VTK's edge neighbours, traced slice centroids
