@@ -505,10 +505,10 @@ ImageGeometry GetGrid(const PhantomParameters& parameters)
 namespace
 {
 
-/// Fills the volume and mask slice by slice on all cores (each slice's noise depends only on the
-/// seed and the voxel, so the bytes do not depend on the thread count).
-void Rasterise(
-  const SliceRasteriser& rasteriser, const ImageGeometry& grid, const Progress& progress)
+/// Fills the volume and mask slice by slice on `threads` threads (0: all cores; each slice's noise
+/// depends only on the seed and the voxel, so the bytes do not depend on the thread count).
+void Rasterise(const SliceRasteriser& rasteriser, const ImageGeometry& grid,
+  const Progress& progress, unsigned int threads)
 {
   const Progress rasterising = progress.Sub(0.0, 0.98, "voxels");
   const int slices = grid.Size[2];
@@ -546,7 +546,10 @@ void Rasterise(
       stop = true;
     }
   };
-  const unsigned int threads = std::clamp(std::thread::hardware_concurrency(), 1u, 16u);
+  if (threads == 0)
+  {
+    threads = std::clamp(std::thread::hardware_concurrency(), 1u, 16u);
+  }
   std::vector<std::thread> helpers;
   for (unsigned int t = 1; t < threads; ++t)
   {
@@ -638,7 +641,8 @@ Json FluidSeed(const Anatomy& shape, const Eigen::Vector3d& centre, const ImageG
 
 } // namespace
 
-Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
+Phantom Generate(
+  const PhantomParameters& parameters, const Progress& progress, unsigned int threads)
 {
   parameters.Validate();
   const Anatomy& shape = Anatomy::Get();
@@ -669,7 +673,7 @@ Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
     rasteriser.CT = static_cast<short*>(result.Volume->GetScalarPointer());
   }
 
-  Rasterise(rasteriser, grid, progress);
+  Rasterise(rasteriser, grid, progress, threads);
 
   const Eigen::Vector3d centre(FieldOfViewCentre[0], FieldOfViewCentre[1], FieldOfViewCentre[2]);
   const double length = shape.GetLength();

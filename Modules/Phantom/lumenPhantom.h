@@ -71,8 +71,11 @@ std::array<double, 3> DefaultSpacing(const std::string& size);
 /// The voxel grid the parameters give (origin: the first voxel's centre, LPS mm).
 ImageGeometry GetGrid(const PhantomParameters& parameters);
 
-/// Generates the phantom; deterministic for given parameters. Reports progress; cancellable.
-Phantom Generate(const PhantomParameters& parameters, const Progress& progress = {});
+/// Generates the phantom; deterministic for given parameters (the same bytes on any number of
+/// threads). `threads`: the threads that fill the slices (0: all cores). Reports progress;
+/// cancellable.
+Phantom Generate(
+  const PhantomParameters& parameters, const Progress& progress = {}, unsigned int threads = 0);
 
 /// Writes volume.nrrd, truth-mask.nrrd, truth-centerline.vtp, seeds.json and phantom.json (the
 /// effective parameters) into `folder`, all or nothing.
