@@ -15,11 +15,13 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <sys/wait.h>
@@ -28,6 +30,8 @@
 namespace
 {
 constexpr int Repetitions = 5;
+/// `lumen run` end to end in --quick: fewer runs (each is a whole pipeline run).
+constexpr int QuickCommandRuns = 2;
 
 struct Row
 {
@@ -39,6 +43,78 @@ struct Row
   bool Quick = false; // in --quick
   double Guard = 0.0; // --guard: peer median / Lumen median at least this (0: none)
 };
+
+/// The phantom's rows (one thread and all cores against the one-thread naive mask) and the
+/// segmentation's (the same front, the evolution alone, the initialisation's gain).
+void AddPhantomAndSegmentationRows(std::vector<Row>& rows)
+{
+  const std::string naive = "BM_NaiveMaskSmall/iterations:1";
+  const std::string naiveLabel = "whole-centreline-per-voxel mask, 1 thread";
+  for (const char* threads : { "1", "0" })
+  {
+    const std::string t = threads;
+    const std::string on = t == "1" ? ", 1 thread" : ", all cores";
+    rows.push_back({ "phantom, small 96x96x128" + on, "BenchmarkPhantom",
+      "BM_PhantomSmall/threads:" + t + "/min_time:0.500", naive, naiveLabel, true, 0.0 });
+  }
+  rows.push_back({ "phantom, medium 256x256x200, all cores", "BenchmarkPhantom",
+    "BM_PhantomMedium/threads:0/min_time:2.000", "BM_PhantomMedium/threads:1/min_time:2.000",
+    "the same on 1 thread", false, 0.0 });
+  for (const char* size : { "Small", "Medium" })
+  {
+    const std::string s = size;
+    const bool quick = s == "Small";
+    const std::string name = quick ? "small phantom" : "medium phantom";
+    const std::string bm = "BM_" + s + "_";
+    rows.push_back({ "segmentation, " + name + ", 4 seeds", "BenchmarkSegmentation",
+      bm + "Lumen/iterations:1", bm + "PlainGACFromFront/iterations:1",
+      "plain whole-volume GAC from Lumen's flooded front", quick, 0.0 });
+    rows.push_back({ "level-set evolution alone, " + name + ", same front and speed image",
+      "BenchmarkSegmentation", bm + "EvolveLumen/iterations:1", bm + "EvolvePlainGAC/iterations:1",
+      "plain GAC on the same inputs", quick, 0.0 });
+    rows.push_back({ "segmentation, " + name + ", 4 seeds (the initialisation's gain)",
+      "BenchmarkSegmentation", bm + "Lumen/iterations:1",
+      bm + "PlainGAC/iterations:1" + (quick ? "" : "/repeats:1"),
+      std::string("plain whole-volume GAC from the seeds' bubbles") + (quick ? "" : " (run once)"),
+      quick, 0.0 });
+  }
+}
+
+/// The rendering programs' rows (run under xvfb-run when there is no display, see NeedsDisplay)
+/// and the endoscope's collision query. Frames are medians of the programs' own timings.
+void AddRenderingRows(std::vector<Row>& rows)
+{
+  const std::string tube = "BM_TubeFrame/mode:";
+  rows.push_back(
+    { "frame, 667,900-triangle tube, shader texture, 800x600", "BenchmarkTextureRendering",
+      tube + "1/real_time", tube + "2/real_time", "lapped vtkTexture", true, 0.0 });
+  rows.push_back(
+    { "frame, 667,900-triangle tube, shader texture, 800x600", "BenchmarkTextureRendering",
+      tube + "1/real_time", tube + "0/real_time", "the same mesh untextured", true, 0.0 });
+  rows.push_back({ "model view, medium phantom's decimated surface, 1280x1024", "BenchmarkViews",
+    "BM_ModelView/lumen:1/real_time", "BM_ModelView/lumen:0/real_time",
+    "plain vtkPolyDataMapper actor", false, 0.0 });
+  rows.push_back({ "fly-through frame, medium phantom's lapped surface", "BenchmarkViews",
+    "BM_FlyThrough/lumen:1/real_time", "BM_FlyThrough/lumen:0/real_time",
+    "the same textured mesh as one actor", false, 0.0 });
+  const std::string fly = "BM_FlyThroughTube/mode:";
+  rows.push_back({ "fly-through frame, 667,900-triangle tube, still", "BenchmarkViews",
+    fly + "2/real_time", fly + "0/real_time", "the same mesh as one plain actor", false, 0.0 });
+  rows.push_back({ "fly-through frame, 667,900-triangle tube, moving", "BenchmarkViews",
+    fly + "1/real_time", fly + "0/real_time", "the same mesh as one plain actor", false, 0.0 });
+  rows.push_back({ "slice view outline", "BenchmarkViews", "BM_SliceOutline/lumen:1/real_time",
+    "BM_SliceOutline/lumen:0/real_time", "vtkCutter of the whole surface", false, 0.0 });
+  rows.push_back({ "viewer fly-through frame, 667,900-triangle tube, 1024x768", "BenchmarkViewer",
+    "BM_FlyThroughWindow/min_time:3.000/repeats:5",
+    "BM_FlyThroughOffscreen/min_time:3.000/repeats:5", "the offscreen scene alone", false, 0.0 });
+  for (const auto& [peer, label] : std::vector<std::pair<std::string, std::string>>{
+         { "BM_VtkImplicitPolyDataDistance", "vtkImplicitPolyDataDistance" },
+         { "BM_VtkStaticCellLocator", "vtkStaticCellLocator" } })
+  {
+    rows.push_back({ "endoscope wall query, 4M-triangle tube", "BenchmarkEndoscope",
+      "BM_LumenWallLocator", peer, label, false, 0.0 });
+  }
+}
 
 /// The table. Names are Google Benchmark's run names (the program's BENCHMARK lines).
 std::vector<Row> Rows()
@@ -111,15 +187,10 @@ std::vector<Row> Rows()
     "BM_LumenIndexBuild/rings:2000/iterations:1", "", "", false, 0.0 });
   rows.push_back(
     { "B-spline fit, 500 centroids", "BenchmarkPath", "BM_LumenSplineFit500", "", "", true, 0.0 });
-  rows.push_back({ "phantom, small 96x96x128", "BenchmarkPhantom", "BM_PhantomSmall/min_time:2.000",
-    "BM_NaiveMaskSmall/iterations:1", "whole-centreline-per-voxel mask, 1 thread", true, 0.0 });
-  rows.push_back({ "phantom, medium 256x256x200", "BenchmarkPhantom",
-    "BM_PhantomMedium/min_time:5.000", "", "", false, 0.0 });
-  rows.push_back({ "segmentation, medium phantom, 4 seeds", "BenchmarkSegmentation",
-    "BM_Medium_Lumen/iterations:1", "BM_Medium_PlainGAC/iterations:1/repeats:1",
-    "plain whole-volume GAC from the seeds' bubbles (run once)", false, 0.0 });
+  AddPhantomAndSegmentationRows(rows);
+  AddRenderingRows(rows);
   rows.push_back({ "lumen run phantom --size medium, end to end", "lumen",
-    "run phantom --size medium", "", "", false, 0.0 });
+    "run phantom --size medium", "", "", true, 0.0 });
   return rows;
 }
 
@@ -203,9 +274,17 @@ std::string Quote(const std::string& s)
   return q + "'";
 }
 
+/// Google Benchmark writes a counter's NaN or infinite statistics (the coefficient of variation of
+/// a counter that is 0 in every repetition) as bare NaN / inf, which is not JSON: null instead.
+std::string WithoutNonFiniteNumbers(const std::string& json)
+{
+  static const std::regex nonFinite(R"((:\s*)-?(NaN|nan|inf|Infinity)\b)");
+  return std::regex_replace(json, nonFinite, "$1null");
+}
+
 /// Runs one benchmark program on the names it is asked for; the repetitions' times (ms) by name.
-std::map<std::string, std::vector<double>> RunProgram(
-  const std::filesystem::path& program, const std::vector<std::string>& names)
+std::map<std::string, std::vector<double>> RunProgram(const std::filesystem::path& program,
+  const std::vector<std::string>& names, const std::string& prefix)
 {
   if (!std::filesystem::exists(program))
   {
@@ -217,13 +296,13 @@ std::map<std::string, std::vector<double>> RunProgram(
   {
     filter += (filter.empty() ? "" : "|") + name;
   }
-  const std::string command = Quote(program.string()) + " --benchmark_format=json" +
+  const std::string command = prefix + Quote(program.string()) + " --benchmark_format=json" +
     " --benchmark_repetitions=" + std::to_string(Repetitions) +
     " --benchmark_filter=" + Quote("^(" + filter + ")$");
   lumen::log::Info("bench: running " + program.filename().string() + " (" +
     std::to_string(names.size()) + " benchmarks)");
-  const lumen::Json output =
-    lumen::Json::parse(Capture(command, program.filename().string()), nullptr, false);
+  const lumen::Json output = lumen::Json::parse(
+    WithoutNonFiniteNumbers(Capture(command, program.filename().string())), nullptr, false);
   if (output.is_discarded() || !output.contains("benchmarks"))
   {
     throw lumen::Error("bench: " + program.filename().string() + " wrote no benchmark JSON");
@@ -244,17 +323,19 @@ std::map<std::string, std::vector<double>> RunProgram(
   return times;
 }
 
-/// `lumen <arguments> --out <temporary>` Repetitions times, wall time of each (ms).
-std::vector<double> RunLumenCommand(const std::string& arguments)
+/// `lumen <arguments> --out <temporary>` `runs` times, wall time of each (ms), the process's
+/// start and exit included.
+std::vector<double> RunLumenCommand(
+  const std::string& arguments, int runs, const std::string& prefix)
 {
   const auto lumen = ProgramFolder() / "lumen";
   std::vector<double> ms;
-  for (int i = 0; i < Repetitions; ++i)
+  for (int i = 0; i < runs; ++i)
   {
     const auto out = std::filesystem::temp_directory_path() /
       ("lumen-bench-" + std::to_string(getpid()) + "-" + std::to_string(i));
     const auto start = std::chrono::steady_clock::now();
-    Capture(Quote(lumen.string()) + " -q " + arguments + " --out " + Quote(out.string()),
+    Capture(prefix + Quote(lumen.string()) + " -q " + arguments + " --out " + Quote(out.string()),
       "lumen " + arguments);
     ms.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
@@ -277,6 +358,37 @@ std::string FormatStatistics(const Statistics& s)
   return FormatMs(s.Median) + " (" + FormatMs(s.Min) + " – " + FormatMs(s.Max) + ")";
 }
 
+/// The programs that open a window (and `lumen run`, whose pictures render offscreen through X).
+bool NeedsDisplay(const std::string& program)
+{
+  return program == "BenchmarkTextureRendering" || program == "BenchmarkViews" ||
+    program == "BenchmarkViewer" || program == "lumen";
+}
+
+/// What to run a program that needs a display under: nothing when there is a display, else
+/// xvfb-run (a virtual X server on a free display number). Empty optional: no display and no
+/// xvfb-run, so those rows are skipped.
+std::optional<std::string> DisplayPrefix()
+{
+  const char* display = std::getenv("DISPLAY");
+  if (display && *display)
+  {
+    return std::string();
+  }
+  const char* path = std::getenv("PATH");
+  std::stringstream folders(path ? path : "");
+  std::string folder;
+  while (std::getline(folders, folder, ':'))
+  {
+    const auto xvfb = std::filesystem::path(folder) / "xvfb-run";
+    if (!folder.empty() && access(xvfb.c_str(), X_OK) == 0)
+    {
+      return Quote(xvfb.string()) + " -a -s '-screen 0 1920x1200x24' ";
+    }
+  }
+  return std::nullopt;
+}
+
 struct BenchOptions
 {
   bool Quick = false;
@@ -285,7 +397,9 @@ struct BenchOptions
   std::string Filter;
 };
 
-void RunBench(const BenchOptions& options)
+/// The table's rows that --quick and --filter choose, less those that need a display when there
+/// is none and no xvfb-run (said in a message). `prefix`: what those programs run under.
+std::vector<Row> ChooseRows(const BenchOptions& options, std::optional<std::string>& prefix)
 {
   std::vector<Row> rows;
   std::regex filter;
@@ -310,7 +424,30 @@ void RunBench(const BenchOptions& options)
   {
     throw lumen::ParameterError("--filter: no row of the table matches '" + options.Filter + "'");
   }
-  // Each program once, on every benchmark its rows name: peers in the same process and run.
+  prefix = DisplayPrefix();
+  if (!prefix)
+  {
+    const auto skipped = std::remove_if(
+      rows.begin(), rows.end(), [](const Row& row) { return NeedsDisplay(row.Program); });
+    if (skipped != rows.end())
+    {
+      lumen::log::Warning("bench: skipped " + std::to_string(rows.end() - skipped) +
+        " rows (the rendering programs and lumen run): no DISPLAY and no xvfb-run on the PATH");
+      rows.erase(skipped, rows.end());
+    }
+    if (rows.empty())
+    {
+      throw lumen::Error("bench: every chosen row needs a display");
+    }
+  }
+  return rows;
+}
+
+/// Runs each program once on every benchmark its rows name (peers in the same process and run);
+/// the times (ms) by "program name".
+std::map<std::string, std::vector<double>> Measure(
+  const std::vector<Row>& rows, bool quick, const std::string& displayPrefix)
+{
   std::map<std::string, std::vector<std::string>> names;
   for (const Row& row : rows)
   {
@@ -336,20 +473,30 @@ void RunBench(const BenchOptions& options)
   std::map<std::string, std::vector<double>> times;
   for (const auto& [program, list] : names)
   {
+    const std::string prefix = NeedsDisplay(program) ? displayPrefix : std::string();
     if (program == "lumen")
     {
       for (const std::string& arguments : list)
       {
         lumen::log::Info("bench: running lumen " + arguments);
-        times["lumen " + arguments] = RunLumenCommand(arguments);
+        times["lumen " + arguments] =
+          RunLumenCommand(arguments, quick ? QuickCommandRuns : Repetitions, prefix);
       }
       continue;
     }
-    for (auto& [name, ms] : RunProgram(folder / program, list))
+    for (auto& [name, ms] : RunProgram(folder / program, list, prefix))
     {
       times[program + " " + name] = std::move(ms);
     }
   }
+  return times;
+}
+
+void RunBench(const BenchOptions& options)
+{
+  std::optional<std::string> prefix;
+  const std::vector<Row> rows = ChooseRows(options, prefix);
+  const auto times = Measure(rows, options.Quick, prefix.value_or(std::string()));
   lumen::Json table = lumen::Json::array();
   std::vector<std::string> failures;
   std::cout << "| what | Lumen: median (min – max) | peer: median (min – max) | ratio |\n"

@@ -11,10 +11,10 @@
 //   Lumen's Evolve() against the plain filter. Same front, same speed image: the iterations must
 //   be equal and the masks agree (Dice >= 0.999).
 // - The gain of Lumen's initialisation: Lumen whole against the plain filter from the seeds'
-//   bubbles (the whole tract has to be crossed by the front; minutes on the medium phantom, so
-//   run once). These fronts end in different places (the bubbles' front creeps into the tract's
-//   narrow ends more slowly), so only their agreement with the truth is checked (Dice >= 0.95
-//   each, and within 0.01 of each other).
+//   bubbles, whose front has to cross the whole tract (minutes on the medium phantom, so run
+//   once there). The two fronts reach the wall along different paths and the stop rule halts each
+//   on its own, so they are required to agree less closely (Dice >= 0.99; 0.9996 measured on the
+//   small phantom, 0.9999 on the medium one).
 // A failed check is a benchmark error and the program exits with 1 (lumenBenchmarkCheck.h).
 // Counters: Dice between the results and against the phantom's truth, iterations, phase times.
 #include "lumenBenchmarkCheck.h"
