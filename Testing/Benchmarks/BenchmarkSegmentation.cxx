@@ -9,7 +9,11 @@
 //   (Dice >= 0.999): they start from the same front and differ only in the box the front moves in.
 // - The evolution alone on identical inputs (the whole volume's speed image and flooded front):
 //   Lumen's Evolve() against the plain filter. Same front, same speed image: the iterations must
-//   be equal and the masks agree (Dice >= 0.999).
+//   be equal and the masks agree (Dice >= 0.999). Lumen's evolution is the same ITK filter (with
+//   the speed image read in place rather than copied) plus what the plain one does not do: the
+//   leak watch (lumenLevelSetLeak.h keeps the front of every check to restore the last one
+//   before a leak), progress and cancel checkpoints and the level set copied back to VTK, so on
+//   the same inputs it is somewhat slower; its gain is the box and the flooded front.
 // - The gain of Lumen's initialisation: Lumen whole against the plain filter from the seeds'
 //   bubbles, whose front has to cross the whole tract (minutes on the medium phantom, so run
 //   once there). The two fronts reach the wall along different paths and the stop rule halts each

@@ -1,8 +1,11 @@
 // `lumen bench` as a user runs it: one row of the quick table (the 2,560-triangle dual graph
 // against VTK's edge neighbours, seconds to run) printed and written as JSON with its median,
-// spread and ratio; a filter matching no row is a usage error.
+// spread and ratio; a filter matching no row is a usage error; without a display or xvfb-run the
+// rendering rows are skipped with a warning.
 #include "lumenJson.h"
 #include "lumenTestSupport.h"
+
+#include <cstdlib>
 
 using lumen::test::RunLumen;
 using lumen::test::ScratchFolder;
@@ -47,4 +50,28 @@ TEST(CliBench, QuickRowPrintedAndWrittenAsJson)
 TEST(CliBench, FilterMatchingNoRowIsAUsageError)
 {
   EXPECT_LUMEN_ERROR(RunLumen({ "bench", "--filter", "no such row" }), 2, "--filter");
+}
+
+TEST(CliBench, RenderingRowsSkippedWithoutDisplayOrXvfb)
+{
+  // No display and no xvfb-run on the PATH: the rendering rows are left out with a warning, the
+  // others are still measured.
+  const char* path = std::getenv("PATH");
+  const char* display = std::getenv("DISPLAY");
+  const std::string savedPath = path ? path : "";
+  const std::string savedDisplay = display ? display : "";
+  setenv("PATH", "/nonexistent", 1);
+  unsetenv("DISPLAY");
+  const auto r = RunLumen({ "bench", "--quick", "--filter",
+    "^frame, 667,900-triangle tube|^dual graph 2,560, fresh, 1 thread \\| VTK" });
+  setenv("PATH", savedPath.c_str(), 1);
+  if (display)
+  {
+    setenv("DISPLAY", savedDisplay.c_str(), 1);
+  }
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_NE(r.Err.find("skipped 2 rows"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Out.find("| dual graph 2,560, fresh, 1 thread | "), std::string::npos) << r.Out;
+  EXPECT_EQ(r.Out.find("frame"), std::string::npos) << r.Out;
+  EXPECT_EQ(lumen::test::CountLines(r.Out), 3) << r.Out;
 }
