@@ -13,7 +13,8 @@
 //   the speed image read in place rather than copied) plus what the plain one does not do: the
 //   leak watch (lumenLevelSetLeak.h keeps the front of every check to restore the last one
 //   before a leak), progress and cancel checkpoints and the level set copied back to VTK, so on
-//   the same inputs it is somewhat slower; its gain is the box and the flooded front.
+//   the same inputs it is no faster (0.8x to 1.1x the plain filter's speed in two runs on the
+//   small phantom at a load average of 12); its gain is the box and the flooded front.
 // - The gain of Lumen's initialisation: Lumen whole against the plain filter from the seeds'
 //   bubbles, whose front has to cross the whole tract (minutes on the medium phantom, so run
 //   once there). The two fronts reach the wall along different paths and the stop rule halts each
