@@ -580,12 +580,13 @@ Json FluidSeed(const Anatomy& shape, const Eigen::Vector3d& centre, const ImageG
 
 } // namespace
 
-Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
+Phantom Generate(
+  const PhantomParameters& parameters, const Progress& progress, unsigned int threads)
 {
   parameters.Validate();
   if (parameters.Organ != "upper-gi")
   {
-    return GenerateTubePhantom(parameters, progress);
+    return GenerateTubePhantom(parameters, progress, threads);
   }
   const Anatomy& shape = Anatomy::Get();
   const ImageGeometry grid = GetGrid(parameters);
@@ -628,7 +629,7 @@ Phantom Generate(const PhantomParameters& parameters, const Progress& progress)
       return [&rasteriser, scratch](int k)
       { rasteriser.Fill(k, (*scratch)[0], (*scratch)[1], (*scratch)[2]); };
     },
-    progress);
+    progress, threads);
 
   const Eigen::Vector3d centre(FieldOfViewCentre[0], FieldOfViewCentre[1], FieldOfViewCentre[2]);
   const double length = shape.GetLength();

@@ -74,8 +74,8 @@ Json PointJson(const std::string& name, const Eigen::Vector3d& point, double rad
   return j;
 }
 
-void ForEachSlice(
-  int slices, const std::function<std::function<void(int)>()>& makeWorker, const Progress& progress)
+void ForEachSlice(int slices, const std::function<std::function<void(int)>()>& makeWorker,
+  const Progress& progress, unsigned int threads)
 {
   const Progress rasterising = progress.Sub(0.0, 0.98, "voxels");
   std::atomic<int> next{ 0 };
@@ -111,7 +111,10 @@ void ForEachSlice(
       stop = true;
     }
   };
-  const unsigned int threads = std::clamp(std::thread::hardware_concurrency(), 1u, 16u);
+  if (threads == 0)
+  {
+    threads = std::clamp(std::thread::hardware_concurrency(), 1u, 16u);
+  }
   std::vector<std::thread> helpers;
   for (unsigned int t = 1; t < threads; ++t)
   {

@@ -49,14 +49,16 @@ vtkSmartPointer<vtkImageData> NewImage(const ImageGeometry& grid, int type, int 
 Json PointJson(const std::string& name, const Eigen::Vector3d& point, double radius, double s,
   const ImageGeometry& grid);
 
-/// Calls a worker for every slice k in [0, slices) on all cores (up to 16 threads); `makeWorker`
-/// is called once per thread, so each worker owns its scratch memory. Reports progress to
-/// [0, 0.98] of `progress`, stops on cancel (CancelledError) and rethrows a worker's exception.
+/// Calls a worker for every slice k in [0, slices) on `threads` threads (0: all cores, up to 16);
+/// `makeWorker` is called once per thread, so each worker owns its scratch memory. Reports
+/// progress to [0, 0.98] of `progress`, stops on cancel (CancelledError) and rethrows a worker's
+/// exception.
 void ForEachSlice(int slices, const std::function<std::function<void(int)>()>& makeWorker,
-  const Progress& progress);
+  const Progress& progress, unsigned int threads = 0);
 
-/// The airway or colon phantom (lumenPhantomOrgans.cxx).
-Phantom GenerateTubePhantom(const PhantomParameters& parameters, const Progress& progress);
+/// The airway or colon phantom (lumenPhantomOrgans.cxx), its slices filled on `threads` threads.
+Phantom GenerateTubePhantom(
+  const PhantomParameters& parameters, const Progress& progress, unsigned int threads);
 
 } // namespace detail
 } // namespace phantom

@@ -344,7 +344,8 @@ const TubeTree& OrganTree(const std::string& organ, bool collapsed)
 namespace detail
 {
 
-Phantom GenerateTubePhantom(const PhantomParameters& parameters, const Progress& progress)
+Phantom GenerateTubePhantom(
+  const PhantomParameters& parameters, const Progress& progress, unsigned int threads)
 {
   const bool airway = parameters.Organ == "airway";
   const TubeTree& tree = OrganTree(parameters.Organ, parameters.Collapsed);
@@ -379,7 +380,7 @@ Phantom GenerateTubePhantom(const PhantomParameters& parameters, const Progress&
       return [&rasteriser, scratch](int k)
       { rasteriser.Fill(k, (*scratch)[0], (*scratch)[1], (*scratch)[2]); };
     },
-    progress);
+    progress, threads);
 
   result.Centerline = TreeCenterline(tree, centre);
   result.Seeds = TreeSeeds(tree, airway, centre, grid);

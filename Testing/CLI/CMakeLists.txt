@@ -12,8 +12,17 @@ lumen_add_gtest(lumenCliTests
     TestCliCoverage.cxx
     TestCliHostile.cxx
     TestCliHostileMesh.cxx
+    TestCliBench.cxx
   LIBRARIES Lumen::Core VTK::CommonDataModel VTK::IOXML)
-add_dependencies(lumenCliTests lumen)
+# CliBench runs BenchmarkTexture; Bench.SpeedGuard (below) BenchmarkTexture and BenchmarkPath.
+add_dependencies(lumenCliTests lumen BenchmarkTexture BenchmarkPath)
+
+# The speed-regression guard: `lumen bench --quick --guard` on the guarded rows, ratios to a peer
+# measured in the same process (dual graph >= 3x VTK's edge neighbours, traced slice centroids
+# >= 50x vtkCutter), never absolute times.
+add_test(NAME Bench.SpeedGuard
+  COMMAND lumen bench --quick --guard --filter "guard")
+set_tests_properties(Bench.SpeedGuard PROPERTIES LABELS unit TIMEOUT 600 RUN_SERIAL TRUE)
 
 # `lumen run` whole and interrupted: its files are read back (IO) and its path checked against
 # the phantom's analytic lumen (Phantom).
