@@ -616,20 +616,7 @@ Phantom Generate(
     rasteriser.CT = static_cast<short*>(result.Volume->GetScalarPointer());
   }
 
-  const size_t pixels = static_cast<size_t>(grid.Size[0]) * grid.Size[1];
-  detail::ForEachSlice(
-    grid.Size[2],
-    [&]
-    {
-      auto scratch = std::make_shared<std::array<std::vector<float>, 3>>();
-      for (auto& v : *scratch)
-      {
-        v.resize(pixels);
-      }
-      return [&rasteriser, scratch](int k)
-      { rasteriser.Fill(k, (*scratch)[0], (*scratch)[1], (*scratch)[2]); };
-    },
-    progress, threads);
+  detail::FillSlices(rasteriser, grid, progress, threads);
 
   const Eigen::Vector3d centre(FieldOfViewCentre[0], FieldOfViewCentre[1], FieldOfViewCentre[2]);
   const double length = shape.GetLength();

@@ -13,9 +13,12 @@
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace lumen
 {
@@ -55,6 +58,28 @@ Json PointJson(const std::string& name, const Eigen::Vector3d& point, double rad
 /// exception.
 void ForEachSlice(int slices, const std::function<std::function<void(int)>()>& makeWorker,
   const Progress& progress, unsigned int threads = 0);
+
+/// Fills every slice with `rasteriser.Fill(k, distance, arc, width)`, each thread with its own
+/// three scratch rows of the slice's size (see ForEachSlice).
+template <typename Rasteriser>
+void FillSlices(const Rasteriser& rasteriser, const ImageGeometry& grid, const Progress& progress,
+  unsigned int threads)
+{
+  const size_t pixels = static_cast<size_t>(grid.Size[0]) * grid.Size[1];
+  ForEachSlice(
+    grid.Size[2],
+    [&]
+    {
+      auto scratch = std::make_shared<std::array<std::vector<float>, 3>>();
+      for (auto& v : *scratch)
+      {
+        v.resize(pixels);
+      }
+      return [&rasteriser, scratch](int k)
+      { rasteriser.Fill(k, (*scratch)[0], (*scratch)[1], (*scratch)[2]); };
+    },
+    progress, threads);
+}
 
 /// The airway or colon phantom (lumenPhantomOrgans.cxx), its slices filled on `threads` threads.
 Phantom GenerateTubePhantom(

@@ -367,20 +367,7 @@ Phantom GenerateTubePhantom(
   rasteriser.Mask = static_cast<unsigned char*>(result.Mask->GetScalarPointer());
   rasteriser.HalfHeight = 0.5 * FieldOfViewOf(parameters.Organ)[1];
   rasteriser.Prepare();
-  const size_t pixels = static_cast<size_t>(grid.Size[0]) * grid.Size[1];
-  ForEachSlice(
-    grid.Size[2],
-    [&]
-    {
-      auto scratch = std::make_shared<std::array<std::vector<float>, 3>>();
-      for (auto& v : *scratch)
-      {
-        v.resize(pixels);
-      }
-      return [&rasteriser, scratch](int k)
-      { rasteriser.Fill(k, (*scratch)[0], (*scratch)[1], (*scratch)[2]); };
-    },
-    progress, threads);
+  FillSlices(rasteriser, grid, progress, threads);
 
   result.Centerline = TreeCenterline(tree, centre);
   result.Seeds = TreeSeeds(tree, airway, centre, grid);

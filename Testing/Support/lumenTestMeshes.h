@@ -4,6 +4,7 @@
 #define lumenTestMeshes_h
 
 #include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkFloatArray.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
@@ -25,6 +26,31 @@ namespace lumen
 {
 namespace test
 {
+
+/// Each polyline of `data` as its own polydata.
+inline std::vector<vtkSmartPointer<vtkPolyData>> Lines(vtkPolyData* data)
+{
+  std::vector<vtkSmartPointer<vtkPolyData>> lines;
+  auto it = vtk::TakeSmartPointer(data->GetLines()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    cells->InsertNextCell(size);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      cells->InsertCellPoint(points->InsertNextPoint(data->GetPoint(ids[k])));
+    }
+    auto line = vtkSmartPointer<vtkPolyData>::New();
+    line->SetPoints(points);
+    line->SetLines(cells);
+    lines.push_back(line);
+  }
+  return lines;
+}
 
 inline vtkSmartPointer<vtkPolyData> MakePolyData(
   const std::vector<double>& xyz, const std::vector<vtkIdType>& triangles)

@@ -10,6 +10,7 @@
 #include "lumenMeshIO.h"
 #include "lumenPath.h"
 #include "lumenSurface.h"
+#include "lumenTestMeshes.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeIO.h"
 
@@ -30,31 +31,6 @@
 
 namespace
 {
-/// Each polyline of `data` as its own polydata.
-std::vector<vtkSmartPointer<vtkPolyData>> Lines(vtkPolyData* data)
-{
-  std::vector<vtkSmartPointer<vtkPolyData>> lines;
-  auto it = vtk::TakeSmartPointer(data->GetLines()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType size = 0;
-    const vtkIdType* ids = nullptr;
-    it->GetCurrentCell(size, ids);
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkCellArray> cells;
-    cells->InsertNextCell(size);
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      cells->InsertCellPoint(points->InsertNextPoint(data->GetPoint(ids[k])));
-    }
-    auto line = vtkSmartPointer<vtkPolyData>::New();
-    line->SetPoints(points);
-    line->SetLines(cells);
-    lines.push_back(line);
-  }
-  return lines;
-}
-
 class AirwayTree : public ::testing::Test
 {
 protected:
@@ -87,7 +63,7 @@ TEST_F(AirwayTree, PathsFromTheTracheaToTheBranchTipsStayInside)
   double bounds[6];
   Surface->GetBounds(bounds);
   int inside = 0;
-  const auto lines = Lines(result.Path);
+  const auto lines = lumen::test::Lines(result.Path);
   for (const auto& line : lines)
   {
     int in = 0;
@@ -194,7 +170,7 @@ TEST(AortaBranches, BothIliacRoutesNearVmtk)
   parameters.AllBranches = true;
   const auto result = lumen::path::ComputePath(surface, parameters);
   std::map<int, double> best; // reference line -> smallest mean distance of a path to it
-  for (const auto& line : Lines(result.Path))
+  for (const auto& line : lumen::test::Lines(result.Path))
   {
     const auto e = lumen::path::EvaluatePath(line, reference, surface);
     EXPECT_EQ(e.InsideFraction, 1.0);

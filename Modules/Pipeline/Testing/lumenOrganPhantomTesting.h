@@ -8,6 +8,7 @@
 #include "lumenPhantom.h"
 #include "lumenPhantomTubes.h"
 #include "lumenSurface.h"
+#include "lumenTestMeshes.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -86,31 +87,6 @@ inline vtkSmartPointer<vtkPolyData> RouteCenterline(
   result->SetPoints(points);
   result->SetLines(lines);
   return result;
-}
-
-/// Each polyline of `data` as its own polydata.
-inline std::vector<vtkSmartPointer<vtkPolyData>> Lines(vtkPolyData* data)
-{
-  std::vector<vtkSmartPointer<vtkPolyData>> lines;
-  auto it = vtk::TakeSmartPointer(data->GetLines()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType size = 0;
-    const vtkIdType* ids = nullptr;
-    it->GetCurrentCell(size, ids);
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkCellArray> cells;
-    cells->InsertNextCell(size);
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      cells->InsertCellPoint(points->InsertNextPoint(data->GetPoint(ids[k])));
-    }
-    auto line = vtkSmartPointer<vtkPolyData>::New();
-    line->SetPoints(points);
-    line->SetLines(cells);
-    lines.push_back(line);
-  }
-  return lines;
 }
 
 /// A point of the phantom's volume (LPS mm) in the coordinates of its analytic tree.
