@@ -374,7 +374,7 @@ Phantom GenerateTubePhantom(
   result.Seeds["organ"] = parameters.Organ;
   // The union of the round cones has no closed-form volume: the exact mask's.
   const auto* mask = rasteriser.Mask;
-  const size_t voxels = pixels * static_cast<size_t>(grid.Size[2]);
+  const size_t voxels = static_cast<size_t>(grid.Size[0]) * grid.Size[1] * grid.Size[2];
   result.AnalyticLumenVolumeMl = static_cast<double>(std::count(mask, mask + voxels, 1)) *
     grid.Spacing[0] * grid.Spacing[1] * grid.Spacing[2] / 1000.0;
   result.Seeds["lumen_volume_ml"] = result.AnalyticLumenVolumeMl;

@@ -245,7 +245,7 @@ TEST(CliHostile, AnOutputFolderThatCannotBeWrittenIsOneLineAndNothingIsWritten)
   WriteBytes(scratch / "in.nrrd", Nrrd("(1,0,0) (0,1,0) (0,0,1)", 8));
   // A folder whose path goes through a regular file: refused for root too.
   WriteBytes(scratch / "file.txt", "not a folder");
-  auto r = RunLumen({ "convert", (scratch / "in.nrrd").string(),
+  auto r = RunLumen({ "convert", "-q", (scratch / "in.nrrd").string(),
     (scratch / "file.txt" / "sub" / "out.nrrd").string() });
   EXPECT_EQ(r.ExitCode, 1) << r.Err;
   EXPECT_EQ(lumen::test::CountLines(r.Err), 1) << r.Err;
@@ -270,8 +270,8 @@ TEST(CliHostile, AnOutputFolderThatCannotBeWrittenIsOneLineAndNothingIsWritten)
     fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
       fs::perms::others_read | fs::perms::others_exec);
   const bool root = ::geteuid() == 0;
-  r = RunLumenInChild({ "convert", (scratch / "in.nrrd").string(), (folder / "out.nrrd").string() },
-    scratch,
+  r = RunLumenInChild(
+    { "convert", "-q", (scratch / "in.nrrd").string(), (folder / "out.nrrd").string() }, scratch,
     [root]
     {
       if (root && (::setgid(65534) != 0 || ::setuid(65534) != 0))
@@ -310,7 +310,12 @@ TEST(CliHostile, AOneVoxelVolumeIsRefusedBySegmentAndRunNamingTheMinimumSize)
   EXPECT_EQ(r.ExitCode, 1) << r.Err;
   EXPECT_NE(LastLine(r.Err).find(needle), std::string::npos) << r.Err;
   EXPECT_FALSE(std::filesystem::exists(scratch / "mask.nrrd"));
-  EXPECT_EQ(CountFiles(scratch.path()), 1u);
+  // `run` keeps its completed source stage (run.json and the volume it read); the refused
+  // segmentation leaves nothing.
+  EXPECT_TRUE(std::filesystem::exists(scratch / "out" / "volume.nrrd"));
+  EXPECT_TRUE(std::filesystem::exists(scratch / "out" / "run.json"));
+  EXPECT_EQ(CountFiles(scratch / "out"), 2u);
+  EXPECT_EQ(CountFiles(scratch.path()), 3u);
 }
 
 TEST(CliHostile, ParameterFilesWithFractionsHugeNumbersWrongTypesOrNoiseAreNamed)

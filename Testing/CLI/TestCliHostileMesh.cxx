@@ -106,10 +106,10 @@ TEST(CliHostileMesh, TheCleanTubeHasAPathAndATextureWithoutMeshWarnings)
   const std::string tube = Write(Tube(), scratch / "tube.vtp");
   const auto path = Path(tube, scratch / "out" / "path.vtp");
   ASSERT_EQ(path.ExitCode, 0) << path.Err;
-  EXPECT_EQ(path.Err.find("tube.vtp:"), std::string::npos) << path.Err;
+  EXPECT_EQ(path.Err.find("warning"), std::string::npos) << path.Err;
   const auto texture = Texture(tube, scratch / "out" / "textured.vtp");
   ASSERT_EQ(texture.ExitCode, 0) << texture.Err;
-  EXPECT_EQ(texture.Err.find("tube.vtp:"), std::string::npos) << texture.Err;
+  EXPECT_EQ(texture.Err.find("warning"), std::string::npos) << texture.Err;
 }
 
 TEST(CliHostileMesh, NaNAndInfinitePointsAreRefusedWithTheirCount)
@@ -172,8 +172,10 @@ TEST(CliHostileMesh, DuplicateAndZeroAreaTrianglesAreRemovedWithAWarning)
   ASSERT_EQ(texture.ExitCode, 0) << texture.Err;
   EXPECT_EQ(CountOf(texture.Err, "dirty.vtp: removed 7 duplicate triangles"), 1u) << texture.Err;
   EXPECT_EQ(CountOf(texture.Err, "dirty.vtp: removed 5 zero-area triangles"), 1u) << texture.Err;
-  EXPECT_NE(texture.Out.find("triangles: " + std::to_string(2 * Sides * Rings)), std::string::npos)
-    << texture.Out;
+  // The summary (on standard error, with the progress) counts the triangles kept.
+  EXPECT_NE(
+    texture.Err.find("triangles: " + std::to_string(2 * Sides * Rings) + " in"), std::string::npos)
+    << texture.Err;
 }
 
 TEST(CliHostileMesh, NonManifoldEdgesAreCountedAndNamed)
@@ -188,8 +190,10 @@ TEST(CliHostileMesh, NonManifoldEdgesAreCountedAndNamed)
     mesh->GetPolys()->InsertNextCell({ Id(i, 0), Id(i + 1, 0), tip });
   }
   const std::string file = Write(mesh, scratch / "fins.vtp");
-  const std::string defect = "fins.vtp: 4 edges are non-manifold (three or more triangles on one "
-                             "edge";
+  // The warning names the mesh file as given on the command line.
+  const std::string defect = file +
+    ": 4 edges are non-manifold (three or more triangles on one "
+    "edge";
   // Either a result with the warning, or an error that names the defect before anything else.
   const auto expect = [&](const lumen::test::RunResult& r, const std::filesystem::path& out)
   {

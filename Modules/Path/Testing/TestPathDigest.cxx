@@ -58,7 +58,10 @@ TEST(PathDigest, HelixTube)
   parameters.End = { helix(4 * M_PI - 0.1).x(), helix(4 * M_PI - 0.1).y(),
     helix(4 * M_PI - 0.1).z() };
   parameters.PlaneSpacing = 1.5;
-  ExpectPathDigest(tube, parameters, 0x78a10ab082f46da8ULL, 0xb4524483bb54a236ULL);
+  // Since routes through branching lumens: the route graph of this helix finds a second tip, so
+  // its planes follow the route (213 centroids, clearance 1 x the radius everywhere) instead of
+  // the march (215 centroids, 0.999 x).
+  ExpectPathDigest(tube, parameters, 0xcfdbfd1cc46008e9ULL, 0xf33645a1d583f80eULL);
 }
 
 TEST(PathDigest, RefinedCornerOfAnLTube)

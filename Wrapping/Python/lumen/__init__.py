@@ -25,7 +25,8 @@ from .vtkLumenFilters import *  # noqa: F401,F403
 from .vtkLumenRendering import *  # noqa: F401,F403
 
 _PATH_KEYS = {"planes", "plane_spacing", "degree", "control_points", "step", "clearance",
-              "refinements", "allow_outside", "start", "end"}
+              "refinements", "allow_outside", "start", "end", "strict", "seed", "target",
+              "all_branches"}
 
 
 def configure_path_filters(centroids, spline, parameters):
@@ -39,6 +40,12 @@ def configure_path_filters(centroids, spline, parameters):
     unknown = sorted(set(parameters) - _PATH_KEYS)
     if unknown:
         raise ValueError("path." + unknown[0] + ": unknown parameter")
+    # The two filters march along one tube; routes through branches are lumen path's (and
+    # vtkLumenRun's). The first segmentation seed ("seed") only picks a tree's start.
+    if "target" in parameters or parameters.get("all_branches", False):
+        key = "target" if "target" in parameters else "all_branches"
+        raise ValueError("path." + key + ": routes through branches need lumen path or "
+                         "vtkLumenRun, not the slice-centroid and B-spline filters")
     planes = parameters.get("planes", "adaptive")
     if planes not in ("adaptive", "axis"):
         raise ValueError("path.planes: must be adaptive or axis, not " + repr(planes))
@@ -56,3 +63,4 @@ def configure_path_filters(centroids, spline, parameters):
     spline.SetMinimumClearanceRatio(parameters.get("clearance", 0.3))
     spline.SetMaximumNumberOfRefinements(parameters.get("refinements", 20))
     spline.SetAllowOutside(bool(parameters.get("allow_outside", False)))
+    spline.SetStrict(bool(parameters.get("strict", False)))
