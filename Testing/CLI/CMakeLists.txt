@@ -1,5 +1,10 @@
 # The `lumen` command line as a user runs it: exit codes, one-line errors, nothing written on
 # failure. Each subcommand has its own test file.
+# `lumen bench` is tested where the benchmark programs are built (not in the sanitizer build).
+set(lumen_cli_bench_test)
+if(LUMEN_BUILD_BENCHMARKS)
+  set(lumen_cli_bench_test TestCliBench.cxx)
+endif()
 lumen_add_gtest(lumenCliTests
   SOURCES
     TestCliGeneral.cxx
@@ -12,17 +17,21 @@ lumen_add_gtest(lumenCliTests
     TestCliCoverage.cxx
     TestCliHostile.cxx
     TestCliHostileMesh.cxx
-    TestCliBench.cxx
+    ${lumen_cli_bench_test}
   LIBRARIES Lumen::Core VTK::CommonDataModel VTK::IOXML)
-# CliBench runs BenchmarkTexture; Bench.SpeedGuard (below) BenchmarkTexture and BenchmarkPath.
-add_dependencies(lumenCliTests lumen BenchmarkTexture BenchmarkPath)
+add_dependencies(lumenCliTests lumen)
 
-# The speed-regression guard: `lumen bench --quick --guard` on the guarded rows, ratios to a peer
-# measured in the same process (dual graph >= 3x VTK's edge neighbours, traced slice centroids
-# >= 50x vtkCutter), never absolute times.
-add_test(NAME Bench.SpeedGuard
-  COMMAND lumen bench --quick --guard --filter "guard")
-set_tests_properties(Bench.SpeedGuard PROPERTIES LABELS unit TIMEOUT 600 RUN_SERIAL TRUE)
+if(LUMEN_BUILD_BENCHMARKS)
+  # CliBench runs BenchmarkTexture; Bench.SpeedGuard (below) BenchmarkTexture and BenchmarkPath.
+  add_dependencies(lumenCliTests BenchmarkTexture BenchmarkPath)
+
+  # The speed-regression guard: `lumen bench --quick --guard` on the guarded rows, ratios to a
+  # peer measured in the same process (dual graph >= 3x VTK's edge neighbours, traced slice
+  # centroids >= 50x vtkCutter), never absolute times.
+  add_test(NAME Bench.SpeedGuard
+    COMMAND lumen bench --quick --guard --filter "guard")
+  set_tests_properties(Bench.SpeedGuard PROPERTIES LABELS unit TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
 
 # `lumen run` whole and interrupted: its files are read back (IO) and its path checked against
 # the phantom's analytic lumen (Phantom).
