@@ -102,27 +102,12 @@ TEST_F(AirwayTree, RouteToTheNoduleEndsNearIt)
   auto nodule = lumen::io::ReadVolume(folder / "nodule.nii.gz");
   int dims[3];
   nodule->GetDimensions(dims);
-  double nearest = std::numeric_limits<double>::max();
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      for (int i = 0; i < dims[0]; ++i)
-      {
-        if (nodule->GetScalarComponentAsDouble(i, j, k, 0) > 0.0)
-        {
-          double x[3];
-          nodule->TransformIndexToPhysicalPoint(i, j, k, x);
-          nearest = std::min(nearest,
-            std::sqrt((x[0] - end[0]) * (x[0] - end[0]) + (x[1] - end[1]) * (x[1] - end[1]) +
-              (x[2] - end[2]) * (x[2] - end[2])));
-        }
-      }
-    }
-  }
   // The segmented tree does not reach the nodule: the best any route can do is bounded by the
-  // wall nearest the nodule, which the route's end must face across its branch.
+  // wall nearest the nodule, which the route's end must face across its branch. One pass over
+  // the nodule's voxels gives both distances.
   lumen::path::LumenClearance clearance(Surface);
+  const Eigen::Vector3d endPoint(end);
+  double nearest = std::numeric_limits<double>::max();
   double wallToNodule = std::numeric_limits<double>::max();
   for (int k = 0; k < dims[2]; ++k)
   {
@@ -134,7 +119,9 @@ TEST_F(AirwayTree, RouteToTheNoduleEndsNearIt)
         {
           double x[3];
           nodule->TransformIndexToPhysicalPoint(i, j, k, x);
-          wallToNodule = std::min(wallToNodule, clearance.SignedDistance(Eigen::Vector3d(x)));
+          const Eigen::Vector3d voxel(x);
+          nearest = std::min(nearest, (voxel - endPoint).norm());
+          wallToNodule = std::min(wallToNodule, clearance.SignedDistance(voxel));
         }
       }
     }
