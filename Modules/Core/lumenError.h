@@ -5,6 +5,7 @@
 #ifndef lumenError_h
 #define lumenError_h
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -61,6 +62,12 @@ public:
   {
   }
 };
+
+/// A file or folder name as error messages quote it: 'name'.
+inline std::string Quoted(const std::filesystem::path& path)
+{
+  return "'" + path.string() + "'";
+}
 
 } // namespace lumen
 

@@ -91,11 +91,6 @@ void VTKErrorCapture::Watch(vtkObject* object)
 namespace
 {
 
-std::string Quoted(const fs::path& path)
-{
-  return "'" + path.string() + "'";
-}
-
 std::string Extension(const fs::path& path)
 {
   std::string ext = path.extension().string();

@@ -56,11 +56,6 @@ void PutF32(std::string& out, float value)
   PutU32(out, bits);
 }
 
-std::string Quoted(const std::string& name)
-{
-  return "'" + name + "'";
-}
-
 /// The length check shared by the file reader (before allocating) and the buffer parser.
 void CheckLength(
   std::uint64_t size, const std::string& name, std::uint32_t numVert, std::uint32_t numPoly)

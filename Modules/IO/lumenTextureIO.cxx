@@ -26,11 +26,6 @@ namespace io
 namespace
 {
 
-std::string Quoted(const fs::path& path)
-{
-  return "'" + path.string() + "'";
-}
-
 std::string Extension(const fs::path& path)
 {
   std::string ext = path.extension().string();

@@ -51,11 +51,6 @@ namespace io
 namespace
 {
 
-std::string Quoted(const fs::path& path)
-{
-  return "'" + path.string() + "'";
-}
-
 /// An ITK exception's description without its "ITK ERROR: Class(0x...): " prefix, on one line:
 /// teem's chain of NRRD messages keeps only its last, and a trail of messages one per line keeps
 /// its first and last (they say what went wrong).

@@ -18,13 +18,6 @@ namespace lumen
 {
 namespace io
 {
-namespace
-{
-std::string Quoted(const fs::path& path)
-{
-  return "'" + path.string() + "'";
-}
-} // namespace
 
 std::vector<std::uint64_t> NrrdSizes(const fs::path& path)
 {
