@@ -114,6 +114,16 @@ void AddRenderingRows(std::vector<Row>& rows)
     rows.push_back({ "endoscope wall query, 4M-triangle tube", "BenchmarkEndoscope",
       "BM_LumenWallLocator", peer, label, false, 0.0 });
   }
+  rows.push_back(
+    { "endoscope collision query, 4M-triangle tube", "BenchmarkEndoscope", "BM_LumenCollisionQuery",
+      "BM_VtkImplicitPolyDataDistance", "vtkImplicitPolyDataDistance", false, 0.0 });
+  rows.push_back({ "endoscope collision query, 4M-triangle tube, on its axis", "BenchmarkEndoscope",
+    "BM_LumenCollisionQueryOnAxis", "BM_VtkImplicitPolyDataDistanceOnAxis",
+    "vtkImplicitPolyDataDistance", false, 0.0 });
+  const std::string walk = "BM_CoverageWalkFrame/method:";
+  rows.push_back({ "coverage, whole walk-through one way, 741,920 triangles", "BenchmarkCoverage",
+    walk + "0/mesh:1/real_time", walk + "1/mesh:1/real_time",
+    "the depth-buffer method (rendered, read back)", false, 0.0 });
 }
 
 /// The table. Names are Google Benchmark's run names (the program's BENCHMARK lines).
@@ -362,7 +372,7 @@ std::string FormatStatistics(const Statistics& s)
 bool NeedsDisplay(const std::string& program)
 {
   return program == "BenchmarkTextureRendering" || program == "BenchmarkViews" ||
-    program == "BenchmarkViewer" || program == "lumen";
+    program == "BenchmarkViewer" || program == "BenchmarkCoverage" || program == "lumen";
 }
 
 /// What to run a program that needs a display under: nothing when there is a display, else

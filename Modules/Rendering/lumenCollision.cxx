@@ -50,6 +50,7 @@ void CollisionParameters::Validate() const
   CheckRange("clearance_ratio", this->ClearanceRatio, 0.0, 1.0);
   CheckRange("maximum_iterations", this->MaximumIterations, 1, 100);
   CheckRange("maximum_substeps", this->MaximumSubsteps, 1, 1e6);
+  CheckRange("relative_tolerance", this->RelativeTolerance, 0.0, 0.1);
 }
 
 WallCollision::WallCollision(
@@ -141,9 +142,11 @@ MoveResult WallCollision::Move(const Eigen::Vector3d& from, const Eigen::Vector3
     {
       break;
     }
-    // The open ball of radius wall.Distance around x holds no wall, so a sub-step shorter than
-    // it cannot cross the wall; 0.4 of it leaves room to push back out to the clearance.
-    const double reach = std::max(wall.Distance - clearance, 0.4 * wall.Distance);
+    // The open ball of radius free around x holds no wall (Query may overestimate a far wall's
+    // distance by its tolerance), so a sub-step shorter than it cannot cross the wall; 0.4 of it
+    // leaves room to push back out to the clearance.
+    const double free = wall.Distance / (1.0 + this->Parameters.RelativeTolerance);
+    const double reach = std::max(free - clearance, 0.4 * free);
     if (reach <= Tolerance)
     {
       result.Collided = true; // on the wall: nowhere to go

@@ -27,6 +27,11 @@ struct CollisionParameters
   double ClearanceRatio = 0.2;   ///< of the local lumen radius, [0, 1]
   int MaximumIterations = 8;     ///< push-out rounds per sub-step, [1, 100]
   int MaximumSubsteps = 1000;    ///< sub-steps per move (a long move in a narrow lumen), [1, 1e6]
+  /// How much a wall farther than MaximumClearance may be overestimated by Query, as a fraction
+  /// of its distance, [0, 0.1]: such a distance only sets how long the next sub-step may be, so
+  /// it need not be exact, and on a tube's axis an exact answer costs 20 times more. Nearer
+  /// walls, where the clearance is decided, are always exact.
+  double RelativeTolerance = 0.01;
 
   /// Throws lumen::ParameterError naming the member (snake case) and its range.
   void Validate() const;
@@ -53,8 +58,13 @@ public:
   WallCollision(const WallCollision&) = delete;
   WallCollision& operator=(const WallCollision&) = delete;
 
-  /// Distance to the wall, closest point and wall normal.
-  WallPoint Query(const Eigen::Vector3d& x) const { return this->Locator.FindClosestPoint(x); }
+  /// Distance to the wall, closest point and wall normal: exact when the wall is nearer than
+  /// MaximumClearance, within RelativeTolerance of its distance beyond.
+  WallPoint Query(const Eigen::Vector3d& x) const
+  {
+    return this->Locator.FindClosestPoint(
+      x, this->Parameters.RelativeTolerance, this->Parameters.MaximumClearance);
+  }
   /// True when x is inside the lumen: on the inner side of the nearest wall and at least
   /// `clearance` mm from it. The inner side comes from the surface's orientation, found once
   /// from the sign of its enclosed volume, so inward- and outward-wound surfaces both work.

@@ -44,7 +44,7 @@ bool WallCollision::IsInside(const Eigen::Vector3d& x, double clearance) const
   {
     this->Winding = SurfaceWinding(this->Surface);
   }
-  const WallPoint wall = this->Query(x);
+  const WallPoint wall = this->Locator.FindClosestPoint(x); // exact: its triangle gives the side
   return wall.Distance >= clearance && this->Winding * (wall.Point - x).dot(wall.Normal) > 0.0;
 }
 

@@ -387,10 +387,17 @@ double WallLocator::LowerBound2(const Node& node, const Eigen::Vector3d& x)
   return std::max(box2, outside2 * (1.0 - 1e-5));
 }
 
-WallPoint WallLocator::FindClosestPoint(const Eigen::Vector3d& x) const
+WallPoint WallLocator::FindClosestPoint(
+  const Eigen::Vector3d& x, double relativeTolerance, double exactWithin) const
 {
   WallPoint result;
   double best2 = std::numeric_limits<double>::infinity();
+  // A node is opened only when it could hold a point nearer than max(exactWithin,
+  // best / (1 + tolerance)): with tolerance 0 the search is exact, and a node that could hold
+  // a point nearer than exactWithin is always opened.
+  const double shrink2 = 1.0 / ((1.0 + relativeTolerance) * (1.0 + relativeTolerance));
+  const double exact2 = exactWithin * exactWithin;
+  double limit2 = best2;
   std::uint32_t bestTriangle = 0;
   std::pair<std::uint32_t, double> stack[StackSize];
   int top = 0;
@@ -398,7 +405,7 @@ WallPoint WallLocator::FindClosestPoint(const Eigen::Vector3d& x) const
   while (top > 0)
   {
     const auto [index, bound2] = stack[--top];
-    if (bound2 >= best2)
+    if (bound2 >= limit2)
     {
       continue;
     }
@@ -414,6 +421,7 @@ WallPoint WallLocator::FindClosestPoint(const Eigen::Vector3d& x) const
         if (d2 < best2)
         {
           best2 = d2;
+          limit2 = std::max(d2 * shrink2, std::min(d2, exact2));
           bestTriangle = i;
           result.Point = p;
         }
@@ -428,11 +436,11 @@ WallPoint WallLocator::FindClosestPoint(const Eigen::Vector3d& x) const
     {
       std::swap(near, far);
     }
-    if (far.second < best2 && top < StackSize)
+    if (far.second < limit2 && top < StackSize)
     {
       stack[top++] = far;
     }
-    if (near.second < best2 && top < StackSize)
+    if (near.second < limit2 && top < StackSize)
     {
       stack[top++] = near;
     }

@@ -6,8 +6,8 @@
 // for one query per camera step. Here each candidate is a direct point-triangle test (Ericson,
 // Real-Time Collision Detection, 2005, section 5.1.5) and whole nodes are skipped once their
 // bound is beyond the best point found so far, so the answer is exact: about 25 us per query
-// inside that tube, 0.7 ms on its axis, where the whole ring of wall is equally far
-// (BenchmarkEndoscope).
+// inside that tube, 0.6 ms on its axis, where the whole ring of wall is equally far, unless a
+// small relative tolerance lets it stop at a wall point within it (BenchmarkEndoscope).
 #ifndef lumenWallLocator_h
 #define lumenWallLocator_h
 
@@ -44,8 +44,14 @@ public:
   /// vertices are ignored). Throws lumen::Error for a surface without triangles.
   explicit WallLocator(vtkPolyData* surface);
 
-  /// The exact closest wall point of `x`.
-  WallPoint FindClosestPoint(const Eigen::Vector3d& x) const;
+  /// The closest wall point of `x`: exact with `relativeTolerance` 0; otherwise a wall point no
+  /// farther than (1 + relativeTolerance) times the exact distance, and still the exact one when
+  /// the wall is nearer than `exactWithin` (mm). The tolerance lets the search skip the nodes
+  /// that could only be a little nearer, which matters where much of the wall is about equally
+  /// far: all around a point on a tube's axis an exact search tests the whole ring of wall
+  /// (BenchmarkEndoscope, 4M-triangle tube: 0.6 ms exact on the axis, 31 us at 1 %).
+  WallPoint FindClosestPoint(
+    const Eigen::Vector3d& x, double relativeTolerance = 0.0, double exactWithin = 0.0) const;
 
   /// The first wall hit on the segment origin + t * direction, 0 < t <= length (direction need
   /// not be unit length; t is in its units). Returns false when the segment hits no triangle.

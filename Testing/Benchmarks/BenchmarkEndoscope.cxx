@@ -7,6 +7,9 @@
 // over 1000 fixed points inside the lumen (uniform over cross-sections of radius 8 mm, so up to
 // 2 mm from the wall). The "OnAxis" variants query points on the tube's axis, the worst case of
 // an exact search: the whole ring of wall around the point is equally far.
+// - BM_LumenCollisionQuery(OnAxis): lumen::rendering::WallCollision::Query, the query the
+//   endoscope makes at every sub-step: exact where the wall is within the clearance (2 mm),
+//   within 1 % of the distance beyond it;
 // - BM_LumenMove: one 1 mm step of lumen::rendering::WallCollision::Move from the same points
 //   (in random directions, so some meet the wall).
 // Run: BenchmarkEndoscope --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -107,6 +110,11 @@ void Run(benchmark::State& state, const std::vector<Eigen::Vector3d>& points, do
 
 double Lumen(const Eigen::Vector3d& x)
 {
+  return Data().Collision->GetLocator().FindClosestPoint(x).Distance;
+}
+
+double Collision(const Eigen::Vector3d& x)
+{
   return Data().Collision->Query(x).Distance;
 }
 
@@ -146,6 +154,16 @@ void BM_LumenWallLocatorOnAxis(benchmark::State& state)
   Run(state, Data().OnAxis, Data().LumenBuildSeconds, Lumen);
 }
 
+void BM_LumenCollisionQuery(benchmark::State& state)
+{
+  Run(state, Data().Inside, Data().LumenBuildSeconds, Collision);
+}
+
+void BM_LumenCollisionQueryOnAxis(benchmark::State& state)
+{
+  Run(state, Data().OnAxis, Data().LumenBuildSeconds, Collision);
+}
+
 void BM_VtkImplicitPolyDataDistanceOnAxis(benchmark::State& state)
 {
   Run(state, Data().OnAxis, Data().DistanceBuildSeconds, Implicit);
@@ -173,6 +191,8 @@ BENCHMARK(BM_VtkImplicitPolyDataDistance)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_VtkStaticCellLocator)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LumenWallLocatorOnAxis)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_VtkImplicitPolyDataDistanceOnAxis)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LumenCollisionQuery)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LumenCollisionQueryOnAxis)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LumenMove)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

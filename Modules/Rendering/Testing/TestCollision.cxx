@@ -136,6 +136,45 @@ TEST(WallLocator, ExactOnTheTubesAxisWhereTheWholeRingIsEquallyNear)
   }
 }
 
+TEST(WallLocator, ToleranceBoundsTheDistanceAndNearWallsStayExact)
+{
+  // Points on the helix tube's axis and off it: with a relative tolerance the answer is a wall
+  // point at most (1 + tolerance) times as far as the exact closest one, and exactly it when the
+  // wall is nearer than exactWithin. A tolerance that changes nothing would pass the first check
+  // only, so the axis points also check that some answer is not the exact one.
+  const double pi = 3.14159265358979323846;
+  const auto helix = lumen::test::Helix(40, 30);
+  const vtkSmartPointer<vtkPolyData> tube = lumen::test::MakeTube(helix, 0, pi, 600, 400, 10.0);
+  WallLocator locator(tube);
+  const double tolerance = 0.01;
+  const double exactWithin = 4.0;
+  int approximated = 0;
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 400; ++i)
+  {
+    const double t = pi * (0.1 + 0.8 * u(random));
+    const Eigen::Vector3d tangent = (helix(t + 1e-6) - helix(t - 1e-6)).normalized();
+    const Eigen::Vector3d a = tangent.unitOrthogonal();
+    const double r = i < 100 ? 0.0 : 9.9 * std::sqrt(u(random));
+    const double angle = 2 * pi * u(random);
+    const Eigen::Vector3d x =
+      helix(t) + r * (std::cos(angle) * a + std::sin(angle) * tangent.cross(a));
+    const lumen::rendering::WallPoint exact = locator.FindClosestPoint(x);
+    const lumen::rendering::WallPoint near = locator.FindClosestPoint(x, tolerance, exactWithin);
+    ASSERT_LE(near.Distance, (1.0 + tolerance) * exact.Distance + 1e-12) << "point " << i;
+    ASSERT_GE(near.Distance, exact.Distance - 1e-12);
+    EXPECT_NEAR((near.Point - x).norm(), near.Distance, 1e-9);
+    if (exact.Distance < exactWithin)
+    {
+      ASSERT_EQ(near.Triangle, exact.Triangle) << "point " << i;
+      ASSERT_NEAR(near.Distance, exact.Distance, 1e-12);
+    }
+    approximated += near.Distance > exact.Distance + 1e-9 ? 1 : 0;
+  }
+  EXPECT_GT(approximated, 0);
+}
+
 TEST(WallLocator, NormalIsTheTrianglesAndSegmentHitsTheWall)
 {
   auto tube = StraightTube();
@@ -175,6 +214,17 @@ TEST(WallCollision, ClearanceFollowsTheLocalRadius)
   catch (const lumen::ParameterError& e)
   {
     EXPECT_EQ(e.GetParameter(), "clearance_ratio");
+  }
+  CollisionParameters loose;
+  loose.RelativeTolerance = 0.5;
+  try
+  {
+    WallCollision invalid(tube, nullptr, loose);
+    FAIL() << "no error for relative_tolerance 0.5";
+  }
+  catch (const lumen::ParameterError& e)
+  {
+    EXPECT_EQ(e.GetParameter(), "relative_tolerance");
   }
 }
 
