@@ -73,6 +73,12 @@ SegmentationFlags::SegmentationFlags(CLI::App* app, const std::string& section)
     "Leak: the front's volume above this (mL, 0: no bound)");
   flags.Add("--on-leak", &P::OnLeak, "on_leak",
     "What a leak does: keep (the front before it, with a warning) or fail");
+  flags.Add("--speed-image", &P::SpeedImage, "speed_image",
+    "Use this speed or probability image (any volume format; e.g. a learned model's organ "
+    "probability map) instead of computing the speed; resampled (linear) onto the volume's grid "
+    "when its grid differs. Values all in [0, 1]: a probability p, used as speed 2p - 1 "
+    "(positive inside, as in ITK-SNAP); else values in [-1, 1]: a speed, used as it is. The "
+    "front evolves as region competition");
 }
 
 void SegmentationFlags::Apply(segmentation::SegmentationParameters& p) const

@@ -1,8 +1,9 @@
 # Lumen::Segmentation — speed images, level-set evolution in a growing box, mask comparison.
-# ITK is used by two sources only (lumenSpeedImage.cxx, lumenLevelSetEvolution.cxx); the public
+# ITK is used by three sources only (lumenSpeedImage.cxx, lumenSpeedImageFile.cxx,
+# lumenLevelSetEvolution.cxx); the public
 # header has no ITK in it.
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKLevelSets ITKImageGradient ITKSmoothing
-  ITKImageFeature ITKVTK)
+  ITKImageFeature ITKImageGrid ITKImageFunction ITKVTK)
 lumen_add_module(Segmentation
   SOURCES
     lumenLevelSetEvolution.cxx
@@ -12,6 +13,7 @@ lumen_add_module(Segmentation
     lumenSegmentationParameters.cxx
     lumenSegmentationResample.cxx
     lumenSpeedImage.cxx
+    lumenSpeedImageFile.cxx
   PUBLIC_DEPENDS
     Lumen::Core
     Lumen::IO

@@ -543,7 +543,7 @@ bool FloodsInitialFront(const SegmentationParameters& parameters)
   // bubbles as given, and a region speed's flood crosses thin class borders that its front does
   // not (in the fluid-level phantom the gas front stops at the gas-fluid interface, the flood
   // runs on into the fluid), so region modes start from the bubbles too.
-  return parameters.Propagation > 0.0 && parameters.Mode == "edge";
+  return parameters.Propagation > 0.0 && parameters.UsesEdgeSpeed();
 }
 
 Flood FloodLumen(vtkImageData* speedImage, const std::array<int, 6>& box,
@@ -804,7 +804,7 @@ EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialLevelSet,
   {
     FloatImage::Pointer speed = Wrap(speedImage);
     FloatImage::Pointer initial = Wrap(initialLevelSet);
-    if (parameters.Mode == "edge")
+    if (parameters.UsesEdgeSpeed())
     {
       using GAC = ReportingSetup<
         itk::GeodesicActiveContourLevelSetImageFilter<FloatImage, FloatImage, float>>;

@@ -415,7 +415,7 @@ bool Within(const Box& inner, const Box& outer)
 /// Throws when the speed over a seed's bubble is too low for the front to start there.
 void CheckSeedSpeeds(vtkImageData* speed, const SegmentationParameters& parameters)
 {
-  const double minimum = parameters.Mode == "edge" ? 0.1 : 0.0;
+  const double minimum = parameters.UsesEdgeSpeed() ? 0.1 : 0.0;
   for (size_t i = 0; i < parameters.Seeds.size(); ++i)
   {
     const double v = BubbleSpeed(speed, parameters.Seeds[i]);
@@ -469,8 +469,8 @@ class BoxedSegmentation
 {
 public:
   BoxedSegmentation(vtkImageData* volume, const SegmentationParameters& parameters,
-    double intensityRange, const Progress& progress, const RunOptions& options,
-    SegmentationStatistics& stats)
+    double intensityRange, vtkImageData* givenSpeed, const Progress& progress,
+    const RunOptions& options, SegmentationStatistics& stats)
     : Volume(volume)
     , G(io::GetGeometry(volume))
     , Parameters(parameters)
@@ -482,6 +482,7 @@ public:
     , SeedsBox(this->WorkingBox)
     , Flooded(detail::FloodsInitialFront(parameters))
     , Guessed(!(this->Flooded && parameters.RoiGrow && !parameters.Roi))
+    , GivenSpeed(givenSpeed)
   {
   }
 
@@ -537,6 +538,9 @@ private:
   // The flood through the lumen, once it no longer reaches a side of the region it ran in: the
   // evolution's box grows around it and it is not run again.
   std::optional<detail::Flood> Lumen;
+  // The speed image read from parameters.SpeedImage, on the volume's whole grid (else null):
+  // every box's speed is cropped from it.
+  vtkSmartPointer<vtkImageData> GivenSpeed;
 };
 
 vtkSmartPointer<vtkImageData> BoxedSegmentation::SpeedOf(
@@ -546,6 +550,12 @@ vtkSmartPointer<vtkImageData> BoxedSegmentation::SpeedOf(
   if (!this->SpeedImage || !Within(wanted, this->SpeedBox))
   {
     const Box whole{ 0, 0, 0, g.Size[0] - 1, g.Size[1] - 1, g.Size[2] - 1 };
+    if (this->GivenSpeed)
+    {
+      this->SpeedImage = this->GivenSpeed;
+      this->SpeedBox = whole;
+      return this->SpeedOf(wanted, progress);
+    }
     this->SpeedBox = 2 * NumberOfVoxels(wanted) > g.NumberOfVoxels() && wanted != this->GuessedBox
       ? whole
       : wanted;
@@ -795,7 +805,11 @@ long long PasteIntoGrid(const float* phi, const Box& box, const ImageGeometry& g
 std::string LeakAdvice(const SegmentationParameters& p, bool overBound)
 {
   std::string advice;
-  if (p.Mode == "threshold")
+  if (!p.SpeedImage.empty())
+  {
+    advice = "lower the speed image's values outside the organ (speed_image, --speed-image)";
+  }
+  else if (p.Mode == "threshold")
   {
     advice = "narrow the intensity band (threshold_upper, --upper; threshold_bands, --band)";
   }
@@ -905,7 +919,16 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
   const ImageGeometry g = io::GetGeometry(volume);
   SegmentationResult result;
   SegmentationStatistics& stats = result.Statistics;
-  BoxedSegmentation run(volume, parameters, range[1] - range[0], progress, options, stats);
+  vtkSmartPointer<vtkImageData> givenSpeed;
+  if (!parameters.SpeedImage.empty())
+  {
+    const auto t = std::chrono::steady_clock::now();
+    givenSpeed = ReadSpeedImage(parameters.SpeedImage, volume, progress.Sub(0.0, 0.0));
+    detail::AddPhaseSeconds(&stats.PhaseSeconds, "speed", t);
+    stats.SecondsSpeed += Seconds(t);
+  }
+  BoxedSegmentation run(
+    volume, parameters, range[1] - range[0], givenSpeed, progress, options, stats);
   const detail::EvolutionOutput evolution = run.Run();
   const Box& box = run.GetBox();
 

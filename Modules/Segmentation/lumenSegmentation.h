@@ -17,6 +17,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -115,7 +116,19 @@ struct SegmentationParameters
   double MaximumVolumeMl = 0.0;
   std::string OnLeak = "keep";
   ///@}
+  /// A speed or probability image from elsewhere (a learned model's organ probability map, say)
+  /// that replaces the speed `Mode` would compute; empty (the default): compute it. Any format
+  /// io::ReadVolume reads, one component, resampled (linear) onto the volume's grid when its
+  /// grid differs; voxels it does not cover get speed -1. Values all in [0, 1]: a probability p,
+  /// used as speed 2p - 1 (ITK-SNAP's convention, positive inside); else values in [-1, 1]: a
+  /// speed, used as it is. The front then evolves as region competition (advection unused).
+  /// A relative path is relative to the working directory.
+  std::string SpeedImage;
   std::vector<Seed> Seeds;
+
+  /// True when the front evolves as a geodesic active contour on the edge speed (mode "edge"
+  /// without a speed image), else as region competition on a speed in [-1, 1].
+  bool UsesEdgeSpeed() const { return this->Mode == "edge" && this->SpeedImage.empty(); }
 
   /// Throws lumen::ParameterError naming the parameter (JSON key).
   void Validate() const;
@@ -209,6 +222,13 @@ void CheckSegmentableSize(vtkImageData* volume, const std::string& name);
 vtkSmartPointer<vtkImageData> ComputeSpeedImage(vtkImageData* volume,
   const SegmentationParameters& parameters, const Progress& progress = {},
   const RunOptions& options = {});
+
+/// The speed image in `file` on `volume`'s grid (float, same frame), as
+/// SegmentationParameters::SpeedImage describes it. Throws lumen::Error naming the file and why:
+/// unreadable, more than one component, NaN or infinite values, values outside [-1, 1] that are
+/// not a probability map in [0, 1], or no overlap with the volume.
+vtkSmartPointer<vtkImageData> ReadSpeedImage(
+  const std::filesystem::path& file, vtkImageData* volume, const Progress& progress = {});
 
 /// Agreement of two masks on the same grid (non-zero = inside).
 struct MaskComparison

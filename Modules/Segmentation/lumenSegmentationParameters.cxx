@@ -1,6 +1,7 @@
 // SegmentationParameters: validation, presets and the strict JSON form saved beside every mask.
 #include "lumenError.h"
 #include "lumenSegmentation.h"
+#include "lumenVolumeIO.h"
 
 #include <cmath>
 #include <sstream>
@@ -222,6 +223,12 @@ void SegmentationParameters::Validate() const
       throw ParameterError("roi", "each lower index must not exceed the upper one");
     }
   }
+  if (!this->SpeedImage.empty() && !io::IsVolumePath(this->SpeedImage))
+  {
+    throw ParameterError("speed_image",
+      Quoted(this->SpeedImage) +
+        " is not a volume Lumen reads (NRRD, MetaImage, NIfTI, a DICOM or slice folder)");
+  }
   if (this->Seeds.empty())
   {
     throw ParameterError("seeds", "at least one seed is needed");
@@ -265,7 +272,7 @@ Json SegmentationParameters::ToJson() const
     { "partial_volume", this->PartialVolume }, { "roi_margin", this->RoiMargin },
     { "roi_grow", this->RoiGrow }, { "resample_mm", this->ResampleMm },
     { "leak_growth", this->LeakGrowth }, { "maximum_volume_ml", this->MaximumVolumeMl },
-    { "on_leak", this->OnLeak }, { "seeds", seeds } };
+    { "on_leak", this->OnLeak }, { "speed_image", this->SpeedImage }, { "seeds", seeds } };
   json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
   return json;
 }
@@ -279,7 +286,7 @@ SegmentationParameters SegmentationParameters::FromJson(
       "threshold_lower", "threshold_upper", "threshold_smoothness", "threshold_bands",
       "threshold_interface_width", "cluster_count", "cluster", "cluster_samples", "region_sigma",
       "partial_volume", "roi_margin", "roi", "roi_grow", "resample_mm", "leak_growth",
-      "maximum_volume_ml", "on_leak", "seeds" },
+      "maximum_volume_ml", "on_leak", "speed_image", "seeds" },
     context);
   SegmentationParameters p;
   // An organ, then a preset, so explicit values in the same file override them.
@@ -329,6 +336,7 @@ SegmentationParameters SegmentationParameters::FromJson(
   ReadIfPresent(json, "leak_growth", p.LeakGrowth, context);
   ReadIfPresent(json, "maximum_volume_ml", p.MaximumVolumeMl, context);
   ReadIfPresent(json, "on_leak", p.OnLeak, context);
+  ReadIfPresent(json, "speed_image", p.SpeedImage, context);
   ReadIfPresent(json, "roi_grow", p.RoiGrow, context);
   if (json.contains("roi") && !json["roi"].is_null())
   {

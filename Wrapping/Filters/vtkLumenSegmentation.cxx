@@ -74,6 +74,20 @@ std::string vtkLumenSegmentation::GetMode()
   return this->Internal->Parameters.Mode;
 }
 
+void vtkLumenSegmentation::SetSpeedImage(const std::string& file)
+{
+  if (this->Internal->Parameters.SpeedImage != file)
+  {
+    this->Internal->Parameters.SpeedImage = file;
+    this->Modified();
+  }
+}
+
+std::string vtkLumenSegmentation::GetSpeedImage()
+{
+  return this->Internal->Parameters.SpeedImage;
+}
+
 bool vtkLumenSegmentation::ApplyPreset(const std::string& preset)
 {
   try

@@ -40,6 +40,16 @@ public:
   ///@}
 
   ///@{
+  /// A speed or probability image file (run.json's "speed_image"; default empty: the speed is
+  /// computed) that replaces the mode's speed: values all in [0, 1] are a probability p, used as
+  /// 2p - 1; else values in [-1, 1] are a speed, used as they are. Resampled onto the input's
+  /// grid when its grid differs. A file that cannot be used fails the update with an error
+  /// naming it.
+  void SetSpeedImage(const std::string& file);
+  std::string GetSpeedImage();
+  ///@}
+
+  ///@{
   /// Level-set weights (defaults: the report's 1.0, 0.2, 5.0). Propagation in [-100, 100],
   /// curvature and advection in [0, 100].
   void SetPropagation(double value);

@@ -5,9 +5,11 @@ lumen_add_gtest(lumenSegmentationTests
     TestSegmentation.cxx
     TestSegmentationDigest.cxx
     TestSegmentationResample.cxx
+    TestSegmentationSpeedImage.cxx
   LIBRARIES
     Lumen::Segmentation
-    Lumen::Phantom)
+    Lumen::Phantom
+    VTK::ImagingCore)
 lumen_add_gtest(lumenSegmentationHeavyTests
   SOURCES
     TestSegmentationFluidLevel.cxx

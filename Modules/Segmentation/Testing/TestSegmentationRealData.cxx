@@ -18,6 +18,8 @@
 #include <vtkImageData.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -28,6 +30,8 @@ namespace
 {
 /// A section of a main bronchus is at least this large (mm^2); smaller pieces are partial volume.
 constexpr double MinimumSection = 15.0;
+/// The README's Dice of the stomach segmented with the oracle probability map as speed.
+constexpr double OracleMapStomachDice = 0.0;
 } // namespace
 
 TEST(SegmentationRealData, ChestAirwayPresetReachesBothMainBronchiWithoutLeakingIntoTheLungs)
@@ -168,6 +172,40 @@ TEST(SegmentationRealData, AbdomenStomachFromSeedsAtTheReferenceMasksDeepestPoin
   EXPECT_LE(r.Statistics.VolumeMl, 400.0);
   // The deepest seeds lie in the fundus, the body and the antrum: every part is found.
   EXPECT_GE(test::Coverage(r.Mask, test::Flags(reference)), 0.7);
+}
+
+TEST(SegmentationRealData, AbdomenStomachWithAnOracleProbabilityMapAsSpeed)
+{
+  LUMEN_REQUIRE_SHARED_DATA("abdomen-ct");
+  const auto folder = test::SharedDataDir() / "abdomen-ct";
+  auto volume = io::ReadVolume(folder / "example_ct.nii.gz");
+  auto reference = io::ReadVolume(folder / "stomach.nii.gz");
+  const ImageGeometry g = io::GetGeometry(volume);
+  // An oracle map standing in for a learned model's stomach probability: the reference mask
+  // blurred by a 3 mm Gaussian, plus uniform noise of +-0.2, clamped to [0, 1]. It is made from
+  // the reference, so the Dice says what Lumen's level set makes of a good map, not what Lumen
+  // finds alone. LUMEN_KEEP_ORACLE_MAP=folder keeps a copy for the README's command.
+  test::ScratchFolder scratch;
+  vtkSmartPointer<vtkImageData> map = test::ProbabilityMap(reference, 3.0, 0.2);
+  const auto mapFile = scratch / "stomach-oracle-map.nrrd";
+  io::WriteVolume(map, mapFile);
+  if (const char* keep = std::getenv("LUMEN_KEEP_ORACLE_MAP"))
+  {
+    std::filesystem::create_directories(keep);
+    io::WriteVolume(map, std::filesystem::path(keep) / "stomach-oracle-map.nrrd");
+  }
+  // `lumen segment example_ct.nii.gz --seed ... --speed-image map.nrrd`: the default weights
+  // (region competition), the same three seeds as the intensity bands' test.
+  SegmentationParameters p;
+  p.Seeds = test::DeepestSeeds(test::Flags(reference), g, 3, 30.0, 6.0);
+  ASSERT_EQ(p.Seeds.size(), 3u);
+  p.SpeedImage = mapFile.string();
+  const SegmentationResult r = Segment(volume, p);
+  const MaskComparison c = CompareMasks(r.Mask, reference);
+  std::cout << "abdomen stomach, oracle probability map as speed: " << c.ToJson().dump() << " "
+            << r.Statistics.ToJson().dump() << std::endl;
+  // The README's figure (against 0.487 with the computed speed).
+  EXPECT_NEAR(c.Dice, OracleMapStomachDice, 0.01);
 }
 
 TEST(SegmentationRealData, ChestDefaultAirBandLeaksIntoTheLungsAndTheFrontBeforeItIsKept)

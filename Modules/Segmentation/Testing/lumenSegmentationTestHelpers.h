@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -292,6 +293,72 @@ inline long long VoxelsMostlyInRange(vtkImageData* volume, const std::vector<uns
         }
       }
   return count;
+}
+
+/// A probability map made from a mask, standing in for a learned model's organ probability
+/// map: the mask (0/1) blurred by a Gaussian of `sigmaMm` (separable, per axis in voxels of
+/// that axis), plus uniform noise in [-noise, noise] from a fixed seed (a hand-rolled generator,
+/// so the map is the same on every standard library), clamped to [0, 1]. Float, the mask's grid.
+inline vtkSmartPointer<vtkImageData> ProbabilityMap(
+  vtkImageData* mask, double sigmaMm, double noise, unsigned int seed = 1)
+{
+  const ImageGeometry g = io::GetGeometry(mask);
+  const std::vector<unsigned char> flags = Flags(mask);
+  std::vector<float> values(flags.begin(), flags.end());
+  const size_t stride[3] = { 1, static_cast<size_t>(g.Size[0]),
+    static_cast<size_t>(g.Size[0]) * static_cast<size_t>(g.Size[1]) };
+  std::vector<float> line;
+  for (int axis = 0; axis < 3 && sigmaMm > 0.0; ++axis)
+  {
+    const double sigma = sigmaMm / g.Spacing[axis];
+    const int radius = static_cast<int>(std::ceil(3.0 * sigma));
+    std::vector<double> kernel(2 * radius + 1);
+    double sum = 0.0;
+    for (int t = -radius; t <= radius; ++t)
+    {
+      sum += kernel[t + radius] = std::exp(-0.5 * t * t / (sigma * sigma));
+    }
+    const int a1 = (axis + 1) % 3;
+    const int a2 = (axis + 2) % 3;
+    const int n = g.Size[axis];
+    line.resize(n);
+    for (int u = 0; u < g.Size[a1]; ++u)
+    {
+      for (int v = 0; v < g.Size[a2]; ++v)
+      {
+        const size_t base = u * stride[a1] + v * stride[a2];
+        for (int t = 0; t < n; ++t)
+        {
+          line[t] = values[base + t * stride[axis]];
+        }
+        for (int t = 0; t < n; ++t)
+        {
+          double acc = 0.0;
+          for (int k = -radius; k <= radius; ++k)
+          {
+            acc += kernel[k + radius] * line[std::clamp(t + k, 0, n - 1)];
+          }
+          values[base + t * stride[axis]] = static_cast<float>(acc / sum);
+        }
+      }
+    }
+  }
+  auto map = vtkSmartPointer<vtkImageData>::New();
+  map->SetDimensions(g.Size.data());
+  io::SetGeometry(map, g);
+  map->AllocateScalars(VTK_FLOAT, 1);
+  float* out = static_cast<float*>(map->GetScalarPointer());
+  std::uint32_t state = seed * 2654435761u + 1u;
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    // xorshift32: the same numbers everywhere.
+    state ^= state << 13;
+    state ^= state >> 17;
+    state ^= state << 5;
+    const double u = (state >> 8) / 16777216.0; // [0, 1)
+    out[i] = static_cast<float>(std::clamp(values[i] + noise * (2.0 * u - 1.0), 0.0, 1.0));
+  }
+  return map;
 }
 
 } // namespace test
