@@ -5,7 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
 
 using lumen::test::CountFiles;
 using lumen::test::ReadFileText;
@@ -41,6 +45,43 @@ void WriteAirCapsule(const std::filesystem::path& file)
         const auto v = static_cast<std::uint16_t>(static_cast<std::int16_t>(d < 6.0 ? -1000 : 40));
         text.push_back(static_cast<char>(v & 0xff));
         text.push_back(static_cast<char>(v >> 8));
+      }
+    }
+  }
+  lumen::test::WriteBytes(file, text);
+}
+
+/// A float NRRD of `n`^3 voxels of `spacing` mm at `origin`: the air capsule's probability (1
+/// inside its 6 mm radius, 0 beyond 8 mm, linear between), except the first voxel, `first`
+/// (NaN or out of range for the refused images; a negative value makes it a speed image).
+void WriteCapsuleMap(const std::filesystem::path& file, int n, double spacing,
+  const std::array<double, 3>& origin, float first)
+{
+  std::ostringstream header;
+  header << "NRRD0004\ntype: float\ndimension: 3\nspace: left-posterior-superior\nsizes: " << n
+         << " " << n << " " << n << "\nspace directions: (" << spacing << ",0,0) (0," << spacing
+         << ",0) (0,0," << spacing << ")\nendian: little\nencoding: raw\nspace origin: ("
+         << origin[0] << "," << origin[1] << "," << origin[2] << ")\n\n";
+  std::string text = header.str();
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const double x = origin[0] + i * spacing;
+        const double y = origin[1] + j * spacing;
+        const double z = std::clamp(origin[2] + k * spacing, 8.0, 40.0);
+        const double d = std::sqrt((x - 24.0) * (x - 24.0) + (y - 24.0) * (y - 24.0) +
+          (origin[2] + k * spacing - z) * (origin[2] + k * spacing - z));
+        float v = static_cast<float>(std::clamp((8.0 - d) / 2.0, 0.0, 1.0));
+        if (i == 0 && j == 0 && k == 0)
+        {
+          v = first;
+        }
+        char bytes[sizeof(float)];
+        std::memcpy(bytes, &v, sizeof(float));
+        text.append(bytes, sizeof(float));
       }
     }
   }
@@ -286,4 +327,73 @@ TEST(CliSegment, OrganPresetOnSegmentAndRunWithFlagsOverridingIt)
   EXPECT_TRUE(stats.contains("leak"));
   EXPECT_TRUE(stats["leak"].is_null());
   EXPECT_FALSE(std::filesystem::exists(scratch / "bad"));
+}
+
+TEST(CliSegment, SpeedImageReplacesTheComputedSpeedOnSegmentAndRun)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto volume = scratch / "capsule.nrrd";
+  WriteAirCapsule(volume);
+  const auto help = RunLumen({ "segment", "--help" });
+  EXPECT_NE(help.Out.find("--speed-image"), std::string::npos) << help.Out;
+  EXPECT_NE(help.Out.find("2p - 1"), std::string::npos) << help.Out;
+  // The capsule's probability on a coarser grid (2 mm) with another origin: resampled.
+  const auto map = scratch / "map.nrrd";
+  WriteCapsuleMap(map, 26, 2.0, { -1.0, -1.0, -1.0 }, 0.0f);
+  const auto out = scratch / "out";
+  const auto r = Quiet({ "segment", volume.string(), "--seed", "24,24,24,3", "--speed-image",
+    map.string(), "--out", (out / "mask.nrrd").string() });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  const auto params = nlohmann::json::parse(ReadFileText(out / "mask.params.json"));
+  EXPECT_EQ(params["speed_image"], map.string());
+  // The capsule holds pi 6^2 (32 + 4/3 6) mm^3 = 4.52 mL; the map's half-way is at 7 mm.
+  const auto stats = nlohmann::json::parse(ReadFileText(out / "mask.stats.json"));
+  EXPECT_GT(stats["volume_ml"].get<double>(), 4.0);
+  EXPECT_LT(stats["volume_ml"].get<double>(), 8.0);
+
+  // `lumen run` binds the same flag and saves it in run.json under the same key.
+  const auto run = scratch / "run";
+  const auto rr = Quiet({ "run", volume.string(), "--seed", "24,24,24,3", "--speed-image",
+    map.string(), "--no-texture", "--out", run.string() });
+  EXPECT_EQ(rr.ExitCode, 0) << rr.Err;
+  const auto runJson = nlohmann::json::parse(ReadFileText(run / "run.json"));
+  EXPECT_EQ(runJson["segmentation"]["speed_image"], map.string());
+  // In run.json it is validated like the other keys.
+  const auto config = scratch / "badmap.json";
+  {
+    std::ofstream(config) << R"({"source": "phantom", "segmentation": {"speed_image": "map.txt"}})";
+  }
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "run", "--config", config.string(), "--out", (scratch / "bad").string() }), 2,
+    "segmentation.speed_image");
+}
+
+TEST(CliSegment, BadSpeedImagesAreOneLineNamingTheFileAndWriteNothing)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto volume = scratch / "capsule.nrrd";
+  WriteAirCapsule(volume);
+  WriteCapsuleMap(
+    scratch / "nan.nrrd", 48, 1.0, { 0.0, 0.0, 0.0 }, std::numeric_limits<float>::quiet_NaN());
+  WriteCapsuleMap(scratch / "range.nrrd", 48, 1.0, { 0.0, 0.0, 0.0 }, 2.5f);
+  WriteCapsuleMap(scratch / "away.nrrd", 48, 1.0, { 500.0, 0.0, 0.0 }, 0.0f);
+  const auto out = scratch / "out";
+  const struct
+  {
+    const char* File;
+    const char* Why;
+  } cases[] = { { "missing.nrrd", "missing.nrrd" }, { "nan.nrrd", "NaN" },
+    { "range.nrrd", "neither a probability map in [0, 1] nor a speed in [-1, 1]" },
+    { "away.nrrd", "does not overlap the volume" } };
+  for (const auto& c : cases)
+  {
+    const auto r = Quiet({ "segment", volume.string(), "--seed", "24,24,24,3", "--speed-image",
+      (scratch / c.File).string(), "--out", (out / "mask.nrrd").string() });
+    EXPECT_LUMEN_ERROR(r, 1, std::string("speed image '") + (scratch / c.File).string());
+    EXPECT_NE(r.Err.find(c.Why), std::string::npos) << r.Err;
+  }
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume.string(), "--seed", "24,24,24,3", "--speed-image",
+                       (scratch / "map.txt").string(), "--out", (out / "mask.nrrd").string() }),
+    2, "--speed-image");
+  EXPECT_EQ(CountFiles(out), 0u);
 }

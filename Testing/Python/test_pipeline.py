@@ -193,6 +193,23 @@ def test_seeds_json_sets_the_phantoms_seeds(cli_run, python_pipeline):
     assert segmentation.GetNumberOfSeeds() == len(saved)
 
 
+def test_speed_image_is_a_run_json_key_and_a_bad_one_fails_the_update(python_pipeline, tmp_path):
+    segmentation = lumen.vtkLumenSegmentation()
+    segmentation.SetInputData(python_pipeline["phantom"].GetOutput())
+    missing = str(tmp_path / "missing.nrrd")
+    assert segmentation.SetParametersJSON(json.dumps({"speed_image": missing}))
+    assert segmentation.GetSpeedImage() == missing
+    segmentation.SetSpeedImage("")
+    assert json.loads(segmentation.GetParametersJSON())["speed_image"] == ""
+    segmentation.SetSpeedImage(missing)
+    assert json.loads(segmentation.GetParametersJSON())["speed_image"] == missing
+    assert segmentation.SetSeedsJSON(python_pipeline["phantom"].GetSeedsJSON())
+    messages = Messages(segmentation)
+    segmentation.Update()
+    assert len(messages.errors) == 1 and missing in messages.errors[0], messages.errors
+    assert segmentation.GetOutput().GetNumberOfPoints() == 0
+
+
 def edge_neighbors(polydata):
     array = polydata.GetCellData().GetArray("EdgeNeighbors")
     return [[int(array.GetComponent(t, k)) for k in range(3)]

@@ -44,6 +44,31 @@ TEST(OrganPhantomPath, ColonWalkThroughFollowsTheCentreline)
   EXPECT_GE(e.ReferenceLength, 1200.0);
 }
 
+TEST(OrganPhantomPath, CollapsedColonWalkThroughStaysInsideItsNarrowChannels)
+{
+  // Two 20 mm stretches (sigmoid, descending colon) narrowed to a 3 mm gas channel: the truth
+  // mask's surface keeps them open, so the walk-through must pass them inside the lumen.
+  const lumen::test::OrganPhantom p = lumen::test::MakeOrganPhantom("colon", true);
+  const auto& seeds = p.Phantom.Seeds;
+  lumen::path::PathEvaluation e;
+  try
+  {
+    e = lumen::test::MeasureRoute(p, "colon", lumen::test::SeedPoint(seeds["start"]),
+      lumen::test::SeedPoint(seeds["end"]), p.Phantom.Centerline, "collapsed, rectum to cecum");
+  }
+  catch (const lumen::Error& error)
+  {
+    FAIL() << error.what();
+  }
+  // Measured: mean 0.53 mm, max 3.34 mm (in a narrowed stretch), 100 % inside, 100 % of the
+  // length, 0.56 mm least clearance to the wall; the bounds are 1.25 times the distances.
+  EXPECT_LE(e.MeanDistance, 1.25 * 0.53);
+  EXPECT_LE(e.MaxDistance, 1.25 * 3.34);
+  EXPECT_DOUBLE_EQ(e.InsideFraction, 1.0);
+  EXPECT_GE(e.Coverage, 0.99);
+  EXPECT_GT(e.MinimumClearance, 0.0);
+}
+
 TEST(OrganPhantomPath, AirwayRouteToTheFarthestTip)
 {
   const auto& p = Cached("airway");

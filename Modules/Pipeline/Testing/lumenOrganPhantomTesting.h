@@ -38,11 +38,12 @@ struct OrganPhantom
   vtkSmartPointer<vtkPolyData> Surface;
 };
 
-inline OrganPhantom MakeOrganPhantom(const std::string& organ)
+inline OrganPhantom MakeOrganPhantom(const std::string& organ, bool collapsed = false)
 {
   OrganPhantom p;
   phantom::PhantomParameters parameters;
   parameters.Organ = organ;
+  parameters.Collapsed = collapsed;
   p.Phantom = phantom::Generate(parameters);
   surface::SurfaceParameters surface;
   surface.DecimatedTriangles = 0;

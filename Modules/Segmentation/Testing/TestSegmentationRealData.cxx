@@ -31,7 +31,7 @@ namespace
 /// A section of a main bronchus is at least this large (mm^2); smaller pieces are partial volume.
 constexpr double MinimumSection = 15.0;
 /// The README's Dice of the stomach segmented with the oracle probability map as speed.
-constexpr double OracleMapStomachDice = 0.0;
+constexpr double OracleMapStomachDice = 0.937;
 } // namespace
 
 TEST(SegmentationRealData, ChestAirwayPresetReachesBothMainBronchiWithoutLeakingIntoTheLungs)
@@ -199,6 +199,13 @@ TEST(SegmentationRealData, AbdomenStomachWithAnOracleProbabilityMapAsSpeed)
   SegmentationParameters p;
   p.Seeds = test::DeepestSeeds(test::Flags(reference), g, 3, 30.0, 6.0);
   ASSERT_EQ(p.Seeds.size(), 3u);
+  std::cout << "lumen segment example_ct.nii.gz";
+  for (const Seed& seed : p.Seeds)
+  {
+    std::cout << " --seed " << seed.Point[0] << "," << seed.Point[1] << "," << seed.Point[2] << ","
+              << seed.Radius;
+  }
+  std::cout << " --speed-image stomach-oracle-map.nrrd --out stomach-mask.nrrd" << std::endl;
   p.SpeedImage = mapFile.string();
   const SegmentationResult r = Segment(volume, p);
   const MaskComparison c = CompareMasks(r.Mask, reference);
