@@ -28,6 +28,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
 namespace
 {
 
@@ -166,8 +170,55 @@ void BM_FlyThroughWindow(benchmark::State& state)
   state.counters["coverage_percent"] = 100.0 * view->GetCoverage();
 }
 
+/// The two side by side, frame by frame: each iteration draws the same pose offscreen and in the
+/// window, so a drift of the machine's speed (here up to a third within minutes) falls on both
+/// alike. Counters: the medians of the two frame times (ms), of the window's own draw before Qt
+/// composes it (draw_ms), and window / offscreen.
+void BM_FlyThroughInterleaved(benchmark::State& state)
+{
+  const auto& scene = TubeScene();
+  auto offscreen = lumen::test::NewOffscreenWindow(Width, Height);
+  vtkNew<vtkRenderer> renderer;
+  offscreen->AddRenderer(renderer);
+  scene.ShowInside(renderer, PoseOfFrame(0));
+  offscreen->Render();
+  lumen::viewer::MainWindow& window = TubeWindow();
+  lumen::viewer::View3D* view = window.GetView3D();
+  std::vector<double> offscreenMs;
+  std::vector<double> windowMs;
+  std::vector<double> drawMs;
+  int frame = 0;
+  for (auto _ : state)
+  {
+    const auto pose = PoseOfFrame(++frame);
+    auto start = std::chrono::steady_clock::now();
+    scene.PlaceEndoscope(renderer, pose);
+    offscreen->Render();
+    Finish(offscreen);
+    auto middle = std::chrono::steady_clock::now();
+    view->FlyTo(pose); // draws the frame (the mini-map with it)
+    Finish(view->GetRenderWindow());
+    auto drawn = std::chrono::steady_clock::now();
+    QApplication::processEvents(); // Qt composes the window; the slices, coverage, status bar
+    auto end = std::chrono::steady_clock::now();
+    drawMs.push_back(std::chrono::duration<double, std::milli>(drawn - middle).count());
+    offscreenMs.push_back(std::chrono::duration<double, std::milli>(middle - start).count());
+    windowMs.push_back(std::chrono::duration<double, std::milli>(end - middle).count());
+  }
+  auto median = [](std::vector<double> v)
+  {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  state.counters["offscreen_ms"] = median(offscreenMs);
+  state.counters["window_ms"] = median(windowMs);
+  state.counters["draw_ms"] = median(drawMs);
+  state.counters["window_over_offscreen"] = median(windowMs) / median(offscreenMs);
+}
+
 } // namespace
 
+BENCHMARK(BM_FlyThroughInterleaved)->Unit(benchmark::kMillisecond)->MinTime(6.0)->Repetitions(3);
 BENCHMARK(BM_FlyThroughOffscreen)->Unit(benchmark::kMillisecond)->MinTime(3.0)->Repetitions(5);
 BENCHMARK(BM_FlyThroughWindow)->Unit(benchmark::kMillisecond)->MinTime(3.0)->Repetitions(5);
 
