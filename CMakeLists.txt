@@ -47,6 +47,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIOGDCM ITKGDCM ITKIONRRD ITKIOMeta ITKIONIFTI ITKIOPNG
   ITKIOJPEG ITKIOBMP ITKIOTIFF ITKImageIntensity ITKImageGrid ITKVTK ITKImageStatistics)
+# libpng itself (the library ITK's PNG reader uses), for the check of a PNG's header chunks.
+find_package(PNG REQUIRED)
 
 include(CMake/LumenModule.cmake)
 

@@ -6,6 +6,7 @@ lumen_add_module(IO
     lumen3DSCheck.cxx
     lumenMeshIO.cxx
     lumenObjBin.cxx
+    lumenPNGCheck.cxx
     lumenTextureIO.cxx
     lumenVolumeIO.cxx
     lumenVolumeSize.cxx
@@ -36,6 +37,7 @@ lumen_add_module(IO
     ITKIONIFTI
     ITKniftiio
     ITKIOPNG
+    PNG::PNG
     ITKIOJPEG
     ITKIOBMP
     ITKIOTIFF)

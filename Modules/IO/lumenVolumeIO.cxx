@@ -9,6 +9,7 @@
 #include "lumenITKVTKBridge.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
+#include "lumenPNGCheck.h"
 #include "lumenVolumeSize.h"
 
 #include <itkBMPImageIO.h>
@@ -441,6 +442,10 @@ vtkSmartPointer<vtkImageData> ReadImageFile(
       throw Error("cannot read " + Quoted(path) + ": not a readable " + FormatName(ext) +
         " file (damaged, truncated or another format)");
     }
+    if (ext == ".png")
+    {
+      detail::CheckPNG(path);
+    }
     std::uint64_t announced = 0;
     if (ext == ".nrrd" || ext == ".nhdr")
     {
@@ -638,6 +643,10 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
       {
         throw Error("cannot read slice " + Quoted(file) +
           ": not a readable image (damaged, truncated or another format)");
+      }
+      if (Extension(file) == ".png")
+      {
+        detail::CheckPNG(file);
       }
       io->SetFileName(name);
       io->ReadImageInformation();
