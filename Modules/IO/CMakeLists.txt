@@ -4,6 +4,7 @@
 lumen_add_module(IO
   SOURCES
     lumen3DSCheck.cxx
+    lumenDicomCheck.cxx
     lumenMeshIO.cxx
     lumenObjBin.cxx
     lumenPNGCheck.cxx

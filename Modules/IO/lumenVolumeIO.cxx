@@ -5,6 +5,7 @@
 // then through the ITK->VTK hand-over of lumenITKVTKBridge.h.
 #include "lumenVolumeIO.h"
 
+#include "lumenDicomCheck.h"
 #include "lumenError.h"
 #include "lumenITKVTKBridge.h"
 #include "lumenLog.h"
@@ -836,6 +837,15 @@ vtkSmartPointer<vtkImageData> ReadSeries(const fs::path& folder, itk::GDCMImageI
 vtkSmartPointer<vtkImageData> ReadDicomFolder(
   const fs::path& folder, const VolumeReadOptions& options, const Progress& progress)
 {
+  // GDCM's scanner reads every file of the folder, hidden ones too; each is checked first.
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
+  {
+    if (entry.is_regular_file(ec))
+    {
+      detail::CheckDicom(entry.path());
+    }
+  }
   QuietITK quiet;
   try
   {

@@ -7,6 +7,7 @@ lumen_add_gtest(lumenIOTests
     TestVolumeIO.cxx
     TestVolumeSize.cxx
     TestFuzzRegressions.cxx
+    TestDicomCheck.cxx
   LIBRARIES
     Lumen::IO
     VTK::FiltersSources

@@ -1,0 +1,151 @@
+// The walk over a DICOM file's element headers that runs before GDCM (lumenDicomCheck.h): files
+// built element by element, with the undefined lengths that sequences, items and encapsulated
+// pixel data may have, must pass; an element, item or fragment announcing more bytes than the
+// file has left must be refused naming the file and the element.
+#include "lumenDicomCheck.h"
+#include "lumenError.h"
+#include "lumenTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+using namespace std::string_literals;
+
+namespace
+{
+constexpr std::uint32_t Undefined = 0xFFFFFFFF;
+
+void PutU16(std::string& out, unsigned v)
+{
+  out.push_back(static_cast<char>(v & 0xFF));
+  out.push_back(static_cast<char>((v >> 8) & 0xFF));
+}
+
+void PutU32(std::string& out, std::uint32_t v)
+{
+  PutU16(out, v & 0xFFFF);
+  PutU16(out, v >> 16);
+}
+
+/// An explicit VR element; OB, OW, SQ, UN and UT get the 32-bit length.
+std::string Explicit(unsigned group, unsigned element, const std::string& vr,
+  const std::string& value, std::uint32_t length)
+{
+  std::string out;
+  PutU16(out, group);
+  PutU16(out, element);
+  out += vr;
+  if (vr == "OB" || vr == "OW" || vr == "SQ" || vr == "UN" || vr == "UT")
+  {
+    PutU16(out, 0);
+    PutU32(out, length);
+  }
+  else
+  {
+    PutU16(out, length);
+  }
+  return out + value;
+}
+
+std::string Explicit(
+  unsigned group, unsigned element, const std::string& vr, const std::string& value)
+{
+  return Explicit(group, element, vr, value, static_cast<std::uint32_t>(value.size()));
+}
+
+/// An implicit VR element, an item or a delimiter (tag and 32-bit length).
+std::string Implicit(
+  unsigned group, unsigned element, std::uint32_t length, const std::string& value = "")
+{
+  std::string out;
+  PutU16(out, group);
+  PutU16(out, element);
+  PutU32(out, length);
+  return out + value;
+}
+
+/// The preamble, "DICM" and a file meta group naming `syntax`.
+std::string Meta(const std::string& syntax)
+{
+  return std::string(128, '\0') + "DICM" + Explicit(0x0002, 0x0001, "OB", std::string("\0\1", 2)) +
+    Explicit(0x0002, 0x0010, "UI", syntax);
+}
+
+const std::string ExplicitLE = std::string("1.2.840.10008.1.2.1") + '\0';
+const std::string ImplicitLE = std::string("1.2.840.10008.1.2") + '\0';
+
+/// A sequence of undefined length holding one item of undefined length, then encapsulated pixel
+/// data: an empty offset table and one fragment of `fragment` announced bytes (4 present).
+std::string EncapsulatedFile(std::uint32_t fragment)
+{
+  const std::string item = Implicit(0xFFFE, 0xE000, Undefined) +
+    Explicit(0x0008, 0x1150, "UI", std::string("1.2") + '\0') + Implicit(0xFFFE, 0xE00D, 0);
+  return Meta("1.2.840.10008.1.2.4.50") + Explicit(0x0008, 0x0060, "CS", "CT") +
+    Explicit(0x0008, 0x1140, "SQ", item + Implicit(0xFFFE, 0xE0DD, 0), Undefined) +
+    Explicit(0x7FE0, 0x0010, "OB", "", Undefined) + Implicit(0xFFFE, 0xE000, 0) +
+    Implicit(0xFFFE, 0xE000, fragment, "\xFF\xD8\xFF\xD9") + Implicit(0xFFFE, 0xE0DD, 0);
+}
+
+std::filesystem::path Write(
+  const lumen::test::ScratchFolder& scratch, const std::string& name, const std::string& bytes)
+{
+  const std::filesystem::path path = scratch / name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+void ExpectRefused(const std::filesystem::path& path, const std::string& why)
+{
+  try
+  {
+    lumen::io::detail::CheckDicom(path);
+    ADD_FAILURE() << path.filename() << " passed";
+  }
+  catch (const lumen::Error& e)
+  {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path.filename().string()), std::string::npos) << message;
+    EXPECT_NE(message.find(why), std::string::npos) << message;
+  }
+}
+} // namespace
+
+TEST(DicomCheck, UndefinedLengthsOfSequencesItemsAndPixelDataPass)
+{
+  lumen::test::ScratchFolder scratch;
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "jpeg.dcm", EncapsulatedFile(4))));
+  // Implicit VR: a sequence of defined length is entered, its item's elements checked.
+  const std::string item = Implicit(0xFFFE, 0xE000, 12, Implicit(0x0008, 0x1150, 4, "1.2\0"s));
+  const std::string implicit = Meta(ImplicitLE) + Implicit(0x0010, 0x0010, 4, "AB^C") +
+    Implicit(0x0008, 0x1140, static_cast<std::uint32_t>(item.size()), item) +
+    Implicit(0x7FE0, 0x0010, 4, "\1\0\2\0"s);
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "implicit.dcm", implicit)));
+  // A bare data set, no preamble, and a file that is not DICOM at all are passed on.
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(
+    scratch, "bare.dcm", Implicit(0x0008, 0x0060, 2, "CT") + Implicit(0x7FE0, 0x0010, 2, "ab"))));
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "notes.txt", "not DICOM\n")));
+}
+
+TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
+{
+  lumen::test::ScratchFolder scratch;
+  ExpectRefused(Write(scratch, "fragment.dcm", EncapsulatedFile(1000)),
+    "element (FFFE,E000) at byte 254 announces 1000 bytes, but the file has 12 left");
+  // Inside an item of undefined length.
+  const std::string item = Implicit(0xFFFE, 0xE000, Undefined) +
+    Explicit(0x0008, 0x1150, "UI", "1.2", 0xF000) + Implicit(0xFFFE, 0xE00D, 0);
+  ExpectRefused(Write(scratch, "nested.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0008, 0x1140, "SQ", item, Undefined)),
+    "element (0008,1150)");
+  // A 16-bit length of 0xFFFF is a length, not "undefined".
+  ExpectRefused(
+    Write(scratch, "short.dcm", Meta(ExplicitLE) + Explicit(0x0028, 0x0010, "US", "\2\0"s, 0xFFFF)),
+    "element (0028,0010) at byte 174 announces 65535 bytes");
+  // Implicit VR: the value of a 32-bit length.
+  ExpectRefused(Write(scratch, "implicit.dcm",
+                  Meta(ImplicitLE) + Implicit(0x7FE0, 0x0010, 0x40000000, "\1\0"s)),
+    "announces 1073741824 bytes, but the file has 2 left");
+}

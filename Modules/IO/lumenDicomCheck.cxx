@@ -1,0 +1,230 @@
+#include "lumenDicomCheck.h"
+
+#include "lumenError.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace lumen
+{
+namespace io
+{
+namespace detail
+{
+namespace
+{
+
+constexpr std::uint32_t UndefinedLength = 0xFFFFFFFF;
+
+/// VRs whose explicit header has two reserved bytes and a 32-bit length (PS3.5 7.1.2).
+bool HasLongLength(const char vr[2])
+{
+  static const char* const Long[] = { "OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN",
+    "UR", "UT", "UV" };
+  for (const char* v : Long)
+  {
+    if (vr[0] == v[0] && vr[1] == v[1])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool IsVR(const unsigned char* bytes)
+{
+  return bytes[0] >= 'A' && bytes[0] <= 'Z' && bytes[1] >= 'A' && bytes[1] <= 'Z';
+}
+
+class ElementWalker
+{
+public:
+  explicit ElementWalker(const fs::path& path)
+    : Path(path)
+    , Stream(path, std::ios::binary)
+  {
+    if (!this->Stream)
+    {
+      throw Error("cannot open " + Quoted(path));
+    }
+    this->Stream.seekg(0, std::ios::end);
+    this->Size = static_cast<std::uint64_t>(this->Stream.tellg());
+  }
+
+  void Run()
+  {
+    unsigned char head[8] = {};
+    std::uint64_t at = 0;
+    if (this->Read(128, head, 4) && std::string(head, head + 4) == "DICM")
+    {
+      at = 132;
+      this->ExplicitVR = true; // the file meta group is always explicit VR little endian
+    }
+    else if (this->Read(0, head, 8) && (U16(head) == 0x0002 || U16(head) == 0x0008))
+    {
+      this->ExplicitVR = IsVR(head + 4); // a bare data set: its first element tells
+      this->DataSetExplicit = this->ExplicitVR ? 1 : 0;
+    }
+    else
+    {
+      return;
+    }
+    this->Walk(at);
+  }
+
+private:
+  static unsigned U16(const unsigned char* b) { return b[0] | (b[1] << 8); }
+
+  static std::uint32_t U32(const unsigned char* b)
+  {
+    return static_cast<std::uint32_t>(U16(b)) | (static_cast<std::uint32_t>(U16(b + 2)) << 16);
+  }
+
+  bool Read(std::uint64_t at, unsigned char* into, std::uint64_t count)
+  {
+    if (at + count > this->Size)
+    {
+      return false;
+    }
+    this->Stream.seekg(static_cast<std::streamoff>(at));
+    this->Stream.read(reinterpret_cast<char*>(into), static_cast<std::streamsize>(count));
+    return static_cast<bool>(this->Stream);
+  }
+
+  [[noreturn]] void Fail(unsigned group, unsigned element, std::uint64_t at, std::uint64_t length,
+    std::uint64_t value) const
+  {
+    std::ostringstream tag;
+    tag << std::hex << std::uppercase << std::setfill('0') << '(' << std::setw(4) << group << ','
+        << std::setw(4) << element << ')';
+    throw Error("cannot read " + Quoted(this->Path) + ": not a valid DICOM file (element " +
+      tag.str() + " at byte " + std::to_string(at) + " announces " + std::to_string(length) +
+      " bytes, but the file has " + std::to_string(this->Size - value) + " left)");
+  }
+
+  /// Every element header from `at` to the end of the file, in file order: sequences and items
+  /// are entered, not skipped, so the elements inside them are checked as well. A header cut by
+  /// the end of the file ends the walk (GDCM reports that itself).
+  void Walk(std::uint64_t at)
+  {
+    bool metaGroup = true;
+    bool encapsulated = false; // inside pixel data of undefined length: items are fragments
+    unsigned char b[12] = {};
+    while (this->Read(at, b, 8))
+    {
+      const unsigned group = U16(b);
+      const unsigned element = U16(b + 2);
+      if (group == 0xFFFE) // item, item or sequence delimiter: tag and 32-bit length, no VR
+      {
+        const std::uint32_t length = U32(b + 4);
+        const std::uint64_t value = at + 8;
+        if (element == 0xE000 && length != UndefinedLength && length > this->Size - value)
+        {
+          this->Fail(group, element, at, length, value);
+        }
+        // A fragment is skipped; a data set item is entered.
+        at = value + (element == 0xE000 && encapsulated ? length : 0);
+        encapsulated = encapsulated && element != 0xE0DD;
+        continue;
+      }
+      if (metaGroup && group != 0x0002)
+      {
+        metaGroup = false;
+        if (this->StopAfterMeta)
+        {
+          return;
+        }
+        // Without a transfer syntax, the first element of the data set tells (as GDCM guesses).
+        this->ExplicitVR = this->DataSetExplicit < 0 ? IsVR(b + 4) : this->DataSetExplicit == 1;
+      }
+      // GDCM reads an element without a valid VR as implicit VR, and so does this walk.
+      const bool explicitVR = this->ExplicitVR && IsVR(b + 4);
+      const char vr[2] = { static_cast<char>(b[4]), static_cast<char>(b[5]) };
+      std::uint64_t value = at + 8;
+      std::uint32_t length = 0;
+      if (!explicitVR)
+      {
+        length = U32(b + 4);
+      }
+      else if (HasLongLength(vr))
+      {
+        if (!this->Read(at, b, 12))
+        {
+          return;
+        }
+        length = U32(b + 8);
+        value = at + 12;
+      }
+      else
+      {
+        length = U16(b + 6);
+      }
+      if (length == UndefinedLength)
+      {
+        encapsulated = group == 0x7FE0 && element == 0x0010;
+        at = value; // a sequence (or pixel data) whose items follow
+        continue;
+      }
+      if (length > this->Size - value)
+      {
+        this->Fail(group, element, at, length, value);
+      }
+      if (group == 0x0002 && element == 0x0010)
+      {
+        this->TransferSyntax(value, length);
+      }
+      at = value + (this->EntersValue(explicitVR, vr, value, length) ? 0 : length);
+    }
+  }
+
+  /// A sequence of defined length is entered: explicitly by its VR, in implicit VR when its
+  /// value starts with an item tag (as GDCM guesses too).
+  bool EntersValue(bool explicitVR, const char vr[2], std::uint64_t value, std::uint32_t length)
+  {
+    if (explicitVR)
+    {
+      return vr[0] == 'S' && vr[1] == 'Q';
+    }
+    unsigned char item[4] = {};
+    return length >= 8 && this->Read(value, item, 4) && U16(item) == 0xFFFE &&
+      U16(item + 2) == 0xE000;
+  }
+
+  /// (0002,0010): implicit VR little endian (1.2.840.10008.1.2) or explicit VR little endian
+  /// (every other syntax but big endian and deflated, whose data sets are not walked).
+  void TransferSyntax(std::uint64_t value, std::uint32_t length)
+  {
+    std::string uid(std::min<std::uint32_t>(length, 64), '\0');
+    this->Read(value, reinterpret_cast<unsigned char*>(uid.data()), uid.size());
+    while (!uid.empty() && (uid.back() == '\0' || uid.back() == ' '))
+    {
+      uid.pop_back();
+    }
+    this->DataSetExplicit = uid == "1.2.840.10008.1.2" ? 0 : 1;
+    this->StopAfterMeta = uid == "1.2.840.10008.1.2.2" || uid == "1.2.840.10008.1.2.1.99";
+  }
+
+  fs::path Path;
+  std::ifstream Stream;
+  std::uint64_t Size = 0;
+  bool ExplicitVR = false;
+  int DataSetExplicit = -1; // 1 explicit VR, 0 implicit VR, -1 not told by a transfer syntax
+  bool StopAfterMeta = false;
+};
+
+} // namespace
+
+void CheckDicom(const fs::path& path)
+{
+  ElementWalker(path).Run();
+}
+
+} // namespace detail
+} // namespace io
+} // namespace lumen

@@ -1,0 +1,29 @@
+// Internal: a walk over a DICOM file's data elements before GDCM reads it. GDCM sizes a value's
+// buffer from the length the element announces and clears it before reading the value, so a
+// small file announcing gigabytes takes seconds to minutes (or all memory) to refuse. This walk
+// reads the element headers only (explicit and implicit VR little endian, the file meta group,
+// sequences and encapsulated pixel data of undefined length) and refuses a file whose element
+// announces more bytes than the file has left, with one message naming the file and element.
+#ifndef lumenDicomCheck_h
+#define lumenDicomCheck_h
+
+#include <filesystem>
+
+namespace lumen
+{
+namespace io
+{
+namespace detail
+{
+
+/// Throws lumen::Error when a data element of the DICOM file at `path` announces a value longer
+/// than the rest of the file. A file that does not look like DICOM (no "DICM" marker and no
+/// group 0002 or 0008 element first) is left to GDCM, as is the data set of a big endian or
+/// deflated transfer syntax (its file meta group is still walked).
+void CheckDicom(const std::filesystem::path& path);
+
+} // namespace detail
+} // namespace io
+} // namespace lumen
+
+#endif
