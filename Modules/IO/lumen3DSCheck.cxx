@@ -102,6 +102,35 @@ private:
       this->WalkChunk(tag, at, at + 6, at + static_cast<size_t>(length), depth);
       at += static_cast<size_t>(length);
     }
+    if (depth > 0) // the importer reads only the file's first chunk
+    {
+      this->CheckTail(begin, end);
+    }
+  }
+
+  /// The importer reads a chunk header at the end of every list, and goes on while the chunk
+  /// it announces ends inside the list. A list that ends in 1 to 5 stray bytes can so hand it a
+  /// chunk whose header lies partly outside the list (its count and values then come from the
+  /// next chunk's bytes, or from nothing past the end of the file).
+  void CheckTail(size_t begin, size_t end) const
+  {
+    size_t at = begin;
+    while (at + 6 <= end)
+    {
+      at += static_cast<size_t>(this->U32(at + 2)); // lengths checked by the caller
+    }
+    if (at >= end)
+    {
+      return;
+    }
+    // As the importer reads it: a length cut by the end of the file reads as 0, and 0 as 1.
+    const std::uint64_t length = at + 6 <= this->Bytes.size() ? this->U32(at + 2) : 0;
+    if (at + std::max<std::uint64_t>(length, 1) <= end)
+    {
+      this->Fail("the " + std::to_string(end - at) + " bytes at byte " + std::to_string(at) +
+        " before the end of their chunk at byte " + std::to_string(end) +
+        " are read as a chunk whose header runs past it");
+    }
   }
 
   /// A zero-terminated name at `at`; returns the position after it.
@@ -221,6 +250,7 @@ private:
       }
       at = chunkEnd;
     }
+    this->CheckTail(begin, end);
     for (size_t i = 0; i < indices.size(); ++i)
     {
       if (indices[i] >= vertices)
@@ -262,6 +292,7 @@ private:
       }
       at = chunkEnd;
     }
+    this->CheckTail(begin, end);
   }
 
   fs::path Path;

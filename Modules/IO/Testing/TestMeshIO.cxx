@@ -383,7 +383,8 @@ std::string Custom3DS(std::uint32_t rootLength, std::uint32_t objectLength,
 } // namespace
 
 // vtk3DSImporter trusts the file: these crashed (face index, unterminated name, material
-// group), hung (root length 0xFFFFFFFF) or loaded bytes of other chunks as vertices.
+// group), hung (root length 0xFFFFFFFF) or loaded bytes of other chunks (or of nothing) as
+// vertices and material groups.
 TEST(MeshIO, ThreeDSWithBogusLengthsCountsOrIndicesIsRefused)
 {
   ScratchFolder scratch;
@@ -409,6 +410,10 @@ TEST(MeshIO, ThreeDSWithBogusLengthsCountsOrIndicesIsRefused)
     { "face-index.3ds", Custom3DS(0, 0, 3, 999, "tri"), "uses vertex 999" },
     { "long-name.3ds", Custom3DS(0, 0, 3, 2, std::string(100, 'n')), "no terminating zero" },
     { "material-face.3ds", Custom3DS(0, 0, 3, 2, "tri", MakeChunk(0x4130, group)), "names face 5" },
+    // Four stray bytes end the face list: the importer reads them as a material group chunk
+    // whose length and body lie past the end of the file.
+    { "stray-tail.3ds", Custom3DS(0, 0, 3, 2, "tri", std::string("\x30\x41\x03\x00", 4)),
+      "are read as a chunk whose header runs past it" },
   };
   for (const auto& c : cases)
   {
