@@ -2,12 +2,18 @@
 // Testing/Fuzz/corpus/<reader>/regression-*, read by the normal build: each must now be refused
 // with one lumen::Error of one line naming the file (or read), with no crash and no abort.
 #include "lumenError.h"
+#include "lumenMeshIO.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeIO.h"
 
+#include <vtkPolyData.h>
+
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 
@@ -63,4 +69,74 @@ TEST(FuzzRegressions, NiftiWithANaNSformIsRefused)
   {
     EXPECT_NE(std::string(e.what()).find("NaN or infinite"), std::string::npos) << e.what();
   }
+}
+
+namespace
+{
+const fs::path Corpus = fs::path(LUMEN_DATA_DIR) / ".." / "Testing" / "Fuzz" / "corpus";
+
+/// Expects `read` to throw one lumen::Error of one line that names `file` and says `why`.
+template <typename Read>
+void ExpectRefusal(Read read, const fs::path& file, const std::string& why)
+{
+  ::testing::internal::CaptureStderr();
+  try
+  {
+    read();
+    ADD_FAILURE() << file << " was read";
+  }
+  catch (const lumen::Error& e)
+  {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(file.filename().string()), std::string::npos) << message;
+    EXPECT_NE(message.find(why), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  ::testing::internal::GetCapturedStderr();
+}
+} // namespace
+
+// A face naming vertex 7 of a 4-vertex object: vtk3DSImporter hands it on and vtkStripper's
+// BuildLinks writes outside its link array (SEGV). Found before the 3DS check existed, which now
+// refuses it.
+TEST(FuzzRegressions, ThreeDSFaceIndexPastTheVerticesIsRefused)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "vtkstripper-segv.3ds";
+  fs::copy_file(Corpus / "3ds" / "regression-vtkstripper-segv.3ds", input);
+  ExpectRefusal([&] { lumen::io::ReadMesh(input); }, input,
+    "face 1 of a mesh uses vertex 7 but the mesh has 4 vertices");
+}
+
+// A slice of the slice-stack target (its first byte: PNG, one slice) whose IHDR fails its
+// checksum (and whose height passes libpng's limit): libpng raises an error in png_read_info,
+// and ITK 5.2's PNGImageIO::ReadImageInformation has no error jump set, so libpng aborted.
+TEST(FuzzRegressions, PngSliceWithABadIHDRChecksumIsRefused)
+{
+  std::ifstream stream(Corpus / "slices" / "regression-png-ihdr-crc-abort", std::ios::binary);
+  const std::string bytes(
+    (std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(bytes.empty());
+  ASSERT_EQ(bytes[0], '\0'); // the fuzz target's selector: PNG, one slice
+  lumen::test::ScratchFolder scratch;
+  const fs::path slice = scratch / "slice0.png";
+  std::ofstream(slice, std::ios::binary) << bytes.substr(1);
+  lumen::io::VolumeReadOptions options;
+  options.StackSpacing = std::array<double, 3>{ 0.5, 0.5, 1.0 };
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path(), options); }, slice,
+    "not a valid PNG file (IHDR: CRC error)");
+  // The same file read on its own, not as a stack.
+  ExpectRefusal([&] { lumen::io::ReadVolume(slice); }, slice, "IHDR: CRC error");
+}
+
+// A DICOM file whose data set (explicit VR little endian) holds an element without a valid VR,
+// which GDCM then reads as implicit VR: its length, 1325400320 bytes, GDCM allocated and cleared
+// before finding the file 611 bytes long (5 s here, 20 s and more under the sanitizers).
+TEST(FuzzRegressions, DicomElementLongerThanTheFileIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-element-length-timeout.dcm", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0000,0200) at byte 294 announces 1325400320 bytes, but the file has 309 left");
 }
