@@ -1,8 +1,10 @@
 // Internal: a walk over a 3DS file's chunk tree before vtk3DSImporter sees it. The importer
 // trusts every chunk length, count and index it reads: a length past the end of the file makes
-// it loop forever, a name without its terminating zero overflows a fixed buffer, and a face
-// that names a vertex the object does not have reads outside the vertex array. This check
-// refuses such a file with one message that names it and the chunk at fault.
+// it loop forever, a name without its terminating zero overflows a fixed buffer, a face that
+// names a vertex the object does not have reads outside the vertex array (and vtkStripper's
+// point-to-cell links are written outside theirs), and a list that ends in a few stray bytes is
+// read as one more chunk whose header lies outside the list. This check refuses such a file
+// with one message that names it and the chunk at fault.
 #ifndef lumen3DSCheck_h
 #define lumen3DSCheck_h
 
