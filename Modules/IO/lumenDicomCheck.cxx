@@ -97,29 +97,61 @@ private:
     return static_cast<bool>(this->Stream);
   }
 
-  [[noreturn]] void Fail(unsigned group, unsigned element, std::uint64_t at, std::uint64_t length,
-    std::uint64_t value) const
+  [[noreturn]] void Refuse(const std::string& why) const
+  {
+    throw Error("cannot read " + Quoted(this->Path) + ": not a valid DICOM file (" + why + ")");
+  }
+
+  static std::string Tag(unsigned group, unsigned element)
   {
     std::ostringstream tag;
     tag << std::hex << std::uppercase << std::setfill('0') << '(' << std::setw(4) << group << ','
         << std::setw(4) << element << ')';
-    throw Error("cannot read " + Quoted(this->Path) + ": not a valid DICOM file (element " +
-      tag.str() + " at byte " + std::to_string(at) + " announces " + std::to_string(length) +
-      " bytes, but the file has " + std::to_string(this->Size - value) + " left)");
+    return tag.str();
+  }
+
+  [[noreturn]] void Fail(unsigned group, unsigned element, std::uint64_t at, std::uint64_t length,
+    std::uint64_t value) const
+  {
+    this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
+      " announces " + std::to_string(length) + " bytes, but the file has " +
+      std::to_string(this->Size - value) + " left");
+  }
+
+  [[noreturn]] void Cut(unsigned group, unsigned element, std::uint64_t at) const
+  {
+    this->Refuse("it ends inside the header of element " + Tag(group, element) + " at byte " +
+      std::to_string(at));
   }
 
   /// Every element header from `at` to the end of the file, in file order: sequences and items
-  /// are entered, not skipped, so the elements inside them are checked as well. A header cut by
-  /// the end of the file ends the walk (GDCM reports that itself).
+  /// are entered, not skipped, so the elements inside them are checked as well. GDCM asserts
+  /// (and so aborts) when a tag is followed by less than the rest of its header, or when the
+  /// file ends right after its file meta group; fewer than 4 bytes after the data set are left
+  /// to GDCM, which stops at them.
   void Walk(std::uint64_t at)
   {
     bool metaGroup = true;
     bool encapsulated = false; // inside pixel data of undefined length: items are fragments
     unsigned char b[12] = {};
-    while (this->Read(at, b, 8))
+    for (;;)
     {
+      const std::uint64_t left = this->Size - at;
+      if (left < 4)
+      {
+        if (metaGroup)
+        {
+          this->Refuse("the file ends inside its file meta group, at byte " + std::to_string(at));
+        }
+        return;
+      }
+      this->Read(at, b, std::min<std::uint64_t>(left, 8));
       const unsigned group = U16(b);
       const unsigned element = U16(b + 2);
+      if (left < 8)
+      {
+        this->Cut(group, element, at);
+      }
       if (group == 0xFFFE) // item, item or sequence delimiter: tag and 32-bit length, no VR
       {
         const std::uint32_t length = U32(b + 4);
@@ -156,7 +188,7 @@ private:
       {
         if (!this->Read(at, b, 12))
         {
-          return;
+          this->Cut(group, element, at);
         }
         length = U32(b + 8);
         value = at + 12;

@@ -4,6 +4,8 @@
 // reads the element headers only (explicit and implicit VR little endian, the file meta group,
 // sequences and encapsulated pixel data of undefined length) and refuses a file whose element
 // announces more bytes than the file has left, with one message naming the file and element.
+// It also refuses the two endings on which Debian's GDCM (built with assertions) aborts: a tag
+// followed by less than the rest of its header, and a file that ends with its file meta group.
 #ifndef lumenDicomCheck_h
 #define lumenDicomCheck_h
 
@@ -17,9 +19,10 @@ namespace detail
 {
 
 /// Throws lumen::Error when a data element of the DICOM file at `path` announces a value longer
-/// than the rest of the file. A file that does not look like DICOM (no "DICM" marker and no
-/// group 0002 or 0008 element first) is left to GDCM, as is the data set of a big endian or
-/// deflated transfer syntax (its file meta group is still walked).
+/// than the rest of the file, when the file ends inside an element's header (4 bytes or more of
+/// it present) or when it ends with its file meta group. A file that does not look like DICOM (no
+/// "DICM" marker and no group 0002 or 0008 element first) is left to GDCM, as is the data set of a
+/// big endian or deflated transfer syntax (its file meta group is still walked).
 void CheckDicom(const std::filesystem::path& path);
 
 } // namespace detail

@@ -144,6 +144,15 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
   ExpectRefused(
     Write(scratch, "short.dcm", Meta(ExplicitLE) + Explicit(0x0028, 0x0010, "US", "\2\0"s, 0xFFFF)),
     "element (0028,0010) at byte 174 announces 65535 bytes");
+  // GDCM asserts on these two endings: a header cut after its tag, and no data set at all.
+  ExpectRefused(Write(scratch, "cut.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0010, 0x0010, "PN", "A^B").substr(0, 6)),
+    "it ends inside the header of element (0010,0010) at byte 174");
+  ExpectRefused(Write(scratch, "meta-only.dcm", Meta(ExplicitLE)),
+    "the file ends inside its file meta group, at byte 174");
+  // Up to 3 bytes after the data set GDCM stops at, and so does the walk.
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(
+    scratch, "tail.dcm", Meta(ExplicitLE) + Explicit(0x0008, 0x0060, "CS", "CT") + "\0\0\0"s)));
   // Implicit VR: the value of a 32-bit length.
   ExpectRefused(Write(scratch, "implicit.dcm",
                   Meta(ImplicitLE) + Implicit(0x7FE0, 0x0010, 0x40000000, "\1\0"s)),

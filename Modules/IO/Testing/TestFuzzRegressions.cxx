@@ -140,3 +140,25 @@ TEST(FuzzRegressions, DicomElementLongerThanTheFileIsRefusedBeforeGDCM)
   ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
     "element (0000,0200) at byte 294 announces 1325400320 bytes, but the file has 309 left");
 }
+
+// Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
+// element longer than the file, and two files on which GDCM's assertions aborted (the file ends
+// with its file meta group; it ends inside an element's header).
+TEST(FuzzRegressions, DicomFilesThatCrashedAreRefusedOnOneLine)
+{
+  int inputs = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(Corpus / "dicom"))
+  {
+    if (entry.path().filename().string().rfind("regression-", 0) != 0)
+    {
+      continue;
+    }
+    SCOPED_TRACE(entry.path().filename().string());
+    lumen::test::ScratchFolder scratch;
+    const fs::path input = scratch / "input.dcm";
+    fs::copy_file(entry.path(), input);
+    ++inputs;
+    ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input, "not a valid DICOM file");
+  }
+  EXPECT_GE(inputs, 3);
+}
