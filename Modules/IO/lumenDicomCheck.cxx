@@ -66,9 +66,12 @@ public:
       at = 132;
       this->ExplicitVR = true; // the file meta group is always explicit VR little endian
     }
-    else if (this->Read(0, head, 8) && (U16(head) == 0x0002 || U16(head) == 0x0008))
+    else if (this->Read(0, head, std::min<std::uint64_t>(this->Size, 8)) && this->Size >= 4 &&
+      (U16(head) == 0x0002 || U16(head) == 0x0008))
     {
-      this->ExplicitVR = IsVR(head + 4); // a bare data set: its first element tells
+      // A bare data set: its first element tells (GDCM guesses so, and asserts on a file that
+      // ends inside that first header, which the walk refuses).
+      this->ExplicitVR = this->Size >= 6 && IsVR(head + 4);
       this->DataSetExplicit = this->ExplicitVR ? 1 : 0;
     }
     else

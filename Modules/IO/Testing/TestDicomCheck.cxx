@@ -150,6 +150,9 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
     "it ends inside the header of element (0010,0010) at byte 174");
   ExpectRefused(Write(scratch, "meta-only.dcm", Meta(ExplicitLE)),
     "the file ends inside its file meta group, at byte 174");
+  // A bare data set of one cut header (GDCM's guess of its encoding asserted on it).
+  ExpectRefused(Write(scratch, "five.dcm", "\x08\0\0\0?"s),
+    "it ends inside the header of element (0008,0000) at byte 0");
   // Up to 3 bytes after the data set GDCM stops at, and so does the walk.
   EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(
     scratch, "tail.dcm", Meta(ExplicitLE) + Explicit(0x0008, 0x0060, "CS", "CT") + "\0\0\0"s)));
