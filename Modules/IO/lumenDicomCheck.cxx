@@ -214,6 +214,10 @@ private:
       {
         this->TransferSyntax(value, length);
       }
+      if (group == 0x0028 && element == 0x0002 && length == 2)
+      {
+        this->SamplesPerPixel(at, value);
+      }
       at = value + (this->EntersValue(explicitVR, vr, value, length) ? 0 : length);
     }
   }
@@ -229,6 +233,18 @@ private:
     unsigned char item[4] = {};
     return length >= 8 && this->Read(value, item, 4) && U16(item) == 0xFFFE &&
       U16(item + 2) == 0xE000;
+  }
+
+  /// (0028,0002) Samples per Pixel: GDCM asserts (and so aborts) on more than 4.
+  void SamplesPerPixel(std::uint64_t at, std::uint64_t value)
+  {
+    unsigned char v[2] = {};
+    this->Read(value, v, 2);
+    if (U16(v) > 4)
+    {
+      this->Refuse("element (0028,0002) at byte " + std::to_string(at) + " gives " +
+        std::to_string(U16(v)) + " samples per pixel; DICOM images have 1, 3 or 4");
+    }
   }
 
   /// (0002,0010): implicit VR little endian (1.2.840.10008.1.2) or explicit VR little endian

@@ -4,8 +4,9 @@
 // reads the element headers only (explicit and implicit VR little endian, the file meta group,
 // sequences and encapsulated pixel data of undefined length) and refuses a file whose element
 // announces more bytes than the file has left, with one message naming the file and element.
-// It also refuses the two endings on which Debian's GDCM (built with assertions) aborts: a tag
-// followed by less than the rest of its header, and a file that ends with its file meta group.
+// It also refuses what Debian's GDCM (built with assertions) aborts on: a tag followed by less
+// than the rest of its header, a file that ends with its file meta group, and more than 4
+// samples per pixel.
 #ifndef lumenDicomCheck_h
 #define lumenDicomCheck_h
 
@@ -20,9 +21,10 @@ namespace detail
 
 /// Throws lumen::Error when a data element of the DICOM file at `path` announces a value longer
 /// than the rest of the file, when the file ends inside an element's header (4 bytes or more of
-/// it present) or when it ends with its file meta group. A file that does not look like DICOM (no
-/// "DICM" marker and no group 0002 or 0008 element first) is left to GDCM, as is the data set of a
-/// big endian or deflated transfer syntax (its file meta group is still walked).
+/// it present), when it ends with its file meta group, or when its Samples per Pixel passes 4. A
+/// file that does not look like DICOM (no "DICM" marker and no group 0002 or 0008 element first) is
+/// left to GDCM, as is the data set of a big endian or deflated transfer syntax (its file meta
+/// group is still walked).
 void CheckDicom(const std::filesystem::path& path);
 
 } // namespace detail

@@ -150,6 +150,11 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
     "it ends inside the header of element (0010,0010) at byte 174");
   ExpectRefused(Write(scratch, "meta-only.dcm", Meta(ExplicitLE)),
     "the file ends inside its file meta group, at byte 174");
+  // GDCM's PixelFormat asserts on more than 4 samples per pixel.
+  ExpectRefused(Write(scratch, "spp.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0028, 0x0002, "US", "\x17\0"s) +
+                    Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
+    "element (0028,0002) at byte 174 gives 23 samples per pixel");
   // A bare data set of one cut header (GDCM's guess of its encoding asserted on it).
   ExpectRefused(Write(scratch, "five.dcm", "\x08\0\0\0?"s),
     "it ends inside the header of element (0008,0000) at byte 0");
