@@ -215,11 +215,13 @@ private:
     }
   }
 
-  /// A triangle mesh: its vertex and face lists, every face index below the vertex count, and
-  /// every face of a material group below the face count.
+  /// A triangle mesh: one vertex and one face list, every face index below the vertex count,
+  /// and every face of a material group below the face count.
   void TriangleMesh(size_t begin, size_t end)
   {
     unsigned vertices = 0;
+    unsigned vertexLists = 0;
+    unsigned faceLists = 0;
     std::vector<unsigned> indices;
     for (size_t at = begin; at + 6 <= end;)
     {
@@ -232,6 +234,17 @@ private:
       }
       const size_t body = at + 6;
       const size_t chunkEnd = at + static_cast<size_t>(length);
+      if (tag == 0x4110 || tag == 0x4120)
+      {
+        // The importer replaces the list of an earlier chunk of the same kind without freeing it.
+        unsigned& seen = tag == 0x4110 ? vertexLists : faceLists;
+        if (++seen > 1)
+        {
+          this->Fail("the mesh ending at byte " + std::to_string(end) + " has a second " +
+            (tag == 0x4110 ? "vertex" : "face") + " list (chunk " + Hex(tag) + " at byte " +
+            std::to_string(at) + ")");
+        }
+      }
       if (tag == 0x4110)
       {
         vertices = this->Records(tag, body, chunkEnd, 12, "vertices");

@@ -162,3 +162,24 @@ TEST(FuzzRegressions, DicomFilesThatCrashedAreRefusedOnOneLine)
   }
   EXPECT_GE(inputs, 3);
 }
+
+// Every 3DS regression file: the face index past the vertices, and a mesh with a second vertex
+// list, whose first vtk3DSImporter dropped without freeing it (a leak under the sanitizers).
+TEST(FuzzRegressions, ThreeDSFilesThatCrashedOrLeakedAreRefusedOnOneLine)
+{
+  int inputs = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(Corpus / "3ds"))
+  {
+    if (entry.path().filename().string().rfind("regression-", 0) != 0)
+    {
+      continue;
+    }
+    SCOPED_TRACE(entry.path().filename().string());
+    lumen::test::ScratchFolder scratch;
+    const fs::path input = scratch / "input.3ds";
+    fs::copy_file(entry.path(), input);
+    ++inputs;
+    ExpectRefusal([&] { lumen::io::ReadMesh(input); }, input, "not a valid 3DS file");
+  }
+  EXPECT_GE(inputs, 2);
+}

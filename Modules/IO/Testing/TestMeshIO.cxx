@@ -396,6 +396,25 @@ TEST(MeshIO, ThreeDSWithBogusLengthsCountsOrIndicesIsRefused)
   firstFace.push_back('\0');
   PutU16(firstFace, 1);
   PutU16(firstFace, 0);
+  std::string vertices;
+  PutU16(vertices, 3);
+  for (float c : { 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f })
+  {
+    PutF32(vertices, c);
+  }
+  std::string faces;
+  PutU16(faces, 1);
+  for (std::uint16_t c : { 0, 1, 2, 7 })
+  {
+    PutU16(faces, c);
+  }
+  const std::string twoVertexLists = MakeChunk(0x4D4D,
+    MakeChunk(0x3D3D,
+      MakeChunk(0x4000,
+        std::string("tri") + '\0' +
+          MakeChunk(0x4100,
+            MakeChunk(0x4110, vertices) + MakeChunk(0x4110, vertices) +
+              MakeChunk(0x4120, faces)))));
   const struct
   {
     const char* File;
@@ -410,6 +429,8 @@ TEST(MeshIO, ThreeDSWithBogusLengthsCountsOrIndicesIsRefused)
     { "face-index.3ds", Custom3DS(0, 0, 3, 999, "tri"), "uses vertex 999" },
     { "long-name.3ds", Custom3DS(0, 0, 3, 2, std::string(100, 'n')), "no terminating zero" },
     { "material-face.3ds", Custom3DS(0, 0, 3, 2, "tri", MakeChunk(0x4130, group)), "names face 5" },
+    // A second vertex list: the importer dropped the first without freeing it.
+    { "two-vertex-lists.3ds", twoVertexLists, "has a second vertex list" },
     // Four stray bytes end the face list: the importer reads them as a material group chunk
     // whose length and body lie past the end of the file.
     { "stray-tail.3ds", Custom3DS(0, 0, 3, 2, "tri", std::string("\x30\x41\x03\x00", 4)),
