@@ -37,6 +37,21 @@ bool HasLongLength(const char vr[2])
   return false;
 }
 
+/// The VRs of PS3.5 6.2; GDCM asserts on two other capital letters in the file meta group.
+bool IsKnownVR(const unsigned char* bytes)
+{
+  static const char* const Known =
+    "AEASATCSDADSDTFDFLISLOLTOBODOFOLOVOWPNSHSLSQSSSTSVTMUCUIULUNURUSUTUV";
+  for (const char* v = Known; *v; v += 2)
+  {
+    if (bytes[0] == v[0] && bytes[1] == v[1])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool IsVR(const unsigned char* bytes)
 {
   return bytes[0] >= 'A' && bytes[0] <= 'Z' && bytes[1] >= 'A' && bytes[1] <= 'Z';
@@ -177,6 +192,12 @@ private:
         }
         // Without a transfer syntax, the first element of the data set tells (as GDCM guesses).
         this->ExplicitVR = this->DataSetExplicit < 0 ? IsVR(b + 4) : this->DataSetExplicit == 1;
+      }
+      if (metaGroup && IsVR(b + 4) && !IsKnownVR(b + 4))
+      {
+        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
+          " of the file meta group has VR '" + std::string(b + 4, b + 6) +
+          "', which DICOM does not define");
       }
       // GDCM reads an element without a valid VR as implicit VR, and so does this walk.
       const bool explicitVR = this->ExplicitVR && IsVR(b + 4);

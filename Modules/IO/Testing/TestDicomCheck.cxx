@@ -150,6 +150,11 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
     "it ends inside the header of element (0010,0010) at byte 174");
   ExpectRefused(Write(scratch, "meta-only.dcm", Meta(ExplicitLE)),
     "the file ends inside its file meta group, at byte 174");
+  // GDCM's meta group reader asserts on an unknown VR of capital letters.
+  ExpectRefused(Write(scratch, "vr.dcm",
+                  std::string(128, '\0') + "DICM" + Explicit(0x0002, 0x0002, "UY", "1.2\0"s) +
+                    Explicit(0x0008, 0x0060, "CS", "CT")),
+    "element (0002,0002) at byte 132 of the file meta group has VR 'UY'");
   // GDCM's PixelFormat asserts on more than 4 samples per pixel.
   ExpectRefused(Write(scratch, "spp.dcm",
                   Meta(ExplicitLE) + Explicit(0x0028, 0x0002, "US", "\x17\0"s) +
