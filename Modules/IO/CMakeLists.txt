@@ -4,8 +4,10 @@
 lumen_add_module(IO
   SOURCES
     lumen3DSCheck.cxx
+    lumenDicomCheck.cxx
     lumenMeshIO.cxx
     lumenObjBin.cxx
+    lumenPNGCheck.cxx
     lumenTextureIO.cxx
     lumenVolumeIO.cxx
     lumenVolumeSize.cxx
@@ -36,6 +38,7 @@ lumen_add_module(IO
     ITKIONIFTI
     ITKniftiio
     ITKIOPNG
+    PNG::PNG
     ITKIOJPEG
     ITKIOBMP
     ITKIOTIFF)

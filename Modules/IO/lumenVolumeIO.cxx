@@ -5,10 +5,12 @@
 // then through the ITK->VTK hand-over of lumenITKVTKBridge.h.
 #include "lumenVolumeIO.h"
 
+#include "lumenDicomCheck.h"
 #include "lumenError.h"
 #include "lumenITKVTKBridge.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
+#include "lumenPNGCheck.h"
 #include "lumenVolumeSize.h"
 
 #include <itkBMPImageIO.h>
@@ -441,6 +443,10 @@ vtkSmartPointer<vtkImageData> ReadImageFile(
       throw Error("cannot read " + Quoted(path) + ": not a readable " + FormatName(ext) +
         " file (damaged, truncated or another format)");
     }
+    if (ext == ".png")
+    {
+      detail::CheckPNG(path);
+    }
     std::uint64_t announced = 0;
     if (ext == ".nrrd" || ext == ".nhdr")
     {
@@ -639,6 +645,10 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
         throw Error("cannot read slice " + Quoted(file) +
           ": not a readable image (damaged, truncated or another format)");
       }
+      if (Extension(file) == ".png")
+      {
+        detail::CheckPNG(file);
+      }
       io->SetFileName(name);
       io->ReadImageInformation();
       if (io->GetNumberOfDimensions() > 2 &&
@@ -827,6 +837,15 @@ vtkSmartPointer<vtkImageData> ReadSeries(const fs::path& folder, itk::GDCMImageI
 vtkSmartPointer<vtkImageData> ReadDicomFolder(
   const fs::path& folder, const VolumeReadOptions& options, const Progress& progress)
 {
+  // GDCM's scanner reads every file of the folder, hidden ones too; each is checked first.
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
+  {
+    if (entry.is_regular_file(ec))
+    {
+      detail::CheckDicom(entry.path());
+    }
+  }
   QuietITK quiet;
   try
   {
