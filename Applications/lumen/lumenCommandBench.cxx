@@ -581,7 +581,8 @@ lumen::cli::Command lumen::cli::AddBenchCommand(CLI::App& parent)
   CLI::App* app = parent.add_subcommand(
     "bench", "Run every stage's benchmarks beside their peers and print the table");
   app->add_flag("--quick", options->Quick,
-    "Only the rows marked quick (smaller meshes, no minutes-long peers): under 3 minutes");
+    "Only the rows marked quick (smaller meshes, no minutes-long peers): about 3 minutes on 2 "
+    "cores");
   app->add_option("--json", options->Json, "Also write the table as JSON to this file");
   app->add_option("--filter", options->Filter,
     "Only the rows whose \"label | peer\" (with \" | guard\" on guarded rows) matches this "
