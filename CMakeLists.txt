@@ -111,7 +111,8 @@ if(LUMEN_FUZZING)
   set_source_files_properties(Modules/IO/lumenVolumeIO.cxx TARGET_DIRECTORY lumenIO
     PROPERTIES COMPILE_OPTIONS "-include;${LUMEN_ITK_CLANG_DETECTION}")
   set_source_files_properties(Modules/Segmentation/lumenLevelSetEvolution.cxx
-    Modules/Segmentation/lumenSpeedImage.cxx TARGET_DIRECTORY lumenSegmentation
+    Modules/Segmentation/lumenSpeedImage.cxx Modules/Segmentation/lumenSpeedImageFile.cxx
+    TARGET_DIRECTORY lumenSegmentation
     PROPERTIES COMPILE_OPTIONS "-include;${LUMEN_ITK_CLANG_DETECTION}")
 endif()
 add_subdirectory(Applications)
