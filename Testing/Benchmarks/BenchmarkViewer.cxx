@@ -137,14 +137,22 @@ void Finish(vtkRenderWindow* window)
   }
 }
 
+/// An offscreen window of the view's size showing the tube from inside at the first pose, as the
+/// rendering library draws it without the viewer.
+vtkSmartPointer<vtkRenderWindow> OffscreenInside(vtkRenderer* renderer)
+{
+  auto window = lumen::test::NewOffscreenWindow(Width, Height);
+  window->AddRenderer(renderer);
+  TubeScene().ShowInside(renderer, PoseOfFrame(0));
+  window->Render();
+  return window;
+}
+
 void BM_FlyThroughOffscreen(benchmark::State& state)
 {
   const auto& scene = TubeScene();
-  auto window = lumen::test::NewOffscreenWindow(Width, Height);
   vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
-  scene.ShowInside(renderer, PoseOfFrame(0));
-  window->Render();
+  const auto window = OffscreenInside(renderer);
   int frame = 0;
   for (auto _ : state)
   {
@@ -177,11 +185,8 @@ void BM_FlyThroughWindow(benchmark::State& state)
 void BM_FlyThroughInterleaved(benchmark::State& state)
 {
   const auto& scene = TubeScene();
-  auto offscreen = lumen::test::NewOffscreenWindow(Width, Height);
   vtkNew<vtkRenderer> renderer;
-  offscreen->AddRenderer(renderer);
-  scene.ShowInside(renderer, PoseOfFrame(0));
-  offscreen->Render();
+  const auto offscreen = OffscreenInside(renderer);
   lumen::viewer::MainWindow& window = TubeWindow();
   lumen::viewer::View3D* view = window.GetView3D();
   std::vector<double> offscreenMs;

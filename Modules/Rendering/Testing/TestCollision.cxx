@@ -204,28 +204,25 @@ TEST(WallCollision, ClearanceFollowsTheLocalRadius)
   WallCollision chord(tube);
   EXPECT_NEAR(chord.LocalRadius({ 0, 0, 50 }), Radius, 0.01);
   EXPECT_NEAR(chord.LocalRadius({ 6, 1, 50 }), Radius, 0.01);
+  // A parameter out of its range is refused by its key.
+  const auto refusedAs = [&tube](const CollisionParameters& parameters) -> std::string
+  {
+    try
+    {
+      WallCollision invalid(tube, nullptr, parameters);
+    }
+    catch (const lumen::ParameterError& e)
+    {
+      return e.GetParameter();
+    }
+    return "(accepted)";
+  };
   CollisionParameters bad;
   bad.ClearanceRatio = 2.0;
-  try
-  {
-    WallCollision invalid(tube, nullptr, bad);
-    FAIL() << "no error for clearance_ratio 2";
-  }
-  catch (const lumen::ParameterError& e)
-  {
-    EXPECT_EQ(e.GetParameter(), "clearance_ratio");
-  }
+  EXPECT_EQ(refusedAs(bad), "clearance_ratio");
   CollisionParameters loose;
   loose.RelativeTolerance = 0.5;
-  try
-  {
-    WallCollision invalid(tube, nullptr, loose);
-    FAIL() << "no error for relative_tolerance 0.5";
-  }
-  catch (const lumen::ParameterError& e)
-  {
-    EXPECT_EQ(e.GetParameter(), "relative_tolerance");
-  }
+  EXPECT_EQ(refusedAs(loose), "relative_tolerance");
 }
 
 TEST(WallCollision, StopsAtTheClearanceAndNeverCrosses)
