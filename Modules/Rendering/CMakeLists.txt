@@ -30,6 +30,7 @@ lumen_add_module(Rendering
     vtkLumenEndoscopeStyle.cxx
     vtkLumenPathCuller.cxx
     vtkLumenReducedResolutionPass.cxx
+    vtkLumenSliceOutline.cxx
     vtkLumenTrackballStyle.cxx
   PUBLIC_DEPENDS
     Lumen::Core

@@ -3,11 +3,11 @@
 #include "lumenError.h"
 #include "lumenParse.h"
 #include "lumenVolumeIO.h"
+#include "vtkLumenSliceOutline.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
-#include <vtkCutter.h>
 #include <vtkImageData.h>
 #include <vtkImageProperty.h>
 #include <vtkImageReslice.h>
@@ -155,118 +155,6 @@ struct SliceView::Resampler
     }
     this->Axes->Modified();
   }
-};
-
-/// The surface's outline on the slice: vtkCutter on the triangles near the plane only. The
-/// triangles are sorted once into slabs across the slice axis (each triangle into every slab
-/// its extent along the axis overlaps), so a cut runs over one slab instead of the whole
-/// surface, whose size does not then matter (BenchmarkViews compares it with a plain cut).
-class SliceView::OutlineCutter
-{
-public:
-  OutlineCutter(vtkPolyData* surface, const Eigen::Vector3d& axis)
-    : Axis(axis)
-  {
-    vtkPoints* points = surface->GetPoints();
-    vtkCellArray* polys = surface->GetPolys();
-    if (!points || !polys || polys->GetNumberOfCells() == 0)
-    {
-      throw Error("slice view surface: no triangles to outline");
-    }
-    const vtkIdType n = points->GetNumberOfPoints();
-    std::vector<double> height(static_cast<size_t>(n));
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      height[static_cast<size_t>(i)] = this->Axis.dot(Eigen::Vector3d(points->GetPoint(i)));
-    }
-    const auto [low, high] = std::minmax_element(height.begin(), height.end());
-    this->Low = *low;
-    this->Thickness = std::max(1.0, (*high - *low) / 64.0);
-    this->Slabs.resize(static_cast<size_t>((*high - *low) / this->Thickness) + 1);
-    std::vector<std::vector<vtkIdType>> cells(this->Slabs.size());
-    vtkIdType npts = 0;
-    const vtkIdType* ids = nullptr;
-    polys->InitTraversal();
-    for (vtkIdType cell = 0; polys->GetNextCell(npts, ids); ++cell)
-    {
-      double low = height[static_cast<size_t>(ids[0])], high = low;
-      for (vtkIdType k = 1; k < npts; ++k)
-      {
-        low = std::min(low, height[static_cast<size_t>(ids[k])]);
-        high = std::max(high, height[static_cast<size_t>(ids[k])]);
-      }
-      for (size_t s = this->SlabOf(low); s <= this->SlabOf(high); ++s)
-      {
-        cells[s].push_back(cell);
-      }
-    }
-    for (size_t s = 0; s < this->Slabs.size(); ++s)
-    {
-      this->Slabs[s] = Compact(surface, cells[s]);
-    }
-    this->Cutter->SetCutFunction(this->Plane);
-    this->Cutter->GenerateTrianglesOff();
-    this->Plane->SetNormal(this->Axis.data());
-  }
-
-  /// The outline at `position` along the axis.
-  void SetPosition(double position)
-  {
-    const Eigen::Vector3d origin = position * this->Axis;
-    this->Plane->SetOrigin(origin.data());
-    this->Cutter->SetInputData(this->Slabs[this->SlabOf(position)]);
-  }
-
-  vtkCutter* GetCutter() { return this->Cutter; }
-
-private:
-  size_t SlabOf(double height) const
-  {
-    const double s = std::floor((height - this->Low) / this->Thickness);
-    return static_cast<size_t>(std::clamp(s, 0.0, static_cast<double>(this->Slabs.size() - 1)));
-  }
-
-  /// The cells `ids` of `surface` with only the points they use.
-  static vtkSmartPointer<vtkPolyData> Compact(
-    vtkPolyData* surface, const std::vector<vtkIdType>& ids)
-  {
-    vtkNew<vtkPoints> points;
-    points->SetDataType(surface->GetPoints()->GetDataType()); // the same coordinates, exactly
-    vtkNew<vtkCellArray> polys;
-    std::vector<vtkIdType> map;
-    std::vector<vtkIdType> used;
-    for (vtkIdType cell : ids)
-    {
-      vtkIdType npts = 0;
-      const vtkIdType* pts = nullptr;
-      surface->GetCellPoints(cell, npts, pts);
-      polys->InsertNextCell(npts);
-      for (vtkIdType k = 0; k < npts; ++k)
-      {
-        const auto old = static_cast<size_t>(pts[k]);
-        if (old >= map.size())
-        {
-          map.resize(std::max(old + 1, 2 * map.size()), -1);
-        }
-        if (map[old] < 0)
-        {
-          map[old] = points->InsertNextPoint(surface->GetPoint(pts[k]));
-        }
-        polys->InsertCellPoint(map[old]);
-      }
-    }
-    auto slab = vtkSmartPointer<vtkPolyData>::New();
-    slab->SetPoints(points);
-    slab->SetPolys(polys);
-    return slab;
-  }
-
-  Eigen::Vector3d Axis;
-  double Low = 0.0;
-  double Thickness = 1.0;
-  std::vector<vtkSmartPointer<vtkPolyData>> Slabs;
-  vtkNew<vtkPlane> Plane;
-  vtkNew<vtkCutter> Cutter;
 };
 
 const char* SliceOrientationName(SliceOrientation orientation)
@@ -727,15 +615,16 @@ void SliceView::SetSurface(vtkPolyData* surface)
     this->Renderer->RemoveActor(this->OutlineActor);
     this->OutlineActor = nullptr;
   }
-  this->Outline.reset();
+  this->Outline = nullptr;
   if (!surface)
   {
     return;
   }
-  this->Outline = std::make_unique<OutlineCutter>(surface, this->Axis);
+  this->Outline = vtkSmartPointer<vtkLumenSliceOutline>::New();
+  this->Outline->SetSurface(surface, this->Axis);
   this->Outline->SetPosition(this->Position);
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(this->Outline->GetCutter()->GetOutputPort());
+  mapper->SetInputConnection(this->Outline->GetOutputPort());
   this->OutlineActor = LineActor(mapper, this->LineOffset * this->Normal, 1.0, 0.55, 0.2, 2.0);
   this->Renderer->AddActor(this->OutlineActor);
 }
@@ -746,8 +635,8 @@ vtkPolyData* SliceView::GetSurfaceOutline() const
   {
     return nullptr;
   }
-  this->Outline->GetCutter()->Update();
-  return this->Outline->GetCutter()->GetOutput();
+  this->Outline->Update();
+  return this->Outline->GetOutput();
 }
 
 void SliceView::SetOverlay(vtkImageData* image, double opacity)

@@ -43,6 +43,8 @@ class vtkImageSlice;
 class vtkPolyData;
 class vtkRenderer;
 
+class vtkLumenSliceOutline;
+
 namespace lumen
 {
 namespace rendering
@@ -169,7 +171,6 @@ public:
 
 private:
   struct Resampler;
-  class OutlineCutter;
 
   void BuildGrid(vtkImageData* volume);
   Eigen::Vector3d PlaneOrigin() const;
@@ -195,7 +196,7 @@ private:
   vtkSmartPointer<vtkImageData> Volume;
   std::unique_ptr<Resampler> Image;
   std::unique_ptr<Resampler> Overlay;
-  std::unique_ptr<OutlineCutter> Outline;
+  vtkSmartPointer<vtkLumenSliceOutline> Outline;
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkImageSlice> ImageSlice;
   vtkSmartPointer<vtkImageSlice> OverlaySlice;
