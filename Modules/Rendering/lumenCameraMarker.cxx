@@ -2,19 +2,24 @@
 
 #include "lumenError.h"
 #include "lumenParse.h"
+#include "lumenRenderWindow.h"
 #include "lumenScene.h"
 
 #include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
@@ -120,6 +125,7 @@ void ShowMiniMap(const Scene& scene, vtkRenderer* renderer)
   renderer->RemoveAllViewProps();
   renderer->RemoveAllLights();
   renderer->AutomaticLightCreationOn();
+  renderer->TexturedBackgroundOff();
   renderer->SetBackground(0.08, 0.08, 0.1);
   vtkNew<vtkPolyDataMapper> modelMapper;
   modelMapper->SetInputData(scene.GetModel());
@@ -160,6 +166,33 @@ void ShowMiniMap(const Scene& scene, vtkRenderer* renderer)
   camera->SetViewAngle(30.0);
   renderer->ResetCamera(bounds);
   renderer->ResetCameraClippingRange();
+}
+
+vtkSmartPointer<vtkImageData> RenderMiniMapPicture(const Scene& scene, int width, int height)
+{
+  vtkSmartPointer<vtkRenderWindow> window = NewOffscreenRenderWindow(width, height);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  ShowMiniMap(scene, renderer);
+  vtkSmartPointer<vtkImageData> picture = CaptureWindow(window);
+  window->Finalize(); // frees this context's buffers now, not at some later Delete
+  return picture;
+}
+
+void ShowMiniMapPicture(const Scene& scene, vtkRenderer* renderer, vtkImageData* picture)
+{
+  ShowMiniMap(scene, renderer);
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* actor = actors->GetNextActor())
+  {
+    actor->VisibilityOff(); // kept, so the camera's clipping range still spans the model
+  }
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(picture);
+  texture->InterpolateOff(); // one texel per pixel: the picture as it was drawn
+  renderer->SetBackgroundTexture(texture);
+  renderer->TexturedBackgroundOn();
 }
 
 } // namespace rendering

@@ -2,7 +2,9 @@
 // opening along the view direction, and a tab on its upper edge showing the camera's up (so a
 // roll shows), for the external view and the mini-map. The mini-map is a light copy of the
 // external view for a corner viewport: the decimated model (translucent, so the marker inside
-// shows through) and the path, no bones.
+// shows through) and the path, no bones. The mini-map does not change as the endoscope moves, so
+// it can be drawn once into a picture and shown behind the marker: a frame then draws one
+// textured rectangle and the marker instead of the model.
 #ifndef lumenCameraMarker_h
 #define lumenCameraMarker_h
 
@@ -11,6 +13,7 @@
 #include <vtkSmartPointer.h>
 
 class vtkActor;
+class vtkImageData;
 class vtkRenderer;
 
 namespace lumen
@@ -45,6 +48,17 @@ private:
 /// and its path, seen from the front (anterior) with the head up, like the external view, on a
 /// dark background. Add a CameraMarker's actor to it to show the endoscope.
 void ShowMiniMap(const Scene& scene, vtkRenderer* renderer);
+
+/// The mini-map of `scene` as ShowMiniMap draws it (model, path and background, no marker),
+/// rendered offscreen into a width x height picture (RGB). Throws lumen::Error when there is no
+/// display, lumen::ParameterError("size") for a size outside [1, 16384].
+vtkSmartPointer<vtkImageData> RenderMiniMapPicture(const Scene& scene, int width, int height);
+
+/// Sets `renderer` up as ShowMiniMap does (the same camera), but with `picture` (from
+/// RenderMiniMapPicture at the renderer's size in pixels) as its background and the model and
+/// the path hidden; add a CameraMarker's actor, and it is drawn over the picture where the
+/// live mini-map would show it.
+void ShowMiniMapPicture(const Scene& scene, vtkRenderer* renderer, vtkImageData* picture);
 
 } // namespace rendering
 } // namespace lumen

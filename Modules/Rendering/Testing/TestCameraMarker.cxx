@@ -1,6 +1,7 @@
 // The camera marker sits at the pose, opens along its view and shows its up; the mini-map shows
 // the scene's model and path (no bones) from the front, and the marker inside the translucent
-// model shows through it.
+// model shows through it. Drawn from a picture, the mini-map looks the same and the marker
+// still lands where the live one puts it.
 #include "lumenCameraMarker.h"
 #include "lumenCoverageTestMeshes.h"
 #include "lumenError.h"
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
@@ -21,6 +23,9 @@
 #include <vtkRenderer.h>
 
 #include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cstdlib>
 
 using lumen::rendering::CameraMarker;
 using lumen::rendering::CameraPose;
@@ -124,4 +129,48 @@ TEST(CameraMarker, MiniMapShowsModelAndPathFromTheFrontAndTheMarkerThroughTheWal
   window->Render();
   const double with = GreenAt(window, renderer, inside);
   EXPECT_GT(with, without + 40.0) << without << " -> " << with; // yellow through the wall
+}
+
+TEST(CameraMarker, MiniMapPictureLooksLikeTheLiveMiniMapAndTheMarkerLandsOnIt)
+{
+  const lumen::rendering::Scene scene(TubeScene());
+  constexpr int Size = 160;
+  auto window = lumen::test::NewOffscreenWindow(Size, Size);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  lumen::rendering::ShowMiniMap(scene, renderer);
+  const auto live = lumen::rendering::CaptureWindow(window);
+  const auto picture = lumen::rendering::RenderMiniMapPicture(scene, Size, Size);
+  lumen::rendering::ShowMiniMapPicture(scene, renderer, picture);
+  const auto fromPicture = lumen::rendering::CaptureWindow(window);
+  ASSERT_EQ(live->GetNumberOfPoints(), fromPicture->GetNumberOfPoints());
+  const auto* a = static_cast<const unsigned char*>(live->GetScalarPointer());
+  const auto* b = static_cast<const unsigned char*>(fromPicture->GetScalarPointer());
+  int largest = 0;
+  int model = 0; // pixels brighter than the background: the model is really in the picture
+  for (vtkIdType i = 0; i < 3 * live->GetNumberOfPoints(); ++i)
+  {
+    largest = std::max(largest, std::abs(int(a[i]) - int(b[i])));
+    model += i % 3 == 0 && a[i] > 60 ? 1 : 0;
+  }
+  EXPECT_LE(largest, 2);
+  EXPECT_GT(model, Size * Size / 50);
+  for (int p = 0; p < 2; ++p) // model and path hidden: the picture shows them
+  {
+    EXPECT_FALSE(
+      vtkActor::SafeDownCast(renderer->GetActors()->GetItemAsObject(p))->GetVisibility());
+  }
+  CameraPose pose;
+  pose.Position = { 40.0, 0.0, 0.0 };
+  CameraMarker marker(12.0);
+  marker.SetPose(pose);
+  const Eigen::Vector3d inside(46.0, 0.0, 1.0);
+  window->Render();
+  const double without = GreenAt(window, renderer, inside);
+  renderer->AddActor(marker.GetActor());
+  window->Render();
+  EXPECT_GT(GreenAt(window, renderer, inside), without + 40.0);
+  // ShowMiniMap again: the live mini-map, no picture behind it.
+  lumen::rendering::ShowMiniMap(scene, renderer);
+  EXPECT_FALSE(renderer->GetTexturedBackground());
 }
