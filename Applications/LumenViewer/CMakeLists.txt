@@ -7,6 +7,7 @@ add_library(lumenViewer STATIC
   lumenViewerRunner.cxx
   lumenViewerPanel.cxx
   lumenViewerView3D.cxx
+  lumenViewerBudget.h
   lumenViewerSlices.cxx
   lumenViewerBookmarks.cxx
   lumenViewerWindow.cxx

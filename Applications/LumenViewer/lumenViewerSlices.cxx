@@ -7,7 +7,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
@@ -61,7 +61,7 @@ SlicePanel::SlicePanel(QWidget* parent)
   layout->addLayout(top);
   for (int i = 0; i < 3; ++i)
   {
-    auto* widget = new QVTKOpenGLNativeWidget(this);
+    auto* widget = new QVTKOpenGLStereoWidget(this);
     widget->setObjectName(QString("slice-") + Names[i]);
     widget->setMinimumSize(160, 160);
     this->Windows[i] = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
@@ -82,33 +82,51 @@ SlicePanel::SlicePanel(QWidget* parent)
     this->Widgets[i] = widget;
     layout->addWidget(widget, 1);
   }
-  this->RedrawTimer.setInterval(100);
-  // One slice per tick, in turn: while the camera flies each slice follows it three times a
-  // second, and the 3D view keeps the frames (a redraw of a GL widget recomposes the window).
-  connect(&this->RedrawTimer, &QTimer::timeout, this,
-    [this]
+  // One slice per tick, in turn, within the time budget: while the camera flies the slices
+  // follow it without eating the 3D view's frames.
+  this->RedrawTimer.setSingleShot(true);
+  connect(&this->RedrawTimer, &QTimer::timeout, this, &SlicePanel::RedrawNext);
+}
+
+void SlicePanel::MarkDirty()
+{
+  this->Dirty = true;
+  if (!this->RedrawTimer.isActive())
+  {
+    this->RedrawTimer.start(this->Budget.Wait());
+  }
+}
+
+void SlicePanel::RedrawNext()
+{
+  if (this->Dirty)
+  {
+    this->Stale = { true, true, true };
+    this->Dirty = false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    const int i = (this->Next + k) % 3;
+    if (this->Stale[i])
     {
-      if (this->Dirty)
+      this->Stale[i] = false;
+      this->Next = (i + 1) % 3;
+      if (this->Widgets[i]->isVisible())
       {
-        this->Stale = { true, true, true };
-        this->Dirty = false;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        const int i = (this->Next + k) % 3;
-        if (this->Stale[i])
-        {
-          this->Stale[i] = false;
-          this->Next = (i + 1) % 3;
-          if (this->Widgets[i]->isVisible())
+        this->Budget.Run(
+          [this, i]
           {
             this->Windows[i]->Render();
-          }
-          return;
-        }
+            this->Windows[i]->WaitForCompletion(); // the budget counts the drawing, too
+          });
       }
-    });
-  this->RedrawTimer.start();
+      break;
+    }
+  }
+  if (this->Stale[0] || this->Stale[1] || this->Stale[2])
+  {
+    this->RedrawTimer.start(this->Budget.Wait());
+  }
 }
 
 SlicePanel::~SlicePanel() = default;
@@ -185,7 +203,7 @@ void SlicePanel::SetSlices(std::shared_ptr<SliceSet> slices)
     this->Pose = pose;
   }
   this->SetCameraPose(*this->Pose);
-  this->Dirty = true; // drawn by the next tick
+  this->MarkDirty(); // drawn by the next tick
 }
 
 void SlicePanel::SetOverlay(vtkImageData* image)
@@ -198,7 +216,7 @@ void SlicePanel::SetOverlay(vtkImageData* image)
       view->SetOverlay(image);
     }
   }
-  this->Dirty = true;
+  this->MarkDirty();
 }
 
 void SlicePanel::SetSeeds(const std::vector<std::pair<Eigen::Vector3d, double>>& seeds)
@@ -211,7 +229,7 @@ void SlicePanel::SetSeeds(const std::vector<std::pair<Eigen::Vector3d, double>>&
       view->SetSeeds(seeds);
     }
   }
-  this->Dirty = true;
+  this->MarkDirty();
 }
 
 void SlicePanel::SetPoints(const std::vector<Eigen::Vector3d>& points)
@@ -224,7 +242,7 @@ void SlicePanel::SetPoints(const std::vector<Eigen::Vector3d>& points)
       view->SetPoints(points);
     }
   }
-  this->Dirty = true;
+  this->MarkDirty();
 }
 
 void SlicePanel::SetCameraPose(const rendering::CameraPose& pose)
@@ -237,7 +255,7 @@ void SlicePanel::SetCameraPose(const rendering::CameraPose& pose)
       view->SetCameraPose(pose);
     }
   }
-  this->Dirty = true;
+  this->MarkDirty();
 }
 
 void SlicePanel::SetWindowLevel(const std::string& preset)
@@ -251,7 +269,7 @@ void SlicePanel::SetWindowLevel(const std::string& preset)
   {
     view->SetWindowLevel(wl);
   }
-  this->Dirty = true;
+  this->MarkDirty();
 }
 
 rendering::SliceView* SlicePanel::GetSliceView(SliceOrientation orientation) const
@@ -270,7 +288,7 @@ rendering::SliceView* SlicePanel::GetSliceView(SliceOrientation orientation) con
   return nullptr;
 }
 
-QVTKOpenGLNativeWidget* SlicePanel::GetWidget(SliceOrientation orientation) const
+QVTKOpenGLStereoWidget* SlicePanel::GetWidget(SliceOrientation orientation) const
 {
   return this->Widgets[static_cast<size_t>(orientation)];
 }

@@ -1,12 +1,14 @@
 // The linked slice views: axial, coronal and sagittal slices of the volume (the rendering
 // library's SliceView) beside the 3D view, each through the endoscope's position with a
-// crosshair there and its view direction drawn, redrawn at most ten times a second while the
-// camera flies so they never eat the 3D view's frame rate. A click reports the point (mm) under
+// crosshair there and its view direction drawn. While the camera flies they are redrawn one
+// at a time, at most ten times a second and in at most 3 % of the time (TimeBudget), so they
+// never eat the 3D view's frame rate. A click reports the point (mm) under
 // the mouse; seeds and the path's ends are drawn where they are.
 #ifndef lumenViewerSlices_h
 #define lumenViewerSlices_h
 
 #include "lumenSliceView.h"
+#include "lumenViewerBudget.h"
 #include "lumenViewerRunner.h"
 
 #include <QTimer>
@@ -19,7 +21,7 @@
 #include <optional>
 
 class QComboBox;
-class QVTKOpenGLNativeWidget;
+class QVTKOpenGLStereoWidget;
 class vtkGenericOpenGLRenderWindow;
 class vtkImageData;
 class vtkPolyData;
@@ -50,7 +52,7 @@ public:
   void SetWindowLevel(const std::string& preset);
 
   rendering::SliceView* GetSliceView(rendering::SliceOrientation orientation) const;
-  QVTKOpenGLNativeWidget* GetWidget(rendering::SliceOrientation orientation) const;
+  QVTKOpenGLStereoWidget* GetWidget(rendering::SliceOrientation orientation) const;
   /// Draws every slice now.
   void Render();
 
@@ -63,11 +65,15 @@ protected:
 
 private:
   void Click(int index);
+  /// Something changed: the slices are redrawn, in turn, as the budget allows.
+  void MarkDirty();
+  /// Draws the next stale slice and plans the one after.
+  void RedrawNext();
   /// Draws a tiny volume once, so the slices' shaders are compiled when the window opens and
   /// the first real volume appears without a pause.
   void WarmUp();
 
-  std::array<QVTKOpenGLNativeWidget*, 3> Widgets{};
+  std::array<QVTKOpenGLStereoWidget*, 3> Widgets{};
   std::array<vtkSmartPointer<vtkGenericOpenGLRenderWindow>, 3> Windows;
   std::shared_ptr<SliceSet> Set;
   std::vector<std::pair<Eigen::Vector3d, double>> Seeds;
@@ -76,6 +82,7 @@ private:
   std::optional<rendering::CameraPose> Pose;
   QComboBox* WindowLevel;
   QTimer RedrawTimer;
+  TimeBudget Budget{ 100, 0.03 };
   bool Dirty = false;
   std::array<bool, 3> Stale{ false, false, false }; ///< to redraw, one per tick
   int Next = 0;

@@ -7,7 +7,7 @@
 
 #include <QMetaObject>
 #include <QVBoxLayout>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -71,7 +71,7 @@ View3D::View3D(QWidget* parent)
 {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  this->Widget = new QVTKOpenGLNativeWidget(this);
+  this->Widget = new QVTKOpenGLStereoWidget(this);
   this->Widget->setObjectName("view3d");
   this->Widget->setMinimumSize(320, 240);
   this->Window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
@@ -130,7 +130,14 @@ View3D::View3D(QWidget* parent)
       this->Step(std::min(seconds, 0.2));
     });
   this->FrameClock.start();
-  this->CoverageClock.start();
+  // The last pose of a flight is counted too, when the budget allows.
+  this->CoverageTimer.setSingleShot(true);
+  connect(&this->CoverageTimer, &QTimer::timeout, this,
+    [this] { this->CoverageBudget.Run([this] { this->UpdateCoverage(); }); });
+  // The mini-map drawn into a picture once its size has settled (a resize redraws it).
+  this->MiniMapTimer.setSingleShot(true);
+  this->MiniMapTimer.setInterval(200);
+  connect(&this->MiniMapTimer, &QTimer::timeout, this, &View3D::MakeMiniMapPicture);
 }
 
 View3D::~View3D() = default;
@@ -271,6 +278,7 @@ void View3D::SetViews(std::shared_ptr<ViewBundle> views)
     this->Views->Scene->ShowSeen(nullptr);
     rendering::ShowMiniMap(*this->Views->Scene, this->MiniMap);
     this->MiniMap->AddActor(this->MiniMarker->GetActor());
+    this->MiniMapPictureSize = { 0, 0 };
   }
   if (!this->Walk &&
     (this->Mode == ViewMode::WalkThrough || this->Mode == ViewMode::Unfolded ||
@@ -371,6 +379,33 @@ void View3D::ShowMiniMap(bool show)
   }
 }
 
+void View3D::MakeMiniMapPicture()
+{
+  if (!this->HasScene() || !this->Window->HasRenderer(this->MiniMap))
+  {
+    return;
+  }
+  const int* size = this->MiniMap->GetSize();
+  if (size[0] < 1 || size[1] < 1)
+  {
+    return;
+  }
+  try
+  {
+    const auto picture = rendering::RenderMiniMapPicture(*this->Views->Scene, size[0], size[1]);
+    rendering::ShowMiniMapPicture(*this->Views->Scene, this->MiniMap, picture);
+    this->MiniMap->AddActor(this->MiniMarker->GetActor());
+    this->MiniMapPictureSize = { size[0], size[1] };
+    this->RequestRender();
+  }
+  catch (const Error& e)
+  {
+    // The live mini-map stays: it looks the same and only costs more per frame.
+    log::Warning(std::string("mini-map drawn live: ") + e.what());
+    this->MiniMapPictureSize = { size[0], size[1] };
+  }
+}
+
 void View3D::ShowUnfolded()
 {
   const rendering::UnfoldedView& unfolded = *this->Views->Unfolded;
@@ -434,6 +469,15 @@ void View3D::RequestRender()
 
 void View3D::AfterRender()
 {
+  if (this->Window->HasRenderer(this->MiniMap))
+  {
+    const int* size = this->MiniMap->GetSize();
+    if ((size[0] != this->MiniMapPictureSize[0] || size[1] != this->MiniMapPictureSize[1]) &&
+      !this->MiniMapTimer.isActive())
+    {
+      this->MiniMapTimer.start();
+    }
+  }
   const qint64 now = this->FrameClock.elapsed();
   this->FrameTimes.push_back(now);
   while (!this->FrameTimes.empty() && this->FrameTimes.front() < now - 1000)
@@ -448,10 +492,7 @@ void View3D::AfterRender()
     this,
     [this]
     {
-      if (this->CoverageClock.elapsed() >= 100)
-      {
-        this->UpdateCoverage();
-      }
+      this->ScheduleCoverage();
       emit this->PoseChanged();
     },
     Qt::QueuedConnection);
@@ -650,9 +691,24 @@ double View3D::GetCoverage() const
   return this->Views->Coverage->GetFigures().AreaFraction();
 }
 
+void View3D::ScheduleCoverage()
+{
+  if (this->CoverageTimer.isActive())
+  {
+    return; // the timer takes the pose the camera has when it fires
+  }
+  if (this->CoverageBudget.Due())
+  {
+    this->CoverageBudget.Run([this] { this->UpdateCoverage(); });
+  }
+  else
+  {
+    this->CoverageTimer.start(this->CoverageBudget.Wait());
+  }
+}
+
 void View3D::UpdateCoverage()
 {
-  this->CoverageClock.restart();
   if (!this->Views || !this->Views->Coverage || !this->HavePose)
   {
     return;

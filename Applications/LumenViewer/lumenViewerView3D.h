@@ -1,4 +1,4 @@
-// The 3D view of the window: one QVTKOpenGLNativeWidget that shows the rendering library's views
+// The 3D view of the window: one QVTKOpenGLStereoWidget that shows the rendering library's views
 // of a run — model, external (with the endoscope's marker), fly-through (the endoscope style with
 // wall collision), walk-through (the path's frames and keyframes, played by a timer) and the
 // unfolded view — with a mini-map (the external view, small, in a corner) while flying. It keeps
@@ -7,6 +7,7 @@
 #define lumenViewerView3D_h
 
 #include "lumenCameraMarker.h"
+#include "lumenViewerBudget.h"
 #include "lumenViewerRunner.h"
 #include "lumenWalkThrough.h"
 
@@ -17,10 +18,11 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <memory>
 #include <optional>
 
-class QVTKOpenGLNativeWidget;
+class QVTKOpenGLStereoWidget;
 class vtkGenericOpenGLRenderWindow;
 class vtkImageActor;
 class vtkInteractorStyleUser;
@@ -98,8 +100,8 @@ public:
   /// Flies to a pose that shows the largest unseen patch; false when none is left or reachable.
   bool NextUnseen();
   void ResetCoverage();
-  /// Adds the current view to the coverage now (the view does so itself at most 10 times a
-  /// second while the camera moves).
+  /// Adds the current view to the coverage now (the view does so itself while the camera
+  /// moves, at most 10 times a second and in at most 3 % of the time).
   void UpdateCoverage();
   ///@}
 
@@ -110,7 +112,7 @@ public:
   /// Draws once the events queued now are handled (several requests draw once), so a change of
   /// view never holds the event loop for two frames.
   void RequestRender();
-  QVTKOpenGLNativeWidget* GetWidget() const { return this->Widget; }
+  QVTKOpenGLStereoWidget* GetWidget() const { return this->Widget; }
   vtkRenderer* GetRenderer() const { return this->Renderer; }
   vtkRenderWindow* GetRenderWindow() const;
   std::shared_ptr<ViewBundle> GetViews() const { return this->Views; }
@@ -134,11 +136,15 @@ private:
   void ShowMode();
   void ShowMiniMap(bool show);
   void AfterRender();
+  /// Updates the coverage now if its budget allows, else once it does (with the pose then).
+  void ScheduleCoverage();
+  /// Draws the mini-map into a picture of its current size and shows that behind the marker.
+  void MakeMiniMapPicture();
   void ShowUnfolded();
   void OnUnfoldedClick();
   void PlaceWalkCamera();
 
-  QVTKOpenGLNativeWidget* Widget;
+  QVTKOpenGLStereoWidget* Widget;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderer> MiniMap;
@@ -162,7 +168,10 @@ private:
 
   QTimer PlayTimer;
   QElapsedTimer PlayClock;
-  QElapsedTimer CoverageClock;
+  TimeBudget CoverageBudget{ 100, 0.03 };
+  QTimer CoverageTimer;
+  QTimer MiniMapTimer;
+  std::array<int, 2> MiniMapPictureSize{ 0, 0 };
   std::vector<qint64> FrameTimes; ///< ms timestamps of the last frames
   QElapsedTimer FrameClock;
 };

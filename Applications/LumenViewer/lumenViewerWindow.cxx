@@ -29,6 +29,8 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QVTKOpenGLStereoWidget.h>
+#include <QVTKOpenGLWindow.h>
 
 namespace lumen
 {
@@ -55,6 +57,12 @@ MainWindow::MainWindow(QWidget* parent)
   this->BuildToolBar();
   this->BuildStatusBar();
   this->ConnectRunner();
+  this->View->GetWidget()->embeddedOpenGLWindow()->installEventFilter(this);
+  for (auto orientation : { rendering::SliceOrientation::Axial,
+         rendering::SliceOrientation::Coronal, rendering::SliceOrientation::Sagittal })
+  {
+    this->Slices->GetWidget(orientation)->embeddedOpenGLWindow()->installEventFilter(this);
+  }
 
   // Library messages (warnings of a stage, of opening) go to the log from any thread.
   log::SetSink(
@@ -506,6 +514,28 @@ void MainWindow::dropEvent(QDropEvent* event)
       this->Open(url.toLocalFile().toStdString());
       break;
     }
+  }
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+  switch (event->type())
+  {
+    case QEvent::DragEnter:
+    case QEvent::DragMove:
+    {
+      auto* drag = static_cast<QDragMoveEvent*>(event);
+      if (drag->mimeData()->hasUrls())
+      {
+        drag->acceptProposedAction();
+      }
+      return true;
+    }
+    case QEvent::Drop:
+      this->dropEvent(static_cast<QDropEvent*>(event));
+      return true;
+    default:
+      return QMainWindow::eventFilter(watched, event);
   }
 }
 

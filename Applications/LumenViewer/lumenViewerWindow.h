@@ -90,6 +90,9 @@ protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
+  /// Files dragged over the views, which are native windows of their own, open as anywhere
+  /// else in the window.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
   void BuildActions();

@@ -1,11 +1,12 @@
 // The viewer's fly-through against the rendering library's offscreen frames, in the same run:
 // the report's 667,900-triangle lapped-textured tube (lumenTubeScene.h), a 1024 x 768 view,
 // full-detail frames at the same poses along the path. The window draws its 3D view with the
-// mini-map in the corner, moves its three slice views with the camera (they redraw ten times a
-// second) and keeps the coverage, as a trainee's flight does; the offscreen window draws the
-// scene alone. Run under `xvfb-run -a -s "-screen 0 1920x1200x24"` (llvmpipe without a GPU).
-// To see what the window's parts cost, LUMEN_BENCHMARK_HIDE_SLICES, LUMEN_BENCHMARK_NO_MINIMAP
-// and LUMEN_BENCHMARK_NO_COVERAGE (any value) leave the slices, the mini-map or the coverage out.
+// mini-map in the corner, moves its three slice views with the camera (each redraw and each
+// coverage update within its time budget) and keeps the coverage, as a trainee's flight does; the
+// offscreen window draws the scene alone. Run under `xvfb-run -a -s "-screen 0 1920x1200x24"`
+// (llvmpipe without a GPU). To see what the window's parts cost, LUMEN_BENCHMARK_HIDE_SLICES,
+// LUMEN_BENCHMARK_NO_MINIMAP and LUMEN_BENCHMARK_NO_COVERAGE (any value) leave the slices, the
+// mini-map or the coverage out.
 #include "lumenOffscreenWindow.h"
 #include "lumenTubeScene.h"
 #include "lumenViewerRunner.h"
@@ -15,8 +16,9 @@
 
 #include <QApplication>
 #include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
+#include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkOpenGLRenderWindow.h>
@@ -37,6 +39,8 @@ namespace
 
 constexpr int Width = 1024;
 constexpr int Height = 768;
+/// Frames per block of the interleaved benchmark.
+constexpr int BlockFrames = 6;
 
 const lumen::rendering::SceneData& TubeData()
 {
@@ -178,10 +182,12 @@ void BM_FlyThroughWindow(benchmark::State& state)
   state.counters["coverage_percent"] = 100.0 * view->GetCoverage();
 }
 
-/// The two side by side, frame by frame: each iteration draws the same pose offscreen and in the
-/// window, so a drift of the machine's speed (here up to a third within minutes) falls on both
-/// alike. Counters: the medians of the two frame times (ms), of the window's own draw before Qt
-/// composes it (draw_ms), and window / offscreen.
+/// The two side by side, block by block: each iteration draws BlockFrames poses offscreen, then
+/// the same poses in the window, so a drift of the machine's speed (here up to a third within
+/// minutes) falls on both alike, while within a block the window's timers (slices, coverage,
+/// status bar) run as often per frame as in a real flight. Counters, medians over the blocks of
+/// their mean frame times (ms): offscreen, window, the window's draw before the events that follow
+/// it (draw_ms), and window / offscreen.
 void BM_FlyThroughInterleaved(benchmark::State& state)
 {
   const auto& scene = TubeScene();
@@ -189,26 +195,39 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
   const auto offscreen = OffscreenInside(renderer);
   lumen::viewer::MainWindow& window = TubeWindow();
   lumen::viewer::View3D* view = window.GetView3D();
+  // Per block: the mean frame time offscreen, in the window, and of the window's own draw.
   std::vector<double> offscreenMs;
   std::vector<double> windowMs;
   std::vector<double> drawMs;
+  std::vector<double> ratios;
   int frame = 0;
+  using Clock = std::chrono::steady_clock;
+  const auto ms = [](Clock::time_point a, Clock::time_point b)
+  { return std::chrono::duration<double, std::milli>(b - a).count(); };
   for (auto _ : state)
   {
-    const auto pose = PoseOfFrame(++frame);
-    auto start = std::chrono::steady_clock::now();
-    scene.PlaceEndoscope(renderer, pose);
-    offscreen->Render();
-    Finish(offscreen);
-    auto middle = std::chrono::steady_clock::now();
-    view->FlyTo(pose); // draws the frame (the mini-map with it)
-    Finish(view->GetRenderWindow());
-    auto drawn = std::chrono::steady_clock::now();
-    QApplication::processEvents(); // Qt composes the window; the slices, coverage, status bar
-    auto end = std::chrono::steady_clock::now();
-    drawMs.push_back(std::chrono::duration<double, std::milli>(drawn - middle).count());
-    offscreenMs.push_back(std::chrono::duration<double, std::milli>(middle - start).count());
-    windowMs.push_back(std::chrono::duration<double, std::milli>(end - middle).count());
+    auto start = Clock::now();
+    for (int k = 0; k < BlockFrames; ++k)
+    {
+      scene.PlaceEndoscope(renderer, PoseOfFrame(frame + k));
+      offscreen->Render();
+      Finish(offscreen);
+    }
+    offscreenMs.push_back(ms(start, Clock::now()) / BlockFrames);
+    double draw = 0.0;
+    start = Clock::now();
+    for (int k = 0; k < BlockFrames; ++k)
+    {
+      const auto before = Clock::now();
+      view->FlyTo(PoseOfFrame(frame + k)); // draws the frame (the mini-map with it)
+      Finish(view->GetRenderWindow());
+      draw += ms(before, Clock::now());
+      QApplication::processEvents(); // the slices, coverage and status bar; Qt's part
+    }
+    windowMs.push_back(ms(start, Clock::now()) / BlockFrames);
+    drawMs.push_back(draw / BlockFrames);
+    ratios.push_back(windowMs.back() / offscreenMs.back());
+    frame += BlockFrames;
   }
   auto median = [](std::vector<double> v)
   {
@@ -218,7 +237,7 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
   state.counters["offscreen_ms"] = median(offscreenMs);
   state.counters["window_ms"] = median(windowMs);
   state.counters["draw_ms"] = median(drawMs);
-  state.counters["window_over_offscreen"] = median(windowMs) / median(offscreenMs);
+  state.counters["window_over_offscreen"] = median(ratios);
 }
 
 } // namespace
@@ -229,7 +248,7 @@ BENCHMARK(BM_FlyThroughWindow)->Unit(benchmark::kMillisecond)->MinTime(3.0)->Rep
 
 int main(int argc, char** argv)
 {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication application(argc, argv);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -6,6 +6,7 @@
 // Regenerate the baseline after a deliberate change in how the model view looks:
 //   LUMEN_REGENERATE_BASELINES=1 xvfb-run -a lumenViewerTests modelViewMatchesBaseline
 #include "lumenViewerBookmarks.h"
+#include "lumenViewerBudget.h"
 #include "lumenViewerPanel.h"
 #include "lumenViewerRunner.h"
 #include "lumenViewerSlices.h"
@@ -18,12 +19,15 @@
 #include "vtkLumenEndoscopeStyle.h"
 
 #include <QApplication>
+#include <QDropEvent>
 #include <QElapsedTimer>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
+#include <QVTKOpenGLWindow.h>
 #include <QtTest>
 
 #include <vtkCamera.h>
@@ -34,6 +38,7 @@
 #include <vtkTriangleFilter.h>
 
 #include <fstream>
+#include <thread>
 
 namespace fs = std::filesystem;
 using lumen::viewer::MainWindow;
@@ -128,6 +133,8 @@ private slots:
   void badInputsGiveMessages();
   void modelViewMatchesBaseline();
   void screenshotAndReadout();
+  void filesDroppedOnTheViewsOpen();
+  void timeBudgetSpacesTheWork();
 };
 
 void TestViewer::phantomRunsAndFlies()
@@ -184,7 +191,7 @@ void TestViewer::seedPlacedByClickInAxialSlice()
   window.GetPanel()->ClearSeeds();
   window.GetPanel()->SetPickMode(lumen::viewer::PickMode::Seed);
   auto* view = slices->GetSliceView(lumen::rendering::SliceOrientation::Axial);
-  QVTKOpenGLNativeWidget* widget = slices->GetWidget(lumen::rendering::SliceOrientation::Axial);
+  QVTKOpenGLStereoWidget* widget = slices->GetWidget(lumen::rendering::SliceOrientation::Axial);
   slices->Render();
   // The pixel at the widget's centre, and the point the slice view says is there.
   const int w = widget->width(), h = widget->height();
@@ -192,7 +199,9 @@ void TestViewer::seedPlacedByClickInAxialSlice()
   const auto expected =
     view->Pick(static_cast<int>(ratio * w / 2), static_cast<int>(ratio * (h - 1 - h / 2)));
   QVERIFY(expected.has_value());
-  QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, QPoint(w / 2, h / 2));
+  // The view is a native window inside the widget: the click goes to that window.
+  QTest::mouseClick(
+    widget->embeddedOpenGLWindow(), Qt::LeftButton, Qt::NoModifier, QPoint(w / 2, h / 2));
   QTest::qWait(100);
   const auto& seeds = window.GetDocument().Parameters.Segmentation.Seeds;
   QCOMPARE(static_cast<int>(seeds.size()), 1);
@@ -407,9 +416,67 @@ void TestViewer::screenshotAndReadout()
   QVERIFY2(window.GetLastMessage().contains("size"), qPrintable(window.GetLastMessage()));
 }
 
+void TestViewer::filesDroppedOnTheViewsOpen()
+{
+  // The 3D view and the slices are native windows of their own: a file dropped on them opens
+  // as it does on the rest of the window.
+  MainWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QTemporaryDir folder;
+  QWindow* targets[] = { window.GetView3D()->GetWidget()->embeddedOpenGLWindow(),
+    window.GetSlices()
+      ->GetWidget(lumen::rendering::SliceOrientation::Coronal)
+      ->embeddedOpenGLWindow() };
+  for (QWindow* target : targets)
+  {
+    const std::string name = std::string("dropped-") + (target == targets[0] ? "3d" : "slice");
+    const fs::path file = fs::path(folder.path().toStdString()) / (name + ".nrrd");
+    {
+      std::ofstream out(file);
+      out << "NRRD0004\ntype: short\ndimension: 3\nsizes: 64 64 64\nencoding: raw\n\n12345";
+    }
+    QMimeData data;
+    data.setUrls({ QUrl::fromLocalFile(QString::fromStdString(file.string())) });
+    QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(target, &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(target, &drop);
+    WaitForJob(window);
+    // The broken volume's own message says the drop reached Open.
+    QVERIFY2(window.GetLastMessage().contains(QString::fromStdString(name + ".nrrd")),
+      qPrintable(window.GetLastMessage()));
+  }
+  // Something that is not a file is not taken.
+  QMimeData text;
+  text.setText("not a file");
+  QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+  enter.setAccepted(false);
+  QCoreApplication::sendEvent(targets[0], &enter);
+  QVERIFY(!enter.isAccepted());
+}
+
+void TestViewer::timeBudgetSpacesTheWork()
+{
+  // At most 10 % of the time: a run of 20 ms is followed by a wait of 200 ms, not the minimum.
+  lumen::viewer::TimeBudget budget(50, 0.1);
+  QVERIFY(budget.Due());
+  budget.Run([] { std::this_thread::sleep_for(std::chrono::milliseconds(20)); });
+  QVERIFY(budget.GetLastMs() >= 20.0);
+  QVERIFY(!budget.Due());
+  QVERIFY2(budget.Wait() > 150 && budget.Wait() <= int(budget.GetLastMs() / 0.1) + 1,
+    qPrintable(QString::number(budget.Wait())));
+  // Quick work: the minimum sets the pace.
+  budget.Run([] {});
+  QVERIFY(budget.Wait() > 40 && budget.Wait() <= 50);
+  QTest::qWait(60);
+  QVERIFY(budget.Due());
+}
+
 int main(int argc, char** argv)
 {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   TimedApplication application(argc, argv);
   TestViewer test;
   return QTest::qExec(&test, argc, argv);
