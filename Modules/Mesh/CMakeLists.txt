@@ -4,6 +4,7 @@ lumen_add_module(Mesh
   SOURCES
     lumenDualGraph.cxx
     lumenMeshCheck.cxx
+    lumenMeshTopology.cxx
     lumenTriangleMesh.cxx
   PUBLIC_DEPENDS
     Lumen::Core

@@ -3,6 +3,7 @@
 #include "lumenDualGraph.h"
 #include "lumenError.h"
 #include "lumenLog.h"
+#include "lumenMeshTopology.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -147,10 +148,23 @@ vtkSmartPointer<vtkPolyData> WithoutPolygons(vtkPolyData* mesh, const std::vecto
   return out;
 }
 
-vtkIdType CountNonManifoldEdges(vtkPolyData* mesh)
+/// The triangles of the mesh's polygons (other polygons left out) and their dual graph.
+DualGraph TriangleGraph(vtkPolyData* mesh, std::vector<vtkIdType>& triangles, TriangleMesh& view)
 {
-  std::vector<vtkIdType> triangles;
   vtkCellArray* polys = mesh->GetPolys();
+  if (polys && polys->GetNumberOfConnectivityIds() == 3 * polys->GetNumberOfCells())
+  {
+    try
+    {
+      view = ViewTriangles(mesh, triangles); // no copy when they all are triangles
+      return BuildDualGraph(view);
+    }
+    catch (const Error&)
+    {
+      // Polygons of other sizes that add up to three corners each: the loop below.
+    }
+  }
+  triangles.clear();
   for (vtkIdType c = 0; polys && c < polys->GetNumberOfCells(); ++c)
   {
     vtkIdType size = 0;
@@ -161,11 +175,10 @@ vtkIdType CountNonManifoldEdges(vtkPolyData* mesh)
       triangles.insert(triangles.end(), ids, ids + 3);
     }
   }
-  TriangleMesh view;
   view.Connectivity = triangles.data();
   view.NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   view.NumberOfPoints = mesh->GetNumberOfPoints();
-  return static_cast<vtkIdType>(BuildDualGraph(view).NonManifoldEdges.size());
+  return BuildDualGraph(view);
 }
 
 } // namespace
@@ -215,12 +228,20 @@ vtkSmartPointer<vtkPolyData> CheckSurfaceMesh(
         " (a repeated point or three points on a line)");
     }
   }
-  report.NonManifoldEdges = CountNonManifoldEdges(out);
+  std::vector<vtkIdType> triangles;
+  TriangleMesh view;
+  const DualGraph graph = TriangleGraph(out, triangles, view);
+  report.NonManifoldEdges = static_cast<vtkIdType>(graph.NonManifoldEdges.size());
   if (report.NonManifoldEdges > 0)
   {
     report.Warnings.push_back(name + ": " +
       Count(report.NonManifoldEdges, "edge is non-manifold", "edges are non-manifold") +
       " (three or more triangles on one edge)");
+  }
+  const std::string topology = TopologyWarning(DescribeTopology(out, view, graph), name);
+  if (!topology.empty())
+  {
+    report.Warnings.push_back(topology);
   }
   for (const std::string& warning : report.Warnings)
   {

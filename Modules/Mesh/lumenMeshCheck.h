@@ -3,8 +3,9 @@
 // same three points, in any order) and zero-area triangles (a repeated point, or three points on
 // a line) are removed with a warning that counts them; non-manifold edges (three or more
 // triangles on one edge) are counted and reported as a warning, since the stages can often work
-// around them. The issue's §5 "hostile inputs": a defect is named with its count, never left to
-// surface as a confusing message from a later stage.
+// around them; a mesh of several components, with holes or wound inconsistently gets the
+// warning of lumenMeshTopology.h. The issue's §5 "hostile inputs": a defect is named with its
+// count, never left to surface as a confusing message from a later stage.
 #ifndef lumenMeshCheck_h
 #define lumenMeshCheck_h
 

@@ -2,8 +2,10 @@ lumen_add_gtest(lumenMeshTests
   SOURCES
     TestDualGraph.cxx
     TestMeshCheck.cxx
+    TestMeshTopology.cxx
     ${PROJECT_SOURCE_DIR}/Testing/Support/lumenDualGraphPeers.cxx
   LIBRARIES
     Lumen::Mesh
     VTK::FiltersSources
-    VTK::FiltersCore)
+    VTK::FiltersCore
+    VTK::FiltersGeneral)

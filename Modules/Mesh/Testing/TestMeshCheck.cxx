@@ -17,7 +17,8 @@ using lumen::mesh::MeshCheckReport;
 
 namespace
 {
-/// A square pyramid without its base: four triangles around an apex.
+/// A square pyramid without its base: four triangles around an apex, and a hole of four edges
+/// (which the check names in its last warning).
 vtkSmartPointer<vtkPolyData> Pyramid(std::vector<vtkIdType> extra = {})
 {
   std::vector<vtkIdType> triangles{ 4, 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0 };
@@ -33,7 +34,8 @@ TEST(MeshCheck, ACleanMeshIsReturnedAsItIs)
   MeshCheckReport report;
   EXPECT_EQ(CheckSurfaceMesh(mesh, "p.vtp", &report).Get(), mesh.Get());
   EXPECT_EQ(report.DuplicateTriangles + report.DegenerateTriangles + report.NonManifoldEdges, 0);
-  EXPECT_TRUE(report.Warnings.empty());
+  EXPECT_EQ(
+    report.Warnings, std::vector<std::string>{ "p.vtp: 1 hole (a boundary loop of 4 edges)" });
 }
 
 TEST(MeshCheck, NaNAndInfinitePointsAreAnErrorWithTheirCount)
@@ -80,7 +82,8 @@ TEST(MeshCheck, DuplicateAndZeroAreaTrianglesAreRemovedWithTheirCellData)
   EXPECT_EQ(report.DuplicateTriangles, 2);
   EXPECT_EQ(report.DegenerateTriangles, 2);
   EXPECT_EQ(report.NonManifoldEdges, 0);
-  ASSERT_EQ(report.Warnings.size(), 2u);
+  ASSERT_EQ(report.Warnings.size(), 3u);
+  EXPECT_EQ(report.Warnings[2], "p.vtp: 1 hole (a boundary loop of 4 edges)");
   EXPECT_EQ(report.Warnings[0],
     "p.vtp: removed 2 duplicate triangles (on the same three points "
     "as another)");
@@ -101,9 +104,11 @@ TEST(MeshCheck, NonManifoldEdgesAreCountedAndAllDefectsLeaveNothingAnError)
   MeshCheckReport report;
   CheckSurfaceMesh(Pyramid({ 4, 0, 6, 0, 4, 5 }), "p.vtp", &report);
   EXPECT_EQ(report.NonManifoldEdges, 1);
-  ASSERT_EQ(report.Warnings.size(), 1u);
+  ASSERT_EQ(report.Warnings.size(), 2u);
   EXPECT_EQ(
     report.Warnings[0], "p.vtp: 1 edge is non-manifold (three or more triangles on one edge)");
+  // The base's four edges and the two fins' outer edges: one loop through the corners 0 and 4.
+  EXPECT_EQ(report.Warnings[1], "p.vtp: 1 hole (a boundary loop of 8 edges)");
   EXPECT_NE(lumen::mesh::NonManifoldNote(report).find("1 edge is non-manifold"), std::string::npos);
 
   auto line = lumen::test::MakePolyData({ 0, 0, 0, 1, 0, 0, 2, 0, 0 }, { 0, 1, 2, 0, 0, 1 });
