@@ -7,6 +7,7 @@ lumen_add_module(Path
     lumenCentroids.cxx
     lumenClearance.cxx
     lumenPath.cxx
+    lumenPathComponent.cxx
     lumenPathMesh.cxx
     lumenPathRefinement.cxx
     lumenRoute.cxx

@@ -85,6 +85,14 @@ struct PathResult
 PathResult ComputePath(
   vtkPolyData* surface, const PathParameters& parameters, const Progress& progress = {});
 
+/// The part of `surface` a path runs in. A surface of one point-connected component is
+/// returned as it is (and `note` is empty). Of several, the component whose wall comes nearest
+/// the start point (or the end point, or, with neither, the seed), and with none of them the
+/// largest; `note` says which ("the mesh has 2 components; the path runs in ..."). Throws
+/// lumen::Error when the start and the end lie in different components.
+vtkSmartPointer<vtkPolyData> PathComponent(
+  vtkPolyData* surface, const PathParameters& parameters, std::string& note);
+
 struct PathEvaluation
 {
   double MeanDistance = 0.0; ///< path samples to the reference, over the common span (mm)

@@ -151,6 +151,14 @@ path::PathResult ComputePathWithRetry(vtkPolyData* surface, path::PathParameters
   double meanEdgeLength, const Progress& progress)
 {
   parameters.Validate();
+  // A mesh of several pieces: the path runs in one of them, chosen once for every attempt.
+  std::string component;
+  vtkSmartPointer<vtkPolyData> part = path::PathComponent(surface, parameters, component);
+  if (!component.empty())
+  {
+    log::Warning("path: " + component);
+    surface = part;
+  }
   if (meanEdgeLength <= 0.0)
   {
     meanEdgeLength = MeanSideLength(surface, progress.Sub(0.0, 0.02, "mesh resolution"));
@@ -169,6 +177,10 @@ path::PathResult ComputePathWithRetry(vtkPolyData* surface, path::PathParameters
       path::PathResult result =
         path::ComputePath(surface, tried, progress.Sub(begin, begin + share));
       parameters = tried;
+      if (!component.empty())
+      {
+        result.Warnings.insert(result.Warnings.begin(), component);
+      }
       if (attempt > 0)
       {
         log::Info("path: planes every " + Fixed(tried.PlaneSpacing, 2) + " mm (at " +

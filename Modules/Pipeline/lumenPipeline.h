@@ -56,7 +56,8 @@ struct RunResult
 /// tries the configured spacing, then coarser ones (from twice the mean edge length up to three
 /// times that), and keeps the first path that passes the clearance check. `parameters` gets the
 /// spacing that was used. `meanEdgeLength` <= 0: the mean length of the triangles' sides of
-/// `surface` (as a run and `lumen path` both measure it).
+/// `surface` (as a run and `lumen path` both measure it). On a surface of several components the
+/// path runs in the one path::PathComponent picks, said in a warning and in the result's.
 path::PathResult ComputePathWithRetry(vtkPolyData* surface, path::PathParameters& parameters,
   double meanEdgeLength = 0.0, const Progress& progress = {});
 

@@ -7,6 +7,7 @@ lumen_add_gtest(lumenPathTests
     TestPathDigest.cxx
     TestPathRefinement.cxx
     TestPathRealData.cxx
+    TestPathComponent.cxx
   LIBRARIES Lumen::Path Lumen::IO VTK::FiltersCore VTK::FiltersSources)
 
 lumen_add_gtest(lumenPathPhantomTests
