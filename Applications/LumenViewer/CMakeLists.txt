@@ -15,7 +15,7 @@ set_target_properties(lumenViewer PROPERTIES AUTOMOC ON)
 target_include_directories(lumenViewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lumenViewer
   PUBLIC Qt5::Widgets VTK::GUISupportQt Lumen::Pipeline Lumen::Rendering
-  PRIVATE Lumen::IO VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::IOImage VTK::FiltersSources
+  PRIVATE Lumen::IO Lumen::Mesh VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::IOImage VTK::FiltersSources
     VTK::FiltersCore VTK::FiltersTexture)
 lumen_set_warnings(lumenViewer)
 

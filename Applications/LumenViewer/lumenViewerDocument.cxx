@@ -3,6 +3,7 @@
 #include "lumenError.h"
 #include "lumenJson.h"
 #include "lumenMeshIO.h"
+#include "lumenMeshTopology.h"
 #include "lumenTextureIO.h"
 #include "lumenVolumeIO.h"
 
@@ -163,9 +164,24 @@ void OpenMesh(Document& document, const fs::path& path)
     throw Error(path.string() + ": no triangles to show");
   }
   const surface::SurfaceQuality quality = surface::AnalyzeSurface(mesh);
+  // Components, holes and winding in the words `lumen path` uses; the rest from the analysis.
+  std::vector<std::string> problems;
+  const std::string topology = mesh::TopologyWarning(mesh::DescribeTopology(mesh), path.string());
+  if (!topology.empty())
+  {
+    problems.push_back(topology);
+  }
   for (const std::string& problem : quality.Problems())
   {
-    document.Warnings.push_back(path.string() + ": " + problem +
+    if (problem.find("non-manifold") != std::string::npos ||
+      problem.find("degenerate") != std::string::npos)
+    {
+      problems.push_back(path.string() + ": " + problem);
+    }
+  }
+  for (const std::string& problem : problems)
+  {
+    document.Warnings.push_back(problem +
       " (the model and external views show it; the path and the fly-through need a closed "
       "surface)");
   }

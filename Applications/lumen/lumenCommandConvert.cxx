@@ -4,6 +4,7 @@
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenMeshIO.h"
+#include "lumenMeshTopology.h"
 #include "lumenOutput.h"
 #include "lumenParse.h"
 #include "lumenVolumeIO.h"
@@ -89,6 +90,7 @@ void RunConvert(const ConvertOptions& options)
         "'");
     }
     auto mesh = lumen::io::ReadMesh(input);
+    lumen::mesh::CheckTopology(mesh, input.string());
     lumen::io::WriteMesh(mesh, output);
     lumen::log::Info("wrote " + output.string() + " (" + std::to_string(mesh->GetNumberOfPoints()) +
       " points, " + std::to_string(mesh->GetNumberOfCells()) + " cells)");

@@ -6,6 +6,7 @@
 #include "lumenJson.h"
 #include "lumenLog.h"
 #include "lumenMeshIO.h"
+#include "lumenMeshTopology.h"
 #include "lumenOutput.h"
 
 #include <vtkPolyData.h>
@@ -52,6 +53,7 @@ void ReadInputs(const CoverageOptions& options, vtkSmartPointer<vtkPolyData>& su
   {
     throw lumen::Error(options.Mesh + ": the mesh has no triangles");
   }
+  lumen::mesh::CheckTopology(surface, options.Mesh);
   path = lumen::io::ReadMesh(options.Path);
   try
   {

@@ -5,6 +5,7 @@
 #include "lumenError.h"
 #include "lumenJson.h"
 #include "lumenMeshIO.h"
+#include "lumenMeshTopology.h"
 #include "lumenPath.h"
 #include "lumenSegmentation.h"
 #include "lumenVolumeIO.h"
@@ -56,6 +57,7 @@ lumen::Json EvaluatePathMode(const EvaluateOptions& options)
   if (!options.Mesh.empty())
   {
     mesh = lumen::io::ReadMesh(options.Mesh);
+    lumen::mesh::CheckTopology(mesh, options.Mesh);
   }
   if (path->GetNumberOfLines() == 0)
   {

@@ -5,6 +5,7 @@
 #include "lumenError.h"
 #include "lumenJson.h"
 #include "lumenMeshIO.h"
+#include "lumenMeshTopology.h"
 #include "lumenParse.h"
 #include "lumenVolumeIO.h"
 
@@ -329,7 +330,9 @@ void RunInfo(const InfoOptions& options)
   }
   if (mesh)
   {
-    info = MeshInfo(lumen::io::ReadMesh(input));
+    vtkSmartPointer<vtkPolyData> read = lumen::io::ReadMesh(input);
+    lumen::mesh::CheckTopology(read, input.string());
+    info = MeshInfo(read);
   }
   else
   {

@@ -6,6 +6,7 @@
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenMeshIO.h"
+#include "lumenMeshTopology.h"
 #include "lumenOutput.h"
 #include "lumenRenderWindow.h"
 #include "lumenScene.h"
@@ -127,6 +128,10 @@ lumen::rendering::SceneData ReadScene(const SceneFiles& files)
 {
   lumen::rendering::SceneData data;
   data.Surface = lumen::io::ReadMesh(files.Surface);
+  if (files.Textured != files.Surface) // a textured surface is cut open along its seams
+  {
+    lumen::mesh::CheckTopology(data.Surface, files.Surface);
+  }
   if (!files.Model.empty())
   {
     data.Model = lumen::io::ReadMesh(files.Model);

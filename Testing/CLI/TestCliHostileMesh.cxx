@@ -7,9 +7,11 @@
 #include "lumenTestSupport.h"
 
 #include <vtkCellArray.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
@@ -32,24 +34,25 @@ vtkIdType Id(int i, int k)
   return i * Sides + (k % Sides);
 }
 
-/// A closed tube of radius 6 along x from 0 to 80: rings of quads split in two, a fan cap at each
-/// end.
-vtkSmartPointer<vtkPolyData> Tube()
+/// A closed tube of radius 6 along x from 0 to 80 (with `rings` rings, to 2 mm per ring): rings of
+/// quads split in two, a fan cap at each end.
+vtkSmartPointer<vtkPolyData> Tube(int rings = Rings)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  for (int i = 0; i < Rings; ++i)
+  const double length = Length * (rings - 1) / (Rings - 1);
+  for (int i = 0; i < rings; ++i)
   {
     for (int k = 0; k < Sides; ++k)
     {
       const double a = 2 * M_PI * k / Sides;
-      points->InsertNextPoint(Length * i / (Rings - 1), Radius * std::cos(a), Radius * std::sin(a));
+      points->InsertNextPoint(length * i / (rings - 1), Radius * std::cos(a), Radius * std::sin(a));
     }
   }
   const vtkIdType first = points->InsertNextPoint(0, 0, 0);
-  const vtkIdType last = points->InsertNextPoint(Length, 0, 0);
+  const vtkIdType last = points->InsertNextPoint(length, 0, 0);
   vtkNew<vtkCellArray> polys;
-  for (int i = 0; i + 1 < Rings; ++i)
+  for (int i = 0; i + 1 < rings; ++i)
   {
     for (int k = 0; k < Sides; ++k)
     {
@@ -60,7 +63,7 @@ vtkSmartPointer<vtkPolyData> Tube()
   for (int k = 0; k < Sides; ++k)
   {
     polys->InsertNextCell({ first, Id(0, k), Id(0, k + 1) });
-    polys->InsertNextCell({ last, Id(Rings - 1, k + 1), Id(Rings - 1, k) });
+    polys->InsertNextCell({ last, Id(rings - 1, k + 1), Id(rings - 1, k) });
   }
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   mesh->SetPoints(points);
@@ -211,4 +214,139 @@ TEST(CliHostileMesh, NonManifoldEdgesAreCountedAndNamed)
   };
   expect(Path(file, scratch / "out" / "path.vtp"), scratch / "out" / "path.vtp");
   expect(Texture(file, scratch / "out" / "textured.vtp"), scratch / "out" / "textured.vtp");
+}
+
+namespace
+{
+/// The tube and a shorter one (21 rings, 40 mm) beside it, 30 mm along y.
+vtkSmartPointer<vtkPolyData> TwoTubes()
+{
+  vtkSmartPointer<vtkPolyData> mesh = Tube();
+  vtkSmartPointer<vtkPolyData> second = Tube(21);
+  const vtkIdType offset = mesh->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < second->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    second->GetPoint(i, p);
+    mesh->GetPoints()->InsertNextPoint(p[0], p[1] + 30.0, p[2]);
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < second->GetNumberOfPolys(); ++c)
+  {
+    second->GetPolys()->GetCellAtId(c, ids);
+    mesh->GetPolys()->InsertNextCell(
+      { ids->GetId(0) + offset, ids->GetId(1) + offset, ids->GetId(2) + offset });
+  }
+  return mesh;
+}
+
+/// The y range of the points of a path file.
+std::pair<double, double> YRange(const std::filesystem::path& file)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(file.string().c_str());
+  reader->Update();
+  double b[6];
+  reader->GetOutput()->GetBounds(b);
+  EXPECT_GT(reader->GetOutput()->GetNumberOfPoints(), 10) << file;
+  return { b[2], b[3] };
+}
+} // namespace
+
+TEST(CliHostileMesh, SeveralComponentsAreNamedAndThePathRunsInTheStartsOne)
+{
+  ScratchFolder scratch;
+  const std::string file = Write(TwoTubes(), scratch / "two.vtp");
+  const std::string named = file +
+    ": 2 components (largest first: " + std::to_string(2 * Sides * Rings) +
+    " triangles in [0.0, 80.0] x [-6.0, 6.0] x [-6.0, 6.0] mm; " + std::to_string(2 * Sides * 21) +
+    " triangles in [0.0, 40.0] x [24.0, 36.0] x [-6.0, 6.0] mm)";
+  // Default ends: the largest component.
+  const auto largest =
+    RunLumen({ "path", file, "--out", (scratch / "a" / "path.vtp").string(), "--spacing", "2" });
+  ASSERT_EQ(largest.ExitCode, 0) << largest.Err;
+  EXPECT_EQ(CountOf(largest.Err, "lumen: warning: " + named + "\n"), 1u) << largest.Err;
+  EXPECT_NE(largest.Err.find("lumen: warning: path: the mesh has 2 components; the path runs in "
+                             "the largest (no start or end was given): component 1 of 2"),
+    std::string::npos)
+    << largest.Err;
+  const auto [y0, y1] = YRange(scratch / "a" / "path.vtp");
+  EXPECT_GT(y0, -6.0);
+  EXPECT_LT(y1, 6.0);
+  const auto report = lumen::ReadJsonFile(scratch / "a" / "path-path.json");
+  EXPECT_NE(report["warnings"].dump().find("the path runs in the largest"), std::string::npos);
+
+  // A start in the smaller tube: the path runs there.
+  const auto small = RunLumen({ "path", file, "--out", (scratch / "b" / "path.vtp").string(),
+    "--spacing", "2", "--start", "3,30.5,0" });
+  ASSERT_EQ(small.ExitCode, 0) << small.Err;
+  EXPECT_NE(small.Err.find("the path runs in the one that holds the start point (3.00, 30.50, "
+                           "0.00): component 2 of 2 by size, " +
+              std::to_string(2 * Sides * 21) + " triangles"),
+    std::string::npos)
+    << small.Err;
+  const auto [s0, s1] = YRange(scratch / "b" / "path.vtp");
+  EXPECT_GT(s0, 24.0);
+  EXPECT_LT(s1, 36.0);
+
+  // A start and an end in different tubes: one error naming both, nothing written.
+  // (after the components' warning).
+  const auto apart = RunLumen({ "path", file, "--out", (scratch / "c" / "path.vtp").string(),
+    "--start", "3,30.5,0", "--end", "75,0,0" });
+  EXPECT_EQ(apart.ExitCode, 1) << apart.Err;
+  EXPECT_EQ(CountOf(apart.Err, "lumen: error: "), 1u) << apart.Err;
+  EXPECT_NE(apart.Err.find("lumen: error: " + file +
+              ": path: the start point (3.00, 30.50, 0.00) is in component 2 of 2"),
+    std::string::npos)
+    << apart.Err;
+  EXPECT_NE(apart.Err.find("; a path cannot join separate pieces of the mesh\n"), std::string::npos)
+    << apart.Err;
+  EXPECT_FALSE(std::filesystem::exists(scratch / "c"));
+
+  // Every command that reads a surface names the components once.
+  const auto info = RunLumen({ "info", file });
+  ASSERT_EQ(info.ExitCode, 0) << info.Err;
+  EXPECT_EQ(CountOf(info.Err, named), 1u) << info.Err;
+  const auto texture = Texture(file, scratch / "t" / "textured.vtp");
+  EXPECT_EQ(CountOf(texture.Err, named), 1u) << texture.Err;
+}
+
+TEST(CliHostileMesh, AHoleAndAFlippedTriangleAreNamedAndThePathStillRuns)
+{
+  ScratchFolder scratch;
+  vtkSmartPointer<vtkPolyData> holed = Tube();
+  vtkSmartPointer<vtkPolyData> flipped = Tube();
+  vtkNew<vtkCellArray> kept;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < holed->GetNumberOfPolys(); ++c)
+  {
+    holed->GetPolys()->GetCellAtId(c, ids);
+    if (c != 960 && c != 961) // the two halves of one quad of the wall: a hole of four edges
+    {
+      kept->InsertNextCell(ids);
+    }
+  }
+  holed->SetPolys(kept);
+  flipped->GetPolys()->GetCellAtId(500, ids);
+  flipped->GetPolys()->ReplaceCellAtId(500, { ids->GetId(0), ids->GetId(2), ids->GetId(1) });
+  const std::string holeFile = Write(holed, scratch / "hole.vtp");
+  const std::string flipFile = Write(flipped, scratch / "flip.vtp");
+
+  const auto hole = Path(holeFile, scratch / "out" / "hole-path.vtp");
+  EXPECT_EQ(hole.ExitCode, 0) << hole.Err;
+  EXPECT_EQ(CountOf(hole.Err,
+              "lumen: warning: " + holeFile +
+                ": 1 hole (a boundary loop of 4 "
+                "edges)\n"),
+    1u)
+    << hole.Err;
+  const auto flip = Path(flipFile, scratch / "out" / "flip-path.vtp");
+  EXPECT_EQ(flip.ExitCode, 0) << flip.Err;
+  EXPECT_EQ(CountOf(flip.Err,
+              "lumen: warning: " + flipFile +
+                ": 3 edges where neighbouring triangles are wound inconsistently"),
+    1u)
+    << flip.Err;
+  EXPECT_EQ(flip.Err.find("hole"), std::string::npos) << flip.Err;
+  EXPECT_TRUE(std::filesystem::exists(scratch / "out" / "flip-path.vtp"));
 }
