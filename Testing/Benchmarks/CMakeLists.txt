@@ -81,3 +81,10 @@ vtk_module_autoinit(TARGETS BenchmarkViewer MODULES VTK::RenderingOpenGL2 VTK::I
   VTK::GUISupportQt)
 lumen_set_warnings(BenchmarkViewer)
 add_dependencies(benchmarks BenchmarkViewer)
+
+# What the mesh topology check adds to reading a mesh (lumen::io::ReadMesh beside it).
+add_executable(BenchmarkMeshRead BenchmarkMeshRead.cxx lumenBenchmarkMemory.cxx lumenBenchmarkCheck.cxx)
+target_link_libraries(BenchmarkMeshRead PRIVATE Lumen::IO Lumen::Mesh VTK::FiltersCore benchmark::benchmark)
+target_include_directories(BenchmarkMeshRead PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Path/Testing)
+lumen_set_warnings(BenchmarkMeshRead)
+add_dependencies(benchmarks BenchmarkMeshRead)
