@@ -129,9 +129,9 @@ private:
   }
 
   [[noreturn]] void Fail(unsigned group, unsigned element, std::uint64_t at, std::uint64_t length,
-    std::uint64_t value) const
+    std::uint64_t value, const std::string& note = std::string()) const
   {
-    this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
+    this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) + note +
       " announces " + std::to_string(length) + " bytes, but the file has " +
       std::to_string(this->Size - value) + " left");
   }
@@ -204,11 +204,15 @@ private:
       const char vr[2] = { static_cast<char>(b[4]), static_cast<char>(b[5]) };
       std::uint64_t value = at + 8;
       std::uint32_t length = 0;
+      // GDCM reads a VR that DICOM does not define (in the data set; the file meta group's are
+      // refused above) as UN: two reserved bytes and a 32-bit length, which it then allocates
+      // and clears, 1.3 GB for the "MONO" of a Photometric Interpretation written with VR 'FS'.
+      const bool unknownVR = explicitVR && !IsKnownVR(b + 4);
       if (!explicitVR)
       {
         length = U32(b + 4);
       }
-      else if (HasLongLength(vr))
+      else if (HasLongLength(vr) || unknownVR)
       {
         if (!this->Read(at, b, 12))
         {
@@ -229,7 +233,10 @@ private:
       }
       if (length > this->Size - value)
       {
-        this->Fail(group, element, at, length, value);
+        this->Fail(group, element, at, length, value,
+          unknownVR ? " has VR '" + std::string(vr, vr + 2) +
+              "', which DICOM does not define; read as UN (a 32-bit length), as GDCM reads it, it"
+                    : std::string());
       }
       if (group == 0x0002 && element == 0x0010)
       {

@@ -3,7 +3,8 @@
 // small file announcing gigabytes takes seconds to minutes (or all memory) to refuse. This walk
 // reads the element headers only (explicit and implicit VR little endian, the file meta group,
 // sequences and encapsulated pixel data of undefined length) and refuses a file whose element
-// announces more bytes than the file has left, with one message naming the file and element.
+// announces more bytes than the file has left, with one message naming the file and element. A
+// VR that DICOM does not define is read as GDCM reads it, as UN (a 32-bit length).
 // It also refuses what Debian's GDCM (built with assertions) aborts on: a tag followed by less
 // than the rest of its header, a file that ends with its file meta group, and more than 4
 // samples per pixel.

@@ -141,8 +141,22 @@ TEST(FuzzRegressions, DicomElementLongerThanTheFileIsRefusedBeforeGDCM)
     "element (0000,0200) at byte 294 announces 1325400320 bytes, but the file has 309 left");
 }
 
+// A DICOM file whose Photometric Interpretation (0028,0004) has VR 'FS', which DICOM does not
+// define: GDCM reads such a VR as UN, two reserved bytes and a 32-bit length, here the bytes
+// "MONO" of "MONOCHROME2", and allocated and cleared 1.3 GB for it, five times (about 20 s),
+// before finding the file 708 bytes long. The walk read it as a short VR and let it pass.
+TEST(FuzzRegressions, DicomUnknownVRReadAsGDCMReadsItIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-unknown-vr-length-timeout.dcm", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0028,0004) at byte 480 has VR 'FS', which DICOM does not define; read as UN (a "
+    "32-bit length), as GDCM reads it, it announces 1330532173 bytes, but the file has 216 left");
+}
+
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
-// element longer than the file, and two files on which GDCM's assertions aborted (the file ends
+// elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header).
 TEST(FuzzRegressions, DicomFilesThatCrashedAreRefusedOnOneLine)
 {
