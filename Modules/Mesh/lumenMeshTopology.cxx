@@ -299,6 +299,18 @@ MeshTopology DescribeTopology(vtkPolyData* mesh)
   return DescribeTopology(mesh, view, BuildDualGraph(view));
 }
 
+MeshTopology DescribeComponents(vtkPolyData* mesh)
+{
+  MeshTopology topology;
+  if (!mesh || mesh->GetNumberOfPolys() == 0 || mesh->GetNumberOfPoints() == 0)
+  {
+    return topology;
+  }
+  std::vector<vtkIdType> storage;
+  LabelComponents(mesh, Triangles(mesh, storage), topology);
+  return topology;
+}
+
 MeshTopology DescribeTopology(vtkPolyData* mesh, const TriangleMesh& view, const DualGraph& graph)
 {
   MeshTopology topology;

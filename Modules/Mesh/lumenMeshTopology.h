@@ -48,6 +48,10 @@ struct MeshTopology
 /// vertices, lines and strips are ignored). An empty mesh gives no component.
 MeshTopology DescribeTopology(vtkPolyData* mesh);
 
+/// The components alone (Components and PointComponent; no loops, no winding): no dual graph,
+/// about a third of DescribeTopology's time, for choosing a component.
+MeshTopology DescribeComponents(vtkPolyData* mesh);
+
 /// The same on triangles of `mesh` (its points) and their dual graph, built by the caller (the
 /// surface check builds it anyway): the components, loops and winding then cost one more pass.
 MeshTopology DescribeTopology(

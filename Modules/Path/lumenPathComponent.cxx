@@ -44,7 +44,7 @@ vtkSmartPointer<vtkPolyData> PathComponent(
   vtkPolyData* surface, const PathParameters& parameters, std::string& note)
 {
   note.clear();
-  const mesh::MeshTopology topology = mesh::DescribeTopology(surface);
+  const mesh::MeshTopology topology = mesh::DescribeComponents(surface);
   if (topology.Components.size() < 2)
   {
     return surface;

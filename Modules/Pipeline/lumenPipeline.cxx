@@ -154,6 +154,7 @@ path::PathResult ComputePathWithRetry(vtkPolyData* surface, path::PathParameters
   // A mesh of several pieces: the path runs in one of them, chosen once for every attempt.
   std::string component;
   vtkSmartPointer<vtkPolyData> part = path::PathComponent(surface, parameters, component);
+  progress.CheckCancelled();
   if (!component.empty())
   {
     log::Warning("path: " + component);
