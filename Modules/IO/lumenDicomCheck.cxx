@@ -225,6 +225,13 @@ private:
       {
         length = U16(b + 6);
       }
+      if (length == UndefinedLength && metaGroup)
+      {
+        // GDCM reads such an element as a sequence up to the end of the file, then asserts.
+        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
+          " of the file meta group has an undefined length; file meta elements have defined "
+          "lengths");
+      }
       if (length == UndefinedLength)
       {
         encapsulated = group == 0x7FE0 && element == 0x0010;

@@ -6,8 +6,8 @@
 // announces more bytes than the file has left, with one message naming the file and element. A
 // VR that DICOM does not define is read as GDCM reads it, as UN (a 32-bit length).
 // It also refuses what Debian's GDCM (built with assertions) aborts on: a tag followed by less
-// than the rest of its header, a file that ends with its file meta group, and more than 4
-// samples per pixel.
+// than the rest of its header, a file that ends with its file meta group, a file meta element of
+// undefined length, and more than 4 samples per pixel.
 #ifndef lumenDicomCheck_h
 #define lumenDicomCheck_h
 
@@ -22,7 +22,8 @@ namespace detail
 
 /// Throws lumen::Error when a data element of the DICOM file at `path` announces a value longer
 /// than the rest of the file, when the file ends inside an element's header (4 bytes or more of
-/// it present), when it ends with its file meta group, or when its Samples per Pixel passes 4. A
+/// it present), when it ends with its file meta group, when a file meta element has an undefined
+/// length, or when its Samples per Pixel passes 4. A
 /// file that does not look like DICOM (no "DICM" marker and no group 0002 or 0008 element first) is
 /// left to GDCM, as is the data set of a big endian or deflated transfer syntax (its file meta
 /// group is still walked).

@@ -155,6 +155,18 @@ TEST(FuzzRegressions, DicomUnknownVRReadAsGDCMReadsItIsRefusedBeforeGDCM)
     "32-bit length), as GDCM reads it, it announces 1330532173 bytes, but the file has 216 left");
 }
 
+// A file meta group whose first element, (0002,0000), has no VR and an undefined length: GDCM
+// reads the group as implicit VR, takes the element for a sequence up to the end of the file,
+// and its assertion in ReadImplicitDataElement aborted the process.
+TEST(FuzzRegressions, DicomFileMetaElementOfUndefinedLengthIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-meta-undefined-length-assert.dcm", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0002,0000) at byte 132 of the file meta group has an undefined length");
+}
+
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
 // elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header).
