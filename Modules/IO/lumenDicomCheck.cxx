@@ -104,6 +104,17 @@ private:
     return static_cast<std::uint32_t>(U16(b)) | (static_cast<std::uint32_t>(U16(b + 2)) << 16);
   }
 
+  /// A 16- and a 32-bit value of the data set: big endian after a big endian transfer syntax's
+  /// file meta group (which is always little endian).
+  unsigned D16(const unsigned char* b) const { return this->Swap ? (b[0] << 8) | b[1] : U16(b); }
+
+  std::uint32_t D32(const unsigned char* b) const
+  {
+    return this->Swap ? (static_cast<std::uint32_t>(this->D16(b)) << 16) |
+        static_cast<std::uint32_t>(this->D16(b + 2))
+                      : U32(b);
+  }
+
   bool Read(std::uint64_t at, unsigned char* into, std::uint64_t count)
   {
     if (at + count > this->Size)
@@ -164,15 +175,15 @@ private:
         return;
       }
       this->Read(at, b, std::min<std::uint64_t>(left, 8));
-      const unsigned group = U16(b);
-      const unsigned element = U16(b + 2);
+      unsigned group = this->D16(b);
+      unsigned element = this->D16(b + 2);
       if (left < 8)
       {
         this->Cut(group, element, at);
       }
       if (group == 0xFFFE) // item, item or sequence delimiter: tag and 32-bit length, no VR
       {
-        const std::uint32_t length = U32(b + 4);
+        const std::uint32_t length = this->D32(b + 4);
         const std::uint64_t value = at + 8;
         if (element == 0xE000 && length != UndefinedLength && length > this->Size - value)
         {
@@ -190,6 +201,9 @@ private:
         {
           return;
         }
+        this->Swap = this->BigEndian;
+        group = this->D16(b);
+        element = this->D16(b + 2);
         // Without a transfer syntax, the first element of the data set tells (as GDCM guesses).
         this->ExplicitVR = this->DataSetExplicit < 0 ? IsVR(b + 4) : this->DataSetExplicit == 1;
       }
@@ -210,7 +224,7 @@ private:
       const bool unknownVR = explicitVR && !IsKnownVR(b + 4);
       if (!explicitVR)
       {
-        length = U32(b + 4);
+        length = this->D32(b + 4);
       }
       else if (HasLongLength(vr) || unknownVR)
       {
@@ -218,12 +232,12 @@ private:
         {
           this->Cut(group, element, at);
         }
-        length = U32(b + 8);
+        length = this->D32(b + 8);
         value = at + 12;
       }
       else
       {
-        length = U16(b + 6);
+        length = this->D16(b + 6);
       }
       if (length == UndefinedLength && metaGroup)
       {
@@ -266,8 +280,8 @@ private:
       return vr[0] == 'S' && vr[1] == 'Q';
     }
     unsigned char item[4] = {};
-    return length >= 8 && this->Read(value, item, 4) && U16(item) == 0xFFFE &&
-      U16(item + 2) == 0xE000;
+    return length >= 8 && this->Read(value, item, 4) && this->D16(item) == 0xFFFE &&
+      this->D16(item + 2) == 0xE000;
   }
 
   /// (0028,0002) Samples per Pixel: GDCM asserts (and so aborts) on more than 4.
@@ -275,15 +289,16 @@ private:
   {
     unsigned char v[2] = {};
     this->Read(value, v, 2);
-    if (U16(v) > 4)
+    if (this->D16(v) > 4)
     {
       this->Refuse("element (0028,0002) at byte " + std::to_string(at) + " gives " +
-        std::to_string(U16(v)) + " samples per pixel; DICOM images have 1, 3 or 4");
+        std::to_string(this->D16(v)) + " samples per pixel; DICOM images have 1, 3 or 4");
     }
   }
 
-  /// (0002,0010): implicit VR little endian (1.2.840.10008.1.2) or explicit VR little endian
-  /// (every other syntax but big endian and deflated, whose data sets are not walked).
+  /// (0002,0010): implicit VR little endian (1.2.840.10008.1.2), explicit VR big endian
+  /// (1.2.840.10008.1.2.2) or explicit VR little endian (every other syntax but deflated, whose
+  /// data set is not walked).
   void TransferSyntax(std::uint64_t value, std::uint32_t length)
   {
     std::string uid(std::min<std::uint32_t>(length, 64), '\0');
@@ -293,15 +308,18 @@ private:
       uid.pop_back();
     }
     this->DataSetExplicit = uid == "1.2.840.10008.1.2" ? 0 : 1;
-    this->StopAfterMeta = uid == "1.2.840.10008.1.2.2" || uid == "1.2.840.10008.1.2.1.99";
+    this->BigEndian = uid == "1.2.840.10008.1.2.2";
+    this->StopAfterMeta = uid == "1.2.840.10008.1.2.1.99";
   }
 
   fs::path Path;
   std::ifstream Stream;
   std::uint64_t Size = 0;
   bool ExplicitVR = false;
-  int DataSetExplicit = -1; // 1 explicit VR, 0 implicit VR, -1 not told by a transfer syntax
-  bool StopAfterMeta = false;
+  int DataSetExplicit = -1;   // 1 explicit VR, 0 implicit VR, -1 not told by a transfer syntax
+  bool StopAfterMeta = false; // deflated: the data set is compressed
+  bool BigEndian = false;     // explicit VR big endian (retired, still read by GDCM)
+  bool Swap = false;          // the walk is in a big endian data set
 };
 
 } // namespace

@@ -1,10 +1,10 @@
 // Internal: a walk over a DICOM file's data elements before GDCM reads it. GDCM sizes a value's
 // buffer from the length the element announces and clears it before reading the value, so a
 // small file announcing gigabytes takes seconds to minutes (or all memory) to refuse. This walk
-// reads the element headers only (explicit and implicit VR little endian, the file meta group,
-// sequences and encapsulated pixel data of undefined length) and refuses a file whose element
-// announces more bytes than the file has left, with one message naming the file and element. A
-// VR that DICOM does not define is read as GDCM reads it, as UN (a 32-bit length).
+// reads the element headers only (explicit and implicit VR little endian, explicit VR big endian,
+// the file meta group, sequences and encapsulated pixel data of undefined length) and refuses a
+// file whose element announces more bytes than the file has left, with one message naming the file
+// and element. A VR that DICOM does not define is read as GDCM reads it, as UN (a 32-bit length).
 // It also refuses what Debian's GDCM (built with assertions) aborts on: a tag followed by less
 // than the rest of its header, a file that ends with its file meta group, a file meta element of
 // undefined length, and more than 4 samples per pixel.
@@ -25,8 +25,8 @@ namespace detail
 /// it present), when it ends with its file meta group, when a file meta element has an undefined
 /// length, or when its Samples per Pixel passes 4. A
 /// file that does not look like DICOM (no "DICM" marker and no group 0002 or 0008 element first) is
-/// left to GDCM, as is the data set of a big endian or deflated transfer syntax (its file meta
-/// group is still walked).
+/// left to GDCM, as is the data set of a deflated transfer syntax (its file meta group is still
+/// walked).
 void CheckDicom(const std::filesystem::path& path);
 
 } // namespace detail

@@ -167,6 +167,18 @@ TEST(FuzzRegressions, DicomFileMetaElementOfUndefinedLengthIsRefusedBeforeGDCM)
     "element (0002,0000) at byte 132 of the file meta group has an undefined length");
 }
 
+// A file of the explicit VR big endian transfer syntax, whose data set the walk left to GDCM: its
+// first element announces 3217014719 bytes (big endian), which GDCM allocated and cleared (11 s
+// here, over 240 s under the sanitizers). The walk now reads big endian data sets too.
+TEST(FuzzRegressions, DicomBigEndianDataSetIsWalkedAndRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-big-endian-length-timeout.dcm", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0800,BFBF) at byte 260 announces 3217014719 bytes, but the file has 158 left");
+}
+
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
 // elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header).
