@@ -52,6 +52,16 @@ bool IsKnownVR(const unsigned char* bytes)
   return false;
 }
 
+/// The decimal-string elements of the image geometry that GDCM reads through gdcm::Attribute,
+/// which asserts (and so aborts) when the file's VR is another: Image Position and Orientation
+/// (Patient), Pixel Spacing, Slice Thickness, Rescale Intercept and Slope.
+bool IsGeometryDS(unsigned group, unsigned element)
+{
+  return (group == 0x0020 && (element == 0x0032 || element == 0x0037)) ||
+    (group == 0x0028 && (element == 0x0030 || element == 0x1052 || element == 0x1053)) ||
+    (group == 0x0018 && element == 0x0050);
+}
+
 bool IsVR(const unsigned char* bytes)
 {
   return bytes[0] >= 'A' && bytes[0] <= 'Z' && bytes[1] >= 'A' && bytes[1] <= 'Z';
@@ -222,6 +232,12 @@ private:
       // refused above) as UN: two reserved bytes and a 32-bit length, which it then allocates
       // and clears, 1.3 GB for the "MONO" of a Photometric Interpretation written with VR 'FS'.
       const bool unknownVR = explicitVR && !IsKnownVR(b + 4);
+      if (explicitVR && IsGeometryDS(group, element) && !(vr[0] == 'D' && vr[1] == 'S') &&
+        !(vr[0] == 'U' && vr[1] == 'N'))
+      {
+        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
+          " has VR '" + std::string(vr, vr + 2) + "'; DICOM gives it VR 'DS' (GDCM aborts on it)");
+      }
       if (!explicitVR)
       {
         length = this->D32(b + 4);

@@ -7,7 +7,8 @@
 // and element. A VR that DICOM does not define is read as GDCM reads it, as UN (a 32-bit length).
 // It also refuses what Debian's GDCM (built with assertions) aborts on: a tag followed by less
 // than the rest of its header, a file that ends with its file meta group, a file meta element of
-// undefined length, and more than 4 samples per pixel.
+// undefined length, more than 4 samples per pixel, and an image geometry element (position,
+// orientation, spacing, rescale) whose explicit VR is not DS.
 #ifndef lumenDicomCheck_h
 #define lumenDicomCheck_h
 

@@ -179,6 +179,17 @@ TEST(FuzzRegressions, DicomBigEndianDataSetIsWalkedAndRefusedBeforeGDCM)
     "element (0800,BFBF) at byte 260 announces 3217014719 bytes, but the file has 158 left");
 }
 
+// An Image Position (Patient) written with VR UI: GDCM's Attribute<0020,0032> asserts that the
+// file's VR agrees with the standard's, and aborted the process.
+TEST(FuzzRegressions, DicomGeometryElementWithAnotherVRIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-attribute-vr-assert.dcm", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0020,0032) at byte 344 has VR 'UI'; DICOM gives it VR 'DS'");
+}
+
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
 // elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header).
