@@ -141,8 +141,57 @@ TEST(FuzzRegressions, DicomElementLongerThanTheFileIsRefusedBeforeGDCM)
     "element (0000,0200) at byte 294 announces 1325400320 bytes, but the file has 309 left");
 }
 
+// A DICOM file whose Photometric Interpretation (0028,0004) has VR 'FS', which DICOM does not
+// define: GDCM reads such a VR as UN, two reserved bytes and a 32-bit length, here the bytes
+// "MONO" of "MONOCHROME2", and allocated and cleared 1.3 GB for it, five times (about 20 s),
+// before finding the file 708 bytes long. The walk read it as a short VR and let it pass.
+TEST(FuzzRegressions, DicomUnknownVRReadAsGDCMReadsItIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-unknown-vr-length-timeout.dcm", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0028,0004) at byte 480 has VR 'FS', which DICOM does not define; read as UN (a "
+    "32-bit length), as GDCM reads it, it announces 1330532173 bytes, but the file has 216 left");
+}
+
+// A file meta group whose first element, (0002,0000), has no VR and an undefined length: GDCM
+// reads the group as implicit VR, takes the element for a sequence up to the end of the file,
+// and its assertion in ReadImplicitDataElement aborted the process.
+TEST(FuzzRegressions, DicomFileMetaElementOfUndefinedLengthIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-meta-undefined-length-assert.dcm", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0002,0000) at byte 132 of the file meta group has an undefined length");
+}
+
+// A file of the explicit VR big endian transfer syntax, whose data set the walk left to GDCM: its
+// first element announces 3217014719 bytes (big endian), which GDCM allocated and cleared (11 s
+// here, over 240 s under the sanitizers). The walk now reads big endian data sets too.
+TEST(FuzzRegressions, DicomBigEndianDataSetIsWalkedAndRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-big-endian-length-timeout.dcm", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0800,BFBF) at byte 260 announces 3217014719 bytes, but the file has 158 left");
+}
+
+// An Image Position (Patient) written with VR UI: GDCM's Attribute<0020,0032> asserts that the
+// file's VR agrees with the standard's, and aborted the process.
+TEST(FuzzRegressions, DicomGeometryElementWithAnotherVRIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-attribute-vr-assert.dcm", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0020,0032) at byte 344 has VR 'UI'; DICOM gives it VR 'DS'");
+}
+
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
-// element longer than the file, and two files on which GDCM's assertions aborted (the file ends
+// elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header).
 TEST(FuzzRegressions, DicomFilesThatCrashedAreRefusedOnOneLine)
 {
