@@ -78,14 +78,18 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
   if (organ == "airway")
   {
     // Lumen air is about -1000 .. -940 HU and lung parenchyma -900 .. -500: the bound's ramp
-    // (-950 .. -910) stays below the parenchyma; a stiffer front and a little smoothing keep it
-    // out of the partial volume at the bronchi's tips. Converges after about 900 iterations on
-    // the shared chest CT.
+    // (-950 .. -910) stays below the parenchyma, and a little smoothing keeps the front out of
+    // the partial volume at the bronchi's tips. Converges after about 800 iterations on the
+    // shared chest CT.
     gas(-930.0, 20.0, 0.7);
     // That bound lies inside the edge (a voxel half air, half wall is far above it): the
     // converged front is moved to the half-way value between the air and the wall.
     this->PartialVolume = true;
-    this->Curvature = 0.5;
+    // The band's front runs 0.6 to 0.9 mm inside the wall, so in a bronchus of 3.3 mm radius its
+    // tip is about 2.5 mm across: with curvature 0.5 it stalled half-way along the airway
+    // phantom's thinnest fourth-generation branches (Dice 0.946), with 0.3 it runs on to their
+    // tips but for the last (3.1 mm) one's distal third (Dice 0.966).
+    this->Curvature = 0.3;
     this->Iterations = 2000;
     this->RoiMargin = 30.0;
     // All the conducting airways hold about 150 mL (the anatomical dead space).

@@ -293,7 +293,7 @@ TEST(CliSegment, OrganPresetOnSegmentAndRunWithFlagsOverridingIt)
   EXPECT_EQ(params["mode"], "threshold");
   EXPECT_EQ(params["threshold_lower"].get<double>(), -1100.0);
   EXPECT_EQ(params["threshold_upper"].get<double>(), -950.0);
-  EXPECT_EQ(params["curvature"].get<double>(), 0.5);
+  EXPECT_EQ(params["curvature"].get<double>(), 0.3);
   EXPECT_EQ(params["iterations"].get<int>(), 2000);
   const auto stats = nlohmann::json::parse(ReadFileText(scratch / "seg" / "mask.stats.json"));
   // Inside the capsule's air (4,383 voxels, 4.38 mL), none of the tissue around it.

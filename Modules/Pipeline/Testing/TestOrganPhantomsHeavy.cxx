@@ -19,12 +19,13 @@ TEST(OrganPhantomSegmentationHeavy, AirwayPresetSegmentsTheTreeWithoutLeaking)
             << statistics.Iterations << " iterations" << std::endl;
   // No voxel of parenchyma: the mask stays within the truth lumen (plus partial volume).
   EXPECT_LT(masks.VolumeMl, masks.TruthVolumeMl);
-  // Measured 0.946 on the small phantom (1 mm voxels). The band ends at -930 HU, which with the
-  // 0.7 mm pre-smoothing left the converged front 0.6 to 0.9 mm inside the wall (Dice 0.747);
-  // the partial-volume step then puts the edge at the value half-way between air and the wall
-  // next to it. The 0.95 the issue asks for is not reached: the mask is still 9.5 % smaller than
-  // the truth. The likely cause (not measured branch by branch): a wall thinner than the voxels
-  // (1/6 of the radius, 0.5 mm in the smallest branches) peaks below +40 HU, so the half-way
-  // value there lies on the air's side of the true edge.
-  EXPECT_NEAR(masks.Dice, 0.946, 0.01);
+  // Measured 0.966 on the small phantom (1 mm voxels; 71.4 mL of 75.9 mL). The band ends at
+  // -930 HU, which with the 0.7 mm pre-smoothing leaves the converged front 0.6 to 0.9 mm inside
+  // the wall; the partial-volume step then puts the edge at the value half-way between air and
+  // the wall next to it. With the preset's curvature at 0.5 the front stalled half-way along the
+  // eight thinnest fourth-generation branches (3.1 to 3.55 mm radius; Dice 0.946). What is left:
+  // the distal third of the thinnest branch, and a shell of 0.1 to 0.3 mm on the walls thinner
+  // than a voxel (1/6 of the radius), whose peak is below +40 HU, so that the half-way value
+  // there lies on the air's side of the true edge.
+  EXPECT_NEAR(masks.Dice, 0.966, 0.01);
 }

@@ -40,10 +40,10 @@ TEST(SegmentationRealData, ChestAirwayPresetReachesBothMainBronchiWithoutLeaking
   auto volume = io::ReadVolume(test::SharedDataDir() / "chest-ct-dicom");
   SegmentationParameters p;
   // The airway preset: threshold speed on lumen air (-1100 .. -930 HU, ramp 20 HU), curvature
-  // 0.5, smoothing 0.7 mm, 2000 iterations. Lumen is about -1000 .. -940 HU, parenchyma
+  // 0.3, smoothing 0.7 mm, 2000 iterations. Lumen is about -1000 .. -940 HU, parenchyma
   // -880 .. -770: the bound's ramp (-950 .. -910) stays below the parenchyma, and a little
   // curvature and smoothing keep the front out of the partial volume at the tips of the bronchi
-  // (-880 leaks there, -700 into the lungs). Converges after about 900 iterations.
+  // (-880 leaks there, -700 into the lungs). Converges after about 800 iterations.
   p.ApplyOrgan("airway");
   p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } }; // trachea, about 4 cm above the carina
   const SegmentationResult r = Segment(volume, p);
@@ -111,8 +111,8 @@ TEST(SegmentationRealData, ChestAirwayPresetReachesBothMainBronchiWithoutLeaking
             << (seedSlice - lowest) * g.Spacing[2] << " mm below the seed, " << leaking
             << " voxels in parenchyma, " << r.Statistics.SecondsTotal << " s" << std::endl;
 
-  // Measured: 40.7 mL (24.8 mL before the partial-volume step), carina at z -6.5 mm, 26 mm of
-  // slices with both main bronchi, none leaking.
+  // Measured: 41.3 mL (25.1 mL before the partial-volume step; 40.7 mL with curvature 0.5),
+  // carina at z -6.5 mm, 26 mm of slices with both main bronchi, none leaking.
   EXPECT_TRUE(r.Statistics.Converged) << "the front still moves: it may leak with more iterations";
   EXPECT_FALSE(r.Statistics.LeakFound) << "the airway preset's front was taken for a leak";
   ASSERT_GE(carina, 0) << "the airway never splits: no main bronchi";
