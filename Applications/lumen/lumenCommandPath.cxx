@@ -94,8 +94,9 @@ lumen::cli::Command lumen::cli::AddPathCommand(CLI::App& parent)
     "Parameters JSON: a run.json (its 'path' section) or a path's own parameters; flags win");
   auto& flags = options->Flags;
   flags.Add("--planes", &PathParameters::Planes, "planes",
-    "Plane family: adaptive (perpendicular to the running path) or axis (the report's parallel "
-    "planes, for comparison)");
+    "Plane family: adaptive (perpendicular to the running path; along the distance map's route "
+    "on a branching lumen), route (along that route on a tube too) or axis (the report's "
+    "parallel planes, for comparison)");
   flags.Add("--spacing", &PathParameters::PlaneSpacing, "plane_spacing",
     "Distance between planes (mm); coarser spacings are tried when the path does not stay "
     "inside the lumen");

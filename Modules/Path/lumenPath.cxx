@@ -110,6 +110,11 @@ void PathParameters::ApplyOrgan(const std::string& organ, const std::string& nam
     // Haustral folds narrow the lumen locally: a path at 0.1 of the radius is still inside.
     this->PlaneSpacing = 5.0;
     this->MinimumClearanceRatio = 0.1;
+    // Where a collapsed stretch narrows the lumen abruptly, the wide part ends in a dome whose
+    // planes give no direction: the march arrives leaning from the last bend and its tilted
+    // planes put the centroids up to 4.5 mm off the axis. The distance map's route runs along
+    // the middle of the dome into the narrow channel, and its planes are cut across it.
+    this->Planes = "route";
   }
   else
   {
@@ -120,10 +125,10 @@ void PathParameters::ApplyOrgan(const std::string& organ, const std::string& nam
 
 void PathParameters::Validate() const
 {
-  if (this->Planes != "adaptive" && this->Planes != "axis")
+  if (this->Planes != "adaptive" && this->Planes != "axis" && this->Planes != "route")
   {
     throw lumen::ParameterError(
-      "planes", "must be 'adaptive' or 'axis', got '" + this->Planes + "'");
+      "planes", "must be 'adaptive', 'route' or 'axis', got '" + this->Planes + "'");
   }
   if (!(this->PlaneSpacing >= MinimumPlaneSpacing && this->PlaneSpacing <= MaximumPlaneSpacing))
   {
@@ -367,7 +372,8 @@ bool RoutePath(vtkPolyData* surface, const PathParameters& parameters, const Pro
   LumenRouteGraph graph(surface, RouteOptions(), progress.Sub(0.0, 0.1, "route"));
   graph.SetRootAtWidestTip(progress.Sub(0.1, 0.2, "route"));
   const size_t ends = graph.GetTips().size();
-  if ((ends < 2 && !parameters.Target && !parameters.AllBranches) || ends == 0)
+  const bool routeAlways = parameters.Planes == "route";
+  if ((ends < 2 && !parameters.Target && !parameters.AllBranches && !routeAlways) || ends == 0)
   {
     return false;
   }
@@ -490,8 +496,8 @@ PathResult ComputePath(
     throw lumen::Error("path: the lumen surface has no triangles");
   }
   PathResult result;
-  const bool routed = parameters.Planes == "adaptive" &&
-    RoutePath(surface, parameters, progress.Sub(0.0, 0.95), result);
+  const bool routed =
+    parameters.Planes != "axis" && RoutePath(surface, parameters, progress.Sub(0.0, 0.95), result);
   if (!routed)
   {
     if (parameters.Target || parameters.AllBranches)
@@ -563,14 +569,24 @@ PathEvaluation Evaluate(
   const auto& line = referenceLines[static_cast<size_t>(e.ReferenceLine)];
   e.ReferenceLength = Length(line);
   std::vector<double> distances;
-  for (const auto& p : samples)
+  double arcLength = 0.0;
+  for (size_t i = 0; i < samples.size(); ++i)
   {
+    const Eigen::Vector3d& p = samples[i];
+    arcLength += i > 0 ? (p - samples[i - 1]).norm() : 0.0;
     bool atEnd = false;
     const double d = DistanceToPolyline(line, p, atEnd);
-    if (!atEnd)
+    if (atEnd)
     {
-      distances.push_back(d);
+      continue;
     }
+    if (distances.empty() || d > e.MaxDistance)
+    {
+      e.MaxDistance = d;
+      e.MaxDistancePoint = { p.x(), p.y(), p.z() };
+      e.MaxDistanceArcLength = arcLength;
+    }
+    distances.push_back(d);
   }
   e.SamplesInCommonSpan = static_cast<int>(distances.size());
   if (!distances.empty())
@@ -582,7 +598,6 @@ PathEvaluation Evaluate(
     }
     e.MeanDistance = sum / distances.size();
     std::sort(distances.begin(), distances.end());
-    e.MaxDistance = distances.back();
     e.P95Distance = distances[std::min(
       distances.size() - 1, static_cast<size_t>(std::ceil(0.95 * distances.size())) - 1)];
   }

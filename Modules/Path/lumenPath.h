@@ -27,7 +27,7 @@ class LumenClearance;
 /// run.json, keys in snake case of the member names: plane_spacing, control_points, ...).
 struct PathParameters
 {
-  std::string Planes = "adaptive";    ///< adaptive or axis
+  std::string Planes = "adaptive";    ///< adaptive, route (a tube too) or axis
   double PlaneSpacing = 5.0;          ///< mm between planes, [0.01, 1000]; the march is fragile
                                       ///< at spacings near the mesh's triangle size
   int Degree = 3;                     ///< B-spline degree, 1..7
@@ -90,6 +90,8 @@ struct PathEvaluation
   double MeanDistance = 0.0; ///< path samples to the reference, over the common span (mm)
   double P95Distance = 0.0;
   double MaxDistance = 0.0;
+  std::array<double, 3> MaxDistancePoint{ 0.0, 0.0, 0.0 }; ///< the path sample farthest away
+  double MaxDistanceArcLength = 0.0; ///< that sample's arc length along the path (mm)
   double Coverage = 0.0; ///< fraction of the reference's length within Tolerance of the path
   double Tolerance = 0.0;
   int ReferenceLine = 0; ///< the reference polyline compared (the nearest branch)

@@ -37,8 +37,10 @@ TEST(OrganPhantomPath, ColonWalkThroughFollowsTheCentreline)
   const auto& seeds = p.Phantom.Seeds;
   const auto e = lumen::test::MeasureRoute(p, "colon", lumen::test::SeedPoint(seeds["start"]),
     lumen::test::SeedPoint(seeds["end"]), p.Phantom.Centerline, "rectum to cecum");
-  EXPECT_LE(e.MeanDistance, 1.0);
-  EXPECT_LE(e.MaxDistance, 3.0);
+  // Measured: mean 0.33 mm, max 1.08 mm along the distance map's route (the adaptive march: 0.47
+  // and 1.21 mm); the bounds are 1 and 3 mm.
+  EXPECT_LE(e.MeanDistance, 1.25 * 0.33);
+  EXPECT_LE(e.MaxDistance, 1.25 * 1.08);
   EXPECT_DOUBLE_EQ(e.InsideFraction, 1.0);
   EXPECT_GE(e.Coverage, 0.99);
   EXPECT_GE(e.ReferenceLength, 1200.0);
@@ -60,10 +62,14 @@ TEST(OrganPhantomPath, CollapsedColonWalkThroughStaysInsideItsNarrowChannels)
   {
     FAIL() << error.what();
   }
-  // Measured: mean 0.53 mm, max 3.34 mm (in a narrowed stretch), 100 % inside, 100 % of the
-  // length, 0.56 mm least clearance to the wall; the bounds are 1.25 times the distances.
-  EXPECT_LE(e.MeanDistance, 1.25 * 0.53);
-  EXPECT_LE(e.MaxDistance, 1.25 * 3.34);
+  // Measured: mean 0.35 mm, max 1.08 mm (in the ascending colon), 100 % inside, 100 % of the
+  // length, 1.07 mm least clearance to the wall; the bounds are 1.25 times the distances. The
+  // adaptive march gave max 3.34 mm at the entry of the descending colon's collapsed stretch,
+  // where the wide lumen ends in a dome (its last balls hold the ramp's) and the march's tilted
+  // planes put the centroids up to 4.5 mm off the axis; the colon preset's planes follow the
+  // distance map's route instead.
+  EXPECT_LE(e.MeanDistance, 1.25 * 0.35);
+  EXPECT_LE(e.MaxDistance, 1.25 * 1.08);
   EXPECT_DOUBLE_EQ(e.InsideFraction, 1.0);
   EXPECT_GE(e.Coverage, 0.99);
   EXPECT_GT(e.MinimumClearance, 0.0);

@@ -123,7 +123,9 @@ inline path::PathEvaluation MeasureRoute(const OrganPhantom& p, const std::strin
   parameters.End = end;
   const path::PathResult result = path::ComputePath(p.Surface, parameters);
   const path::PathEvaluation e = path::EvaluatePath(result.Path, reference, p.Surface);
-  std::cout << organ << " " << label << ": " << e.ToJson().dump() << std::endl;
+  std::cout << organ << " " << label << ": " << e.ToJson().dump() << ", max at ("
+            << e.MaxDistancePoint[0] << ", " << e.MaxDistancePoint[1] << ", "
+            << e.MaxDistancePoint[2] << "), " << e.MaxDistanceArcLength << " mm along" << std::endl;
   return e;
 }
 
