@@ -13,7 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
+#include <optional>
 
 namespace fs = std::filesystem;
 
@@ -245,6 +248,126 @@ void RunTextureStage(const RunParameters& parameters, RunResult& result, const P
     result.Surface.Mesh, dims[0], dims[1], nullptr, parameters.Texture, progress, "the surface");
 }
 
+namespace
+{
+/// Where the segmented mask keeps `start` and `end` apart: its 6-connected pieces, and the two
+/// voxels of the start's and the end's pieces nearest each other (a breadth-first search over
+/// the grid from the start's piece). Empty when both lie in one piece or either is not in the
+/// mask (within two voxels).
+std::optional<std::string> SeparatedEnds(
+  vtkImageData* mask, const Eigen::Vector3d& start, const Eigen::Vector3d& end)
+{
+  const ImageGeometry g = io::GetGeometry(mask);
+  const auto* m = static_cast<const unsigned char*>(mask->GetScalarPointer());
+  const std::int64_t nx = g.Size[0], ny = g.Size[1], nz = g.Size[2];
+  const std::int64_t n = nx * ny * nz;
+  const std::int64_t step[6] = { 1, -1, nx, -nx, nx * ny, -nx * ny };
+  const auto neighbour = [&](std::int64_t v, int s) -> std::int64_t
+  {
+    const std::int64_t i = v % nx, j = (v / nx) % ny, k = v / (nx * ny);
+    const bool out = (s == 0 && i + 1 >= nx) || (s == 1 && i == 0) || (s == 2 && j + 1 >= ny) ||
+      (s == 3 && j == 0) || (s == 4 && k + 1 >= nz) || (s == 5 && k == 0);
+    return out ? -1 : v + step[s];
+  };
+  // The pieces, labelled 1, 2, ...
+  std::vector<int> label(static_cast<size_t>(n), 0);
+  int pieces = 0;
+  std::vector<std::int64_t> queue;
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    if (!m[v] || label[static_cast<size_t>(v)])
+    {
+      continue;
+    }
+    label[static_cast<size_t>(v)] = ++pieces;
+    queue.assign(1, v);
+    for (size_t q = 0; q < queue.size(); ++q)
+    {
+      for (int s = 0; s < 6; ++s)
+      {
+        const std::int64_t w = neighbour(queue[q], s);
+        if (w >= 0 && m[w] && !label[static_cast<size_t>(w)])
+        {
+          label[static_cast<size_t>(w)] = pieces;
+          queue.push_back(w);
+        }
+      }
+    }
+  }
+  // The piece at a point: its voxel's, else the nearest mask voxel's within two voxels.
+  const auto pieceAt = [&](const Eigen::Vector3d& p)
+  {
+    const Eigen::Vector3d x = g.PhysicalToIndex(p);
+    int best = 0;
+    double nearest = std::numeric_limits<double>::max();
+    for (int c = -2; c <= 2; ++c)
+      for (int b = -2; b <= 2; ++b)
+        for (int a = -2; a <= 2; ++a)
+        {
+          const std::int64_t i = std::lround(x.x()) + a, j = std::lround(x.y()) + b,
+                             k = std::lround(x.z()) + c;
+          const double d = Eigen::Vector3d(i - x.x(), j - x.y(), k - x.z()).norm();
+          if (i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz && d < nearest &&
+            label[static_cast<size_t>(i + nx * (j + ny * k))])
+          {
+            nearest = d;
+            best = label[static_cast<size_t>(i + nx * (j + ny * k))];
+          }
+        }
+    return best;
+  };
+  const int from = pieceAt(start), to = pieceAt(end);
+  if (from == 0 || to == 0 || from == to)
+  {
+    return std::nullopt;
+  }
+  // From every voxel of the start's piece outwards until the end's piece is reached; each
+  // voxel remembers the voxel of the start's piece it came from.
+  std::vector<std::int64_t> origin(static_cast<size_t>(n), -1);
+  queue.clear();
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    if (label[static_cast<size_t>(v)] == from)
+    {
+      origin[static_cast<size_t>(v)] = v;
+      queue.push_back(v);
+    }
+  }
+  for (size_t q = 0; q < queue.size(); ++q)
+  {
+    for (int s = 0; s < 6; ++s)
+    {
+      const std::int64_t w = neighbour(queue[q], s);
+      if (w < 0 || origin[static_cast<size_t>(w)] >= 0)
+      {
+        continue;
+      }
+      origin[static_cast<size_t>(w)] = origin[static_cast<size_t>(queue[q])];
+      if (label[static_cast<size_t>(w)] != to)
+      {
+        queue.push_back(w);
+        continue;
+      }
+      const auto at = [&](std::int64_t v)
+      {
+        return g.IndexToPhysical(Eigen::Vector3d(static_cast<double>(v % nx),
+          static_cast<double>((v / nx) % ny), static_cast<double>(v / (nx * ny))));
+      };
+      const Eigen::Vector3d a = at(origin[static_cast<size_t>(w)]), b = at(w);
+      const Eigen::Vector3d middle = 0.5 * (a + b);
+      return "the segmented lumen is in " + std::to_string(pieces) +
+        " pieces, and the end point lies in a piece the start cannot reach: the two pieces come "
+        "within " +
+        Fixed((a - b).norm(), 1) + " mm of each other near (" + Fixed(middle.x(), 1) + ", " +
+        Fixed(middle.y(), 1) + ", " + Fixed(middle.z(), 1) +
+        ") mm, a narrow or collapsed stretch the front did not cross; add a seed there (--seed "
+        "x,y,z,radius) with a lower --curvature, a higher --upper and a smaller --region-sigma";
+    }
+  }
+  return std::nullopt;
+}
+} // namespace
+
 void RunPathStage(RunParameters& parameters, RunResult& result, const Progress& progress)
 {
   // On a branching lumen with no start the path starts at the open end nearest the first seed.
@@ -253,7 +376,26 @@ void RunPathStage(RunParameters& parameters, RunResult& result, const Progress& 
     parameters.Path.Seed = parameters.Segmentation.Seeds.front().Point;
   }
   // The resolution measured as `lumen path` measures it, so both try the same spacings.
-  result.Path = ComputePathWithRetry(result.Surface.Mesh, parameters.Path, 0.0, progress);
+  try
+  {
+    result.Path = ComputePathWithRetry(result.Surface.Mesh, parameters.Path, 0.0, progress);
+  }
+  catch (const lumen::Error&)
+  {
+    // A mask in pieces (a collapsed stretch the front did not cross) keeps one of them as the
+    // surface; the path then fails at an end in another one, which is what to say.
+    const auto start = parameters.Path.Start ? parameters.Path.Start : parameters.Path.Seed;
+    const std::optional<std::string> separated =
+      start && parameters.Path.End && result.Segmentation.Mask
+      ? SeparatedEnds(result.Segmentation.Mask, Eigen::Vector3d(start->data()),
+          Eigen::Vector3d(parameters.Path.End->data()))
+      : std::nullopt;
+    if (separated)
+    {
+      throw lumen::Error("path: " + *separated);
+    }
+    throw;
+  }
 }
 
 void RunEvaluationStage(

@@ -4,6 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <cstdio>
+
 TEST(OrganPhantomSegmentationHeavy, AirwayPresetSegmentsTheTreeWithoutLeaking)
 {
   lumen::pipeline::RunParameters parameters;
@@ -28,4 +35,57 @@ TEST(OrganPhantomSegmentationHeavy, AirwayPresetSegmentsTheTreeWithoutLeaking)
   // than a voxel (1/6 of the radius), whose peak is below +40 HU, so that the half-way value
   // there lies on the air's side of the true edge.
   EXPECT_NEAR(masks.Dice, 0.966, 0.01);
+}
+
+TEST(OrganPhantomSegmentationHeavy, CollapsedColonRunNamesTheStretchThatCutsTheLumenInTwo)
+{
+  // The colon preset's front does not cross the sigmoid's collapsed stretch (a 3 mm channel of
+  // 2.5 mm voxels): the mask is in two pieces, the surface keeps the start's, and the path must
+  // say so and where, not that the cecum's end point is outside the lumen.
+  lumen::pipeline::RunParameters parameters;
+  parameters.Phantom.Organ = "colon";
+  parameters.Phantom.Collapsed = true;
+  parameters.Texture.Enabled = false;
+  lumen::pipeline::ApplyOrgan(parameters, "colon");
+  auto result = lumen::pipeline::LoadSource(parameters);
+  lumen::pipeline::RunSegmentationStage(parameters, result);
+  lumen::pipeline::RunSurfaceStage(parameters, result);
+  std::string message;
+  try
+  {
+    lumen::pipeline::RunPathStage(parameters, result);
+  }
+  catch (const lumen::Error& error)
+  {
+    message = error.what();
+  }
+  std::cout << "collapsed colon run: " << message << std::endl;
+  ASSERT_NE(message.find("the segmented lumen is in 2 pieces"), std::string::npos) << message;
+  EXPECT_NE(message.find("--seed"), std::string::npos) << message;
+  double x = 0.0, y = 0.0, z = 0.0;
+  const size_t near = message.find("near (");
+  ASSERT_NE(near, std::string::npos) << message;
+  ASSERT_EQ(std::sscanf(message.c_str() + near, "near (%lf, %lf, %lf)", &x, &y, &z), 3);
+  // The sigmoid's collapsed stretch is centred 40 % along the sigmoid colon.
+  const auto& seeds = result.Truth->Seeds;
+  const auto& sigmoid = seeds["segments"][1];
+  const double centre = sigmoid["begin"].get<double>() +
+    0.4 * (sigmoid["end"].get<double>() - sigmoid["begin"].get<double>());
+  vtkPolyData* line = result.Truth->Centerline;
+  vtkDataArray* arc = line->GetPointData()->GetArray("ArcLength");
+  vtkIdType nearest = 0;
+  for (vtkIdType i = 0; i < line->GetNumberOfPoints(); ++i)
+  {
+    if (std::abs(arc->GetTuple1(i) - centre) < std::abs(arc->GetTuple1(nearest) - centre))
+    {
+      nearest = i;
+    }
+  }
+  double c[3];
+  line->GetPoint(nearest, c);
+  const double distance =
+    std::sqrt((x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) + (z - c[2]) * (z - c[2]));
+  std::cout << "named point " << distance << " mm from the stretch's centre" << std::endl;
+  // Measured: 4.4 mm (the pieces' nearest voxels, 13.5 mm apart, are 8 mm apart along the axis).
+  EXPECT_LE(distance, 6.0);
 }
