@@ -47,6 +47,10 @@ def configure_path_filters(centroids, spline, parameters):
         raise ValueError("path." + key + ": routes through branches need lumen path or "
                          "vtkLumenRun, not the slice-centroid and B-spline filters")
     planes = parameters.get("planes", "adaptive")
+    if planes == "route":
+        raise ValueError("path.planes: 'route' planes follow the distance map's route, which "
+                         "needs lumen path or vtkLumenRun, not the slice-centroid and B-spline "
+                         "filters")
     if planes not in ("adaptive", "axis"):
         raise ValueError("path.planes: must be adaptive or axis, not " + repr(planes))
     centroids.SetMode(centroids.AXIS if planes == "axis" else centroids.ADAPTIVE)
