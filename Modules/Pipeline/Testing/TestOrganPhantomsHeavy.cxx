@@ -4,6 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <cstdio>
+
 TEST(OrganPhantomSegmentationHeavy, AirwayPresetSegmentsTheTreeWithoutLeaking)
 {
   lumen::pipeline::RunParameters parameters;
@@ -19,12 +26,66 @@ TEST(OrganPhantomSegmentationHeavy, AirwayPresetSegmentsTheTreeWithoutLeaking)
             << statistics.Iterations << " iterations" << std::endl;
   // No voxel of parenchyma: the mask stays within the truth lumen (plus partial volume).
   EXPECT_LT(masks.VolumeMl, masks.TruthVolumeMl);
-  // Measured 0.946 on the small phantom (1 mm voxels). The band ends at -930 HU, which with the
-  // 0.7 mm pre-smoothing left the converged front 0.6 to 0.9 mm inside the wall (Dice 0.747);
-  // the partial-volume step then puts the edge at the value half-way between air and the wall
-  // next to it. The 0.95 the issue asks for is not reached: the mask is still 9.5 % smaller than
-  // the truth. The likely cause (not measured branch by branch): a wall thinner than the voxels
-  // (1/6 of the radius, 0.5 mm in the smallest branches) peaks below +40 HU, so the half-way
-  // value there lies on the air's side of the true edge.
-  EXPECT_NEAR(masks.Dice, 0.946, 0.01);
+  // Measured 0.966 on the small phantom (1 mm voxels; 71.4 mL of 75.9 mL). The band ends at
+  // -930 HU, which with the 0.7 mm pre-smoothing leaves the converged front 0.6 to 0.9 mm inside
+  // the wall; the partial-volume step then puts the edge at the value half-way between air and
+  // the wall next to it. With the preset's curvature at 0.5 the front stalled half-way along the
+  // eight thinnest fourth-generation branches (3.1 to 3.55 mm radius; Dice 0.946). What is left:
+  // the distal third of the thinnest branch, and a shell of 0.1 to 0.3 mm on the walls thinner
+  // than a voxel (1/6 of the radius), whose peak is below +40 HU, so that the half-way value
+  // there lies on the air's side of the true edge.
+  EXPECT_NEAR(masks.Dice, 0.966, 0.01);
+}
+
+TEST(OrganPhantomSegmentationHeavy, CollapsedColonRunNamesTheStretchThatCutsTheLumenInTwo)
+{
+  // The colon preset's front does not cross the sigmoid's collapsed stretch (a 3 mm channel of
+  // 2.5 mm voxels): the mask is in two pieces, the surface keeps the start's, and the path must
+  // say so and where, not that the cecum's end point is outside the lumen.
+  lumen::pipeline::RunParameters parameters;
+  parameters.Phantom.Organ = "colon";
+  parameters.Phantom.Collapsed = true;
+  parameters.Texture.Enabled = false;
+  lumen::pipeline::ApplyOrgan(parameters, "colon");
+  auto result = lumen::pipeline::LoadSource(parameters);
+  lumen::pipeline::RunSegmentationStage(parameters, result);
+  lumen::pipeline::RunSurfaceStage(parameters, result);
+  std::string message;
+  try
+  {
+    lumen::pipeline::RunPathStage(parameters, result);
+  }
+  catch (const lumen::Error& error)
+  {
+    message = error.what();
+  }
+  std::cout << "collapsed colon run: " << message << std::endl;
+  ASSERT_NE(message.find("the segmented lumen is in 2 pieces"), std::string::npos) << message;
+  EXPECT_NE(message.find("--seed"), std::string::npos) << message;
+  double x = 0.0, y = 0.0, z = 0.0;
+  const size_t near = message.find("near (");
+  ASSERT_NE(near, std::string::npos) << message;
+  ASSERT_EQ(std::sscanf(message.c_str() + near, "near (%lf, %lf, %lf)", &x, &y, &z), 3);
+  // The sigmoid's collapsed stretch is centred 40 % along the sigmoid colon.
+  const auto& seeds = result.Truth->Seeds;
+  const auto& sigmoid = seeds["segments"][1];
+  const double centre = sigmoid["begin"].get<double>() +
+    0.4 * (sigmoid["end"].get<double>() - sigmoid["begin"].get<double>());
+  vtkPolyData* line = result.Truth->Centerline;
+  vtkDataArray* arc = line->GetPointData()->GetArray("ArcLength");
+  vtkIdType nearest = 0;
+  for (vtkIdType i = 0; i < line->GetNumberOfPoints(); ++i)
+  {
+    if (std::abs(arc->GetTuple1(i) - centre) < std::abs(arc->GetTuple1(nearest) - centre))
+    {
+      nearest = i;
+    }
+  }
+  double c[3];
+  line->GetPoint(nearest, c);
+  const double distance =
+    std::sqrt((x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) + (z - c[2]) * (z - c[2]));
+  std::cout << "named point " << distance << " mm from the stretch's centre" << std::endl;
+  // Measured: 4.4 mm (the pieces' nearest voxels, 13.5 mm apart, are 8 mm apart along the axis).
+  EXPECT_LE(distance, 6.0);
 }
