@@ -127,11 +127,7 @@ SceneFiles FindFiles(const RenderOptions& o)
 lumen::rendering::SceneData ReadScene(const SceneFiles& files)
 {
   lumen::rendering::SceneData data;
-  data.Surface = lumen::io::ReadMesh(files.Surface);
-  if (files.Textured != files.Surface) // a textured surface is cut open along its seams
-  {
-    lumen::mesh::CheckTopology(data.Surface, files.Surface);
-  }
+  data.Surface = lumen::io::ReadMesh(files.Surface); // its shape: CheckClosed
   if (!files.Model.empty())
   {
     data.Model = lumen::io::ReadMesh(files.Model);
@@ -154,8 +150,9 @@ lumen::rendering::SceneData ReadScene(const SceneFiles& files)
 }
 
 /// From inside, an open surface shows the outside through its holes: an error for the views
-/// from inside the lumen, a warning for those from outside.
-void CheckClosed(vtkPolyData* surface, const fs::path& file, View view, bool video)
+/// from inside the lumen, a warning for those from outside. An untextured surface (a textured one
+/// is cut open along its seams) is described too: its pieces, holes and winding, in the same line.
+void CheckClosed(vtkPolyData* surface, const fs::path& file, View view, bool video, bool describe)
 {
   // A textured mesh repeats the points at patch borders: its geometry is what must be closed.
   vtkSmartPointer<vtkPolyData> geometry = surface;
@@ -168,18 +165,27 @@ void CheckClosed(vtkPolyData* surface, const fs::path& file, View view, bool vid
     merge->Update();
     geometry = merge->GetOutput();
   }
+  const std::string shape = describe
+    ? lumen::mesh::TopologyWarning(lumen::mesh::DescribeTopology(surface), file.string())
+    : std::string();
   const auto quality = lumen::surface::AnalyzeSurface(geometry);
   if (quality.BoundaryEdges == 0)
   {
+    if (!shape.empty())
+    {
+      lumen::log::Warning(shape);
+    }
     return;
   }
   const std::string problem = "'" + file.string() + "' is open (" +
     std::to_string(quality.BoundaryEdges) + " boundary edges bound its holes)";
+  const std::string detail = shape.empty() ? "" : "; " + shape;
   if (video || view == View::Internal || view == View::Walk)
   {
-    throw lumen::Error(problem + ": a view from inside it would look out through the holes");
+    throw lumen::Error(
+      problem + ": a view from inside it would look out through the holes" + detail);
   }
-  lumen::log::Warning(problem);
+  lumen::log::Warning(problem + detail);
 }
 
 /// The unfolded view: an image computed on the CPU (no display needed), one row per path sample
@@ -279,7 +285,7 @@ void RunRender(const RenderOptions& o)
   sceneOptions.FieldOfView = o.FieldOfView;
   sceneOptions.TranslucentLumen = o.Translucent;
   lumen::rendering::SceneData data = ReadScene(files);
-  CheckClosed(data.Surface, files.Surface, view, !o.Video.empty());
+  CheckClosed(data.Surface, files.Surface, view, !o.Video.empty(), files.Textured != files.Surface);
   const lumen::rendering::Scene scene(data, sceneOptions);
   if (!o.Video.empty())
   {
