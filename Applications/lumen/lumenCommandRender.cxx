@@ -165,11 +165,20 @@ void CheckClosed(vtkPolyData* surface, const fs::path& file, View view, bool vid
     merge->Update();
     geometry = merge->GetOutput();
   }
-  const std::string shape = describe
-    ? lumen::mesh::TopologyWarning(lumen::mesh::DescribeTopology(surface), file.string())
-    : std::string();
-  const auto quality = lumen::surface::AnalyzeSurface(geometry);
-  if (quality.BoundaryEdges == 0)
+  // Described, the shape's boundary edges are the ones AnalyzeSurface would count.
+  std::string shape;
+  vtkIdType boundaryEdges = 0;
+  if (describe)
+  {
+    const lumen::mesh::MeshTopology topology = lumen::mesh::DescribeTopology(geometry);
+    shape = lumen::mesh::TopologyWarning(topology, file.string());
+    boundaryEdges = topology.BoundaryEdges;
+  }
+  else
+  {
+    boundaryEdges = lumen::surface::AnalyzeSurface(geometry).BoundaryEdges;
+  }
+  if (boundaryEdges == 0)
   {
     if (!shape.empty())
     {
@@ -177,8 +186,8 @@ void CheckClosed(vtkPolyData* surface, const fs::path& file, View view, bool vid
     }
     return;
   }
-  const std::string problem = "'" + file.string() + "' is open (" +
-    std::to_string(quality.BoundaryEdges) + " boundary edges bound its holes)";
+  const std::string problem = "'" + file.string() + "' is open (" + std::to_string(boundaryEdges) +
+    " boundary edges bound its holes)";
   const std::string detail = shape.empty() ? "" : "; " + shape;
   if (video || view == View::Internal || view == View::Walk)
   {
