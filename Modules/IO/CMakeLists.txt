@@ -4,6 +4,7 @@
 lumen_add_module(IO
   SOURCES
     lumen3DSCheck.cxx
+    lumenBMPCheck.cxx
     lumenDicomCheck.cxx
     lumenMeshIO.cxx
     lumenObjBin.cxx

@@ -10,6 +10,7 @@
 #include "lumenITKVTKBridge.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
+#include "lumenBMPCheck.h"
 #include "lumenPNGCheck.h"
 #include "lumenVolumeSize.h"
 
@@ -438,6 +439,10 @@ vtkSmartPointer<vtkImageData> ReadImageFile(
   CerrCapture cerr;
   try
   {
+    if (ext == ".bmp") // before CanReadFile, which refuses a newer header without saying so
+    {
+      detail::CheckBMP(path);
+    }
     if (!io->CanReadFile(name.c_str()))
     {
       throw Error("cannot read " + Quoted(path) + ": not a readable " + FormatName(ext) +
@@ -640,6 +645,10 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
     try
     {
       const std::string name = file.string();
+      if (Extension(file) == ".bmp")
+      {
+        detail::CheckBMP(file);
+      }
       if (!io->CanReadFile(name.c_str()))
       {
         throw Error("cannot read slice " + Quoted(file) +

@@ -129,6 +129,27 @@ TEST(FuzzRegressions, PngSliceWithABadIHDRChecksumIsRefused)
   ExpectRefusal([&] { lumen::io::ReadVolume(slice); }, slice, "IHDR: CRC error");
 }
 
+// Two copies of a BMP slice (the fuzz target's selector: BMP, two slices) whose 40-byte header
+// asks for RLE8 compression at 24 bits per pixel: BMPImageIO::Read decoded it as RLE8 through an
+// empty palette and wrote outside the image (SEGV).
+TEST(FuzzRegressions, BmpSliceWithRLE8At24BitsIsRefused)
+{
+  std::ifstream stream(Corpus / "slices" / "regression-itk-bmp-rle-24bit-segv", std::ios::binary);
+  const std::string bytes(
+    (std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(bytes.empty());
+  ASSERT_EQ(bytes[0], '\x05');
+  lumen::test::ScratchFolder scratch;
+  for (const char* name : { "slice0.bmp", "slice1.bmp" })
+  {
+    std::ofstream(scratch / name, std::ios::binary) << bytes.substr(1);
+  }
+  lumen::io::VolumeReadOptions options;
+  options.StackSpacing = std::array<double, 3>{ 0.5, 0.5, 1.0 };
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path(), options); }, scratch / "slice0.bmp",
+    "compression 1 at 24 bits per pixel");
+}
+
 // A DICOM file whose data set (explicit VR little endian) holds an element without a valid VR,
 // which GDCM then reads as implicit VR: its length, 1325400320 bytes, GDCM allocated and cleared
 // before finding the file 611 bytes long (5 s here, 20 s and more under the sanitizers).
