@@ -10,6 +10,7 @@ lumen_add_module(IO
     lumenObjBin.cxx
     lumenPNGCheck.cxx
     lumenTextureIO.cxx
+    lumenTIFFCheck.cxx
     lumenVolumeIO.cxx
     lumenVolumeSize.cxx
     lumenVTKFilter.cxx

@@ -62,6 +62,12 @@ bool IsGeometryDS(unsigned group, unsigned element)
     (group == 0x0018 && element == 0x0050);
 }
 
+/// "??", the name GDCM's VR table gives its INVALID VR.
+bool IsInvalidVR(const unsigned char* bytes)
+{
+  return bytes[0] == '?' && bytes[1] == '?';
+}
+
 bool IsVR(const unsigned char* bytes)
 {
   return bytes[0] >= 'A' && bytes[0] <= 'Z' && bytes[1] >= 'A' && bytes[1] <= 'Z';
@@ -91,15 +97,8 @@ public:
       at = 132;
       this->ExplicitVR = true; // the file meta group is always explicit VR little endian
     }
-    else if (this->Read(0, head, std::min<std::uint64_t>(this->Size, 8)) && this->Size >= 4 &&
-      (U16(head) == 0x0002 || U16(head) == 0x0008))
-    {
-      // A bare data set: its first element tells (GDCM guesses so, and asserts on a file that
-      // ends inside that first header, which the walk refuses).
-      this->ExplicitVR = this->Size >= 6 && IsVR(head + 4);
-      this->DataSetExplicit = this->ExplicitVR ? 1 : 0;
-    }
-    else
+    else if (!this->Read(0, head, std::min<std::uint64_t>(this->Size, 8)) || this->Size < 4 ||
+      !this->BareDataSet(head))
     {
       return;
     }
@@ -107,6 +106,32 @@ public:
   }
 
 private:
+  /// Whether GDCM reads a file without a preamble as a bare data set, guessed from its first
+  /// element as FileMetaInformation::ReadCompat guesses: a first group 0002 or 0008 (0800: big
+  /// endian), a private creator (element 0010), a valid VR after any other first tag (big endian
+  /// when its group or element passes 00FF), or a (0000,0000) of length 4. Sets the VR and byte
+  /// order the walk reads it with; GDCM refuses any other file cleanly.
+  bool BareDataSet(const unsigned char* head)
+  {
+    const unsigned group = U16(head);
+    const unsigned element = U16(head + 2);
+    // GDCM's VR table holds "??" (its INVALID VR) as well, so it takes that for a VR too.
+    const bool vr = this->Size >= 6 && (IsKnownVR(head + 4) || IsInvalidVR(head + 4));
+    const bool nullTag = group == 0 && element == 0 && this->Size >= 8 && U32(head + 4) == 4;
+    if (group != 0x0002 && group != 0x0008 && group != 0x0800 && element != 0x0010 && !vr &&
+      !nullTag)
+    {
+      return false;
+    }
+    // After a first group 0002 or 0008, two capital letters make it explicit, as before GDCM.
+    this->ExplicitVR =
+      vr || (this->Size >= 6 && (group == 0x0002 || group == 0x0008) && IsVR(head + 4));
+    this->DataSetExplicit = this->ExplicitVR ? 1 : 0;
+    const bool otherGroup = group != 0x0002 && group != 0x0008 && element != 0x0010;
+    this->BigEndian = group == 0x0800 || (otherGroup && vr && (group > 0xFF || element > 0xFF));
+    return true;
+  }
+
   static unsigned U16(const unsigned char* b) { return b[0] | (b[1] << 8); }
 
   static std::uint32_t U32(const unsigned char* b)
@@ -222,6 +247,12 @@ private:
         this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
           " of the file meta group has VR '" + std::string(b + 4, b + 6) +
           "', which DICOM does not define");
+      }
+      if (this->ExplicitVR && left >= 6 && IsInvalidVR(b + 4))
+      {
+        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
+          " has VR '?"
+          "?', which GDCM reads as its invalid VR and aborts on");
       }
       // GDCM reads an element without a valid VR as implicit VR, and so does this walk.
       const bool explicitVR = this->ExplicitVR && IsVR(b + 4);

@@ -12,6 +12,7 @@
 #include "lumenOutput.h"
 #include "lumenBMPCheck.h"
 #include "lumenPNGCheck.h"
+#include "lumenTIFFCheck.h"
 #include "lumenVolumeSize.h"
 
 #include <itkBMPImageIO.h>
@@ -452,6 +453,10 @@ vtkSmartPointer<vtkImageData> ReadImageFile(
     {
       detail::CheckPNG(path);
     }
+    if (ext == ".tif" || ext == ".tiff")
+    {
+      detail::CheckTIFF(path);
+    }
     std::uint64_t announced = 0;
     if (ext == ".nrrd" || ext == ".nhdr")
     {
@@ -657,6 +662,10 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
       if (Extension(file) == ".png")
       {
         detail::CheckPNG(file);
+      }
+      if (Extension(file) == ".tif" || Extension(file) == ".tiff")
+      {
+        detail::CheckTIFF(file);
       }
       io->SetFileName(name);
       io->ReadImageInformation();

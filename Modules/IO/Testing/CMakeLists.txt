@@ -8,7 +8,7 @@ lumen_add_gtest(lumenIOTests
     TestVolumeSize.cxx
     TestFuzzRegressions.cxx
     TestDicomCheck.cxx
-    TestBMPCheck.cxx
+    TestSliceFormatChecks.cxx
   LIBRARIES
     Lumen::IO
     VTK::FiltersSources

@@ -171,3 +171,37 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
                   Meta(ImplicitLE) + Implicit(0x7FE0, 0x0010, 0x40000000, "\1\0"s)),
     "announces 1073741824 bytes, but the file has 2 left");
 }
+
+// A file without a preamble is walked when GDCM would read it as a bare data set, guessed from
+// its first element as GDCM guesses; a file GDCM refuses on its own is left to it.
+TEST(DicomCheck, BareDataSetsAreWalkedWhenGDCMWouldReadThem)
+{
+  lumen::test::ScratchFolder scratch;
+  // A command group element with a valid VR: GDCM reads the file as explicit VR little endian
+  // (and asserted on where this one led it); its OB announces more than the file holds.
+  ExpectRefused(
+    Write(scratch, "command.dcm",
+      Explicit(0x0000, 0x0001, "OB", "", 0x00406000) + Explicit(0x0008, 0x0060, "CS", "CT")),
+    "element (0000,0001) at byte 0 announces 4218880 bytes");
+  // A private creator first, implicit VR.
+  ExpectRefused(Write(scratch, "private.dcm", Implicit(0x0009, 0x0010, 0x1000, "GEMS")),
+    "element (0009,0010) at byte 0 announces 4096 bytes");
+  // ACR-NEMA big endian, explicit VR: the walk reads its lengths big endian.
+  std::string bigEndian = "\x00\x08\x00\x60"
+                          "CS"
+                          "\x00\x02"
+                          "CT"s;
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "acr-nema.dcm", bigEndian)));
+  bigEndian[6] = '\x40';
+  ExpectRefused(Write(scratch, "acr-nema-long.dcm", bigEndian),
+    "element (0008,0060) at byte 0 announces 16386 bytes");
+  // "??" is a VR to GDCM (its INVALID one): a cut header after it, and the VR itself, are refused.
+  ExpectRefused(Write(scratch, "invalid-vr.dcm", "\x08\x32\0\0??"s),
+    "it ends inside the header of element (3208,0000) at byte 0");
+  ExpectRefused(Write(scratch, "invalid-vr-meta.dcm", Meta(ExplicitLE) + "\x08\0\x60\0??\2\0CT"s),
+    "element (0008,0060) at byte 174 has VR '?" "?'");
+  // A tag without a VR and not (0000,0000) of length 4: GDCM gives up on it cleanly, as on the
+  // folder index files other systems leave beside the slices.
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(
+    Write(scratch, ".DS_Store", "\0\0\0\1Bud1\0\0\x10\0"s + std::string(64, '\0'))));
+}

@@ -150,6 +150,28 @@ TEST(FuzzRegressions, BmpSliceWithRLE8At24BitsIsRefused)
     "compression 1 at 24 bits per pixel");
 }
 
+// Three copies of a TIFF slice (the fuzz target's selector: TIFF, three slices) with a tag
+// libtiff does not know, 64771, of type ASCII and one byte that is not NUL: ITK's
+// TIFFImageIO::ReadTIFFTags copied it with strlen, past libtiff's one-byte buffer.
+TEST(FuzzRegressions, TiffSliceWithAnUnterminatedOneByteASCIITagIsRefused)
+{
+  std::ifstream stream(
+    Corpus / "slices" / "regression-itk-tiff-ascii-tag-overflow", std::ios::binary);
+  const std::string bytes(
+    (std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(bytes.empty());
+  ASSERT_EQ(bytes[0], '\x0a');
+  lumen::test::ScratchFolder scratch;
+  for (const char* name : { "slice0.tif", "slice1.tif", "slice2.tif" })
+  {
+    std::ofstream(scratch / name, std::ios::binary) << bytes.substr(1);
+  }
+  lumen::io::VolumeReadOptions options;
+  options.StackSpacing = std::array<double, 3>{ 0.5, 0.5, 1.0 };
+  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path(), options); }, scratch / "slice0.tif",
+    "tag 64771 in image directory 0 holds a one-byte ASCII value");
+}
+
 // A DICOM file whose data set (explicit VR little endian) holds an element without a valid VR,
 // which GDCM then reads as implicit VR: its length, 1325400320 bytes, GDCM allocated and cleared
 // before finding the file 611 bytes long (5 s here, 20 s and more under the sanitizers).

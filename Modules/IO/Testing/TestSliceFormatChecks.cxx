@@ -1,6 +1,6 @@
-// The BMP check run before ITK's BMPImageIO: well-formed uncompressed and RLE8 files read with
-// the right pixels; a header or RLE8 code that would make BMPImageIO read or write out of bounds
-// is refused on one line naming the file.
+// The checks run before ITK's BMP and TIFF readers: well-formed uncompressed and RLE8 BMPs, and
+// TIFFs, read with the right pixels; a header, RLE8 code or tag that would make ITK read or
+// write out of bounds is refused on one line naming the file.
 #include "lumenError.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeIO.h"
@@ -164,4 +164,55 @@ TEST(BMPCheck, HeadersAndCodesThatReadOutOfBoundsAreRefused)
   Bytes v5 = MakeBMP(2, 2, 24, 0, Bytes(16, 0));
   v5[14] = 124;
   ExpectRefused(Write(folder, "v5.bmp", v5), "an information header of 124 bytes");
+}
+
+namespace
+{
+/// A 4 x 3 8-bit greyscale TIFF (little endian, one strip) with one more tag, 65000, of type
+/// ASCII and one byte, `ascii`: a tag libtiff does not know, which ITK copies into metadata.
+Bytes MakeTIFF(unsigned char ascii)
+{
+  struct Entry
+  {
+    std::uint32_t Tag, Type, Value;
+  };
+  const Entry entries[] = { { 256, 3, 4 }, { 257, 3, 3 }, { 258, 3, 8 }, { 259, 3, 1 },
+    { 262, 3, 1 }, { 273, 4, 0 }, { 278, 3, 3 }, { 279, 4, 12 }, { 65000, 2, ascii } };
+  const std::uint32_t count = sizeof(entries) / sizeof(entries[0]);
+  const std::uint32_t pixels = 8 + 2 + 12 * count + 4;
+  Bytes out = { 'I', 'I', 42, 0 };
+  Put(out, 8, 4);
+  Put(out, count, 2);
+  for (const Entry& entry : entries)
+  {
+    Put(out, entry.Tag, 2);
+    Put(out, entry.Type, 2);
+    Put(out, 1, 4);
+    Put(out, entry.Tag == 273 ? pixels : entry.Value, entry.Type == 3 ? 2 : 4);
+    if (entry.Type == 3)
+    {
+      Put(out, 0, 2);
+    }
+  }
+  Put(out, 0, 4);
+  for (int k = 0; k < 12; ++k)
+  {
+    out.push_back(static_cast<unsigned char>(10 * k));
+  }
+  return out;
+}
+} // namespace
+
+// ITK's TIFFImageIO copies a one-byte ASCII value of a tag libtiff does not know with strlen:
+// a NUL reads, any other byte is refused before ITK reads past it.
+TEST(TIFFCheck, OneByteASCIIValueMustBeTheNUL)
+{
+  lumen::test::ScratchFolder scratch;
+  vtkSmartPointer<vtkImageData> image =
+    lumen::io::ReadVolume(Write(scratch.path(), "nul.tif", MakeTIFF(0)));
+  ASSERT_EQ(image->GetDimensions()[0], 4);
+  ASSERT_EQ(image->GetDimensions()[1], 3);
+  EXPECT_DOUBLE_EQ(image->GetScalarRange()[1], 110.0);
+  ExpectRefused(Write(scratch.path(), "letter.tif", MakeTIFF('A')),
+    "tag 65000 in image directory 0 holds a one-byte ASCII value that is not the NUL");
 }

@@ -1,0 +1,125 @@
+#include "lumenTIFFCheck.h"
+
+#include "lumenError.h"
+
+#include <cstdint>
+#include <fstream>
+#include <set>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace lumen
+{
+namespace io
+{
+namespace detail
+{
+namespace
+{
+
+constexpr unsigned TypeASCII = 2;
+constexpr int MaxDirectories = 4096;
+
+/// Reads the file's integers in its byte order ("II" little endian, "MM" big endian).
+class TIFFFile
+{
+public:
+  explicit TIFFFile(const fs::path& path)
+    : Stream(path, std::ios::binary)
+  {
+    if (!this->Stream)
+    {
+      throw Error("cannot open " + Quoted(path));
+    }
+    this->Stream.seekg(0, std::ios::end);
+    this->Size = static_cast<std::uint64_t>(this->Stream.tellg());
+  }
+
+  /// The `bytes`-byte integer at `at`; false when the file ends first.
+  bool Get(std::uint64_t at, int bytes, std::uint64_t& value)
+  {
+    unsigned char b[8] = {};
+    if (at > this->Size || this->Size - at < static_cast<std::uint64_t>(bytes))
+    {
+      return false;
+    }
+    this->Stream.seekg(static_cast<std::streamoff>(at));
+    this->Stream.read(reinterpret_cast<char*>(b), bytes);
+    value = 0;
+    for (int k = 0; k < bytes; ++k)
+    {
+      const int shift = 8 * (this->BigEndian ? bytes - 1 - k : k);
+      value |= static_cast<std::uint64_t>(b[k]) << shift;
+    }
+    return static_cast<bool>(this->Stream);
+  }
+
+  std::ifstream Stream;
+  std::uint64_t Size = 0;
+  bool BigEndian = false;
+};
+
+} // namespace
+
+void CheckTIFF(const fs::path& path)
+{
+  TIFFFile file(path);
+  std::uint64_t order = 0;
+  std::uint64_t version = 0;
+  if (!file.Get(0, 2, order) || (order != 0x4949 && order != 0x4D4D))
+  {
+    return;
+  }
+  file.BigEndian = order == 0x4D4D;
+  if (!file.Get(2, 2, version) || (version != 42 && version != 43))
+  {
+    return;
+  }
+  const bool big = version == 43; // BigTIFF: 8-byte counts and offsets, 20-byte entries
+  const int word = big ? 8 : 4;
+  const int entrySize = big ? 20 : 12;
+  std::uint64_t directory = 0;
+  if (!file.Get(big ? 8 : 4, word, directory))
+  {
+    return;
+  }
+  std::set<std::uint64_t> seen;
+  for (int d = 0; d < MaxDirectories && directory != 0 && seen.insert(directory).second; ++d)
+  {
+    std::uint64_t entries = 0;
+    if (!file.Get(directory, big ? 8 : 2, entries))
+    {
+      return;
+    }
+    const std::uint64_t first = directory + (big ? 8 : 2);
+    for (std::uint64_t e = 0; e < entries; ++e)
+    {
+      const std::uint64_t at = first + e * static_cast<std::uint64_t>(entrySize);
+      std::uint64_t tag = 0;
+      std::uint64_t type = 0;
+      std::uint64_t count = 0;
+      std::uint64_t value = 0;
+      if (!file.Get(at, 2, tag) || !file.Get(at + 2, 2, type) || !file.Get(at + 4, word, count) ||
+        !file.Get(at + 4 + word, 1, value))
+      {
+        return; // libtiff refuses a directory the file cuts short
+      }
+      if (type == TypeASCII && count == 1 && value != 0)
+      {
+        throw Error("cannot read " + Quoted(path) + ": not a valid TIFF file (tag " +
+          std::to_string(tag) + " in image directory " + std::to_string(d) +
+          " holds a one-byte ASCII value that is not the NUL every TIFF ASCII value ends with)");
+      }
+    }
+    const std::uint64_t next = first + entries * static_cast<std::uint64_t>(entrySize);
+    if (!file.Get(next, word, directory))
+    {
+      return;
+    }
+  }
+}
+
+} // namespace detail
+} // namespace io
+} // namespace lumen
