@@ -293,6 +293,10 @@ private:
           " of the file meta group has an undefined length; file meta elements have defined "
           "lengths");
       }
+      if (group == 0x0008 && element == 0x0010 && length != 0)
+      {
+        this->RecognitionCode(at, value, length);
+      }
       if (length == UndefinedLength)
       {
         encapsulated = group == 0x7FE0 && element == 0x0010;
@@ -329,6 +333,27 @@ private:
     unsigned char item[4] = {};
     return length >= 8 && this->Read(value, item, 4) && this->D16(item) == 0xFFFE &&
       this->D16(item + 2) == 0xE000;
+  }
+
+  /// (0008,0010) Recognition Code, retired from ACR-NEMA: GDCM's PixmapReader asserts (and so
+  /// aborts) unless a value that is there starts with "ACR-NEMA", "ACRNEMA" or "MIPS 2.0".
+  void RecognitionCode(std::uint64_t at, std::uint64_t value, std::uint32_t length)
+  {
+    std::string code(8, '\0');
+    const bool read = length != UndefinedLength && length <= this->Size - value &&
+      this->Read(
+        value, reinterpret_cast<unsigned char*>(code.data()), std::min<std::uint32_t>(length, 8));
+    code.resize(read ? std::min<std::uint32_t>(length, 8) : 0);
+    for (const char* known : { "ACR-NEMA", "ACRNEMA", "MIPS 2.0" })
+    {
+      if (read && code.compare(0, std::string(known).size(), known) == 0)
+      {
+        return;
+      }
+    }
+    this->Refuse("element (0008,0010) at byte " + std::to_string(at) +
+      ", the ACR-NEMA recognition code, is neither empty nor 'ACR-NEMA', 'ACRNEMA' or 'MIPS 2.0' "
+      "(GDCM aborts on it)");
   }
 
   /// (0028,0002) Samples per Pixel: GDCM asserts (and so aborts) on more than 4.

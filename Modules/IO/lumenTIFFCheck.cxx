@@ -19,6 +19,10 @@ namespace
 {
 
 constexpr unsigned TypeASCII = 2;
+/// DateTime, "YYYY:MM:DD HH:MM:SS" and its NUL: libtiff's field has a fixed count of 20, and
+/// ITK copies that many bytes from the value libtiff read, however short.
+constexpr unsigned TagDateTime = 306;
+constexpr std::uint64_t DateTimeBytes = 20;
 constexpr int MaxDirectories = 4096;
 
 /// Reads the file's integers in its byte order ("II" little endian, "MM" big endian).
@@ -59,6 +63,11 @@ public:
   std::uint64_t Size = 0;
   bool BigEndian = false;
 };
+
+[[noreturn]] void Refuse(const fs::path& path, const std::string& why)
+{
+  throw Error("cannot read " + Quoted(path) + ": not a valid TIFF file (" + why + ")");
+}
 
 } // namespace
 
@@ -105,11 +114,19 @@ void CheckTIFF(const fs::path& path)
       {
         return; // libtiff refuses a directory the file cuts short
       }
+      const std::string where = " in image directory " + std::to_string(d);
       if (type == TypeASCII && count == 1 && value != 0)
       {
-        throw Error("cannot read " + Quoted(path) + ": not a valid TIFF file (tag " +
-          std::to_string(tag) + " in image directory " + std::to_string(d) +
-          " holds a one-byte ASCII value that is not the NUL every TIFF ASCII value ends with)");
+        Refuse(path,
+          "tag " + std::to_string(tag) + where +
+            " holds a one-byte ASCII value that is not the NUL every TIFF ASCII value ends with");
+      }
+      if (tag == TagDateTime && count < DateTimeBytes)
+      {
+        Refuse(path,
+          "its DateTime (tag 306)" + where + " has a count of " + std::to_string(count) +
+            "; TIFF gives it " + std::to_string(DateTimeBytes) +
+            " bytes, which ITK's TIFF reader copies whatever the file holds");
       }
     }
     const std::uint64_t next = first + entries * static_cast<std::uint64_t>(entrySize);

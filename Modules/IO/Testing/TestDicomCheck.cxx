@@ -160,6 +160,14 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
                   Meta(ExplicitLE) + Explicit(0x0028, 0x0002, "US", "\x17\0"s) +
                     Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
     "element (0028,0002) at byte 174 gives 23 samples per pixel");
+  // GDCM's PixmapReader asserts on an ACR-NEMA recognition code that is not one it knows.
+  ExpectRefused(Write(scratch, "recognition.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0008, 0x0010, "US", "\6\0"s) +
+                    Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
+    "element (0008,0010) at byte 174, the ACR-NEMA recognition code, is neither empty nor");
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "acr-nema-code.dcm",
+    Meta(ExplicitLE) + Explicit(0x0008, 0x0010, "SH", "ACR-NEMA 2.0") +
+      Explicit(0x0008, 0x0060, "CS", "CT"))));
   // A bare data set of one cut header (GDCM's guess of its encoding asserted on it).
   ExpectRefused(Write(scratch, "five.dcm", "\x08\0\0\0?"s),
     "it ends inside the header of element (0008,0000) at byte 0");
@@ -199,7 +207,8 @@ TEST(DicomCheck, BareDataSetsAreWalkedWhenGDCMWouldReadThem)
   ExpectRefused(Write(scratch, "invalid-vr.dcm", "\x08\x32\0\0??"s),
     "it ends inside the header of element (3208,0000) at byte 0");
   ExpectRefused(Write(scratch, "invalid-vr-meta.dcm", Meta(ExplicitLE) + "\x08\0\x60\0??\2\0CT"s),
-    "element (0008,0060) at byte 174 has VR '?" "?'");
+    "element (0008,0060) at byte 174 has VR '?"
+    "?'");
   // A tag without a VR and not (0000,0000) of length 4: GDCM gives up on it cleanly, as on the
   // folder index files other systems leave beside the slices.
   EXPECT_NO_THROW(lumen::io::detail::CheckDicom(

@@ -172,6 +172,41 @@ TEST(FuzzRegressions, TiffSliceWithAnUnterminatedOneByteASCIITagIsRefused)
     "tag 64771 in image directory 0 holds a one-byte ASCII value");
 }
 
+// Every slice-stack regression input, written as the fuzz target writes it: its first byte picks
+// the slices' format (PNG, BMP, TIFF, JPEG) and how many copies the folder holds.
+TEST(FuzzRegressions, SliceFilesThatCrashedAreRefusedOnOneLine)
+{
+  static const char* const Extensions[] = { ".png", ".bmp", ".tif", ".jpg" };
+  int inputs = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(Corpus / "slices"))
+  {
+    if (entry.path().filename().string().rfind("regression-", 0) != 0)
+    {
+      continue;
+    }
+    SCOPED_TRACE(entry.path().filename().string());
+    std::ifstream stream(entry.path(), std::ios::binary);
+    const std::string bytes(
+      (std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(bytes.empty());
+    const auto selector = static_cast<unsigned char>(bytes[0]);
+    lumen::test::ScratchFolder scratch;
+    const int slices = 1 + ((selector >> 2) & 3);
+    for (int k = 0; k < slices; ++k)
+    {
+      std::ofstream(
+        scratch / ("slice" + std::to_string(k) + Extensions[selector & 3]), std::ios::binary)
+        << bytes.substr(1);
+    }
+    ++inputs;
+    lumen::io::VolumeReadOptions options;
+    options.StackSpacing = std::array<double, 3>{ 0.5, 0.5, 1.0 };
+    ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path(), options); },
+      scratch / (std::string("slice0") + Extensions[selector & 3]), "not a valid");
+  }
+  EXPECT_GE(inputs, 4);
+}
+
 // A DICOM file whose data set (explicit VR little endian) holds an element without a valid VR,
 // which GDCM then reads as implicit VR: its length, 1325400320 bytes, GDCM allocated and cleared
 // before finding the file 611 bytes long (5 s here, 20 s and more under the sanitizers).

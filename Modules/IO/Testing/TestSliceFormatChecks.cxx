@@ -168,17 +168,17 @@ TEST(BMPCheck, HeadersAndCodesThatReadOutOfBoundsAreRefused)
 
 namespace
 {
-/// A 4 x 3 8-bit greyscale TIFF (little endian, one strip) with one more tag, 65000, of type
-/// ASCII and one byte, `ascii`: a tag libtiff does not know, which ITK copies into metadata.
-Bytes MakeTIFF(unsigned char ascii)
+/// A 4 x 3 8-bit greyscale TIFF (little endian, one strip) with one more tag, `tag`, of `type`
+/// and `value`'s bytes (inline when they fit in 4, else after the pixels).
+Bytes MakeTIFF(std::uint32_t tag, std::uint32_t type, const Bytes& value)
 {
   struct Entry
   {
     std::uint32_t Tag, Type, Value;
   };
   const Entry entries[] = { { 256, 3, 4 }, { 257, 3, 3 }, { 258, 3, 8 }, { 259, 3, 1 },
-    { 262, 3, 1 }, { 273, 4, 0 }, { 278, 3, 3 }, { 279, 4, 12 }, { 65000, 2, ascii } };
-  const std::uint32_t count = sizeof(entries) / sizeof(entries[0]);
+    { 262, 3, 1 }, { 273, 4, 0 }, { 278, 3, 3 }, { 279, 4, 12 } };
+  const std::uint32_t count = sizeof(entries) / sizeof(entries[0]) + 1;
   const std::uint32_t pixels = 8 + 2 + 12 * count + 4;
   Bytes out = { 'I', 'I', 42, 0 };
   Put(out, 8, 4);
@@ -194,25 +194,60 @@ Bytes MakeTIFF(unsigned char ascii)
       Put(out, 0, 2);
     }
   }
+  Put(out, tag, 2); // the last entry: every tag used here is above 279
+  Put(out, type, 2);
+  Put(out, static_cast<std::uint32_t>(value.size()), 4);
+  Bytes inline4 = value.size() <= 4 ? value : Bytes();
+  inline4.resize(4, 0);
+  if (value.size() > 4)
+  {
+    Put(out, pixels + 12, 4);
+  }
+  else
+  {
+    out.insert(out.end(), inline4.begin(), inline4.end());
+  }
   Put(out, 0, 4);
   for (int k = 0; k < 12; ++k)
   {
     out.push_back(static_cast<unsigned char>(10 * k));
   }
+  if (value.size() > 4)
+  {
+    out.insert(out.end(), value.begin(), value.end());
+  }
   return out;
+}
+
+Bytes Text(const std::string& text)
+{
+  return Bytes(text.begin(), text.end());
 }
 } // namespace
 
-// ITK's TIFFImageIO copies a one-byte ASCII value of a tag libtiff does not know with strlen:
-// a NUL reads, any other byte is refused before ITK reads past it.
-TEST(TIFFCheck, OneByteASCIIValueMustBeTheNUL)
+// ITK's TIFFImageIO copies a one-byte ASCII value of a tag libtiff does not know with strlen, and
+// 20 bytes of a DateTime however short: a NUL and a whole DateTime read, the others are refused
+// before ITK reads past them.
+TEST(TIFFCheck, ASCIIValuesITKWouldReadPastAreRefused)
 {
   lumen::test::ScratchFolder scratch;
-  vtkSmartPointer<vtkImageData> image =
-    lumen::io::ReadVolume(Write(scratch.path(), "nul.tif", MakeTIFF(0)));
-  ASSERT_EQ(image->GetDimensions()[0], 4);
-  ASSERT_EQ(image->GetDimensions()[1], 3);
-  EXPECT_DOUBLE_EQ(image->GetScalarRange()[1], 110.0);
-  ExpectRefused(Write(scratch.path(), "letter.tif", MakeTIFF('A')),
+  const fs::path folder = scratch.path();
+  for (const auto& [name, tiff] :
+    { std::pair{ "nul.tif", MakeTIFF(65000, 2, { 0 }) },
+      std::pair{ "date.tif", MakeTIFF(306, 2, Text(std::string("2026:12:17 20:00:00") + '\0')) } })
+  {
+    SCOPED_TRACE(name);
+    vtkSmartPointer<vtkImageData> image = lumen::io::ReadVolume(Write(folder, name, tiff));
+    ASSERT_EQ(image->GetDimensions()[0], 4);
+    ASSERT_EQ(image->GetDimensions()[1], 3);
+    EXPECT_DOUBLE_EQ(image->GetScalarRange()[1], 110.0);
+  }
+  ExpectRefused(Write(folder, "letter.tif", MakeTIFF(65000, 2, { 'A' })),
     "tag 65000 in image directory 0 holds a one-byte ASCII value that is not the NUL");
+  ExpectRefused(
+    Write(folder, "short-date.tif", MakeTIFF(306, 2, Text(std::string("2026:12:17") + '\0'))),
+    "its DateTime (tag 306) in image directory 0 has a count of 11; TIFF gives it 20 bytes");
+  // Written with another type (here LONG): libtiff converts each value to one byte.
+  ExpectRefused(Write(folder, "long-date.tif", MakeTIFF(306, 4, { 12, 0, 0, 0 })),
+    "its DateTime (tag 306) in image directory 0 has a count of 4");
 }
