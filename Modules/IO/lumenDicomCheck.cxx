@@ -62,6 +62,21 @@ bool IsGeometryDS(unsigned group, unsigned element)
     (group == 0x0018 && element == 0x0050);
 }
 
+/// Whether GDCM's ExplicitDataElement reads an undefined length on this element without an
+/// assertion: a sequence (but not as pixel data), UN, pixel data as OB or OW (encapsulated), or
+/// the private pixel sequence (7FE1,1060) as OB.
+bool UndefinedLengthAllowed(unsigned group, unsigned element, const char vr[2])
+{
+  const std::string v(vr, vr + 2);
+  const bool pixelData = group == 0x7FE0 && element == 0x0010;
+  if (v == "SQ")
+  {
+    return !pixelData;
+  }
+  return v == "UN" || (pixelData && (v == "OB" || v == "OW")) ||
+    (group == 0x7FE1 && element == 0x1060 && v == "OB");
+}
+
 /// "??", the name GDCM's VR table gives its INVALID VR.
 bool IsInvalidVR(const unsigned char* bytes)
 {
@@ -292,6 +307,14 @@ private:
         this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
           " of the file meta group has an undefined length; file meta elements have defined "
           "lengths");
+      }
+      if (explicitVR && !unknownVR && length == UndefinedLength &&
+        !UndefinedLengthAllowed(group, element, vr))
+      {
+        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
+          " has VR '" + std::string(vr, vr + 2) +
+          "' and an undefined length, which only SQ, UN and encapsulated pixel data may have "
+          "(GDCM aborts on it)");
       }
       if (group == 0x0008 && element == 0x0010 && length != 0)
       {

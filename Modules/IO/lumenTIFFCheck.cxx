@@ -23,6 +23,9 @@ constexpr unsigned TypeASCII = 2;
 /// ITK copies that many bytes from the value libtiff read, however short.
 constexpr unsigned TagDateTime = 306;
 constexpr std::uint64_t DateTimeBytes = 20;
+/// DotRange: libtiff hands its two values back through two pointers, and ITK passes one, so
+/// libtiff writes the second through whatever follows on the stack.
+constexpr unsigned TagDotRange = 336;
 constexpr int MaxDirectories = 4096;
 
 /// Reads the file's integers in its byte order ("II" little endian, "MM" big endian).
@@ -120,6 +123,12 @@ void CheckTIFF(const fs::path& path)
         Refuse(path,
           "tag " + std::to_string(tag) + where +
             " holds a one-byte ASCII value that is not the NUL every TIFF ASCII value ends with");
+      }
+      if (tag == TagDotRange)
+      {
+        Refuse(path,
+          "it holds a DotRange (tag 336)" + where +
+            ", which ITK's TIFF reader cannot read without writing outside its memory");
       }
       if (tag == TagDateTime && count < DateTimeBytes)
       {

@@ -2,8 +2,9 @@
 // 5.2's TIFFImageIO::ReadTIFFTags copies every tag libtiff does not know into the image's
 // metadata; an ASCII value of one byte it copies with strlen, so a byte that is not the NUL the
 // TIFF specification ends every ASCII value with makes it read past libtiff's one-byte buffer,
-// and it copies a DateTime's 20 bytes from a shorter value as well. This check refuses such a
-// file with one message naming it and the tag.
+// it copies a DateTime's 20 bytes from a shorter value, and it asks libtiff for a DotRange's two
+// values with one pointer. This check refuses such a file with one message naming it and the
+// tag.
 #ifndef lumenTIFFCheck_h
 #define lumenTIFFCheck_h
 
@@ -17,8 +18,8 @@ namespace detail
 {
 
 /// Throws lumen::Error when a directory of the TIFF (or BigTIFF) file at `path` holds an ASCII
-/// entry of one byte that is not NUL, or a DateTime of fewer than 20 bytes. A file whose header or
-/// directories libtiff cannot follow is left to libtiff, which refuses it.
+/// entry of one byte that is not NUL, a DateTime of fewer than 20 bytes, or a DotRange. A file
+/// whose header or directories libtiff cannot follow is left to libtiff, which refuses it.
 void CheckTIFF(const std::filesystem::path& path);
 
 } // namespace detail

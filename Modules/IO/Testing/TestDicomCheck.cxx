@@ -160,6 +160,11 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
                   Meta(ExplicitLE) + Explicit(0x0028, 0x0002, "US", "\x17\0"s) +
                     Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
     "element (0028,0002) at byte 174 gives 23 samples per pixel");
+  // GDCM's ExplicitDataElement asserts on an undefined length but on SQ, UN and pixel data.
+  ExpectRefused(Write(scratch, "undefined-ut.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0008, 0x4100, "UT", "", Undefined) +
+                    Implicit(0xFFFE, 0xE0DD, 0)),
+    "element (0008,4100) at byte 174 has VR 'UT' and an undefined length");
   // GDCM's PixmapReader asserts on an ACR-NEMA recognition code that is not one it knows.
   ExpectRefused(Write(scratch, "recognition.dcm",
                   Meta(ExplicitLE) + Explicit(0x0008, 0x0010, "US", "\6\0"s) +

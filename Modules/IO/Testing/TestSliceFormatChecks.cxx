@@ -226,8 +226,8 @@ Bytes Text(const std::string& text)
 } // namespace
 
 // ITK's TIFFImageIO copies a one-byte ASCII value of a tag libtiff does not know with strlen, and
-// 20 bytes of a DateTime however short: a NUL and a whole DateTime read, the others are refused
-// before ITK reads past them.
+// 20 bytes of a DateTime however short, and asks for a DotRange with one pointer where libtiff
+// writes two: a NUL and a whole DateTime read, the others are refused before ITK goes astray.
 TEST(TIFFCheck, ASCIIValuesITKWouldReadPastAreRefused)
 {
   lumen::test::ScratchFolder scratch;
@@ -247,6 +247,9 @@ TEST(TIFFCheck, ASCIIValuesITKWouldReadPastAreRefused)
   ExpectRefused(
     Write(folder, "short-date.tif", MakeTIFF(306, 2, Text(std::string("2026:12:17") + '\0'))),
     "its DateTime (tag 306) in image directory 0 has a count of 11; TIFF gives it 20 bytes");
+  // libtiff returns DotRange through two pointers; ITK passes one.
+  ExpectRefused(Write(folder, "dot-range.tif", MakeTIFF(336, 3, { 0, 0, 255, 0 })),
+    "it holds a DotRange (tag 336) in image directory 0");
   // Written with another type (here LONG): libtiff converts each value to one byte.
   ExpectRefused(Write(folder, "long-date.tif", MakeTIFF(306, 4, { 12, 0, 0, 0 })),
     "its DateTime (tag 306) in image directory 0 has a count of 4");
