@@ -52,14 +52,36 @@ bool IsKnownVR(const unsigned char* bytes)
   return false;
 }
 
-/// The decimal-string elements of the image geometry that GDCM reads through gdcm::Attribute,
-/// which asserts (and so aborts) when the file's VR is another: Image Position and Orientation
-/// (Patient), Pixel Spacing, Slice Thickness, Rescale Intercept and Slope.
-bool IsGeometryDS(unsigned group, unsigned element)
+/// The VR DICOM gives an element that GDCM's image reader reads through gdcm::Attribute, which
+/// asserts (and so aborts) when the file's VR is another (UN aside): the image's size, pixel
+/// format, geometry and rescale, frames and instance number. Null for any other element.
+const char* AttributeVR(unsigned group, unsigned element)
 {
-  return (group == 0x0020 && (element == 0x0032 || element == 0x0037)) ||
-    (group == 0x0028 && (element == 0x0030 || element == 0x1052 || element == 0x1053)) ||
-    (group == 0x0018 && element == 0x0050);
+  struct Entry
+  {
+    unsigned Group, Element;
+    const char* VR;
+  };
+  static const Entry Table[] = { { 0x0018, 0x0050, "DS" }, { 0x0018, 0x0088, "DS" },
+    { 0x0018, 0x1063, "DS" }, { 0x0018, 0x602C, "FD" }, { 0x0018, 0x602E, "FD" },
+    { 0x0020, 0x0013, "IS" }, { 0x0020, 0x0030, "DS" }, { 0x0020, 0x0032, "DS" },
+    { 0x0020, 0x0035, "DS" }, { 0x0020, 0x0037, "DS" }, { 0x0028, 0x0002, "US" },
+    { 0x0028, 0x0005, "US" }, { 0x0028, 0x0006, "US" }, { 0x0028, 0x0008, "IS" },
+    { 0x0028, 0x0009, "AT" }, { 0x0028, 0x0010, "US" }, { 0x0028, 0x0011, "US" },
+    { 0x0028, 0x0012, "US" }, { 0x0028, 0x0030, "DS" }, { 0x0028, 0x0100, "US" },
+    { 0x0028, 0x0101, "US" }, { 0x0028, 0x0102, "US" }, { 0x0028, 0x0103, "US" },
+    { 0x0028, 0x1052, "DS" }, { 0x0028, 0x1053, "DS" }, { 0x0028, 0x1054, "LO" },
+    { 0x0028, 0x2110, "CS" }, { 0x0040, 0x9224, "FD" }, { 0x0040, 0x9225, "FD" },
+    { 0x0048, 0x0006, "UL" }, { 0x0048, 0x0007, "UL" }, { 0x3004, 0x000C, "DS" },
+    { 0x3004, 0x000E, "DS" } };
+  for (const Entry& entry : Table)
+  {
+    if (entry.Group == group && entry.Element == element)
+    {
+      return entry.VR;
+    }
+  }
+  return nullptr;
 }
 
 /// Whether GDCM's ExplicitDataElement reads an undefined length on this element without an
@@ -278,11 +300,12 @@ private:
       // refused above) as UN: two reserved bytes and a 32-bit length, which it then allocates
       // and clears, 1.3 GB for the "MONO" of a Photometric Interpretation written with VR 'FS'.
       const bool unknownVR = explicitVR && !IsKnownVR(b + 4);
-      if (explicitVR && IsGeometryDS(group, element) && !(vr[0] == 'D' && vr[1] == 'S') &&
-        !(vr[0] == 'U' && vr[1] == 'N'))
+      const char* attributeVR = explicitVR ? AttributeVR(group, element) : nullptr;
+      if (attributeVR && std::string(vr, vr + 2) != attributeVR && std::string(vr, vr + 2) != "UN")
       {
         this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
-          " has VR '" + std::string(vr, vr + 2) + "'; DICOM gives it VR 'DS' (GDCM aborts on it)");
+          " has VR '" + std::string(vr, vr + 2) + "'; DICOM gives it VR '" + attributeVR +
+          "' (GDCM aborts on it)");
       }
       if (!explicitVR)
       {

@@ -160,6 +160,11 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
                   Meta(ExplicitLE) + Explicit(0x0028, 0x0002, "US", "\x17\0"s) +
                     Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
     "element (0028,0002) at byte 174 gives 23 samples per pixel");
+  // GDCM's Attribute asserts when an element of the image's size is written with another VR.
+  ExpectRefused(Write(scratch, "rows-ut.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0028, 0x0010, "UT", "\2\0"s, 2) +
+                    Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
+    "element (0028,0010) at byte 174 has VR 'UT'; DICOM gives it VR 'US' (GDCM aborts on it)");
   // GDCM's ExplicitDataElement asserts on an undefined length but on SQ, UN and pixel data.
   ExpectRefused(Write(scratch, "undefined-ut.dcm",
                   Meta(ExplicitLE) + Explicit(0x0008, 0x4100, "UT", "", Undefined) +
