@@ -17,7 +17,9 @@ lumen_add_module(Pipeline
     Lumen::Surface
     Lumen::Path
     Lumen::Texture
-    VTK::CommonDataModel)
+    VTK::CommonDataModel
+  PRIVATE_DEPENDS
+    VTK::ImagingMorphological)
 
 if(LUMEN_BUILD_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Testing/CMakeLists.txt)
   add_subdirectory(Testing)

@@ -9,7 +9,9 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkImageConnectivityFilter.h>
 #include <vtkMath.h>
+#include <vtkNew.h>
 
 #include <algorithm>
 #include <cmath>
@@ -271,7 +273,6 @@ std::optional<std::string> SeparatedEnds(
   vtkImageData* mask, const Eigen::Vector3d& start, const Eigen::Vector3d& end)
 {
   const ImageGeometry g = io::GetGeometry(mask);
-  const auto* m = static_cast<const unsigned char*>(mask->GetScalarPointer());
   const std::int64_t nx = g.Size[0], ny = g.Size[1], nz = g.Size[2];
   const std::int64_t n = nx * ny * nz;
   const std::int64_t step[6] = { 1, -1, nx, -nx, nx * ny, -nx * ny };
@@ -282,31 +283,16 @@ std::optional<std::string> SeparatedEnds(
       (s == 3 && j == 0) || (s == 4 && k + 1 >= nz) || (s == 5 && k == 0);
     return out ? -1 : v + step[s];
   };
-  // The pieces, labelled 1, 2, ...
-  std::vector<int> label(static_cast<size_t>(n), 0);
-  int pieces = 0;
+  // The pieces, labelled 1, 2, ... (6-connected, as the front grows).
+  vtkNew<vtkImageConnectivityFilter> connectivity;
+  connectivity->SetInputData(mask);
+  connectivity->SetScalarRange(1, 255);
+  connectivity->SetExtractionModeToAllRegions();
+  connectivity->SetLabelScalarTypeToInt();
+  connectivity->Update();
+  const int pieces = static_cast<int>(connectivity->GetNumberOfExtractedRegions());
+  const auto* label = static_cast<const int*>(connectivity->GetOutput()->GetScalarPointer());
   std::vector<std::int64_t> queue;
-  for (std::int64_t v = 0; v < n; ++v)
-  {
-    if (!m[v] || label[static_cast<size_t>(v)])
-    {
-      continue;
-    }
-    label[static_cast<size_t>(v)] = ++pieces;
-    queue.assign(1, v);
-    for (size_t q = 0; q < queue.size(); ++q)
-    {
-      for (int s = 0; s < 6; ++s)
-      {
-        const std::int64_t w = neighbour(queue[q], s);
-        if (w >= 0 && m[w] && !label[static_cast<size_t>(w)])
-        {
-          label[static_cast<size_t>(w)] = pieces;
-          queue.push_back(w);
-        }
-      }
-    }
-  }
   // The piece at a point: its voxel's, else the nearest mask voxel's within two voxels.
   const auto pieceAt = [&](const Eigen::Vector3d& p)
   {
