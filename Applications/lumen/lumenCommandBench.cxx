@@ -37,8 +37,8 @@ struct Row
 {
   std::string Label;
   std::string Program; // a Benchmark* program, or "lumen" for an end-to-end command
-  std::string Lumen;   // the benchmark's run_name in the JSON output
-  std::string Peer;    // the peer's run_name (same program), empty when none
+  std::string Lumen;   // the benchmark's run_name in the JSON output, or run_name@counter
+  std::string Peer;    // the peer's run_name (same program), empty when none, or run_name@counter
   std::string PeerLabel;
   bool Quick = false; // in --quick
   double Guard = 0.0; // --guard: peer median / Lumen median at least this (0: none)
@@ -104,9 +104,12 @@ void AddRenderingRows(std::vector<Row>& rows)
     fly + "1/real_time", fly + "0/real_time", "the same mesh as one plain actor", false, 0.0 });
   rows.push_back({ "slice view outline", "BenchmarkViews", "BM_SliceOutline/lumen:1/real_time",
     "BM_SliceOutline/lumen:0/real_time", "vtkCutter of the whole surface", false, 0.0 });
+  // One benchmark draws both, block by block (BM_FlyThroughInterleaved): its counters are the
+  // blocks' median frame times in the window and offscreen, in milliseconds.
+  const std::string interleaved = "BM_FlyThroughInterleaved/min_time:4.000/repeats:5@";
   rows.push_back({ "viewer fly-through frame, 667,900-triangle tube, 1024x768", "BenchmarkViewer",
-    "BM_FlyThroughWindow/min_time:3.000/repeats:5",
-    "BM_FlyThroughOffscreen/min_time:3.000/repeats:5", "the offscreen scene alone", false, 0.0 });
+    interleaved + "window_ms", interleaved + "offscreen_ms",
+    "the same poses offscreen, interleaved", false, 0.0 });
   for (const auto& [peer, label] : std::vector<std::pair<std::string, std::string>>{
          { "BM_VtkImplicitPolyDataDistance", "vtkImplicitPolyDataDistance" },
          { "BM_VtkStaticCellLocator", "vtkStaticCellLocator" } })
@@ -328,6 +331,14 @@ std::map<std::string, std::vector<double>> RunProgram(const std::filesystem::pat
     if (b.value("run_type", "") == "iteration")
     {
       times[name].push_back(ToMilliseconds(b.at("real_time").get<double>(), b.at("time_unit")));
+      // Counters a row names as run_name@counter (those rows' counters are milliseconds).
+      for (const auto& [key, value] : b.items())
+      {
+        if (value.is_number() && key.size() > 3 && key.compare(key.size() - 3, 3, "_ms") == 0)
+        {
+          times[name + "@" + key].push_back(value.get<double>());
+        }
+      }
     }
   }
   return times;
@@ -462,8 +473,9 @@ std::map<std::string, std::vector<double>> Measure(
   for (const Row& row : rows)
   {
     auto& list = names[row.Program];
-    for (const std::string& name : { row.Lumen, row.Peer })
+    for (const std::string& counter : { row.Lumen, row.Peer })
     {
+      const std::string name = counter.substr(0, counter.find('@'));
       if (!name.empty() && std::find(list.begin(), list.end(), name) == list.end())
       {
         list.push_back(name);

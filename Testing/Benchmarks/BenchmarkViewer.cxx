@@ -242,7 +242,7 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_FlyThroughInterleaved)->Unit(benchmark::kMillisecond)->MinTime(6.0)->Repetitions(3);
+BENCHMARK(BM_FlyThroughInterleaved)->Unit(benchmark::kMillisecond)->MinTime(4.0)->Repetitions(5);
 BENCHMARK(BM_FlyThroughOffscreen)->Unit(benchmark::kMillisecond)->MinTime(3.0)->Repetitions(5);
 BENCHMARK(BM_FlyThroughWindow)->Unit(benchmark::kMillisecond)->MinTime(3.0)->Repetitions(5);
 
