@@ -140,6 +140,7 @@ public:
       return;
     }
     this->Walk(at);
+    this->CheckBits();
   }
 
 private:
@@ -364,6 +365,10 @@ private:
       {
         this->SamplesPerPixel(at, value);
       }
+      if (group == 0x0028 && (element == 0x0100 || element == 0x0101) && length == 2)
+      {
+        this->KeepBits(element, value);
+      }
       at = value + (this->EntersValue(explicitVR, vr, value, length) ? 0 : length);
     }
   }
@@ -402,6 +407,33 @@ private:
       "(GDCM aborts on it)");
   }
 
+  /// Keeps the first Bits Allocated (0028,0100) and Bits Stored (0028,0101): the image's own,
+  /// which come before any icon image's in tag order.
+  void KeepBits(unsigned element, std::uint64_t value)
+  {
+    int& kept = element == 0x0100 ? this->BitsAllocated : this->BitsStored;
+    unsigned char v[2] = {};
+    if (kept < 0 && this->Read(value, v, 2))
+    {
+      kept = static_cast<int>(this->D16(v));
+    }
+  }
+
+  /// GDCM clears the bits above Bits Stored only for 16 and 32 bits allocated (and leaves 8
+  /// alone); for any other count that differs from Bits Stored its ImageCodec asserts.
+  void CheckBits() const
+  {
+    const int allocated = this->BitsAllocated;
+    if (allocated >= 0 && this->BitsStored >= 0 && allocated != this->BitsStored &&
+      allocated != 8 && allocated != 16 && allocated != 32)
+    {
+      this->Refuse("its pixels have " + std::to_string(allocated) + " bits allocated and " +
+        std::to_string(this->BitsStored) +
+        " stored; GDCM reads fewer bits stored than allocated only at 8, 16 or 32 bits allocated "
+        "(and aborts on this)");
+    }
+  }
+
   /// (0028,0002) Samples per Pixel: GDCM asserts (and so aborts) on more than 4.
   void SamplesPerPixel(std::uint64_t at, std::uint64_t value)
   {
@@ -438,6 +470,8 @@ private:
   bool StopAfterMeta = false; // deflated: the data set is compressed
   bool BigEndian = false;     // explicit VR big endian (retired, still read by GDCM)
   bool Swap = false;          // the walk is in a big endian data set
+  int BitsAllocated = -1;     // the first (0028,0100), -1 when none
+  int BitsStored = -1;        // the first (0028,0101), -1 when none
 };
 
 } // namespace

@@ -26,7 +26,8 @@ constexpr std::uint64_t DateTimeBytes = 20;
 /// DotRange: libtiff hands its two values back through two pointers, and ITK passes one, so
 /// libtiff writes the second through whatever follows on the stack.
 constexpr unsigned TagDotRange = 336;
-constexpr int MaxDirectories = 4096;
+/// The walk stops (and leaves the rest to libtiff) after this many directory entries.
+constexpr std::uint64_t MaxEntries = 1u << 24;
 
 /// Reads the file's integers in its byte order ("II" little endian, "MM" big endian).
 class TIFFFile
@@ -97,15 +98,23 @@ void CheckTIFF(const fs::path& path)
     return;
   }
   std::set<std::uint64_t> seen;
-  for (int d = 0; d < MaxDirectories && directory != 0 && seen.insert(directory).second; ++d)
+  std::uint64_t walked = 0; // entries read, bounded: directories may overlap
+  for (int d = 0; directory != 0 && walked < MaxEntries; ++d)
   {
+    if (!seen.insert(directory).second)
+    {
+      Refuse(path,
+        "its image directories form a loop: directory " + std::to_string(d) +
+          " is the one at byte " + std::to_string(directory) +
+          " again, which ITK's TIFF reader would count forever");
+    }
     std::uint64_t entries = 0;
     if (!file.Get(directory, big ? 8 : 2, entries))
     {
       return;
     }
     const std::uint64_t first = directory + (big ? 8 : 2);
-    for (std::uint64_t e = 0; e < entries; ++e)
+    for (std::uint64_t e = 0; e < entries; ++e, ++walked)
     {
       const std::uint64_t at = first + e * static_cast<std::uint64_t>(entrySize);
       std::uint64_t tag = 0;

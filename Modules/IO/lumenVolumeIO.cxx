@@ -5,12 +5,12 @@
 // then through the ITK->VTK hand-over of lumenITKVTKBridge.h.
 #include "lumenVolumeIO.h"
 
+#include "lumenBMPCheck.h"
 #include "lumenDicomCheck.h"
 #include "lumenError.h"
 #include "lumenITKVTKBridge.h"
 #include "lumenLog.h"
 #include "lumenOutput.h"
-#include "lumenBMPCheck.h"
 #include "lumenPNGCheck.h"
 #include "lumenTIFFCheck.h"
 #include "lumenVolumeSize.h"
@@ -440,9 +440,15 @@ vtkSmartPointer<vtkImageData> ReadImageFile(
   CerrCapture cerr;
   try
   {
-    if (ext == ".bmp") // before CanReadFile, which refuses a newer header without saying so
+    // Before CanReadFile: BMPImageIO's refuses a newer header without saying so, and
+    // TIFFImageIO's loops forever on a chain of directories that loops.
+    if (ext == ".bmp")
     {
       detail::CheckBMP(path);
+    }
+    if (ext == ".tif" || ext == ".tiff")
+    {
+      detail::CheckTIFF(path);
     }
     if (!io->CanReadFile(name.c_str()))
     {
@@ -452,10 +458,6 @@ vtkSmartPointer<vtkImageData> ReadImageFile(
     if (ext == ".png")
     {
       detail::CheckPNG(path);
-    }
-    if (ext == ".tif" || ext == ".tiff")
-    {
-      detail::CheckTIFF(path);
     }
     std::uint64_t announced = 0;
     if (ext == ".nrrd" || ext == ".nhdr")
@@ -654,6 +656,10 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
       {
         detail::CheckBMP(file);
       }
+      if (Extension(file) == ".tif" || Extension(file) == ".tiff")
+      {
+        detail::CheckTIFF(file);
+      }
       if (!io->CanReadFile(name.c_str()))
       {
         throw Error("cannot read slice " + Quoted(file) +
@@ -662,10 +668,6 @@ vtkSmartPointer<vtkImageData> ReadStack(const fs::path& folder, std::vector<fs::
       if (Extension(file) == ".png")
       {
         detail::CheckPNG(file);
-      }
-      if (Extension(file) == ".tif" || Extension(file) == ".tiff")
-      {
-        detail::CheckTIFF(file);
       }
       io->SetFileName(name);
       io->ReadImageInformation();

@@ -165,6 +165,15 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
                   Meta(ExplicitLE) + Explicit(0x0028, 0x0010, "UT", "\2\0"s, 2) +
                     Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
     "element (0028,0010) at byte 174 has VR 'UT'; DICOM gives it VR 'US' (GDCM aborts on it)");
+  // GDCM's ImageCodec asserts on fewer bits stored than allocated but at 8, 16 or 32 allocated.
+  ExpectRefused(
+    Write(scratch, "bits24.dcm",
+      Meta(ExplicitLE) + Explicit(0x0028, 0x0100, "US", "\x18\0"s) +
+        Explicit(0x0028, 0x0101, "US", "\x10\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
+    "its pixels have 24 bits allocated and 16 stored");
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "bits12.dcm",
+    Meta(ExplicitLE) + Explicit(0x0028, 0x0100, "US", "\x10\0"s) +
+      Explicit(0x0028, 0x0101, "US", "\x0c\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s))));
   // GDCM's ExplicitDataElement asserts on an undefined length but on SQ, UN and pixel data.
   ExpectRefused(Write(scratch, "undefined-ut.dcm",
                   Meta(ExplicitLE) + Explicit(0x0008, 0x4100, "UT", "", Undefined) +

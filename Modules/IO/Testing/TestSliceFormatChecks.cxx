@@ -247,6 +247,11 @@ TEST(TIFFCheck, ASCIIValuesITKWouldReadPastAreRefused)
   ExpectRefused(
     Write(folder, "short-date.tif", MakeTIFF(306, 2, Text(std::string("2026:12:17") + '\0'))),
     "its DateTime (tag 306) in image directory 0 has a count of 11; TIFF gives it 20 bytes");
+  // A directory whose next directory is itself: ITK's CanReadFile never returned.
+  Bytes loop = MakeTIFF(65000, 2, { 0 });
+  loop[8 + 2 + 12 * 9] = 8;
+  ExpectRefused(Write(folder, "loop.tif", loop),
+    "its image directories form a loop: directory 1 is the one at byte 8 again");
   // libtiff returns DotRange through two pointers; ITK passes one.
   ExpectRefused(Write(folder, "dot-range.tif", MakeTIFF(336, 3, { 0, 0, 255, 0 })),
     "it holds a DotRange (tag 336) in image directory 0");
