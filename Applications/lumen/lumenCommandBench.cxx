@@ -200,6 +200,18 @@ std::vector<Row> Rows()
     "BM_LumenIndexBuild/rings:2000/iterations:1", "", "", false, 0.0 });
   rows.push_back(
     { "B-spline fit, 500 centroids", "BenchmarkPath", "BM_LumenSplineFit500", "", "", true, 0.0 });
+  for (const char* rings : { "1000", "2000" })
+  {
+    const std::string r = rings;
+    const std::string t = r == "1000" ? "668,000" : "4,000,000";
+    const std::string tail = "/rings:" + r + "/iterations:5/repeats:5";
+    rows.push_back({ "mesh topology check (pieces, holes, winding), " + t + " triangles",
+      "BenchmarkMeshRead", "BM_DescribeTopology" + tail, "BM_ReadMesh" + tail,
+      "reading the mesh's VTP", r == "1000", 0.0 });
+    rows.push_back(
+      { "whole mesh check of path and texture, " + t + " triangles", "BenchmarkMeshRead",
+        "BM_CheckSurfaceMesh" + tail, "BM_ReadMesh" + tail, "reading the mesh's VTP", false, 0.0 });
+  }
   AddPhantomAndSegmentationRows(rows);
   AddRenderingRows(rows);
   rows.push_back({ "lumen run phantom --size medium, end to end", "lumen",

@@ -136,9 +136,9 @@ void Tubes(benchmark::internal::Benchmark* b)
 
 } // namespace
 
-BENCHMARK(BM_ReadMesh)->Apply(Tubes)->Iterations(5)->Repetitions(3);
-BENCHMARK(BM_DescribeTopology)->Apply(Tubes)->Iterations(5)->Repetitions(3);
-BENCHMARK(BM_CheckSurfaceMesh)->Apply(Tubes)->Iterations(5)->Repetitions(3);
-BENCHMARK(BM_TopologyOnGraph)->Apply(Tubes)->Iterations(5)->Repetitions(3);
+BENCHMARK(BM_ReadMesh)->Apply(Tubes)->Iterations(5)->Repetitions(5);
+BENCHMARK(BM_DescribeTopology)->Apply(Tubes)->Iterations(5)->Repetitions(5);
+BENCHMARK(BM_CheckSurfaceMesh)->Apply(Tubes)->Iterations(5)->Repetitions(5);
+BENCHMARK(BM_TopologyOnGraph)->Apply(Tubes)->Iterations(5)->Repetitions(5);
 
 LUMEN_BENCHMARK_MAIN();
