@@ -99,6 +99,13 @@ bool UndefinedLengthAllowed(unsigned group, unsigned element, const char vr[2])
     (group == 0x7FE1 && element == 0x1060 && v == "OB");
 }
 
+/// Whether GDCM's VR::GetVRTypeFromFile reads these two bytes as a VR: a known one, or any two
+/// printable ASCII characters, which it reads as UN.
+bool IsPrintableVR(const unsigned char* bytes)
+{
+  return bytes[0] >= ' ' && bytes[0] <= '~' && bytes[1] >= ' ' && bytes[1] <= '~';
+}
+
 /// "??", the name GDCM's VR table gives its INVALID VR.
 bool IsInvalidVR(const unsigned char* bytes)
 {
@@ -140,6 +147,14 @@ public:
       return;
     }
     this->Walk(at);
+    if (this->FirstWithoutVR != NoElement && !this->Swap)
+    {
+      // GDCM reads an explicit VR data set whose element has no valid VR first as if such
+      // elements had a 16-bit length after their two VR bytes (VR16ExplicitDataElement), and
+      // only when that fails as implicit VR ones: the walk follows both readings.
+      this->VR16From = this->FirstWithoutVR;
+      this->Walk(at);
+    }
     this->CheckBits();
   }
 
@@ -292,14 +307,16 @@ private:
           " has VR '?"
           "?', which GDCM reads as its invalid VR and aborts on");
       }
-      // GDCM reads an element without a valid VR as implicit VR, and so does this walk.
-      const bool explicitVR = this->ExplicitVR && IsVR(b + 4);
+      // GDCM reads two printable characters as a VR (an unknown one as UN), and an element
+      // without one first as VR16 and then as implicit VR (see Run), and so does this walk.
+      const bool explicitVR = this->ExplicitVR && IsPrintableVR(b + 4);
       const char vr[2] = { static_cast<char>(b[4]), static_cast<char>(b[5]) };
       std::uint64_t value = at + 8;
       std::uint32_t length = 0;
       // GDCM reads a VR that DICOM does not define (in the data set; the file meta group's are
       // refused above) as UN: two reserved bytes and a 32-bit length, which it then allocates
-      // and clears, 1.3 GB for the "MONO" of a Photometric Interpretation written with VR 'FS'.
+      // and clears, 1.3 GB for the "MONO" of a Photometric Interpretation written with VR 'FS',
+      // and as much for the "0.1." of a UID read as an element with VR '82'.
       const bool unknownVR = explicitVR && !IsKnownVR(b + 4);
       const char* attributeVR = explicitVR ? AttributeVR(group, element) : nullptr;
       if (attributeVR && std::string(vr, vr + 2) != attributeVR && std::string(vr, vr + 2) != "UN")
@@ -308,7 +325,16 @@ private:
           " has VR '" + std::string(vr, vr + 2) + "'; DICOM gives it VR '" + attributeVR +
           "' (GDCM aborts on it)");
       }
-      if (!explicitVR)
+      if (this->ExplicitVR && !explicitVR && this->FirstWithoutVR == NoElement)
+      {
+        this->FirstWithoutVR = at;
+      }
+      const bool vr16 = !explicitVR && this->ExplicitVR && at >= this->VR16From;
+      if (vr16)
+      {
+        length = this->D16(b + 6); // GDCM's first reading: two VR bytes and a 16-bit length
+      }
+      else if (!explicitVR)
       {
         length = this->D32(b + 4);
       }
@@ -350,6 +376,10 @@ private:
         at = value; // a sequence (or pixel data) whose items follow
         continue;
       }
+      if (length > this->Size - value && vr16)
+      {
+        return; // GDCM's VR16 reading fails here (at most 64 KB read) and reads the file again
+      }
       if (length > this->Size - value)
       {
         this->Fail(group, element, at, length, value,
@@ -361,9 +391,9 @@ private:
       {
         this->TransferSyntax(value, length);
       }
-      if (group == 0x0028 && element == 0x0002 && length == 2)
+      if (group == 0x0028 && element == 0x0002)
       {
-        this->SamplesPerPixel(at, value);
+        this->SamplesPerPixel(at, value, length);
       }
       if (group == 0x0028 && (element == 0x0100 || element == 0x0101) && length == 2)
       {
@@ -434,15 +464,18 @@ private:
     }
   }
 
-  /// (0028,0002) Samples per Pixel: GDCM asserts (and so aborts) on more than 4.
-  void SamplesPerPixel(std::uint64_t at, std::uint64_t value)
+  /// (0028,0002) Samples per Pixel: GDCM's PixelFormat asserts (and so aborts) on any count
+  /// but 1, 3 and 4, an empty value (read as 0) included.
+  void SamplesPerPixel(std::uint64_t at, std::uint64_t value, std::uint32_t length)
   {
     unsigned char v[2] = {};
-    this->Read(value, v, 2);
-    if (this->D16(v) > 4)
+    const bool read = length != UndefinedLength && length >= 2 && this->Read(value, v, 2);
+    const unsigned samples = read ? this->D16(v) : 0;
+    if (samples != 1 && samples != 3 && samples != 4)
     {
       this->Refuse("element (0028,0002) at byte " + std::to_string(at) + " gives " +
-        std::to_string(this->D16(v)) + " samples per pixel; DICOM images have 1, 3 or 4");
+        (read ? std::to_string(samples) : std::string("no")) +
+        " samples per pixel; DICOM images have 1, 3 or 4");
     }
   }
 
@@ -470,8 +503,12 @@ private:
   bool StopAfterMeta = false; // deflated: the data set is compressed
   bool BigEndian = false;     // explicit VR big endian (retired, still read by GDCM)
   bool Swap = false;          // the walk is in a big endian data set
-  int BitsAllocated = -1;     // the first (0028,0100), -1 when none
-  int BitsStored = -1;        // the first (0028,0101), -1 when none
+  static constexpr std::uint64_t NoElement = ~std::uint64_t(0);
+  std::uint64_t FirstWithoutVR = NoElement; // the first element of an explicit VR data set
+                                            // without a valid VR, where GDCM's reading forks
+  std::uint64_t VR16From = NoElement;       // from here on read as GDCM's VR16 reader would
+  int BitsAllocated = -1;                   // the first (0028,0100), -1 when none
+  int BitsStored = -1;                      // the first (0028,0101), -1 when none
 };
 
 } // namespace

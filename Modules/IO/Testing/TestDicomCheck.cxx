@@ -165,6 +165,36 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
                   Meta(ExplicitLE) + Explicit(0x0028, 0x0010, "UT", "\2\0"s, 2) +
                     Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
     "element (0028,0010) at byte 174 has VR 'UT'; DICOM gives it VR 'US' (GDCM aborts on it)");
+  // An element without a VR in an explicit VR data set: GDCM reads on as if such elements had
+  // two VR bytes and a 16-bit length, and only when that fails as implicit VR. Read the first
+  // way, (0009,0010) is 8 bytes long and an OB of 1 GB follows, which GDCM allocated; read the
+  // second way, the file is whole.
+  const std::string fork = Implicit(0x0009, 0x0010, 14, "") + "\x10\x00\x10\x00OB\0\0"s +
+    "\0\0\0\x40\0\0"s + Explicit(0x0008, 0x0060, "CS", "CT");
+  ExpectRefused(Write(scratch, "vr16.dcm", Meta(ExplicitLE) + fork),
+    "element (0010,0010) at byte 182 announces 1073741824 bytes");
+  // A 16-bit length past the end on that reading is where GDCM's VR16 reading stops.
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "vr16-short.dcm",
+    Meta(ExplicitLE) + Implicit(0x0009, 0x0010, 14, "") + "\x11\0\x10\0xx\xff\xff"s +
+      std::string(6, '\0') + Explicit(0x0008, 0x0060, "CS", "CT"))));
+  // ... and on 2 samples per pixel, or none.
+  ExpectRefused(Write(scratch, "spp2.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0028, 0x0002, "US", "\2\0"s) +
+                    Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
+    "element (0028,0002) at byte 174 gives 2 samples per pixel");
+  ExpectRefused(Write(scratch, "spp0.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0028, 0x0002, "US", "") +
+                    Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
+    "element (0028,0002) at byte 174 gives no samples per pixel");
+  // A VR of two printable characters DICOM does not define is UN to GDCM: a 32-bit length.
+  ExpectRefused(Write(scratch, "vr-digits.dcm",
+                  Meta(ExplicitLE) +
+                    "\x31\x2e\x32\x2e"
+                    "82"
+                    "6."
+                    "0.1."s +
+                    "CT"),
+    "element (2E31,2E32) at byte 174 has VR '82', which DICOM does not define; read as UN");
   // GDCM's ImageCodec asserts on fewer bits stored than allocated but at 8, 16 or 32 allocated.
   ExpectRefused(
     Write(scratch, "bits24.dcm",
