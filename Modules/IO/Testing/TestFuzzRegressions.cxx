@@ -129,49 +129,6 @@ TEST(FuzzRegressions, PngSliceWithABadIHDRChecksumIsRefused)
   ExpectRefusal([&] { lumen::io::ReadVolume(slice); }, slice, "IHDR: CRC error");
 }
 
-// Two copies of a BMP slice (the fuzz target's selector: BMP, two slices) whose 40-byte header
-// asks for RLE8 compression at 24 bits per pixel: BMPImageIO::Read decoded it as RLE8 through an
-// empty palette and wrote outside the image (SEGV).
-TEST(FuzzRegressions, BmpSliceWithRLE8At24BitsIsRefused)
-{
-  std::ifstream stream(Corpus / "slices" / "regression-itk-bmp-rle-24bit-segv", std::ios::binary);
-  const std::string bytes(
-    (std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
-  ASSERT_FALSE(bytes.empty());
-  ASSERT_EQ(bytes[0], '\x05');
-  lumen::test::ScratchFolder scratch;
-  for (const char* name : { "slice0.bmp", "slice1.bmp" })
-  {
-    std::ofstream(scratch / name, std::ios::binary) << bytes.substr(1);
-  }
-  lumen::io::VolumeReadOptions options;
-  options.StackSpacing = std::array<double, 3>{ 0.5, 0.5, 1.0 };
-  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path(), options); }, scratch / "slice0.bmp",
-    "compression 1 at 24 bits per pixel");
-}
-
-// Three copies of a TIFF slice (the fuzz target's selector: TIFF, three slices) with a tag
-// libtiff does not know, 64771, of type ASCII and one byte that is not NUL: ITK's
-// TIFFImageIO::ReadTIFFTags copied it with strlen, past libtiff's one-byte buffer.
-TEST(FuzzRegressions, TiffSliceWithAnUnterminatedOneByteASCIITagIsRefused)
-{
-  std::ifstream stream(
-    Corpus / "slices" / "regression-itk-tiff-ascii-tag-overflow", std::ios::binary);
-  const std::string bytes(
-    (std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
-  ASSERT_FALSE(bytes.empty());
-  ASSERT_EQ(bytes[0], '\x0a');
-  lumen::test::ScratchFolder scratch;
-  for (const char* name : { "slice0.tif", "slice1.tif", "slice2.tif" })
-  {
-    std::ofstream(scratch / name, std::ios::binary) << bytes.substr(1);
-  }
-  lumen::io::VolumeReadOptions options;
-  options.StackSpacing = std::array<double, 3>{ 0.5, 0.5, 1.0 };
-  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path(), options); }, scratch / "slice0.tif",
-    "tag 64771 in image directory 0 holds a one-byte ASCII value");
-}
-
 // Every slice-stack regression input, written as the fuzz target writes it: its first byte picks
 // the slices' format (PNG, BMP, TIFF, JPEG) and how many copies the folder holds.
 TEST(FuzzRegressions, SliceFilesThatCrashedAreRefusedOnOneLine)
