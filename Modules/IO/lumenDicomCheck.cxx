@@ -309,7 +309,10 @@ private:
       }
       // GDCM reads two printable characters as a VR (an unknown one as UN), and an element
       // without one first as VR16 and then as implicit VR (see Run), and so does this walk.
-      const bool explicitVR = this->ExplicitVR && IsPrintableVR(b + 4);
+      // In the file meta group GDCM takes only a known VR for one (an element without one makes
+      // it read the group as implicit VR).
+      const bool explicitVR =
+        this->ExplicitVR && (metaGroup ? IsKnownVR(b + 4) : IsPrintableVR(b + 4));
       const char vr[2] = { static_cast<char>(b[4]), static_cast<char>(b[5]) };
       std::uint64_t value = at + 8;
       std::uint32_t length = 0;

@@ -186,6 +186,11 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
                   Meta(ExplicitLE) + Explicit(0x0028, 0x0002, "US", "") +
                     Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
     "element (0028,0002) at byte 174 gives no samples per pixel");
+  // In the file meta group GDCM reads an element without a known VR as implicit VR.
+  ExpectRefused(Write(scratch, "meta-vr.dcm",
+                  std::string(128, '\0') + "DICM" + "\2\0\0\0Uw\4\0t\0\0\0"s +
+                    Explicit(0x0002, 0x0010, "UI", ExplicitLE)),
+    "element (0002,0000) at byte 132 announces 292693 bytes");
   // A VR of two printable characters DICOM does not define is UN to GDCM: a 32-bit length.
   ExpectRefused(Write(scratch, "vr-digits.dcm",
                   Meta(ExplicitLE) +
