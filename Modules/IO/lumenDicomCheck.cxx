@@ -3,9 +3,11 @@
 #include "lumenError.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -156,6 +158,7 @@ public:
       this->Walk(at);
     }
     this->CheckBits();
+    this->CheckPalette();
   }
 
 private:
@@ -402,6 +405,10 @@ private:
       {
         this->KeepBits(element, value);
       }
+      if (group == 0x0028)
+      {
+        this->KeepPalette(element, value, length);
+      }
       at = value + (this->EntersValue(explicitVR, vr, value, length) ? 0 : length);
     }
   }
@@ -467,6 +474,78 @@ private:
     }
   }
 
+  /// Keeps the first Photometric Interpretation (0028,0004) and, per colour, the first palette
+  /// descriptor (0028,1101-1103), lookup table length (0028,1201-1203) and segmented table
+  /// (0028,1221-1223).
+  void KeepPalette(unsigned element, std::uint64_t value, std::uint32_t length)
+  {
+    if (length == UndefinedLength || length > this->Size - value)
+    {
+      return;
+    }
+    if (element == 0x0004 && !this->Photometric)
+    {
+      std::string text(std::min<std::uint32_t>(length, 64), '\0');
+      this->Read(value, reinterpret_cast<unsigned char*>(text.data()), text.size());
+      this->Photometric = text;
+    }
+    for (unsigned c = 0; c < 3; ++c)
+    {
+      unsigned char d[6] = {};
+      if (element == 0x1101 + c && !this->PaletteDescriptor[c] && length >= 6 &&
+        this->Read(value, d, 6))
+      {
+        this->PaletteDescriptor[c] =
+          std::array<unsigned, 3>{ this->D16(d), this->D16(d + 2), this->D16(d + 4) };
+      }
+      if (element == 0x1201 + c && !this->PaletteData[c])
+      {
+        this->PaletteData[c] = length;
+      }
+      if (element == 0x1221 + c)
+      {
+        this->PaletteSegmented[c] = true;
+      }
+    }
+  }
+
+  /// GDCM's PixmapReader takes a Photometric Interpretation that is a prefix of "PALETTE COLOR"
+  /// for one, and then asserts (and so aborts) unless each colour has a lookup table whose
+  /// length its descriptor gives, or a segmented one.
+  void CheckPalette() const
+  {
+    if (!this->Photometric)
+    {
+      return;
+    }
+    std::string pi = this->Photometric->substr(0, this->Photometric->find('\0'));
+    pi.erase(0, std::min(pi.find_first_not_of(' '), pi.size()));
+    pi.erase(pi.find_last_not_of(' ') + 1);
+    const std::string palette = "PALETTE COLOR";
+    if (pi.empty() || palette.compare(0, pi.size(), pi) != 0)
+    {
+      return;
+    }
+    static const char* const Colours[] = { "red", "green", "blue" };
+    for (unsigned c = 0; c < 3; ++c)
+    {
+      if (this->PaletteSegmented[c] && !this->PaletteData[c])
+      {
+        continue;
+      }
+      const auto& d = this->PaletteDescriptor[c];
+      const std::uint64_t expected = d ? std::uint64_t((*d)[0] ? (*d)[0] : 65536) * (*d)[2] / 8 : 0;
+      if (!this->PaletteData[c] || !d || expected != *this->PaletteData[c])
+      {
+        std::ostringstream tag;
+        tag << std::hex << std::uppercase << (0x1101 + c);
+        this->Refuse(std::string("a PALETTE COLOR image whose ") + Colours[c] +
+          " lookup table is missing or not the length its descriptor (0028," + tag.str() +
+          ") gives (GDCM aborts on it)");
+      }
+    }
+  }
+
   /// (0028,0002) Samples per Pixel: GDCM's PixelFormat asserts (and so aborts) on any count
   /// but 1, 3 and 4, an empty value (read as 0) included.
   void SamplesPerPixel(std::uint64_t at, std::uint64_t value, std::uint32_t length)
@@ -510,8 +589,12 @@ private:
   std::uint64_t FirstWithoutVR = NoElement; // the first element of an explicit VR data set
                                             // without a valid VR, where GDCM's reading forks
   std::uint64_t VR16From = NoElement;       // from here on read as GDCM's VR16 reader would
-  int BitsAllocated = -1;                   // the first (0028,0100), -1 when none
-  int BitsStored = -1;                      // the first (0028,0101), -1 when none
+  std::optional<std::string> Photometric;   // the first (0028,0004)
+  std::optional<std::array<unsigned, 3>> PaletteDescriptor[3]; // (0028,1101-1103)
+  std::optional<std::uint32_t> PaletteData[3];                 // lengths of (0028,1201-1203)
+  bool PaletteSegmented[3] = { false, false, false };          // (0028,1221-1223) present
+  int BitsAllocated = -1; // the first (0028,0100), -1 when none
+  int BitsStored = -1;    // the first (0028,0101), -1 when none
 };
 
 } // namespace

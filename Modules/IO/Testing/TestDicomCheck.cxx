@@ -200,6 +200,25 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
                     "0.1."s +
                     "CT"),
     "element (2E31,2E32) at byte 174 has VR '82', which DICOM does not define; read as UN");
+  // GDCM's PixmapReader asserts on a PALETTE COLOR image without its colour lookup tables (a
+  // prefix of the name is taken for it).
+  ExpectRefused(Write(scratch, "palette.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0028, 0x0004, "CS", "PALETTE COL ") +
+                    Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
+    "a PALETTE COLOR image whose red lookup table is missing or not the length its descriptor "
+    "(0028,1101) gives");
+  std::string tables;
+  for (unsigned c = 0; c < 3; ++c)
+  {
+    tables += Explicit(0x0028, 0x1101 + c, "US", "\4\0\0\0\x10\0"s); // 4 entries of 16 bits
+  }
+  for (unsigned c = 0; c < 3; ++c)
+  {
+    tables += Explicit(0x0028, 0x1201 + c, "OW", std::string(8, '\x7f'));
+  }
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "palette-whole.dcm",
+    Meta(ExplicitLE) + Explicit(0x0028, 0x0004, "CS", "PALETTE COLOR ") + tables +
+      Explicit(0x7FE0, 0x0010, "OW", "\0\0"s))));
   // GDCM's ImageCodec asserts on fewer bits stored than allocated but at 8, 16 or 32 allocated.
   ExpectRefused(
     Write(scratch, "bits24.dcm",
