@@ -401,7 +401,8 @@ private:
       {
         this->SamplesPerPixel(at, value, length);
       }
-      if (group == 0x0028 && (element == 0x0100 || element == 0x0101) && length == 2)
+      if (group == 0x0028 && (element == 0x0100 || element == 0x0101 || element == 0x0103) &&
+        length == 2)
       {
         this->KeepBits(element, value);
       }
@@ -451,7 +452,9 @@ private:
   /// which come before any icon image's in tag order.
   void KeepBits(unsigned element, std::uint64_t value)
   {
-    int& kept = element == 0x0100 ? this->BitsAllocated : this->BitsStored;
+    int& kept = element == 0x0100 ? this->BitsAllocated
+      : element == 0x0101         ? this->BitsStored
+                                  : this->PixelRepresentation;
     unsigned char v[2] = {};
     if (kept < 0 && this->Read(value, v, 2))
     {
@@ -463,14 +466,26 @@ private:
   /// alone); for any other count that differs from Bits Stored its ImageCodec asserts.
   void CheckBits() const
   {
-    const int allocated = this->BitsAllocated;
-    if (allocated >= 0 && this->BitsStored >= 0 && allocated != this->BitsStored &&
-      allocated != 8 && allocated != 16 && allocated != 32)
+    // As GDCM's PixelFormat reads them: bit masks for counts, no bits allocated for 8, and bits
+    // stored of 0 or more than allocated for as many as allocated.
+    const auto count = [](int bits) {
+      return bits == 0xFFFF ? 16 : bits == 0x0FFF ? 12 : bits == 0x00FF ? 8 : bits;
+    };
+    const int allocated = this->BitsAllocated < 0 ? 8 : count(this->BitsAllocated);
+    int stored = this->BitsStored < 0 ? allocated : count(this->BitsStored);
+    stored = stored == 0 || stored > allocated ? allocated : stored;
+    if (allocated != 0 && allocated != stored && allocated != 8 && allocated != 16 &&
+      allocated != 32)
     {
       this->Refuse("its pixels have " + std::to_string(allocated) + " bits allocated and " +
-        std::to_string(this->BitsStored) +
+        std::to_string(stored) +
         " stored; GDCM reads fewer bits stored than allocated only at 8, 16 or 32 bits allocated "
         "(and aborts on this)");
+    }
+    if (allocated == 1 && this->PixelRepresentation > 0)
+    {
+      this->Refuse("its pixels are of 1 bit and signed (pixel representation " +
+        std::to_string(this->PixelRepresentation) + "); GDCM aborts on that");
     }
   }
 
@@ -593,8 +608,9 @@ private:
   std::optional<std::array<unsigned, 3>> PaletteDescriptor[3]; // (0028,1101-1103)
   std::optional<std::uint32_t> PaletteData[3];                 // lengths of (0028,1201-1203)
   bool PaletteSegmented[3] = { false, false, false };          // (0028,1221-1223) present
-  int BitsAllocated = -1; // the first (0028,0100), -1 when none
-  int BitsStored = -1;    // the first (0028,0101), -1 when none
+  int BitsAllocated = -1;       // the first (0028,0100), -1 when none
+  int PixelRepresentation = -1; // the first (0028,0103), -1 when none
+  int BitsStored = -1;          // the first (0028,0101), -1 when none
 };
 
 } // namespace

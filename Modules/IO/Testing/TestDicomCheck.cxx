@@ -225,6 +225,15 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
       Meta(ExplicitLE) + Explicit(0x0028, 0x0100, "US", "\x18\0"s) +
         Explicit(0x0028, 0x0101, "US", "\x10\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
     "its pixels have 24 bits allocated and 16 stored");
+  ExpectRefused(
+    Write(scratch, "bit-signed.dcm",
+      Meta(ExplicitLE) + Explicit(0x0028, 0x0100, "US", "\1\0"s) +
+        Explicit(0x0028, 0x0103, "US", "\1\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
+    "its pixels are of 1 bit and signed");
+  // Bits stored above bits allocated are read as allocated, as GDCM reads them.
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "bits-over.dcm",
+    Meta(ExplicitLE) + Explicit(0x0028, 0x0100, "US", "\x0c\0"s) +
+      Explicit(0x0028, 0x0101, "US", "\x10\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s))));
   EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "bits12.dcm",
     Meta(ExplicitLE) + Explicit(0x0028, 0x0100, "US", "\x10\0"s) +
       Explicit(0x0028, 0x0101, "US", "\x0c\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s))));
