@@ -474,6 +474,14 @@ private:
     const int allocated = this->BitsAllocated < 0 ? 8 : count(this->BitsAllocated);
     int stored = this->BitsStored < 0 ? allocated : count(this->BitsStored);
     stored = stored == 0 || stored > allocated ? allocated : stored;
+    if (allocated != 0 && allocated != 1 && allocated != 8 && allocated != 12 && allocated != 16 &&
+      allocated != 32 && allocated != 64)
+    {
+      // 24 GDCM reads as 8-bit RGB whatever the samples per pixel, overrunning the image's
+      // buffer; other counts as an unknown pixel type.
+      this->Refuse("its pixels have " + std::to_string(allocated) +
+        " bits allocated; GDCM reads 1, 8, 12, 16, 32 or 64");
+    }
     if (allocated != 0 && allocated != stored && allocated != 8 && allocated != 16 &&
       allocated != 32)
     {

@@ -224,7 +224,12 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
     Write(scratch, "bits24.dcm",
       Meta(ExplicitLE) + Explicit(0x0028, 0x0100, "US", "\x18\0"s) +
         Explicit(0x0028, 0x0101, "US", "\x10\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
-    "its pixels have 24 bits allocated and 16 stored");
+    "its pixels have 24 bits allocated; GDCM reads 1, 8, 12, 16, 32 or 64");
+  ExpectRefused(
+    Write(scratch, "bits12-8.dcm",
+      Meta(ExplicitLE) + Explicit(0x0028, 0x0100, "US", "\x0c\0"s) +
+        Explicit(0x0028, 0x0101, "US", "\x08\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s)),
+    "its pixels have 12 bits allocated and 8 stored");
   ExpectRefused(
     Write(scratch, "bit-signed.dcm",
       Meta(ExplicitLE) + Explicit(0x0028, 0x0100, "US", "\1\0"s) +
