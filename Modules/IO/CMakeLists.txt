@@ -7,6 +7,7 @@ lumen_add_module(IO
     lumenBMPCheck.cxx
     lumenDicomCheck.cxx
     lumenMeshIO.cxx
+    lumenMetaImageCheck.cxx
     lumenObjBin.cxx
     lumenPNGCheck.cxx
     lumenTextureIO.cxx

@@ -10,6 +10,7 @@
 #include "lumenError.h"
 #include "lumenITKVTKBridge.h"
 #include "lumenLog.h"
+#include "lumenMetaImageCheck.h"
 #include "lumenOutput.h"
 #include "lumenPNGCheck.h"
 #include "lumenTIFFCheck.h"
@@ -440,8 +441,9 @@ vtkSmartPointer<vtkImageData> ReadImageFile(
   CerrCapture cerr;
   try
   {
-    // Before CanReadFile: BMPImageIO's refuses a newer header without saying so, and
-    // TIFFImageIO's loops forever on a chain of directories that loops.
+    // Before CanReadFile: BMPImageIO's refuses a newer header without saying so, TIFFImageIO's
+    // loops forever on a chain of directories that loops, and MetaIO reads an NDims of
+    // billions.
     if (ext == ".bmp")
     {
       detail::CheckBMP(path);
@@ -449,6 +451,10 @@ vtkSmartPointer<vtkImageData> ReadImageFile(
     if (ext == ".tif" || ext == ".tiff")
     {
       detail::CheckTIFF(path);
+    }
+    if (ext == ".mha" || ext == ".mhd")
+    {
+      detail::CheckMetaImageHeader(path);
     }
     if (!io->CanReadFile(name.c_str()))
     {

@@ -96,6 +96,18 @@ void ExpectRefusal(Read read, const fs::path& file, const std::string& why)
 }
 } // namespace
 
+// A MetaImage header announcing NDims = 2999...: MetaIO reads each per-dimension field that
+// many times and ran past the fuzz target's 20 s limit.
+TEST(FuzzRegressions, MetaImageWithBillionsOfDimensionsIsRefusedBeforeMetaIO)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "ndims.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-ndims-timeout", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(input); }, input,
+    "not a valid MetaImage file (NDims = 299999999999999999999999…; an image has 1 to 16 "
+    "dimensions)");
+}
+
 // A face naming vertex 7 of a 4-vertex object: vtk3DSImporter hands it on and vtkStripper's
 // BuildLinks writes outside its link array (SEGV). Found before the 3DS check existed, which now
 // refuses it.

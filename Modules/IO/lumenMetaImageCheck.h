@@ -1,0 +1,29 @@
+// Internal: a look at a MetaImage header before ITK's MetaIO parses it. MetaIO reads each field
+// that has one value per dimension (DimSize, ElementSpacing, Offset, TransformMatrix, ...) as
+// many times as NDims says, without a bound: a header announcing NDims = 2999999999 kept it
+// reading for minutes. This check refuses a count no image has, with one message naming the
+// file.
+#ifndef lumenMetaImageCheck_h
+#define lumenMetaImageCheck_h
+
+#include <filesystem>
+
+namespace lumen
+{
+namespace io
+{
+namespace detail
+{
+
+/// Throws lumen::Error when the MetaImage header (.mha or .mhd) at `path` gives an NDims that is
+/// not a whole number from 1 to MaxMetaImageDimensions.
+void CheckMetaImageHeader(const std::filesystem::path& path);
+
+/// The most dimensions a MetaImage may announce (ITK's own images have at most 6 in practice).
+constexpr int MaxMetaImageDimensions = 16;
+
+} // namespace detail
+} // namespace io
+} // namespace lumen
+
+#endif
