@@ -1,8 +1,9 @@
 // Internal: a look at a MetaImage header before ITK's MetaIO parses it. MetaIO reads each field
 // that has one value per dimension (DimSize, ElementSpacing, Offset, TransformMatrix, ...) as
 // many times as NDims says, without a bound: a header announcing NDims = 2999999999 kept it
-// reading for minutes. This check refuses a count no image has, with one message naming the
-// file.
+// reading for minutes. It inflates compressed voxels until the stream ends or fails, and a zlib
+// stream that asks for a preset dictionary does neither. This check refuses a count no image
+// has, and such a stream, with one message naming the file.
 #ifndef lumenMetaImageCheck_h
 #define lumenMetaImageCheck_h
 
@@ -16,7 +17,8 @@ namespace detail
 {
 
 /// Throws lumen::Error when the MetaImage header (.mha or .mhd) at `path` gives an NDims that is
-/// not a whole number from 1 to MaxMetaImageDimensions.
+/// not a whole number from 1 to MaxMetaImageDimensions, or when its compressed voxels start a
+/// zlib stream with a preset dictionary.
 void CheckMetaImageHeader(const std::filesystem::path& path);
 
 /// The most dimensions a MetaImage may announce (ITK's own images have at most 6 in practice).

@@ -96,6 +96,17 @@ void ExpectRefusal(Read read, const fs::path& file, const std::string& why)
 }
 } // namespace
 
+// A compressed MetaImage whose zlib stream asks for a preset dictionary: MetaIO's inflate loop
+// ends only on the stream's end or an error, and inflate answers "need a dictionary" forever.
+TEST(FuzzRegressions, MetaImageWhoseZlibStreamNeedsADictionaryIsRefusedBeforeMetaIO)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "dictionary.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-zlib-dictionary-hang", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(input); }, input,
+    "its compressed voxels are a zlib stream that needs a preset dictionary");
+}
+
 // A MetaImage header announcing NDims = 2999...: MetaIO reads each per-dimension field that
 // many times and ran past the fuzz target's 20 s limit.
 TEST(FuzzRegressions, MetaImageWithBillionsOfDimensionsIsRefusedBeforeMetaIO)
