@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -22,6 +23,19 @@ namespace
 /// never longer than this.
 constexpr std::size_t MaxHeaderLines = 4096;
 
+/// The whole number `text` starts with; none when it starts with none or passes long long.
+std::optional<long long> ParseWhole(const std::string& text)
+{
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (end == text.c_str() || errno == ERANGE)
+  {
+    return std::nullopt;
+  }
+  return value;
+}
+
 std::string Trim(const std::string& text)
 {
   const auto first = text.find_first_not_of(" \t\r");
@@ -37,8 +51,13 @@ std::string Trim(const std::string& text)
 /// so never ends on a zlib stream that asks for a preset dictionary (inflate returns
 /// Z_NEED_DICT, which is neither). Looks at the first two bytes of the data: in this file after
 /// its header (`name` LOCAL), else in the one data file the header names beside it.
-void CheckCompressedData(const fs::path& path, std::ifstream& header, const std::string& name)
+void CheckCompressedData(const fs::path& path, std::ifstream& header, const std::string& name,
+  const std::optional<long long>& size)
 {
+  // MetaIO allocates the size the header gives before it reads.
+  std::error_code error;
+  const auto bytes = static_cast<long long>(fs::file_size(path, error));
+  const long long left = error ? 0 : bytes - static_cast<long long>(header.tellg());
   unsigned char head[2] = {};
   std::ifstream other;
   std::istream* data = &header;
@@ -51,16 +70,19 @@ void CheckCompressedData(const fs::path& path, std::ifstream& header, const std:
     other.open(path.parent_path() / name, std::ios::binary);
     data = &other;
   }
-  if (!data->read(reinterpret_cast<char*>(head), 2))
-  {
-    return; // MetaIO refuses data that is not there
-  }
-  const bool zlib = (head[0] & 0x0F) == 8 && ((head[0] << 8) | head[1]) % 31 == 0;
+  const bool read = static_cast<bool>(data->read(reinterpret_cast<char*>(head), 2));
+  const bool zlib = read && (head[0] & 0x0F) == 8 && ((head[0] << 8) | head[1]) % 31 == 0;
   if (zlib && (head[1] & 0x20))
   {
     throw Error("cannot read " + Quoted(path) +
       ": not a valid MetaImage file (its compressed voxels are a zlib stream that needs a preset "
       "dictionary, which MetaImage never gives)");
+  }
+  if (name == "LOCAL" && size && (*size <= 0 || *size > left))
+  {
+    throw Error("cannot read " + Quoted(path) +
+      ": not a valid MetaImage file (CompressedDataSize = " + std::to_string(*size) + ", but " +
+      std::to_string(left) + " bytes follow its header)");
   }
 }
 
@@ -75,6 +97,7 @@ void CheckMetaImageHeader(const fs::path& path)
   }
   std::string line;
   bool compressed = false;
+  std::optional<long long> compressedSize;
   for (std::size_t n = 0; n < MaxHeaderLines && std::getline(file, line); ++n)
   {
     const auto equals = line.find('=');
@@ -88,11 +111,23 @@ void CheckMetaImageHeader(const fs::path& path)
       const std::string value = Trim(line.substr(equals + 1));
       compressed = value == "True" || value == "true" || value == "TRUE" || value == "1";
     }
+    if (key == "CompressedDataSize")
+    {
+      compressedSize = ParseWhole(Trim(line.substr(equals + 1)));
+    }
     if (key == "ElementDataFile")
     {
+      // MetaIO reads the value as a C string: up to its first NUL.
+      std::string name = line.substr(equals + 1);
+      name = Trim(name.substr(0, name.find('\0')));
+      if (name.empty())
+      {
+        throw Error("cannot read " + Quoted(path) +
+          ": not a valid MetaImage file (its ElementDataFile names no voxel data)");
+      }
       if (compressed)
       {
-        CheckCompressedData(path, file, Trim(line.substr(equals + 1)));
+        CheckCompressedData(path, file, name, compressedSize);
       }
       return;
     }
@@ -101,10 +136,8 @@ void CheckMetaImageHeader(const fs::path& path)
       continue;
     }
     const std::string value = Trim(line.substr(equals + 1));
-    errno = 0;
-    char* end = nullptr;
-    const long long dims = std::strtoll(value.c_str(), &end, 10);
-    if (end == value.c_str() || errno == ERANGE || dims < 1 || dims > MaxMetaImageDimensions)
+    const std::optional<long long> dims = ParseWhole(value);
+    if (!dims || *dims < 1 || *dims > MaxMetaImageDimensions)
     {
       throw Error("cannot read " + Quoted(path) + ": not a valid MetaImage file (NDims = " +
         value.substr(0, 24) + (value.size() > 24 ? "…" : "") + "; an image has 1 to " +

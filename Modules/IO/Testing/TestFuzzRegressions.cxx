@@ -107,6 +107,25 @@ TEST(FuzzRegressions, MetaImageWhoseZlibStreamNeedsADictionaryIsRefusedBeforeMet
     "its compressed voxels are a zlib stream that needs a preset dictionary");
 }
 
+// A compressed MetaImage whose ElementDataFile is NULs before "LOCAL" (so, to MetaIO, empty):
+// MetaIO then asked for 2^63 bytes. And one whose CompressedDataSize passes the file's end,
+// which MetaIO allocates before reading.
+TEST(FuzzRegressions, MetaImageWithoutItsVoxelDataIsRefusedBeforeMetaIO)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "no-data.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-no-data-file-oom", input);
+  ExpectRefusal(
+    [&] { lumen::io::ReadVolume(input); }, input, "its ElementDataFile names no voxel data");
+  const fs::path big = scratch / "big.mha";
+  std::ofstream(big, std::ios::binary)
+    << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
+       "CompressedData = True\nCompressedDataSize = 100000000000\nElementDataFile = LOCAL\n"
+       "x\x9c";
+  ExpectRefusal([&] { lumen::io::ReadVolume(big); }, big,
+    "CompressedDataSize = 100000000000, but 2 bytes follow its header");
+}
+
 // A MetaImage header announcing NDims = 2999...: MetaIO reads each per-dimension field that
 // many times and ran past the fuzz target's 20 s limit.
 TEST(FuzzRegressions, MetaImageWithBillionsOfDimensionsIsRefusedBeforeMetaIO)
