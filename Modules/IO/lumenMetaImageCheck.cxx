@@ -125,6 +125,15 @@ void CheckMetaImageHeader(const fs::path& path)
         throw Error("cannot read " + Quoted(path) +
           ": not a valid MetaImage file (its ElementDataFile names no voxel data)");
       }
+      const bool list = name.find(' ') != std::string::npos || name.find('%') != std::string::npos;
+      std::error_code error;
+      if (name != "LOCAL" && !list && !fs::is_regular_file(path.parent_path() / name, error))
+      {
+        // MetaIO reads on from a stream that failed to open (and asked for 2^63 bytes for
+        // compressed voxels).
+        throw Error("cannot read " + Quoted(path) + ": its voxel data file " +
+          Quoted(path.parent_path() / name) + " does not exist");
+      }
       if (compressed)
       {
         CheckCompressedData(path, file, name, compressedSize);

@@ -117,6 +117,11 @@ TEST(FuzzRegressions, MetaImageWithoutItsVoxelDataIsRefusedBeforeMetaIO)
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-no-data-file-oom", input);
   ExpectRefusal(
     [&] { lumen::io::ReadVolume(input); }, input, "its ElementDataFile names no voxel data");
+  // A data file name of control characters, which does not exist: MetaIO read on from the
+  // stream that failed to open.
+  const fs::path missing = scratch / "missing.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-missing-data-file-oom", missing);
+  ExpectRefusal([&] { lumen::io::ReadVolume(missing); }, missing, "does not exist");
   const fs::path big = scratch / "big.mha";
   std::ofstream(big, std::ios::binary)
     << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
