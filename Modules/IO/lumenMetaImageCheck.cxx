@@ -22,6 +22,8 @@ namespace
 /// The header's text ends at its ElementDataFile line (voxels follow in a .mha); a header is
 /// never longer than this.
 constexpr std::size_t MaxHeaderLines = 4096;
+/// MetaIO's field records hold a name of this many characters (and its NUL).
+constexpr std::size_t MaxNameLength = 254;
 
 /// The whole number `text` starts with; none when it starts with none or passes long long.
 std::optional<long long> ParseWhole(const std::string& text)
@@ -100,6 +102,15 @@ void CheckMetaImageHeader(const fs::path& path)
   std::optional<long long> compressedSize;
   for (std::size_t n = 0; n < MaxHeaderLines && std::getline(file, line); ++n)
   {
+    // MetaIO reads a field's name up to '=', ':' or the line's end, up to 499 characters, and
+    // copies an unknown one into a record of MaxNameLength + 1.
+    const std::string name = Trim(line.substr(0, line.find_first_of("=:\r")));
+    if (name.size() > MaxNameLength)
+    {
+      throw Error("cannot read " + Quoted(path) + ": not a valid MetaImage file (line " +
+        std::to_string(n + 1) + " has a field name of " + std::to_string(name.size()) +
+        " characters; MetaImage's are at most " + std::to_string(MaxNameLength) + ")");
+    }
     const auto equals = line.find('=');
     if (equals == std::string::npos)
     {

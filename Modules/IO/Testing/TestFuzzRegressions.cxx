@@ -131,6 +131,16 @@ TEST(FuzzRegressions, MetaImageWithoutItsVoxelDataIsRefusedBeforeMetaIO)
     "CompressedDataSize = 100000000000, but 2 bytes follow its header");
 }
 
+// A MetaImage header line of 400 characters before its '=': MetaIO copied the unknown field's
+// name into a record of 255 (a buffer overflow, which the fortified strcpy aborts on).
+TEST(FuzzRegressions, MetaImageWithALongFieldNameIsRefusedBeforeMetaIO)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "long-name.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-long-field-name-overflow", input);
+  ExpectRefusal([&] { lumen::io::ReadVolume(input); }, input, "has a field name of");
+}
+
 // A MetaImage header announcing NDims = 2999...: MetaIO reads each per-dimension field that
 // many times and ran past the fuzz target's 20 s limit.
 TEST(FuzzRegressions, MetaImageWithBillionsOfDimensionsIsRefusedBeforeMetaIO)
