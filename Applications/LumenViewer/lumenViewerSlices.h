@@ -1,7 +1,7 @@
 // The linked slice views: axial, coronal and sagittal slices of the volume (the rendering
 // library's SliceView) beside the 3D view, each through the endoscope's position with a
 // crosshair there and its view direction drawn. While the camera flies they are redrawn one
-// at a time, at most ten times a second and in at most 3 % of the time (TimeBudget), so they
+// at a time, at most ten times a second and in at most 2 % of the time (TimeBudget), so they
 // never eat the 3D view's frame rate. A click reports the point (mm) under
 // the mouse; seeds and the path's ends are drawn where they are.
 #ifndef lumenViewerSlices_h
@@ -82,7 +82,7 @@ private:
   std::optional<rendering::CameraPose> Pose;
   QComboBox* WindowLevel;
   QTimer RedrawTimer;
-  TimeBudget Budget{ 100, 0.03 };
+  TimeBudget Budget{ 100, 0.02 };
   bool Dirty = false;
   std::array<bool, 3> Stale{ false, false, false }; ///< to redraw, one per tick
   int Next = 0;

@@ -85,6 +85,9 @@ View3D::View3D(QWidget* parent)
 
   this->Trackball = vtkSmartPointer<vtkLumenTrackballStyle>::New();
   this->Endoscope = vtkSmartPointer<vtkLumenEndoscopeStyle>::New();
+  // The scene's endoscope planes (Scene::PlaceEndoscope, as the offscreen frames have them), not
+  // the visible props' bounds asked of every chunk at every move.
+  this->Endoscope->AutoClippingRangeOff();
   this->Still = vtkSmartPointer<vtkInteractorStyleUser>::New();
   this->Window->GetInteractor()->SetInteractorStyle(this->Trackball);
   this->Marker = std::make_unique<rendering::CameraMarker>(8.0);

@@ -84,6 +84,7 @@ void vtkLumenEndoscopeStyle::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FieldOfView: " << this->FieldOfView << "\n";
   os << indent << "ConeMargin: " << this->ConeMargin << "\n";
   os << indent << "FastWhileMoving: " << this->FastWhileMoving << "\n";
+  os << indent << "AutoClippingRange: " << this->AutoClippingRange << "\n";
   os << indent << "StillDelay: " << this->StillDelay << "\n";
   os << indent << "MovingResolutionFactor: " << this->MovingResolutionFactor << "\n";
   os << indent << "StillTimer: " << this->StillTimer << "\n";
@@ -241,7 +242,10 @@ void vtkLumenEndoscopeStyle::ApplyCamera()
   {
     renderer->AddLight(this->Headlight);
   }
-  renderer->ResetCameraClippingRange();
+  if (this->AutoClippingRange)
+  {
+    renderer->ResetCameraClippingRange();
+  }
 }
 
 bool vtkLumenEndoscopeStyle::ArmStillTimer()

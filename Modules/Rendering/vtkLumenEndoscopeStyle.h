@@ -100,6 +100,17 @@ public:
   ///@}
 
   ///@{
+  /// Fit the camera's clipping range to the renderer's visible props at every move and in
+  /// ApplyView (vtkRenderer::ResetCameraClippingRange, which asks every actor's mapper for its
+  /// bounds: on a wall drawn as dozens of chunks that is a few per cent of a frame). Off: the
+  /// range is left as the camera has it, e.g. the endoscope's near and far planes that
+  /// lumen::rendering::Scene::PlaceEndoscope sets. Default on.
+  vtkSetMacro(AutoClippingRange, bool);
+  vtkGetMacro(AutoClippingRange, bool);
+  vtkBooleanMacro(AutoClippingRange, bool);
+  ///@}
+
+  ///@{
   /// Milliseconds without a move after which the still picture is drawn. Default 200, range
   /// [1, 10000].
   vtkSetClampMacro(StillDelay, int, 1, 10000);
@@ -165,7 +176,8 @@ protected:
   /// After one of the style's own moves: applies the camera, draws a fast frame and (re)arms
   /// the still timer.
   void Finish();
-  /// The field of view, the headlight and the clipping range on the current renderer's camera.
+  /// The field of view, the headlight and (AutoClippingRange) the clipping range on the current
+  /// renderer's camera.
   void ApplyCamera();
   /// (Re)starts the one-shot still timer; false when the interactor cannot make one.
   bool ArmStillTimer();
@@ -178,6 +190,7 @@ protected:
   double FieldOfView = 110.0;
   double ConeMargin = 10.0;
   bool FastWhileMoving = true;
+  bool AutoClippingRange = true;
   int StillDelay = 200;
   int MovingResolutionFactor = 2;
   int StillTimer = 0; ///< the interactor's id of the armed timer, 0: none
