@@ -49,6 +49,8 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKIOJPEG ITKIOBMP ITKIOTIFF ITKImageIntensity ITKImageGrid ITKVTK ITKImageStatistics)
 # libpng itself (the library ITK's PNG reader uses), for the check of a PNG's header chunks.
 find_package(PNG REQUIRED)
+# zlib, to inflate a deflated DICOM data set as GDCM does, before GDCM reads it.
+find_package(ZLIB REQUIRED)
 
 include(CMake/LumenModule.cmake)
 

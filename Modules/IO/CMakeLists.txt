@@ -6,6 +6,7 @@ lumen_add_module(IO
     lumen3DSCheck.cxx
     lumenBMPCheck.cxx
     lumenDicomCheck.cxx
+    lumenDicomInflate.cxx
     lumenMeshIO.cxx
     lumenMetaImageCheck.cxx
     lumenObjBin.cxx
@@ -42,6 +43,7 @@ lumen_add_module(IO
     ITKniftiio
     ITKIOPNG
     PNG::PNG
+    ZLIB::ZLIB
     ITKIOJPEG
     ITKIOBMP
     ITKIOTIFF)

@@ -1,10 +1,12 @@
 #include "lumenDicomCheck.h"
 
+#include "lumenDicomInflate.h"
 #include "lumenError.h"
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <optional>
@@ -122,9 +124,10 @@ bool IsVR(const unsigned char* bytes)
 class ElementWalker
 {
 public:
-  explicit ElementWalker(const fs::path& path)
+  ElementWalker(const fs::path& path, std::uint64_t limit)
     : Path(path)
     , Stream(path, std::ios::binary)
+    , Limit(limit)
   {
     if (!this->Stream)
     {
@@ -157,11 +160,26 @@ public:
       this->VR16From = this->FirstWithoutVR;
       this->Walk(at);
     }
+    if (this->StopAfterMeta)
+    {
+      this->WalkInflated();
+    }
     this->CheckBits();
     this->CheckPalette();
   }
 
 private:
+  /// A deflated data set: GDCM inflates it and reads it as explicit VR little endian, and so does
+  /// the walk, from the byte where the file meta group ends.
+  void WalkInflated()
+  {
+    this->Inflated = InflateDicomDataSet(this->Path, this->DataSetAt, this->Limit);
+    this->Size = this->Inflated->size();
+    this->ExplicitVR = true;
+    this->Swap = false;
+    this->Walk(0, false);
+  }
+
   /// Whether GDCM reads a file without a preamble as a bare data set, guessed from its first
   /// element as FileMetaInformation::ReadCompat guesses: a first group 0002 or 0008 (0800: big
   /// endian), a private creator (element 0010), a valid VR after any other first tag (big endian
@@ -212,6 +230,11 @@ private:
     {
       return false;
     }
+    if (this->Inflated)
+    {
+      std::memcpy(into, this->Inflated->data() + at, static_cast<std::size_t>(count));
+      return true;
+    }
     this->Stream.seekg(static_cast<std::streamoff>(at));
     this->Stream.read(reinterpret_cast<char*>(into), static_cast<std::streamsize>(count));
     return static_cast<bool>(this->Stream);
@@ -220,6 +243,12 @@ private:
   [[noreturn]] void Refuse(const std::string& why) const
   {
     throw Error("cannot read " + Quoted(this->Path) + ": not a valid DICOM file (" + why + ")");
+  }
+
+  /// Where an element is: its byte in the file, or in the inflated data set.
+  std::string At(std::uint64_t at) const
+  {
+    return " at byte " + std::to_string(at) + (this->Inflated ? " of the inflated data set" : "");
   }
 
   static std::string Tag(unsigned group, unsigned element)
@@ -233,25 +262,26 @@ private:
   [[noreturn]] void Fail(unsigned group, unsigned element, std::uint64_t at, std::uint64_t length,
     std::uint64_t value, const std::string& note = std::string()) const
   {
-    this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) + note +
-      " announces " + std::to_string(length) + " bytes, but the file has " +
+    this->Refuse("element " + Tag(group, element) + this->At(at) + note + " announces " +
+      std::to_string(length) + " bytes, but " +
+      (this->Inflated ? "the inflated data set" : "the file") + " has " +
       std::to_string(this->Size - value) + " left");
   }
 
   [[noreturn]] void Cut(unsigned group, unsigned element, std::uint64_t at) const
   {
-    this->Refuse("it ends inside the header of element " + Tag(group, element) + " at byte " +
-      std::to_string(at));
+    this->Refuse(std::string(this->Inflated ? "its inflated data set" : "it") +
+      " ends inside the header of element " + Tag(group, element) + this->At(at));
   }
 
-  /// Every element header from `at` to the end of the file, in file order: sequences and items
-  /// are entered, not skipped, so the elements inside them are checked as well. GDCM asserts
-  /// (and so aborts) when a tag is followed by less than the rest of its header, or when the
-  /// file ends right after its file meta group; fewer than 4 bytes after the data set are left
-  /// to GDCM, which stops at them.
-  void Walk(std::uint64_t at)
+  /// Every element header from `at` to the end of the file (or of the inflated data set, which
+  /// has no file meta group: `metaGroup` false), in file order: sequences and items are entered,
+  /// not skipped, so the elements inside them are checked as well. GDCM asserts (and so aborts)
+  /// when a tag is followed by less than the rest of its header, or when the file ends right
+  /// after its file meta group; fewer than 4 bytes after the data set are left to GDCM, which
+  /// stops at them.
+  void Walk(std::uint64_t at, bool metaGroup = true)
   {
-    bool metaGroup = true;
     bool encapsulated = false; // inside pixel data of undefined length: items are fragments
     unsigned char b[12] = {};
     for (;;)
@@ -268,6 +298,13 @@ private:
       this->Read(at, b, std::min<std::uint64_t>(left, 8));
       unsigned group = this->D16(b);
       unsigned element = this->D16(b + 2);
+      if (metaGroup && group != 0x0002 && this->StopAfterMeta)
+      {
+        // GDCM's file meta group ends at the first tag of another group (an item's too), and a
+        // deflated data set's stream starts there; what it inflates to is walked next.
+        this->DataSetAt = at;
+        return;
+      }
       if (left < 8)
       {
         this->Cut(group, element, at);
@@ -288,27 +325,11 @@ private:
       if (metaGroup && group != 0x0002)
       {
         metaGroup = false;
-        if (this->StopAfterMeta)
-        {
-          return;
-        }
         this->Swap = this->BigEndian;
         group = this->D16(b);
         element = this->D16(b + 2);
         // Without a transfer syntax, the first element of the data set tells (as GDCM guesses).
         this->ExplicitVR = this->DataSetExplicit < 0 ? IsVR(b + 4) : this->DataSetExplicit == 1;
-      }
-      if (metaGroup && IsVR(b + 4) && !IsKnownVR(b + 4))
-      {
-        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
-          " of the file meta group has VR '" + std::string(b + 4, b + 6) +
-          "', which DICOM does not define");
-      }
-      if (this->ExplicitVR && left >= 6 && IsInvalidVR(b + 4))
-      {
-        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
-          " has VR '?"
-          "?', which GDCM reads as its invalid VR and aborts on");
       }
       // GDCM reads two printable characters as a VR (an unknown one as UN), and an element
       // without one first as VR16 and then as implicit VR (see Run), and so does this walk.
@@ -316,6 +337,7 @@ private:
       // it read the group as implicit VR).
       const bool explicitVR =
         this->ExplicitVR && (metaGroup ? IsKnownVR(b + 4) : IsPrintableVR(b + 4));
+      this->CheckTagAndVR(group, element, at, b, left, metaGroup, explicitVR);
       const char vr[2] = { static_cast<char>(b[4]), static_cast<char>(b[5]) };
       std::uint64_t value = at + 8;
       std::uint32_t length = 0;
@@ -324,12 +346,9 @@ private:
       // and clears, 1.3 GB for the "MONO" of a Photometric Interpretation written with VR 'FS',
       // and as much for the "0.1." of a UID read as an element with VR '82'.
       const bool unknownVR = explicitVR && !IsKnownVR(b + 4);
-      const char* attributeVR = explicitVR ? AttributeVR(group, element) : nullptr;
-      if (attributeVR && std::string(vr, vr + 2) != attributeVR && std::string(vr, vr + 2) != "UN")
+      if (this->Inflated && !explicitVR)
       {
-        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
-          " has VR '" + std::string(vr, vr + 2) + "'; DICOM gives it VR '" + attributeVR +
-          "' (GDCM aborts on it)");
+        return; // GDCM reads a deflated data set as explicit VR only, and stops here
       }
       if (this->ExplicitVR && !explicitVR && this->FirstWithoutVR == NoElement)
       {
@@ -360,15 +379,15 @@ private:
       if (length == UndefinedLength && metaGroup)
       {
         // GDCM reads such an element as a sequence up to the end of the file, then asserts.
-        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
+        this->Refuse("element " + Tag(group, element) + this->At(at) +
           " of the file meta group has an undefined length; file meta elements have defined "
           "lengths");
       }
       if (explicitVR && !unknownVR && length == UndefinedLength &&
         !UndefinedLengthAllowed(group, element, vr))
       {
-        this->Refuse("element " + Tag(group, element) + " at byte " + std::to_string(at) +
-          " has VR '" + std::string(vr, vr + 2) +
+        this->Refuse("element " + Tag(group, element) + this->At(at) + " has VR '" +
+          std::string(vr, vr + 2) +
           "' and an undefined length, which only SQ, UN and encapsulated pixel data may have "
           "(GDCM aborts on it)");
       }
@@ -414,6 +433,41 @@ private:
     }
   }
 
+  /// What GDCM aborts on from an element's tag and VR bytes (`b`, `left` of them in the file)
+  /// alone: an unknown VR of capital letters in the file meta group, the VR '??', an image
+  /// element of another VR than DICOM's, and in a deflated data set the tag (00FF,4AA5).
+  void CheckTagAndVR(unsigned group, unsigned element, std::uint64_t at, const unsigned char* b,
+    std::uint64_t left, bool metaGroup, bool explicitVR) const
+  {
+    if (this->Inflated && group == 0x00FF && element == 0x4AA5)
+    {
+      // GDCM takes this tag for pixel data up to the end of the stream, which it finds by
+      // seeking; a deflated data set cannot seek, and its assertion aborts the process.
+      this->Refuse("element (00FF,4AA5)" + this->At(at) +
+        ", which GDCM reads as pixel data to the end of the file, but cannot in a deflated "
+        "data set (and aborts on it)");
+    }
+    if (metaGroup && IsVR(b + 4) && !IsKnownVR(b + 4))
+    {
+      this->Refuse("element " + Tag(group, element) + this->At(at) +
+        " of the file meta group has VR '" + std::string(b + 4, b + 6) +
+        "', which DICOM does not define");
+    }
+    if (this->ExplicitVR && left >= 6 && IsInvalidVR(b + 4))
+    {
+      this->Refuse("element " + Tag(group, element) + this->At(at) +
+        " has VR '?"
+        "?', which GDCM reads as its invalid VR and aborts on");
+    }
+    const std::string vr(b + 4, b + 6);
+    const char* attributeVR = explicitVR ? AttributeVR(group, element) : nullptr;
+    if (attributeVR && vr != attributeVR && vr != "UN")
+    {
+      this->Refuse("element " + Tag(group, element) + this->At(at) + " has VR '" + vr +
+        "'; DICOM gives it VR '" + attributeVR + "' (GDCM aborts on it)");
+    }
+  }
+
   /// A sequence of defined length is entered: explicitly by its VR, in implicit VR when its
   /// value starts with an item tag (as GDCM guesses too).
   bool EntersValue(bool explicitVR, const char vr[2], std::uint64_t value, std::uint32_t length)
@@ -443,7 +497,7 @@ private:
         return;
       }
     }
-    this->Refuse("element (0008,0010) at byte " + std::to_string(at) +
+    this->Refuse("element (0008,0010)" + this->At(at) +
       ", the ACR-NEMA recognition code, is neither empty nor 'ACR-NEMA', 'ACRNEMA' or 'MIPS 2.0' "
       "(GDCM aborts on it)");
   }
@@ -578,15 +632,15 @@ private:
     const unsigned samples = read ? this->D16(v) : 0;
     if (samples != 1 && samples != 3 && samples != 4)
     {
-      this->Refuse("element (0028,0002) at byte " + std::to_string(at) + " gives " +
+      this->Refuse("element (0028,0002)" + this->At(at) + " gives " +
         (read ? std::to_string(samples) : std::string("no")) +
         " samples per pixel; DICOM images have 1, 3 or 4");
     }
   }
 
   /// (0002,0010): implicit VR little endian (1.2.840.10008.1.2), explicit VR big endian
-  /// (1.2.840.10008.1.2.2) or explicit VR little endian (every other syntax but deflated, whose
-  /// data set is not walked).
+  /// (1.2.840.10008.1.2.2) or explicit VR little endian (every other syntax; for deflated,
+  /// 1.2.840.10008.1.2.1.99, once the data set is inflated).
   void TransferSyntax(std::uint64_t value, std::uint32_t length)
   {
     std::string uid(std::min<std::uint32_t>(length, 64), '\0');
@@ -604,10 +658,13 @@ private:
   std::ifstream Stream;
   std::uint64_t Size = 0;
   bool ExplicitVR = false;
-  int DataSetExplicit = -1;   // 1 explicit VR, 0 implicit VR, -1 not told by a transfer syntax
-  bool StopAfterMeta = false; // deflated: the data set is compressed
-  bool BigEndian = false;     // explicit VR big endian (retired, still read by GDCM)
-  bool Swap = false;          // the walk is in a big endian data set
+  int DataSetExplicit = -1;    // 1 explicit VR, 0 implicit VR, -1 not told by a transfer syntax
+  bool StopAfterMeta = false;  // deflated: the data set is compressed
+  std::uint64_t Limit = 0;     // bytes its inflated data set may take (0: the memory available)
+  std::uint64_t DataSetAt = 0; // where a deflated data set starts in the file
+  std::optional<std::string> Inflated; // a deflated data set, inflated: what the walk reads
+  bool BigEndian = false;              // explicit VR big endian (retired, still read by GDCM)
+  bool Swap = false;                   // the walk is in a big endian data set
   static constexpr std::uint64_t NoElement = ~std::uint64_t(0);
   std::uint64_t FirstWithoutVR = NoElement; // the first element of an explicit VR data set
                                             // without a valid VR, where GDCM's reading forks
@@ -623,9 +680,9 @@ private:
 
 } // namespace
 
-void CheckDicom(const fs::path& path)
+void CheckDicom(const fs::path& path, std::uint64_t limit)
 {
-  ElementWalker(path).Run();
+  ElementWalker(path, limit).Run();
 }
 
 } // namespace detail

@@ -8,10 +8,13 @@
 // It also refuses what Debian's GDCM (built with assertions) aborts on: a tag followed by less
 // than the rest of its header, a file that ends with its file meta group, a file meta element of
 // undefined length, more than 4 samples per pixel, and an image geometry element (position,
-// orientation, spacing, rescale) whose explicit VR is not DS.
+// orientation, spacing, rescale) whose explicit VR is not DS. The data set of the deflated
+// transfer syntax is inflated first (lumenDicomInflate.h) and walked as GDCM reads it: explicit
+// VR only, up to an element without a VR, where GDCM stops.
 #ifndef lumenDicomCheck_h
 #define lumenDicomCheck_h
 
+#include <cstdint>
 #include <filesystem>
 
 namespace lumen
@@ -24,11 +27,11 @@ namespace detail
 /// Throws lumen::Error when a data element of the DICOM file at `path` announces a value longer
 /// than the rest of the file, when the file ends inside an element's header (4 bytes or more of
 /// it present), when it ends with its file meta group, when a file meta element has an undefined
-/// length, or when its Samples per Pixel passes 4. A
-/// file that does not look like DICOM (no "DICM" marker and no group 0002 or 0008 element first) is
-/// left to GDCM, as is the data set of a deflated transfer syntax (its file meta group is still
-/// walked).
-void CheckDicom(const std::filesystem::path& path);
+/// length, or when its Samples per Pixel passes 4. A deflated data set is walked once inflated,
+/// and refused when its stream is corrupt or cut short, or inflates past `limit` bytes (0: the
+/// memory available). A file that does not look like DICOM (no "DICM" marker and no group 0002 or
+/// 0008 element first) is left to GDCM.
+void CheckDicom(const std::filesystem::path& path, std::uint64_t limit = 0);
 
 } // namespace detail
 } // namespace io

@@ -863,13 +863,14 @@ vtkSmartPointer<vtkImageData> ReadSeries(const fs::path& folder, itk::GDCMImageI
 vtkSmartPointer<vtkImageData> ReadDicomFolder(
   const fs::path& folder, const VolumeReadOptions& options, const Progress& progress)
 {
-  // GDCM's scanner reads every file of the folder, hidden ones too; each is checked first.
+  // GDCM's scanner reads every file of the folder, hidden ones too; each is checked first (a
+  // deflated data set inflated within the memory the volume may take).
   std::error_code ec;
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
   {
     if (entry.is_regular_file(ec))
     {
-      detail::CheckDicom(entry.path());
+      detail::CheckDicom(entry.path(), options.MemoryLimit);
     }
   }
   QuietITK quiet;

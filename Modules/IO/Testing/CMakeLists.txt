@@ -16,4 +16,5 @@ lumen_add_gtest(lumenIOTests
     VTK::FiltersGeneral
     VTK::IOImage
     ITKIOImageBase
-    ITKIOGDCM)
+    ITKIOGDCM
+    ZLIB::ZLIB)

@@ -5,12 +5,17 @@
 #include "lumenDicomCheck.h"
 #include "lumenError.h"
 #include "lumenTestSupport.h"
+#include "lumenVolumeIO.h"
+
+#include <vtkImageData.h>
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <vector>
 
 using namespace std::string_literals;
 
@@ -76,6 +81,45 @@ std::string Meta(const std::string& syntax)
 
 const std::string ExplicitLE = std::string("1.2.840.10008.1.2.1") + '\0';
 const std::string ImplicitLE = std::string("1.2.840.10008.1.2") + '\0';
+const std::string DeflatedLE = "1.2.840.10008.1.2.1.99";
+
+/// `data` compressed by zlib: raw deflate (window bits -15), as the deflated transfer syntax
+/// has it, or with a gzip header and trailer (window bits 31), which GDCM reads too.
+std::string Deflate(const std::string& data, int windowBits = -15)
+{
+  z_stream stream{};
+  EXPECT_EQ(deflateInit2(&stream, 9, Z_DEFLATED, windowBits, 8, Z_DEFAULT_STRATEGY), Z_OK);
+  std::vector<unsigned char> out(deflateBound(&stream, data.size()) + 32);
+  stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+  stream.avail_in = static_cast<uInt>(data.size());
+  stream.next_out = out.data();
+  stream.avail_out = static_cast<uInt>(out.size());
+  EXPECT_EQ(deflate(&stream, Z_FINISH), Z_STREAM_END);
+  deflateEnd(&stream);
+  return std::string(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(stream.total_out));
+}
+
+/// The data set of a 3 x 4 CT slice of 16-bit signed pixels (value 10 x index - 100), explicit
+/// VR little endian.
+std::string CTSlice()
+{
+  const std::string uid = "1.2.826.0.1.3680043.2.1125.7";
+  std::string pixels;
+  for (int i = 0; i < 12; ++i)
+  {
+    PutU16(pixels, static_cast<unsigned>(10 * i - 100) & 0xFFFF);
+  }
+  return Explicit(0x0008, 0x0016, "UI", "1.2.840.10008.5.1.4.1.1.2\0"s) +
+    Explicit(0x0008, 0x0018, "UI", uid + ".1.1") + Explicit(0x0008, 0x0060, "CS", "CT") +
+    Explicit(0x0020, 0x000D, "UI", uid + ".1") + Explicit(0x0020, 0x000E, "UI", uid + ".2") +
+    Explicit(0x0020, 0x0013, "IS", "1 ") + Explicit(0x0020, 0x0032, "DS", "-2\\-1.5\\10") +
+    Explicit(0x0020, 0x0037, "DS", "1\\0\\0\\0\\1\\0 ") + Explicit(0x0028, 0x0002, "US", "\1\0"s) +
+    Explicit(0x0028, 0x0004, "CS", "MONOCHROME2 ") + Explicit(0x0028, 0x0010, "US", "\4\0"s) +
+    Explicit(0x0028, 0x0011, "US", "\3\0"s) + Explicit(0x0028, 0x0030, "DS", "0.5\\0.5 ") +
+    Explicit(0x0028, 0x0100, "US", "\x10\0"s) + Explicit(0x0028, 0x0101, "US", "\x10\0"s) +
+    Explicit(0x0028, 0x0102, "US", "\x0f\0"s) + Explicit(0x0028, 0x0103, "US", "\1\0"s) +
+    Explicit(0x7FE0, 0x0010, "OW", pixels);
+}
 
 /// A sequence of undefined length holding one item of undefined length, then encapsulated pixel
 /// data: an empty offset table and one fragment of `fragment` announced bytes (4 present).
@@ -97,11 +141,12 @@ std::filesystem::path Write(
   return path;
 }
 
-void ExpectRefused(const std::filesystem::path& path, const std::string& why)
+void ExpectRefused(
+  const std::filesystem::path& path, const std::string& why, std::uint64_t limit = 0)
 {
   try
   {
-    lumen::io::detail::CheckDicom(path);
+    lumen::io::detail::CheckDicom(path, limit);
     ADD_FAILURE() << path.filename() << " passed";
   }
   catch (const lumen::Error& e)
@@ -300,4 +345,183 @@ TEST(DicomCheck, BareDataSetsAreWalkedWhenGDCMWouldReadThem)
   // folder index files other systems leave beside the slices.
   EXPECT_NO_THROW(lumen::io::detail::CheckDicom(
     Write(scratch, ".DS_Store", "\0\0\0\1Bud1\0\0\x10\0"s + std::string(64, '\0'))));
+}
+
+namespace
+{
+/// The preamble, "DICM" and a whole file meta group (its group length first, the CT image
+/// storage class and the SOP instance of CTSlice) naming `syntax`.
+std::string ImageMeta(const std::string& syntax)
+{
+  const std::string group = Explicit(0x0002, 0x0001, "OB", std::string("\0\1", 2)) +
+    Explicit(0x0002, 0x0002, "UI", "1.2.840.10008.5.1.4.1.1.2\0"s) +
+    Explicit(0x0002, 0x0003, "UI", "1.2.826.0.1.3680043.2.1125.7.1.1") +
+    Explicit(0x0002, 0x0010, "UI", syntax);
+  std::string length;
+  PutU32(length, static_cast<std::uint32_t>(group.size()));
+  return std::string(128, '\0') + "DICM" + Explicit(0x0002, 0x0000, "UL", length) + group;
+}
+
+/// A folder holding one file, `bytes`, as a DICOM series of one slice.
+std::filesystem::path Series(
+  const lumen::test::ScratchFolder& scratch, const std::string& name, const std::string& bytes)
+{
+  std::filesystem::create_directories(scratch / name);
+  std::ofstream(scratch / name / "slice.dcm", std::ios::binary) << bytes;
+  return scratch / name;
+}
+} // namespace
+
+// The deflated transfer syntax: the data set after the file meta group is a raw deflate stream,
+// which the walk inflates (as GDCM does) and walks as explicit VR little endian.
+TEST(DicomCheck, DeflatedDataSetIsInflatedAndLoads)
+{
+  lumen::test::ScratchFolder scratch;
+  const std::filesystem::path folder =
+    Series(scratch, "deflated", ImageMeta(DeflatedLE) + Deflate(CTSlice()));
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(folder / "slice.dcm"));
+  vtkSmartPointer<vtkImageData> image = lumen::io::ReadVolume(folder);
+  ASSERT_EQ(image->GetDimensions()[0], 3);
+  ASSERT_EQ(image->GetDimensions()[1], 4);
+  ASSERT_EQ(image->GetDimensions()[2], 1);
+  EXPECT_DOUBLE_EQ(image->GetScalarComponentAsDouble(0, 0, 0, 0), -100.0);
+  EXPECT_DOUBLE_EQ(image->GetScalarComponentAsDouble(2, 3, 0, 0), 10.0);
+  // GDCM skips a gzip header before the stream and ignores what follows the stream's end.
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(
+    Write(scratch, "gzip.dcm", ImageMeta(DeflatedLE) + Deflate(CTSlice(), 31))));
+  EXPECT_EQ(
+    lumen::io::ReadVolume(Series(scratch, "gzip", ImageMeta(DeflatedLE) + Deflate(CTSlice(), 31)))
+      ->GetNumberOfPoints(),
+    12);
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(
+    Write(scratch, "tail.dcm", ImageMeta(DeflatedLE) + Deflate(CTSlice()) + "trailing bytes")));
+  // GDCM reads a deflated data set as explicit VR only and stops at an element without a VR
+  // (which it refuses cleanly): the walk stops there too, where in an explicit VR data set it
+  // reads on as GDCM's VR16 and implicit VR fallbacks do (vr16.dcm above).
+  const std::string fork = Implicit(0x0009, 0x0010, 14, "") + "\x10\x00\x10\x00OB\0\0"s +
+    "\0\0\0\x40\0\0"s + Explicit(0x0008, 0x0060, "CS", "CT");
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(
+    Write(scratch, "deflated-vr16.dcm", Meta(DeflatedLE) + Deflate(fork))));
+}
+
+// Each kind of element-level damage the walk refuses in an explicit VR data set, hidden in a
+// deflated one, is refused the same way, at its byte of the inflated data set.
+TEST(DicomCheck, DamageInADeflatedDataSetIsRefusedAsInAPlainOne)
+{
+  lumen::test::ScratchFolder scratch;
+  const std::string item = Implicit(0xFFFE, 0xE000, Undefined) +
+    Explicit(0x0008, 0x1150, "UI", "1.2", 0xF000) + Implicit(0xFFFE, 0xE00D, 0);
+  struct Case
+  {
+    const char* Name;
+    std::string DataSet;
+    std::string Plain;    // what the walk says of it in an explicit VR data set
+    std::string Deflated; // and in a deflated one
+  };
+  const Case cases[] = {
+    { "long", Explicit(0x0028, 0x0010, "US", "\2\0"s, 0xFFFF),
+      "element (0028,0010) at byte 174 announces 65535 bytes, but the file has 2 left",
+      "element (0028,0010) at byte 0 of the inflated data set announces 65535 bytes, but the "
+      "inflated data set has 2 left" },
+    { "nested", Explicit(0x0008, 0x1140, "SQ", item, Undefined),
+      "element (0008,1150) at byte 194 announces 61440 bytes",
+      "element (0008,1150) at byte 20 of the inflated data set announces 61440 bytes" },
+    { "cut",
+      Explicit(0x0008, 0x0060, "CS", "CT") + Explicit(0x0010, 0x0010, "PN", "A^B").substr(0, 6),
+      "it ends inside the header of element (0010,0010) at byte 184",
+      "its inflated data set ends inside the header of element (0010,0010) at byte 10 of the "
+      "inflated data set" },
+    { "spp", Explicit(0x0028, 0x0002, "US", "\x17\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s),
+      "element (0028,0002) at byte 174 gives 23 samples per pixel",
+      "element (0028,0002) at byte 0 of the inflated data set gives 23 samples per pixel" },
+    { "rows-ut", Explicit(0x0028, 0x0010, "UT", "\2\0"s, 2),
+      "element (0028,0010) at byte 174 has VR 'UT'; DICOM gives it VR 'US'",
+      "element (0028,0010) at byte 0 of the inflated data set has VR 'UT'; DICOM gives it VR "
+      "'US'" },
+    { "undefined-ut", Explicit(0x0008, 0x4100, "UT", "", Undefined) + Implicit(0xFFFE, 0xE0DD, 0),
+      "element (0008,4100) at byte 174 has VR 'UT' and an undefined length",
+      "element (0008,4100) at byte 0 of the inflated data set has VR 'UT' and an undefined "
+      "length" },
+    { "vr-digits",
+      "\x31\x2e\x32\x2e"
+      "82"
+      "6."
+      "0.1."s +
+        "CT",
+      "element (2E31,2E32) at byte 174 has VR '82', which DICOM does not define; read as UN",
+      "element (2E31,2E32) at byte 0 of the inflated data set has VR '82', which DICOM does not "
+      "define; read as UN" },
+    { "bits24", Explicit(0x0028, 0x0100, "US", "\x18\0"s) + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s),
+      "its pixels have 24 bits allocated", "its pixels have 24 bits allocated" },
+    { "palette",
+      Explicit(0x0028, 0x0004, "CS", "PALETTE COLOR ") + Explicit(0x7FE0, 0x0010, "OW", "\0\0"s),
+      "a PALETTE COLOR image whose red lookup table is missing",
+      "a PALETTE COLOR image whose red lookup table is missing" },
+    { "recognition", Explicit(0x0008, 0x0010, "US", "\6\0"s),
+      "element (0008,0010) at byte 174, the ACR-NEMA recognition code, is neither",
+      "element (0008,0010) at byte 0 of the inflated data set, the ACR-NEMA recognition code, is "
+      "neither" },
+  };
+  for (const Case& c : cases)
+  {
+    SCOPED_TRACE(c.Name);
+    ExpectRefused(
+      Write(scratch, std::string(c.Name) + ".dcm", Meta(ExplicitLE) + c.DataSet), c.Plain);
+    ExpectRefused(
+      Write(scratch, std::string(c.Name) + "-deflated.dcm", Meta(DeflatedLE) + Deflate(c.DataSet)),
+      c.Deflated);
+  }
+  // GDCM takes (00FF,4AA5) for pixel data up to the end of the file, which it finds by seeking:
+  // it cannot in a deflated data set, and aborts.
+  const std::string pixels =
+    Explicit(0x0008, 0x0060, "CS", "CT") + "\xff\x00\xa5\x4aOB\0\0"s + "\4\0\0\0\1\2\3\4"s;
+  EXPECT_NO_THROW(
+    lumen::io::detail::CheckDicom(Write(scratch, "digitex.dcm", Meta(ExplicitLE) + pixels)));
+  ExpectRefused(Write(scratch, "digitex-deflated.dcm", Meta(DeflatedLE) + Deflate(pixels)),
+    "element (00FF,4AA5) at byte 10 of the inflated data set, which GDCM reads as pixel data");
+}
+
+// The deflate stream itself: corrupt, cut short, or inflating past the memory the read may take
+// (a deflate bomb), each refused in one line naming the file before GDCM reads it.
+TEST(DicomCheck, CorruptCutOrHugeDeflateStreamsAreRefused)
+{
+  lumen::test::ScratchFolder scratch;
+  const std::string meta = ImageMeta(DeflatedLE);
+  const std::string at = "its deflated data set at byte " + std::to_string(meta.size());
+  const std::string stream = Deflate(CTSlice());
+  // 0xFF starts a block of the reserved type 3.
+  ExpectRefused(Write(scratch, "corrupt.dcm", meta + "\xff"s + stream.substr(1)),
+    at + " is not a valid deflate stream: invalid block type after 1 bytes");
+  ExpectRefused(Write(scratch, "cut.dcm", meta + stream.substr(0, stream.size() - 3)),
+    at + " ends after " + std::to_string(stream.size() - 3) +
+      " bytes, before its deflate stream does");
+  // 2 MB of zeros in a private OB element deflate to about 2 KB.
+  const std::string bomb =
+    Deflate(CTSlice().substr(0, 20) + Explicit(0x0009, 0x1010, "OB", std::string(2 << 20, '\0')));
+  EXPECT_LT(bomb.size(), 4096u);
+  ExpectRefused(Write(scratch, "bomb.dcm", meta + bomb),
+    at + " inflates to more than 1048576 bytes, the memory limit of the read", 1 << 20);
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(scratch / "bomb.dcm", 3 << 20));
+  lumen::io::VolumeReadOptions options;
+  options.MemoryLimit = 1 << 20;
+  const std::filesystem::path folder = Series(scratch, "bomb", meta + bomb);
+  try
+  {
+    lumen::io::ReadVolume(folder, options);
+    ADD_FAILURE() << "the bomb was read";
+  }
+  catch (const lumen::Error& e)
+  {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("slice.dcm"), std::string::npos) << message;
+    EXPECT_NE(message.find("inflates to more than 1048576 bytes"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  // A gzip header GDCM would skip but then not inflate after, and one the file ends inside.
+  std::string gzip = Deflate(CTSlice(), 31);
+  gzip[2] = 7;
+  ExpectRefused(Write(scratch, "gzip-method.dcm", meta + gzip),
+    at + " starts with a gzip header of method 7 and flags 0");
+  ExpectRefused(Write(scratch, "gzip-cut.dcm", meta + "\x1f\x8b\x08\x08"s + "name-without-end"),
+    "the file ends inside the gzip header of its deflated data set");
 }
