@@ -1,7 +1,10 @@
 // Helpers shared by Lumen's GoogleTest programs: scratch folders, the real data beside the
-// repository (tests skip with a message when it is absent), and running the `lumen` binary.
+// repository (tests skip with a message when it is absent), running the `lumen` binary, and the
+// check that a reader refuses a bad file with one line naming it.
 #ifndef lumenTestSupport_h
 #define lumenTestSupport_h
+
+#include "lumenError.h"
 
 #include <gtest/gtest.h>
 
@@ -153,6 +156,40 @@ inline RunResult RunLumen(const std::vector<std::string>& arguments)
   return result;
 }
 
+/// Expects `read` (a reader run on `file`) to throw one lumen::Error of one line that names
+/// `file` and says `why`. What the libraries print to stderr meanwhile is captured and dropped;
+/// any other exception is let through, and so fails the test.
+template <typename Read>
+void ExpectRefused(Read&& read, const std::filesystem::path& file, const std::string& why)
+{
+  ::testing::internal::CaptureStderr();
+  std::string message;
+  bool refused = false;
+  try
+  {
+    read();
+  }
+  catch (const ::lumen::Error& e)
+  {
+    refused = true;
+    message = e.what();
+  }
+  catch (...)
+  {
+    ::testing::internal::GetCapturedStderr();
+    throw;
+  }
+  ::testing::internal::GetCapturedStderr();
+  if (!refused)
+  {
+    ADD_FAILURE() << file << " was read";
+    return;
+  }
+  EXPECT_NE(message.find(file.filename().string()), std::string::npos) << message;
+  EXPECT_NE(message.find(why), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
 /// Counts lines in `text` (a trailing newline does not start a new line).
 inline int CountLines(const std::string& text)
 {
@@ -190,8 +227,8 @@ inline bool InContinuousIntegration()
     {                                                                                              \
       if (::lumen::test::InContinuousIntegration())                                                \
       {                                                                                            \
-        FAIL() << "real data '" << (sub) << "' not found under "                                   \
-               << ::lumen::test::SharedDataDir() << " (CI=true: the data must be there)";          \
+        FAIL() << "real data '" << (sub) << "' not found under " << ::lumen::test::SharedDataDir() \
+               << " (CI=true: the data must be there)";                                            \
       }                                                                                            \
       GTEST_SKIP() << "real data '" << (sub) << "' not found under "                               \
                    << ::lumen::test::SharedDataDir() << "; skipping";                              \

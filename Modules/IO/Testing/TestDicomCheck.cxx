@@ -141,20 +141,11 @@ std::filesystem::path Write(
   return path;
 }
 
+/// The walk refuses `path` on one line naming the file and saying `why`.
 void ExpectRefused(
   const std::filesystem::path& path, const std::string& why, std::uint64_t limit = 0)
 {
-  try
-  {
-    lumen::io::detail::CheckDicom(path, limit);
-    ADD_FAILURE() << path.filename() << " passed";
-  }
-  catch (const lumen::Error& e)
-  {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(path.filename().string()), std::string::npos) << message;
-    EXPECT_NE(message.find(why), std::string::npos) << message;
-  }
+  lumen::test::ExpectRefused([&] { lumen::io::detail::CheckDicom(path, limit); }, path, why);
 }
 } // namespace
 
@@ -505,18 +496,8 @@ TEST(DicomCheck, CorruptCutOrHugeDeflateStreamsAreRefused)
   lumen::io::VolumeReadOptions options;
   options.MemoryLimit = 1 << 20;
   const std::filesystem::path folder = Series(scratch, "bomb", meta + bomb);
-  try
-  {
-    lumen::io::ReadVolume(folder, options);
-    ADD_FAILURE() << "the bomb was read";
-  }
-  catch (const lumen::Error& e)
-  {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("slice.dcm"), std::string::npos) << message;
-    EXPECT_NE(message.find("inflates to more than 1048576 bytes"), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(folder, options); }, folder / "slice.dcm",
+    "inflates to more than 1048576 bytes");
   // A gzip header GDCM would skip but then not inflate after, and one the file ends inside.
   std::string gzip = Deflate(CTSlice(), 31);
   gzip[2] = 7;

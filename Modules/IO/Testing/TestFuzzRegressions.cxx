@@ -60,40 +60,13 @@ TEST(FuzzRegressions, NiftiWithANaNSformIsRefused)
     "regression-nan-sform.nii";
   lumen::test::ScratchFolder scratch;
   fs::copy_file(input, scratch / "nan-sform.nii");
-  try
-  {
-    lumen::io::ReadVolume(scratch / "nan-sform.nii");
-    ADD_FAILURE() << "read";
-  }
-  catch (const lumen::Error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find("NaN or infinite"), std::string::npos) << e.what();
-  }
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch / "nan-sform.nii"); },
+    scratch / "nan-sform.nii", "NaN or infinite");
 }
 
 namespace
 {
 const fs::path Corpus = fs::path(LUMEN_DATA_DIR) / ".." / "Testing" / "Fuzz" / "corpus";
-
-/// Expects `read` to throw one lumen::Error of one line that names `file` and says `why`.
-template <typename Read>
-void ExpectRefusal(Read read, const fs::path& file, const std::string& why)
-{
-  ::testing::internal::CaptureStderr();
-  try
-  {
-    read();
-    ADD_FAILURE() << file << " was read";
-  }
-  catch (const lumen::Error& e)
-  {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(file.filename().string()), std::string::npos) << message;
-    EXPECT_NE(message.find(why), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
-  ::testing::internal::GetCapturedStderr();
-}
 } // namespace
 
 // A compressed MetaImage whose zlib stream asks for a preset dictionary: MetaIO's inflate loop
@@ -103,7 +76,7 @@ TEST(FuzzRegressions, MetaImageWhoseZlibStreamNeedsADictionaryIsRefusedBeforeMet
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "dictionary.mha";
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-zlib-dictionary-hang", input);
-  ExpectRefusal([&] { lumen::io::ReadVolume(input); }, input,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(input); }, input,
     "its compressed voxels are a zlib stream that needs a preset dictionary");
 }
 
@@ -115,19 +88,19 @@ TEST(FuzzRegressions, MetaImageWithoutItsVoxelDataIsRefusedBeforeMetaIO)
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "no-data.mha";
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-no-data-file-oom", input);
-  ExpectRefusal(
+  lumen::test::ExpectRefused(
     [&] { lumen::io::ReadVolume(input); }, input, "its ElementDataFile names no voxel data");
   // A data file name of control characters, which does not exist: MetaIO read on from the
   // stream that failed to open.
   const fs::path missing = scratch / "missing.mha";
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-missing-data-file-oom", missing);
-  ExpectRefusal([&] { lumen::io::ReadVolume(missing); }, missing, "does not exist");
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(missing); }, missing, "does not exist");
   const fs::path big = scratch / "big.mha";
   std::ofstream(big, std::ios::binary)
     << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
        "CompressedData = True\nCompressedDataSize = 100000000000\nElementDataFile = LOCAL\n"
        "x\x9c";
-  ExpectRefusal([&] { lumen::io::ReadVolume(big); }, big,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(big); }, big,
     "CompressedDataSize = 100000000000, but 2 bytes follow its header");
 }
 
@@ -138,7 +111,7 @@ TEST(FuzzRegressions, MetaImageWithALongFieldNameIsRefusedBeforeMetaIO)
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "long-name.mha";
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-long-field-name-overflow", input);
-  ExpectRefusal([&] { lumen::io::ReadVolume(input); }, input, "has a field name of");
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(input); }, input, "has a field name of");
 }
 
 // A MetaImage header announcing NDims = 2999...: MetaIO reads each per-dimension field that
@@ -148,7 +121,7 @@ TEST(FuzzRegressions, MetaImageWithBillionsOfDimensionsIsRefusedBeforeMetaIO)
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "ndims.mha";
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-ndims-timeout", input);
-  ExpectRefusal([&] { lumen::io::ReadVolume(input); }, input,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(input); }, input,
     "not a valid MetaImage file (NDims = 299999999999999999999999…; an image has 1 to 16 "
     "dimensions)");
 }
@@ -161,7 +134,7 @@ TEST(FuzzRegressions, ThreeDSFaceIndexPastTheVerticesIsRefused)
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "vtkstripper-segv.3ds";
   fs::copy_file(Corpus / "3ds" / "regression-vtkstripper-segv.3ds", input);
-  ExpectRefusal([&] { lumen::io::ReadMesh(input); }, input,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadMesh(input); }, input,
     "face 1 of a mesh uses vertex 7 but the mesh has 4 vertices");
 }
 
@@ -180,10 +153,10 @@ TEST(FuzzRegressions, PngSliceWithABadIHDRChecksumIsRefused)
   std::ofstream(slice, std::ios::binary) << bytes.substr(1);
   lumen::io::VolumeReadOptions options;
   options.StackSpacing = std::array<double, 3>{ 0.5, 0.5, 1.0 };
-  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path(), options); }, slice,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path(), options); }, slice,
     "not a valid PNG file (IHDR: CRC error)");
   // The same file read on its own, not as a stack.
-  ExpectRefusal([&] { lumen::io::ReadVolume(slice); }, slice, "IHDR: CRC error");
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(slice); }, slice, "IHDR: CRC error");
 }
 
 // Every slice-stack regression input, written as the fuzz target writes it: its first byte picks
@@ -215,7 +188,7 @@ TEST(FuzzRegressions, SliceFilesThatCrashedAreRefusedOnOneLine)
     ++inputs;
     lumen::io::VolumeReadOptions options;
     options.StackSpacing = std::array<double, 3>{ 0.5, 0.5, 1.0 };
-    ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path(), options); },
+    lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path(), options); },
       scratch / (std::string("slice0") + Extensions[selector & 3]), "not a valid");
   }
   EXPECT_GE(inputs, 4);
@@ -229,7 +202,7 @@ TEST(FuzzRegressions, DicomElementLongerThanTheFileIsRefusedBeforeGDCM)
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "input.dcm";
   fs::copy_file(Corpus / "dicom" / "regression-gdcm-element-length-timeout.dcm", input);
-  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
     "element (0000,0200) at byte 294 announces 1325400320 bytes, but the file has 309 left");
 }
 
@@ -242,7 +215,7 @@ TEST(FuzzRegressions, DicomUnknownVRReadAsGDCMReadsItIsRefusedBeforeGDCM)
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "input.dcm";
   fs::copy_file(Corpus / "dicom" / "regression-gdcm-unknown-vr-length-timeout.dcm", input);
-  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
     "element (0028,0004) at byte 480 has VR 'FS', which DICOM does not define; read as UN (a "
     "32-bit length), as GDCM reads it, it announces 1330532173 bytes, but the file has 216 left");
 }
@@ -255,7 +228,7 @@ TEST(FuzzRegressions, DicomFileMetaElementOfUndefinedLengthIsRefusedBeforeGDCM)
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "input.dcm";
   fs::copy_file(Corpus / "dicom" / "regression-gdcm-meta-undefined-length-assert.dcm", input);
-  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
     "element (0002,0000) at byte 132 of the file meta group has an undefined length");
 }
 
@@ -267,7 +240,7 @@ TEST(FuzzRegressions, DicomBigEndianDataSetIsWalkedAndRefusedBeforeGDCM)
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "input.dcm";
   fs::copy_file(Corpus / "dicom" / "regression-gdcm-big-endian-length-timeout.dcm", input);
-  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
     "element (0800,BFBF) at byte 260 announces 3217014719 bytes, but the file has 158 left");
 }
 
@@ -278,7 +251,7 @@ TEST(FuzzRegressions, DicomGeometryElementWithAnotherVRIsRefusedBeforeGDCM)
   lumen::test::ScratchFolder scratch;
   const fs::path input = scratch / "input.dcm";
   fs::copy_file(Corpus / "dicom" / "regression-gdcm-attribute-vr-assert.dcm", input);
-  ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
     "element (0020,0032) at byte 344 has VR 'UI'; DICOM gives it VR 'DS'");
 }
 
@@ -299,7 +272,8 @@ TEST(FuzzRegressions, DicomFilesThatCrashedAreRefusedOnOneLine)
     const fs::path input = scratch / "input.dcm";
     fs::copy_file(entry.path(), input);
     ++inputs;
-    ExpectRefusal([&] { lumen::io::ReadVolume(scratch.path()); }, input, "not a valid DICOM file");
+    lumen::test::ExpectRefused(
+      [&] { lumen::io::ReadVolume(scratch.path()); }, input, "not a valid DICOM file");
   }
   EXPECT_GE(inputs, 3);
 }
@@ -320,7 +294,7 @@ TEST(FuzzRegressions, ThreeDSFilesThatCrashedOrLeakedAreRefusedOnOneLine)
     const fs::path input = scratch / "input.3ds";
     fs::copy_file(entry.path(), input);
     ++inputs;
-    ExpectRefusal([&] { lumen::io::ReadMesh(input); }, input, "not a valid 3DS file");
+    lumen::test::ExpectRefused([&] { lumen::io::ReadMesh(input); }, input, "not a valid 3DS file");
   }
   EXPECT_GE(inputs, 2);
 }

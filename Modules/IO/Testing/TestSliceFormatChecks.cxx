@@ -68,20 +68,10 @@ fs::path Write(const fs::path& folder, const std::string& name, const Bytes& byt
   return path;
 }
 
+/// ReadVolume(path) refused on one line naming the file and saying `why`.
 void ExpectRefused(const fs::path& path, const std::string& why)
 {
-  try
-  {
-    lumen::io::ReadVolume(path);
-    ADD_FAILURE() << path << " was read";
-  }
-  catch (const lumen::Error& e)
-  {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(path.filename().string()), std::string::npos) << message;
-    EXPECT_NE(message.find(why), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(path); }, path, why);
 }
 
 /// The first component of pixel (i, j) of a 2D volume.

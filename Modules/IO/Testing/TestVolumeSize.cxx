@@ -60,22 +60,11 @@ std::string Nifti(std::int16_t nx, std::int16_t ny, std::int16_t nz)
   return bytes;
 }
 
-/// Reads `path` expecting one lumen::Error that names the file and contains `reason`.
+/// Reads `path` expecting one lumen::Error of one line that names the file and contains `reason`.
 void ExpectRefused(const std::filesystem::path& path, const std::string& reason,
   const lumen::io::VolumeReadOptions& options = {})
 {
-  try
-  {
-    lumen::io::ReadVolume(path, options);
-    ADD_FAILURE() << path << " was read";
-  }
-  catch (const lumen::Error& e)
-  {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(path.filename().string()), std::string::npos) << message;
-    EXPECT_NE(message.find(reason), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(path, options); }, path, reason);
 }
 } // namespace
 
