@@ -80,12 +80,15 @@ def dicom_element(group, element, vr, value):
     return tag + struct.pack("<H", len(value)) + value
 
 
-def dicom(rows, columns, intercept, name):
+def dicom(rows, columns, intercept, name, deflated=False):
+    """A CT slice, explicit VR little endian; deflated: the Deflated Explicit VR Little Endian
+    transfer syntax, its data set a raw deflate stream (no zlib header)."""
     uid = "1.2.826.0.1.3680043.2.1125.9"
+    syntax = "1.2.840.10008.1.2.1.99" if deflated else "1.2.840.10008.1.2.1"
     meta = (dicom_element(2, 1, "OB", b"\0\1") +
             dicom_element(2, 2, "UI", "1.2.840.10008.5.1.4.1.1.2") +
             dicom_element(2, 3, "UI", uid + ".1.1") +
-            dicom_element(2, 0x10, "UI", "1.2.840.10008.1.2.1"))
+            dicom_element(2, 0x10, "UI", syntax))
     pixels = shorts([(7 * i) % 200 - 100 for i in range(rows * columns)])
     body = b"".join([
         dicom_element(0x0008, 0x0016, "UI", "1.2.840.10008.5.1.4.1.1.2"),
@@ -109,6 +112,9 @@ def dicom(rows, columns, intercept, name):
         dicom_element(0x0028, 0x1053, "DS", "1"),
         dicom_element(0x7FE0, 0x0010, "OW", pixels),
     ])
+    if deflated:
+        packer = zlib.compressobj(9, zlib.DEFLATED, -15)
+        body = packer.compress(body) + packer.flush()
     group_length = dicom_element(2, 0, "UL", struct.pack("<I", len(meta)))
     put("dicom", name, bytes(128) + b"DICM" + group_length + meta + body)
 
@@ -205,6 +211,7 @@ if __name__ == "__main__":
     nifti()
     dicom(6, 8, -1024, "ct-int16.dcm")
     dicom(1, 1, 0, "one-pixel.dcm")
+    dicom(6, 8, -1024, "ct-int16-deflated.dcm", deflated=True)
     three_ds()
     slices()
     objbin()

@@ -255,6 +255,31 @@ TEST(FuzzRegressions, DicomGeometryElementWithAnotherVRIsRefusedBeforeGDCM)
     "element (0020,0032) at byte 344 has VR 'UI'; DICOM gives it VR 'DS'");
 }
 
+// The seed ct-int16-deflated.dcm with its Pixel Data announcing 1342177280 bytes in a data set
+// of 96: while the walk left deflated data sets to GDCM, GDCM allocated and cleared 1.3 GB for
+// it, twice (25 s and 2.6 GB here).
+TEST(FuzzRegressions, DicomDeflatedElementLongerThanTheDataSetIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-deflated-length-timeout.dcm", input);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (7FE0,0010) at byte 340 of the inflated data set announces 1342177280 bytes, but the "
+    "inflated data set has 96 left");
+}
+
+// The same seed with (00FF,4AA5) for the tag of its Pixel Data: GDCM reads that tag as pixel
+// data up to the end of the file, which it finds by seeking, and a deflated data set cannot
+// seek: its assertion aborted the process.
+TEST(FuzzRegressions, DicomDeflatedTagGDCMSeeksOnIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-deflated-seek-assert.dcm", input);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (00FF,4AA5) at byte 340 of the inflated data set, which GDCM reads as pixel data");
+}
+
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
 // elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header).
