@@ -152,13 +152,24 @@ public:
       return;
     }
     this->Walk(at);
-    if (this->FirstWithoutVR != NoElement && !this->Swap)
+    if (this->FirstWithoutVR != NoElement)
     {
       // GDCM reads an explicit VR data set whose element has no valid VR first as if such
       // elements had a 16-bit length after their two VR bytes (VR16ExplicitDataElement), and
-      // only when that fails as implicit VR ones: the walk follows both readings.
+      // only when that fails as implicit VR ones: the walk follows both readings. Both are
+      // little endian, in a big endian data set too: the first from that element on, the
+      // second from the start of the data set.
+      const bool bigEndian = this->Swap;
       this->VR16From = this->FirstWithoutVR;
+      this->LittleFromVR16 = bigEndian;
       this->Walk(at);
+      if (bigEndian)
+      {
+        this->BigEndian = false;
+        this->LittleFromVR16 = false;
+        this->VR16From = NoElement;
+        this->Walk(at);
+      }
     }
     if (this->StopAfterMeta)
     {
@@ -296,6 +307,7 @@ private:
         return;
       }
       this->Read(at, b, std::min<std::uint64_t>(left, 8));
+      this->Swap = this->Swap && !(this->LittleFromVR16 && at >= this->VR16From);
       unsigned group = this->D16(b);
       unsigned element = this->D16(b + 2);
       if (metaGroup && group != 0x0002 && this->StopAfterMeta)
@@ -325,7 +337,7 @@ private:
       if (metaGroup && group != 0x0002)
       {
         metaGroup = false;
-        this->Swap = this->BigEndian;
+        this->Swap = this->BigEndian && !(this->LittleFromVR16 && at >= this->VR16From);
         group = this->D16(b);
         element = this->D16(b + 2);
         // Without a transfer syntax, the first element of the data set tells (as GDCM guesses).
@@ -669,7 +681,8 @@ private:
   std::uint64_t FirstWithoutVR = NoElement; // the first element of an explicit VR data set
                                             // without a valid VR, where GDCM's reading forks
   std::uint64_t VR16From = NoElement;       // from here on read as GDCM's VR16 reader would
-  std::optional<std::string> Photometric;   // the first (0028,0004)
+  bool LittleFromVR16 = false; // a big endian data set read little endian from VR16From on
+  std::optional<std::string> Photometric;                      // the first (0028,0004)
   std::optional<std::array<unsigned, 3>> PaletteDescriptor[3]; // (0028,1101-1103)
   std::optional<std::uint32_t> PaletteData[3];                 // lengths of (0028,1201-1203)
   bool PaletteSegmented[3] = { false, false, false };          // (0028,1221-1223) present

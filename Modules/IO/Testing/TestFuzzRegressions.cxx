@@ -280,6 +280,20 @@ TEST(FuzzRegressions, DicomDeflatedTagGDCMSeeksOnIsRefusedBeforeGDCM)
     "element (00FF,4AA5) at byte 340 of the inflated data set, which GDCM reads as pixel data");
 }
 
+// A bare data set whose first element, (0000,4100) with VR UT, makes GDCM guess explicit VR big
+// endian. An element without a VR follows, and GDCM then reads the data set little endian (as
+// VR16, then as explicit and implicit VR), where (0000,0000) at byte 28 announces 1778384896
+// bytes, which GDCM allocated and cleared (over 180 s under the sanitizers). The walk followed
+// those little endian readings for little endian data sets only.
+TEST(FuzzRegressions, DicomBigEndianDataSetReadLittleEndianByGDCMIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-big-endian-fallback-timeout.dcm", input);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "element (0000,0000) at byte 28 announces 1778384896 bytes, but the file has 109 left");
+}
+
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
 // elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header).
