@@ -279,6 +279,14 @@ private:
       std::to_string(this->Size - value) + " left");
   }
 
+  /// Whether the tag at `at` (the first after pixel data of undefined length) is an item's, as
+  /// GDCM's basic offset table must be.
+  bool OffsetTableIsItem(std::uint64_t at)
+  {
+    unsigned char b[4] = {};
+    return this->Read(at, b, 4) && this->D16(b) == 0xFFFE && this->D16(b + 2) == 0xE000;
+  }
+
   [[noreturn]] void Cut(unsigned group, unsigned element, std::uint64_t at) const
   {
     this->Refuse(std::string(this->Inflated ? "its inflated data set" : "it") +
@@ -410,7 +418,29 @@ private:
       if (length == UndefinedLength)
       {
         encapsulated = group == 0x7FE0 && element == 0x0010;
+        if (encapsulated && this->Size - value < 4)
+        {
+          this->Refuse("its pixel data" + this->At(at) +
+            " has an undefined length and the file ends before its first item (GDCM aborts on "
+            "it)");
+        }
         at = value; // a sequence (or pixel data) whose items follow
+        if (encapsulated && !this->OffsetTableIsItem(value))
+        {
+          // GDCM's basic offset table reads the tag only and throws a parse exception without
+          // a VR; on an explicit VR data set GDCM then seeks back six bytes (a tag and a VR)
+          // and reads on as VR16, from two bytes before that tag; any other reading fails here.
+          if (this->ExplicitVR && !this->Inflated && this->FirstWithoutVR == NoElement)
+          {
+            this->FirstWithoutVR = value - 2;
+          }
+          if (this->VR16From != value - 2)
+          {
+            return;
+          }
+          encapsulated = false;
+          at = value - 2;
+        }
         continue;
       }
       if (length > this->Size - value && vr16)
