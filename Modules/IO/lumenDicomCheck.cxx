@@ -177,6 +177,7 @@ public:
     }
     this->CheckBits();
     this->CheckPalette();
+    this->CheckRescale();
   }
 
 private:
@@ -470,6 +471,7 @@ private:
       if (group == 0x0028)
       {
         this->KeepPalette(element, value, length);
+        this->KeepRescale(element, value, length);
       }
       at = value + (this->EntersValue(explicitVR, vr, value, length) ? 0 : length);
     }
@@ -628,20 +630,27 @@ private:
     }
   }
 
-  /// GDCM's PixmapReader takes a Photometric Interpretation that is a prefix of "PALETTE COLOR"
-  /// for one, and then asserts (and so aborts) unless each colour has a lookup table whose
-  /// length its descriptor gives, or a segmented one.
-  void CheckPalette() const
+  /// Whether GDCM's PixmapReader takes the Photometric Interpretation for PALETTE COLOR (any
+  /// prefix of it).
+  bool IsPalette() const
   {
     if (!this->Photometric)
     {
-      return;
+      return false;
     }
     std::string pi = this->Photometric->substr(0, this->Photometric->find('\0'));
     pi.erase(0, std::min(pi.find_first_not_of(' '), pi.size()));
     pi.erase(pi.find_last_not_of(' ') + 1);
     const std::string palette = "PALETTE COLOR";
-    if (pi.empty() || palette.compare(0, pi.size(), pi) != 0)
+    return !pi.empty() && palette.compare(0, pi.size(), pi) == 0;
+  }
+
+  /// GDCM's PixmapReader takes a Photometric Interpretation that is a prefix of "PALETTE COLOR"
+  /// for one, and then asserts (and so aborts) unless each colour has a lookup table whose
+  /// length its descriptor gives, or a segmented one.
+  void CheckPalette() const
+  {
+    if (!this->IsPalette())
     {
       return;
     }
@@ -665,6 +674,55 @@ private:
     }
   }
 
+  /// Keeps the first Rescale Intercept (0028,1052) and Rescale Slope (0028,1053), read as
+  /// GDCM's DS attribute reads them (a stream's leading number; none: 0 and 1, and a slope of 0
+  /// is 1).
+  void KeepRescale(unsigned element, std::uint64_t value, std::uint32_t length)
+  {
+    if ((element != 0x1052 && element != 0x1053) || length == UndefinedLength ||
+      length > this->Size - value)
+    {
+      return;
+    }
+    std::string text(std::min<std::uint32_t>(length, 64), '\0');
+    this->Read(value, reinterpret_cast<unsigned char*>(text.data()), text.size());
+    std::istringstream in(text);
+    double number = 0.0;
+    if (!(in >> number))
+    {
+      return;
+    }
+    if (element == 0x1052 && !this->Intercept)
+    {
+      this->Intercept = number;
+    }
+    if (element == 0x1053 && !this->Slope)
+    {
+      this->Slope = number == 0.0 ? 1.0 : number;
+    }
+  }
+
+  /// ITK's GDCMImageIO rescales the pixels by the slope and intercept as if each had one sample:
+  /// on a colour image (several samples, or PALETTE COLOR, which becomes RGB) its buffer then
+  /// has a length other than the image's, and it aborts.
+  void CheckRescale() const
+  {
+    const bool rescaled = this->Intercept.value_or(0.0) != 0.0 || this->Slope.value_or(1.0) != 1.0;
+    if (!rescaled || (this->Samples <= 1 && !this->IsPalette()))
+    {
+      return;
+    }
+    std::ostringstream what;
+    what << "a colour image ("
+         << (this->IsPalette() ? std::string("PALETTE COLOR")
+                               : std::to_string(this->Samples) + " samples per pixel")
+         << ") with rescale slope " << this->Slope.value_or(1.0) << " and intercept "
+         << this->Intercept.value_or(0.0)
+         << " (0028,1052-1053); ITK's DICOM reader rescales one-sample images only and aborts "
+            "on it";
+    this->Refuse(what.str());
+  }
+
   /// (0028,0002) Samples per Pixel: GDCM's PixelFormat asserts (and so aborts) on any count
   /// but 1, 3 and 4, an empty value (read as 0) included.
   void SamplesPerPixel(std::uint64_t at, std::uint64_t value, std::uint32_t length)
@@ -672,6 +730,10 @@ private:
     unsigned char v[2] = {};
     const bool read = length != UndefinedLength && length >= 2 && this->Read(value, v, 2);
     const unsigned samples = read ? this->D16(v) : 0;
+    if (this->Samples < 0)
+    {
+      this->Samples = static_cast<int>(samples);
+    }
     if (samples != 1 && samples != 3 && samples != 4)
     {
       this->Refuse("element (0028,0002)" + this->At(at) + " gives " +
@@ -716,9 +778,12 @@ private:
   std::optional<std::array<unsigned, 3>> PaletteDescriptor[3]; // (0028,1101-1103)
   std::optional<std::uint32_t> PaletteData[3];                 // lengths of (0028,1201-1203)
   bool PaletteSegmented[3] = { false, false, false };          // (0028,1221-1223) present
-  int BitsAllocated = -1;       // the first (0028,0100), -1 when none
-  int PixelRepresentation = -1; // the first (0028,0103), -1 when none
-  int BitsStored = -1;          // the first (0028,0101), -1 when none
+  int Samples = -1;                // the first (0028,0002), -1 when none
+  std::optional<double> Intercept; // the first (0028,1052)
+  std::optional<double> Slope;     // the first (0028,1053)
+  int BitsAllocated = -1;          // the first (0028,0100), -1 when none
+  int PixelRepresentation = -1;    // the first (0028,0103), -1 when none
+  int BitsStored = -1;             // the first (0028,0101), -1 when none
 };
 
 } // namespace

@@ -294,6 +294,30 @@ TEST(FuzzRegressions, DicomBigEndianDataSetReadLittleEndianByGDCMIsRefusedBefore
     "element (0000,0000) at byte 28 announces 1778384896 bytes, but the file has 109 left");
 }
 
+// Found by fuzzing: explicit VR pixel data of undefined length followed by a tag that is not an
+// item's. GDCM's basic offset table read that tag and threw, and GDCM read the data set again as
+// VR16 from two bytes before it, which ended the file inside an element's header: GDCM asserted.
+TEST(FuzzRegressions, DicomOffsetTableThatIsNoItemIsReadAsGDCMReadsItAndRefused)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-offset-table-vr16-assert.dcm", input);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "it ends inside the header of element (0016,001D) at byte 714");
+}
+
+// Found by fuzzing: three samples per pixel with a rescale intercept of -1024. ITK's GDCMImageIO
+// rescaled the buffer as one-sample pixels, so its length no longer matched the image's, and ITK
+// asserted.
+TEST(FuzzRegressions, DicomColourImageWithARescaleIsRefusedBeforeITK)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-itk-colour-rescale-assert.dcm", input);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "a colour image (3 samples per pixel) with rescale slope 1 and intercept -1024");
+}
+
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
 // elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header).
