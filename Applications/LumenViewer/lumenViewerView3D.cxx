@@ -81,6 +81,7 @@ View3D::View3D(QWidget* parent)
   this->Renderer->SetBackground(0.12, 0.12, 0.16);
   this->MiniMap->SetViewport(0.74, 0.0, 1.0, 0.3);
   this->MiniMap->InteractiveOff();
+  this->MiniMapOver->InteractiveOff();
   layout->addWidget(this->Widget);
 
   this->Trackball = vtkSmartPointer<vtkLumenTrackballStyle>::New();
@@ -279,8 +280,10 @@ void View3D::SetViews(std::shared_ptr<ViewBundle> views)
   if (this->Views && this->Views->Scene)
   {
     this->Views->Scene->ShowSeen(nullptr);
+    this->ShowMiniMap(false);
     rendering::ShowMiniMap(*this->Views->Scene, this->MiniMap);
     this->MiniMap->AddActor(this->MiniMarker->GetActor());
+    this->MiniMapFromPicture = false;
     this->MiniMapPictureSize = { 0, 0 };
   }
   if (!this->Walk &&
@@ -380,6 +383,16 @@ void View3D::ShowMiniMap(bool show)
   {
     this->Window->RemoveRenderer(this->MiniMap);
   }
+  // The marker's layer over the picture.
+  const bool over = show && this->MiniMapFromPicture;
+  if (over && !this->Window->HasRenderer(this->MiniMapOver))
+  {
+    this->Window->AddRenderer(this->MiniMapOver);
+  }
+  else if (!over && this->Window->HasRenderer(this->MiniMapOver))
+  {
+    this->Window->RemoveRenderer(this->MiniMapOver);
+  }
 }
 
 void View3D::MakeMiniMapPicture()
@@ -396,8 +409,9 @@ void View3D::MakeMiniMapPicture()
   try
   {
     const auto picture = rendering::RenderMiniMapPicture(*this->Views->Scene, size[0], size[1]);
-    rendering::ShowMiniMapPicture(*this->Views->Scene, this->MiniMap, picture);
-    this->MiniMap->AddActor(this->MiniMarker->GetActor());
+    rendering::ShowMiniMapPicture(*this->Views->Scene, this->MiniMap, picture, this->MiniMapOver);
+    this->MiniMapOver->AddActor(this->MiniMarker->GetActor());
+    this->MiniMapFromPicture = true;
     this->MiniMapPictureSize = { size[0], size[1] };
     this->RequestRender();
   }

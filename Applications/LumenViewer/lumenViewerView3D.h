@@ -148,6 +148,8 @@ private:
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderer> MiniMap;
+  vtkNew<vtkRenderer> MiniMapOver; ///< the marker, on the layer over the mini-map's picture
+  bool MiniMapFromPicture = false;
   vtkSmartPointer<vtkLumenTrackballStyle> Trackball;
   vtkSmartPointer<vtkLumenEndoscopeStyle> Endoscope;
   vtkSmartPointer<vtkInteractorStyleUser> Still;

@@ -10,18 +10,25 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCoordinate.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTexture.h>
+#include <vtkTexturedActor2D.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -179,8 +186,15 @@ vtkSmartPointer<vtkImageData> RenderMiniMapPicture(const Scene& scene, int width
   return picture;
 }
 
-void ShowMiniMapPicture(const Scene& scene, vtkRenderer* renderer, vtkImageData* picture)
+void ShowMiniMapPicture(
+  const Scene& scene, vtkRenderer* renderer, vtkImageData* picture, vtkRenderer* over)
 {
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  if (!window || !over || over == renderer)
+  {
+    throw Error("the mini-map's picture needs its renderer in a window and another renderer "
+                "over it for the marker");
+  }
   ShowMiniMap(scene, renderer);
   vtkActorCollection* actors = renderer->GetActors();
   actors->InitTraversal();
@@ -188,11 +202,48 @@ void ShowMiniMapPicture(const Scene& scene, vtkRenderer* renderer, vtkImageData*
   {
     actor->VisibilityOff(); // kept, so the camera's clipping range still spans the model
   }
+  // The picture on a quad over the whole viewport, made once: a textured background would be
+  // drawn through an actor, mapper and shader that vtkOpenGLRenderer builds again every frame.
+  vtkNew<vtkPoints> corners;
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetNumberOfComponents(2);
+  for (const auto& c : { std::array<double, 2>{ 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } })
+  {
+    corners->InsertNextPoint(c[0], c[1], 0.0);
+    tcoords->InsertNextTuple2(c[0], c[1]);
+  }
+  vtkNew<vtkCellArray> quad;
+  const vtkIdType ids[4] = { 0, 1, 2, 3 };
+  quad->InsertNextCell(4, ids);
+  vtkNew<vtkPolyData> polygon;
+  polygon->SetPoints(corners);
+  polygon->SetPolys(quad);
+  polygon->GetPointData()->SetTCoords(tcoords);
+  vtkNew<vtkCoordinate> normalized;
+  normalized->SetCoordinateSystemToNormalizedViewport();
+  vtkNew<vtkPolyDataMapper2D> mapper;
+  mapper->SetInputData(polygon);
+  mapper->SetTransformCoordinate(normalized);
   vtkNew<vtkTexture> texture;
   texture->SetInputData(picture);
   texture->InterpolateOff(); // one texel per pixel: the picture as it was drawn
-  renderer->SetBackgroundTexture(texture);
-  renderer->TexturedBackgroundOn();
+  vtkNew<vtkTexturedActor2D> image;
+  image->SetMapper(mapper);
+  image->SetTexture(texture);
+  image->PickableOff();
+  renderer->AddViewProp(image);
+  // The marker's renderer: the next layer, the same viewport and camera; it keeps the colours
+  // below it and draws over the picture.
+  window->SetNumberOfLayers(std::max(window->GetNumberOfLayers(), renderer->GetLayer() + 2));
+  over->RemoveAllViewProps();
+  over->SetLayer(renderer->GetLayer() + 1);
+  over->SetViewport(renderer->GetViewport());
+  over->SetActiveCamera(renderer->GetActiveCamera());
+  over->InteractiveOff();
+  if (!window->HasRenderer(over))
+  {
+    window->AddRenderer(over);
+  }
 }
 
 } // namespace rendering

@@ -54,11 +54,14 @@ void ShowMiniMap(const Scene& scene, vtkRenderer* renderer);
 /// display, lumen::ParameterError("size") for a size outside [1, 16384].
 vtkSmartPointer<vtkImageData> RenderMiniMapPicture(const Scene& scene, int width, int height);
 
-/// Sets `renderer` up as ShowMiniMap does (the same camera), but with `picture` (from
-/// RenderMiniMapPicture at the renderer's size in pixels) as its background and the model and
-/// the path hidden; add a CameraMarker's actor, and it is drawn over the picture where the
-/// live mini-map would show it.
-void ShowMiniMapPicture(const Scene& scene, vtkRenderer* renderer, vtkImageData* picture);
+/// Sets `renderer` (in a window) up as ShowMiniMap does (the same camera), but showing
+/// `picture` (from RenderMiniMapPicture at the renderer's size in pixels) with the model and the
+/// path hidden, and puts `over` on the next layer of the window with the same viewport and
+/// camera: add a CameraMarker's actor to `over`, and it is drawn over the picture where the live
+/// mini-map would show it. Drawing the picture rebuilds nothing from frame to frame. Throws
+/// lumen::Error when `renderer` is in no window or `over` is null or `renderer`.
+void ShowMiniMapPicture(
+  const Scene& scene, vtkRenderer* renderer, vtkImageData* picture, vtkRenderer* over);
 
 } // namespace rendering
 } // namespace lumen

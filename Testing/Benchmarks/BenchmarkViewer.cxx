@@ -121,8 +121,12 @@ lumen::viewer::MainWindow& TubeWindow()
     w->GetView3D()->FlyTo(PoseOfFrame(0));
     if (std::getenv("LUMEN_BENCHMARK_NO_MINIMAP"))
     {
+      // Every renderer but the 3D view's: the mini-map's picture and the marker's layer.
       auto* renderers = w->GetView3D()->GetRenderWindow()->GetRenderers();
-      renderers->RemoveItem(renderers->GetItemAsObject(1));
+      while (renderers->GetNumberOfItems() > 1)
+      {
+        renderers->RemoveItem(renderers->GetItemAsObject(1));
+      }
     }
     for (int i = 0; i < 20; ++i)
     {

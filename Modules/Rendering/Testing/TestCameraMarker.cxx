@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <vtkActor.h>
+#include <vtkActor2DCollection.h>
 #include <vtkActorCollection.h>
 #include <vtkCamera.h>
 #include <vtkImageData.h>
@@ -141,7 +142,11 @@ TEST(CameraMarker, MiniMapPictureLooksLikeTheLiveMiniMapAndTheMarkerLandsOnIt)
   lumen::rendering::ShowMiniMap(scene, renderer);
   const auto live = lumen::rendering::CaptureWindow(window);
   const auto picture = lumen::rendering::RenderMiniMapPicture(scene, Size, Size);
-  lumen::rendering::ShowMiniMapPicture(scene, renderer, picture);
+  vtkNew<vtkRenderer> over;
+  lumen::rendering::ShowMiniMapPicture(scene, renderer, picture, over);
+  EXPECT_FALSE(renderer->GetTexturedBackground()); // rebuilt by VTK every frame
+  EXPECT_EQ(over->GetLayer(), renderer->GetLayer() + 1);
+  EXPECT_EQ(over->GetActiveCamera(), renderer->GetActiveCamera());
   const auto fromPicture = lumen::rendering::CaptureWindow(window);
   ASSERT_EQ(live->GetNumberOfPoints(), fromPicture->GetNumberOfPoints());
   const auto* a = static_cast<const unsigned char*>(live->GetScalarPointer());
@@ -167,10 +172,15 @@ TEST(CameraMarker, MiniMapPictureLooksLikeTheLiveMiniMapAndTheMarkerLandsOnIt)
   const Eigen::Vector3d inside(46.0, 0.0, 1.0);
   window->Render();
   const double without = GreenAt(window, renderer, inside);
-  renderer->AddActor(marker.GetActor());
+  over->AddActor(marker.GetActor());
   window->Render();
   EXPECT_GT(GreenAt(window, renderer, inside), without + 40.0);
+  // The picture needs a window and a second renderer.
+  vtkNew<vtkRenderer> alone;
+  EXPECT_THROW(lumen::rendering::ShowMiniMapPicture(scene, alone, picture, over), lumen::Error);
+  EXPECT_THROW(
+    lumen::rendering::ShowMiniMapPicture(scene, renderer, picture, renderer), lumen::Error);
   // ShowMiniMap again: the live mini-map, no picture behind it.
   lumen::rendering::ShowMiniMap(scene, renderer);
-  EXPECT_FALSE(renderer->GetTexturedBackground());
+  EXPECT_EQ(renderer->GetActors2D()->GetNumberOfItems(), 0);
 }
