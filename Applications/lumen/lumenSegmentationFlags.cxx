@@ -69,6 +69,10 @@ SegmentationFlags::SegmentationFlags(CLI::App* app, const std::string& section)
   flags.Add("--leak-growth", &P::LeakGrowth, "leak_growth",
     "Leak: the volume added per 10 iterations growing to more than this factor times the least "
     "added over the 100 before (0: off)");
+  flags.Add("--leak-texture", &P::LeakTexture, "leak_texture",
+    "Leak: most of the voxels added per 10 iterations lying in tissue whose intensities are more "
+    "than this many of the seeds' bubbles' spreads from theirs (1..100, 0: off; threshold, "
+    "cluster and speed-image modes)");
   flags.Add("--max-volume", &P::MaximumVolumeMl, "maximum_volume_ml",
     "Leak: the front's volume above this (mL, 0: no bound)");
   flags.Add("--on-leak", &P::OnLeak, "on_leak",

@@ -6,6 +6,7 @@ find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKLevelSets ITKImageGradient
   ITKImageFeature ITKImageGrid ITKImageFunction ITKVTK)
 lumen_add_module(Segmentation
   SOURCES
+    lumenLeakTexture.cxx
     lumenLevelSetEvolution.cxx
     lumenMaskComparison.cxx
     lumenPartialVolume.cxx

@@ -439,7 +439,7 @@ FloatImage::Pointer Wrap(vtkImageData* image)
 template <class TFilter>
 detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const FloatImage* speed,
   const SegmentationParameters& p, const Progress& progress, const RunOptions& options,
-  std::map<std::string, double>* phases)
+  std::map<std::string, double>* phases, const detail::TextureMap* texture)
 {
   filter->SetInput(initial);
   filter->SetFeatureImage(speed);
@@ -458,7 +458,8 @@ detail::EvolutionOutput Run(TFilter* filter, const FloatImage* initial, const Fl
   }
   detail::FrontLeakWatch<TFilter> leak(filter, p.LeakGrowth,
     std::max<long long>(LeakMinimumVoxels, LeakMinimumGrowth * initialVoxels),
-    p.MaximumVolumeMl > 0.0 ? static_cast<long long>(std::ceil(p.MaximumVolumeMl / voxelMl)) : 0);
+    p.MaximumVolumeMl > 0.0 ? static_cast<long long>(std::ceil(p.MaximumVolumeMl / voxelMl)) : 0,
+    texture && !texture->Parenchyma.empty() ? texture : nullptr);
   // The checks count the whole box every ten iterations: progress and cancel within the counts.
   const auto tick = [filter, &progress] { detail::ReportFilterProgress(filter, progress); };
   convergence.SetTick(tick);
@@ -798,7 +799,7 @@ vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speedImage,
 
 EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialLevelSet,
   const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options,
-  std::map<std::string, double>* phases)
+  std::map<std::string, double>* phases, const TextureMap* texture)
 {
   try
   {
@@ -813,12 +814,12 @@ EvolutionOutput Evolve(vtkImageData* speedImage, vtkImageData* initialLevelSet,
       function->SetReporting(progress.Sub(0.0, 0.05), options);
       filter->SetSegmentationFunction(function);
       filter->SetAdvectionScaling(parameters.Advection);
-      return Run(
-        filter.GetPointer(), initial, speed, parameters, progress.Sub(0.05, 1.0), options, phases);
+      return Run(filter.GetPointer(), initial, speed, parameters, progress.Sub(0.05, 1.0), options,
+        phases, texture);
     }
     auto filter = ReportingSetup<RegionCompetitionFilter>::New();
     filter->SetAdvectionScaling(0.0);
-    return Run(filter.GetPointer(), initial, speed, parameters, progress, options, phases);
+    return Run(filter.GetPointer(), initial, speed, parameters, progress, options, phases, texture);
   }
   catch (const itk::ExceptionObject& e)
   {

@@ -10,17 +10,27 @@
 //   through a breach adds a shell around it that grows with every check. On the shared chest CT
 //   (default air band from a trachea seed) the added volume falls to 0.3 mL per check at the
 //   bronchi, then grows by about a fifth per check once the front is in the lung.
+// - with a texture map (lumenLeakTexture.h), at least half of the voxels the front added since
+//   the check before have the texture of parenchyma, and at least a neighbourhood's worth (fewer
+//   are the partial volume where a bronchus ends in the lung, not yet a region). On the shared
+//   chest CT (default air band) the first such voxels are added at iteration 490, where the front
+//   creeps through a bronchus's partial volume below the carina; at iteration 650 they are most
+//   of what it adds.
 // The growth rule waits until the front is well past the seeds' bubbles (a bubble in a wide lumen
 // doubles in the first iterations without any leak) and for a full window after that.
 //
-// At a leak the filter is stopped and the evolution returns the front of the check where the
-// growth was least (for the bound: the last check under it), the last front before the leak.
-// For that the watcher keeps the fronts of the window's checks, each as the voxels whose value is
-// not the outside background's (the inside and the sparse field's layers: a few per cent of the
-// box), so the kept front is the level set exactly as it was.
+// At a leak the filter is stopped and the evolution returns the last front before the leak: for
+// the growth rule the front of the check where the growth was least, for the bound the last check
+// under it, for the texture rule the last check that added no voxel of parenchyma texture (the
+// first check when every one did), so none of the front's way into the tissue is kept.
+// For that the watcher keeps the fronts of the window's checks (and the texture rule's last check
+// without parenchyma), each as the voxels whose value is not the outside background's (the inside
+// and the sparse field's layers: a few per cent of the box), so the kept front is the level set
+// exactly as it was.
 #ifndef lumenLevelSetLeak_h
 #define lumenLevelSetLeak_h
 
+#include "lumenLeakTexture.h"
 #include "lumenLog.h"
 #include "lumenSegmentationInternal.h"
 
@@ -31,6 +41,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,14 +65,17 @@ public:
   static constexpr double MinimumShare = 0.02;
 
   /// `growth`: the growth rule's factor (0: no growth rule), applied once the front holds
-  /// `minimumVoxels`. `maximumVoxels`: the bound (0: none).
-  FrontLeakWatch(TFilter* filter, double growth, long long minimumVoxels, long long maximumVoxels)
+  /// `minimumVoxels`. `maximumVoxels`: the bound (0: none). `texture`: the texture map on the
+  /// filter's grid (null: no texture rule); it must outlive the watch.
+  FrontLeakWatch(TFilter* filter, double growth, long long minimumVoxels, long long maximumVoxels,
+    const TextureMap* texture = nullptr)
     : Filter(filter)
     , Growth(growth)
     , MinimumVoxels(minimumVoxels)
     , MaximumVoxels(maximumVoxels)
+    , Texture(texture)
   {
-    if (this->Growth > 0.0 || this->MaximumVoxels > 0)
+    if (this->Growth > 0.0 || this->MaximumVoxels > 0 || this->Texture)
     {
       auto command = itk::SimpleMemberCommand<FrontLeakWatch>::New();
       command->SetCallbackFunction(this, &FrontLeakWatch::OnIteration);
@@ -108,6 +122,8 @@ private:
   {
     int Iteration = 0;
     long long Inside = 0;
+    long long Added = 0;      ///< inside voxels that were not inside at the check before
+    long long Parenchyma = 0; ///< of those, the voxels of parenchyma texture
     float Outside = 0.0f;
     std::vector<size_t> Voxels; ///< voxels whose value is below the outside background's
     std::vector<float> Values;
@@ -124,31 +140,46 @@ private:
     const float* v = phi->GetBufferPointer();
     const size_t n = phi->GetBufferedRegion().GetNumberOfPixels();
     this->Size = n;
-    Front front;
-    front.Iteration = static_cast<int>(iterations);
-    front.Outside = *std::max_element(v, v + n);
+    auto front = std::make_shared<Front>();
+    front->Iteration = static_cast<int>(iterations);
+    front->Outside = *std::max_element(v, v + n);
     for (size_t i = 0; i < n; ++i)
     {
       this->MaybeTick(i);
-      if (v[i] < front.Outside)
+      if (v[i] < front->Outside)
       {
-        front.Voxels.push_back(i);
-        front.Values.push_back(v[i]);
-        front.Inside += v[i] <= 0.0f ? 1 : 0;
+        front->Voxels.push_back(i);
+        front->Values.push_back(v[i]);
+        front->Inside += v[i] <= 0.0f ? 1 : 0;
       }
     }
-    lumen::log::Debug("segmentation: " + std::to_string(front.Inside) + " voxels inside after " +
-      std::to_string(iterations) + " iterations");
-    if (this->MaximumVoxels > 0 && front.Inside > this->MaximumVoxels)
+    if (this->Texture && !this->Fronts.empty())
     {
-      this->Stop(this->Fronts.empty() ? nullptr : &this->Fronts.back(), front, true);
+      this->CountAdded(*this->Fronts.back(), *front);
+    }
+    lumen::log::Debug("segmentation: " + std::to_string(front->Inside) + " voxels inside after " +
+      std::to_string(iterations) + " iterations" +
+      (this->Texture ? ", " + std::to_string(front->Added) + " added, " +
+            std::to_string(front->Parenchyma) + " of them of parenchyma texture"
+                     : std::string()));
+    if (this->MaximumVoxels > 0 && front->Inside > this->MaximumVoxels)
+    {
+      this->Stop(this->Fronts.empty() ? nullptr : this->Fronts.back(), *front, LeakRule::Bound);
       return;
     }
-    const Front* least = this->LeastGrowth(front);
-    if (least)
+    if (this->TextureLeak(*front))
     {
-      this->Stop(least, front, false);
+      this->Stop(this->Clean, *front, LeakRule::Texture);
       return;
+    }
+    if (const auto least = this->LeastGrowth(*front))
+    {
+      this->Stop(least, *front, LeakRule::Growth);
+      return;
+    }
+    if (this->Texture && (this->Fronts.empty() || front->Parenchyma == 0))
+    {
+      this->Clean = front;
     }
     this->Fronts.push_back(std::move(front));
     if (this->Fronts.size() > Window + 1)
@@ -157,47 +188,78 @@ private:
     }
   }
 
+  /// The voxels inside `now` and not inside `before` (both fronts' voxels ascending), and how
+  /// many of them have the texture of parenchyma.
+  void CountAdded(const Front& before, Front& now) const
+  {
+    size_t b = 0;
+    for (size_t k = 0; k < now.Voxels.size(); ++k)
+    {
+      if (now.Values[k] > 0.0f)
+      {
+        continue;
+      }
+      const size_t i = now.Voxels[k];
+      while (b < before.Voxels.size() && before.Voxels[b] < i)
+      {
+        ++b;
+      }
+      if (b < before.Voxels.size() && before.Voxels[b] == i && before.Values[b] <= 0.0f)
+      {
+        continue;
+      }
+      ++now.Added;
+      now.Parenchyma += this->Texture->Parenchyma[i];
+    }
+  }
+
+  /// True when at least half of the voxels `now` added, and a neighbourhood's worth, have the
+  /// texture of parenchyma.
+  bool TextureLeak(const Front& now) const
+  {
+    return this->Texture && this->Clean && 2 * now.Parenchyma >= now.Added &&
+      now.Parenchyma >= this->Texture->NeighbourhoodVoxels;
+  }
+
   /// With an explosive growth at `now`: the front of the window's check with the least growth.
-  const Front* LeastGrowth(const Front& now) const
+  std::shared_ptr<const Front> LeastGrowth(const Front& now) const
   {
     if (this->Growth <= 0.0 || this->Fronts.size() < Window + 1 ||
-      this->Fronts.front().Inside < this->MinimumVoxels)
+      this->Fronts.front()->Inside < this->MinimumVoxels)
     {
       return nullptr;
     }
-    const long long added = now.Inside - this->Fronts.back().Inside;
+    const long long added = now.Inside - this->Fronts.back()->Inside;
     if (added < MinimumShare * now.Inside)
     {
       return nullptr;
     }
+    auto growth = [this](size_t k)
+    { return this->Fronts[k]->Inside - this->Fronts[k - 1]->Inside; };
     size_t least = 1;
     for (size_t k = 2; k < this->Fronts.size(); ++k)
     {
-      if (this->Fronts[k].Inside - this->Fronts[k - 1].Inside <
-        this->Fronts[least].Inside - this->Fronts[least - 1].Inside)
+      if (growth(k) < growth(least))
       {
         least = k;
       }
     }
-    const long long leastAdded =
-      std::max<long long>(1, this->Fronts[least].Inside - this->Fronts[least - 1].Inside);
-    return added > this->Growth * leastAdded ? &this->Fronts[least] : nullptr;
+    const long long leastAdded = std::max<long long>(1, growth(least));
+    return added > this->Growth * leastAdded ? this->Fronts[least] : nullptr;
   }
 
-  void Stop(const Front* kept, const Front& now, bool overBound)
+  void Stop(const std::shared_ptr<const Front>& kept, const Front& now, LeakRule rule)
   {
     LeakEvent leak;
     leak.Iteration = kept ? kept->Iteration : 0;
     leak.VoxelsBefore = kept ? kept->Inside : 0;
     leak.VoxelsAfter = now.Inside;
     leak.DetectedIteration = now.Iteration;
-    leak.OverBound = overBound;
+    leak.Rule = rule;
     this->Leak = leak;
-    if (kept)
-    {
-      this->Kept = *kept;
-    }
+    this->Kept = kept;
     this->Fronts.clear();
+    this->Clean.reset();
     this->Filter->SetNumberOfIterations(static_cast<unsigned int>(now.Iteration));
   }
 
@@ -214,11 +276,14 @@ private:
   double Growth;
   long long MinimumVoxels;
   long long MaximumVoxels;
+  const TextureMap* Texture;
   unsigned long Tag = 0;
   bool Observing = false;
   size_t Size = 0;
-  std::deque<Front> Fronts; ///< the last Window + 1 checks, oldest first
-  std::optional<Front> Kept;
+  std::deque<std::shared_ptr<const Front>> Fronts; ///< the last Window + 1 checks, oldest first
+  /// The texture rule's front: the last check that added no voxel of parenchyma texture.
+  std::shared_ptr<const Front> Clean;
+  std::shared_ptr<const Front> Kept;
   std::optional<LeakEvent> Leak;
 };
 

@@ -5,6 +5,7 @@
 // (the organ's lumen filled up to its wall before any evolution) sets the box itself: the speed
 // image covers a coarse guess of the flood, and the front evolves in the flood's box and a margin.
 #include "lumenError.h"
+#include "lumenLeakTexture.h"
 #include "lumenLog.h"
 #include "lumenPartialVolume.h"
 #include "lumenSegmentationInternal.h"
@@ -731,8 +732,17 @@ detail::EvolutionOutput BoxedSegmentation::Run()
         this->Flooded ? &*this->Lumen : nullptr, step.Sub(0.2, 0.2), &this->Stats.PhaseSeconds);
     this->Stats.SecondsEvolution += Seconds(t0);
     t0 = std::chrono::steady_clock::now();
-    evolution = detail::Evolve(speed, initial, this->Parameters,
-      step.Sub(0.2, 1.0, "level-set evolution"), this->Options, &this->Stats.PhaseSeconds);
+    // The texture rule needs a speed whose sign says where the front may go: not the edge speed.
+    std::optional<detail::TextureMap> texture;
+    if (this->Parameters.LeakTexture > 0.0 && !this->Parameters.UsesEdgeSpeed())
+    {
+      texture = detail::MapTexture(Crop(this->Volume, this->G, box), speed, this->Parameters.Seeds,
+        this->Parameters.LeakTexture, step.Sub(0.2, 0.2));
+      detail::AddPhaseSeconds(&this->Stats.PhaseSeconds, "leak_texture", t0);
+    }
+    evolution =
+      detail::Evolve(speed, initial, this->Parameters, step.Sub(0.2, 1.0, "level-set evolution"),
+        this->Options, &this->Stats.PhaseSeconds, texture ? &*texture : nullptr);
     this->Stats.SecondsEvolution += Seconds(t0);
     Box grown;
     // A leaked front is not followed into a larger box: it would only leak further.
@@ -802,7 +812,7 @@ long long PasteIntoGrid(const float* phi, const Box& box, const ImageGeometry& g
 }
 
 /// What to change when the front leaked, by the rule that saw it and the speed's mode.
-std::string LeakAdvice(const SegmentationParameters& p, bool overBound)
+std::string LeakAdvice(const SegmentationParameters& p, detail::LeakRule rule)
 {
   std::string advice;
   if (!p.SpeedImage.empty())
@@ -822,11 +832,17 @@ std::string LeakAdvice(const SegmentationParameters& p, bool overBound)
     advice = "choose another class (cluster, --cluster) or more classes (cluster_count)";
   }
   advice += " or raise the curvature (curvature, --curvature)";
-  return advice +
-    (overBound ? "; raise maximum_volume_ml (--max-volume) if the organ is "
-                 "really that large"
-               : "; raise leak_growth (--leak-growth, 0: off) if the growth is "
-                 "the organ's own");
+  switch (rule)
+  {
+    case detail::LeakRule::Bound:
+      return advice + "; raise maximum_volume_ml (--max-volume) if the organ is really that large";
+    case detail::LeakRule::Texture:
+      return advice +
+        "; raise leak_texture (--leak-texture, 0: off) if that tissue is the organ's own lumen";
+    default:
+      return advice +
+        "; raise leak_growth (--leak-growth, 0: off) if the growth is the organ's own";
+  }
 }
 
 /// The leak of `evolution` in `stats`, then a warning (the last front before it is the result)
@@ -841,16 +857,23 @@ void ReportLeak(const detail::EvolutionOutput& evolution, const SegmentationPara
   found.VolumeBeforeMl = leak.VoxelsBefore * voxelMl;
   found.VolumeAfterMl = leak.VoxelsAfter * voxelMl;
   found.DetectedIteration = leak.DetectedIteration;
-  found.Rule = leak.OverBound ? "maximum_volume" : "growth";
+  found.Rule = leak.Rule == detail::LeakRule::Bound ? "maximum_volume"
+    : leak.Rule == detail::LeakRule::Texture        ? "texture"
+                                                    : "growth";
   stats.LeakFound = found;
   stats.Converged = false;
   std::ostringstream s;
   s << std::setprecision(4) << "segmentation: the front leaked after iteration " << leak.Iteration
     << " (" << found.VolumeBeforeMl << " mL, then " << found.VolumeAfterMl << " mL at iteration "
     << leak.DetectedIteration << ", ";
-  if (leak.OverBound)
+  if (leak.Rule == detail::LeakRule::Bound)
   {
     s << "more than maximum_volume_ml " << p.MaximumVolumeMl << " mL";
+  }
+  else if (leak.Rule == detail::LeakRule::Texture)
+  {
+    s << "adding tissue whose intensities are more than leak_texture " << p.LeakTexture
+      << " spreads from the lumen's";
   }
   else
   {
@@ -859,10 +882,9 @@ void ReportLeak(const detail::EvolutionOutput& evolution, const SegmentationPara
   s << ")";
   if (p.OnLeak == "fail" || leak.Iteration == 0)
   {
-    throw Error(s.str() + "; " + LeakAdvice(p, leak.OverBound));
+    throw Error(s.str() + "; " + LeakAdvice(p, leak.Rule));
   }
-  log::Warning(
-    s.str() + ": the result is the front before the leak; " + LeakAdvice(p, leak.OverBound));
+  log::Warning(s.str() + ": the result is the front before the leak; " + LeakAdvice(p, leak.Rule));
 }
 
 /// Inside voxels on the volume's own faces: the front may have leaked out of the organ. Warns

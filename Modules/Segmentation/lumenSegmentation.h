@@ -108,11 +108,17 @@ struct SegmentationParameters
   /// Leak detection (lumenLevelSetLeak.h). LeakGrowth: a front has leaked when the volume it
   /// adds in ten iterations grows to more than this factor times the least it added in ten
   /// iterations over the hundred before (and to 2 % of its volume), once it is well past the
-  /// seeds' bubbles (0: off, else in (1, 1000]; default 3). MaximumVolumeMl: a front holding more
-  /// than this has leaked (mL, >= 0; 0: no bound; the organ presets set one). OnLeak: "keep" (the
-  /// last front before the leak is the result, with a warning and the leak in the statistics) or
-  /// "fail" (an error naming the parameter to change).
+  /// seeds' bubbles (0: off, else in (1, 1000]; default 3). LeakTexture: a front has leaked when
+  /// at least half of the voxels it adds in ten iterations (and a neighbourhood's worth) lie where
+  /// most of the voxels within 3 mm are tissue it may enter whose intensities are more than this
+  /// many spreads from those in every seed's bubble (lumenLeakTexture.h); region speeds only (the
+  /// edge speed is positive everywhere); 0 (the default): off, else in [1, 100]; the airway and
+  /// esophagus presets set 5. MaximumVolumeMl: a
+  /// front holding more than this has leaked (mL, >= 0; 0: no bound; the organ presets set one).
+  /// OnLeak: "keep" (the last front before the leak is the result, with a warning and the leak in
+  /// the statistics) or "fail" (an error naming the parameter to change).
   double LeakGrowth = 3.0;
+  double LeakTexture = 0.0;
   double MaximumVolumeMl = 0.0;
   std::string OnLeak = "keep";
   ///@}
@@ -169,7 +175,8 @@ struct SegmentationStatistics
   double SecondsTotal = 0.0;
   /// Wall seconds of each phase (summed over the box's growths): "conversion" (cropping and
   /// copies between VTK and ITK), "speed", "flood", "descent", "levelset_setup" (the sparse
-  /// field's layers and the advection field, up to the first iteration), "iterations",
+  /// field's layers and the advection field, up to the first iteration), "leak_texture" (the
+  /// texture rule's map, with leak_texture), "iterations",
   /// "output" (the level set and mask on the input's grid).
   std::map<std::string, double> PhaseSeconds;
   /// The leak the evolution stopped at, if any: the iteration of the front kept (the last
@@ -180,7 +187,7 @@ struct SegmentationStatistics
     int Iteration = 0;
     double VolumeBeforeMl = 0.0;
     double VolumeAfterMl = 0.0;
-    std::string Rule; ///< "growth" or "maximum_volume"
+    std::string Rule; ///< "growth", "maximum_volume" or "texture"
   };
   std::optional<Leak> LeakFound;
   /// "leak": {iteration, detected_iteration, volume_before, volume_after (mL), rule} or null.

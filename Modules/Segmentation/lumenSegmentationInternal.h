@@ -32,6 +32,14 @@ vtkSmartPointer<vtkImageData> ComputeSpeed(vtkImageData* region, vtkImageData* s
   const SegmentationParameters& parameters, double intensityRange, const Progress& progress,
   const RunOptions& options);
 
+/// The rule of the leak watch (lumenLevelSetLeak.h) that saw a leak.
+enum class LeakRule
+{
+  Growth,  ///< the volume grew explosively (leak_growth)
+  Bound,   ///< the volume passed the organ's bound (maximum_volume_ml)
+  Texture, ///< the front added voxels of parenchyma texture (leak_texture)
+};
+
 /// A leak as the evolution saw it (lumenLevelSetLeak.h): the iteration of the last front before
 /// it (0: the leak was there at the first check, so no front before it was kept), the iteration
 /// it was seen at, and the inside volumes (voxels) at those two checks.
@@ -41,7 +49,7 @@ struct LeakEvent
   int DetectedIteration = 0;
   long long VoxelsBefore = 0;
   long long VoxelsAfter = 0;
-  bool OverBound = false; ///< the volume passed the organ's bound (else: it grew explosively)
+  LeakRule Rule = LeakRule::Growth;
 };
 
 struct EvolutionOutput
@@ -80,10 +88,13 @@ vtkSmartPointer<vtkImageData> InitialLevelSet(vtkImageData* speed, const std::ar
   std::map<std::string, double>* phases = nullptr);
 
 /// Evolves the level set from `initial` (on `speed`'s grid) until the front stops moving
-/// (lumenLevelSetConvergence.h), the RMS change falls below its threshold or the iteration limit.
+/// (lumenLevelSetConvergence.h), the RMS change falls below its threshold or the iteration limit,
+/// or the leak watch sees a leak (lumenLevelSetLeak.h; its texture rule with `texture`, a map on
+/// `speed`'s grid).
+struct TextureMap;
 EvolutionOutput Evolve(vtkImageData* speed, vtkImageData* initial,
   const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options,
-  std::map<std::string, double>* phases = nullptr);
+  std::map<std::string, double>* phases = nullptr, const TextureMap* texture = nullptr);
 
 } // namespace detail
 } // namespace segmentation

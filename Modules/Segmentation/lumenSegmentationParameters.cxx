@@ -61,6 +61,14 @@ std::vector<std::string> SegmentationParameters::OrganNames()
   return { "esophagus", "stomach", "duodenum", "airway", "colon" };
 }
 
+namespace
+{
+/// The texture rule of the organs whose band would take in the lung parenchyma next to them: a
+/// lumen of air (-1000 HU) with a noise of 15 to 20 HU is unlike the parenchyma (-900 .. -500)
+/// at five spreads, 75 to 100 HU.
+constexpr double LungLeakTexture = 5.0;
+} // namespace
+
 void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::string& name)
 {
   // Every organ is a CT lumen found by its intensity (threshold speed, ITK-SNAP's region
@@ -94,6 +102,7 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
     this->RoiMargin = 30.0;
     // All the conducting airways hold about 150 mL (the anatomical dead space).
     this->MaximumVolumeMl = 150.0;
+    this->LeakTexture = LungLeakTexture;
   }
   else if (organ == "esophagus")
   {
@@ -104,6 +113,8 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
     this->RoiMargin = 20.0;
     // About 25 cm at most 2 cm wide when distended: some 80 mL.
     this->MaximumVolumeMl = 150.0;
+    // Its band takes in the lung beside it.
+    this->LeakTexture = LungLeakTexture;
   }
   else if (organ == "stomach" || organ == "duodenum")
   {
@@ -157,6 +168,10 @@ void SegmentationParameters::Validate() const
   if (this->LeakGrowth != 0.0)
   {
     CheckRange(this->LeakGrowth, 1.0 + 1e-9, 1000.0, "leak_growth");
+  }
+  if (this->LeakTexture != 0.0)
+  {
+    CheckRange(this->LeakTexture, 1.0, 100.0, "leak_texture");
   }
   CheckRange(this->MaximumVolumeMl, 0.0, 1e7, "maximum_volume_ml");
   if (this->OnLeak != "keep" && this->OnLeak != "fail")
@@ -275,8 +290,9 @@ Json SegmentationParameters::ToJson() const
     { "cluster_samples", this->ClusterSamples }, { "region_sigma", this->RegionSigma },
     { "partial_volume", this->PartialVolume }, { "roi_margin", this->RoiMargin },
     { "roi_grow", this->RoiGrow }, { "resample_mm", this->ResampleMm },
-    { "leak_growth", this->LeakGrowth }, { "maximum_volume_ml", this->MaximumVolumeMl },
-    { "on_leak", this->OnLeak }, { "speed_image", this->SpeedImage }, { "seeds", seeds } };
+    { "leak_growth", this->LeakGrowth }, { "leak_texture", this->LeakTexture },
+    { "maximum_volume_ml", this->MaximumVolumeMl }, { "on_leak", this->OnLeak },
+    { "speed_image", this->SpeedImage }, { "seeds", seeds } };
   json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
   return json;
 }
@@ -290,7 +306,7 @@ SegmentationParameters SegmentationParameters::FromJson(
       "threshold_lower", "threshold_upper", "threshold_smoothness", "threshold_bands",
       "threshold_interface_width", "cluster_count", "cluster", "cluster_samples", "region_sigma",
       "partial_volume", "roi_margin", "roi", "roi_grow", "resample_mm", "leak_growth",
-      "maximum_volume_ml", "on_leak", "speed_image", "seeds" },
+      "leak_texture", "maximum_volume_ml", "on_leak", "speed_image", "seeds" },
     context);
   SegmentationParameters p;
   // An organ, then a preset, so explicit values in the same file override them.
@@ -338,6 +354,7 @@ SegmentationParameters SegmentationParameters::FromJson(
   ReadIfPresent(json, "roi_margin", p.RoiMargin, context);
   ReadIfPresent(json, "resample_mm", p.ResampleMm, context);
   ReadIfPresent(json, "leak_growth", p.LeakGrowth, context);
+  ReadIfPresent(json, "leak_texture", p.LeakTexture, context);
   ReadIfPresent(json, "maximum_volume_ml", p.MaximumVolumeMl, context);
   ReadIfPresent(json, "on_leak", p.OnLeak, context);
   ReadIfPresent(json, "speed_image", p.SpeedImage, context);
