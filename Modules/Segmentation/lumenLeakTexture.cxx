@@ -191,13 +191,14 @@ TextureMap MapTexture(vtkImageData* region, vtkImageData* speed, const std::vect
     return map;
   }
   std::array<int, 3> reach{};
-  map.NeighbourhoodVoxels = 1;
   for (int a = 0; a < 3; ++a)
   {
     reach[a] =
       std::clamp(static_cast<int>(std::lround(TextureRadiusMm / g.Spacing[a])), 1, MaximumReach);
-    map.NeighbourhoodVoxels *= 2 * reach[a] + 1;
   }
+  const double ball = 4.0 / 3.0 * 3.141592653589793 * std::pow(TextureRadiusMm, 3);
+  map.BallVoxels =
+    std::max<long long>(1, std::llround(ball / (g.Spacing[0] * g.Spacing[1] * g.Spacing[2])));
   const float* s = static_cast<const float*>(speed->GetScalarPointer());
   const size_t n = value.size();
   std::vector<std::uint16_t> unlike(n), work(n);

@@ -49,8 +49,9 @@ struct TextureMap
   /// Per voxel of the region: 1 where most of the neighbourhood is unlike the lumen.
   std::vector<unsigned char> Parenchyma;
   std::vector<LumenIntensity> Lumen; ///< of each seed whose bubble reaches the region
-  /// Voxels of a whole neighbourhood: a leak's new voxels must be at least this many.
-  long long NeighbourhoodVoxels = 0;
+  /// The voxels of a ball of TextureRadiusMm: a check that adds fewer voxels of parenchyma
+  /// texture has not yet entered a region of it.
+  long long BallVoxels = 0;
 };
 
 /// The map on `region` (the volume's voxels of the working box) and `speed` (its speed image,

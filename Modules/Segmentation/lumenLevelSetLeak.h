@@ -11,10 +11,11 @@
 //   (default air band from a trachea seed) the added volume falls to 0.3 mL per check at the
 //   bronchi, then grows by about a fifth per check once the front is in the lung.
 // - with a texture map (lumenLeakTexture.h), at least half of the voxels the front added since
-//   the check before have the texture of parenchyma, and at least a neighbourhood's worth (fewer
-//   are the partial volume where a bronchus ends in the lung, not yet a region). On the shared
+//   the check before have the texture of parenchyma, and at least the voxels of a ball of the
+//   neighbourhood's radius (fewer are the partial volume where a bronchus ends in the lung, not
+//   yet a region of tissue). On the shared
 //   chest CT (default air band) the first such voxels are added at iteration 490, where the front
-//   creeps through a bronchus's partial volume below the carina; at iteration 650 they are most
+//   creeps through a bronchus's partial volume below the carina; at iteration 640 they are most
 //   of what it adds.
 // The growth rule waits until the front is well past the seeds' bubbles (a bubble in a wide lumen
 // doubles in the first iterations without any leak) and for a full window after that.
@@ -213,12 +214,12 @@ private:
     }
   }
 
-  /// True when at least half of the voxels `now` added, and a neighbourhood's worth, have the
-  /// texture of parenchyma.
+  /// True when at least half of the voxels `now` added, and a ball's worth, have the texture of
+  /// parenchyma.
   bool TextureLeak(const Front& now) const
   {
     return this->Texture && this->Clean && 2 * now.Parenchyma >= now.Added &&
-      now.Parenchyma >= this->Texture->NeighbourhoodVoxels;
+      now.Parenchyma >= this->Texture->BallVoxels;
   }
 
   /// With an explosive growth at `now`: the front of the window's check with the least growth.

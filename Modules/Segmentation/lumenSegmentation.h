@@ -109,7 +109,7 @@ struct SegmentationParameters
   /// adds in ten iterations grows to more than this factor times the least it added in ten
   /// iterations over the hundred before (and to 2 % of its volume), once it is well past the
   /// seeds' bubbles (0: off, else in (1, 1000]; default 3). LeakTexture: a front has leaked when
-  /// at least half of the voxels it adds in ten iterations (and a neighbourhood's worth) lie where
+  /// at least half of the voxels it adds in ten iterations (and a 3 mm ball's worth) lie where
   /// most of the voxels within 3 mm are tissue it may enter whose intensities are more than this
   /// many spreads from those in every seed's bubble (lumenLeakTexture.h); region speeds only (the
   /// edge speed is positive everywhere); 0 (the default): off, else in [1, 100]; the airway and
