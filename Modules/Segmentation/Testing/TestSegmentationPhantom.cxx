@@ -1,5 +1,6 @@
-// Segmentation on the synthetic phantom against its exact truth mask (issue targets), and the
-// stopping rule on a ball with a long thin tube (heavy).
+// Segmentation on the synthetic phantom against its exact truth mask (issue targets), the
+// stopping rule on a ball with a long thin tube, and the leak watch's texture rule on the airway
+// phantom and the upper-GI ones (heavy).
 #include "lumenError.h"
 #include "lumenLog.h"
 #include "lumenPhantom.h"
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -160,4 +162,96 @@ TEST(Segmentation, FrontRunningAlongAThinTubeIsNotStopped)
             << r.Statistics.ToJson().dump() << std::endl;
   EXPECT_GE(reached, tubeEnd - 2);
   EXPECT_TRUE(r.Statistics.Converged);
+}
+
+namespace
+{
+/// Mask voxels farther than one voxel (26-neighbourhood) from the truth's lumen.
+long long OutsideTheTruth(vtkImageData* mask, vtkImageData* truth)
+{
+  const ImageGeometry g = io::GetGeometry(truth);
+  const auto* m = static_cast<const unsigned char*>(mask->GetScalarPointer());
+  const auto* t = static_cast<const unsigned char*>(truth->GetScalarPointer());
+  long long outside = 0;
+  for (int k = 0; k < g.Size[2]; ++k)
+    for (int j = 0; j < g.Size[1]; ++j)
+      for (int i = 0; i < g.Size[0]; ++i)
+      {
+        if (!m[i + static_cast<size_t>(g.Size[0]) * (j + static_cast<size_t>(g.Size[1]) * k)])
+        {
+          continue;
+        }
+        bool near = false;
+        for (int dk = -1; dk <= 1 && !near; ++dk)
+          for (int dj = -1; dj <= 1 && !near; ++dj)
+            for (int di = -1; di <= 1 && !near; ++di)
+            {
+              const int x = i + di, y = j + dj, z = k + dk;
+              near = x >= 0 && y >= 0 && z >= 0 && x < g.Size[0] && y < g.Size[1] &&
+                z < g.Size[2] &&
+                t[x + static_cast<size_t>(g.Size[0]) * (y + static_cast<size_t>(g.Size[1]) * z)];
+            }
+        outside += near ? 0 : 1;
+      }
+  return outside;
+}
+} // namespace
+
+// The airway phantom (small, 1 mm voxels) with the airway preset but the band set too wide (the
+// default gas band's -400 HU for the preset's -930, `lumen segment --organ airway --upper -400`):
+// its parenchyma (-890 .. -810 HU and a noise of 20 HU) is inside the band, and the walls of its
+// thinner branches are thinner than a voxel, so the front leaks out of them at once.
+TEST(SegmentationLeakTexture, AirwayPhantomWithTheBandSetTooWideLeaksIntoItsParenchymaAndIsCaught)
+{
+  phantom::PhantomParameters pp;
+  pp.Organ = "airway";
+  const phantom::Phantom ph = phantom::Generate(pp);
+  SegmentationParameters p = PhantomParameters(ph);
+  p.ApplyOrgan("airway");
+  p.ThresholdUpper = -400.0;
+  // Without the texture rule the preset's bound (150 mL) is what sees the leak.
+  p.LeakTexture = 0.0;
+  const SegmentationResult bound = Segment(ph.Volume, p);
+  ASSERT_TRUE(bound.Statistics.LeakFound) << bound.Statistics.ToJson().dump();
+  EXPECT_EQ(bound.Statistics.LeakFound->Rule, "maximum_volume");
+  p.LeakTexture = 5.0; // the preset's
+  const SegmentationResult r = Segment(ph.Volume, p);
+  const long long outside = OutsideTheTruth(r.Mask, ph.Mask);
+  std::cout << "airway phantom, --upper -400: bound " << bound.Statistics.ToJson()["leak"].dump()
+            << ", " << OutsideTheTruth(bound.Mask, ph.Mask)
+            << " mask voxels off the lumen; texture rule " << r.Statistics.ToJson()["leak"].dump()
+            << ", " << outside << "; truth " << ph.AnalyticLumenVolumeMl << " mL" << std::endl;
+  ASSERT_TRUE(r.Statistics.LeakFound) << r.Statistics.ToJson().dump();
+  const auto& leak = *r.Statistics.LeakFound;
+  EXPECT_EQ(leak.Rule, "texture");
+  // Measured: seen at iteration 40 (18.1 mL), the front of iteration 10 kept (2.70 mL: the
+  // leak begins with the first iterations), where the bound sees it at 120 and keeps 142 mL,
+  // twice the tree's 75.9 mL.
+  EXPECT_LT(leak.DetectedIteration, bound.Statistics.LeakFound->DetectedIteration);
+  EXPECT_NEAR(leak.VolumeBeforeMl, 2.70, 0.1);
+  EXPECT_EQ(outside, 0);
+  EXPECT_GT(OutsideTheTruth(bound.Mask, ph.Mask), 10000);
+}
+
+// Where the lumen is all there is in the band, the texture rule sees nothing and changes nothing:
+// the small upper-GI phantom with threshold speed (gas against soft tissue) and the RGB one with
+// cluster speed.
+TEST(SegmentationLeakTexture, PhantomsWithoutALeakAreUnchanged)
+{
+  for (const std::string mode : { "threshold", "cluster" })
+  {
+    const phantom::Phantom& ph = SmallPhantom(mode == "cluster" ? "rgb" : "ct");
+    SegmentationParameters p = PhantomParameters(ph);
+    p.Mode = mode;
+    p.ApplyPreset("itksnap-region");
+    const SegmentationResult plain = Segment(ph.Volume, p);
+    p.LeakTexture = 5.0;
+    const SegmentationResult r = Segment(ph.Volume, p);
+    EXPECT_FALSE(r.Statistics.LeakFound) << mode << ": " << r.Statistics.ToJson().dump();
+    EXPECT_GT(r.Statistics.PhaseSeconds.count("leak_texture"), 0u) << mode;
+    EXPECT_EQ(r.Statistics.Iterations, plain.Statistics.Iterations) << mode;
+    const auto* a = static_cast<const float*>(r.LevelSet->GetScalarPointer());
+    const auto* b = static_cast<const float*>(plain.LevelSet->GetScalarPointer());
+    EXPECT_TRUE(std::equal(a, a + r.LevelSet->GetNumberOfPoints(), b)) << mode;
+  }
 }

@@ -259,3 +259,53 @@ TEST(SegmentationRealData, ChestDefaultAirBandLeaksIntoTheLungsAndTheFrontBefore
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
 }
+
+TEST(SegmentationRealData, ChestDefaultAirBandTextureRuleKeepsTheFrontBeforeTheParenchyma)
+{
+  LUMEN_REQUIRE_SHARED_DATA("chest-ct-dicom");
+  auto volume = io::ReadVolume(test::SharedDataDir() / "chest-ct-dicom");
+  const ImageGeometry g = io::GetGeometry(volume);
+  // The previous test's run with the texture rule (`--leak-texture 5`): the trachea's air
+  // (median -974 HU, spread 15 HU in the seed's bubble) is unlike the parenchyma from 74 HU up.
+  SegmentationParameters p;
+  p.Mode = "threshold";
+  p.LeakTexture = 5.0;
+  p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } };
+  const SegmentationResult r = Segment(volume, p);
+  std::cout << "chest, default air band, texture rule: " << r.Statistics.ToJson().dump()
+            << std::endl;
+  ASSERT_TRUE(r.Statistics.LeakFound) << "the leak into the lungs was not seen";
+  const auto& leak = *r.Statistics.LeakFound;
+  const std::vector<unsigned char> mask = test::Flags(r.Mask);
+  const long long leaking = test::VoxelsMostlyInRange(volume, mask, g, 5.0, -900.0, -400.0);
+  std::cout << "chest, default air band, texture rule: " << r.Statistics.VolumeMl
+            << " mL kept (iteration " << leak.Iteration << "), leak seen at iteration "
+            << leak.DetectedIteration << " with " << leak.VolumeAfterMl << " mL; " << leaking
+            << " mask voxels in parenchyma; texture map "
+            << r.Statistics.PhaseSeconds.at("leak_texture") << " s of " << r.Statistics.SecondsTotal
+            << " s" << std::endl;
+  // Measured (README): seen at iteration 640 (63.4 mL), before the growth rule's 680; the front of
+  // iteration 480 kept (54.5 mL), the last that added no voxel of parenchyma texture, where the
+  // growth rule keeps the front of 580 (60.4 mL, 129 voxels in parenchyma).
+  EXPECT_EQ(leak.Rule, "texture");
+  EXPECT_LT(leak.DetectedIteration, 680);
+  EXPECT_NEAR(leak.DetectedIteration, 640, 20);
+  EXPECT_NEAR(leak.Iteration, 480, 20);
+  EXPECT_NEAR(r.Statistics.VolumeMl, 54.5, 1.0);
+  EXPECT_EQ(r.Statistics.Iterations, leak.Iteration);
+  EXPECT_EQ(leaking, 0);
+
+  // on_leak "fail": one line naming the texture rule's parameter too.
+  p.OnLeak = "fail";
+  try
+  {
+    Segment(volume, p);
+    ADD_FAILURE() << "a leak with on_leak 'fail' was a success";
+  }
+  catch (const Error& e)
+  {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("leak_texture"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
