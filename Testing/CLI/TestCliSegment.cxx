@@ -329,6 +329,46 @@ TEST(CliSegment, OrganPresetOnSegmentAndRunWithFlagsOverridingIt)
   EXPECT_FALSE(std::filesystem::exists(scratch / "bad"));
 }
 
+TEST(CliSegment, LeakTextureFlagOnSegmentAndRun)
+{
+  lumen::test::ScratchFolder scratch;
+  const std::string volume = (scratch / "capsule.nrrd").string();
+  WriteAirCapsule(volume);
+  const auto help = RunLumen({ "segment", "--help" });
+  EXPECT_NE(help.Out.find("--leak-texture"), std::string::npos) << help.Out;
+  // The capsule's air against soft tissue: nothing in the band is unlike the bubble's air.
+  const auto s = Quiet({ "segment", volume, "--seed", "24,24,24,3", "--mode", "threshold",
+    "--leak-texture", "5", "--out", (scratch / "seg" / "mask.nrrd").string() });
+  ASSERT_EQ(s.ExitCode, 0) << s.Err;
+  const auto params = nlohmann::json::parse(ReadFileText(scratch / "seg" / "mask.params.json"));
+  EXPECT_EQ(params["leak_texture"].get<double>(), 5.0);
+  const auto stats = nlohmann::json::parse(ReadFileText(scratch / "seg" / "mask.stats.json"));
+  EXPECT_TRUE(stats["leak"].is_null());
+  EXPECT_TRUE(stats["seconds_per_phase"].contains("leak_texture"));
+  // The airway preset turns it on; a flag given as well overrides it.
+  const auto o = Quiet({ "segment", volume, "--seed", "24,24,24,3", "--organ", "airway",
+    "--leak-texture", "0", "--out", (scratch / "off" / "mask.nrrd").string() });
+  ASSERT_EQ(o.ExitCode, 0) << o.Err;
+  EXPECT_EQ(
+    nlohmann::json::parse(ReadFileText(scratch / "off" / "mask.params.json"))["leak_texture"]
+      .get<double>(),
+    0.0);
+  const auto out = scratch / "run";
+  const auto r = Quiet({ "run", volume, "--seed", "24,24,24,3", "--organ", "airway", "--no-texture",
+    "--out", out.string() });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  const auto run = nlohmann::json::parse(ReadFileText(out / "run.json"));
+  EXPECT_EQ(run["segmentation"]["leak_texture"].get<double>(), 5.0);
+  EXPECT_LUMEN_ERROR(
+    Quiet({ "run", volume, "--leak-texture", "0.5", "--out", (scratch / "bad").string() }), 2,
+    "--leak-texture");
+  EXPECT_LUMEN_ERROR(Quiet({ "segment", volume, "--seed", "24,24,24", "--leak-texture", "200",
+                       "--out", (scratch / "bad.nrrd").string() }),
+    2, "--leak-texture");
+  EXPECT_FALSE(std::filesystem::exists(scratch / "bad"));
+  EXPECT_FALSE(std::filesystem::exists(scratch / "bad.nrrd"));
+}
+
 TEST(CliSegment, SpeedImageReplacesTheComputedSpeedOnSegmentAndRun)
 {
   lumen::test::ScratchFolder scratch;

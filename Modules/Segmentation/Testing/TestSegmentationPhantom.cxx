@@ -228,6 +228,10 @@ TEST(SegmentationLeakTexture, AirwayPhantomWithTheBandSetTooWideLeaksIntoItsPare
   // leak begins with the first iterations), where the bound sees it at 120 and keeps 142 mL,
   // twice the tree's 75.9 mL.
   EXPECT_LT(leak.DetectedIteration, bound.Statistics.LeakFound->DetectedIteration);
+  EXPECT_NEAR(leak.DetectedIteration, 40, 10);
+  EXPECT_EQ(leak.Iteration, 10);
+  EXPECT_NEAR(bound.Statistics.LeakFound->DetectedIteration, 120, 10);
+  EXPECT_NEAR(bound.Statistics.LeakFound->VolumeBeforeMl, 142.1, 2.0);
   EXPECT_NEAR(leak.VolumeBeforeMl, 2.70, 0.1);
   EXPECT_EQ(outside, 0);
   EXPECT_GT(OutsideTheTruth(bound.Mask, ph.Mask), 10000);

@@ -10,6 +10,7 @@
 // Abdomen: the stomach from seeds at the deepest points of the reference mask (a model's), gas and
 // gastric contents as two threshold bands; Dice against that mask.
 #include "lumenError.h"
+#include "lumenLeakTexture.h"
 #include "lumenSegmentation.h"
 #include "lumenSegmentationTestHelpers.h"
 #include "lumenTestSupport.h"
@@ -271,6 +272,10 @@ TEST(SegmentationRealData, ChestDefaultAirBandTextureRuleKeepsTheFrontBeforeTheP
   p.Mode = "threshold";
   p.LeakTexture = 5.0;
   p.Seeds = { Seed{ { -13.67, 70.4, 35.5 }, 4.0 } };
+  const segmentation::detail::LumenIntensity air =
+    segmentation::detail::LearnLumen(volume, p.Seeds[0]);
+  EXPECT_NEAR(air.Median, -974.0, 2.0);
+  EXPECT_NEAR(air.Spread, 14.8, 0.5);
   const SegmentationResult r = Segment(volume, p);
   std::cout << "chest, default air band, texture rule: " << r.Statistics.ToJson().dump()
             << std::endl;
@@ -289,13 +294,32 @@ TEST(SegmentationRealData, ChestDefaultAirBandTextureRuleKeepsTheFrontBeforeTheP
   // growth rule keeps the front of 580 (60.4 mL, 129 voxels in parenchyma).
   EXPECT_EQ(leak.Rule, "texture");
   EXPECT_LT(leak.DetectedIteration, 680);
+  EXPECT_NEAR(leak.VolumeAfterMl, 63.4, 1.0);
   EXPECT_NEAR(leak.DetectedIteration, 640, 20);
   EXPECT_NEAR(leak.Iteration, 480, 20);
   EXPECT_NEAR(r.Statistics.VolumeMl, 54.5, 1.0);
   EXPECT_EQ(r.Statistics.Iterations, leak.Iteration);
   EXPECT_EQ(leaking, 0);
+  // The map costs a pass over the box's voxels and three of running sums per box.
+  EXPECT_LT(r.Statistics.PhaseSeconds.at("leak_texture"), 0.1 * r.Statistics.SecondsTotal);
+
+  // The growth rule alone (the previous test): later, and with the front's way into the lung.
+  p.LeakTexture = 0.0;
+  const SegmentationResult growth = Segment(volume, p);
+  ASSERT_TRUE(growth.Statistics.LeakFound);
+  const long long growthLeaking =
+    test::VoxelsMostlyInRange(volume, test::Flags(growth.Mask), g, 5.0, -900.0, -400.0);
+  std::cout << "chest, default air band, growth rule alone: "
+            << growth.Statistics.ToJson()["leak"].dump() << ", " << growthLeaking
+            << " mask voxels in parenchyma" << std::endl;
+  EXPECT_EQ(growth.Statistics.LeakFound->Rule, "growth");
+  EXPECT_NEAR(growth.Statistics.LeakFound->DetectedIteration, 680, 20);
+  EXPECT_NEAR(growth.Statistics.LeakFound->Iteration, 580, 20);
+  EXPECT_NEAR(growth.Statistics.VolumeMl, 60.4, 1.0);
+  EXPECT_NEAR(growthLeaking, 129, 20);
 
   // on_leak "fail": one line naming the texture rule's parameter too.
+  p.LeakTexture = 5.0;
   p.OnLeak = "fail";
   try
   {
