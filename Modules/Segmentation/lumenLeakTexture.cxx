@@ -1,3 +1,5 @@
+// The texture rule's map (lumenLeakTexture.h): the lumen learned from the bubbles, then the
+// voxels unlike it, then their share of each voxel's neighbourhood by running sums.
 #include "lumenLeakTexture.h"
 
 #include "lumenVolumeIO.h"
@@ -10,7 +12,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 namespace lumen
 {
@@ -178,6 +179,10 @@ TextureMap MapTexture(vtkImageData* region, vtkImageData* speed, const std::vect
   const ImageGeometry g = io::GetGeometry(region);
   const std::vector<float> value = Intensities(region, progress.Sub(0.0, 0.0));
   TextureMap map;
+  if (static_cast<size_t>(speed->GetNumberOfPoints()) != value.size())
+  {
+    return map; // not the region's grid: no rule rather than a wrong one
+  }
   for (const Seed& seed : seeds)
   {
     const LumenIntensity lumen = Learn(value, g, seed);

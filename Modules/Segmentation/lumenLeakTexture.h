@@ -55,8 +55,8 @@ struct TextureMap
 };
 
 /// The map on `region` (the volume's voxels of the working box) and `speed` (its speed image,
-/// same grid); empty Parenchyma when no bubble reaches the region. Reports progress; throws
-/// lumen::CancelledError when cancelled.
+/// same grid); empty Parenchyma when no bubble reaches the region or the grids differ. Reports
+/// progress; throws lumen::CancelledError when cancelled.
 TextureMap MapTexture(vtkImageData* region, vtkImageData* speed, const std::vector<Seed>& seeds,
   double leakTexture, const Progress& progress = {});
 
