@@ -178,6 +178,7 @@ public:
     this->CheckBits();
     this->CheckPalette();
     this->CheckRescale();
+    this->CheckUncompressedColour();
   }
 
 private:
@@ -630,6 +631,51 @@ private:
     }
   }
 
+  /// The Photometric Interpretation as GDCM's PhotometricInterpretation::GetPIType reads it:
+  /// trimmed of spaces, up to a NUL, one of DICOM's terms exactly or else the first that starts
+  /// with it ("" when none does).
+  std::string GdcmPhotometric() const
+  {
+    static const char* const Terms[] = { "MONOCHROME1", "MONOCHROME2", "PALETTE COLOR", "RGB",
+      "HSV", "ARGB", "CMYK", "YBR_FULL", "YBR_FULL_422", "YBR_PARTIAL_422", "YBR_PARTIAL_420",
+      "YBR_ICT", "YBR_RCT" };
+    if (!this->Photometric)
+    {
+      return "";
+    }
+    std::string pi = this->Photometric->substr(0, this->Photometric->find('\0'));
+    pi.erase(0, std::min(pi.find_first_not_of(' '), pi.size()));
+    pi.erase(pi.find_last_not_of(' ') + 1);
+    for (const char* term : Terms)
+    {
+      if (pi == term)
+      {
+        return term;
+      }
+    }
+    for (const char* term : Terms)
+    {
+      if (!pi.empty() && std::string(term).compare(0, pi.size(), pi) == 0)
+      {
+        return term;
+      }
+    }
+    return "";
+  }
+
+  /// GDCM's RAW codec (the uncompressed transfer syntaxes) asserts (and so aborts) on the
+  /// colour models DICOM allows only for compressed pixel data.
+  void CheckUncompressedColour() const
+  {
+    const std::string pi = this->GdcmPhotometric();
+    if (this->Uncompressed &&
+      (pi == "YBR_PARTIAL_422" || pi == "YBR_PARTIAL_420" || pi == "YBR_ICT"))
+    {
+      this->Refuse("its uncompressed pixels are in the colour model " + pi +
+        ", which DICOM allows for compressed pixel data only (GDCM aborts on it)");
+    }
+  }
+
   /// Whether GDCM's PixmapReader takes the Photometric Interpretation for PALETTE COLOR (any
   /// prefix of it).
   bool IsPalette() const
@@ -754,6 +800,8 @@ private:
       uid.pop_back();
     }
     this->DataSetExplicit = uid == "1.2.840.10008.1.2" ? 0 : 1;
+    this->Uncompressed = uid == "1.2.840.10008.1.2" || uid == "1.2.840.10008.1.2.1" ||
+      uid == "1.2.840.10008.1.2.2" || uid == "1.2.840.10008.1.2.1.99";
     this->BigEndian = uid == "1.2.840.10008.1.2.2";
     this->StopAfterMeta = uid == "1.2.840.10008.1.2.1.99";
   }
@@ -764,6 +812,7 @@ private:
   bool ExplicitVR = false;
   int DataSetExplicit = -1;    // 1 explicit VR, 0 implicit VR, -1 not told by a transfer syntax
   bool StopAfterMeta = false;  // deflated: the data set is compressed
+  bool Uncompressed = true;    // pixel data GDCM's RAW codec decodes (no transfer syntax: too)
   std::uint64_t Limit = 0;     // bytes its inflated data set may take (0: the memory available)
   std::uint64_t DataSetAt = 0; // where a deflated data set starts in the file
   std::optional<std::string> Inflated; // a deflated data set, inflated: what the walk reads

@@ -318,6 +318,17 @@ TEST(FuzzRegressions, DicomColourImageWithARescaleIsRefusedBeforeITK)
     "a colour image (3 samples per pixel) with rescale slope 1 and intercept -1024");
 }
 
+// Found by fuzzing: uncompressed pixels whose Photometric Interpretation "YBR_PARTIAL_" GDCM reads
+// as YBR_PARTIAL_422, a colour model its RAW codec asserts on.
+TEST(FuzzRegressions, DicomUncompressedYBRPartialIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-raw-ybr-partial-assert.dcm", input);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "its uncompressed pixels are in the colour model YBR_PARTIAL_422");
+}
+
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
 // elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header).
