@@ -116,11 +116,14 @@ void CheckMetaImageHeader(const fs::path& path)
     {
       continue;
     }
-    const std::string key = Trim(line.substr(0, equals));
+    // MetaIO compares a field's name as a C string, so a NUL ends it ("ElementDataFile\0" is
+    // ElementDataFile), and takes a flag for true when its value starts with T, t or 1.
+    std::string key = line.substr(0, equals);
+    key = Trim(key.substr(0, key.find('\0')));
     if (key == "CompressedData")
     {
       const std::string value = Trim(line.substr(equals + 1));
-      compressed = value == "True" || value == "true" || value == "TRUE" || value == "1";
+      compressed = !value.empty() && (value[0] == 'T' || value[0] == 't' || value[0] == '1');
     }
     if (key == "CompressedDataSize")
     {

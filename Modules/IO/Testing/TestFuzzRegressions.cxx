@@ -95,6 +95,11 @@ TEST(FuzzRegressions, MetaImageWithoutItsVoxelDataIsRefusedBeforeMetaIO)
   const fs::path missing = scratch / "missing.mha";
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-missing-data-file-oom", missing);
   lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(missing); }, missing, "does not exist");
+  // The same behind a field name "ElementDataFile\0", which MetaIO compares as a C string (and
+  // "CompressedData = Trur", which MetaIO takes for true).
+  const fs::path nul = scratch / "nul-in-name.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-nul-in-field-name-oom", nul);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(nul); }, nul, "does not exist");
   const fs::path big = scratch / "big.mha";
   std::ofstream(big, std::ios::binary)
     << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
