@@ -2,6 +2,7 @@
 // through textured lung-like tissue, behind a wall with or without a thin breach; its parameter.
 #include "lumenError.h"
 #include "lumenSegmentation.h"
+#include "lumenSegmentationTestHelpers.h"
 
 #include <vtkImageData.h>
 
@@ -118,18 +119,7 @@ TEST(SegmentationLeakTexture, BreachIntoTexturedTissueIsCaughtBeforeTheGrowthRul
   EXPECT_LE(r.Statistics.VolumeMl, 7.3);
 
   // on_leak "fail": one line naming the texture rule's parameter.
-  p.OnLeak = "fail";
-  try
-  {
-    Segment(volume, p);
-    ADD_FAILURE() << "a leak with on_leak 'fail' was a success";
-  }
-  catch (const Error& e)
-  {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("leak_texture"), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
+  test::ExpectLeakIsAnError(volume, p, { "leak_texture" });
 }
 
 TEST(SegmentationLeakTexture, SmoothTubeInTexturedTissueIsNoLeakAndTheRuleChangesNothing)

@@ -246,19 +246,7 @@ TEST(SegmentationRealData, ChestDefaultAirBandLeaksIntoTheLungsAndTheFrontBefore
             << std::endl;
 
   // on_leak "fail": one line naming the parameter to change.
-  p.OnLeak = "fail";
-  try
-  {
-    Segment(volume, p);
-    ADD_FAILURE() << "a leak with on_leak 'fail' was a success";
-  }
-  catch (const Error& e)
-  {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("leaked"), std::string::npos) << message;
-    EXPECT_NE(message.find("threshold_upper"), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
+  test::ExpectLeakIsAnError(volume, p, { "leaked", "threshold_upper" });
 }
 
 TEST(SegmentationRealData, ChestDefaultAirBandTextureRuleKeepsTheFrontBeforeTheParenchyma)
@@ -320,16 +308,5 @@ TEST(SegmentationRealData, ChestDefaultAirBandTextureRuleKeepsTheFrontBeforeTheP
 
   // on_leak "fail": one line naming the texture rule's parameter too.
   p.LeakTexture = 5.0;
-  p.OnLeak = "fail";
-  try
-  {
-    Segment(volume, p);
-    ADD_FAILURE() << "a leak with on_leak 'fail' was a success";
-  }
-  catch (const Error& e)
-  {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("leak_texture"), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
+  test::ExpectLeakIsAnError(volume, p, { "leak_texture" });
 }

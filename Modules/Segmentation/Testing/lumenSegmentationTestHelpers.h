@@ -4,6 +4,7 @@
 #ifndef lumenSegmentationTestHelpers_h
 #define lumenSegmentationTestHelpers_h
 
+#include "lumenError.h"
 #include "lumenGeometry.h"
 #include "lumenSegmentation.h"
 #include "lumenVolumeIO.h"
@@ -12,12 +13,15 @@
 #include <vtkImageData.h>
 #include <vtkPointData.h>
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace lumen
@@ -359,6 +363,28 @@ inline vtkSmartPointer<vtkImageData> ProbabilityMap(
     out[i] = static_cast<float>(std::clamp(values[i] + noise * (2.0 * u - 1.0), 0.0, 1.0));
   }
   return map;
+}
+
+/// Segment(volume, p) with on_leak "fail" must be an error of one line that names each of
+/// `names` (the parameters to change).
+inline void ExpectLeakIsAnError(vtkImageData* volume, segmentation::SegmentationParameters p,
+  const std::vector<std::string>& names)
+{
+  p.OnLeak = "fail";
+  try
+  {
+    segmentation::Segment(volume, p);
+    ADD_FAILURE() << "a leak with on_leak 'fail' was a success";
+  }
+  catch (const Error& e)
+  {
+    const std::string message = e.what();
+    for (const std::string& name : names)
+    {
+      EXPECT_NE(message.find(name), std::string::npos) << message;
+    }
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
 }
 
 } // namespace test
