@@ -111,15 +111,23 @@ void CheckMetaImageHeader(const fs::path& path)
         std::to_string(n + 1) + " has a field name of " + std::to_string(name.size()) +
         " characters; MetaImage's are at most " + std::to_string(MaxNameLength) + ")");
     }
-    const auto equals = line.find('=');
-    if (equals == std::string::npos)
-    {
-      continue;
-    }
     // MetaIO compares a field's name as a C string, so a NUL ends it ("ElementDataFile\0" is
-    // ElementDataFile), and takes a flag for true when its value starts with T, t or 1.
+    // ElementDataFile), takes '=' or ':' after it, and when the line has neither, reads the
+    // value after the next one in the lines that follow.
+    const auto equals = line.find_first_of("=:");
     std::string key = line.substr(0, equals);
     key = Trim(key.substr(0, key.find('\0')));
+    if (equals == std::string::npos)
+    {
+      if (key == "ElementDataFile" || key == "CompressedData" || key == "CompressedDataSize" ||
+        key == "NDims")
+      {
+        throw Error("cannot read " + Quoted(path) + ": not a valid MetaImage file (line " +
+          std::to_string(n + 1) + " names the field " + key + " without '=' and a value)");
+      }
+      continue;
+    }
+    // A flag is true when its value starts with T, t or 1.
     if (key == "CompressedData")
     {
       const std::string value = Trim(line.substr(equals + 1));

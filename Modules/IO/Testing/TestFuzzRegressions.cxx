@@ -100,6 +100,12 @@ TEST(FuzzRegressions, MetaImageWithoutItsVoxelDataIsRefusedBeforeMetaIO)
   const fs::path nul = scratch / "nul-in-name.mha";
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-nul-in-field-name-oom", nul);
   lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(nul); }, nul, "does not exist");
+  // And a line "ElementDataFile\0..." without '=': MetaIO takes the value after the next '=' or
+  // ':' in the lines that follow, here none, so the data file's name is empty.
+  const fs::path bare = scratch / "no-value.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-field-without-value-oom", bare);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(bare); }, bare,
+    "names the field ElementDataFile without '=' and a value");
   const fs::path big = scratch / "big.mha";
   std::ofstream(big, std::ios::binary)
     << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
