@@ -1,6 +1,7 @@
 #include "lumen3DSCheck.h"
 
 #include "lumenError.h"
+#include "lumenJson.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -50,7 +51,8 @@ public:
         this->Materials.end())
       {
         this->Fail("the material group at byte " + std::to_string(group.second) +
-          " names material '" + group.first + "', which the file does not define");
+          " names material '" + Excerpt(group.first, MaximumNameLength) +
+          "', which the file does not define");
       }
     }
   }

@@ -2,6 +2,7 @@
 
 #include "lumenDicomInflate.h"
 #include "lumenError.h"
+#include "lumenJson.h"
 
 #include <algorithm>
 #include <array>
@@ -452,7 +453,7 @@ private:
       if (length > this->Size - value)
       {
         this->Fail(group, element, at, length, value,
-          unknownVR ? " has VR '" + std::string(vr, vr + 2) +
+          unknownVR ? " has VR '" + Excerpt(std::string(vr, vr + 2)) +
               "', which DICOM does not define; read as UN (a 32-bit length), as GDCM reads it, it"
                     : std::string());
       }
@@ -508,7 +509,7 @@ private:
     const char* attributeVR = explicitVR ? AttributeVR(group, element) : nullptr;
     if (attributeVR && vr != attributeVR && vr != "UN")
     {
-      this->Refuse("element " + Tag(group, element) + this->At(at) + " has VR '" + vr +
+      this->Refuse("element " + Tag(group, element) + this->At(at) + " has VR '" + Excerpt(vr) +
         "'; DICOM gives it VR '" + attributeVR + "' (GDCM aborts on it)");
     }
   }

@@ -6,6 +6,7 @@
 
 #include "lumen3DSCheck.h"
 #include "lumenError.h"
+#include "lumenJson.h"
 #include "lumenLog.h"
 #include "lumenObjBin.h"
 #include "lumenOutput.h"
@@ -296,7 +297,7 @@ int PlyTypeSize(const fs::path& path, const std::string& type)
   {
     return 8;
   }
-  PlyDamaged(path, "unknown property type '" + type + "'");
+  PlyDamaged(path, "unknown property type '" + Excerpt(type) + "'");
 }
 
 /// The header's format and elements, the stream left at the first byte of the data.
@@ -327,7 +328,7 @@ PlyHeader ReadPlyHeader(const fs::path& path, std::istream& stream)
       PlyElement element;
       if (!(words >> name >> element.Count))
       {
-        PlyDamaged(path, "bad element line '" + line + "'");
+        PlyDamaged(path, "bad element line '" + Excerpt(line, 64) + "'");
       }
       header.Elements.push_back(element);
     }
@@ -445,7 +446,7 @@ void CheckPLY(const fs::path& path)
   }
   else
   {
-    PlyDamaged(path, "unknown format '" + header.Format + "'");
+    PlyDamaged(path, "unknown format '" + Excerpt(header.Format) + "'");
   }
 }
 

@@ -149,6 +149,17 @@ TEST(FuzzRegressions, ThreeDSFaceIndexPastTheVerticesIsRefused)
     "face 1 of a mesh uses vertex 7 but the mesh has 4 vertices");
 }
 
+// A material group naming a material the file does not define, whose name ends in a newline:
+// the refusal quotes the name with that byte written as \x0A, so the message stays one line.
+TEST(FuzzRegressions, ThreeDSMaterialNameIsQuotedOnOneLine)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "material.3ds";
+  fs::copy_file(Corpus / "3ds" / "regression-material-name-newline.3ds", input);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadMesh(input); }, input,
+    "names material 'wall\\x0A', which the file does not define");
+}
+
 // A slice of the slice-stack target (its first byte: PNG, one slice) whose IHDR fails its
 // checksum (and whose height passes libpng's limit): libpng raises an error in png_read_info,
 // and ITK 5.2's PNGImageIO::ReadImageInformation has no error jump set, so libpng aborted.
@@ -381,5 +392,5 @@ TEST(FuzzRegressions, ThreeDSFilesThatCrashedOrLeakedAreRefusedOnOneLine)
     ++inputs;
     lumen::test::ExpectRefused([&] { lumen::io::ReadMesh(input); }, input, "not a valid 3DS file");
   }
-  EXPECT_GE(inputs, 2);
+  EXPECT_GE(inputs, 3);
 }
