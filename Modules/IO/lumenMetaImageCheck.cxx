@@ -38,6 +38,18 @@ std::optional<long long> ParseWhole(const std::string& text)
   return value;
 }
 
+/// The number `text` starts with, read as a double as MetaIO reads it; none when there is none.
+std::optional<double> ParseNumber(const std::string& text)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str())
+  {
+    return std::nullopt;
+  }
+  return value;
+}
+
 std::string Trim(const std::string& text)
 {
   const auto first = text.find_first_not_of(" \t\r");
@@ -166,9 +178,10 @@ void CheckMetaImageHeader(const fs::path& path)
     {
       continue;
     }
+    // MetaIO reads the number as a double ("9e9" included) and truncates it.
     const std::string value = Trim(line.substr(equals + 1));
-    const std::optional<long long> dims = ParseWhole(value);
-    if (!dims || *dims < 1 || *dims > MaxMetaImageDimensions)
+    const std::optional<double> dims = ParseNumber(value);
+    if (!dims || !(*dims >= 1.0 && *dims < MaxMetaImageDimensions + 1.0))
     {
       throw Error("cannot read " + Quoted(path) + ": not a valid MetaImage file (NDims = " +
         value.substr(0, 24) + (value.size() > 24 ? "…" : "") + "; an image has 1 to " +

@@ -16,13 +16,15 @@ namespace io
 namespace detail
 {
 
-/// Throws lumen::Error when the MetaImage header (.mha or .mhd) at `path` gives an NDims that is
-/// not a whole number from 1 to MaxMetaImageDimensions, or when its compressed voxels start a
-/// zlib stream with a preset dictionary.
+/// Throws lumen::Error when the MetaImage header (.mha or .mhd) at `path` gives an NDims that
+/// MetaIO reads (as a double, truncated) as less than 1 or more than MaxMetaImageDimensions, or
+/// when its compressed voxels start a zlib stream with a preset dictionary.
 void CheckMetaImageHeader(const std::filesystem::path& path);
 
-/// The most dimensions a MetaImage may announce (ITK's own images have at most 6 in practice).
-constexpr int MaxMetaImageDimensions = 16;
+/// The most dimensions a MetaImage may announce: MetaIO's own limit. Its object keeps 10
+/// dimensions and 100 matrix entries; a header announcing more has its matrices (NDims²
+/// numbers) written past those arrays.
+constexpr int MaxMetaImageDimensions = 10;
 
 } // namespace detail
 } // namespace io

@@ -355,9 +355,14 @@ void CheckNiftiLength(const fs::path& path, const std::string& ext, std::uint64_
   }
 }
 
-/// ITK's NIfTI reader takes the direction from the header's qform or sform through an SVD that
-/// aborts the process (vnl's assert_finite) on a NaN or infinite entry, so such a header is
-/// refused before ITK reads it.
+/// A voxel step larger than a kilometre is a damaged header, not an image.
+constexpr double MaxNiftiAxisMm = 1e6;
+
+/// ITK's NIfTI reader takes the direction from the header's qform or sform through a
+/// single-precision SVD, which aborts the process (vnl's assert_finite) on a NaN or infinite
+/// entry and never ends on entries whose squares overflow a float (1e37 mm, found by fuzzing).
+/// So a header is refused before ITK reads it when its voxel size or the axes of its qform or
+/// sform hold such a value, or one larger than MaxNiftiAxisMm.
 void CheckNiftiFinite(const fs::path& path)
 {
   nifti_set_debug_level(0);
@@ -366,13 +371,17 @@ void CheckNiftiFinite(const fs::path& path)
   {
     throw Error("cannot read " + Quoted(path) + ": not a readable NIfTI file");
   }
+  const auto sane = [](double value) { return std::abs(value) <= MaxNiftiAxisMm; };
   bool finite = std::isfinite(header->dx) && std::isfinite(header->dy) && std::isfinite(header->dz);
+  bool bounded = sane(header->dx) && sane(header->dy) && sane(header->dz);
   for (int r = 0; r < 4; ++r)
   {
     for (int c = 0; c < 4; ++c)
     {
-      finite =
-        finite && std::isfinite(header->qto_xyz.m[r][c]) && std::isfinite(header->sto_xyz.m[r][c]);
+      const double q = header->qto_xyz.m[r][c];
+      const double s = header->sto_xyz.m[r][c];
+      finite = finite && std::isfinite(q) && std::isfinite(s);
+      bounded = bounded && (c == 3 || (sane(q) && sane(s))); // the SVD sees the 3 x 3 axes
     }
   }
   nifti_image_free(header);
@@ -380,6 +389,12 @@ void CheckNiftiFinite(const fs::path& path)
   {
     throw Error("cannot read " + Quoted(path) +
       ": its voxel size or orientation (qform, sform) holds a NaN or infinite value");
+  }
+  if (!bounded)
+  {
+    throw Error("cannot read " + Quoted(path) +
+      ": its voxel size or orientation (qform, sform) holds a value past 1e6 mm (is the header "
+      "damaged?)");
   }
 }
 

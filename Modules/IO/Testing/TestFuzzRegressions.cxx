@@ -3,6 +3,7 @@
 // with one lumen::Error of one line naming the file (or read), with no crash and no abort.
 #include "lumenError.h"
 #include "lumenMeshIO.h"
+#include "lumenMetaImageCheck.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeIO.h"
 
@@ -62,6 +63,18 @@ TEST(FuzzRegressions, NiftiWithANaNSformIsRefused)
   fs::copy_file(input, scratch / "nan-sform.nii");
   lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch / "nan-sform.nii"); },
     scratch / "nan-sform.nii", "NaN or infinite");
+}
+
+// An sform of axes around 1e37 mm: ITK's single-precision SVD of it never ended (found by
+// fuzzing).
+TEST(FuzzRegressions, NiftiWithAHugeSformIsRefused)
+{
+  const fs::path input = fs::path(LUMEN_DATA_DIR) / ".." / "Testing" / "Fuzz" / "corpus" / "nifti" /
+    "regression-huge-sform-svd-hang";
+  lumen::test::ScratchFolder scratch;
+  fs::copy_file(input, scratch / "huge-sform.nii");
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch / "huge-sform.nii"); },
+    scratch / "huge-sform.nii", "holds a value past 1e6 mm");
 }
 
 namespace
@@ -133,8 +146,38 @@ TEST(FuzzRegressions, MetaImageWithBillionsOfDimensionsIsRefusedBeforeMetaIO)
   const fs::path input = scratch / "ndims.mha";
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-ndims-timeout", input);
   lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(input); }, input,
-    "not a valid MetaImage file (NDims = 299999999999999999999999…; an image has 1 to 16 "
+    "not a valid MetaImage file (NDims = 299999999999999999999999…; an image has 1 to 10 "
     "dimensions)");
+}
+
+// NDims = 11 with a TransformMatrix of 121 numbers: MetaIO keeps 10 dimensions and 100 matrix
+// entries, and wrote the rest past its arrays (a heap overflow inside MetaIO, found by fuzzing
+// as a corrupted heap). NDims = 9e9: MetaIO reads it as a number, 9e9, and read that many
+// values per dimension field. Both are refused; 10 dimensions still reach MetaIO.
+TEST(FuzzRegressions, MetaImageWithMoreDimensionsThanMetaIOKeepsIsRefused)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path matrix = scratch / "matrix.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-matrix-overflow", matrix);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(matrix); }, matrix,
+    "not a valid MetaImage file (NDims = 11; an image has 1 to 10 dimensions)");
+  const fs::path exponent = scratch / "exponent.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-ndims-exponent-hang", exponent);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(exponent); }, exponent,
+    "not a valid MetaImage file (NDims = 9e9; an image has 1 to 10 dimensions)");
+  // Ten dimensions with a 10 x 10 matrix pass the check (and MetaIO then reads the header).
+  const fs::path ten = scratch / "ten.mha";
+  {
+    std::ofstream out(ten, std::ios::binary);
+    out << "ObjectType = Image\nNDims = 10\nTransformMatrix =";
+    for (int i = 0; i < 100; ++i)
+    {
+      out << (i % 11 == 0 ? " 1" : " 0");
+    }
+    out << "\nDimSize = 1 1 1 1 1 1 1 1 1 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n";
+    out << '\0';
+  }
+  EXPECT_NO_THROW(lumen::io::detail::CheckMetaImageHeader(ten));
 }
 
 // A face naming vertex 7 of a 4-vertex object: vtk3DSImporter hands it on and vtkStripper's
