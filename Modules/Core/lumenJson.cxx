@@ -143,7 +143,7 @@ void CheckKnownKeys(
         separator = ", ";
       }
       throw ParameterError(
-        context + ": unknown key '" + it.key() + "' (known: " + list.str() + ")");
+        context + ": unknown key '" + Excerpt(it.key(), 40) + "' (known: " + list.str() + ")");
     }
   }
 }

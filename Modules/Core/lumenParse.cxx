@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "lumenError.h"
+#include "lumenJson.h"
 
 #include <cerrno>
 #include <cmath>
@@ -30,7 +31,8 @@ std::vector<double> ParseNumberList(const std::string& text, const std::string& 
     }
     if (item.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(value))
     {
-      throw ParameterError(parameter + ": '" + text + "' is not a comma-separated list of numbers");
+      throw ParameterError(
+        parameter + ": '" + Excerpt(text, 40) + "' is not a comma-separated list of numbers");
     }
     values.push_back(value);
     if (comma == std::string::npos)
@@ -47,7 +49,8 @@ std::array<double, 3> ParseTriple(const std::string& text, const std::string& pa
   const std::vector<double> v = ParseNumberList(text, parameter);
   if (v.size() != 3)
   {
-    throw ParameterError(parameter + ": expected three numbers 'x,y,z', got '" + text + "'");
+    throw ParameterError(
+      parameter + ": expected three numbers 'x,y,z', got '" + Excerpt(text, 40) + "'");
   }
   return { v[0], v[1], v[2] };
 }
@@ -65,7 +68,7 @@ std::array<double, 3> ParsePoint(
     return { v[0], v[1], v[2] };
   }
   throw ParameterError(parameter + ": expected " +
-    std::string(fourth ? "'x,y,z' or 'x,y,z,r'" : "'x,y,z'") + ", got '" + text + "'");
+    std::string(fourth ? "'x,y,z' or 'x,y,z,r'" : "'x,y,z'") + ", got '" + Excerpt(text, 40) + "'");
 }
 
 std::string FormatNumber(double value)

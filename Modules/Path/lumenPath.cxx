@@ -118,7 +118,7 @@ void PathParameters::ApplyOrgan(const std::string& organ, const std::string& nam
   }
   else
   {
-    throw lumen::ParameterError(name + ": unknown organ '" + organ +
+    throw lumen::ParameterError(name + ": unknown organ '" + Excerpt(organ) +
       "' (organs: esophagus, stomach, duodenum, airway, colon)");
   }
 }
@@ -128,7 +128,7 @@ void PathParameters::Validate() const
   if (this->Planes != "adaptive" && this->Planes != "axis" && this->Planes != "route")
   {
     throw lumen::ParameterError(
-      "planes", "must be 'adaptive', 'route' or 'axis', got '" + this->Planes + "'");
+      "planes", "must be 'adaptive', 'route' or 'axis', got '" + Excerpt(this->Planes) + "'");
   }
   if (!(this->PlaneSpacing >= MinimumPlaneSpacing && this->PlaneSpacing <= MaximumPlaneSpacing))
   {

@@ -302,7 +302,7 @@ void PhantomParameters::CheckOrgan(const std::string& organ, const std::string& 
   if (organ != "upper-gi" && organ != "airway" && organ != "colon")
   {
     throw ParameterError(
-      name + ": '" + organ + "' is not a phantom organ (upper-gi, airway, colon)");
+      name + ": '" + Excerpt(organ) + "' is not a phantom organ (upper-gi, airway, colon)");
   }
 }
 
@@ -310,7 +310,8 @@ void PhantomParameters::CheckSize(const std::string& size, const std::string& na
 {
   if (size != "small" && size != "medium" && size != "large")
   {
-    throw ParameterError(name + ": '" + size + "' is not a phantom size (small, medium, large)");
+    throw ParameterError(
+      name + ": '" + Excerpt(size) + "' is not a phantom size (small, medium, large)");
   }
 }
 

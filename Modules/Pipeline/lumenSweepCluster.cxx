@@ -211,7 +211,8 @@ std::string EmitSweep(const fs::path& config, const std::string& scheduler, cons
   const std::vector<std::string> names = SchedulerNames();
   if (std::find(names.begin(), names.end(), scheduler) == names.end())
   {
-    throw ParameterError("emit", "unknown scheduler '" + scheduler + "' (use slurm or parallel)");
+    throw ParameterError(
+      "emit", "unknown scheduler '" + Excerpt(scheduler) + "' (use slurm or parallel)");
   }
   const fs::path configPath = AbsolutePath(config);
   const SweepGrid grid = ReadSweepGrid(configPath);

@@ -55,7 +55,7 @@ Bookmark BookmarkFromJson(const Json& object, size_t index, const std::string& c
   {
     if (std::find(std::begin(known), std::end(known), it.key()) == std::end(known))
     {
-      Fail(KeyOf(index, it.key().c_str()),
+      Fail(KeyOf(index, Excerpt(it.key(), 40).c_str()),
         "unknown key (known: note, position, direction, up, arc_length)", context);
     }
   }
@@ -131,7 +131,7 @@ std::vector<Bookmark> BookmarksFromJson(const Json& json, const std::string& con
   {
     if (it.key() != "bookmarks")
     {
-      Fail(it.key(), "unknown key (known: bookmarks)", context);
+      Fail(Excerpt(it.key(), 40), "unknown key (known: bookmarks)", context);
     }
   }
   const auto list = json.find("bookmarks");

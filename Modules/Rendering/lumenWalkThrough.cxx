@@ -97,7 +97,7 @@ Keyframe KeyframeFromJson(const Json& object, size_t index)
   {
     if (std::find(std::begin(known), std::end(known), it.key()) == std::end(known))
     {
-      throw ParameterError(KeyOf(index, it.key().c_str()),
+      throw ParameterError(KeyOf(index, Excerpt(it.key(), 40).c_str()),
         "unknown key (known: arc_length, look_at, yaw, pitch, roll)");
     }
   }
@@ -398,7 +398,7 @@ std::vector<Keyframe> WalkThrough::KeyframesFromJson(const Json& json)
   {
     if (it.key() != "keyframes")
     {
-      throw ParameterError(it.key(), "unknown key (known: keyframes)");
+      throw ParameterError(Excerpt(it.key(), 40), "unknown key (known: keyframes)");
     }
   }
   const auto list = json.find("keyframes");

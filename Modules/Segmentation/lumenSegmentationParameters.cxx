@@ -51,8 +51,8 @@ void SegmentationParameters::ApplyPreset(const std::string& preset, const std::s
   }
   else
   {
-    throw ParameterError(
-      name + ": unknown preset '" + preset + "' (presets: report, itksnap-edge, itksnap-region)");
+    throw ParameterError(name + ": unknown preset '" + Excerpt(preset) +
+      "' (presets: report, itksnap-edge, itksnap-region)");
   }
 }
 
@@ -140,7 +140,7 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
   }
   else
   {
-    throw ParameterError(name + ": unknown organ '" + organ +
+    throw ParameterError(name + ": unknown organ '" + Excerpt(organ) +
       "' (organs: esophagus, stomach, duodenum, airway, colon)");
   }
 }
@@ -161,7 +161,7 @@ void SegmentationParameters::Validate() const
   if (this->Mode != "edge" && this->Mode != "threshold" && this->Mode != "cluster")
   {
     throw ParameterError(
-      "mode", "unknown mode '" + this->Mode + "' (modes: edge, threshold, cluster)");
+      "mode", "unknown mode '" + Excerpt(this->Mode) + "' (modes: edge, threshold, cluster)");
   }
   CheckRange(this->Propagation, -100.0, 100.0, "propagation");
   CheckRange(this->Curvature, 0.0, 100.0, "curvature");
@@ -176,7 +176,8 @@ void SegmentationParameters::Validate() const
   CheckRange(this->MaximumVolumeMl, 0.0, 1e7, "maximum_volume_ml");
   if (this->OnLeak != "keep" && this->OnLeak != "fail")
   {
-    throw ParameterError("on_leak", "must be 'keep' or 'fail', got '" + this->OnLeak + "'");
+    throw ParameterError(
+      "on_leak", "must be 'keep' or 'fail', got '" + Excerpt(this->OnLeak) + "'");
   }
   CheckRange(this->Advection, 0.0, 100.0, "advection");
   if (this->Iterations < 1 || this->Iterations > 100000)

@@ -92,7 +92,8 @@ void SurfaceParameters::Validate() const
 {
   if (this->Input != "mask" && this->Input != "levelset")
   {
-    throw lumen::ParameterError("input", "must be 'mask' or 'levelset', got '" + this->Input + "'");
+    throw lumen::ParameterError(
+      "input", "must be 'mask' or 'levelset', got '" + Excerpt(this->Input) + "'");
   }
   if (this->IsoValue && !std::isfinite(*this->IsoValue))
   {
