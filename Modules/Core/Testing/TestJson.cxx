@@ -107,3 +107,18 @@ TEST(Json, SyntaxErrorsQuoteOnlyAShortPrintableExcerpt)
   EXPECT_EQ(lumen::Excerpt(std::string("ab\x01\xff", 4)), "ab\\x01\\xFF");
   EXPECT_EQ(lumen::Excerpt(std::string(30, 'x'), 4), "xxxx...");
 }
+
+// A key holding a newline (found by fuzzing run.json): the error quotes it on one line.
+TEST(Json, UnknownKeysAreQuotedOnOneLine)
+{
+  const lumen::Json object = lumen::Json::parse(R"({"plane_spaci\ng": 3})");
+  try
+  {
+    lumen::CheckKnownKeys(object, { "plane_spacing" }, "path");
+    ADD_FAILURE() << "no error";
+  }
+  catch (const lumen::Error& e)
+  {
+    EXPECT_STREQ(e.what(), "path: unknown key 'plane_spaci\\x0Ag' (known: plane_spacing)");
+  }
+}
