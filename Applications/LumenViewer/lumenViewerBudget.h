@@ -6,6 +6,9 @@
 #define lumenViewerBudget_h
 
 #include <QElapsedTimer>
+#include <QEvent>
+#include <QObject>
+#include <QOpenGLWindow>
 
 #include <algorithm>
 
@@ -48,6 +51,8 @@ public:
     this->HaveRun = true;
     this->Clock.restart();
   }
+  /// Adds `ms` to the last run's time: work it caused that ran later (see PresentationBooking).
+  void Book(double ms) { this->LastMs += ms; }
   /// How long the last run took (ms; 0 before any).
   double GetLastMs() const { return this->LastMs; }
 
@@ -57,6 +62,43 @@ private:
   double LastMs = 0.0;
   bool HaveRun = false;
   QElapsedTimer Clock;
+};
+
+/// Books the time `window` takes to present a frame into `budget`. A render into a Qt window
+/// only asks for the frame to be shown; Qt paints and swaps it later, on the window's update
+/// request, and that costs as much as the render on a software renderer. Without this the
+/// budget would count half the work it allows. Owned by the window.
+class PresentationBooking : public QObject
+{
+public:
+  PresentationBooking(QOpenGLWindow* window, TimeBudget* budget)
+    : QObject(window)
+    , Budget(budget)
+  {
+    window->installEventFilter(this);
+    QObject::connect(window, &QOpenGLWindow::frameSwapped, this,
+      [this]
+      {
+        if (this->Timer.isValid())
+        {
+          this->Budget->Book(static_cast<double>(this->Timer.nsecsElapsed()) / 1e6);
+          this->Timer.invalidate();
+        }
+      });
+  }
+
+  bool eventFilter(QObject*, QEvent* event) override
+  {
+    if (event->type() == QEvent::UpdateRequest)
+    {
+      this->Timer.start(); // the paint and the swap follow in this event's handling
+    }
+    return false;
+  }
+
+private:
+  TimeBudget* Budget;
+  QElapsedTimer Timer;
 };
 
 } // namespace viewer

@@ -11,7 +11,7 @@
 
 int main(int argc, char* argv[])
 {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
+  lumen::viewer::PrepareApplication();
   QApplication application(argc, argv);
   QApplication::setApplicationName("lumen-viewer");
   QApplication::setApplicationVersion(LUMEN_VERSION);

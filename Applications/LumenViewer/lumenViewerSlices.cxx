@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 #include <QVTKOpenGLStereoWidget.h>
+#include <QVTKOpenGLWindow.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
@@ -63,6 +64,7 @@ SlicePanel::SlicePanel(QWidget* parent)
   {
     auto* widget = new QVTKOpenGLStereoWidget(this);
     widget->setObjectName(QString("slice-") + Names[i]);
+    widget->embeddedOpenGLWindow()->setObjectName(QString("slice-") + Names[i] + "-window");
     widget->setMinimumSize(160, 160);
     this->Windows[i] = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
     this->Windows[i]->SetMultiSamples(0);
@@ -79,11 +81,13 @@ SlicePanel::SlicePanel(QWidget* parent)
         d->Panel->Click(d->Index);
       });
     still->AddObserver(vtkCommand::LeftButtonPressEvent, click);
+    new PresentationBooking(widget->embeddedOpenGLWindow(), &this->Budget);
     this->Widgets[i] = widget;
     layout->addWidget(widget, 1);
   }
   // One slice per tick, in turn, within the time budget: while the camera flies the slices
   // follow it without eating the 3D view's frames.
+  this->RedrawTimer.setObjectName("slice-redraw-timer");
   this->RedrawTimer.setSingleShot(true);
   connect(&this->RedrawTimer, &QTimer::timeout, this, &SlicePanel::RedrawNext);
 }
@@ -99,6 +103,12 @@ void SlicePanel::MarkDirty()
 
 void SlicePanel::RedrawNext()
 {
+  if (!this->Budget.Due())
+  {
+    // The last redraw's presentation was booked after this timer started.
+    this->RedrawTimer.start(this->Budget.Wait());
+    return;
+  }
   if (this->Dirty)
   {
     this->Stale = { true, true, true };
@@ -116,7 +126,7 @@ void SlicePanel::RedrawNext()
         this->Budget.Run(
           [this, i]
           {
-            this->Windows[i]->Render();
+            this->Draw(i);
             this->Windows[i]->WaitForCompletion(); // the budget counts the drawing, too
           });
       }
@@ -202,8 +212,7 @@ void SlicePanel::SetSlices(std::shared_ptr<SliceSet> slices)
     pose.Position = Eigen::Vector3d(centre[0], centre[1], centre[2]);
     this->Pose = pose;
   }
-  this->SetCameraPose(*this->Pose);
-  this->MarkDirty(); // drawn by the next tick
+  this->MarkDirty(); // moved to the pose and drawn by the next ticks
 }
 
 void SlicePanel::SetOverlay(vtkImageData* image)
@@ -248,14 +257,16 @@ void SlicePanel::SetPoints(const std::vector<Eigen::Vector3d>& points)
 void SlicePanel::SetCameraPose(const rendering::CameraPose& pose)
 {
   this->Pose = pose;
-  if (this->Set)
-  {
-    for (auto& view : this->Set->Views)
-    {
-      view->SetCameraPose(pose);
-    }
-  }
   this->MarkDirty();
+}
+
+void SlicePanel::Draw(int i)
+{
+  if (this->Pose && this->HasVolume())
+  {
+    this->Set->Views[static_cast<size_t>(i)]->SetCameraPose(*this->Pose);
+  }
+  this->Windows[i]->Render();
 }
 
 void SlicePanel::SetWindowLevel(const std::string& preset)
@@ -301,7 +312,7 @@ void SlicePanel::Render()
   {
     if (this->Widgets[i]->isVisible())
     {
-      this->Windows[i]->Render();
+      this->Draw(i);
     }
   }
 }

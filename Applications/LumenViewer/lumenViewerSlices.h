@@ -1,9 +1,9 @@
 // The linked slice views: axial, coronal and sagittal slices of the volume (the rendering
 // library's SliceView) beside the 3D view, each through the endoscope's position with a
 // crosshair there and its view direction drawn. While the camera flies they are redrawn one
-// at a time, at most ten times a second and in at most 2 % of the time (TimeBudget), so they
-// never eat the 3D view's frame rate. A click reports the point (mm) under
-// the mouse; seeds and the path's ends are drawn where they are.
+// at a time, at most ten times a second and in at most 1 % of the time (TimeBudget, which
+// counts each redraw's presentation too), so they never eat the 3D view's frame rate. A click
+// reports the point (mm) under the mouse; seeds and the path's ends are drawn where they are.
 #ifndef lumenViewerSlices_h
 #define lumenViewerSlices_h
 
@@ -47,7 +47,8 @@ public:
   void SetOverlay(vtkImageData* image);
   void SetSeeds(const std::vector<std::pair<Eigen::Vector3d, double>>& seeds);
   void SetPoints(const std::vector<Eigen::Vector3d>& points);
-  /// Moves the slices to the camera (drawn on the next tick).
+  /// Moves the slices to the camera: each slice takes the latest pose when it is next drawn,
+  /// so a fast flight costs one move per redraw, not one per frame.
   void SetCameraPose(const rendering::CameraPose& pose);
   void SetWindowLevel(const std::string& preset);
 
@@ -67,6 +68,8 @@ private:
   void Click(int index);
   /// Something changed: the slices are redrawn, in turn, as the budget allows.
   void MarkDirty();
+  /// Moves slice `i` to the latest pose and draws it.
+  void Draw(int i);
   /// Draws the next stale slice and plans the one after.
   void RedrawNext();
   /// Draws a tiny volume once, so the slices' shaders are compiled when the window opens and
@@ -82,7 +85,7 @@ private:
   std::optional<rendering::CameraPose> Pose;
   QComboBox* WindowLevel;
   QTimer RedrawTimer;
-  TimeBudget Budget{ 100, 0.02 };
+  TimeBudget Budget{ 100, 0.01 };
   bool Dirty = false;
   std::array<bool, 3> Stale{ false, false, false }; ///< to redraw, one per tick
   int Next = 0;

@@ -8,6 +8,7 @@
 #include <QMetaObject>
 #include <QVBoxLayout>
 #include <QVTKOpenGLStereoWidget.h>
+#include <QVTKOpenGLWindow.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -73,6 +74,7 @@ View3D::View3D(QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   this->Widget = new QVTKOpenGLStereoWidget(this);
   this->Widget->setObjectName("view3d");
+  this->Widget->embeddedOpenGLWindow()->setObjectName("view3d-window");
   this->Widget->setMinimumSize(320, 240);
   this->Window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   this->Window->SetMultiSamples(0);
@@ -126,6 +128,7 @@ View3D::View3D(QWidget* parent)
     { static_cast<View3D*>(self)->OnUnfoldedClick(); });
   this->Still->AddObserver(vtkCommand::LeftButtonPressEvent, click);
 
+  this->PlayTimer.setObjectName("play-timer");
   this->PlayTimer.setInterval(15);
   connect(&this->PlayTimer, &QTimer::timeout, this,
     [this]
@@ -135,10 +138,12 @@ View3D::View3D(QWidget* parent)
     });
   this->FrameClock.start();
   // The last pose of a flight is counted too, when the budget allows.
+  this->CoverageTimer.setObjectName("coverage-timer");
   this->CoverageTimer.setSingleShot(true);
   connect(&this->CoverageTimer, &QTimer::timeout, this,
     [this] { this->CoverageBudget.Run([this] { this->UpdateCoverage(); }); });
   // The mini-map drawn into a picture once its size has settled (a resize redraws it).
+  this->MiniMapTimer.setObjectName("minimap-timer");
   this->MiniMapTimer.setSingleShot(true);
   this->MiniMapTimer.setInterval(200);
   connect(&this->MiniMapTimer, &QTimer::timeout, this, &View3D::MakeMiniMapPicture);

@@ -101,7 +101,7 @@ public:
   bool NextUnseen();
   void ResetCoverage();
   /// Adds the current view to the coverage now (the view does so itself while the camera
-  /// moves, at most 10 times a second and in at most 2 % of the time).
+  /// moves, at most 10 times a second and in at most 1 % of the time).
   void UpdateCoverage();
   ///@}
 
@@ -170,7 +170,7 @@ private:
 
   QTimer PlayTimer;
   QElapsedTimer PlayClock;
-  TimeBudget CoverageBudget{ 100, 0.02 };
+  TimeBudget CoverageBudget{ 100, 0.01 };
   QTimer CoverageTimer;
   QTimer MiniMapTimer;
   std::array<int, 2> MiniMapPictureSize{ 0, 0 };

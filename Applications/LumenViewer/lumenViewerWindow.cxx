@@ -28,6 +28,7 @@
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QSurfaceFormat>
 #include <QToolBar>
 #include <QVTKOpenGLStereoWidget.h>
 #include <QVTKOpenGLWindow.h>
@@ -77,8 +78,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(this->View, &View3D::PoseChanged, this,
     [this]
     {
+      // The scrub slider follows with the readout, four times a second: moving it repaints the
+      // window's controls, which at every frame would cost the fly-through 1 % of its time.
       this->Slices->SetCameraPose(this->View->GetEndoscopePose());
-      this->UpdateWalkControls();
     });
   connect(this->View, &View3D::CoverageChanged, this,
     [this](double fraction)
@@ -99,8 +101,14 @@ MainWindow::MainWindow(QWidget* parent)
   connect(
     this->View, &View3D::Collided, this, [this] { this->statusBar()->showMessage("wall", 300); });
   connect(this->Slices, &SlicePanel::PointClicked, this, &MainWindow::OnSliceClick);
+  this->ReadoutTimer.setObjectName("readout-timer");
   this->ReadoutTimer.setInterval(250);
-  connect(&this->ReadoutTimer, &QTimer::timeout, this, &MainWindow::UpdateReadout);
+  connect(&this->ReadoutTimer, &QTimer::timeout, this,
+    [this]
+    {
+      this->UpdateReadout();
+      this->UpdateWalkControls();
+    });
   this->ReadoutTimer.start();
   this->resize(1500, 950);
 }
@@ -544,6 +552,15 @@ void MainWindow::closeEvent(QCloseEvent* event)
   this->Worker->Cancel();
   this->Worker->Wait();
   event->accept();
+}
+
+void PrepareApplication()
+{
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
+  if (!qEnvironmentVariableIsSet("QT_QPA_UPDATE_IDLE_TIME"))
+  {
+    qputenv("QT_QPA_UPDATE_IDLE_TIME", "0");
+  }
 }
 
 } // namespace viewer

@@ -135,6 +135,11 @@ private:
   bool UserChoseView = false;
 };
 
+/// What the viewer's process sets before it makes its QApplication: VTK's OpenGL format, and
+/// Qt's update requests answered at once (Qt waits 5 ms by default before it shows a frame
+/// drawn, 8 % of a 60 ms frame on a software renderer).
+void PrepareApplication();
+
 } // namespace viewer
 } // namespace lumen
 

@@ -106,7 +106,7 @@ void AddRenderingRows(std::vector<Row>& rows)
     "BM_SliceOutline/lumen:0/real_time", "vtkCutter of the whole surface", false, 0.0 });
   // One benchmark draws both, block by block (BM_FlyThroughInterleaved): its counters are the
   // blocks' median frame times in the window and offscreen, in milliseconds.
-  const std::string interleaved = "BM_FlyThroughInterleaved/min_time:4.000/repeats:5@";
+  const std::string interleaved = "BM_FlyThroughInterleaved/min_time:9.000/repeats:5@";
   rows.push_back({ "viewer fly-through frame, 667,900-triangle tube, 1024x768", "BenchmarkViewer",
     interleaved + "window_ms", interleaved + "offscreen_ms",
     "the same poses offscreen, interleaved", false, 0.0 });

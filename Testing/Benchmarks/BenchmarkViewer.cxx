@@ -6,7 +6,8 @@
 // offscreen window draws the scene alone. Run under `xvfb-run -a -s "-screen 0 1920x1200x24"`
 // (llvmpipe without a GPU). To see what the window's parts cost, LUMEN_BENCHMARK_HIDE_SLICES,
 // LUMEN_BENCHMARK_NO_MINIMAP and LUMEN_BENCHMARK_NO_COVERAGE (any value) leave the slices, the
-// mini-map or the coverage out.
+// mini-map or the coverage out, and LUMEN_BENCHMARK_EVENT_TIMES prints at the end how long the
+// Qt events took, by receiver and event type (outermost events only).
 #include "lumenOffscreenWindow.h"
 #include "lumenTubeScene.h"
 #include "lumenViewerRunner.h"
@@ -17,6 +18,7 @@
 #include <QApplication>
 #include <QSurfaceFormat>
 #include <QVTKOpenGLStereoWidget.h>
+#include <QVTKOpenGLWindow.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
@@ -32,6 +34,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace
@@ -40,7 +46,7 @@ namespace
 constexpr int Width = 1024;
 constexpr int Height = 768;
 /// Frames per block of the interleaved benchmark.
-constexpr int BlockFrames = 6;
+constexpr int BlockFrames = 24;
 
 const lumen::rendering::SceneData& TubeData()
 {
@@ -199,6 +205,10 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
   const auto offscreen = OffscreenInside(renderer);
   lumen::viewer::MainWindow& window = TubeWindow();
   lumen::viewer::View3D* view = window.GetView3D();
+  long presented = 0;
+  const QMetaObject::Connection counting =
+    QObject::connect(view->GetWidget()->embeddedOpenGLWindow(), &QOpenGLWindow::frameSwapped,
+      [&presented] { ++presented; });
   // Per block: the mean frame time offscreen, in the window, and of the window's own draw.
   std::vector<double> offscreenMs;
   std::vector<double> windowMs;
@@ -226,7 +236,14 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
       view->FlyTo(PoseOfFrame(frame + k)); // draws the frame (the mini-map with it)
       Finish(view->GetRenderWindow());
       draw += ms(before, Clock::now());
+      // Qt shows the frame on its update request, 5 ms after the draw asked for it: the events
+      // run until it is on screen, so every frame drawn is also shown (and paid for).
+      const long shown = presented;
       QApplication::processEvents(); // the slices, coverage and status bar; Qt's part
+      while (presented == shown && ms(before, Clock::now()) < 1000.0)
+      {
+        QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+      }
     }
     windowMs.push_back(ms(start, Clock::now()) / BlockFrames);
     drawMs.push_back(draw / BlockFrames);
@@ -242,20 +259,72 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
   state.counters["window_ms"] = median(windowMs);
   state.counters["draw_ms"] = median(drawMs);
   state.counters["window_over_offscreen"] = median(ratios);
+  QObject::disconnect(counting);
 }
 
 } // namespace
 
-BENCHMARK(BM_FlyThroughInterleaved)->Unit(benchmark::kMillisecond)->MinTime(4.0)->Repetitions(5);
+BENCHMARK(BM_FlyThroughInterleaved)->Unit(benchmark::kMillisecond)->MinTime(9.0)->Repetitions(5);
 BENCHMARK(BM_FlyThroughOffscreen)->Unit(benchmark::kMillisecond)->MinTime(3.0)->Repetitions(5);
 BENCHMARK(BM_FlyThroughWindow)->Unit(benchmark::kMillisecond)->MinTime(3.0)->Repetitions(5);
 
+/// Times every outermost event Qt delivers, by receiver (class and object name) and event type.
+class TimingApplication : public QApplication
+{
+public:
+  TimingApplication(int& argc, char** argv)
+    : QApplication(argc, argv)
+  {
+  }
+
+  bool notify(QObject* receiver, QEvent* event) override
+  {
+    if (this->Depth > 0)
+    {
+      return QApplication::notify(receiver, event);
+    }
+    const std::string key = std::string(receiver->metaObject()->className()) + " '" +
+      receiver->objectName().toStdString() + "' event " + std::to_string(event->type());
+    ++this->Depth;
+    const auto start = std::chrono::steady_clock::now();
+    const bool handled = QApplication::notify(receiver, event);
+    const auto end = std::chrono::steady_clock::now();
+    --this->Depth;
+    auto& entry = this->Times[key];
+    entry.first += std::chrono::duration<double, std::milli>(end - start).count();
+    ++entry.second;
+    return handled;
+  }
+
+  void Print() const
+  {
+    std::vector<std::pair<double, std::string>> rows;
+    for (const auto& [key, entry] : this->Times)
+    {
+      rows.emplace_back(entry.first, key + " x" + std::to_string(entry.second));
+    }
+    std::sort(rows.rbegin(), rows.rend());
+    for (size_t i = 0; i < rows.size() && i < 25; ++i)
+    {
+      std::printf("%10.1f ms  %s\n", rows[i].first, rows[i].second.c_str());
+    }
+  }
+
+private:
+  int Depth = 0;
+  std::map<std::string, std::pair<double, long>> Times;
+};
+
 int main(int argc, char** argv)
 {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
-  QApplication application(argc, argv);
+  lumen::viewer::PrepareApplication();
+  TimingApplication application(argc, argv);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  if (std::getenv("LUMEN_BENCHMARK_EVENT_TIMES"))
+  {
+    application.Print();
+  }
   return 0;
 }

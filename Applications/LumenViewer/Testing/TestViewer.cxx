@@ -476,7 +476,7 @@ void TestViewer::timeBudgetSpacesTheWork()
 
 int main(int argc, char** argv)
 {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
+  lumen::viewer::PrepareApplication();
   TimedApplication application(argc, argv);
   TestViewer test;
   return QTest::qExec(&test, argc, argv);
