@@ -22,6 +22,7 @@
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QMimeData>
+#include <QOpenGLWindow>
 #include <QProgressBar>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
@@ -472,6 +473,24 @@ void TestViewer::timeBudgetSpacesTheWork()
   QVERIFY(budget.Wait() > 40 && budget.Wait() <= 50);
   QTest::qWait(60);
   QVERIFY(budget.Due());
+  // Work booked later (a frame Qt shows after the run) lengthens the wait as the run's own would.
+  budget.Run([] {});
+  budget.Book(30.0);
+  QVERIFY(budget.GetLastMs() >= 30.0);
+  QVERIFY2(budget.Wait() > 250, qPrintable(QString::number(budget.Wait())));
+  // A window's shown frame is booked: its update request through its swap.
+  lumen::viewer::TimeBudget shown(50, 0.1);
+  shown.Run([] {});
+  const double before = shown.GetLastMs();
+  QOpenGLWindow window;
+  window.resize(64, 64);
+  new lumen::viewer::PresentationBooking(&window, &shown);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QSignalSpy swapped(&window, &QOpenGLWindow::frameSwapped);
+  window.update();
+  QVERIFY(swapped.wait(2000));
+  QVERIFY2(shown.GetLastMs() > before, qPrintable(QString::number(shown.GetLastMs())));
 }
 
 int main(int argc, char** argv)
