@@ -6,6 +6,7 @@ lumen_add_module(IO
     lumen3DSCheck.cxx
     lumenBMPCheck.cxx
     lumenDicomCheck.cxx
+    lumenDicomImageCheck.cxx
     lumenDicomInflate.cxx
     lumenMeshIO.cxx
     lumenMetaImageCheck.cxx

@@ -1,11 +1,11 @@
 #include "lumenDicomCheck.h"
 
+#include "lumenDicomImageCheck.h"
 #include "lumenDicomInflate.h"
 #include "lumenError.h"
 #include "lumenJson.h"
 
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -176,10 +177,7 @@ public:
     {
       this->WalkInflated();
     }
-    this->CheckBits();
-    this->CheckPalette();
-    this->CheckRescale();
-    this->CheckUncompressedColour();
+    this->Image.Check(this->Uncompressed, [this](const std::string& why) { this->Refuse(why); });
   }
 
 private:
@@ -304,10 +302,11 @@ private:
   /// stops at them.
   void Walk(std::uint64_t at, bool metaGroup = true)
   {
-    bool encapsulated = false; // inside pixel data of undefined length: items are fragments
+    this->Open.clear();
     unsigned char b[12] = {};
     for (;;)
     {
+      this->CloseEnded(at);
       const std::uint64_t left = this->Size - at;
       if (left < 4)
       {
@@ -334,17 +333,10 @@ private:
       }
       if (group == 0xFFFE) // item, item or sequence delimiter: tag and 32-bit length, no VR
       {
-        const std::uint32_t length = this->D32(b + 4);
-        const std::uint64_t value = at + 8;
-        if (element == 0xE000 && length != UndefinedLength && length > this->Size - value)
-        {
-          this->Fail(group, element, at, length, value);
-        }
-        // A fragment is skipped; a data set item is entered.
-        at = value + (element == 0xE000 && encapsulated ? length : 0);
-        encapsulated = encapsulated && element != 0xE0DD;
+        at = this->Delimiter(element, at, this->D32(b + 4));
         continue;
       }
+      this->CheckInSequence(group, element, at);
       if (metaGroup && group != 0x0002)
       {
         metaGroup = false;
@@ -358,8 +350,9 @@ private:
       // without one first as VR16 and then as implicit VR (see Run), and so does this walk.
       // In the file meta group GDCM takes only a known VR for one (an element without one makes
       // it read the group as implicit VR).
-      const bool explicitVR =
-        this->ExplicitVR && (metaGroup ? IsKnownVR(b + 4) : IsPrintableVR(b + 4));
+      // Inside a sequence of VR UN and undefined length, the data set is implicit VR (CP-246).
+      const bool explicitHere = this->ExplicitVR && !this->InImplicit();
+      const bool explicitVR = explicitHere && (metaGroup ? IsKnownVR(b + 4) : IsPrintableVR(b + 4));
       this->CheckTagAndVR(group, element, at, b, left, metaGroup, explicitVR);
       const char vr[2] = { static_cast<char>(b[4]), static_cast<char>(b[5]) };
       std::uint64_t value = at + 8;
@@ -369,15 +362,15 @@ private:
       // and clears, 1.3 GB for the "MONO" of a Photometric Interpretation written with VR 'FS',
       // and as much for the "0.1." of a UID read as an element with VR '82'.
       const bool unknownVR = explicitVR && !IsKnownVR(b + 4);
-      if (this->Inflated && !explicitVR)
+      if (this->Inflated && explicitHere && !explicitVR)
       {
         return; // GDCM reads a deflated data set as explicit VR only, and stops here
       }
-      if (this->ExplicitVR && !explicitVR && this->FirstWithoutVR == NoElement)
+      if (explicitHere && !explicitVR && this->FirstWithoutVR == NoElement)
       {
         this->FirstWithoutVR = at;
       }
-      const bool vr16 = !explicitVR && this->ExplicitVR && at >= this->VR16From;
+      const bool vr16 = !explicitVR && explicitHere && at >= this->VR16From;
       if (vr16)
       {
         length = this->D16(b + 6); // GDCM's first reading: two VR bytes and a 16-bit length
@@ -420,20 +413,22 @@ private:
       }
       if (length == UndefinedLength)
       {
-        encapsulated = group == 0x7FE0 && element == 0x0010;
+        const bool encapsulated = group == 0x7FE0 && element == 0x0010;
         if (encapsulated && this->Size - value < 4)
         {
           this->Refuse("its pixel data" + this->At(at) +
             " has an undefined length and the file ends before its first item (GDCM aborts on "
             "it)");
         }
+        this->Holds(group, element, at, value);
+        const std::uint64_t tagAt = at;
         at = value; // a sequence (or pixel data) whose items follow
         if (encapsulated && !this->OffsetTableIsItem(value))
         {
           // GDCM's basic offset table reads the tag only and throws a parse exception without
           // a VR; on an explicit VR data set GDCM then seeks back six bytes (a tag and a VR)
           // and reads on as VR16, from two bytes before that tag; any other reading fails here.
-          if (this->ExplicitVR && !this->Inflated && this->FirstWithoutVR == NoElement)
+          if (explicitHere && !this->Inflated && this->FirstWithoutVR == NoElement)
           {
             this->FirstWithoutVR = value - 2;
           }
@@ -441,9 +436,11 @@ private:
           {
             return;
           }
-          encapsulated = false;
           at = value - 2;
+          continue;
         }
+        this->Open.push_back({ encapsulated ? Container::Pixels : Container::Sequence, group,
+          element, tagAt, NoElement, !explicitVR || unknownVR || (vr[0] == 'U' && vr[1] == 'N') });
         continue;
       }
       if (length > this->Size - value && vr16)
@@ -465,17 +462,18 @@ private:
       {
         this->SamplesPerPixel(at, value, length);
       }
-      if (group == 0x0028 && (element == 0x0100 || element == 0x0101 || element == 0x0103) &&
-        length == 2)
+      this->KeepImageElement(group, element, value, length);
+      this->Holds(group, element, at, value + length);
+      if (this->EntersValue(explicitVR, vr, value, length))
       {
-        this->KeepBits(element, value);
+        this->Open.push_back(
+          { Container::Sequence, group, element, at, value + length, !explicitVR });
+        at = value;
       }
-      if (group == 0x0028)
+      else
       {
-        this->KeepPalette(element, value, length);
-        this->KeepRescale(element, value, length);
+        at = value + length;
       }
-      at = value + (this->EntersValue(explicitVR, vr, value, length) ? 0 : length);
     }
   }
 
@@ -514,6 +512,136 @@ private:
     }
   }
 
+  /// A sequence, an item or encapsulated pixel data the walk is inside.
+  struct Container
+  {
+    enum Kind
+    {
+      Sequence,
+      Item,
+      Pixels
+    } What;
+    unsigned Group, Element;
+    std::uint64_t At; // its tag's byte
+    std::uint64_t
+      End;         // the byte after its value; NoElement: undefined length (a delimiter ends it)
+    bool Implicit; // its data set is implicit VR (an SQ in implicit VR, or UN: CP-246)
+  };
+
+  bool InImplicit() const { return !this->Open.empty() && this->Open.back().Implicit; }
+
+  std::string Name(const Container& c) const
+  {
+    const std::string what = c.What == Container::Item ? std::string("item")
+      : c.What == Container::Pixels                    ? std::string("pixel data")
+                                                       : "sequence " + Tag(c.Group, c.Element);
+    return what + this->At(c.At);
+  }
+
+  /// The innermost container of defined length the walk is in, or null.
+  const Container* Bounding() const
+  {
+    for (auto c = this->Open.rbegin(); c != this->Open.rend(); ++c)
+    {
+      if (c->End != NoElement)
+      {
+        return &*c;
+      }
+    }
+    return nullptr;
+  }
+
+  /// Closes the containers of defined length that end at `at`. One that ends while a container
+  /// of undefined length inside it is still open is refused: GDCM then reads past its end,
+  /// guesses a new length ("Item length is wrong") and can assert.
+  void CloseEnded(std::uint64_t at)
+  {
+    for (const Container* bound = this->Bounding(); bound && at >= bound->End;
+         bound = this->Bounding())
+    {
+      if (&this->Open.back() != bound)
+      {
+        this->Refuse("the " + this->Name(*bound) + " ends at byte " + std::to_string(bound->End) +
+          " inside the " + this->Name(this->Open.back()) + ", which has no delimiter before it");
+      }
+      this->Open.pop_back();
+    }
+  }
+
+  /// Refuses an element (or item) from `at` to `end` that runs past the end of the sequence or
+  /// item of defined length that holds it (PS3.5 7.5: an item's length is that of what it
+  /// holds); GDCM's reader then guesses another length and can assert.
+  void Holds(unsigned group, unsigned element, std::uint64_t at, std::uint64_t end) const
+  {
+    const Container* bound = this->Bounding();
+    if (bound && end > bound->End)
+    {
+      this->Refuse("element " + Tag(group, element) + this->At(at) + " runs to byte " +
+        std::to_string(end) + ", past the end of the " + this->Name(*bound) +
+        " that holds it (byte " + std::to_string(bound->End) + ")");
+    }
+  }
+
+  /// A sequence holds items only.
+  void CheckInSequence(unsigned group, unsigned element, std::uint64_t at) const
+  {
+    if (!this->Open.empty() && this->Open.back().What == Container::Sequence)
+    {
+      this->Refuse("element " + Tag(group, element) + this->At(at) + " is in the " +
+        this->Name(this->Open.back()) + ", which holds items only");
+    }
+  }
+
+  /// An item, a fragment of encapsulated pixel data, or a delimiter, at `at` with the 32-bit
+  /// `length` that follows its tag; returns where the walk goes on: into an item, past a
+  /// fragment or a delimiter. An item opens in a sequence (or at the data set's top, where GDCM
+  /// reads one too); a delimiter closes the item or sequence of undefined length it ends.
+  std::uint64_t Delimiter(unsigned element, std::uint64_t at, std::uint32_t length)
+  {
+    const std::uint64_t value = at + 8;
+    this->Holds(0xFFFE, element, at, value);
+    const Container* top = this->Open.empty() ? nullptr : &this->Open.back();
+    if (element == 0xE000)
+    {
+      const bool defined = length != UndefinedLength;
+      if (defined && length > this->Size - value)
+      {
+        this->Fail(0xFFFE, element, at, length, value);
+      }
+      if (defined)
+      {
+        this->Holds(0xFFFE, element, at, value + length);
+      }
+      if (top && top->What == Container::Pixels)
+      {
+        return value + length; // a fragment is skipped
+      }
+      if (top && top->What == Container::Item)
+      {
+        this->Refuse("item" + this->At(at) + " is in the " + this->Name(*top) +
+          ", which holds data elements, not items");
+      }
+      this->Open.push_back({ Container::Item, 0xFFFE, element, at,
+        defined ? value + length : NoElement, this->InImplicit() });
+      return value;
+    }
+    const bool itemEnd = element == 0xE00D;
+    const bool sequenceEnd = element == 0xE0DD;
+    if ((itemEnd || sequenceEnd) && top)
+    {
+      const bool ends = top->End == NoElement &&
+        (itemEnd ? top->What == Container::Item : top->What != Container::Item);
+      if (!ends)
+      {
+        this->Refuse(std::string(itemEnd ? "item" : "sequence") + " delimiter" + this->At(at) +
+          " is in the " + this->Name(*top) + ", which it does not end" +
+          (top->End != NoElement ? " (its length is defined)" : ""));
+      }
+      this->Open.pop_back();
+    }
+    return value;
+  }
+
   /// A sequence of defined length is entered: explicitly by its VR, in implicit VR when its
   /// value starts with an item tag (as GDCM guesses too).
   bool EntersValue(bool explicitVR, const char vr[2], std::uint64_t value, std::uint32_t length)
@@ -548,226 +676,17 @@ private:
       "(GDCM aborts on it)");
   }
 
-  /// Keeps the first Bits Allocated (0028,0100) and Bits Stored (0028,0101): the image's own,
-  /// which come before any icon image's in tag order.
-  void KeepBits(unsigned element, std::uint64_t value)
+  /// Hands the first bytes of an element the image readers read to `Image` (which keeps the
+  /// elements it needs; most are skipped here by their group).
+  void KeepImageElement(unsigned group, unsigned element, std::uint64_t value, std::uint32_t length)
   {
-    int& kept = element == 0x0100 ? this->BitsAllocated
-      : element == 0x0101         ? this->BitsStored
-                                  : this->PixelRepresentation;
-    unsigned char v[2] = {};
-    if (kept < 0 && this->Read(value, v, 2))
-    {
-      kept = static_cast<int>(this->D16(v));
-    }
-  }
-
-  /// GDCM clears the bits above Bits Stored only for 16 and 32 bits allocated (and leaves 8
-  /// alone); for any other count that differs from Bits Stored its ImageCodec asserts.
-  void CheckBits() const
-  {
-    // As GDCM's PixelFormat reads them: bit masks for counts, no bits allocated for 8, and bits
-    // stored of 0 or more than allocated for as many as allocated.
-    const auto count = [](int bits) {
-      return bits == 0xFFFF ? 16 : bits == 0x0FFF ? 12 : bits == 0x00FF ? 8 : bits;
-    };
-    const int allocated = this->BitsAllocated < 0 ? 8 : count(this->BitsAllocated);
-    int stored = this->BitsStored < 0 ? allocated : count(this->BitsStored);
-    stored = stored == 0 || stored > allocated ? allocated : stored;
-    if (allocated != 0 && allocated != 1 && allocated != 8 && allocated != 12 && allocated != 16 &&
-      allocated != 32 && allocated != 64)
-    {
-      // 24 GDCM reads as 8-bit RGB whatever the samples per pixel, overrunning the image's
-      // buffer; other counts as an unknown pixel type.
-      this->Refuse("its pixels have " + std::to_string(allocated) +
-        " bits allocated; GDCM reads 1, 8, 12, 16, 32 or 64");
-    }
-    if (allocated != 0 && allocated != stored && allocated != 8 && allocated != 16 &&
-      allocated != 32)
-    {
-      this->Refuse("its pixels have " + std::to_string(allocated) + " bits allocated and " +
-        std::to_string(stored) +
-        " stored; GDCM reads fewer bits stored than allocated only at 8, 16 or 32 bits allocated "
-        "(and aborts on this)");
-    }
-    if (allocated == 1 && this->PixelRepresentation > 0)
-    {
-      this->Refuse("its pixels are of 1 bit and signed (pixel representation " +
-        std::to_string(this->PixelRepresentation) + "); GDCM aborts on that");
-    }
-  }
-
-  /// Keeps the first Photometric Interpretation (0028,0004) and, per colour, the first palette
-  /// descriptor (0028,1101-1103), lookup table length (0028,1201-1203) and segmented table
-  /// (0028,1221-1223).
-  void KeepPalette(unsigned element, std::uint64_t value, std::uint32_t length)
-  {
-    if (length == UndefinedLength || length > this->Size - value)
+    if (group != 0x0002 && group != 0x0008 && group != 0x0028 && group != 0x3004)
     {
       return;
     }
-    if (element == 0x0004 && !this->Photometric)
-    {
-      std::string text(std::min<std::uint32_t>(length, 64), '\0');
-      this->Read(value, reinterpret_cast<unsigned char*>(text.data()), text.size());
-      this->Photometric = text;
-    }
-    for (unsigned c = 0; c < 3; ++c)
-    {
-      unsigned char d[6] = {};
-      if (element == 0x1101 + c && !this->PaletteDescriptor[c] && length >= 6 &&
-        this->Read(value, d, 6))
-      {
-        this->PaletteDescriptor[c] =
-          std::array<unsigned, 3>{ this->D16(d), this->D16(d + 2), this->D16(d + 4) };
-      }
-      if (element == 0x1201 + c && !this->PaletteData[c])
-      {
-        this->PaletteData[c] = length;
-      }
-      if (element == 0x1221 + c)
-      {
-        this->PaletteSegmented[c] = true;
-      }
-    }
-  }
-
-  /// The Photometric Interpretation as GDCM's PhotometricInterpretation::GetPIType reads it:
-  /// trimmed of spaces, up to a NUL, one of DICOM's terms exactly or else the first that starts
-  /// with it ("" when none does).
-  std::string GdcmPhotometric() const
-  {
-    static const char* const Terms[] = { "MONOCHROME1", "MONOCHROME2", "PALETTE COLOR", "RGB",
-      "HSV", "ARGB", "CMYK", "YBR_FULL", "YBR_FULL_422", "YBR_PARTIAL_422", "YBR_PARTIAL_420",
-      "YBR_ICT", "YBR_RCT" };
-    if (!this->Photometric)
-    {
-      return "";
-    }
-    std::string pi = this->Photometric->substr(0, this->Photometric->find('\0'));
-    pi.erase(0, std::min(pi.find_first_not_of(' '), pi.size()));
-    pi.erase(pi.find_last_not_of(' ') + 1);
-    for (const char* term : Terms)
-    {
-      if (pi == term)
-      {
-        return term;
-      }
-    }
-    for (const char* term : Terms)
-    {
-      if (!pi.empty() && std::string(term).compare(0, pi.size(), pi) == 0)
-      {
-        return term;
-      }
-    }
-    return "";
-  }
-
-  /// GDCM's RAW codec (the uncompressed transfer syntaxes) asserts (and so aborts) on the
-  /// colour models DICOM allows only for compressed pixel data.
-  void CheckUncompressedColour() const
-  {
-    const std::string pi = this->GdcmPhotometric();
-    if (this->Uncompressed &&
-      (pi == "YBR_PARTIAL_422" || pi == "YBR_PARTIAL_420" || pi == "YBR_ICT"))
-    {
-      this->Refuse("its uncompressed pixels are in the colour model " + pi +
-        ", which DICOM allows for compressed pixel data only (GDCM aborts on it)");
-    }
-  }
-
-  /// Whether GDCM's PixmapReader takes the Photometric Interpretation for PALETTE COLOR (any
-  /// prefix of it).
-  bool IsPalette() const
-  {
-    if (!this->Photometric)
-    {
-      return false;
-    }
-    std::string pi = this->Photometric->substr(0, this->Photometric->find('\0'));
-    pi.erase(0, std::min(pi.find_first_not_of(' '), pi.size()));
-    pi.erase(pi.find_last_not_of(' ') + 1);
-    const std::string palette = "PALETTE COLOR";
-    return !pi.empty() && palette.compare(0, pi.size(), pi) == 0;
-  }
-
-  /// GDCM's PixmapReader takes a Photometric Interpretation that is a prefix of "PALETTE COLOR"
-  /// for one, and then asserts (and so aborts) unless each colour has a lookup table whose
-  /// length its descriptor gives, or a segmented one.
-  void CheckPalette() const
-  {
-    if (!this->IsPalette())
-    {
-      return;
-    }
-    static const char* const Colours[] = { "red", "green", "blue" };
-    for (unsigned c = 0; c < 3; ++c)
-    {
-      if (this->PaletteSegmented[c] && !this->PaletteData[c])
-      {
-        continue;
-      }
-      const auto& d = this->PaletteDescriptor[c];
-      const std::uint64_t expected = d ? std::uint64_t((*d)[0] ? (*d)[0] : 65536) * (*d)[2] / 8 : 0;
-      if (!this->PaletteData[c] || !d || expected != *this->PaletteData[c])
-      {
-        std::ostringstream tag;
-        tag << std::hex << std::uppercase << (0x1101 + c);
-        this->Refuse(std::string("a PALETTE COLOR image whose ") + Colours[c] +
-          " lookup table is missing or not the length its descriptor (0028," + tag.str() +
-          ") gives (GDCM aborts on it)");
-      }
-    }
-  }
-
-  /// Keeps the first Rescale Intercept (0028,1052) and Rescale Slope (0028,1053), read as
-  /// GDCM's DS attribute reads them (a stream's leading number; none: 0 and 1, and a slope of 0
-  /// is 1).
-  void KeepRescale(unsigned element, std::uint64_t value, std::uint32_t length)
-  {
-    if ((element != 0x1052 && element != 0x1053) || length == UndefinedLength ||
-      length > this->Size - value)
-    {
-      return;
-    }
-    std::string text(std::min<std::uint32_t>(length, 64), '\0');
-    this->Read(value, reinterpret_cast<unsigned char*>(text.data()), text.size());
-    std::istringstream in(text);
-    double number = 0.0;
-    if (!(in >> number))
-    {
-      return;
-    }
-    if (element == 0x1052 && !this->Intercept)
-    {
-      this->Intercept = number;
-    }
-    if (element == 0x1053 && !this->Slope)
-    {
-      this->Slope = number == 0.0 ? 1.0 : number;
-    }
-  }
-
-  /// ITK's GDCMImageIO rescales the pixels by the slope and intercept as if each had one sample:
-  /// on a colour image (several samples, or PALETTE COLOR, which becomes RGB) its buffer then
-  /// has a length other than the image's, and it aborts.
-  void CheckRescale() const
-  {
-    const bool rescaled = this->Intercept.value_or(0.0) != 0.0 || this->Slope.value_or(1.0) != 1.0;
-    if (!rescaled || (this->Samples <= 1 && !this->IsPalette()))
-    {
-      return;
-    }
-    std::ostringstream what;
-    what << "a colour image ("
-         << (this->IsPalette() ? std::string("PALETTE COLOR")
-                               : std::to_string(this->Samples) + " samples per pixel")
-         << ") with rescale slope " << this->Slope.value_or(1.0) << " and intercept "
-         << this->Intercept.value_or(0.0)
-         << " (0028,1052-1053); ITK's DICOM reader rescales one-sample images only and aborts "
-            "on it";
-    this->Refuse(what.str());
+    std::string bytes(std::min<std::uint32_t>(length, 64), '\0');
+    this->Read(value, reinterpret_cast<unsigned char*>(bytes.data()), bytes.size());
+    this->Image.Keep(group, element, bytes, length, this->Swap, this->Open.empty());
   }
 
   /// (0028,0002) Samples per Pixel: GDCM's PixelFormat asserts (and so aborts) on any count
@@ -777,10 +696,6 @@ private:
     unsigned char v[2] = {};
     const bool read = length != UndefinedLength && length >= 2 && this->Read(value, v, 2);
     const unsigned samples = read ? this->D16(v) : 0;
-    if (this->Samples < 0)
-    {
-      this->Samples = static_cast<int>(samples);
-    }
     if (samples != 1 && samples != 3 && samples != 4)
     {
       this->Refuse("element (0028,0002)" + this->At(at) + " gives " +
@@ -823,17 +738,9 @@ private:
   std::uint64_t FirstWithoutVR = NoElement; // the first element of an explicit VR data set
                                             // without a valid VR, where GDCM's reading forks
   std::uint64_t VR16From = NoElement;       // from here on read as GDCM's VR16 reader would
+  std::vector<Container> Open;              // the containers the walk is in, innermost last
   bool LittleFromVR16 = false; // a big endian data set read little endian from VR16From on
-  std::optional<std::string> Photometric;                      // the first (0028,0004)
-  std::optional<std::array<unsigned, 3>> PaletteDescriptor[3]; // (0028,1101-1103)
-  std::optional<std::uint32_t> PaletteData[3];                 // lengths of (0028,1201-1203)
-  bool PaletteSegmented[3] = { false, false, false };          // (0028,1221-1223) present
-  int Samples = -1;                // the first (0028,0002), -1 when none
-  std::optional<double> Intercept; // the first (0028,1052)
-  std::optional<double> Slope;     // the first (0028,1053)
-  int BitsAllocated = -1;          // the first (0028,0100), -1 when none
-  int PixelRepresentation = -1;    // the first (0028,0103), -1 when none
-  int BitsStored = -1;             // the first (0028,0101), -1 when none
+  DicomImageElements Image;    // what GDCM's and ITK's image readers will make of the image
 };
 
 } // namespace

@@ -338,6 +338,92 @@ TEST(DicomCheck, BareDataSetsAreWalkedWhenGDCMWouldReadThem)
     Write(scratch, ".DS_Store", "\0\0\0\1Bud1\0\0\x10\0"s + std::string(64, '\0'))));
 }
 
+// Sequences and items must hold exactly what their lengths say (PS3.5 7.5): where they do not,
+// GDCM guesses another length ("Item length is wrong") and can assert, so the walk refuses them.
+TEST(DicomCheck, ItemsAndSequencesThatDoNotHoldWhatTheyAnnounceAreRefused)
+{
+  lumen::test::ScratchFolder scratch;
+  const std::string uid = Explicit(0x0008, 0x1150, "UI", "1.2\0"s); // 12 bytes
+  const auto sequence = [](const std::string& items, std::uint32_t length = Undefined)
+  {
+    return Explicit(0x0008, 0x1140, "SQ", items, length) +
+      (length == Undefined ? Implicit(0xFFFE, 0xE0DD, 0) : "");
+  };
+  // Whole: an item of defined length in a sequence of defined length, and both undefined.
+  const std::string item = Implicit(0xFFFE, 0xE000, 12, uid);
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "defined.dcm",
+    Meta(ExplicitLE) + sequence(item, 20) + Explicit(0x0008, 0x0060, "CS", "CT"))));
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "undefined.dcm",
+    Meta(ExplicitLE) +
+      sequence(Implicit(0xFFFE, 0xE000, Undefined) + uid + Implicit(0xFFFE, 0xE00D, 0)))));
+  // An item of defined length too short for its element: the sequence's value starts at 186,
+  // the item's at 194 and ends at 198, the element runs from 194 to 206.
+  ExpectRefused(Write(scratch, "short-item.dcm",
+                  Meta(ExplicitLE) + sequence(Implicit(0xFFFE, 0xE000, 4) + uid)),
+    "element (0008,1150) at byte 194 runs to byte 206, past the end of the item at byte 186 that "
+    "holds it (byte 198)");
+  // The same in a bare data set (no preamble), which GDCM reads through its ACR-NEMA guess.
+  const std::string bare =
+    Explicit(0x0008, 0x0060, "CS", "CT") + sequence(Implicit(0xFFFE, 0xE000, 4) + uid);
+  ExpectRefused(
+    Write(scratch, "short-item-bare.dcm", bare), "element (0008,1150) at byte 30 runs to byte 42");
+  // A sequence of defined length shorter than its item.
+  ExpectRefused(Write(scratch, "short-sequence.dcm", Meta(ExplicitLE) + sequence(item, 8)),
+    "element (FFFE,E000) at byte 186 runs to byte 206, past the end of the sequence (0008,1140) "
+    "at byte 174 that holds it (byte 194)");
+  // An item of defined length closed by a delimiter; an item of undefined length closed by the
+  // sequence's delimiter; an element outside any item of a sequence.
+  ExpectRefused(
+    Write(scratch, "item-delimiter.dcm",
+      Meta(ExplicitLE) + sequence(Implicit(0xFFFE, 0xE000, 20, uid + Implicit(0xFFFE, 0xE00D, 0)))),
+    "item delimiter at byte 206 is in the item at byte 186, which it does not end (its length "
+    "is defined)");
+  ExpectRefused(Write(scratch, "open-item.dcm",
+                  Meta(ExplicitLE) + sequence(Implicit(0xFFFE, 0xE000, Undefined) + uid)),
+    "sequence delimiter at byte 206 is in the item at byte 186, which it does not end");
+  ExpectRefused(Write(scratch, "loose.dcm", Meta(ExplicitLE) + sequence(uid)),
+    "element (0008,1150) at byte 186 is in the sequence (0008,1140) at byte 174, which holds "
+    "items only");
+  // An item of undefined length left open when the item of defined length around it ends.
+  const std::string inner =
+    Explicit(0x0008, 0x1199, "SQ", "", Undefined) + Implicit(0xFFFE, 0xE000, Undefined) + uid;
+  ExpectRefused(
+    Write(scratch, "unclosed.dcm",
+      Meta(ExplicitLE) +
+        sequence(Implicit(0xFFFE, 0xE000, static_cast<std::uint32_t>(inner.size()), inner))),
+    "the item at byte 186 ends at byte 226 inside the item at byte 206, which has no delimiter "
+    "before it");
+  // A sequence of VR UN and undefined length holds an implicit VR data set (CP-246).
+  const std::string un = Explicit(0x0009, 0x1010, "UN", "", Undefined) +
+    Implicit(0xFFFE, 0xE000, Undefined) + Implicit(0x0009, 0x1011, 4, "1234") +
+    Implicit(0xFFFE, 0xE00D, 0) + Implicit(0xFFFE, 0xE0DD, 0);
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(
+    Write(scratch, "un.dcm", Meta(ExplicitLE) + un + Explicit(0x0008, 0x0060, "CS", "CT"))));
+}
+
+// GDCM reads an RT Dose's spacing between frames from its Grid Frame Offset Vector with its Number
+// of Frames, and asserts when that is missing or the vector holds one offset (as in real RT Doses
+// of one frame).
+TEST(DicomCheck, RTDoseWithoutWhatGDCMReadsItsFrameSpacingWithIsRefused)
+{
+  lumen::test::ScratchFolder scratch;
+  const std::string dose = Meta(ExplicitLE) +
+    Explicit(0x0008, 0x0016, "UI", "1.2.840.10008.5.1.4.1.1.481.2\0"s) +
+    Explicit(0x0008, 0x0060, "CS", "RTDOSE");
+  const std::string offsets = Explicit(0x3004, 0x000C, "DS", "0\\5 ");
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(
+    Write(scratch, "dose.dcm", dose + Explicit(0x0028, 0x0008, "IS", "2 ") + offsets)));
+  ExpectRefused(Write(scratch, "no-frames.dcm", dose + offsets),
+    "an RT Dose with a Grid Frame Offset Vector (3004,000C) but no Number of Frames (0028,0008)");
+  ExpectRefused(
+    Write(scratch, "one-offset.dcm",
+      dose + Explicit(0x0028, 0x0008, "IS", "1 ") + Explicit(0x3004, 0x000C, "DS", "0 ")),
+    "an RT Dose whose Grid Frame Offset Vector (3004,000C) holds one offset");
+  // Another storage class does not read it.
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "ct.dcm",
+    Meta(ExplicitLE) + Explicit(0x0008, 0x0016, "UI", "1.2.840.10008.5.1.4.1.1.2\0"s) + offsets)));
+}
+
 namespace
 {
 /// The preamble, "DICM" and a whole file meta group (its group length first, the CT image
