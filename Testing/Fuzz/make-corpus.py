@@ -32,7 +32,7 @@ def nrrd():
             "space: left-posterior-superior\nspace directions: (0.5,0,0) (0,0.5,0) (0,0,2)\n"
             "space origin: (-1,2.5,10)\nendian: little\n")
     put("nrrd", "raw.nrrd", (head + "encoding: raw\n\n").encode() + shorts(VOXELS))
-    put("nrrd", "gzip.nrrd", (head + "encoding: gzip\n\n").encode() + gzip.compress(shorts(VOXELS)))
+    put("nrrd", "gzip.nrrd", (head + "encoding: gzip\n\n").encode() + gzip.compress(shorts(VOXELS), mtime=0))
     put("nrrd", "ascii.nrrd", "NRRD0004\ntype: float\ndimension: 2\nsizes: 3 2\nspacings: 1 1\n"
         "encoding: ascii\n\n1.5 2 3\n-4 5e2 6\n")
     put("nrrd", "rgb.nrrd", "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 3 2 2 1\n"
@@ -80,9 +80,44 @@ def dicom_element(group, element, vr, value):
     return tag + struct.pack("<H", len(value)) + value
 
 
-def dicom(rows, columns, intercept, name, deflated=False):
+def dicom_item(data, defined=True):
+    """An item holding `data`, of defined length or closed by an item delimiter."""
+    if defined:
+        return struct.pack("<HHI", 0xFFFE, 0xE000, len(data)) + data
+    return struct.pack("<HHI", 0xFFFE, 0xE000, 0xFFFFFFFF) + data + struct.pack("<HHI", 0xFFFE, 0xE00D, 0)
+
+
+def dicom_sequence(group, element, items, defined=True, vr="SQ"):
+    """A sequence of `items`, of defined length or closed by a sequence delimiter."""
+    data = b"".join(items)
+    tag = struct.pack("<HH", group, element) + vr.encode() + b"\0\0"
+    if defined:
+        return tag + struct.pack("<I", len(data)) + data
+    return tag + struct.pack("<I", 0xFFFFFFFF) + data + struct.pack("<HHI", 0xFFFE, 0xE0DD, 0)
+
+
+def dicom_sequences():
+    """Sequences as scanners write them: a referenced image (defined lengths), a procedure code
+    (undefined lengths, a nested sequence), and a private sequence of VR UN and undefined length,
+    whose data set is implicit VR (CP-246)."""
+    reference = dicom_item(dicom_element(0x0008, 0x1150, "UI", "1.2.840.10008.5.1.4.1.1.2") +
+                           dicom_element(0x0008, 0x1155, "UI", "1.2.826.0.1.3680043.2.1125.9.1.2"))
+    code = dicom_item(dicom_element(0x0008, 0x0100, "SH", "CTCHEST") +
+                      dicom_element(0x0008, 0x0102, "SH", "99LUMEN") +
+                      dicom_sequence(0x0008, 0x0121, [dicom_item(
+                          dicom_element(0x0008, 0x0104, "LO", "chest"), defined=False)],
+                          defined=False), defined=False)
+    private = dicom_item(struct.pack("<HHI", 0x0009, 0x1011, 4) + b"1234", defined=False)
+    return (dicom_sequence(0x0008, 0x1140, [reference]) +
+            dicom_sequence(0x0008, 0x1032, [code], defined=False) +
+            dicom_element(0x0009, 0x0010, "LO", "LUMEN") +
+            dicom_sequence(0x0009, 0x1010, [private], defined=False, vr="UN"))
+
+
+def dicom(rows, columns, intercept, name, deflated=False, sequences=False):
     """A CT slice, explicit VR little endian; deflated: the Deflated Explicit VR Little Endian
-    transfer syntax, its data set a raw deflate stream (no zlib header)."""
+    transfer syntax, its data set a raw deflate stream (no zlib header); sequences: with the
+    sequences of dicom_sequences()."""
     uid = "1.2.826.0.1.3680043.2.1125.9"
     syntax = "1.2.840.10008.1.2.1.99" if deflated else "1.2.840.10008.1.2.1"
     meta = (dicom_element(2, 1, "OB", b"\0\1") +
@@ -94,6 +129,7 @@ def dicom(rows, columns, intercept, name, deflated=False):
         dicom_element(0x0008, 0x0016, "UI", "1.2.840.10008.5.1.4.1.1.2"),
         dicom_element(0x0008, 0x0018, "UI", uid + ".1.1"),
         dicom_element(0x0008, 0x0060, "CS", "CT"),
+        dicom_sequences() if sequences else b"",
         dicom_element(0x0020, 0x000D, "UI", uid + ".1"),
         dicom_element(0x0020, 0x000E, "UI", uid + ".1.0"),
         dicom_element(0x0020, 0x0013, "IS", "1"),
@@ -212,6 +248,7 @@ if __name__ == "__main__":
     dicom(6, 8, -1024, "ct-int16.dcm")
     dicom(1, 1, 0, "one-pixel.dcm")
     dicom(6, 8, -1024, "ct-int16-deflated.dcm", deflated=True)
+    dicom(6, 8, -1024, "ct-int16-sequences.dcm", sequences=True)
     three_ds()
     slices()
     objbin()
