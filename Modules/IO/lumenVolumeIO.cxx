@@ -968,7 +968,13 @@ vtkSmartPointer<vtkImageData> ReadDicomFolder(
   }
   catch (const itk::ExceptionObject& e)
   {
-    throw Error("cannot read the DICOM series in " + Quoted(folder) + ": " + Reason(e));
+    // ITK's words when GDCM cannot decode compressed pixel data (a damaged RLE or JPEG stream).
+    const std::string reason = Reason(e);
+    const bool undecodable =
+      reason.find("Failed to change to Implicit Transfer Syntax") != std::string::npos;
+    throw Error("cannot read the DICOM series in " + Quoted(folder) + ": " +
+      (undecodable ? "its compressed pixel data cannot be decoded (GDCM: " + reason + ")"
+                   : reason));
   }
 }
 

@@ -396,7 +396,9 @@ TEST(FuzzRegressions, DicomUncompressedYBRPartialIsRefusedBeforeGDCM)
 
 // Every DICOM regression file, each the one file of its folder as the fuzz target reads it: the
 // elements longer than the file, and files on which GDCM's assertions aborted (the file ends
-// with its file meta group; it ends inside an element's header).
+// with its file meta group; it ends inside an element's header). One ("-undecodable-") passes the
+// walk and is refused when GDCM cannot decode its RLE pixel data (where GDCM leaked, suppressed in
+// lsan.supp).
 TEST(FuzzRegressions, DicomFilesThatCrashedAreRefusedOnOneLine)
 {
   int inputs = 0;
@@ -411,8 +413,11 @@ TEST(FuzzRegressions, DicomFilesThatCrashedAreRefusedOnOneLine)
     const fs::path input = scratch / "input.dcm";
     fs::copy_file(entry.path(), input);
     ++inputs;
-    lumen::test::ExpectRefused(
-      [&] { lumen::io::ReadVolume(scratch.path()); }, input, "not a valid DICOM file");
+    const bool undecodable =
+      entry.path().filename().string().find("-undecodable-") != std::string::npos;
+    lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); },
+      undecodable ? scratch.path() : input,
+      undecodable ? "its compressed pixel data cannot be decoded" : "not a valid DICOM file");
   }
   EXPECT_GE(inputs, 3);
 }
