@@ -407,6 +407,18 @@ private:
           "' and an undefined length, which only SQ, UN and encapsulated pixel data may have "
           "(GDCM aborts on it)");
       }
+      // Pixel data as a sequence, or as UN (an unknown VR too) of undefined length: GDCM's
+      // ExplicitImplicitDataElement asserts on either.
+      const bool sq = vr[0] == 'S' && vr[1] == 'Q';
+      const bool un = unknownVR || (vr[0] == 'U' && vr[1] == 'N');
+      if (explicitVR && group == 0x7FE0 && element == 0x0010 &&
+        (sq || (un && length == UndefinedLength)))
+      {
+        this->Refuse("its pixel data (7FE0,0010)" + this->At(at) + " has VR '" +
+          Excerpt(std::string(vr, vr + 2)) + "'" +
+          (sq ? std::string() : std::string(" (UN to GDCM) and an undefined length")) +
+          "; pixel data is OB or OW (GDCM aborts on it)");
+      }
       if (group == 0x0008 && element == 0x0010 && length != 0)
       {
         this->RecognitionCode(at, value, length);

@@ -393,6 +393,15 @@ TEST(DicomCheck, ItemsAndSequencesThatDoNotHoldWhatTheyAnnounceAreRefused)
         sequence(Implicit(0xFFFE, 0xE000, static_cast<std::uint32_t>(inner.size()), inner))),
     "the item at byte 186 ends at byte 226 inside the item at byte 206, which has no delimiter "
     "before it");
+  // Pixel data as a sequence, or as UN of undefined length (GDCM's explicit/implicit reader
+  // asserts on both).
+  ExpectRefused(
+    Write(scratch, "pixel-sq.dcm", Meta(ExplicitLE) + Explicit(0x7FE0, 0x0010, "SQ", "", 0)),
+    "its pixel data (7FE0,0010) at byte 174 has VR 'SQ'; pixel data is OB or OW");
+  ExpectRefused(Write(scratch, "pixel-un.dcm",
+                  Meta(ExplicitLE) + Explicit(0x7FE0, 0x0010, "UN", "", Undefined) +
+                    Implicit(0xFFFE, 0xE000, 0) + Implicit(0xFFFE, 0xE0DD, 0)),
+    "its pixel data (7FE0,0010) at byte 174 has VR 'UN' (UN to GDCM) and an undefined length");
   // A sequence of VR UN and undefined length holds an implicit VR data set (CP-246).
   const std::string un = Explicit(0x0009, 0x1010, "UN", "", Undefined) +
     Implicit(0xFFFE, 0xE000, Undefined) + Implicit(0x0009, 0x1011, 4, "1234") +
