@@ -423,6 +423,10 @@ private:
       {
         this->RecognitionCode(at, value, length);
       }
+      if (group == 0x7FE0 && element == 0x0010 && this->Open.empty())
+      {
+        this->Image.KeepPixelData(length, length != UndefinedLength);
+      }
       if (length == UndefinedLength)
       {
         const bool encapsulated = group == 0x7FE0 && element == 0x0010;

@@ -1,5 +1,6 @@
 #include "lumenDicomImageCheck.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace lumen
@@ -58,6 +59,13 @@ void DicomImageElements::Keep(unsigned group, unsigned element, const std::strin
   if (topLevel && group == 0x0028 && element == 0x0008)
   {
     this->NumberOfFrames = true;
+    // GDCM's IS attribute: the leading integer; more than one frame only when above 1.
+    const std::optional<double> frames = LeadingNumber(value);
+    this->Frames = frames && *frames > 1.0 ? static_cast<long long>(std::min(*frames, 1e9)) : 1;
+  }
+  if (topLevel && group == 0x0028 && (element == 0x0010 || element == 0x0011) && value.size() >= 2)
+  {
+    (element == 0x0010 ? this->Rows : this->Columns) = Value16(value, swap);
   }
   if (topLevel && group == 0x3004 && element == 0x000C)
   {
@@ -110,9 +118,28 @@ void DicomImageElements::Keep(unsigned group, unsigned element, const std::strin
   }
 }
 
+void DicomImageElements::KeepPixelData(std::uint32_t length, bool defined)
+{
+  if (!this->PixelData)
+  {
+    this->PixelData = true;
+    this->PixelDataLength = defined ? std::optional<std::uint32_t>(length) : std::nullopt;
+  }
+}
+
 void DicomImageElements::Check(
   bool uncompressed, const std::function<void(const std::string&)>& refuse) const
 {
+  // What GDCM takes for an image: one with a storage class or, without one, a modality.
+  const bool image = (this->SOPClass[0] && !this->SOPClass[0]->empty()) ||
+    (this->SOPClass[1] && !this->SOPClass[1]->empty()) || !this->Modality.empty();
+  if (this->PixelData && image && this->BitsAllocated <= 0)
+  {
+    // GDCM reads no Bits Allocated as 0, an unknown pixel format, whose Bits Stored (8) then
+    // passes it; ITK asks the image for its scalar type, and GDCM asserts. Pixel data without
+    // any sign of an image GDCM does not read as one, and says so.
+    refuse("it has pixel data but no Bits Allocated (0028,0100) (or 0); GDCM aborts on that");
+  }
   this->CheckBits(refuse);
   this->CheckPalette(refuse);
   this->CheckRescale(refuse);
@@ -125,6 +152,7 @@ void DicomImageElements::Check(
       ", which DICOM allows for compressed pixel data only (GDCM aborts on it)");
   }
   this->CheckRTDose(refuse);
+  this->CheckPixelDataLength(uncompressed, refuse);
 }
 
 /// GDCM clears the bits above Bits Stored only for 16 and 32 bits allocated (and leaves 8
@@ -247,6 +275,53 @@ void DicomImageElements::CheckRescale(const std::function<void(const std::string
        << this->Intercept.value_or(0.0)
        << " (0028,1052-1053); ITK's DICOM reader rescales one-sample images only and aborts on it";
   refuse(what.str());
+}
+
+/// Uncompressed pixel data must hold what Rows x Columns x frames x samples x Bits Allocated
+/// need: GDCM's RAW codec copies that many bytes out of it (reading past its end when it decodes
+/// through streams: big endian, YBR_FULL_422, 12 bits), and ITK asserts that it got them. 12-bit
+/// pixels are packed, and GDCM asserts unless they fill exactly what they unpack to.
+void DicomImageElements::CheckPixelDataLength(
+  bool uncompressed, const std::function<void(const std::string&)>& refuse) const
+{
+  if (!uncompressed || !this->PixelDataLength)
+  {
+    return;
+  }
+  const auto count = [](int bits) {
+    return bits == 0xFFFF ? 16 : bits == 0x0FFF ? 12 : bits == 0x00FF ? 8 : bits;
+  };
+  const std::uint64_t bits = static_cast<std::uint64_t>(count(this->BitsAllocated));
+  const std::uint64_t samples = this->Samples < 0 ? 1 : static_cast<std::uint64_t>(this->Samples);
+  const std::uint64_t values =
+    std::uint64_t(this->Rows) * this->Columns * static_cast<std::uint64_t>(this->Frames) * samples;
+  const std::uint64_t length = *this->PixelDataLength;
+  if (values == 0)
+  {
+    return; // no image size: GDCM reads no pixels
+  }
+  const std::string size = std::to_string(this->Rows) + " x " + std::to_string(this->Columns) +
+    " x " + std::to_string(this->Frames) + " frame(s) x " + std::to_string(samples) +
+    " sample(s) at " + std::to_string(bits) + " bits";
+  if (bits == 12)
+  {
+    if (length * 16 / 12 != values * 2)
+    {
+      refuse("its 12-bit pixel data holds " + std::to_string(length) + " bytes, and " + size +
+        " pack into " + std::to_string((values * 12 + 7) / 8) +
+        " (GDCM aborts on any other length)");
+    }
+    return;
+  }
+  // YBR_FULL_422 holds two samples a pixel (a luminance each, the chrominance shared by two).
+  const std::uint64_t needed = bits == 1        ? (values + 7) / 8
+    : this->GdcmPhotometric() == "YBR_FULL_422" ? (values * bits / 8) * 2 / 3
+                                                : values * bits / 8;
+  if (length < needed)
+  {
+    refuse("its pixel data holds " + std::to_string(length) + " bytes, but " + size + " need " +
+      std::to_string(needed));
+  }
 }
 
 /// An RT Dose gives the spacing between its frames as Grid Frame Offset Vector (3004,000C); GDCM

@@ -128,6 +128,7 @@ std::string EncapsulatedFile(std::uint32_t fragment)
   const std::string item = Implicit(0xFFFE, 0xE000, Undefined) +
     Explicit(0x0008, 0x1150, "UI", std::string("1.2") + '\0') + Implicit(0xFFFE, 0xE00D, 0);
   return Meta("1.2.840.10008.1.2.4.50") + Explicit(0x0008, 0x0060, "CS", "CT") +
+    Explicit(0x0028, 0x0100, "US", "\x08\0"s) +
     Explicit(0x0008, 0x1140, "SQ", item + Implicit(0xFFFE, 0xE0DD, 0), Undefined) +
     Explicit(0x7FE0, 0x0010, "OB", "", Undefined) + Implicit(0xFFFE, 0xE000, 0) +
     Implicit(0xFFFE, 0xE000, fragment, "\xFF\xD8\xFF\xD9") + Implicit(0xFFFE, 0xE0DD, 0);
@@ -160,8 +161,9 @@ TEST(DicomCheck, UndefinedLengthsOfSequencesItemsAndPixelDataPass)
     Implicit(0x7FE0, 0x0010, 4, "\1\0\2\0"s);
   EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "implicit.dcm", implicit)));
   // A bare data set, no preamble, and a file that is not DICOM at all are passed on.
-  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(
-    scratch, "bare.dcm", Implicit(0x0008, 0x0060, 2, "CT") + Implicit(0x7FE0, 0x0010, 2, "ab"))));
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "bare.dcm",
+    Implicit(0x0008, 0x0060, 2, "CT") + Implicit(0x0028, 0x0100, 2, "\x08\0"s) +
+      Implicit(0x7FE0, 0x0010, 2, "ab"))));
   EXPECT_NO_THROW(lumen::io::detail::CheckDicom(Write(scratch, "notes.txt", "not DICOM\n")));
 }
 
@@ -169,7 +171,7 @@ TEST(DicomCheck, LengthsPastTheEndOfTheFileAreRefused)
 {
   lumen::test::ScratchFolder scratch;
   ExpectRefused(Write(scratch, "fragment.dcm", EncapsulatedFile(1000)),
-    "element (FFFE,E000) at byte 254 announces 1000 bytes, but the file has 12 left");
+    "element (FFFE,E000) at byte 264 announces 1000 bytes, but the file has 12 left");
   // Inside an item of undefined length.
   const std::string item = Implicit(0xFFFE, 0xE000, Undefined) +
     Explicit(0x0008, 0x1150, "UI", "1.2", 0xF000) + Implicit(0xFFFE, 0xE00D, 0);
@@ -408,6 +410,31 @@ TEST(DicomCheck, ItemsAndSequencesThatDoNotHoldWhatTheyAnnounceAreRefused)
     Implicit(0xFFFE, 0xE00D, 0) + Implicit(0xFFFE, 0xE0DD, 0);
   EXPECT_NO_THROW(lumen::io::detail::CheckDicom(
     Write(scratch, "un.dcm", Meta(ExplicitLE) + un + Explicit(0x0008, 0x0060, "CS", "CT"))));
+}
+
+// The pixel data GDCM's RAW codec and ITK's reader copy: Bits Allocated must be there, and the
+// pixel data must hold what the image's size needs (12-bit pixels exactly what they unpack to).
+TEST(DicomCheck, PixelDataShorterThanTheImageOrWithoutBitsAllocatedIsRefused)
+{
+  lumen::test::ScratchFolder scratch;
+  const auto image = [](const std::string& bits, const std::string& pixels)
+  {
+    return Meta(ExplicitLE) + Explicit(0x0008, 0x0016, "UI", "1.2.840.10008.5.1.4.1.1.2\0"s) +
+      Explicit(0x0028, 0x0002, "US", "\1\0"s) + Explicit(0x0028, 0x0010, "US", "\2\0"s) +
+      Explicit(0x0028, 0x0011, "US", "\3\0"s) + bits + Explicit(0x7FE0, 0x0010, "OW", pixels);
+  };
+  const std::string sixteen = Explicit(0x0028, 0x0100, "US", "\x10\0"s);
+  EXPECT_NO_THROW(lumen::io::detail::CheckDicom(
+    Write(scratch, "whole.dcm", image(sixteen, std::string(12, '\0')))));
+  ExpectRefused(Write(scratch, "short.dcm", image(sixteen, std::string(10, '\0'))),
+    "its pixel data holds 10 bytes, but 2 x 3 x 1 frame(s) x 1 sample(s) at 16 bits need 12");
+  ExpectRefused(Write(scratch, "no-bits.dcm", image("", std::string(12, '\0'))),
+    "it has pixel data but no Bits Allocated (0028,0100)");
+  // 12-bit pixels: 6 of them pack into 9 bytes.
+  const std::string twelve = Explicit(0x0028, 0x0100, "US", "\x0c\0"s);
+  ExpectRefused(Write(scratch, "twelve.dcm", image(twelve, std::string(12, '\0'))),
+    "its 12-bit pixel data holds 12 bytes, and 2 x 3 x 1 frame(s) x 1 sample(s) at 12 bits pack "
+    "into 9");
 }
 
 // GDCM reads an RT Dose's spacing between frames from its Grid Frame Offset Vector with its Number
