@@ -314,6 +314,12 @@ private:
         {
           this->Refuse("the file ends inside its file meta group, at byte " + std::to_string(at));
         }
+        // GDCM asserts that an item of undefined length ends with its delimiter.
+        if (!this->Open.empty() && this->Open.back().What == Container::Item)
+        {
+          this->Refuse(std::string(this->Inflated ? "its inflated data set" : "it") +
+            " ends inside the " + this->Name(this->Open.back()) + ", before its delimiter");
+        }
         return;
       }
       this->Read(at, b, std::min<std::uint64_t>(left, 8));

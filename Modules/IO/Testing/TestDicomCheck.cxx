@@ -386,6 +386,11 @@ TEST(DicomCheck, ItemsAndSequencesThatDoNotHoldWhatTheyAnnounceAreRefused)
   ExpectRefused(Write(scratch, "loose.dcm", Meta(ExplicitLE) + sequence(uid)),
     "element (0008,1150) at byte 186 is in the sequence (0008,1140) at byte 174, which holds "
     "items only");
+  // A file that ends inside an item of undefined length (GDCM asserts on its missing delimiter).
+  ExpectRefused(Write(scratch, "cut-item.dcm",
+                  Meta(ExplicitLE) + Explicit(0x0008, 0x1140, "SQ", "", Undefined) +
+                    Implicit(0xFFFE, 0xE000, Undefined) + uid),
+    "it ends inside the item at byte 186, before its delimiter");
   // An item of undefined length left open when the item of defined length around it ends.
   const std::string inner =
     Explicit(0x0008, 0x1199, "SQ", "", Undefined) + Implicit(0xFFFE, 0xE000, Undefined) + uid;
