@@ -77,6 +77,9 @@ SegmentationFlags::SegmentationFlags(CLI::App* app, const std::string& section)
     "Leak: the front's volume above this (mL, 0: no bound)");
   flags.Add("--on-leak", &P::OnLeak, "on_leak",
     "What a leak does: keep (the front before it, with a warning) or fail");
+  flags.Add("--join-gap", &P::JoinGapMm, "join_gap_mm",
+    "Join the pieces the seeds lie in across gaps of up to this many mm with a second front "
+    "(a collapsed stretch; 0: off; the colon preset's 20)");
   flags.Add("--speed-image", &P::SpeedImage, "speed_image",
     "Use this speed or probability image (any volume format; e.g. a learned model's organ "
     "probability map) instead of computing the speed; resampled (linear) onto the volume's grid "

@@ -11,6 +11,7 @@ lumen_add_module(Segmentation
     lumenMaskComparison.cxx
     lumenPartialVolume.cxx
     lumenSegmentation.cxx
+    lumenSegmentationJoin.cxx
     lumenSegmentationParameters.cxx
     lumenSegmentationResample.cxx
     lumenSpeedImage.cxx
@@ -22,6 +23,7 @@ lumen_add_module(Segmentation
     VTK::CommonDataModel
   PRIVATE_DEPENDS
     VTK::ImagingCore
+    VTK::ImagingMorphological
     ${ITK_LIBRARIES})
 target_include_directories(lumenSegmentation PRIVATE ${ITK_INCLUDE_DIRS})
 

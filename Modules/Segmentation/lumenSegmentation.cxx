@@ -278,7 +278,8 @@ SegmentationResult SegmentResampled(vtkImageData* volume, const SegmentationPara
   SegmentationParameters coarse = parameters;
   coarse.ResampleMm = 0.0;
   coarse.PartialVolume = false; // on the input's grid, below
-  SegmentationResult result = Segment(resampled, coarse, progress.Sub(0.0, 0.95), options);
+  SegmentationResult result =
+    detail::SegmentWithoutJoining(resampled, coarse, progress.Sub(0.0, 0.95), options);
   double levelRange[2];
   result.LevelSet->GetPointData()->GetScalars()->GetRange(levelRange, 0);
   vtkSmartPointer<vtkImageData> fine =
@@ -926,8 +927,8 @@ void CheckSegmentableSize(vtkImageData* volume, const std::string& name)
   }
 }
 
-SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& parameters,
-  const Progress& progress, const RunOptions& options)
+SegmentationResult detail::SegmentWithoutJoining(vtkImageData* volume,
+  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options)
 {
   const auto start = std::chrono::steady_clock::now();
   parameters.Validate();

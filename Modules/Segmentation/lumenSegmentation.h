@@ -122,6 +122,12 @@ struct SegmentationParameters
   double MaximumVolumeMl = 0.0;
   std::string OnLeak = "keep";
   ///@}
+  /// Joining the pieces the seeds lie in (lumenSegmentationJoin.cxx; region speeds only): when
+  /// the front leaves seeds in separate pieces (a stretch narrowed to a thin channel stopped it),
+  /// a second front runs across each gap of at most this many mm, and its mask joins the result
+  /// where it connects the pieces; each join is in the statistics and a warning. 0 (the
+  /// default): off, else in (0, 100]; the colon preset sets 20.
+  double JoinGapMm = 0.0;
   /// A speed or probability image from elsewhere (a learned model's organ probability map, say)
   /// that replaces the speed `Mode` would compute; empty (the default): compute it. Any format
   /// io::ReadVolume reads, one component, resampled (linear) onto the volume's grid when its
@@ -190,7 +196,17 @@ struct SegmentationStatistics
     std::string Rule; ///< "growth", "maximum_volume" or "texture"
   };
   std::optional<Leak> LeakFound;
-  /// "leak": {iteration, detected_iteration, volume_before, volume_after (mL), rule} or null.
+  /// A gap between two pieces the seeds lay in that a second front crossed (JoinGapMm): the
+  /// point half-way across it (LPS, mm), its width (mm), and the volume the second front added.
+  struct Join
+  {
+    std::array<double, 3> Point{};
+    double GapMm = 0.0;
+    double VolumeMl = 0.0;
+  };
+  std::vector<Join> Joins;
+  /// "leak": {iteration, detected_iteration, volume_before, volume_after (mL), rule} or null;
+  /// "joins": [{point, gap_mm, volume_ml}].
   Json ToJson() const;
 };
 

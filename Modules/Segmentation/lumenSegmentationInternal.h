@@ -21,6 +21,10 @@ namespace segmentation
 namespace detail
 {
 
+/// Segment() but for the joining of the pieces the seeds lie in (lumenSegmentationJoin.cxx).
+SegmentationResult SegmentWithoutJoining(vtkImageData* volume,
+  const SegmentationParameters& parameters, const Progress& progress, const RunOptions& options);
+
 /// Adds the wall seconds since `since` to `phases[name]` (no-op without a table).
 void AddPhaseSeconds(std::map<std::string, double>* phases, const char* name,
   std::chrono::steady_clock::time_point since);

@@ -137,6 +137,9 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
     this->RoiMargin = 40.0;
     // A colon distended for CT colonography holds 1.5 to 3 L of gas.
     this->MaximumVolumeMl = 4000.0;
+    // A stretch that stayed collapsed (a few mm of gas channel) stops the front; the pieces the
+    // seeds lie in are joined across gaps of up to 20 mm (lumenSegmentationJoin.cxx).
+    this->JoinGapMm = 20.0;
   }
   else
   {
@@ -174,6 +177,7 @@ void SegmentationParameters::Validate() const
     CheckRange(this->LeakTexture, 1.0, 100.0, "leak_texture");
   }
   CheckRange(this->MaximumVolumeMl, 0.0, 1e7, "maximum_volume_ml");
+  CheckRange(this->JoinGapMm, 0.0, 100.0, "join_gap_mm");
   if (this->OnLeak != "keep" && this->OnLeak != "fail")
   {
     throw ParameterError(
@@ -293,7 +297,7 @@ Json SegmentationParameters::ToJson() const
     { "roi_grow", this->RoiGrow }, { "resample_mm", this->ResampleMm },
     { "leak_growth", this->LeakGrowth }, { "leak_texture", this->LeakTexture },
     { "maximum_volume_ml", this->MaximumVolumeMl }, { "on_leak", this->OnLeak },
-    { "speed_image", this->SpeedImage }, { "seeds", seeds } };
+    { "join_gap_mm", this->JoinGapMm }, { "speed_image", this->SpeedImage }, { "seeds", seeds } };
   json["roi"] = this->Roi ? Json(*this->Roi) : Json(nullptr);
   return json;
 }
@@ -307,7 +311,7 @@ SegmentationParameters SegmentationParameters::FromJson(
       "threshold_lower", "threshold_upper", "threshold_smoothness", "threshold_bands",
       "threshold_interface_width", "cluster_count", "cluster", "cluster_samples", "region_sigma",
       "partial_volume", "roi_margin", "roi", "roi_grow", "resample_mm", "leak_growth",
-      "leak_texture", "maximum_volume_ml", "on_leak", "speed_image", "seeds" },
+      "leak_texture", "maximum_volume_ml", "on_leak", "join_gap_mm", "speed_image", "seeds" },
     context);
   SegmentationParameters p;
   // An organ, then a preset, so explicit values in the same file override them.
@@ -358,6 +362,7 @@ SegmentationParameters SegmentationParameters::FromJson(
   ReadIfPresent(json, "leak_texture", p.LeakTexture, context);
   ReadIfPresent(json, "maximum_volume_ml", p.MaximumVolumeMl, context);
   ReadIfPresent(json, "on_leak", p.OnLeak, context);
+  ReadIfPresent(json, "join_gap_mm", p.JoinGapMm, context);
   ReadIfPresent(json, "speed_image", p.SpeedImage, context);
   ReadIfPresent(json, "roi_grow", p.RoiGrow, context);
   if (json.contains("roi") && !json["roi"].is_null())
@@ -420,7 +425,7 @@ std::vector<Seed> SegmentationParameters::SeedsFromJson(
 
 Json SegmentationStatistics::ToJson() const
 {
-  return { { "voxels", this->Voxels }, { "volume_ml", this->VolumeMl },
+  Json json = { { "voxels", this->Voxels }, { "volume_ml", this->VolumeMl },
     { "iterations", this->Iterations }, { "rms_change", this->RmsChange },
     { "converged", this->Converged }, { "roi", this->Roi }, { "roi_growths", this->RoiGrowths },
     { "touches_volume_border", this->TouchesVolumeBorder }, { "seconds_speed", this->SecondsSpeed },
@@ -433,6 +438,13 @@ Json SegmentationStatistics::ToJson() const
             { "volume_before", this->LeakFound->VolumeBeforeMl },
             { "volume_after", this->LeakFound->VolumeAfterMl }, { "rule", this->LeakFound->Rule } }
         : Json(nullptr) } };
+  json["joins"] = Json::array();
+  for (const Join& join : this->Joins)
+  {
+    json["joins"].push_back(
+      { { "point", join.Point }, { "gap_mm", join.GapMm }, { "volume_ml", join.VolumeMl } });
+  }
+  return json;
 }
 
 } // namespace segmentation

@@ -4,6 +4,7 @@ lumen_add_gtest(lumenSegmentationTests
     TestPartialVolume.cxx
     TestSegmentation.cxx
     TestSegmentationDigest.cxx
+    TestSegmentationJoin.cxx
     TestSegmentationLeakTexture.cxx
     TestSegmentationResample.cxx
     TestSegmentationSpeedImage.cxx
