@@ -2,6 +2,7 @@
 
 #include "lumenError.h"
 #include "lumenLog.h"
+#include "lumenMaskPieces.h"
 #include "lumenMeshIO.h"
 #include "lumenOutput.h"
 #include "lumenTextureIO.h"
@@ -9,7 +10,6 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
-#include <vtkImageConnectivityFilter.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
 
@@ -272,98 +272,27 @@ namespace
 std::optional<std::string> SeparatedEnds(
   vtkImageData* mask, const Eigen::Vector3d& start, const Eigen::Vector3d& end)
 {
-  const ImageGeometry g = io::GetGeometry(mask);
-  const std::int64_t nx = g.Size[0], ny = g.Size[1], nz = g.Size[2];
-  const std::int64_t n = nx * ny * nz;
-  const std::int64_t step[6] = { 1, -1, nx, -nx, nx * ny, -nx * ny };
-  const auto neighbour = [&](std::int64_t v, int s) -> std::int64_t
-  {
-    const std::int64_t i = v % nx, j = (v / nx) % ny, k = v / (nx * ny);
-    const bool out = (s == 0 && i + 1 >= nx) || (s == 1 && i == 0) || (s == 2 && j + 1 >= ny) ||
-      (s == 3 && j == 0) || (s == 4 && k + 1 >= nz) || (s == 5 && k == 0);
-    return out ? -1 : v + step[s];
-  };
-  // The pieces, labelled 1, 2, ... (6-connected, as the front grows).
-  vtkNew<vtkImageConnectivityFilter> connectivity;
-  connectivity->SetInputData(mask);
-  connectivity->SetScalarRange(1, 255);
-  connectivity->SetExtractionModeToAllRegions();
-  connectivity->SetLabelScalarTypeToInt();
-  connectivity->Update();
-  const int pieces = static_cast<int>(connectivity->GetNumberOfExtractedRegions());
-  const auto* label = static_cast<const int*>(connectivity->GetOutput()->GetScalarPointer());
-  std::vector<std::int64_t> queue;
-  // The piece at a point: its voxel's, else the nearest mask voxel's within two voxels.
-  const auto pieceAt = [&](const Eigen::Vector3d& p)
-  {
-    const Eigen::Vector3d x = g.PhysicalToIndex(p);
-    int best = 0;
-    double nearest = std::numeric_limits<double>::max();
-    for (int c = -2; c <= 2; ++c)
-      for (int b = -2; b <= 2; ++b)
-        for (int a = -2; a <= 2; ++a)
-        {
-          const std::int64_t i = std::lround(x.x()) + a, j = std::lround(x.y()) + b,
-                             k = std::lround(x.z()) + c;
-          const double d = Eigen::Vector3d(i - x.x(), j - x.y(), k - x.z()).norm();
-          if (i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz && d < nearest &&
-            label[static_cast<size_t>(i + nx * (j + ny * k))])
-          {
-            nearest = d;
-            best = label[static_cast<size_t>(i + nx * (j + ny * k))];
-          }
-        }
-    return best;
-  };
-  const int from = pieceAt(start), to = pieceAt(end);
+  const segmentation::MaskPieces pieces(mask);
+  const int from = pieces.At(start), to = pieces.At(end);
   if (from == 0 || to == 0 || from == to)
   {
     return std::nullopt;
   }
-  // From every voxel of the start's piece outwards until the end's piece is reached; each
-  // voxel remembers the voxel of the start's piece it came from.
-  std::vector<std::int64_t> origin(static_cast<size_t>(n), -1);
-  queue.clear();
-  for (std::int64_t v = 0; v < n; ++v)
+  const auto [near, far] = segmentation::NearestAcross(
+    pieces, { from }, { to }, std::numeric_limits<double>::infinity(), {});
+  if (near < 0)
   {
-    if (label[static_cast<size_t>(v)] == from)
-    {
-      origin[static_cast<size_t>(v)] = v;
-      queue.push_back(v);
-    }
+    return std::nullopt;
   }
-  for (size_t q = 0; q < queue.size(); ++q)
-  {
-    for (int s = 0; s < 6; ++s)
-    {
-      const std::int64_t w = neighbour(queue[q], s);
-      if (w < 0 || origin[static_cast<size_t>(w)] >= 0)
-      {
-        continue;
-      }
-      origin[static_cast<size_t>(w)] = origin[static_cast<size_t>(queue[q])];
-      if (label[static_cast<size_t>(w)] != to)
-      {
-        queue.push_back(w);
-        continue;
-      }
-      const auto at = [&](std::int64_t v)
-      {
-        return g.IndexToPhysical(Eigen::Vector3d(static_cast<double>(v % nx),
-          static_cast<double>((v / nx) % ny), static_cast<double>(v / (nx * ny))));
-      };
-      const Eigen::Vector3d a = at(origin[static_cast<size_t>(w)]), b = at(w);
-      const Eigen::Vector3d middle = 0.5 * (a + b);
-      return "the segmented lumen is in " + std::to_string(pieces) +
-        " pieces, and the end point lies in a piece the start cannot reach: the two pieces come "
-        "within " +
-        Fixed((a - b).norm(), 1) + " mm of each other near (" + Fixed(middle.x(), 1) + ", " +
-        Fixed(middle.y(), 1) + ", " + Fixed(middle.z(), 1) +
-        ") mm, a narrow or collapsed stretch the front did not cross; add a seed there (--seed "
-        "x,y,z,radius) with a lower --curvature, a higher --upper and a smaller --region-sigma";
-    }
-  }
-  return std::nullopt;
+  const Eigen::Vector3d a = pieces.Position(near), b = pieces.Position(far);
+  const Eigen::Vector3d middle = 0.5 * (a + b);
+  return "the segmented lumen is in " + std::to_string(pieces.Count) +
+    " pieces, and the end point lies in a piece the start cannot reach: the two pieces come "
+    "within " +
+    Fixed((a - b).norm(), 1) + " mm of each other near (" + Fixed(middle.x(), 1) + ", " +
+    Fixed(middle.y(), 1) + ", " + Fixed(middle.z(), 1) +
+    ") mm, a narrow or collapsed stretch the front did not cross; add a seed there (--seed "
+    "x,y,z,radius) with a lower --curvature, a higher --upper and a smaller --region-sigma";
 }
 } // namespace
 

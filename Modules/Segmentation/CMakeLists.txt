@@ -8,6 +8,7 @@ lumen_add_module(Segmentation
   SOURCES
     lumenLeakTexture.cxx
     lumenLevelSetEvolution.cxx
+    lumenMaskPieces.cxx
     lumenMaskComparison.cxx
     lumenPartialVolume.cxx
     lumenSegmentation.cxx

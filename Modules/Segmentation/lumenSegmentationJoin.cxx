@@ -12,10 +12,10 @@
 // otherwise the result stays as it was and a warning says where the gap is.
 #include "lumenError.h"
 #include "lumenLog.h"
+#include "lumenMaskPieces.h"
 #include "lumenSegmentationInternal.h"
 #include "lumenVolumeIO.h"
 
-#include <vtkImageConnectivityFilter.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 
@@ -62,122 +62,6 @@ std::string Point(const Eigen::Vector3d& p)
   return text.str();
 }
 
-/// The mask's 6-connected pieces (labels 1, 2, ...; 0 outside) on its grid.
-class Pieces
-{
-public:
-  explicit Pieces(vtkImageData* mask)
-    : Geometry(io::GetGeometry(mask))
-  {
-    vtkNew<vtkImageConnectivityFilter> connectivity;
-    connectivity->SetInputData(mask);
-    connectivity->SetScalarRange(1, 255);
-    connectivity->SetExtractionModeToAllRegions();
-    connectivity->SetLabelScalarTypeToInt();
-    connectivity->Update();
-    const auto* label = static_cast<const int*>(connectivity->GetOutput()->GetScalarPointer());
-    this->Labels.assign(label, label + this->Geometry.NumberOfVoxels());
-  }
-
-  const ImageGeometry Geometry;
-  std::vector<int> Labels;
-
-  std::int64_t Voxels() const { return static_cast<std::int64_t>(this->Labels.size()); }
-
-  /// The piece at a point: its voxel's, else the nearest mask voxel's within two voxels; 0: none.
-  int At(const Eigen::Vector3d& p) const
-  {
-    const Eigen::Vector3d x = this->Geometry.PhysicalToIndex(p);
-    int best = 0;
-    double nearest = 1e300;
-    for (int c = -2; c <= 2; ++c)
-      for (int b = -2; b <= 2; ++b)
-        for (int a = -2; a <= 2; ++a)
-        {
-          const std::int64_t i = std::lround(x.x()) + a, j = std::lround(x.y()) + b,
-                             k = std::lround(x.z()) + c;
-          const double d = Eigen::Vector3d(i - x.x(), j - x.y(), k - x.z()).norm();
-          if (this->Inside(i, j, k) && d < nearest && this->Labels[this->Index(i, j, k)] != 0)
-          {
-            nearest = d;
-            best = this->Labels[this->Index(i, j, k)];
-          }
-        }
-    return best;
-  }
-
-  bool Inside(std::int64_t i, std::int64_t j, std::int64_t k) const
-  {
-    const auto& n = this->Geometry.Size;
-    return i >= 0 && j >= 0 && k >= 0 && i < n[0] && j < n[1] && k < n[2];
-  }
-
-  std::size_t Index(std::int64_t i, std::int64_t j, std::int64_t k) const
-  {
-    const auto& n = this->Geometry.Size;
-    return static_cast<std::size_t>(i + n[0] * (j + n[1] * k));
-  }
-
-  Eigen::Vector3d Position(std::int64_t v) const
-  {
-    const auto& n = this->Geometry.Size;
-    return this->Geometry.IndexToPhysical(Eigen::Vector3d(static_cast<double>(v % n[0]),
-      static_cast<double>((v / n[0]) % n[1]), static_cast<double>(v / (n[0] * n[1]))));
-  }
-};
-
-/// The two voxels, one of the `joined` pieces and one of the `wanted` ones, nearest each other
-/// along a breadth-first search from the joined pieces through the voxels outside the mask, at
-/// most `reach` mm from where it started; -1, -1 when none is that near.
-std::pair<std::int64_t, std::int64_t> NearestAcross(const Pieces& pieces,
-  const std::set<int>& joined, const std::set<int>& wanted, double reach, const Progress& progress)
-{
-  const auto& n = pieces.Geometry.Size;
-  const std::int64_t count = pieces.Voxels();
-  std::vector<std::int64_t> origin(static_cast<std::size_t>(count), -1);
-  std::vector<std::int64_t> queue;
-  for (std::int64_t v = 0; v < count; ++v)
-  {
-    if (joined.count(pieces.Labels[static_cast<std::size_t>(v)]))
-    {
-      origin[static_cast<std::size_t>(v)] = v;
-      queue.push_back(v);
-    }
-  }
-  const std::int64_t step[6] = { 1, -1, n[0], -n[0], std::int64_t(n[0]) * n[1],
-    -std::int64_t(n[0]) * n[1] };
-  for (std::size_t q = 0; q < queue.size(); ++q)
-  {
-    if (q % 65536 == 0)
-    {
-      progress.CheckCancelled();
-    }
-    const std::int64_t v = queue[q];
-    const std::int64_t i = v % n[0], j = (v / n[0]) % n[1], k = v / (std::int64_t(n[0]) * n[1]);
-    const bool edge[6] = { i + 1 >= n[0], i == 0, j + 1 >= n[1], j == 0, k + 1 >= n[2], k == 0 };
-    for (int s = 0; s < 6; ++s)
-    {
-      const std::int64_t w = v + step[s];
-      if (edge[s] || origin[static_cast<std::size_t>(w)] >= 0)
-      {
-        continue;
-      }
-      const std::int64_t from = origin[static_cast<std::size_t>(v)];
-      const int label = pieces.Labels[static_cast<std::size_t>(w)];
-      if (wanted.count(label))
-      {
-        return { from, w };
-      }
-      if (label == 0 && (pieces.Position(w) - pieces.Position(from)).norm() <= reach)
-      {
-        origin[static_cast<std::size_t>(w)] = from;
-        queue.push_back(w);
-      }
-    }
-  }
-  return { -1, -1 };
-}
-
 /// The box (volume indices, inclusive) around two points with `margin` mm on every side.
 std::array<int, 6> BoxAround(
   const ImageGeometry& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double margin)
@@ -207,7 +91,7 @@ std::array<int, 6> BoxAround(
 /// The voxel outside the mask with the lowest intensity within `radius` mm of `centre` (the
 /// gas of a narrow channel in the gap), or -1.
 std::int64_t DarkestNear(
-  vtkImageData* volume, const Pieces& pieces, const Eigen::Vector3d& centre, double radius)
+  vtkImageData* volume, const MaskPieces& pieces, const Eigen::Vector3d& centre, double radius)
 {
   const ImageGeometry& g = pieces.Geometry;
   const Eigen::Vector3d x = g.PhysicalToIndex(centre);
@@ -241,7 +125,7 @@ std::int64_t DarkestNear(
 /// The second front's parameters across the gap from `a` to `b` (voxels of the two pieces): its
 /// bubbles at both and at the darkest voxel of the gap when that is in the raised band.
 SegmentationParameters BridgeParameters(vtkImageData* volume,
-  const SegmentationParameters& parameters, const Pieces& pieces, const Eigen::Vector3d& a,
+  const SegmentationParameters& parameters, const MaskPieces& pieces, const Eigen::Vector3d& a,
   const Eigen::Vector3d& b)
 {
   const ImageGeometry& g = pieces.Geometry;
@@ -366,7 +250,7 @@ vtkSmartPointer<vtkImageData> Eroded(vtkImageData* mask)
 struct Gap
 {
   Eigen::Vector3d A, B;
-  int Pieces = 0;
+  int MaskPieces = 0;
   bool Neck = false;
 };
 
@@ -378,7 +262,7 @@ std::optional<Gap> FindGap(vtkImageData* mask, const std::vector<Seed>& seeds, d
 {
   for (const bool neck : { false, true })
   {
-    const Pieces pieces(neck ? Eroded(mask).Get() : mask);
+    const MaskPieces pieces(neck ? Eroded(mask).Get() : mask);
     std::set<int> seeded;
     for (const Seed& seed : seeds)
     {
@@ -432,7 +316,7 @@ std::optional<Gap> FindGap(vtkImageData* mask, const std::vector<Seed>& seeds, d
 }
 
 /// Joins the pieces the seeds lie in to the first seed's (see the file's comment).
-void JoinPieces(vtkImageData* volume, const SegmentationParameters& parameters,
+void JoinMaskPieces(vtkImageData* volume, const SegmentationParameters& parameters,
   SegmentationResult& result, const Progress& progress, const RunOptions& options)
 {
   SegmentationStatistics& stats = result.Statistics;
@@ -453,11 +337,11 @@ void JoinPieces(vtkImageData* volume, const SegmentationParameters& parameters,
     tried.push_back(middle);
     const std::string where = "the " + Number((gap->A - gap->B).norm()) + " mm " +
       (gap->Neck ? "channel a voxel or two thick" : "gap") + " between two of the " +
-      std::to_string(gap->Pieces) + " pieces of the lumen the seeds lie in, near " + Point(middle) +
-      " (a narrow or collapsed stretch)";
+      std::to_string(gap->MaskPieces) + " pieces of the lumen the seeds lie in, near " +
+      Point(middle) + " (a narrow or collapsed stretch)";
     SegmentationResult bridge;
     const SegmentationParameters bridgeParameters =
-      BridgeParameters(volume, parameters, Pieces(result.Mask), gap->A, gap->B);
+      BridgeParameters(volume, parameters, MaskPieces(result.Mask), gap->A, gap->B);
     try
     {
       bridge = detail::SegmentWithoutJoining(volume, bridgeParameters, step.Sub(0.2, 1.0), options);
@@ -478,7 +362,7 @@ void JoinPieces(vtkImageData* volume, const SegmentationParameters& parameters,
     joined.LevelSet = vtkSmartPointer<vtkImageData>::New();
     joined.LevelSet->DeepCopy(result.LevelSet);
     const long long added = Unite(joined, bridge, volume, bridgeParameters);
-    const Pieces after(joined.Mask);
+    const MaskPieces after(joined.Mask);
     if (added == 0 || after.At(gap->A) == 0 || after.At(gap->A) != after.At(gap->B))
     {
       log::Warning("segmentation: a second front did not cross " + where +
@@ -508,7 +392,7 @@ SegmentationResult Segment(vtkImageData* volume, const SegmentationParameters& p
     volume, parameters, join ? progress.Sub(0.0, 0.9) : progress, options);
   if (join)
   {
-    JoinPieces(volume, parameters, result, progress.Sub(0.9, 1.0), options);
+    JoinMaskPieces(volume, parameters, result, progress.Sub(0.9, 1.0), options);
     progress.Report(1.0);
   }
   return result;
