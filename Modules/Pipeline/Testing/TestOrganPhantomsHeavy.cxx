@@ -61,6 +61,17 @@ Eigen::Vector3d ColonPoint(const lumen::pipeline::RunResult& result, int segment
   line->GetPoint(nearest, c);
   return Eigen::Vector3d(c);
 }
+
+/// `lumen run phantom --organ colon --collapsed --no-texture`.
+lumen::pipeline::RunParameters CollapsedColonRun()
+{
+  lumen::pipeline::RunParameters parameters;
+  parameters.Phantom.Organ = "colon";
+  parameters.Phantom.Collapsed = true;
+  parameters.Texture.Enabled = false;
+  lumen::pipeline::ApplyOrgan(parameters, "colon");
+  return parameters;
+}
 } // namespace
 
 TEST(OrganPhantomSegmentationHeavy, CollapsedColonRunJoinsItsPiecesAndTheWalkThroughStaysInside)
@@ -68,11 +79,7 @@ TEST(OrganPhantomSegmentationHeavy, CollapsedColonRunJoinsItsPiecesAndTheWalkThr
   // The colon preset's front does not cross the sigmoid's collapsed stretch (a 3 mm channel of
   // 2.5 mm voxels) and crosses the descending colon's as a channel a voxel or two thick; the
   // joining of the pieces the seeds lie in (join_gap_mm 20) runs a second front across both.
-  lumen::pipeline::RunParameters parameters;
-  parameters.Phantom.Organ = "colon";
-  parameters.Phantom.Collapsed = true;
-  parameters.Texture.Enabled = false;
-  lumen::pipeline::ApplyOrgan(parameters, "colon");
+  lumen::pipeline::RunParameters parameters = CollapsedColonRun();
   auto result = lumen::pipeline::LoadSource(parameters);
   lumen::pipeline::RunStages(parameters, result);
   const auto& joins = result.Segmentation.Statistics.Joins;
@@ -106,11 +113,7 @@ TEST(OrganPhantomSegmentationHeavy, CollapsedColonRunWithoutJoiningNamesTheStret
 {
   // With the joining off, the mask is in two pieces, the surface keeps the start's, and the path
   // must say so and where, not that the cecum's end point is outside the lumen.
-  lumen::pipeline::RunParameters parameters;
-  parameters.Phantom.Organ = "colon";
-  parameters.Phantom.Collapsed = true;
-  parameters.Texture.Enabled = false;
-  lumen::pipeline::ApplyOrgan(parameters, "colon");
+  lumen::pipeline::RunParameters parameters = CollapsedColonRun();
   parameters.Segmentation.JoinGapMm = 0.0;
   auto result = lumen::pipeline::LoadSource(parameters);
   lumen::pipeline::RunSegmentationStage(parameters, result);
