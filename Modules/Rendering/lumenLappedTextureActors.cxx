@@ -73,11 +73,12 @@ vtkSmartPointer<vtkImageData> Components(vtkImageData* image, int count)
   const auto* in = static_cast<const unsigned char*>(image->GetScalarPointer());
   auto* o = static_cast<unsigned char*>(out->GetScalarPointer());
   const size_t n = static_cast<size_t>(dims[0]) * dims[1] * dims[2];
+  // Components the image lacks (the alpha of an RGB texture) are opaque.
   for (size_t i = 0; i < n; ++i)
   {
     for (int k = 0; k < count; ++k)
     {
-      o[count * i + k] = in[nc * i + k];
+      o[count * i + k] = k < nc ? in[nc * i + k] : 255;
     }
   }
   return out;

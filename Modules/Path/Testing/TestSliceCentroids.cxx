@@ -47,6 +47,7 @@ vtkSmartPointer<vtkPolyData> Appended(vtkPolyData* a, vtkPolyData* b)
 struct Messages
 {
   explicit Messages(vtkObject* object)
+    : Object(object)
   {
     this->Command->SetClientData(this);
     this->Command->SetCallback(
@@ -59,6 +60,11 @@ struct Messages
     object->AddObserver(vtkCommand::ErrorEvent, this->Command);
     object->AddObserver(vtkCommand::WarningEvent, this->Command);
   }
+  /// The object may outlive these messages: it must not call back into them.
+  ~Messages() { this->Object->RemoveObserver(this->Command); }
+  Messages(const Messages&) = delete;
+  Messages& operator=(const Messages&) = delete;
+  vtkObject* Object;
   std::string Errors;
   std::string Warnings;
   vtkNew<vtkCallbackCommand> Command;
