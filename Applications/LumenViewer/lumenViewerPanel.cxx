@@ -144,6 +144,10 @@ QWidget* PipelinePanel::BuildSegmentation()
   form->addRow("Iterations", this->Iterations);
   this->RoiMargin = Spin(0, 1000, 5, 1, "roi_margin");
   form->addRow("ROI margin (mm)", this->RoiMargin);
+  this->JoinGap = Spin(0, 100, 5, 1, "join_gap_mm");
+  this->JoinGap->setToolTip("Widest gap (mm) a second front may cross to join pieces the seeds "
+                            "lie in (region speeds; 0: off)");
+  form->addRow("Join gaps (mm)", this->JoinGap);
   this->SeedRadius = Spin(0.1, 100, 0.5, 1, "seed_radius");
   this->SeedRadius->setValue(3.0);
   form->addRow("Seed radius (mm)", this->SeedRadius);
@@ -169,7 +173,7 @@ QWidget* PipelinePanel::BuildSegmentation()
   form->addRow(this->RunButton("Run from segmentation", Stage::Segmentation));
 
   for (QDoubleSpinBox* spin : { this->Propagation, this->Curvature, this->Advection, this->Lower,
-         this->Upper, this->RoiMargin })
+         this->Upper, this->RoiMargin, this->JoinGap })
   {
     connect(
       spin, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, &PipelinePanel::Changed);
@@ -287,6 +291,7 @@ void PipelinePanel::SetParameters(const pipeline::RunParameters& parameters)
   this->Upper->setValue(s.ThresholdUpper);
   this->Iterations->setValue(s.Iterations);
   this->RoiMargin->setValue(s.RoiMargin);
+  this->JoinGap->setValue(s.JoinGapMm);
   this->Smoothing->setValue(parameters.Surface.SmoothingIterations);
   this->PassBand->setValue(parameters.Surface.PassBand);
   this->ModelTriangles->setValue(parameters.Surface.DecimatedTriangles);
@@ -314,6 +319,7 @@ void PipelinePanel::Changed()
   s.ThresholdUpper = this->Upper->value();
   s.Iterations = this->Iterations->value();
   s.RoiMargin = this->RoiMargin->value();
+  s.JoinGapMm = this->JoinGap->value();
   this->Parameters.Surface.SmoothingIterations = this->Smoothing->value();
   this->Parameters.Surface.PassBand = this->PassBand->value();
   this->Parameters.Surface.DecimatedTriangles = this->ModelTriangles->value();

@@ -80,6 +80,7 @@ private:
   QDoubleSpinBox* Upper;
   QSpinBox* Iterations;
   QDoubleSpinBox* RoiMargin;
+  QDoubleSpinBox* JoinGap;
   QDoubleSpinBox* SeedRadius;
   QLabel* SeedsLabel;
   QComboBox* Pick;

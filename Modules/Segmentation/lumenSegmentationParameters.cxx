@@ -83,6 +83,12 @@ void SegmentationParameters::ApplyOrgan(const std::string& organ, const std::str
     this->ThresholdSmoothness = smoothness;
     this->RegionSigma = sigma;
   };
+  // What only some organs set starts from its default, so one organ chosen after another (in
+  // the viewer's panel) keeps nothing of the first.
+  const SegmentationParameters defaults;
+  this->PartialVolume = defaults.PartialVolume;
+  this->LeakTexture = defaults.LeakTexture;
+  this->JoinGapMm = defaults.JoinGapMm;
   if (organ == "airway")
   {
     // Lumen air is about -1000 .. -940 HU and lung parenchyma -900 .. -500: the bound's ramp

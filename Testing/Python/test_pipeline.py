@@ -171,6 +171,23 @@ def test_bad_segmentation_parameters_are_an_error_naming_them(json_text, key):
     assert segmentation.GetParametersJSON() == before
 
 
+def test_join_gap_is_a_run_json_key(python_pipeline):
+    segmentation = lumen.vtkLumenSegmentation()
+    assert segmentation.GetJoinGapMm() == 0.0
+    segmentation.SetJoinGapMm(20.0)
+    assert json.loads(segmentation.GetParametersJSON())["join_gap_mm"] == 20.0
+    assert segmentation.SetParametersJSON(json.dumps({"join_gap_mm": 12.5}))
+    assert segmentation.GetJoinGapMm() == 12.5
+    # Out of range: the update fails naming the key, and nothing is produced.
+    segmentation.SetJoinGapMm(-1.0)
+    segmentation.SetSeedsJSON(python_pipeline["phantom"].GetSeedsJSON())
+    segmentation.SetInputData(python_pipeline["phantom"].GetOutput())
+    messages = Messages(segmentation)
+    segmentation.Update()
+    assert any("join_gap_mm" in m for m in messages.errors), messages.errors
+    assert segmentation.GetOutput().GetNumberOfPoints() == 0
+
+
 def test_a_seed_outside_the_volume_fails_the_update(python_pipeline):
     segmentation = lumen.vtkLumenSegmentation()
     segmentation.SetInputData(python_pipeline["phantom"].GetOutput())

@@ -49,6 +49,7 @@ LUMEN_PARAMETER(ThresholdUpper, double, ThresholdUpper)
 LUMEN_PARAMETER(ThresholdSmoothness, double, ThresholdSmoothness)
 LUMEN_PARAMETER(RoiMargin, double, RoiMargin)
 LUMEN_PARAMETER(ResampleMm, double, ResampleMm)
+LUMEN_PARAMETER(JoinGapMm, double, JoinGapMm)
 #undef LUMEN_PARAMETER
 
 vtkLumenSegmentation::vtkLumenSegmentation()

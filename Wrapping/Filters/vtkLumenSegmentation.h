@@ -107,6 +107,14 @@ public:
   ///@}
 
   ///@{
+  /// The widest gap (mm) between two pieces the seeds lie in that a second front may join
+  /// (region speeds; a stretch narrowed to a thin channel can stop the first front). Default 0:
+  /// off, else in (0, 100]; the colon organ preset sets 20.
+  void SetJoinGapMm(double value);
+  double GetJoinGapMm();
+  ///@}
+
+  ///@{
   /// Seeds: bubbles of the initial level set, centre in mm (the volume's physical frame) and
   /// radius in mm (> 0). At least one is needed.
   void AddSeed(double x, double y, double z, double radius);

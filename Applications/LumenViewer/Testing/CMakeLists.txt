@@ -14,7 +14,8 @@ foreach(name
     phantomRunsAndFlies keysSwitchTheFiveViews seedPlacedByClickInAxialSlice
     bookmarksAndKeyframesSurviveSaveAndReopen cancelKeepsWhatWasLoaded
     eventLoopAnswersWhileAStageRuns badInputsGiveMessages modelViewMatchesBaseline
-    screenshotAndReadout filesDroppedOnTheViewsOpen timeBudgetSpacesTheWork)
+    screenshotAndReadout filesDroppedOnTheViewsOpen timeBudgetSpacesTheWork
+    organPresetFillsThePanel)
   add_test(NAME viewer.${name} COMMAND lumenViewerTests ${name})
   set_tests_properties(viewer.${name} PROPERTIES LABELS "viewer;rendering" TIMEOUT 600
     RESOURCE_LOCK display)

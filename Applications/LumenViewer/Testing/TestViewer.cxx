@@ -19,6 +19,8 @@
 #include "vtkLumenEndoscopeStyle.h"
 
 #include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QMimeData>
@@ -136,6 +138,7 @@ private slots:
   void screenshotAndReadout();
   void filesDroppedOnTheViewsOpen();
   void timeBudgetSpacesTheWork();
+  void organPresetFillsThePanel();
 };
 
 void TestViewer::phantomRunsAndFlies()
@@ -491,6 +494,28 @@ void TestViewer::timeBudgetSpacesTheWork()
   window.update();
   QVERIFY(swapped.wait(2000));
   QVERIFY2(shown.GetLastMs() > before, qPrintable(QString::number(shown.GetLastMs())));
+}
+
+void TestViewer::organPresetFillsThePanel()
+{
+  // A panel of its own: choosing an organ fills the widgets from its preset, and a widget's
+  // change reaches the parameters the stages run with.
+  lumen::viewer::PipelinePanel panel;
+  QSignalSpy changed(&panel, &lumen::viewer::PipelinePanel::ParametersChanged);
+  auto* organ = panel.findChild<QComboBox*>("organ");
+  auto* joinGap = panel.findChild<QDoubleSpinBox*>("join_gap_mm");
+  QVERIFY(organ && joinGap);
+  QCOMPARE(joinGap->value(), 0.0);
+  organ->setCurrentText("colon");
+  QCOMPARE(panel.GetParameters().Segmentation.JoinGapMm, 20.0);
+  QCOMPARE(joinGap->value(), 20.0);
+  QVERIFY(changed.count() >= 1);
+  joinGap->setValue(7.5);
+  QCOMPARE(panel.GetParameters().Segmentation.JoinGapMm, 7.5);
+  // Another organ's preset leaves joining off.
+  organ->setCurrentText("airway");
+  QCOMPARE(panel.GetParameters().Segmentation.JoinGapMm, 0.0);
+  QCOMPARE(joinGap->value(), 0.0);
 }
 
 int main(int argc, char** argv)

@@ -472,6 +472,19 @@ TEST(SegmentationParameters, OrgansAreValidThresholdSetsThatExplicitValuesOverri
     ASSERT_EQ(p.ThresholdBands.size(), 1u) << organ;
     EXPECT_GT(p.ThresholdBands[0][0] - p.ThresholdSmoothness, -100.0) << organ;
   }
+  // One organ chosen after another (the viewer's panel) is that organ alone.
+  for (const std::string& first : organs)
+  {
+    for (const std::string& second : organs)
+    {
+      SegmentationParameters both;
+      both.ApplyOrgan(first);
+      both.ApplyOrgan(second);
+      SegmentationParameters alone;
+      alone.ApplyOrgan(second);
+      EXPECT_EQ(both.ToJson(), alone.ToJson()) << first << " then " << second;
+    }
+  }
   SegmentationParameters p;
   EXPECT_NE(ErrorOfOrgan(p, "lung").find("--organ: unknown organ 'lung' (organs: esophagus"),
     std::string::npos);
