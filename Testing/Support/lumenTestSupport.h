@@ -24,6 +24,18 @@ namespace lumen
 namespace test
 {
 
+/// True in a build with AddressSanitizer (the asan preset). Its slowdown, several times and
+/// uneven across the code, voids the time bounds (progress gaps, cancel latency) the timed tests
+/// hold the optimized build to: they check everything else there and leave those bounds out.
+constexpr bool SanitizedBuild()
+{
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#else
+  return false;
+#endif
+}
+
 /// A fresh, empty folder removed at the end of the test.
 class ScratchFolder
 {

@@ -24,6 +24,8 @@
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QMimeData>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
 #include <QOpenGLWindow>
 #include <QProgressBar>
 #include <QSignalSpy>
@@ -32,6 +34,9 @@
 #include <QVTKOpenGLStereoWidget.h>
 #include <QVTKOpenGLWindow.h>
 #include <QtTest>
+
+#include <dlfcn.h>
+#include <link.h>
 
 #include <vtkCamera.h>
 #include <vtkCylinderSource.h>
@@ -153,7 +158,9 @@ void TestViewer::phantomRunsAndFlies()
   const Eigen::Vector3d p0 = CameraPosition(window);
   window.GetView3D()->SetSpeed(40.0);
   window.GetView3D()->Play();
-  QTest::qWait(800);
+  // At 40 mm/s the camera is 5 mm on within about 0.2 s here (several seconds under the
+  // sanitizers, whose frames take far longer).
+  QTRY_VERIFY_WITH_TIMEOUT(window.GetView3D()->GetArcLength() > arc0 + 5.0, 20000);
   window.GetView3D()->Pause();
   const double arc1 = window.GetView3D()->GetArcLength();
   QVERIFY2(arc1 > arc0 + 5.0, qPrintable(QString("arc %1 -> %2").arg(arc0).arg(arc1)));
@@ -518,10 +525,44 @@ void TestViewer::organPresetFillsThePanel()
   QCOMPARE(joinGap->value(), 0.0);
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+namespace
+{
+int PinModule(dl_phdr_info* info, size_t, void*)
+{
+  const std::string name = info->dlpi_name ? info->dlpi_name : "";
+  if (name.find("_dri.so") != std::string::npos || name.find("/plugins/") != std::string::npos ||
+    name.find("libGLX") != std::string::npos || name.find("libgallium") != std::string::npos)
+  {
+    dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+  }
+  return 0;
+}
+
+/// LeakSanitizer looks at the leaks after the GL driver and Qt's plugins are unloaded, when the
+/// frames in them can no longer be named or suppressed: a context made current once loads them,
+/// and each is then kept loaded until the process ends.
+void PinGlModules()
+{
+  QOffscreenSurface surface;
+  surface.create();
+  QOpenGLContext context;
+  if (context.create() && context.makeCurrent(&surface))
+  {
+    context.doneCurrent();
+  }
+  dl_iterate_phdr(PinModule, nullptr);
+}
+} // namespace
+#endif
+
 int main(int argc, char** argv)
 {
   lumen::viewer::PrepareApplication();
   TimedApplication application(argc, argv);
+#if defined(__SANITIZE_ADDRESS__)
+  PinGlModules();
+#endif
   TestViewer test;
   return QTest::qExec(&test, argc, argv);
 }

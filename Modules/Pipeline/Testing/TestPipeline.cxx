@@ -134,8 +134,11 @@ TEST(Pipeline, MediumPhantomRunMatchesSavedDigestsAndReportsProgressOften)
     // 0.4 s: the surface's decimation (vtkQuadricDecimation) reports once per 10,000 edge collapses
     // and the later ones take longest: up to 0.19 s apart on an idle machine here, 0.26 s
     // when it ran slower. A cancel is seen at those reports, so it still lands within 0.5 s.
-    EXPECT_LE(longest, 0.4) << pipeline::StageName(stage) << ": " << times.size()
-                            << " reports over " << total << " s";
+    if (!test::SanitizedBuild())
+    {
+      EXPECT_LE(longest, 0.4) << pipeline::StageName(stage) << ": " << times.size()
+                              << " reports over " << total << " s";
+    }
   }
 
   // The digests were taken from the outputs of `lumen run phantom --size medium` before the

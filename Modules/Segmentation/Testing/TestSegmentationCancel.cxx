@@ -4,6 +4,7 @@
 #include "lumenError.h"
 #include "lumenPhantom.h"
 #include "lumenSegmentation.h"
+#include "lumenTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -155,5 +156,8 @@ TEST(SegmentationCancel, MediumPhantomReportsProgressOften)
   std::cout << "medium phantom: " << SecondsBetween(start, end) << " s, " << reports.Times.size()
             << " reports, longest gap " << gap << " s (between " << where << ")" << std::endl;
   EXPECT_GT(r.Statistics.Voxels, 0);
-  EXPECT_LE(gap, 0.25) << "between " << where;
+  if (!test::SanitizedBuild())
+  {
+    EXPECT_LE(gap, 0.25) << "between " << where;
+  }
 }

@@ -4,6 +4,7 @@
 // SetAbortExecute from another thread stops the execution promptly with an empty output.
 #include "lumenMucosaTexture.h"
 #include "lumenTestMeshes.h"
+#include "lumenTestSupport.h"
 #include "vtkLumenLappedTexture.h"
 
 #include <vtkCallbackCommand.h>
@@ -99,7 +100,10 @@ TEST(LappedTextureFilterProgress, ProgressArrivesAtLeastEveryQuarterSecondOnFour
     std::printf("mapped 4,007,400 triangles%s in %.2f s: %zu progress events, longest gap "
                 "%.3f s (after progress %.3f)\n",
       splotches ? " with splotches" : "", total, log.Times.size(), longest, at);
-    EXPECT_LT(longest, 0.25) << "after progress " << at;
+    if (!lumen::test::SanitizedBuild())
+    {
+      EXPECT_LT(longest, 0.25) << "after progress " << at;
+    }
     const auto down = std::is_sorted_until(log.Fractions.begin() + 1, log.Fractions.end() - 1);
     EXPECT_EQ(down, log.Fractions.end() - 1)
       << "progress goes back from " << *(down - 1) << " to " << *down;
