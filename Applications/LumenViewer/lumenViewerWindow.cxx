@@ -556,7 +556,13 @@ void MainWindow::closeEvent(QCloseEvent* event)
 
 void PrepareApplication()
 {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
+  // No alpha channel in the views' windows: VTK draws into framebuffers of its own, and after
+  // copying a frame into the window it clears the window's alpha, a masked clear of the whole
+  // window that Mesa skips only when there is no alpha to clear (about 1.3 ms a frame of the
+  // fly-through at 1024 x 768 on llvmpipe).
+  QSurfaceFormat format = QVTKOpenGLStereoWidget::defaultFormat();
+  format.setAlphaBufferSize(0);
+  QSurfaceFormat::setDefaultFormat(format);
   if (!qEnvironmentVariableIsSet("QT_QPA_UPDATE_IDLE_TIME"))
   {
     qputenv("QT_QPA_UPDATE_IDLE_TIME", "0");

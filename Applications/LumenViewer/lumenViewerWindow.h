@@ -135,9 +135,9 @@ private:
   bool UserChoseView = false;
 };
 
-/// What the viewer's process sets before it makes its QApplication: VTK's OpenGL format, and
-/// Qt's update requests answered at once (Qt waits 5 ms by default before it shows a frame
-/// drawn, 8 % of a 60 ms frame on a software renderer).
+/// What the viewer's process sets before it makes its QApplication: VTK's OpenGL format without
+/// an alpha channel in the windows, and Qt's update requests answered at once (Qt waits 5 ms by
+/// default before it shows a frame drawn, 8 % of a 60 ms frame on a software renderer).
 void PrepareApplication();
 
 } // namespace viewer

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -109,7 +110,7 @@ void AddRenderingRows(std::vector<Row>& rows)
   const std::string interleaved = "BM_FlyThroughInterleaved/min_time:9.000/repeats:5@";
   rows.push_back({ "viewer fly-through frame, 667,900-triangle tube, 1024x768", "BenchmarkViewer",
     interleaved + "window_ms", interleaved + "offscreen_ms",
-    "the same poses offscreen, interleaved", false, 0.0 });
+    "the same poses offscreen, interleaved", false, 0.8 });
   for (const auto& [peer, label] : std::vector<std::pair<std::string, std::string>>{
          { "BM_VtkImplicitPolyDataDistance", "vtkImplicitPolyDataDistance" },
          { "BM_VtkStaticCellLocator", "vtkStaticCellLocator" } })
@@ -568,11 +569,13 @@ void RunBench(const BenchOptions& options)
       if (row.Guard > 0.0)
       {
         j["guard"] = row.Guard;
-        ratioText += " (guard ≥ " + std::to_string(static_cast<int>(row.Guard)) + "×)";
+        std::ostringstream g;
+        g << std::setprecision(row.Guard == std::floor(row.Guard) ? 0 : 2) << std::fixed
+          << row.Guard << "×";
+        ratioText += " (guard ≥ " + g.str() + ")";
         if (options.Guard && !(ratio >= row.Guard))
         {
-          failures.push_back(row.Label + " vs " + row.PeerLabel + ": " + r.str() + " < " +
-            std::to_string(static_cast<int>(row.Guard)) + "×");
+          failures.push_back(row.Label + " vs " + row.PeerLabel + ": " + r.str() + " < " + g.str());
         }
       }
     }

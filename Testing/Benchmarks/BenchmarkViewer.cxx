@@ -236,8 +236,9 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
       view->FlyTo(PoseOfFrame(frame + k)); // draws the frame (the mini-map with it)
       Finish(view->GetRenderWindow());
       draw += ms(before, Clock::now());
-      // Qt shows the frame on its update request, 5 ms after the draw asked for it: the events
-      // run until it is on screen, so every frame drawn is also shown (and paid for).
+      // Qt shows the frame on its update request, which the draw posts (with no delay, as
+      // PrepareApplication sets): the events run until it is on screen, so every frame drawn is
+      // also shown (and paid for).
       const long shown = presented;
       QApplication::processEvents(); // the slices, coverage and status bar; Qt's part
       while (presented == shown && ms(before, Clock::now()) < 1000.0)

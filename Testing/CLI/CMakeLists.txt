@@ -31,6 +31,16 @@ if(LUMEN_BUILD_BENCHMARKS)
   add_test(NAME Bench.SpeedGuard
     COMMAND lumen bench --quick --guard --filter "guard")
   set_tests_properties(Bench.SpeedGuard PROPERTIES LABELS unit TIMEOUT 600 RUN_SERIAL TRUE)
+
+  # The viewer's fly-through against the same frames offscreen, block by block in one process
+  # (about 3.5 minutes): the window's frame at most 1.25x the offscreen one (0.8x as a ratio),
+  # which a loaded machine still meets (1.16x) and composing the views through Qt (1.54x) does
+  # not. On a display of its own (lumen bench starts xvfb-run), the size the README's row has.
+  add_dependencies(lumenCliTests BenchmarkViewer)
+  add_test(NAME Bench.ViewerSpeedGuard
+    COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:lumen> bench --guard
+      --filter "viewer fly-through.*guard")
+  set_tests_properties(Bench.ViewerSpeedGuard PROPERTIES LABELS heavy TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 
 # `lumen run` whole and interrupted: its files are read back (IO) and its path checked against
