@@ -112,8 +112,16 @@ void CheckMetaImageHeader(const fs::path& path)
   std::string line;
   bool compressed = false;
   std::optional<long long> compressedSize;
+  // After a field name on a line without '=' or ':', MetaIO takes the value after the next '='
+  // or ':' in the lines that follow: the line holding it is that value, not a field of its own.
+  bool valuePending = false;
   for (std::size_t n = 0; n < MaxHeaderLines && std::getline(file, line); ++n)
   {
+    if (valuePending)
+    {
+      valuePending = line.find_first_of("=:") == std::string::npos;
+      continue;
+    }
     // MetaIO reads a field's name up to '=', ':' or the line's end, up to 499 characters, and
     // copies an unknown one into a record of MaxNameLength + 1.
     const std::string name = Trim(line.substr(0, line.find_first_of("=:\r")));
@@ -137,6 +145,7 @@ void CheckMetaImageHeader(const fs::path& path)
         throw Error("cannot read " + Quoted(path) + ": not a valid MetaImage file (line " +
           std::to_string(n + 1) + " names the field " + key + " without '=' and a value)");
       }
+      valuePending = !key.empty();
       continue;
     }
     // A flag is true when its value starts with T, t or 1.

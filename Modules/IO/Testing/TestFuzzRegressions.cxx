@@ -119,6 +119,13 @@ TEST(FuzzRegressions, MetaImageWithoutItsVoxelDataIsRefusedBeforeMetaIO)
   fs::copy_file(Corpus / "metaimage" / "regression-metaio-field-without-value-oom", bare);
   lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(bare); }, bare,
     "names the field ElementDataFile without '=' and a value");
+  // A line "ElerOfChannee" without '=' takes the value of the "ElementDataFile = LOCAL" line
+  // after it, so to MetaIO the header ends at a later "ElementDataFile\0..." without a value,
+  // where its stream fails and it asked for 2^63 bytes of compressed voxels.
+  const fs::path later = scratch / "value-on-a-later-line.mha";
+  fs::copy_file(Corpus / "metaimage" / "regression-metaio-value-on-a-later-line-oom", later);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(later); }, later,
+    "names the field ElementDataFile without '=' and a value");
   const fs::path big = scratch / "big.mha";
   std::ofstream(big, std::ios::binary)
     << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
