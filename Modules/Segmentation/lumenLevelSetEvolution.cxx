@@ -162,9 +162,9 @@ private:
 };
 
 /// A level-set filter whose setup reports progress and can be cancelled between its steps (the
-/// initial front's zero crossing, the sparse field's layers, the background) and before its
-/// output's last pass: ITK's setup takes seconds on a few million voxels and reports nothing
-/// before the first iteration. Each
+/// initial front's zero crossing, the sparse field's layers, the background), within each
+/// iteration and before its output's last pass: ITK's setup takes seconds on a few million voxels
+/// and reports nothing before the first iteration. Each
 /// checkpoint fires a progress event, whose observer (RunITKFilter) sets AbortGenerateData on a
 /// cancel; the checkpoint then throws ProcessAborted as ITK's own iteration loop does.
 template <class TFilter>
@@ -195,6 +195,13 @@ protected:
   {
     this->Checkpoint();
     TFilter::InitializeBackgroundPixels();
+  }
+  /// Between an iteration's two parts: the changes over the active layer (a third of its time),
+  /// then their update of the layers (two thirds; 0.04 to 0.12 s on the medium phantom).
+  void ApplyUpdate(const typename TFilter::TimeStepType& dt) override
+  {
+    this->Checkpoint();
+    TFilter::ApplyUpdate(dt);
   }
   void PostProcessOutput() override
   {

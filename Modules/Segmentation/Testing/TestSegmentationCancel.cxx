@@ -156,8 +156,11 @@ TEST(SegmentationCancel, MediumPhantomReportsProgressOften)
   std::cout << "medium phantom: " << SecondsBetween(start, end) << " s, " << reports.Times.size()
             << " reports, longest gap " << gap << " s (between " << where << ")" << std::endl;
   EXPECT_GT(r.Statistics.Voxels, 0);
+  // The pipeline's promise (0.4 s). The longest step that cannot report is ITK's set-up of the
+  // sparse field (one call scanning the 203 x 130 x 193 box: 0.17 s on an idle machine, 0.3 s
+  // when the host is busy); an iteration reports twice, about every 0.15 s.
   if (!test::SanitizedBuild())
   {
-    EXPECT_LE(gap, 0.25) << "between " << where;
+    EXPECT_LE(gap, 0.4) << "between " << where;
   }
 }
