@@ -5,6 +5,7 @@ lumen_add_module(IO
   SOURCES
     lumen3DSCheck.cxx
     lumenBMPCheck.cxx
+    lumenChildProcessRead.cxx
     lumenDicomCheck.cxx
     lumenDicomImageCheck.cxx
     lumenDicomInflate.cxx

@@ -649,6 +649,13 @@ private:
     }
     const bool itemEnd = element == 0xE00D;
     const bool sequenceEnd = element == 0xE0DD;
+    if ((itemEnd || sequenceEnd) && !top && length != 0)
+    {
+      // GDCM reads a stray delimiter as an element of that length (4 GB for 0xFF000000).
+      this->Refuse(std::string(itemEnd ? "item" : "sequence") + " delimiter" + this->At(at) +
+        " ends no item or sequence and has length " + std::to_string(length) +
+        " (a delimiter's length is 0)");
+    }
     if ((itemEnd || sequenceEnd) && top)
     {
       const bool ends = top->End == NoElement &&

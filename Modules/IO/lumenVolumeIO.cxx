@@ -6,6 +6,7 @@
 #include "lumenVolumeIO.h"
 
 #include "lumenBMPCheck.h"
+#include "lumenChildProcessRead.h"
 #include "lumenDicomCheck.h"
 #include "lumenError.h"
 #include "lumenITKVTKBridge.h"
@@ -875,19 +876,10 @@ vtkSmartPointer<vtkImageData> ReadSeries(const fs::path& folder, itk::GDCMImageI
   return image;
 }
 
-vtkSmartPointer<vtkImageData> ReadDicomFolder(
+/// The series of a checked DICOM folder, read by GDCM through ITK (in the child process).
+vtkSmartPointer<vtkImageData> ReadDicomSeries(
   const fs::path& folder, const VolumeReadOptions& options, const Progress& progress)
 {
-  // GDCM's scanner reads every file of the folder, hidden ones too; each is checked first (a
-  // deflated data set inflated within the memory the volume may take).
-  std::error_code ec;
-  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
-  {
-    if (entry.is_regular_file(ec))
-    {
-      detail::CheckDicom(entry.path(), options.MemoryLimit);
-    }
-  }
   QuietITK quiet;
   try
   {
@@ -976,6 +968,27 @@ vtkSmartPointer<vtkImageData> ReadDicomFolder(
       (undecodable ? "its compressed pixel data cannot be decoded (GDCM: " + reason + ")"
                    : reason));
   }
+}
+
+/// Each file of the folder is checked for what GDCM is known to abort, hang or overrun on; GDCM
+/// then reads the series in a child process, so an abort or crash on what the check does not
+/// know ends that process and becomes an error naming the folder.
+vtkSmartPointer<vtkImageData> ReadDicomFolder(
+  const fs::path& folder, const VolumeReadOptions& options, const Progress& progress)
+{
+  // GDCM's scanner reads every file of the folder, hidden ones too; each is checked first (a
+  // deflated data set inflated within the memory the volume may take).
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
+  {
+    if (entry.is_regular_file(ec))
+    {
+      detail::CheckDicom(entry.path(), options.MemoryLimit);
+    }
+  }
+  return detail::ReadInChildProcess(
+    "the DICOM series in " + Quoted(folder), "GDCM",
+    [&](const Progress& read) { return ReadDicomSeries(folder, options, read); }, progress);
 }
 
 vtkSmartPointer<vtkImageData> ReadFolder(

@@ -8,6 +8,7 @@ lumen_add_gtest(lumenIOTests
     TestVolumeSize.cxx
     TestFuzzRegressions.cxx
     TestDicomCheck.cxx
+    TestChildProcessRead.cxx
     TestSliceFormatChecks.cxx
   LIBRARIES
     Lumen::IO

@@ -304,6 +304,17 @@ TEST(FuzzRegressions, DicomFileMetaElementOfUndefinedLengthIsRefusedBeforeGDCM)
     "element (0002,0000) at byte 132 of the file meta group has an undefined length");
 }
 
+// An item delimiter outside any item, with length 0xFF000000 where DICOM gives delimiters 0:
+// GDCM's scanner read it as an element of that length, allocating 4 GB (11 s here).
+TEST(FuzzRegressions, DicomStrayDelimiterWithALengthIsRefusedBeforeGDCM)
+{
+  lumen::test::ScratchFolder scratch;
+  const fs::path input = scratch / "input.dcm";
+  fs::copy_file(Corpus / "dicom" / "regression-gdcm-stray-delimiter-length-oom.dcm", input);
+  lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); }, input,
+    "ends no item or sequence and has length 4278190080 (a delimiter's length is 0)");
+}
+
 // A file of the explicit VR big endian transfer syntax, whose data set the walk left to GDCM: its
 // first element announces 3217014719 bytes (big endian), which GDCM allocated and cleared (11 s
 // here, over 240 s under the sanitizers). The walk now reads big endian data sets too.
@@ -405,7 +416,8 @@ TEST(FuzzRegressions, DicomUncompressedYBRPartialIsRefusedBeforeGDCM)
 // elements longer than the file, and files on which GDCM's assertions aborted (the file ends
 // with its file meta group; it ends inside an element's header). One ("-undecodable-") passes the
 // walk and is refused when GDCM cannot decode its RLE pixel data (where GDCM leaked, suppressed in
-// lsan.supp).
+// lsan.supp). Those named "-contained" pass the walk and GDCM's assertions still abort on them:
+// the child process GDCM reads in ends, and the error names the folder.
 TEST(FuzzRegressions, DicomFilesThatCrashedAreRefusedOnOneLine)
 {
   int inputs = 0;
@@ -420,11 +432,15 @@ TEST(FuzzRegressions, DicomFilesThatCrashedAreRefusedOnOneLine)
     const fs::path input = scratch / "input.dcm";
     fs::copy_file(entry.path(), input);
     ++inputs;
-    const bool undecodable =
-      entry.path().filename().string().find("-undecodable-") != std::string::npos;
+    const std::string name = entry.path().filename().string();
+    const bool undecodable = name.find("-undecodable-") != std::string::npos;
+    const bool contained = name.find("-contained") != std::string::npos;
     lumen::test::ExpectRefused([&] { lumen::io::ReadVolume(scratch.path()); },
-      undecodable ? scratch.path() : input,
-      undecodable ? "its compressed pixel data cannot be decoded" : "not a valid DICOM file");
+      undecodable || contained ? scratch.path() : input,
+      undecodable ? "its compressed pixel data cannot be decoded"
+        : contained
+        ? "GDCM crashed on it (SIGABRT, Aborted); the file is damaged or in a form GDCM cannot read"
+        : "not a valid DICOM file");
   }
   EXPECT_GE(inputs, 3);
 }
