@@ -6,7 +6,8 @@ target_link_libraries(lumenViewerTests PRIVATE lumenViewer Qt5::Test Lumen::IO V
   VTK::FiltersSources)
 target_include_directories(lumenViewerTests PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
 target_compile_definitions(lumenViewerTests PRIVATE
-  LUMEN_TEST_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+  LUMEN_TEST_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline"
+  LUMEN_TEST_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/Testing/Fuzz/corpus")
 vtk_module_autoinit(TARGETS lumenViewerTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::GUISupportQt)
 lumen_set_warnings(lumenViewerTests)

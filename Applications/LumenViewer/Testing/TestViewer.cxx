@@ -364,6 +364,19 @@ void TestViewer::badInputsGiveMessages()
   QVERIFY2(window.GetLastMessage().contains("open.vtp") && window.GetLastMessage().contains("open"),
     qPrintable(window.GetLastMessage()));
   QVERIFY(window.GetView3D()->HasScene()); // shown all the same, in the model view
+  // A DICOM file the check lets through and on which GDCM's assertion aborts: the read's child
+  // process ends, this one goes on.
+  const fs::path dicom = dir / "dicom";
+  fs::create_directories(dicom);
+  fs::copy_file(fs::path(LUMEN_TEST_FUZZ_CORPUS_DIR) / "dicom" /
+      "regression-gdcm-bits-stored-above-allocated-contained.dcm",
+    dicom / "slice.dcm");
+  QVERIFY(window.Open(dicom));
+  WaitForJob(window);
+  QVERIFY2(window.GetLastMessage().contains("dicom") &&
+      window.GetLastMessage().contains("GDCM crashed on it"),
+    qPrintable(window.GetLastMessage()));
+  QVERIFY(window.GetView3D()->HasScene()); // the mesh stays
   // A missing texture.
   QVERIFY(!window.Open(dir / "missing.png"));
   QVERIFY2(window.GetLastMessage().contains("missing.png") &&
