@@ -213,7 +213,8 @@ private:
   /// Reports the progress as it stands (0 in the setup, the iterations' share at the end).
   void Checkpoint()
   {
-    this->UpdateProgress(this->GetProgress());
+    // The event alone: UpdateProgress(GetProgress()) would round the value down a little.
+    this->InvokeEvent(itk::ProgressEvent());
     if (this->GetAbortGenerateData())
     {
       throw itk::ProcessAborted(__FILE__, __LINE__);

@@ -2,8 +2,10 @@
 
 import json
 import os
+import shutil
 import subprocess
 import time
+from pathlib import Path
 
 import pytest
 
@@ -337,3 +339,20 @@ def test_unfolded_view_of_a_path_outside_is_an_error(python_pipeline):
     unfolded.Update()
     assert len(messages.errors) == 1 and "not inside the surface" in messages.errors[0], \
         messages.errors
+
+
+def test_a_dicom_file_gdcm_aborts_on_is_an_error_and_python_goes_on(tmp_path):
+    # GDCM reads a series in a child process, so its assertion ends that process, not Python's.
+    corpus = Path(os.environ["LUMEN_TEST_BASELINE_DIR"]).parents[1] / "Fuzz" / "corpus" / "dicom"
+    folder = tmp_path / "dicom"
+    folder.mkdir()
+    shutil.copy(corpus / "regression-gdcm-bits-stored-above-allocated-contained.dcm",
+                folder / "slice.dcm")
+    run = lumen.vtkLumenRun()
+    assert run.SetParametersJSON(json.dumps({"source": str(folder)}))
+    messages = Messages(run)
+    run.Update()
+    assert len(messages.errors) == 1, messages.errors
+    assert "GDCM crashed on it (SIGABRT" in messages.errors[0], messages.errors
+    assert str(folder) in messages.errors[0], messages.errors
+    assert run.GetOutput(run.MASK).GetNumberOfPoints() == 0
