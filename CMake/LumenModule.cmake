@@ -35,6 +35,11 @@ function(lumen_add_gtest name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # Under AddressSanitizer a test runs several times slower (a phantom's segmentation through
+  # the CLI: 193 s alone, past 300 s beside other sanitized tests); its time limit grows with it.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")
+  endif()
   # The unit tests CI also runs under the sanitizers (LUMEN_SANITIZE_TESTS) are labelled
   # unit-sanitize instead of unit: one label, as gtest_discover_tests cannot pass a list, and
   # `ctest -L unit` still selects them.
