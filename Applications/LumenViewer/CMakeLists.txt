@@ -9,6 +9,7 @@ add_library(lumenViewer STATIC
   lumenViewerView3D.cxx
   lumenViewerBudget.h
   lumenViewerSlices.cxx
+  lumenViewerMiniMap.cxx
   lumenViewerBookmarks.cxx
   lumenViewerWindow.cxx
   lumenViewerWindowActions.cxx)

@@ -1,7 +1,7 @@
 // The linked slice views: axial, coronal and sagittal slices of the volume (the rendering
 // library's SliceView) beside the 3D view, each through the endoscope's position with a
 // crosshair there and its view direction drawn. While the camera flies they are redrawn one
-// at a time, at most ten times a second and in at most 1 % of the time (TimeBudget, which
+// at a time, at most ten times a second and in at most 0.5 % of the time (TimeBudget, which
 // counts each redraw's presentation too), so they never eat the 3D view's frame rate. A click
 // reports the point (mm) under the mouse; seeds and the path's ends are drawn where they are.
 #ifndef lumenViewerSlices_h
@@ -85,7 +85,7 @@ private:
   std::optional<rendering::CameraPose> Pose;
   QComboBox* WindowLevel;
   QTimer RedrawTimer;
-  TimeBudget Budget{ 100, 0.01 };
+  TimeBudget Budget{ 100, 0.005 };
   bool Dirty = false;
   std::array<bool, 3> Stale{ false, false, false }; ///< to redraw, one per tick
   int Next = 0;

@@ -81,9 +81,6 @@ View3D::View3D(QWidget* parent)
   this->Widget->setRenderWindow(this->Window);
   this->Window->AddRenderer(this->Renderer);
   this->Renderer->SetBackground(0.12, 0.12, 0.16);
-  this->MiniMap->SetViewport(0.74, 0.0, 1.0, 0.3);
-  this->MiniMap->InteractiveOff();
-  this->MiniMapOver->InteractiveOff();
   layout->addWidget(this->Widget);
 
   this->Trackball = vtkSmartPointer<vtkLumenTrackballStyle>::New();
@@ -94,9 +91,8 @@ View3D::View3D(QWidget* parent)
   this->Still = vtkSmartPointer<vtkInteractorStyleUser>::New();
   this->Window->GetInteractor()->SetInteractorStyle(this->Trackball);
   this->Marker = std::make_unique<rendering::CameraMarker>(8.0);
-  this->MiniMarker = std::make_unique<rendering::CameraMarker>(14.0);
 
-  // Before each frame: the endoscope's markers follow the camera. After it: the frame rate,
+  // Before each frame: the endoscope's pose follows the camera. After it: the frame rate,
   // the coverage and the linked views (queued, so they never draw inside this frame).
   vtkNew<vtkCallbackCommand> start;
   start->SetClientData(this);
@@ -108,7 +104,6 @@ View3D::View3D(QWidget* parent)
       {
         view->Pose = rendering::PoseFromCamera(view->Renderer->GetActiveCamera());
         view->HavePose = true;
-        view->MiniMarker->SetPose(view->Pose);
       }
     });
   this->Window->AddObserver(vtkCommand::StartEvent, start);
@@ -142,11 +137,6 @@ View3D::View3D(QWidget* parent)
   this->CoverageTimer.setSingleShot(true);
   connect(&this->CoverageTimer, &QTimer::timeout, this,
     [this] { this->CoverageBudget.Run([this] { this->UpdateCoverage(); }); });
-  // The mini-map drawn into a picture once its size has settled (a resize redraws it).
-  this->MiniMapTimer.setObjectName("minimap-timer");
-  this->MiniMapTimer.setSingleShot(true);
-  this->MiniMapTimer.setInterval(200);
-  connect(&this->MiniMapTimer, &QTimer::timeout, this, &View3D::MakeMiniMapPicture);
 }
 
 View3D::~View3D() = default;
@@ -285,11 +275,6 @@ void View3D::SetViews(std::shared_ptr<ViewBundle> views)
   if (this->Views && this->Views->Scene)
   {
     this->Views->Scene->ShowSeen(nullptr);
-    this->ShowMiniMap(false);
-    rendering::ShowMiniMap(*this->Views->Scene, this->MiniMap);
-    this->MiniMap->AddActor(this->MiniMarker->GetActor());
-    this->MiniMapFromPicture = false;
-    this->MiniMapPictureSize = { 0, 0 };
   }
   if (!this->Walk &&
     (this->Mode == ViewMode::WalkThrough || this->Mode == ViewMode::Unfolded ||
@@ -299,6 +284,7 @@ void View3D::SetViews(std::shared_ptr<ViewBundle> views)
   }
   this->ShowMode();
   emit this->CoverageChanged(this->GetCoverage());
+  emit this->ViewsChanged();
 }
 
 bool View3D::SetMode(ViewMode mode)
@@ -330,11 +316,9 @@ bool View3D::SetMode(ViewMode mode)
 void View3D::ShowMode()
 {
   vtkRenderWindowInteractor* interactor = this->Window->GetInteractor();
-  const bool inside = this->Mode == ViewMode::FlyThrough || this->Mode == ViewMode::WalkThrough;
   if (!this->HasScene())
   {
     this->Renderer->RemoveAllViewProps();
-    this->ShowMiniMap(false);
     this->RequestRender();
     return;
   }
@@ -374,58 +358,7 @@ void View3D::ShowMode()
       interactor->SetInteractorStyle(this->Still);
       break;
   }
-  this->ShowMiniMap(inside);
   this->RequestRender();
-}
-
-void View3D::ShowMiniMap(bool show)
-{
-  if (show && !this->Window->HasRenderer(this->MiniMap))
-  {
-    this->Window->AddRenderer(this->MiniMap);
-  }
-  else if (!show && this->Window->HasRenderer(this->MiniMap))
-  {
-    this->Window->RemoveRenderer(this->MiniMap);
-  }
-  // The marker's layer over the picture.
-  const bool over = show && this->MiniMapFromPicture;
-  if (over && !this->Window->HasRenderer(this->MiniMapOver))
-  {
-    this->Window->AddRenderer(this->MiniMapOver);
-  }
-  else if (!over && this->Window->HasRenderer(this->MiniMapOver))
-  {
-    this->Window->RemoveRenderer(this->MiniMapOver);
-  }
-}
-
-void View3D::MakeMiniMapPicture()
-{
-  if (!this->HasScene() || !this->Window->HasRenderer(this->MiniMap))
-  {
-    return;
-  }
-  const int* size = this->MiniMap->GetSize();
-  if (size[0] < 1 || size[1] < 1)
-  {
-    return;
-  }
-  try
-  {
-    const auto picture = rendering::RenderMiniMapPicture(*this->Views->Scene, size[0], size[1]);
-    rendering::ShowMiniMapPicture(*this->Views->Scene, this->MiniMap, picture, this->MiniMapOver);
-    this->MiniMapOver->AddActor(this->MiniMarker->GetActor());
-    this->MiniMapFromPicture = true;
-    this->MiniMapPictureSize = { size[0], size[1] };
-    this->RequestRender();
-  }
-  catch (const Error& e)
-  {
-    // The live mini-map stays: it looks the same and only costs more per frame.
-    log::Warning(std::string("mini-map drawn live: ") + e.what());
-    this->MiniMapPictureSize = { size[0], size[1] };
-  }
 }
 
 void View3D::ShowUnfolded()
@@ -491,15 +424,6 @@ void View3D::RequestRender()
 
 void View3D::AfterRender()
 {
-  if (this->Window->HasRenderer(this->MiniMap))
-  {
-    const int* size = this->MiniMap->GetSize();
-    if ((size[0] != this->MiniMapPictureSize[0] || size[1] != this->MiniMapPictureSize[1]) &&
-      !this->MiniMapTimer.isActive())
-    {
-      this->MiniMapTimer.start();
-    }
-  }
   const qint64 now = this->FrameClock.elapsed();
   this->FrameTimes.push_back(now);
   while (!this->FrameTimes.empty() && this->FrameTimes.front() < now - 1000)

@@ -1,8 +1,8 @@
 // The 3D view of the window: one QVTKOpenGLStereoWidget that shows the rendering library's views
 // of a run — model, external (with the endoscope's marker), fly-through (the endoscope style with
 // wall collision), walk-through (the path's frames and keyframes, played by a timer) and the
-// unfolded view — with a mini-map (the external view, small, in a corner) while flying. It keeps
-// the coverage of what the camera has seen. It only calls lumen::rendering.
+// unfolded view (the mini-map beside it is MiniMapView). It keeps the coverage of what the
+// camera has seen. It only calls lumen::rendering.
 #ifndef lumenViewerView3D_h
 #define lumenViewerView3D_h
 
@@ -18,7 +18,6 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
-#include <array>
 #include <memory>
 #include <optional>
 
@@ -119,6 +118,8 @@ public:
 
 signals:
   void ModeChanged(int mode);
+  /// SetViews gave the view another run (or none).
+  void ViewsChanged();
   /// The endoscope moved or turned (every frame while flying).
   void PoseChanged();
   void CoverageChanged(double fraction);
@@ -134,12 +135,9 @@ private:
   /// before the first real organ arrives and it appears without a pause.
   void WarmUp();
   void ShowMode();
-  void ShowMiniMap(bool show);
   void AfterRender();
   /// Updates the coverage now if its budget allows, else once it does (with the pose then).
   void ScheduleCoverage();
-  /// Draws the mini-map into a picture of its current size and shows that behind the marker.
-  void MakeMiniMapPicture();
   void ShowUnfolded();
   void OnUnfoldedClick();
   void PlaceWalkCamera();
@@ -147,15 +145,11 @@ private:
   QVTKOpenGLStereoWidget* Widget;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderer> MiniMap;
-  vtkNew<vtkRenderer> MiniMapOver; ///< the marker, on the layer over the mini-map's picture
-  bool MiniMapFromPicture = false;
   vtkSmartPointer<vtkLumenTrackballStyle> Trackball;
   vtkSmartPointer<vtkLumenEndoscopeStyle> Endoscope;
   vtkSmartPointer<vtkInteractorStyleUser> Still;
   vtkSmartPointer<vtkImageActor> UnfoldedActor;
   std::unique_ptr<rendering::CameraMarker> Marker;
-  std::unique_ptr<rendering::CameraMarker> MiniMarker;
 
   std::shared_ptr<ViewBundle> Views;
   std::unique_ptr<rendering::WalkThrough> Walk;
@@ -172,8 +166,6 @@ private:
   QElapsedTimer PlayClock;
   TimeBudget CoverageBudget{ 100, 0.01 };
   QTimer CoverageTimer;
-  QTimer MiniMapTimer;
-  std::array<int, 2> MiniMapPictureSize{ 0, 0 };
   std::vector<qint64> FrameTimes; ///< ms timestamps of the last frames
   QElapsedTimer FrameClock;
 };

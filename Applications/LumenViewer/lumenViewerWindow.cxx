@@ -3,6 +3,7 @@
 #include "lumenCameraReadout.h"
 #include "lumenLog.h"
 #include "lumenViewerBookmarks.h"
+#include "lumenViewerMiniMap.h"
 #include "lumenViewerPanel.h"
 #include "lumenViewerRunner.h"
 #include "lumenViewerSlices.h"
@@ -46,9 +47,16 @@ MainWindow::MainWindow(QWidget* parent)
   this->Worker = new Runner(this);
   auto* split = new QSplitter(Qt::Horizontal, this);
   this->View = new View3D(split);
-  this->Slices = new SlicePanel(split);
+  // The linked views beside the 3D view: the mini-map over the slices.
+  auto* linked = new QSplitter(Qt::Vertical, split);
+  this->MiniMap = new MiniMapView(linked);
+  this->Slices = new SlicePanel(linked);
+  linked->addWidget(this->MiniMap);
+  linked->addWidget(this->Slices);
+  linked->setStretchFactor(0, 1);
+  linked->setStretchFactor(1, 3);
   split->addWidget(this->View);
-  split->addWidget(this->Slices);
+  split->addWidget(linked);
   split->setStretchFactor(0, 3);
   split->setStretchFactor(1, 1);
   split->setSizes({ 900, 330 });
@@ -81,7 +89,10 @@ MainWindow::MainWindow(QWidget* parent)
       // The scrub slider follows with the readout, four times a second: moving it repaints the
       // window's controls, which at every frame would cost the fly-through 1 % of its time.
       this->Slices->SetCameraPose(this->View->GetEndoscopePose());
+      this->MiniMap->SetPose(this->View->GetEndoscopePose());
     });
+  connect(this->View, &View3D::ViewsChanged, this,
+    [this] { this->MiniMap->SetViews(this->View->GetViews()); });
   connect(this->View, &View3D::CoverageChanged, this,
     [this](double fraction)
     {

@@ -33,6 +33,7 @@ namespace viewer
 class BookmarksPanel;
 class PipelinePanel;
 class Runner;
+class MiniMapView;
 class SlicePanel;
 
 class MainWindow : public QMainWindow
@@ -72,6 +73,7 @@ public:
   /// For tests and scripts.
   View3D* GetView3D() const { return this->View; }
   SlicePanel* GetSlices() const { return this->Slices; }
+  MiniMapView* GetMiniMap() const { return this->MiniMap; }
   PipelinePanel* GetPanel() const { return this->Panel; }
   BookmarksPanel* GetBookmarks() const { return this->Marks; }
   Runner* GetRunner() const { return this->Worker; }
@@ -116,6 +118,7 @@ private:
   Runner* Worker;
   View3D* View;
   SlicePanel* Slices;
+  MiniMapView* MiniMap;
   PipelinePanel* Panel;
   BookmarksPanel* Marks;
   QPlainTextEdit* LogView;

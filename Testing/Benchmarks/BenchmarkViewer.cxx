@@ -1,8 +1,8 @@
 // The viewer's fly-through against the rendering library's offscreen frames, in the same run:
 // the report's 667,900-triangle lapped-textured tube (lumenTubeScene.h), a 1024 x 768 view,
-// full-detail frames at the same poses along the path. The window draws its 3D view with the
-// mini-map in the corner, moves its three slice views with the camera (each redraw and each
-// coverage update within its time budget) and keeps the coverage, as a trainee's flight does; the
+// full-detail frames at the same poses along the path. The window draws its 3D view, moves its
+// mini-map's marker and its three slice views with the camera (each redraw and each coverage
+// update within its time budget) and keeps the coverage, as a trainee's flight does; the
 // offscreen window draws the scene alone. Run under `xvfb-run -a -s "-screen 0 1920x1200x24"`
 // (llvmpipe without a GPU). To see what the window's parts cost, LUMEN_BENCHMARK_HIDE_SLICES,
 // LUMEN_BENCHMARK_NO_MINIMAP and LUMEN_BENCHMARK_NO_COVERAGE (any value) leave the slices, the
@@ -10,6 +10,7 @@
 // Qt events took, by receiver and event type (outermost events only).
 #include "lumenOffscreenWindow.h"
 #include "lumenTubeScene.h"
+#include "lumenViewerMiniMap.h"
 #include "lumenViewerRunner.h"
 #include "lumenViewerSlices.h"
 #include "lumenViewerView3D.h"
@@ -28,7 +29,6 @@
 #include <vtkQuadricDecimation.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkRendererCollection.h>
 
 #include <benchmark/benchmark.h>
 
@@ -127,12 +127,7 @@ lumen::viewer::MainWindow& TubeWindow()
     w->GetView3D()->FlyTo(PoseOfFrame(0));
     if (std::getenv("LUMEN_BENCHMARK_NO_MINIMAP"))
     {
-      // Every renderer but the 3D view's: the mini-map's picture and the marker's layer.
-      auto* renderers = w->GetView3D()->GetRenderWindow()->GetRenderers();
-      while (renderers->GetNumberOfItems() > 1)
-      {
-        renderers->RemoveItem(renderers->GetItemAsObject(1));
-      }
+      w->GetMiniMap()->hide();
     }
     for (int i = 0; i < 20; ++i)
     {
@@ -184,9 +179,9 @@ void BM_FlyThroughWindow(benchmark::State& state)
   int frame = 0;
   for (auto _ : state)
   {
-    view->FlyTo(PoseOfFrame(++frame)); // draws the frame (the mini-map with it)
+    view->FlyTo(PoseOfFrame(++frame)); // draws the frame
     Finish(view->GetRenderWindow());
-    QApplication::processEvents(); // the slices, the coverage and the status bar
+    QApplication::processEvents(); // the mini-map, slices, coverage and status bar
   }
   state.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["coverage_percent"] = 100.0 * view->GetCoverage();
@@ -209,6 +204,21 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
   const QMetaObject::Connection counting =
     QObject::connect(view->GetWidget()->embeddedOpenGLWindow(), &QOpenGLWindow::frameSwapped,
       [&presented] { ++presented; });
+  // How often the linked views are shown while the 3D view flies (their budgets' price).
+  long miniMapShown = 0;
+  long slicesShown = 0;
+  std::vector<QMetaObject::Connection> linked{ QObject::connect(
+    window.GetMiniMap()->GetWidget()->embeddedOpenGLWindow(), &QOpenGLWindow::frameSwapped,
+    [&miniMapShown] { ++miniMapShown; }) };
+  for (auto orientation :
+    { lumen::rendering::SliceOrientation::Axial, lumen::rendering::SliceOrientation::Coronal,
+      lumen::rendering::SliceOrientation::Sagittal })
+  {
+    linked.push_back(
+      QObject::connect(window.GetSlices()->GetWidget(orientation)->embeddedOpenGLWindow(),
+        &QOpenGLWindow::frameSwapped, [&slicesShown] { ++slicesShown; }));
+  }
+
   // Per block: the mean frame time offscreen, in the window, and of the window's own draw.
   std::vector<double> offscreenMs;
   std::vector<double> windowMs;
@@ -233,14 +243,14 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
     for (int k = 0; k < BlockFrames; ++k)
     {
       const auto before = Clock::now();
-      view->FlyTo(PoseOfFrame(frame + k)); // draws the frame (the mini-map with it)
+      view->FlyTo(PoseOfFrame(frame + k)); // draws the frame
       Finish(view->GetRenderWindow());
       draw += ms(before, Clock::now());
       // Qt shows the frame on its update request, which the draw posts (with no delay, as
       // PrepareApplication sets): the events run until it is on screen, so every frame drawn is
       // also shown (and paid for).
       const long shown = presented;
-      QApplication::processEvents(); // the slices, coverage and status bar; Qt's part
+      QApplication::processEvents(); // the mini-map, slices, coverage, status bar; Qt's part
       while (presented == shown && ms(before, Clock::now()) < 1000.0)
       {
         QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
@@ -260,7 +270,19 @@ void BM_FlyThroughInterleaved(benchmark::State& state)
   state.counters["window_ms"] = median(windowMs);
   state.counters["draw_ms"] = median(drawMs);
   state.counters["window_over_offscreen"] = median(ratios);
+  // Per second of the window's flight (the linked views are drawn only in its blocks).
+  double flying = 0.0;
+  for (double m : windowMs)
+  {
+    flying += m * BlockFrames / 1000.0;
+  }
+  state.counters["minimap_per_s"] = static_cast<double>(miniMapShown) / flying;
+  state.counters["slices_per_s"] = static_cast<double>(slicesShown) / flying;
   QObject::disconnect(counting);
+  for (const auto& c : linked)
+  {
+    QObject::disconnect(c);
+  }
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 //   LUMEN_REGENERATE_BASELINES=1 xvfb-run -a lumenViewerTests modelViewMatchesBaseline
 #include "lumenViewerBookmarks.h"
 #include "lumenViewerBudget.h"
+#include "lumenViewerMiniMap.h"
 #include "lumenViewerPanel.h"
 #include "lumenViewerRunner.h"
 #include "lumenViewerSlices.h"
@@ -38,11 +39,14 @@
 #include <dlfcn.h>
 #include <link.h>
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCylinderSource.h>
 #include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkTriangleFilter.h>
 
 #include <fstream>
@@ -50,6 +54,7 @@
 
 namespace fs = std::filesystem;
 using lumen::viewer::MainWindow;
+using lumen::viewer::MiniMapView;
 using lumen::viewer::ViewMode;
 
 namespace
@@ -165,6 +170,19 @@ void TestViewer::phantomRunsAndFlies()
   const double arc1 = window.GetView3D()->GetArcLength();
   QVERIFY2(arc1 > arc0 + 5.0, qPrintable(QString("arc %1 -> %2").arg(arc0).arg(arc1)));
   QVERIFY((CameraPosition(window) - p0).norm() > 5.0);
+  // The mini-map is a view of its own (the 3D view draws the endoscope's frame alone): it shows
+  // its picture, and its marker comes to the camera within its budget's interval.
+  QCOMPARE(window.GetView3D()->GetRenderWindow()->GetRenderers()->GetNumberOfItems(), 1);
+  MiniMapView* map = window.GetMiniMap();
+  const auto markerAtCamera = [&]
+  {
+    vtkMatrix4x4* m = map->GetMarkerActor()->GetUserMatrix();
+    const Eigen::Vector3d marker(m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3));
+    return map->GetMarkerActor()->GetVisibility() &&
+      (marker - CameraPosition(window)).norm() < 1e-6;
+  };
+  QTRY_VERIFY_WITH_TIMEOUT(markerAtCamera(), 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(map->HasPicture(), 5000);
   QTest::qWait(300); // the readout timer
   const QString readout = window.GetReadout();
   QVERIFY2(readout.contains("arc"), qPrintable(readout));
