@@ -9,8 +9,11 @@
 #include <QEvent>
 #include <QObject>
 #include <QOpenGLWindow>
+#include <QTimer>
 
 #include <algorithm>
+#include <functional>
+#include <utility>
 
 namespace lumen
 {
@@ -62,6 +65,47 @@ private:
   double LastMs = 0.0;
   bool HaveRun = false;
   QElapsedTimer Clock;
+};
+
+/// Secondary work on the event loop, spaced by a TimeBudget: Request() asks for a tick, which
+/// comes as soon as the budget allows. The tick's work runs what it does inside the budget
+/// (TimeBudget::Run) and returns true when more remains; the next tick is then spaced the same
+/// way. The linked views' redraws use it.
+class BudgetedTicks
+{
+public:
+  BudgetedTicks(
+    const QString& name, int minimumMs, double share, std::function<bool(TimeBudget&)> work)
+    : Budget(minimumMs, share)
+    , Work(std::move(work))
+  {
+    this->Timer.setObjectName(name);
+    this->Timer.setSingleShot(true);
+    QObject::connect(&this->Timer, &QTimer::timeout, [this] { this->Tick(); });
+  }
+
+  void Request()
+  {
+    if (!this->Timer.isActive())
+    {
+      this->Timer.start(this->Budget.Wait());
+    }
+  }
+  TimeBudget* GetBudget() { return &this->Budget; }
+
+private:
+  void Tick()
+  {
+    // Not due yet: the last run's presentation was booked after the timer started.
+    if (!this->Budget.Due() || this->Work(this->Budget))
+    {
+      this->Timer.start(this->Budget.Wait());
+    }
+  }
+
+  TimeBudget Budget;
+  std::function<bool(TimeBudget&)> Work;
+  QTimer Timer;
 };
 
 /// Books the time `window` takes to present a frame into `budget`. A render into a Qt window

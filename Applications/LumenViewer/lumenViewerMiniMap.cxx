@@ -38,11 +38,7 @@ MiniMapView::MiniMapView(QWidget* parent)
   this->Window->GetInteractor()->SetInteractorStyle(still);
   this->Marker = std::make_unique<rendering::CameraMarker>(14.0);
   layout->addWidget(this->Widget);
-  new PresentationBooking(this->Widget->embeddedOpenGLWindow(), &this->Budget);
-
-  this->RedrawTimer.setObjectName("minimap-redraw-timer");
-  this->RedrawTimer.setSingleShot(true);
-  connect(&this->RedrawTimer, &QTimer::timeout, this, &MiniMapView::RedrawNext);
+  new PresentationBooking(this->Widget->embeddedOpenGLWindow(), this->Redraws.GetBudget());
   // The map drawn into a picture once its size has settled (a resize draws it again).
   this->PictureTimer.setObjectName("minimap-timer");
   this->PictureTimer.setSingleShot(true);
@@ -109,44 +105,28 @@ void MiniMapView::Render()
 void MiniMapView::MarkDirty()
 {
   this->Dirty = true;
-  if (!this->RedrawTimer.isActive())
-  {
-    this->RedrawTimer.start(this->Budget.Wait());
-  }
+  this->Redraws.Request();
 }
 
-void MiniMapView::RedrawNext()
+bool MiniMapView::RedrawNext(TimeBudget& budget)
 {
-  if (!this->Dirty)
+  if (!this->Dirty || !this->Widget->isVisible())
   {
-    return;
+    return false; // an unseen map is drawn when it shows (resizeEvent)
   }
-  if (!this->Budget.Due())
-  {
-    // The last redraw's presentation was booked after this timer started.
-    this->RedrawTimer.start(this->Budget.Wait());
-    return;
-  }
-  if (!this->Widget->isVisible())
-  {
-    return; // drawn when it shows (resizeEvent)
-  }
-  this->Budget.Run(
+  budget.Run(
     [this]
     {
       this->Render();
       this->Window->WaitForCompletion(); // the budget counts the drawing, too
     });
+  return false;
 }
 
 void MiniMapView::resizeEvent(QResizeEvent* event)
 {
   QWidget::resizeEvent(event);
-  if (this->Views && this->Views->Scene)
-  {
-    this->PictureTimer.start();
-  }
-  this->MarkDirty();
+  this->MarkDirty(); // the redraw finds the new size and has the picture made again
 }
 
 void MiniMapView::MakePicture()

@@ -57,7 +57,8 @@ protected:
 
 private:
   void MarkDirty();
-  void RedrawNext();
+  /// Draws the map within `budget` if it changed and shows (never more to do after).
+  bool RedrawNext(TimeBudget& budget);
   /// Draws the map into a picture of the view's size and shows that behind the marker.
   void MakePicture();
 
@@ -71,8 +72,8 @@ private:
   bool FromPicture = false;
   bool Dirty = false;
   std::array<int, 2> PictureSize{ 0, 0 };
-  TimeBudget Budget{ 100, 0.005 };
-  QTimer RedrawTimer;
+  BudgetedTicks Redraws{ "minimap-redraw-timer", 100, 0.005,
+    [this](TimeBudget& budget) { return this->RedrawNext(budget); } };
   QTimer PictureTimer;
 };
 

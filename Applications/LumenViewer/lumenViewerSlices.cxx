@@ -81,34 +81,22 @@ SlicePanel::SlicePanel(QWidget* parent)
         d->Panel->Click(d->Index);
       });
     still->AddObserver(vtkCommand::LeftButtonPressEvent, click);
-    new PresentationBooking(widget->embeddedOpenGLWindow(), &this->Budget);
+    new PresentationBooking(widget->embeddedOpenGLWindow(), this->Redraws.GetBudget());
     this->Widgets[i] = widget;
     layout->addWidget(widget, 1);
   }
-  // One slice per tick, in turn, within the time budget: while the camera flies the slices
-  // follow it without eating the 3D view's frames.
-  this->RedrawTimer.setObjectName("slice-redraw-timer");
-  this->RedrawTimer.setSingleShot(true);
-  connect(&this->RedrawTimer, &QTimer::timeout, this, &SlicePanel::RedrawNext);
+  // One slice per tick, in turn, within the time budget (Redraws): while the camera flies the
+  // slices follow it without eating the 3D view's frames.
 }
 
 void SlicePanel::MarkDirty()
 {
   this->Dirty = true;
-  if (!this->RedrawTimer.isActive())
-  {
-    this->RedrawTimer.start(this->Budget.Wait());
-  }
+  this->Redraws.Request();
 }
 
-void SlicePanel::RedrawNext()
+bool SlicePanel::RedrawNext(TimeBudget& budget)
 {
-  if (!this->Budget.Due())
-  {
-    // The last redraw's presentation was booked after this timer started.
-    this->RedrawTimer.start(this->Budget.Wait());
-    return;
-  }
   if (this->Dirty)
   {
     this->Stale = { true, true, true };
@@ -123,7 +111,7 @@ void SlicePanel::RedrawNext()
       this->Next = (i + 1) % 3;
       if (this->Widgets[i]->isVisible())
       {
-        this->Budget.Run(
+        budget.Run(
           [this, i]
           {
             this->Draw(i);
@@ -133,10 +121,7 @@ void SlicePanel::RedrawNext()
       break;
     }
   }
-  if (this->Stale[0] || this->Stale[1] || this->Stale[2])
-  {
-    this->RedrawTimer.start(this->Budget.Wait());
-  }
+  return this->Stale[0] || this->Stale[1] || this->Stale[2];
 }
 
 SlicePanel::~SlicePanel() = default;

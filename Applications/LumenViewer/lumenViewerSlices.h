@@ -70,8 +70,8 @@ private:
   void MarkDirty();
   /// Moves slice `i` to the latest pose and draws it.
   void Draw(int i);
-  /// Draws the next stale slice and plans the one after.
-  void RedrawNext();
+  /// Draws the next stale slice within `budget`; true while others are stale.
+  bool RedrawNext(TimeBudget& budget);
   /// Draws a tiny volume once, so the slices' shaders are compiled when the window opens and
   /// the first real volume appears without a pause.
   void WarmUp();
@@ -84,8 +84,8 @@ private:
   vtkSmartPointer<vtkImageData> Overlay;
   std::optional<rendering::CameraPose> Pose;
   QComboBox* WindowLevel;
-  QTimer RedrawTimer;
-  TimeBudget Budget{ 100, 0.005 };
+  BudgetedTicks Redraws{ "slice-redraw-timer", 100, 0.005,
+    [this](TimeBudget& budget) { return this->RedrawNext(budget); } };
   bool Dirty = false;
   std::array<bool, 3> Stale{ false, false, false }; ///< to redraw, one per tick
   int Next = 0;
